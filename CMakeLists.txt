@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.16)
+project(imucal VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "IMU calibration workbench: observability-planned hand calibration")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(IMUCAL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
+option(IMUCAL_BUILD_TESTS "Build the QtTest suites and benchmarks" ON)
+set(IMUCAL_QT_MAJOR "" CACHE STRING
+    "Force the Qt major version (5 or 6); empty: the major for which a Qwt is installed")
+
+include(ImucalQt)       # chooses the Qt major by where Qwt is, finds Qt and Qwt
+include(ImucalCommon)   # imucal::common INTERFACE target with the shared flags
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(core)
+add_subdirectory(widgets)
+add_subdirectory(app)
+
+if(IMUCAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,30 @@
+# imucal_core: the numerical library, C++17 + Eigen only (DESIGN.md section 2).
+add_library(imucal_core STATIC
+  imucal/units.cpp
+  imucal/earth.cpp
+  imucal/attitude.cpp
+  imucal/error_model.cpp
+  imucal/sensor_spec.cpp
+  imucal/rotation_sequence.cpp
+  imucal/trajectory.cpp
+  imucal/strapdown.cpp
+  imucal/imu_simulator.cpp
+  imucal/allan.cpp
+)
+target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imucal_core PUBLIC Eigen3::Eigen PRIVATE imucal::common)
+add_library(imucal::core ALIAS imucal_core)
+
+# imucal_io: file formats (logs, specs, term files). QtCore only.
+add_library(imucal_io STATIC
+  imucal/io/input_error.cpp
+  imucal/io/atomic_file.cpp
+  imucal/io/json_source.cpp
+  imucal/io/imu_log_csv.cpp
+  imucal/io/sensor_spec_json.cpp
+  imucal/io/terms_json.cpp
+  imucal/io/plan_json.cpp
+)
+target_include_directories(imucal_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(imucal_io PUBLIC imucal_core Qt${QT_VERSION_MAJOR}::Core PRIVATE imucal::common)
+add_library(imucal::io ALIAS imucal_io)

@@ -1,0 +1,14 @@
+#pragma once
+#include <Eigen/Core>
+
+namespace imucal {
+
+/// One IMU sample at time t (s): angular rate w_ib^b (rad/s) and specific force f_ib^b
+/// (m/s^2), instantaneous values at t.
+struct ImuSample {
+  double t = 0.0;
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+};
+
+}  // namespace imucal

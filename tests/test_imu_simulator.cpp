@@ -1,0 +1,229 @@
+// The IMU simulator: error terms, noise statistics, seeds, drift, quantization and
+// hand motion.
+#include <QtTest>
+#include <cmath>
+
+#include "imucal/allan.h"
+#include "imucal/imu_simulator.h"
+#include "imucal/units.h"
+
+using namespace imucal;
+
+namespace {
+
+Trajectory stillTrajectory(const SensorSpec& spec, double seconds) {
+  Trajectory t(siteOf(spec), levelAttitude(spec.site.heading));
+  t.addStill(seconds);
+  return t;
+}
+
+/// The per-axis noise of a simulation: measured minus the error model applied to the
+/// ideal sample.
+struct Residuals {
+  std::vector<double> gyro[3], accel[3];
+};
+
+Residuals residuals(const Trajectory& trajectory, const SensorSpec& spec, const ErrorTerms& truth,
+                    const SimulationOptions& options) {
+  ImuSimulator sim(trajectory, spec, truth, options);
+  Residuals r;
+  ImuSample s;
+  while (sim.next(s)) {
+    const ImuSample ideal = idealImuSample(trajectory, s.t);
+    const Eigen::Vector3d dg = s.gyro - truth.applyGyro(ideal.gyro);
+    const Eigen::Vector3d da = s.accel - truth.applyAccel(ideal.accel);
+    for (int i = 0; i < 3; ++i) {
+      r.gyro[i].push_back(dg(i));
+      r.accel[i].push_back(da(i));
+    }
+  }
+  return r;
+}
+
+double sampleStd(const std::vector<double>& x) {
+  double mean = 0.0;
+  for (double v : x) mean += v;
+  mean /= static_cast<double>(x.size());
+  double ss = 0.0;
+  for (double v : x) ss += (v - mean) * (v - mean);
+  return std::sqrt(ss / static_cast<double>(x.size() - 1));
+}
+
+}  // namespace
+
+class TestImuSimulator : public QObject {
+  Q_OBJECT
+ private slots:
+  void compensationGivesBackIdealSignals();
+  void stillOutputIsGravityAndEarthRate();
+  void whiteNoiseMatchesArwAndVrw_data();
+  void whiteNoiseMatchesArwAndVrw();
+  void allanDeviationAtOneSecondIsArw();
+  void gaussMarkovDriftHasItsSteadyStateSigma();
+  void quantizationRoundsToTheResolution();
+  void seedsAreReproducibleAndStreamsIndependent();
+  void trueErrorsAreDrawnFromThePrior();
+  void handTurnsEndOnTheNominalFace();
+};
+
+void TestImuSimulator::compensationGivesBackIdealSignals() {
+  SensorSpec spec = SensorSpec::defaults();
+  const Trajectory trajectory = buildTrajectory(namedPath("classic-19-position", spec), spec, 1);
+  const ErrorTerms truth = drawTrueErrors(spec, 42);
+  SimulationOptions options;
+  options.whiteNoise = options.biasDrift = options.quantization = false;
+  ImuSimulator sim(trajectory, spec, truth, options);
+  QCOMPARE(sim.sampleCount(), std::size_t(134001));
+  double worstGyro = 0.0, worstAccel = 0.0;
+  ImuSample s;
+  while (sim.next(s)) {
+    const ImuSample ideal = idealImuSample(trajectory, s.t);
+    worstGyro = std::max(worstGyro, (truth.compensateGyro(s.gyro) - ideal.gyro).cwiseAbs().maxCoeff());
+    worstAccel = std::max(worstAccel, (truth.compensateAccel(s.accel) - ideal.accel).cwiseAbs().maxCoeff());
+  }
+  QVERIFY2(worstGyro < 1e-12, qPrintable(QString::number(worstGyro)));
+  QVERIFY2(worstAccel < 1e-12, qPrintable(QString::number(worstAccel)));
+}
+
+void TestImuSimulator::stillOutputIsGravityAndEarthRate() {
+  const SensorSpec spec = SensorSpec::defaults();
+  const Trajectory t = stillTrajectory(spec, 1.0);
+  const ImuSample s = idealImuSample(t, 0.5);
+  QVERIFY(std::abs(s.accel.norm() - earth::normalGravity(spec.site.latitude, spec.site.height)) < 1e-12);
+  QVERIFY(std::abs(s.accel.z() - s.accel.norm()) < 1e-12);  // z up sees +g
+  QVERIFY(std::abs(s.gyro.norm() - earth::kEarthRate) < 1e-18);
+}
+
+void TestImuSimulator::whiteNoiseMatchesArwAndVrw_data() {
+  QTest::addColumn<double>("rateHz");
+  QTest::newRow("100 Hz") << 100.0;
+  QTest::newRow("400 Hz") << 400.0;
+}
+
+void TestImuSimulator::whiteNoiseMatchesArwAndVrw() {
+  QFETCH(double, rateHz);
+  SensorSpec spec = SensorSpec::defaults();
+  spec.sampleRate = rateHz;
+  const Residuals r = residuals(stillTrajectory(spec, 300.0), spec, {}, SimulationOptions{});
+  const double dt = 1.0 / rateHz;
+  for (int i = 0; i < 3; ++i) {
+    const double g = sampleStd(r.gyro[i]) / (spec.gyro.arw / std::sqrt(dt));
+    const double a = sampleStd(r.accel[i]) / (spec.accel.vrw / std::sqrt(dt));
+    QVERIFY2(std::abs(g - 1.0) < 0.03, qPrintable(QStringLiteral("gyro %1: ratio %2").arg(i).arg(g)));
+    QVERIFY2(std::abs(a - 1.0) < 0.03, qPrintable(QStringLiteral("accel %1: ratio %2").arg(i).arg(a)));
+  }
+}
+
+void TestImuSimulator::allanDeviationAtOneSecondIsArw() {
+  // White rate noise: ADEV(tau) = ARW / sqrt(tau).
+  SensorSpec spec = SensorSpec::defaults();
+  const Residuals r = residuals(stillTrajectory(spec, 3000.0), spec, {}, SimulationOptions{});
+  for (int i = 0; i < 3; ++i) {
+    const double adev = allanDeviation(r.gyro[i], 1.0 / spec.sampleRate, int(spec.sampleRate));
+    const double ratio = adev / spec.gyro.arw;
+    QVERIFY2(std::abs(ratio - 1.0) < 0.05, qPrintable(QStringLiteral("axis %1: ratio %2").arg(i).arg(ratio)));
+  }
+}
+
+void TestImuSimulator::gaussMarkovDriftHasItsSteadyStateSigma() {
+  SensorSpec spec = SensorSpec::defaults();
+  spec.gyro.arw = 0.0;
+  spec.accel.vrw = 0.0;
+  spec.gyro.biasInstability = 2.0 * units::kDegPerHour;
+  spec.gyro.biasCorrelationTime = 0.5;
+  SimulationOptions options;
+  options.seed = 3;
+  const Residuals r = residuals(stillTrajectory(spec, 4000.0), spec, {}, options);
+  for (int i = 0; i < 3; ++i) {
+    // Skip the first 10 correlation times (the drift starts at zero).
+    const std::vector<double> settled(r.gyro[i].begin() + 1000, r.gyro[i].end());
+    const double ratio = sampleStd(settled) / spec.gyro.biasInstability;
+    QVERIFY2(std::abs(ratio - 1.0) < 0.06, qPrintable(QStringLiteral("axis %1: ratio %2").arg(i).arg(ratio)));
+  }
+  QCOMPARE(sampleStd(r.accel[0]), 0.0);
+}
+
+void TestImuSimulator::quantizationRoundsToTheResolution() {
+  SensorSpec spec = SensorSpec::defaults();
+  spec.gyro.quantization = 0.01 * units::kDeg;
+  spec.accel.quantization = 1.0 * units::kMilliG;
+  spec.accel.range = 2.0 * units::kG;
+  const Trajectory t = stillTrajectory(spec, 2.0);
+  ImuSimulator sim(t, spec, drawTrueErrors(spec, 1), SimulationOptions{});
+  ImuSample s;
+  while (sim.next(s))
+    for (int i = 0; i < 3; ++i) {
+      const double g = s.gyro(i) / spec.gyro.quantization, a = s.accel(i) / spec.accel.quantization;
+      QVERIFY(std::abs(g - std::round(g)) < 1e-9);
+      QVERIFY(std::abs(a - std::round(a)) < 1e-9);
+    }
+}
+
+void TestImuSimulator::seedsAreReproducibleAndStreamsIndependent() {
+  SensorSpec spec = SensorSpec::defaults();
+  const Trajectory t = stillTrajectory(spec, 1.0);
+  const auto run = [&](std::uint64_t seed, const SensorSpec& sp) {
+    SimulationOptions o;
+    o.seed = seed;
+    return ImuSimulator(t, sp, {}, o).remaining();
+  };
+  const auto a = run(7, spec), b = run(7, spec), c = run(8, spec);
+  QCOMPARE(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) QCOMPARE(a[k].gyro, b[k].gyro);
+  QVERIFY(a[10].gyro != c[10].gyro);
+  // Adding accelerometer drift must not change the gyro noise draws.
+  SensorSpec drifting = spec;
+  drifting.accel.biasInstability = 50.0 * units::kMicroG;
+  const auto d = run(7, drifting);
+  for (std::size_t k = 0; k < a.size(); ++k) QCOMPARE(a[k].gyro, d[k].gyro);
+}
+
+void TestImuSimulator::trueErrorsAreDrawnFromThePrior() {
+  // sum over seeds and terms of (x / sigma)^2 is chi-square with 21 * seeds dof.
+  const SensorSpec spec = SensorSpec::defaults();
+  const TermVector sigma = spec.termPriorSigma();
+  const int seeds = 200;
+  double chi2 = 0.0;
+  int negative = 0;
+  for (int s = 0; s < seeds; ++s) {
+    const TermVector x = drawTrueErrors(spec, std::uint64_t(s)).toVector();
+    chi2 += x.cwiseQuotient(sigma).squaredNorm();
+    negative += int((x.array() < 0.0).count());
+  }
+  const double dof = 21.0 * seeds;
+  QVERIFY2(std::abs(chi2 - dof) < 4.0 * std::sqrt(2.0 * dof), qPrintable(QString::number(chi2)));
+  QVERIFY(std::abs(negative - dof / 2) < 4.0 * std::sqrt(dof / 4));  // random signs
+}
+
+void TestImuSimulator::handTurnsEndOnTheNominalFace() {
+  SensorSpec spec = SensorSpec::defaults();
+  spec.handMotion.axisError = 3.0 * units::kDeg;
+  spec.handMotion.rateUnevenness = 0.3;
+  spec.handMotion.leverArm = Eigen::Vector3d(0.05, 0.0, 0.0);
+  const RotationSequence seq = rotationsPath("+x,+y,-z,+y", spec);
+  const Trajectory hand = buildTrajectory(seq, spec, 4);
+  SensorSpec rigid = spec;
+  rigid.handMotion = {};
+  const Trajectory table = buildTrajectory(seq, rigid, 4);
+  QCOMPARE(hand.duration(), table.duration());
+  double t = seq.initialStill;
+  double worstTilt = 0.0;
+  for (const Turn& turn : seq.turns) {
+    // Mid-turn the hand's axis is off; at the end the unit is on the nominal face.
+    const MotionState mid = hand.at(t + 0.5 * turn.duration());
+    const double tilt = std::acos(std::abs(mid.omega_nb_b.normalized().dot(turn.axis.vector())));
+    worstTilt = std::max(worstTilt, tilt);
+    t += turn.duration();
+    QVERIFY(angleBetween(hand.at(t).q_nb, table.at(t).q_nb) < 1e-9);
+    QVERIFY(hand.at(t).omega_nb_b.norm() < 1e-12);
+    t += turn.dwell;
+  }
+  QVERIFY2(worstTilt > 0.2 * units::kDeg && worstTilt < 15.0 * units::kDeg,
+           qPrintable(QString::number(worstTilt / units::kDeg)));
+  // The sensor on its lever arm moves, at most twice the arm away from where it started.
+  QVERIFY(hand.at(hand.duration()).position_n.norm() > 0.01);
+  QVERIFY(hand.at(hand.duration()).position_n.norm() <= 0.1 + 1e-12);
+}
+
+QTEST_GUILESS_MAIN(TestImuSimulator)
+#include "test_imu_simulator.moc"
