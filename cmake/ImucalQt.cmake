@@ -6,7 +6,7 @@
 #
 # Sets IMUCAL_QT_MAJOR_EFFECTIVE and QT_VERSION_MAJOR; defines Qwt::Qwt.
 
-set(_imucal_qt_components Core Gui Widgets Svg PrintSupport SerialPort Test LinguistTools)
+set(_imucal_qt_components Core Gui Widgets Test)
 
 if(IMUCAL_QT_MAJOR)
   set(IMUCAL_QT_MAJOR_EFFECTIVE ${IMUCAL_QT_MAJOR})

@@ -10,6 +10,7 @@ add_library(imucal_core STATIC
   imucal/strapdown.cpp
   imucal/imu_simulator.cpp
   imucal/allan.cpp
+  imucal/still_detector.cpp
 )
 target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imucal_core PUBLIC Eigen3::Eigen PRIVATE imucal::common)

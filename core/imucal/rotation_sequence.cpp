@@ -32,7 +32,11 @@ std::optional<SignedAxis> parseSignedAxis(std::string_view text) {
 }
 
 SignedAxis downAxis(const Quaternion& q_nb) {
-  const Eigen::Vector3d down_b = q_nb.conjugate() * Eigen::Vector3d(0.0, 0.0, -1.0);
+  return downAxisFromSpecificForce(q_nb.conjugate() * Eigen::Vector3d(0.0, 0.0, 1.0));
+}
+
+SignedAxis downAxisFromSpecificForce(const Eigen::Vector3d& f_b) {
+  const Eigen::Vector3d down_b = -f_b;
   int axis = 0;
   down_b.cwiseAbs().maxCoeff(&axis);
   return {axis, down_b(axis) > 0.0 ? 1 : -1};

@@ -30,6 +30,8 @@ std::optional<SignedAxis> parseSignedAxis(std::string_view text);
 
 /// The body axis that points down (most nearly along -U) at attitude q_nb.
 SignedAxis downAxis(const Quaternion& q_nb);
+/// The same from a still specific force f^b (it points up, against gravity).
+SignedAxis downAxisFromSpecificForce(const Eigen::Vector3d& f_b);
 
 /// The 24 attitudes with a body axis down and another body axis pointing North; the
 /// nodes of the planner's tree (DESIGN.md section 6), starting from a level z-up

@@ -56,6 +56,10 @@ Trajectory::Trajectory(const earth::Site& site, const Quaternion& start,
 
 void Trajectory::addStill(double duration) {
   if (duration <= 0.0) return;
+  if (!segments_.empty() && segments_.back().angle == 0.0) {
+    segments_.back().duration += duration;  // one still period, however it was composed
+    return;
+  }
   TrajectorySegment seg;
   seg.t0 = this->duration();
   seg.duration = duration;

@@ -56,6 +56,7 @@ class Trajectory {
   Trajectory(const earth::Site& site, const Quaternion& start,
              const Eigen::Vector3d& leverArm_b = Eigen::Vector3d::Zero());
 
+  /// Appends a still period; one that follows a still period extends it.
   void addStill(double duration);
   /// Turns by `angle` about body axis `axis_b` (normalised here) in `duration`.
   void addTurn(const Eigen::Vector3d& axis_b, double angle, double duration,

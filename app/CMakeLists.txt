@@ -1,0 +1,10 @@
+# The imucal command line (DESIGN.md section 9).
+add_executable(imucal
+  cli/main.cpp
+  cli/cli_support.cpp
+  cli/simulate_command.cpp
+  cli/inspect_command.cpp
+)
+target_include_directories(imucal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(imucal PRIVATE IMUCAL_VERSION="${PROJECT_VERSION}")
+target_link_libraries(imucal PRIVATE imucal::io Qt${QT_VERSION_MAJOR}::Core imucal::common)

@@ -1,0 +1,85 @@
+#include "cli/cli_support.h"
+
+#include <cstdio>
+
+#include "imucal/io/input_error.h"
+#include "imucal/io/plan_json.h"
+
+namespace imucal::cli {
+
+bool parseCommandLine(QCommandLineParser& parser, const QStringList& arguments,
+                      const QString& commandLine, const QString& description) {
+  const QCommandLineOption help(QStringList{QStringLiteral("h"), QStringLiteral("help")},
+                                QStringLiteral("Show this help."));
+  parser.addOption(help);
+  parser.setApplicationDescription(description);
+  QStringList withProgram = arguments;
+  withProgram.prepend(commandLine);
+  if (!parser.parse(withProgram)) throw UsageError(parser.errorText().toStdString());
+  if (parser.isSet(help)) {
+    std::fputs(parser.helpText().toUtf8().constData(), stdout);
+    return false;
+  }
+  if (!parser.positionalArguments().isEmpty())
+    throw UsageError("unexpected argument '" + parser.positionalArguments().first().toStdString() +
+                     "'");
+  return true;
+}
+
+std::string requiredValue(const QCommandLineParser& parser, const QString& option) {
+  if (!parser.isSet(option)) throw UsageError("missing --" + option.toStdString());
+  return parser.value(option).toStdString();
+}
+
+std::uint64_t unsignedValue(const QCommandLineParser& parser, const QString& option) {
+  bool ok = false;
+  const qulonglong value = parser.value(option).toULongLong(&ok);
+  if (!ok)
+    throw UsageError("--" + option.toStdString() + " must be a whole number >= 0, not '" +
+                     parser.value(option).toStdString() + "'");
+  return value;
+}
+
+int runGuarded(const char* command, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "imucal %s: %s\nTry 'imucal %s --help'.\n", command, e.what(), command);
+    return kBadInput;
+  } catch (const io::InputError& e) {
+    std::fprintf(stderr, "imucal %s: %s\n", command, e.what());
+    return kBadInput;
+  } catch (const PathError& e) {
+    std::fprintf(stderr, "imucal %s: %s\n", command, e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "imucal %s: failed: %s\n", command, e.what());
+    return kJobFailed;
+  }
+}
+
+void addPathOptions(QCommandLineParser& parser) {
+  parser.addOption({QStringLiteral("plan"), QStringLiteral("A plan file made by 'imucal plan'."),
+                    QStringLiteral("P.json")});
+  parser.addOption({QStringLiteral("path"),
+                    QStringLiteral("A named reference path: classic-19-position."),
+                    QStringLiteral("NAME")});
+  parser.addOption({QStringLiteral("rotations"),
+                    QStringLiteral("Turns about body axes, e.g. \"+x,+x,-y,+z\", at the spec's "
+                                   "angle, rate and dwell."),
+                    QStringLiteral("LIST")});
+}
+
+RotationSequence pathFromOptions(const QCommandLineParser& parser, const SensorSpec& spec) {
+  const int given = int(parser.isSet(QStringLiteral("plan"))) +
+                    int(parser.isSet(QStringLiteral("path"))) +
+                    int(parser.isSet(QStringLiteral("rotations")));
+  if (given != 1) throw UsageError("give exactly one of --plan, --path and --rotations");
+  if (parser.isSet(QStringLiteral("plan")))
+    return io::readPlanFile(parser.value(QStringLiteral("plan")).toStdString(), spec);
+  if (parser.isSet(QStringLiteral("path")))
+    return namedPath(parser.value(QStringLiteral("path")).toStdString(), spec);
+  return rotationsPath(parser.value(QStringLiteral("rotations")).toStdString(), spec);
+}
+
+}  // namespace imucal::cli

@@ -1,0 +1,55 @@
+#pragma once
+// What every `imucal` command shares: exit codes, option parsing that reports usage
+// errors with exit code 2, and the mapping of errors to messages and exit codes
+// (DESIGN.md section 9: 0 done, 1 the job failed, 2 bad input or usage).
+
+#include <QCommandLineParser>
+#include <QString>
+#include <QStringList>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "imucal/rotation_sequence.h"
+#include "imucal/sensor_spec.h"
+
+namespace imucal::cli {
+
+enum ExitCode : int { kDone = 0, kJobFailed = 1, kBadInput = 2 };
+
+/// A mistake in the command line itself.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One subcommand: its name, a one-line summary and the function that runs it with the
+/// arguments after the command name.
+struct Command {
+  const char* name;
+  const char* summary;
+  std::function<int(const QStringList& arguments)> run;
+};
+
+/// Parses `arguments` (without the command name) with `parser`, which must already
+/// hold the command's options; prints the help and returns false for --help; throws
+/// UsageError for unknown options, missing values and unexpected positional arguments.
+bool parseCommandLine(QCommandLineParser& parser, const QStringList& arguments,
+                      const QString& commandLine, const QString& description);
+
+/// The value of a required option; UsageError when it is missing.
+std::string requiredValue(const QCommandLineParser& parser, const QString& option);
+
+/// Runs a command body, turning every error into a message on stderr that names the
+/// command, and an exit code: bad input or usage 2, anything else 1.
+int runGuarded(const char* command, const std::function<int()>& body);
+
+/// Adds the options that choose a path (--plan, --path, --rotations).
+void addPathOptions(QCommandLineParser& parser);
+/// The rotation sequence those options name; exactly one of them must be given.
+RotationSequence pathFromOptions(const QCommandLineParser& parser, const SensorSpec& spec);
+
+/// An unsigned integer option (--seed); UsageError when it is not one.
+std::uint64_t unsignedValue(const QCommandLineParser& parser, const QString& option);
+
+}  // namespace imucal::cli

@@ -1,0 +1,11 @@
+#pragma once
+#include <QStringList>
+
+namespace imucal::cli {
+
+/// `imucal simulate`: a spec and a path in, a log and a truth file out.
+int runSimulate(const QStringList& arguments);
+/// `imucal inspect`: reads and checks a log, lists its still periods.
+int runInspect(const QStringList& arguments);
+
+}  // namespace imucal::cli

@@ -1,0 +1,62 @@
+// imucal: the workbench's command line, for production batches (DESIGN.md section 9).
+#include <QCoreApplication>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+
+namespace {
+
+const std::vector<imucal::cli::Command>& commands() {
+  static const std::vector<imucal::cli::Command> list = {
+      {"simulate", "simulate an IMU along a path: a log and the true error terms",
+       imucal::cli::runSimulate},
+      {"inspect", "read and check an IMU log; list its still periods and gravity",
+       imucal::cli::runInspect},
+  };
+  return list;
+}
+
+void printToolHelp(std::FILE* out) {
+  std::fputs(
+      "Usage: imucal <command> [options]\n"
+      "IMU calibration without a turntable: plan, simulate, calibrate and compare.\n\n"
+      "Commands:\n",
+      out);
+  for (const auto& c : commands()) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+  std::fputs(
+      "\n'imucal <command> --help' describes a command.\n"
+      "Exit status: 0 done, 1 the job failed, 2 bad input or usage.\n",
+      out);
+}
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+  QCoreApplication app(argc, argv);
+  QCoreApplication::setApplicationName(QStringLiteral("imucal"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(IMUCAL_VERSION));
+  QStringList arguments = QCoreApplication::arguments();
+  arguments.removeFirst();
+  if (arguments.isEmpty()) {
+    printToolHelp(stderr);
+    return imucal::cli::kBadInput;
+  }
+  const QString name = arguments.takeFirst();
+  if (name == QLatin1String("--help") || name == QLatin1String("-h") ||
+      name == QLatin1String("help")) {
+    printToolHelp(stdout);
+    return imucal::cli::kDone;
+  }
+  if (name == QLatin1String("--version")) {
+    std::printf("imucal %s\n", IMUCAL_VERSION);
+    return imucal::cli::kDone;
+  }
+  for (const auto& c : commands())
+    if (name == QLatin1String(c.name)) return c.run(arguments);
+  std::fprintf(stderr, "imucal: unknown command '%s'\n\n", name.toLocal8Bit().constData());
+  printToolHelp(stderr);
+  return imucal::cli::kBadInput;
+}

@@ -1,0 +1,19 @@
+#pragma once
+// Reading a plan file (DESIGN.md section 9) as a rotation sequence to simulate or
+// analyse:
+//   {"steps": [{"axis": "x", "sign": 1, "angle_deg": 90, "rate_deg_s": 3, "dwell_s": 0,
+//               ...}, ...], "total_time_s": 390, "termination": "target"}
+// A step needs only axis, sign and angle_deg; rate and dwell default to the spec's,
+// and the still periods are the spec's (or the file's `initial_still_s`,
+// `final_still_s` when present).
+
+#include <string>
+
+#include "imucal/rotation_sequence.h"
+
+namespace imucal::io {
+
+/// Throws InputError (file, line, "steps[3].axis", reason) for a malformed plan.
+RotationSequence readPlanFile(const std::string& path, const SensorSpec& spec);
+
+}  // namespace imucal::io

@@ -1,0 +1,31 @@
+#pragma once
+// The sensor spec file (DESIGN.md section 9): JSON with a display unit in every key,
+// missing keys taking SensorSpec::defaults(), unknown keys rejected.
+//
+// Keys beyond DESIGN.md's example (all optional):
+//   gyro:  bias_instability_deg_h, bias_correlation_s, quantization_deg_s, range_deg_s
+//   accel: bias_instability_ug, bias_correlation_s, quantization_mg, range_g
+//   raw:   gyro_deg_s_per_count, gyro_offset_counts, accel_mg_per_count,
+//          accel_offset_counts (a number, or [x, y, z])
+//   hand_motion: axis_error_deg, rate_unevenness, lever_arm_m [x, y, z]
+//   log:   columns {"their_name": "gx_deg_s", ...}
+
+#include <QByteArray>
+#include <string>
+
+#include "imucal/sensor_spec.h"
+
+namespace imucal::io {
+
+/// Reads a spec file. Throws InputError (file, line, key, reason) for syntax errors,
+/// unknown keys, values of the wrong type and every problem validateSpec() finds.
+SensorSpec readSensorSpec(const std::string& path);
+/// The same for bytes (a preset from resources), named `displayName` in errors.
+SensorSpec parseSensorSpec(const QByteArray& bytes, const std::string& displayName);
+
+/// The JSON text of a spec, every key written; reading it back gives the same spec.
+QByteArray sensorSpecToJson(const SensorSpec& spec);
+/// Writes it atomically.
+void writeSensorSpec(const std::string& path, const SensorSpec& spec);
+
+}  // namespace imucal::io

@@ -1,0 +1,27 @@
+#pragma once
+// Result, truth and discrete-calibration files (DESIGN.md section 9):
+//   {"units": "SI", "terms": {"Bgx": {"value": v, "sigma": s}, ...}, ...more keys}
+// sigma is absent in truth files.
+
+#include <QJsonObject>
+#include <optional>
+#include <string>
+
+#include "imucal/error_model.h"
+
+namespace imucal::io {
+
+struct TermsFile {
+  TermVector value = TermVector::Zero();
+  std::optional<TermVector> sigma;  ///< present when every term has one
+  QJsonObject extra;                ///< the keys other than "units" and "terms"
+};
+
+/// Reads a terms file. Throws InputError for a missing term, a units other than "SI",
+/// a value that is not a finite number, a negative sigma, or sigma on some terms only.
+TermsFile readTermsFile(const std::string& path);
+
+/// Writes one atomically: units, terms (with sigma where given), then `extra`'s keys.
+void writeTermsFile(const std::string& path, const TermsFile& terms);
+
+}  // namespace imucal::io

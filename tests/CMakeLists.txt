@@ -1,0 +1,40 @@
+# One QtTest executable per file, linked against the real libraries.
+set(IMUCAL_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(IMUCAL_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
+
+function(imucal_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt${QT_VERSION_MAJOR}::Test imucal::common)
+  target_compile_definitions(${name} PRIVATE
+    IMUCAL_TEST_DATA_DIR="${IMUCAL_TEST_DATA_DIR}"
+    IMUCAL_SHARED_DATA_DIR="${IMUCAL_SHARED_DATA_DIR}"
+    IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    IMUCAL_CLI_PATH="$<TARGET_FILE:imucal>")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+# core maths
+imucal_add_test(test_units LIBS imucal::core)
+imucal_add_test(test_earth LIBS imucal::core)
+imucal_add_test(test_attitude LIBS imucal::core)
+imucal_add_test(test_error_model LIBS imucal::core)
+imucal_add_test(test_rotation_sequence LIBS imucal::core)
+imucal_add_test(test_strapdown LIBS imucal::core)
+imucal_add_test(test_imu_simulator LIBS imucal::core)
+imucal_add_test(test_still_detector LIBS imucal::io)
+
+# files
+imucal_add_test(test_imu_log_csv LIBS imucal::io)
+imucal_add_test(test_sensor_spec_json LIBS imucal::io)
+imucal_add_test(test_terms_json LIBS imucal::io)
+imucal_add_test(test_plan_json LIBS imucal::io)
+imucal_add_test(test_ferraris_log LIBS imucal::io)
+
+# command line
+imucal_add_test(test_cli LIBS imucal::io)
+add_dependencies(test_cli imucal)
+
+add_subdirectory(bench)

@@ -1,0 +1,4 @@
+# Benchmarks: built with the project, run by hand (machines are shared and noisy, so
+# each compares two things in one run and prints the ratio; see README).
+add_executable(bench_simulate bench_simulate.cpp)
+target_link_libraries(bench_simulate PRIVATE imucal::io imucal::common)

@@ -1,0 +1,222 @@
+// The imucal command line as a user meets it: help, exit codes, a whole simulate run,
+// and bad input that must give exit code 2, a message with file, line and reason, and
+// no output file.
+#include <QDir>
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <memory>
+
+#include "imucal/io/imu_log_csv.h"
+#include "imucal/io/sensor_spec_json.h"
+#include "imucal/io/terms_json.h"
+
+namespace {
+
+struct Run {
+  int exitCode = -1;
+  QString out, err;
+};
+
+Run runImucal(const QStringList& arguments) {
+  QProcess p;
+  p.start(QStringLiteral(IMUCAL_CLI_PATH), arguments);
+  if (!p.waitForFinished(120000)) return {};
+  return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+const QString kPreset = QStringLiteral(IMUCAL_SOURCE_DIR "/resources/presets/mems-paper-table1.json");
+
+void writeText(const QString& path, const QByteArray& text) {
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write(text);
+}
+
+}  // namespace
+
+class TestCli : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() {  // a fresh folder for every test and data row
+    dir_ = std::make_unique<QTemporaryDir>();
+    QVERIFY(dir_->isValid());
+  }
+  void toolHelpAndUsageErrors();
+  void commandHelp_data();
+  void commandHelp();
+  void simulateWritesLogAndTruth();
+  void simulateIsReproducible();
+  void inspectListsStillPeriods();
+  void badSimulateInput_data();
+  void badSimulateInput();
+  void badLogInput_data();
+  void badLogInput();
+
+ private:
+  QString path(const QString& name) const { return dir_->filePath(name); }
+  std::unique_ptr<QTemporaryDir> dir_;
+};
+
+void TestCli::toolHelpAndUsageErrors() {
+  const Run help = runImucal({QStringLiteral("--help")});
+  QCOMPARE(help.exitCode, 0);
+  QVERIFY(help.out.contains(QStringLiteral("simulate")));
+  QVERIFY(help.out.contains(QStringLiteral("inspect")));
+  QCOMPARE(runImucal({}).exitCode, 2);
+  const Run unknown = runImucal({QStringLiteral("frobnicate")});
+  QCOMPARE(unknown.exitCode, 2);
+  QVERIFY(unknown.err.contains(QStringLiteral("unknown command 'frobnicate'")));
+}
+
+void TestCli::commandHelp_data() {
+  QTest::addColumn<QString>("command");
+  QTest::addColumn<QString>("mentions");
+  QTest::newRow("simulate") << "simulate" << "--rotations";
+  QTest::newRow("inspect") << "inspect" << "--log";
+}
+
+void TestCli::commandHelp() {
+  QFETCH(QString, command);
+  QFETCH(QString, mentions);
+  const Run r = runImucal({command, QStringLiteral("--help")});
+  QCOMPARE(r.exitCode, 0);
+  QVERIFY2(r.out.contains(mentions), qPrintable(r.out));
+  QVERIFY(r.out.contains(QStringLiteral("--spec")));
+}
+
+void TestCli::simulateWritesLogAndTruth() {
+  const Run r = runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--rotations"),
+                        QStringLiteral("+x,-y"), QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--out"),
+                        path(QStringLiteral("log.csv")), QStringLiteral("--truth"), path(QStringLiteral("truth.json"))});
+  QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+  QVERIFY(r.out.contains(QStringLiteral("18001 samples")));
+  const imucal::SensorSpec spec = imucal::io::readSensorSpec(kPreset.toStdString());
+  const imucal::io::ImuLog log = imucal::io::readImuLog(path(QStringLiteral("log.csv")).toStdString(), spec);
+  QCOMPARE(log.samples.size(), std::size_t(18001));  // 60 s + 2 x 30 s + 60 s at 100 Hz
+  QCOMPARE(log.samples.back().t, 180.0);
+  const imucal::io::TermsFile truth = imucal::io::readTermsFile(path(QStringLiteral("truth.json")).toStdString());
+  QVERIFY(!truth.sigma.has_value());
+  QVERIFY(truth.value.cwiseAbs().maxCoeff() > 0.0);
+  QCOMPARE(truth.extra.value(QStringLiteral("seed")).toString(), QStringLiteral("3"));
+}
+
+void TestCli::simulateIsReproducible() {
+  const auto run = [this](const QString& seed, const QString& name) {
+    return runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--rotations"),
+                   QStringLiteral("+z"), QStringLiteral("--seed"), seed, QStringLiteral("--out"), path(name + QStringLiteral(".csv")),
+                   QStringLiteral("--truth"), path(name + QStringLiteral(".json"))})
+        .exitCode;
+  };
+  QCOMPARE(run(QStringLiteral("5"), QStringLiteral("a")), 0);
+  QCOMPARE(run(QStringLiteral("5"), QStringLiteral("b")), 0);
+  QCOMPARE(run(QStringLiteral("6"), QStringLiteral("c")), 0);
+  const auto bytes = [this](const QString& name) {
+    QFile f(path(name));
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+  };
+  // Same seed, same bytes but for the comment naming the truth file.
+  QCOMPARE(bytes(QStringLiteral("a.csv")).mid(bytes(QStringLiteral("a.csv")).indexOf("t_s")),
+           bytes(QStringLiteral("b.csv")).mid(bytes(QStringLiteral("b.csv")).indexOf("t_s")));
+  QVERIFY(bytes(QStringLiteral("a.csv")).mid(200) != bytes(QStringLiteral("c.csv")).mid(200));
+}
+
+void TestCli::inspectListsStillPeriods() {
+  QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--rotations"),
+                   QStringLiteral("+x,-y"), QStringLiteral("--out"), path(QStringLiteral("s.csv")), QStringLiteral("--truth"),
+                   path(QStringLiteral("s.json"))})
+               .exitCode,
+           0);
+  const Run r = runImucal({QStringLiteral("inspect"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"),
+                        path(QStringLiteral("s.csv")), QStringLiteral("--out"), path(QStringLiteral("summary.json"))});
+  QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+  QVERIFY(QFile::exists(path(QStringLiteral("summary.json"))));
+  // The preset has no dwell: two still periods, -z down at the start and -y down after
+  // +90 deg about +x and +90 deg about -y.
+  QCOMPARE(r.out.count(QStringLiteral("  -z  ")), 1);
+  QCOMPARE(r.out.count(QStringLiteral("  -y  ")), 1);
+  QCOMPARE(r.out.count(QRegularExpression(QStringLiteral("^ +\\d+ +\\d+\\.\\d+ +\\d+\\.\\d+ +[+-][xyz] "),
+                                          QRegularExpression::MultilineOption)),
+           2);
+}
+
+void TestCli::badSimulateInput_data() {
+  QTest::addColumn<QString>("specText");  // empty: use the preset
+  QTest::addColumn<QStringList>("pathArgs");
+  QTest::addColumn<QString>("expected");
+  const QString good = QStringLiteral("+x");
+  QTest::newRow("negative noise") << "{\n  \"gyro\": {\n    \"arw_deg_sqrt_h\": -0.25\n  }\n}\n"
+                                  << QStringList{QStringLiteral("--rotations"), good}
+                                  << "spec.json:3: gyro.arw_deg_sqrt_h: must not be negative";
+  QTest::newRow("unknown key") << "{\n  \"name\": \"x\",\n  \"sampel_rate_hz\": 100\n}\n"
+                               << QStringList{QStringLiteral("--rotations"), good} << "spec.json:3: sampel_rate_hz: unknown key";
+  QTest::newRow("syntax error") << "{\n  \"name\": \"x\",\n  \"gyro\": {\"bias_deg_h\": 20,,}\n}\n"
+                                << QStringList{QStringLiteral("--rotations"), good} << "spec.json:3:";
+  QTest::newRow("bad rotation") << QString() << QStringList{QStringLiteral("--rotations"), QStringLiteral("+x,+w")}
+                                << "rotation 2 '+w' is not a body axis";
+  QTest::newRow("unknown path") << QString() << QStringList{QStringLiteral("--path"), QStringLiteral("spiral")}
+                                << "unknown path 'spiral'";
+  QTest::newRow("two paths") << QString() << QStringList{QStringLiteral("--path"), QStringLiteral("classic-19-position"), QStringLiteral("--rotations"), good}
+                             << "exactly one of --plan, --path and --rotations";
+  QTest::newRow("bad plan") << QString() << QStringList{QStringLiteral("--plan"), QStringLiteral("@plan")} << "plan.json:";
+  QTest::newRow("bad seed") << QString() << QStringList{QStringLiteral("--rotations"), good, QStringLiteral("--seed"), QStringLiteral("x1")}
+                            << "--seed must be a whole number";
+}
+
+void TestCli::badSimulateInput() {
+  QFETCH(QString, specText);
+  QFETCH(QStringList, pathArgs);
+  QFETCH(QString, expected);
+  QString spec = kPreset;
+  if (!specText.isEmpty()) {
+    spec = path(QStringLiteral("spec.json"));
+    writeText(spec, specText.toUtf8());
+  }
+  for (QString& a : pathArgs)
+    if (a == QLatin1String("@plan")) {
+      a = path(QStringLiteral("plan.json"));
+      writeText(a, "{\"steps\": [{\"axis\": \"q\", \"sign\": 1, \"angle_deg\": 90}]}\n");
+    }
+  const QString log = path(QStringLiteral("out.csv")), truth = path(QStringLiteral("out.json"));
+  const Run r = runImucal(QStringList{QStringLiteral("simulate"), QStringLiteral("--spec"), spec} + pathArgs +
+                       QStringList{QStringLiteral("--out"), log, QStringLiteral("--truth"), truth});
+  QCOMPARE(r.exitCode, 2);
+  QVERIFY2(r.err.contains(expected), qPrintable(r.err));
+  QVERIFY(!QFile::exists(log));
+  QVERIFY(!QFile::exists(truth));
+}
+
+void TestCli::badLogInput_data() {
+  QTest::addColumn<QByteArray>("log");
+  QTest::addColumn<QString>("expected");  // after "log.csv:"
+  const QByteArray header = "t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n";
+  const QByteArray row0 = "0.00,0,0,0,0,0,9.8\n", row1 = "0.01,0,0,0,0,0,9.8\n";
+  QTest::newRow("missing column") << QByteArray("t_s,gx_rad_s,gy_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n0,0,0,0,0,9.8\n") << "1:";
+  QTest::newRow("unknown unit") << QByteArray("t_s,gx_rad_s,gy_rad_s,gz_furlong,ax_m_s2,ay_m_s2,az_m_s2\n") + row0 << "1:";
+  QTest::newRow("NaN") << header + row0 + "0.01,0,nan,0,0,0,9.8\n" << "3:";
+  QTest::newRow("text in a number") << header + row0 + "0.01,0,0,0,0,zero,9.8\n" << "3:";
+  QTest::newRow("backward time") << header + row0 + row1 + "0.005,0,0,0,0,0,9.8\n" << "4:";
+  QTest::newRow("repeated time") << header + row0 + row1 + row1 << "4:";
+  QTest::newRow("empty file") << QByteArray() << "";
+  QTest::newRow("header only") << QByteArray("# a comment\n") + header << "";
+  QTest::newRow("truncated last line") << header + row0 + row1 + "0.02,0,0" << "4:";
+  QTest::newRow("unit mistake") << QByteArray("t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n0,0,0,0,0,0,1.0\n0.01,0,0,0,0,0,1.0\n") << "1:";
+}
+
+void TestCli::badLogInput() {
+  QFETCH(QByteArray, log);
+  QFETCH(QString, expected);
+  writeText(path(QStringLiteral("log.csv")), log);
+  const QString summary = path(QStringLiteral("summary.json"));
+  const Run r = runImucal({QStringLiteral("inspect"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"),
+                        path(QStringLiteral("log.csv")), QStringLiteral("--out"), summary});
+  QCOMPARE(r.exitCode, 2);
+  QVERIFY2(r.err.contains(QStringLiteral("log.csv:") + expected), qPrintable(r.err));
+  // A reason follows the location.
+  QVERIFY2(r.err.trimmed().length() > r.err.indexOf(QStringLiteral("log.csv:")) + 12, qPrintable(r.err));
+  QVERIFY(!QFile::exists(summary));
+}
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"

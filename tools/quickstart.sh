@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The README's two commands: installs what the build needs (Debian 12), builds, then
+#   run   runs the workbench's main job on the built-in simulated IMU
+#   test  runs the test suite through ctest
+# Build folder: build/ (override with IMUCAL_BUILD_DIR). CI=true turns warnings into errors.
+set -euo pipefail
+
+job=${1:-}
+case "$job" in
+  run|test) ;;
+  *) echo "usage: $0 run|test" >&2; exit 2 ;;
+esac
+
+source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${IMUCAL_BUILD_DIR:-$source_dir/build}
+
+packages=(cmake ninja-build g++ pkg-config libeigen3-dev qtbase5-dev libqwt-qt5-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "quickstart: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+werror=OFF
+[ "${CI:-}" = "true" ] && werror=ON
+cmake -S "$source_dir" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DIMUCAL_WARNINGS_AS_ERRORS="$werror" >/dev/null
+if [ "$job" = test ]; then
+  cmake --build "$build_dir" --parallel "$(nproc)"
+  exec ctest --test-dir "$build_dir" --output-on-failure --parallel "$(nproc)"
+fi
+cmake --build "$build_dir" --parallel "$(nproc)" --target imucal
+
+# Main job: until the workbench window exists, the headless session: simulate a
+# calibration session of the default preset and summarise it.
+session="$build_dir/session"
+mkdir -p "$session"
+exec "$build_dir/app/imucal" simulate --spec "$source_dir/resources/presets/mems-paper-table1.json" \
+  --path classic-19-position --seed 1 --out "$session/imu.csv" --truth "$session/truth.json"
