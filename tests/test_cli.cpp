@@ -11,6 +11,7 @@
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
+#include "test_support.h"
 
 namespace {
 
@@ -28,11 +29,6 @@ Run runImucal(const QStringList& arguments) {
 
 const QString kPreset = QStringLiteral(IMUCAL_SOURCE_DIR "/resources/presets/mems-paper-table1.json");
 
-void writeText(const QString& path, const QByteArray& text) {
-  QFile f(path);
-  QVERIFY(f.open(QIODevice::WriteOnly));
-  f.write(text);
-}
 
 }  // namespace
 
@@ -171,12 +167,12 @@ void TestCli::badSimulateInput() {
   QString spec = kPreset;
   if (!specText.isEmpty()) {
     spec = path(QStringLiteral("spec.json"));
-    writeText(spec, specText.toUtf8());
+    imucal::io::testing::writeFixture(spec, specText.toUtf8());
   }
   for (QString& a : pathArgs)
     if (a == QLatin1String("@plan")) {
       a = path(QStringLiteral("plan.json"));
-      writeText(a, "{\"steps\": [{\"axis\": \"q\", \"sign\": 1, \"angle_deg\": 90}]}\n");
+      imucal::io::testing::writeFixture(a, "{\"steps\": [{\"axis\": \"q\", \"sign\": 1, \"angle_deg\": 90}]}\n");
     }
   const QString log = path(QStringLiteral("out.csv")), truth = path(QStringLiteral("out.json"));
   const Run r = runImucal(QStringList{QStringLiteral("simulate"), QStringLiteral("--spec"), spec} + pathArgs +
@@ -207,7 +203,7 @@ void TestCli::badLogInput_data() {
 void TestCli::badLogInput() {
   QFETCH(QByteArray, log);
   QFETCH(QString, expected);
-  writeText(path(QStringLiteral("log.csv")), log);
+  imucal::io::testing::writeFixture(path(QStringLiteral("log.csv")), log);
   const QString summary = path(QStringLiteral("summary.json"));
   const Run r = runImucal({QStringLiteral("inspect"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"),
                         path(QStringLiteral("log.csv")), QStringLiteral("--out"), summary});

@@ -18,10 +18,11 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-void report(const char* name, std::size_t samples, double seconds, double sampleRate) {
+void report(const char* name, std::size_t count, double seconds, double sampleRate) {
+  const double samples = static_cast<double>(count);
   std::printf("{\"benchmark\": \"%s\", \"samples\": %zu, \"seconds\": %.4f, \"samples_per_s\": %.0f, "
               "\"real_time_factor\": %.1f}\n",
-              name, samples, seconds, samples / seconds, samples / seconds / sampleRate);
+              name, count, seconds, samples / seconds, samples / seconds / sampleRate);
 }
 
 double navigate(const std::vector<ImuSample>& samples, const NavState& start, Strapdown::Options options) {

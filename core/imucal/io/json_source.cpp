@@ -1,0 +1,198 @@
+#include "imucal/io/json_source.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonParseError>
+#include <QString>
+#include <algorithm>
+#include <charconv>
+#include <string_view>
+
+#include "imucal/io/input_error.h"
+
+namespace imucal::io {
+
+namespace {
+
+constexpr std::size_t kNotFound = std::string_view::npos;
+
+std::string_view view(const QByteArray& bytes) {
+  return {bytes.constData(), static_cast<std::size_t>(bytes.size())};
+}
+
+int lineAt(std::string_view text, std::size_t offset) {
+  const auto end = text.begin() + static_cast<std::ptrdiff_t>(std::min(offset, text.size()));
+  return 1 + static_cast<int>(std::count(text.begin(), end, '\n'));
+}
+
+// Walks JSON text that QJsonDocument has already accepted, to find where a key or an
+// array element stands. Positions are byte offsets; kNotFound when there is none.
+class JsonText {
+ public:
+  explicit JsonText(std::string_view text) : text_(text) {}
+
+  std::size_t skipSpace(std::size_t pos) const {
+    while (pos < text_.size() && isSpace(text_[pos])) ++pos;
+    return pos;
+  }
+
+  /// The position of the value of `key` in the object starting at `object`; the key's
+  /// own position goes to `keyPos`.
+  std::size_t memberValue(std::size_t object, std::string_view key, std::size_t& keyPos) const {
+    if (!startsWith(object, '{')) return kNotFound;
+    std::size_t pos = skipSpace(object + 1);
+    while (startsWith(pos, '"')) {
+      const std::size_t nameEnd = skipString(pos);
+      const std::size_t value = skipSpace(skipSpace(nameEnd) + 1);  // past the ':'
+      if (text_.substr(pos + 1, nameEnd - pos - 2) == key) {
+        keyPos = pos;
+        return value;
+      }
+      pos = nextItem(value);
+    }
+    return kNotFound;
+  }
+
+  /// The position of element `index` of the array starting at `array`.
+  std::size_t element(std::size_t array, int index) const {
+    if (!startsWith(array, '[')) return kNotFound;
+    std::size_t pos = skipSpace(array + 1);
+    for (int i = 0; i < index && pos < text_.size() && text_[pos] != ']'; ++i) pos = nextItem(pos);
+    return pos < text_.size() && text_[pos] != ']' ? pos : kNotFound;
+  }
+
+ private:
+  static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+  bool startsWith(std::size_t pos, char c) const { return pos < text_.size() && text_[pos] == c; }
+
+  /// From an opening quote to just past the closing one.
+  std::size_t skipString(std::size_t pos) const {
+    for (++pos; pos < text_.size() && text_[pos] != '"'; ++pos)
+      if (text_[pos] == '\\') ++pos;
+    return std::min(pos + 1, text_.size());
+  }
+
+  /// From the start of a value to just past its end.
+  std::size_t skipValue(std::size_t pos) const {
+    int depth = 0;
+    while (pos < text_.size()) {
+      const char c = text_[pos];
+      if (c == '"') {
+        pos = skipString(pos);
+        if (depth == 0) return pos;
+        continue;
+      }
+      if (c == '{' || c == '[') ++depth;
+      if (c == '}' || c == ']') {
+        if (depth == 0) return pos;  // the end of a scalar at the container's end
+        if (--depth == 0) return pos + 1;
+      }
+      if (depth == 0 && (c == ',' || isSpace(c))) return pos;
+      ++pos;
+    }
+    return pos;
+  }
+
+  /// From the start of a value to the start of the next item of its container.
+  std::size_t nextItem(std::size_t value) const {
+    const std::size_t pos = skipSpace(skipValue(value));
+    return startsWith(pos, ',') ? skipSpace(pos + 1) : pos;
+  }
+
+  std::string_view text_;
+};
+
+/// One step of a key path: "steps[3]" is the key "steps", then element 3.
+struct PathStep {
+  std::string_view key;
+  std::vector<int> indices;
+};
+
+PathStep parsePathStep(std::string_view step) {
+  PathStep parsed;
+  const std::size_t bracket = step.find('[');
+  parsed.key = step.substr(0, bracket);
+  for (std::size_t pos = bracket; pos != kNotFound; pos = step.find('[', pos + 1)) {
+    int index = 0;
+    std::from_chars(step.data() + pos + 1, step.data() + step.size(), index);
+    parsed.indices.push_back(index);
+  }
+  return parsed;
+}
+
+/// The line of the deepest part of `keyPath` that is in the text (0 for none), and
+/// whether the whole path was found.
+struct Location {
+  int line = 0;
+  bool complete = false;
+};
+
+Location locate(std::string_view text, const std::vector<std::string>& keyPath) {
+  const JsonText json(text);
+  Location found;
+  std::size_t pos = json.skipSpace(0);
+  for (const std::string& step : keyPath) {
+    const PathStep parsed = parsePathStep(step);
+    if (!parsed.key.empty()) {
+      std::size_t keyPos = 0;
+      pos = json.memberValue(pos, parsed.key, keyPos);
+      if (pos == kNotFound) return found;
+      found.line = lineAt(text, keyPos);
+    }
+    for (const int index : parsed.indices) {
+      pos = json.element(pos, index);
+      if (pos == kNotFound) return found;
+      found.line = lineAt(text, pos);
+    }
+  }
+  found.complete = true;
+  return found;
+}
+
+std::string joinPath(const std::vector<std::string>& keyPath) {
+  std::string joined;
+  for (const std::string& step : keyPath) {
+    if (!joined.empty()) joined += '.';
+    joined += step;
+  }
+  return joined;
+}
+
+}  // namespace
+
+JsonSource JsonSource::fromFile(const std::string& path) {
+  QFile file(QString::fromStdString(path));
+  if (!file.open(QIODevice::ReadOnly))
+    throw InputError(path, 0, "", "cannot read: " + file.errorString().toStdString());
+  return fromBytes(file.readAll(), path);
+}
+
+JsonSource JsonSource::fromBytes(const QByteArray& bytes, const std::string& displayName) {
+  QJsonParseError error{};
+  const QJsonDocument document = QJsonDocument::fromJson(bytes, &error);
+  const std::string_view text = view(bytes);
+  if (error.error != QJsonParseError::NoError)
+    throw InputError(displayName, lineAt(text, static_cast<std::size_t>(error.offset)), "",
+                     "JSON syntax error: " + error.errorString().toStdString());
+  if (!document.isObject())
+    throw InputError(displayName, lineAt(text, JsonText(text).skipSpace(0)), "",
+                     "the top level must be a JSON object {...}");
+  JsonSource source;
+  source.file_ = displayName;
+  source.text_ = bytes;
+  source.root_ = document.object();
+  return source;
+}
+
+int JsonSource::lineOf(const std::vector<std::string>& keyPath) const {
+  const Location location = locate(view(text_), keyPath);
+  return location.complete ? location.line : 0;
+}
+
+void JsonSource::fail(const std::vector<std::string>& keyPath, const std::string& reason) const {
+  // A missing key has no line of its own: it is reported where its object stands.
+  throw InputError(file_, locate(view(text_), keyPath).line, joinPath(keyPath), reason);
+}
+
+}  // namespace imucal::io

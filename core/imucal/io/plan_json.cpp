@@ -1,0 +1,103 @@
+#include "imucal/io/plan_json.h"
+
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QString>
+
+#include "imucal/io/json_source.h"
+#include "imucal/units.h"
+
+namespace imucal::io {
+
+namespace {
+
+enum class Bound { Positive, NonNegative };
+
+class PlanReader {
+ public:
+  PlanReader(const JsonSource& source, const SensorSpec& spec) : source_(source), spec_(spec) {}
+
+  RotationSequence read() const {
+    const QJsonObject& root = source_.root();
+    RotationSequence sequence;
+    sequence.name =
+        QFileInfo(QString::fromStdString(source_.file())).completeBaseName().toStdString();
+    sequence.initialStill =
+        optionalSi(root, {"initial_still_s"}, 1.0, Bound::NonNegative, spec_.plan.initialStill);
+    sequence.finalStill =
+        optionalSi(root, {"final_still_s"}, 1.0, Bound::NonNegative, spec_.plan.finalStill);
+    const QJsonValue steps = root.value(QStringLiteral("steps"));
+    if (!steps.isArray())
+      source_.fail({"steps"}, steps.isUndefined() ? "missing: a plan needs a \"steps\" array"
+                                                  : "must be an array of steps");
+    const QJsonArray array = steps.toArray();
+    for (int i = 0; i < array.size(); ++i) sequence.turns.push_back(readTurn(array[i], i));
+    return sequence;
+  }
+
+ private:
+  /// A step: axis, sign and angle, rate and dwell (the spec's when absent).
+  Turn readTurn(const QJsonValue& step, int index) const {
+    const std::string at = "steps[" + std::to_string(index) + "]";
+    if (!step.isObject())
+      source_.fail({at}, "must be an object {\"axis\": ..., \"sign\": ..., ...}");
+    const QJsonObject object = step.toObject();
+    Turn turn;
+    turn.axis.axis = axisIndex(object, {at, "axis"});
+    turn.axis.sign = sign(object, {at, "sign"});
+    turn.angle = number(object, {at, "angle_deg"}, Bound::Positive) * units::kDeg;
+    turn.rate = optionalSi(object, {at, "rate_deg_s"}, units::kDegPerSecond, Bound::Positive,
+                           spec_.plan.rotationRate);
+    if (!(turn.rate > 0.0))
+      source_.fail({at, "rate_deg_s"}, "missing, and the spec's plan.rotation_rate_deg_s is 0");
+    turn.dwell = optionalSi(object, {at, "dwell_s"}, 1.0, Bound::NonNegative, spec_.plan.dwell);
+    return turn;
+  }
+
+  /// The value of the last key of `path` in `object` (the object at the rest of `path`).
+  static QJsonValue valueAt(const QJsonObject& object, const std::vector<std::string>& path) {
+    return object.value(QString::fromStdString(path.back()));
+  }
+
+  int axisIndex(const QJsonObject& object, const std::vector<std::string>& path) const {
+    const QJsonValue value = valueAt(object, path);
+    for (int axis = 0; axis < 3; ++axis)
+      if (value.toString() == QLatin1Char("xyz"[axis])) return axis;
+    source_.fail(path, value.isUndefined() ? "missing" : "must be \"x\", \"y\" or \"z\"");
+  }
+
+  int sign(const QJsonObject& object, const std::vector<std::string>& path) const {
+    const QJsonValue value = valueAt(object, path);
+    const double number = value.toDouble();
+    if (!value.isDouble() || (number != 1.0 && number != -1.0))
+      source_.fail(path, value.isUndefined() ? "missing" : "must be 1 or -1");
+    return number > 0.0 ? 1 : -1;
+  }
+
+  double number(const QJsonObject& object, const std::vector<std::string>& path,
+                Bound bound) const {
+    const QJsonValue value = valueAt(object, path);
+    if (!value.isDouble()) source_.fail(path, value.isUndefined() ? "missing" : "must be a number");
+    const double number = value.toDouble();
+    if (bound == Bound::Positive && !(number > 0.0)) source_.fail(path, "must be greater than 0");
+    if (bound == Bound::NonNegative && !(number >= 0.0)) source_.fail(path, "must not be negative");
+    return number;
+  }
+
+  /// The number in SI, or `fallbackSi` when the key is absent.
+  double optionalSi(const QJsonObject& object, const std::vector<std::string>& path, double toSi,
+                    Bound bound, double fallbackSi) const {
+    return valueAt(object, path).isUndefined() ? fallbackSi : number(object, path, bound) * toSi;
+  }
+
+  const JsonSource& source_;
+  const SensorSpec& spec_;
+};
+
+}  // namespace
+
+RotationSequence readPlanFile(const std::string& path, const SensorSpec& spec) {
+  return PlanReader(JsonSource::fromFile(path), spec).read();
+}
+
+}  // namespace imucal::io

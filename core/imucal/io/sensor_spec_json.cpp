@@ -1,0 +1,329 @@
+#include "imucal/io/sensor_spec_json.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QString>
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "imucal/io/atomic_file.h"
+#include "imucal/io/json_source.h"
+#include "imucal/units.h"
+
+namespace imucal::io {
+
+namespace {
+
+using namespace imucal::units;
+
+/// How many numbers a key holds.
+enum class Shape {
+  One,        ///< a number
+  Three,      ///< [x, y, z]
+  OneOrThree  ///< [x, y, z], or one number for all three axes
+};
+
+/// A numeric key of the file: where it stands, its display unit as a factor to SI, and
+/// the SI field(s) of SensorSpec it fills.
+struct NumberKey {
+  std::string_view section;  ///< "" at the top level
+  std::string_view name;
+  double toSi;
+  Shape shape;
+  double* (*field)(SensorSpec&);  ///< the first of the 1 or 3 doubles
+};
+
+const std::vector<NumberKey>& numberKeys() {
+  static const std::vector<NumberKey> keys = {
+      {"gyro", "bias_deg_h", kDegPerHour, Shape::One, [](SensorSpec& s) { return &s.gyro.bias; }},
+      {"gyro", "scale_ppm", kPpm, Shape::One, [](SensorSpec& s) { return &s.gyro.scale; }},
+      {"gyro", "nonorth_arcsec", kArcsec, Shape::One,
+       [](SensorSpec& s) { return &s.gyro.nonorth; }},
+      {"gyro", "arw_deg_sqrt_h", kDegPerSqrtHour, Shape::One,
+       [](SensorSpec& s) { return &s.gyro.arw; }},
+      {"gyro", "bias_instability_deg_h", kDegPerHour, Shape::One,
+       [](SensorSpec& s) { return &s.gyro.biasInstability; }},
+      {"gyro", "bias_correlation_s", 1.0, Shape::One,
+       [](SensorSpec& s) { return &s.gyro.biasCorrelationTime; }},
+      {"gyro", "quantization_deg_s", kDegPerSecond, Shape::One,
+       [](SensorSpec& s) { return &s.gyro.quantization; }},
+      {"gyro", "range_deg_s", kDegPerSecond, Shape::One,
+       [](SensorSpec& s) { return &s.gyro.range; }},
+      {"accel", "bias_mg", kMilliG, Shape::One, [](SensorSpec& s) { return &s.accel.bias; }},
+      {"accel", "scale_ppm", kPpm, Shape::One, [](SensorSpec& s) { return &s.accel.scale; }},
+      {"accel", "nonorth_arcsec", kArcsec, Shape::One,
+       [](SensorSpec& s) { return &s.accel.nonorth; }},
+      {"accel", "vrw_ug_sqrt_hz", kMicroGPerSqrtHz, Shape::One,
+       [](SensorSpec& s) { return &s.accel.vrw; }},
+      {"accel", "bias_instability_ug", kMicroG, Shape::One,
+       [](SensorSpec& s) { return &s.accel.biasInstability; }},
+      {"accel", "bias_correlation_s", 1.0, Shape::One,
+       [](SensorSpec& s) { return &s.accel.biasCorrelationTime; }},
+      {"accel", "quantization_mg", kMilliG, Shape::One,
+       [](SensorSpec& s) { return &s.accel.quantization; }},
+      {"accel", "range_g", kG, Shape::One, [](SensorSpec& s) { return &s.accel.range; }},
+      {"", "sample_rate_hz", 1.0, Shape::One, [](SensorSpec& s) { return &s.sampleRate; }},
+      {"site", "latitude_deg", kDeg, Shape::One, [](SensorSpec& s) { return &s.site.latitude; }},
+      {"site", "height_m", 1.0, Shape::One, [](SensorSpec& s) { return &s.site.height; }},
+      {"site", "heading_deg", kDeg, Shape::One, [](SensorSpec& s) { return &s.site.heading; }},
+      {"filter", "attitude_sigma_arcmin", kArcmin, Shape::Three,
+       [](SensorSpec& s) { return s.filter.attitudeSigma.data(); }},
+      {"filter", "zupt_sigma_m_s", 1.0, Shape::One,
+       [](SensorSpec& s) { return &s.filter.zuptSigma; }},
+      {"filter", "position_sigma_m", 1.0, Shape::One,
+       [](SensorSpec& s) { return &s.filter.positionSigma; }},
+      {"filter", "turning_sigma_factor", 1.0, Shape::One,
+       [](SensorSpec& s) { return &s.filter.turningSigmaFactor; }},
+      {"plan", "rotation_rate_deg_s", kDegPerSecond, Shape::One,
+       [](SensorSpec& s) { return &s.plan.rotationRate; }},
+      {"plan", "rotation_angle_deg", kDeg, Shape::One,
+       [](SensorSpec& s) { return &s.plan.rotationAngle; }},
+      {"plan", "dwell_s", 1.0, Shape::One, [](SensorSpec& s) { return &s.plan.dwell; }},
+      {"plan", "initial_still_s", 1.0, Shape::One,
+       [](SensorSpec& s) { return &s.plan.initialStill; }},
+      {"plan", "final_still_s", 1.0, Shape::One, [](SensorSpec& s) { return &s.plan.finalStill; }},
+      {"plan", "target_observability", 1.0, Shape::One,
+       [](SensorSpec& s) { return &s.plan.targetObservability; }},
+      {"raw", "gyro_deg_s_per_count", kDegPerSecond, Shape::OneOrThree,
+       [](SensorSpec& s) { return s.raw.gyroScale.data(); }},
+      {"raw", "gyro_offset_counts", 1.0, Shape::OneOrThree,
+       [](SensorSpec& s) { return s.raw.gyroOffset.data(); }},
+      {"raw", "accel_mg_per_count", kMilliG, Shape::OneOrThree,
+       [](SensorSpec& s) { return s.raw.accelScale.data(); }},
+      {"raw", "accel_offset_counts", 1.0, Shape::OneOrThree,
+       [](SensorSpec& s) { return s.raw.accelOffset.data(); }},
+      {"hand_motion", "axis_error_deg", kDeg, Shape::One,
+       [](SensorSpec& s) { return &s.handMotion.axisError; }},
+      {"hand_motion", "rate_unevenness", 1.0, Shape::One,
+       [](SensorSpec& s) { return &s.handMotion.rateUnevenness; }},
+      {"hand_motion", "lever_arm_m", 1.0, Shape::Three,
+       [](SensorSpec& s) { return s.handMotion.leverArm.data(); }},
+  };
+  return keys;
+}
+
+/// The keys that are not numbers in a unit, each read by its own function below.
+constexpr std::string_view kNameKey = "name";
+constexpr std::string_view kPlanSection = "plan";
+constexpr std::string_view kMaxRotationsKey = "max_rotations";
+constexpr std::string_view kLogSection = "log";
+constexpr std::string_view kColumnsKey = "columns";
+
+struct KeyName {
+  std::string_view section;
+  std::string_view name;
+};
+
+/// Every key of the file, in the order of the table above.
+const std::vector<KeyName>& allKeys() {
+  static const std::vector<KeyName> keys = [] {
+    std::vector<KeyName> all = {{"", kNameKey}};
+    for (const NumberKey& key : numberKeys()) all.push_back({key.section, key.name});
+    all.push_back({kPlanSection, kMaxRotationsKey});
+    all.push_back({kLogSection, kColumnsKey});
+    return all;
+  }();
+  return keys;
+}
+
+/// The sections in order of first appearance.
+std::vector<std::string_view> sectionNames() {
+  std::vector<std::string_view> sections;
+  for (const KeyName& key : allKeys())
+    if (!key.section.empty() &&
+        std::find(sections.begin(), sections.end(), key.section) == sections.end())
+      sections.push_back(key.section);
+  return sections;
+}
+
+/// The names allowed directly in `section` ("" for the top level: its keys and sections).
+std::vector<std::string_view> allowedNames(std::string_view section) {
+  std::vector<std::string_view> names;
+  for (const KeyName& key : allKeys())
+    if (key.section == section) names.push_back(key.name);
+  if (section.empty())
+    for (std::string_view s : sectionNames()) names.push_back(s);
+  return names;
+}
+
+std::vector<std::string> keyPath(std::string_view section, std::string_view name) {
+  if (section.empty()) return {std::string(name)};
+  return {std::string(section), std::string(name)};
+}
+
+QString qs(std::string_view text) {
+  return QString::fromUtf8(text.data(), static_cast<int>(text.size()));
+}
+
+/// Reads a spec from a parsed source; each step throws at the first problem it finds.
+class SpecReader {
+ public:
+  explicit SpecReader(const JsonSource& source) : source_(source) {}
+
+  SensorSpec read() {
+    requireKnownKeys(source_.root(), "");
+    for (std::string_view section : sectionNames()) {
+      const QJsonValue value = source_.root().value(qs(section));
+      if (value.isUndefined()) continue;
+      if (!value.isObject()) source_.fail({std::string(section)}, "must be an object {...}");
+      requireKnownKeys(value.toObject(), section);
+    }
+    SensorSpec spec = SensorSpec::defaults();
+    for (const NumberKey& key : numberKeys()) readNumbers(key, key.field(spec));
+    readName(spec);
+    readMaxRotations(spec);
+    readColumns(spec);
+    requireValid(spec);
+    return spec;
+  }
+
+ private:
+  /// The value at section.name; undefined when absent.
+  QJsonValue valueAt(std::string_view section, std::string_view name) const {
+    const QJsonObject object =
+        section.empty() ? source_.root() : source_.root().value(qs(section)).toObject();
+    return object.value(qs(name));
+  }
+
+  void requireKnownKeys(const QJsonObject& object, std::string_view section) const {
+    const std::vector<std::string_view> allowed = allowedNames(section);
+    for (auto it = object.begin(); it != object.end(); ++it) {
+      const std::string name = it.key().toStdString();
+      if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
+      std::string list;
+      for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      source_.fail(keyPath(section, name), "unknown key '" + name + "'; allowed: " + list);
+    }
+  }
+
+  void readNumbers(const NumberKey& key, double* field) const {
+    const QJsonValue value = valueAt(key.section, key.name);
+    if (value.isUndefined()) return;
+    const auto path = keyPath(key.section, key.name);
+    if (value.isDouble() && key.shape != Shape::Three) {
+      const int count = key.shape == Shape::One ? 1 : 3;
+      for (int i = 0; i < count; ++i) field[i] = value.toDouble() * key.toSi;
+      return;
+    }
+    if (key.shape == Shape::One) source_.fail(path, "must be a number");
+    const QJsonArray array = value.toArray();
+    const bool threeNumbers =
+        value.isArray() && array.size() == 3 &&
+        std::all_of(array.begin(), array.end(), [](const QJsonValue& v) { return v.isDouble(); });
+    if (!threeNumbers)
+      source_.fail(path, key.shape == Shape::Three ? "must be an array of 3 numbers"
+                                                   : "must be a number or an array of 3 numbers");
+    for (int i = 0; i < 3; ++i) field[i] = array[i].toDouble() * key.toSi;
+  }
+
+  void readName(SensorSpec& spec) const {
+    const QJsonValue value = valueAt("", kNameKey);
+    if (value.isUndefined()) return;
+    if (!value.isString()) source_.fail(keyPath("", kNameKey), "must be a string");
+    spec.name = value.toString().toStdString();
+  }
+
+  void readMaxRotations(SensorSpec& spec) const {
+    const QJsonValue value = valueAt(kPlanSection, kMaxRotationsKey);
+    if (value.isUndefined()) return;
+    const double number = value.toDouble();
+    if (!value.isDouble() || std::floor(number) != number || std::abs(number) > 1e9)
+      source_.fail(keyPath(kPlanSection, kMaxRotationsKey), "must be a whole number");
+    spec.plan.maxRotations = static_cast<int>(number);
+  }
+
+  void readColumns(SensorSpec& spec) const {
+    const QJsonValue value = valueAt(kLogSection, kColumnsKey);
+    if (value.isUndefined()) return;
+    const auto path = keyPath(kLogSection, kColumnsKey);
+    if (!value.isObject())
+      source_.fail(path,
+                   "must be an object mapping the log's column names to canonical "
+                   "ones, e.g. {\"gyr_x\": \"gx_deg_s\"}");
+    const QJsonObject columns = value.toObject();
+    spec.logColumns.clear();
+    for (auto it = columns.begin(); it != columns.end(); ++it) {
+      const std::string theirs = it.key().toStdString();
+      if (!it.value().isString())
+        source_.fail({path[0], path[1], theirs},
+                     "must be a canonical column name such as \"gx_deg_s\"");
+      spec.logColumns.emplace_back(theirs, it.value().toString().toStdString());
+    }
+  }
+
+  void requireValid(const SensorSpec& spec) const {
+    const std::vector<SpecProblem> problems = validateSpec(spec);
+    if (problems.empty()) return;
+    const std::string& key = problems.front().key;
+    const std::size_t dot = key.find('.');
+    const std::vector<std::string> path =
+        dot == std::string::npos
+            ? std::vector<std::string>{key}
+            : std::vector<std::string>{key.substr(0, dot), key.substr(dot + 1)};
+    source_.fail(path, problems.front().reason);
+  }
+
+  const JsonSource& source_;
+};
+
+/// An SI value in a display unit, to 15 significant digits: the file shows 500 rather
+/// than 499.99999999999994, and reads back to within 1e-15.
+double displayValue(double si, double toSi) {
+  std::array<char, 32> text{};
+  const char* end = std::to_chars(text.data(), text.data() + text.size(), si / toSi,
+                                  std::chars_format::general, 15)
+                        .ptr;
+  double rounded = 0.0;
+  std::from_chars(text.data(), end, rounded);
+  return rounded;
+}
+
+QJsonValue numbersToJson(const NumberKey& key, const double* field) {
+  if (key.shape == Shape::One) return displayValue(field[0], key.toSi);
+  return QJsonArray{displayValue(field[0], key.toSi), displayValue(field[1], key.toSi),
+                    displayValue(field[2], key.toSi)};
+}
+
+}  // namespace
+
+SensorSpec readSensorSpec(const std::string& path) {
+  return SpecReader(JsonSource::fromFile(path)).read();
+}
+
+SensorSpec parseSensorSpec(const QByteArray& bytes, const std::string& displayName) {
+  return SpecReader(JsonSource::fromBytes(bytes, displayName)).read();
+}
+
+QByteArray sensorSpecToJson(const SensorSpec& spec) {
+  SensorSpec copy = spec;  // the table's accessors give non-const pointers
+  QJsonObject root;
+  std::map<std::string_view, QJsonObject> sections;
+  for (const NumberKey& key : numberKeys()) {
+    const QJsonValue value = numbersToJson(key, key.field(copy));
+    if (key.section.empty())
+      root.insert(qs(key.name), value);
+    else
+      sections[key.section].insert(qs(key.name), value);
+  }
+  root.insert(qs(kNameKey), QString::fromStdString(spec.name));
+  sections[kPlanSection].insert(qs(kMaxRotationsKey), spec.plan.maxRotations);
+  QJsonObject columns;
+  for (const auto& [theirs, canonical] : spec.logColumns)
+    columns.insert(QString::fromStdString(theirs), QString::fromStdString(canonical));
+  sections[kLogSection].insert(qs(kColumnsKey), columns);
+  for (const auto& [name, object] : sections) root.insert(qs(name), object);
+  return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+void writeSensorSpec(const std::string& path, const SensorSpec& spec) {
+  const QByteArray json = sensorSpecToJson(spec);
+  writeFileAtomically(path,
+                      std::string_view(json.constData(), static_cast<std::size_t>(json.size())));
+}
+
+}  // namespace imucal::io

@@ -1,0 +1,113 @@
+// A real recorded session (mad-lab-fau/imucal's Ferraris example, /work/shared/data),
+// read through the spec's log.columns: a sample counter, deg/s and m/s^2.
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QtTest>
+
+#include "imucal/io/imu_log_csv.h"
+#include "imucal/io/sensor_spec_json.h"
+
+using namespace imucal::io;
+
+namespace {
+
+const QString kSessionDir = QStringLiteral(IMUCAL_SHARED_DATA_DIR "/imucal-ferraris-session/");
+const std::string kSpecPath = IMUCAL_TEST_DATA_DIR "/ferraris-session-spec.json";
+constexpr double kRate = 102.4;
+constexpr double kGravity = 9.8;
+/// The six still poses of the session list (the other three sections are turns).
+const QStringList kStillPoses = {QStringLiteral("x_p"), QStringLiteral("x_a"),
+                                 QStringLiteral("y_p"), QStringLiteral("y_a"),
+                                 QStringLiteral("z_p"), QStringLiteral("z_a")};
+
+struct Pose {
+  QString name;
+  int start = 0;  ///< first sample
+  int end = 0;    ///< one past the last
+};
+
+/// The six still poses of the session list, in the list's order.
+std::vector<Pose> stillPoses() {
+  QFile file(kSessionDir + QStringLiteral("example_ferraris_session_list.json"));
+  if (!file.open(QIODevice::ReadOnly)) qFatal("cannot read %s", qPrintable(file.fileName()));
+  const QJsonObject sections = QJsonDocument::fromJson(file.readAll()).object();
+  std::vector<Pose> poses;
+  for (const QString& name : kStillPoses) {
+    const QJsonObject range = sections.value(name).toObject();
+    poses.push_back({name, range.value(QStringLiteral("start")).toInt(-1),
+                     range.value(QStringLiteral("end")).toInt(-1)});
+  }
+  return poses;
+}
+
+/// Data rows of the CSV, counted without the reader.
+int csvRows(const QString& path) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly)) qFatal("cannot read %s", qPrintable(path));
+  const QByteArray text = file.readAll();
+  return static_cast<int>(text.count('\n')) - 1 +
+         (text.endsWith('\n') ? 0 : 1);  // minus the header
+}
+
+}  // namespace
+
+class TestFerrarisLog : public QObject {
+  Q_OBJECT
+
+ private:
+  ImuLog log_;
+
+  double meanAccelNorm(const Pose& pose) const {
+    double sum = 0.0;
+    for (int i = pose.start; i < pose.end; ++i)
+      sum += log_.samples[static_cast<std::size_t>(i)].accel.norm();
+    return sum / (pose.end - pose.start);
+  }
+
+ private slots:
+  void initTestCase() {
+    log_ = readImuLog(
+        QString(kSessionDir + QStringLiteral("example_ferraris_session.csv")).toStdString(),
+        readSensorSpec(kSpecPath));
+  }
+
+  void readsEverySample() {
+    const int rows = csvRows(kSessionDir + QStringLiteral("example_ferraris_session.csv"));
+    QCOMPARE(static_cast<int>(log_.samples.size()), rows);
+    QCOMPARE(log_.sampleRate, kRate);
+    QCOMPARE(log_.samples.front().t, 0.0);
+    QVERIFY(std::abs(log_.samples.back().t - (rows - 1) / kRate) < 1e-9);
+    QVERIFY2(log_.warnings.empty(), log_.warnings.empty() ? "" : log_.warnings.front().c_str());
+  }
+
+  void stillPosesSeeGravity_data() {
+    QTest::addColumn<int>("start");
+    QTest::addColumn<int>("end");
+    for (const Pose& pose : stillPoses())
+      QTest::newRow(qPrintable(pose.name)) << pose.start << pose.end;
+  }
+
+  void stillPosesSeeGravity() {
+    QFETCH(int, start);
+    QFETCH(int, end);
+    QVERIFY(0 <= start && start < end && end <= static_cast<int>(log_.samples.size()));
+    const double norm = meanAccelNorm({QString(), start, end});
+    // Uncalibrated: biases of about 0.6 m/s^2 and a z scale error of about 2 % move
+    // single poses by up to 7 % (x_p 10.34, y_p 9.23, y_a 10.48 m/s^2).
+    QVERIFY2(std::abs(norm - kGravity) < 0.08 * kGravity, qPrintable(QString::number(norm)));
+  }
+
+  void oppositePosesAverageToGravity() {
+    // Up and down poses cancel the biases: the mean over all six is within 2 %.
+    const std::vector<Pose> poses = stillPoses();
+    QCOMPARE(poses.size(), std::size_t{6});
+    double mean = 0.0;
+    for (const Pose& pose : poses) mean += meanAccelNorm(pose) / 6.0;
+    QVERIFY2(std::abs(mean - kGravity) < 0.02 * kGravity, qPrintable(QString::number(mean)));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestFerrarisLog)
+#include "test_ferraris_log.moc"

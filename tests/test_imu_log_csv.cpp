@@ -1,0 +1,394 @@
+// The IMU log CSV reader and writer (DESIGN.md sections 9 and 11).
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include "imucal/io/imu_log_csv.h"
+#include "imucal/units.h"
+#include "test_support.h"
+
+using imucal::ImuSample;
+using imucal::SensorSpec;
+using namespace imucal::io;
+namespace units = imucal::units;
+
+namespace {
+
+const QByteArray kHeader = "t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n";
+
+/// A still row at time `t` (text, so that the test says exactly what the file holds).
+QByteArray row(const char* t) { return QByteArray(t) + ",0.001,0.002,0.003,0.1,0.2,9.8\n"; }
+
+QString warningsText(const ImuLog& log) {
+  QStringList lines;
+  for (const std::string& w : log.warnings) lines << QString::fromStdString(w);
+  return lines.join(QLatin1Char('\n'));
+}
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+}  // namespace
+
+class TestImuLogCsv : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir dir_;
+
+  /// Writes `content` to a file in the temporary folder; returns its path.
+  std::string fixture(const QString& name, const QByteArray& content) {
+    return imucal::io::testing::writeFixture(dir_.filePath(name), content);
+  }
+
+ private slots:
+  void initTestCase() { QVERIFY(dir_.isValid()); }
+
+  void rejectsMalformedLogs_data() {
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<int>("line");
+    QTest::addColumn<QString>("field");
+    QTest::addColumn<QString>("reason");
+
+    const QByteArray rows = row("0") + row("0.01");
+    QTest::newRow("missing column")
+        << QByteArray("t_s,gx_rad_s,gy_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n0,0,0,0.1,0.2,9.8\n") << 1
+        << ""
+        << "missing column gz (gz_rad_s, gz_deg_s or gz_counts)";
+    QTest::newRow("missing time column")
+        << QByteArray("gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n0,0,0,0.1,0.2,9.8\n")
+        << 1 << ""
+        << "missing time column (t_s, t_ms, t_us or sample)";
+    QTest::newRow("unknown gyro unit")
+        << QByteArray("# a comment\nt_s,gx_furlong,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n")
+        << 2 << "gx_furlong"
+        << "unknown unit 'furlong' in column 'gx_furlong'; expected rad_s, deg_s or counts";
+    QTest::newRow("unknown accel unit")
+        << QByteArray("t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_ft_s2,az_m_s2\n") << 1
+        << "ay_ft_s2"
+        << "unknown unit 'ft_s2' in column 'ay_ft_s2'; expected m_s2, g or counts";
+    QTest::newRow("unknown time unit")
+        << QByteArray("t_min,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n") << 1 << "t_min"
+        << "unknown unit 'min' in column 't_min'; expected s, ms or us";
+    QTest::newRow("two time columns")
+        << QByteArray("t_s,sample,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n") << 1
+        << "sample"
+        << "a second time column: 't_s' and 'sample'";
+    QTest::newRow("two gx columns")
+        << QByteArray("t_s,gx_rad_s,gx_deg_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n") << 1
+        << "gx_deg_s"
+        << "a second gx column: 'gx_rad_s' and 'gx_deg_s'";
+    QTest::newRow("NaN") << kHeader + row("0") + "0.01,0.001,nan,0.003,0.1,0.2,9.8\n"
+                         << 3 << "gy_rad_s"
+                         << "not a finite number: 'nan'";
+    QTest::newRow("infinity") << kHeader + row("0") + "0.01,0.001,0.002,0.003,0.1,0.2,-inf\n"
+                              << 3 << "az_m_s2"
+                              << "not a finite number: '-inf'";
+    QTest::newRow("text in a number") << kHeader + rows + "0.02,0.001,0.002,0.003,0.1,abc,9.8\n"
+                                      << 4 << "ay_m_s2"
+                                      << "not a number: 'abc'";
+    QTest::newRow("text after a number")
+        << kHeader + row("0") + "0.01,0.001,0.002,0.003,0.1,0.2,9.8 g\n"
+        << 3 << "az_m_s2"
+        << "not a number: '9.8 g'";
+    QTest::newRow("number out of range") << kHeader + "0,1e999,0.002,0.003,0.1,0.2,9.8\n"
+                                         << 2 << "gx_rad_s"
+                                         << "number out of range: '1e999'";
+    QTest::newRow("empty field") << kHeader + "0, ,0.002,0.003,0.1,0.2,9.8\n"
+                                 << 2 << "gx_rad_s"
+                                 << "empty field";
+    QTest::newRow("backward timestamp")
+        << kHeader + rows + row("0.005") << 4 << "t_s"
+        << "timestamp goes backward: 0.005 s after 0.01 s on line 3";
+    QTest::newRow("repeated timestamp") << kHeader + rows + row("0.01") << 4 << "t_s"
+                                        << "repeated timestamp: 0.01 s as on line 3";
+    const QByteArray counterHeader = "sample,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n";
+    QTest::newRow("backward counter")
+        << counterHeader + row("5") + row("6") + row("4") << 4 << "sample"
+        << "sample counter goes backward: 4 after 6 on line 3";
+    QTest::newRow("repeated counter")
+        << counterHeader + row("5") + row("6") + row("6") << 4 << "sample"
+        << "repeated sample counter: 6 as on line 3";
+    QTest::newRow("fractional counter") << counterHeader + row("5") + row("5.5") << 3 << "sample"
+                                        << "a sample counter must be a whole number";
+    QTest::newRow("empty file") << QByteArray() << 0 << ""
+                                << "empty file: no header";
+    QTest::newRow("blank lines only") << QByteArray("\n  \n\r\n") << 0 << ""
+                                      << "empty file: no header";
+    QTest::newRow("comments only") << QByteArray("# one\n# two\n") << 0 << ""
+                                   << "no header: the file holds only comments";
+    QTest::newRow("header only") << "# one\n" + kHeader << 2 << ""
+                                 << "no samples after the header";
+    QTest::newRow("truncated last line") << kHeader + row("0") + "0.01,0.001,0.002,0.003" << 3 << ""
+                                         << "truncated line: file ends after 4 of 7 fields";
+    QTest::newRow("short line") << kHeader + "0,0.001,0.002,0.003\n" + row("0.01") << 2 << ""
+                                << "wrong number of fields: 4, the header has 7";
+    QTest::newRow("long line") << kHeader + row("0") + "0.01,1,2,3,4,5,6,7\n"
+                               << 3 << ""
+                               << "wrong number of fields: 8, the header has 7";
+    QTest::newRow("gyro counts without raw scale")
+        << QByteArray("t_s,gx_rad_s,gy_counts,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n") + rows << 1
+        << "gy_counts"
+        << "needs raw.gyro_deg_s_per_count (for axis y)";
+    QTest::newRow("accel counts without raw scale")
+        << QByteArray("t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_counts,ay_m_s2,az_m_s2\n") + rows << 1
+        << "ax_counts"
+        << "needs raw.accel_mg_per_count (for axis x)";
+    QTest::newRow("g in an m_s2 column")
+        << "# c\n" + kHeader + "0,0,0,0,0.01,0.02,1.0\n0.01,0,0,0,0.01,0.02,0.99\n"
+        << 2 << "ax_m_s2"
+        << "accelerometer norm is about 1.0: column ax_m_s2 says m/s^2 but the values look like g";
+    QTest::newRow("m_s2 in a g column")
+        << QByteArray("t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_g,ay_g,az_g\n0,0,0,0,0.1,0.2,9.79\n") << 1
+        << "ax_g"
+        << "accelerometer norm is about 9.8: column ax_g says g but the values look like m/s^2";
+  }
+
+  void rejectsMalformedLogs() {
+    QFETCH(QByteArray, content);
+    QFETCH(int, line);
+    QFETCH(QString, field);
+    QFETCH(QString, reason);
+    const std::string path = fixture(QStringLiteral("malformed.csv"), content);
+    IMUCAL_VERIFY_INPUT_ERROR(readImuLog(path, SensorSpec::defaults()), line, field, reason);
+  }
+
+  void rejectsACounterWithoutASampleRate() {
+    SensorSpec spec = SensorSpec::defaults();
+    spec.sampleRate = 0.0;
+    const std::string path =
+        fixture(QStringLiteral("counter-no-rate.csv"),
+                "sample,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n" + row("1"));
+    IMUCAL_VERIFY_INPUT_ERROR(readImuLog(path, spec), 1, "sample",
+                              "a sample counter needs the spec's sample_rate_hz");
+  }
+
+  void reportsTheFileInTheMessage() {
+    const std::string path = fixture(QStringLiteral("nan.csv"), kHeader + "0,nan,0,0,0,0,9.8\n");
+    IMUCAL_VERIFY_INPUT_ERROR(readImuLog(path, SensorSpec::defaults()), 2, "gx_rad_s", "finite");
+    try {
+      readImuLog(path, SensorSpec::defaults());
+    } catch (const InputError& e) {
+      QCOMPARE(QString::fromStdString(e.what()),
+               QString::fromStdString(path + ":2: gx_rad_s: not a finite number: 'nan'"));
+    }
+  }
+
+  void rejectsAMissingFile() {
+    IMUCAL_VERIFY_INPUT_ERROR(
+        readImuLog(dir_.filePath(QStringLiteral("none.csv")).toStdString(), SensorSpec::defaults()),
+        0, "", "cannot read");
+  }
+
+  void readsUnitsCommentsAndSpaces() {
+    const std::string path =
+        fixture(QStringLiteral("units.csv"),
+                "# first comment\r\n#second\r\n"
+                "t_s, gx_deg_s ,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g,temp_c\r\n"
+                "0.5, 1.5 ,-2,+3,0.01,-0.02,1.0,25.1\r\n"
+                "\r\n"
+                "0.51,0,0,0,0,0,1,25.2");  // the last line without a line break is complete
+    const ImuLog log = readImuLog(path, SensorSpec::defaults());
+    QCOMPARE(log.file, path);
+    QCOMPARE(log.comments, (std::vector<std::string>{"first comment", "second"}));
+    QCOMPARE(log.samples.size(), std::size_t{2});
+    QCOMPARE(log.samples[0].t, 0.5);
+    QCOMPARE(log.samples[0].gyro, Eigen::Vector3d(1.5, -2.0, 3.0) * units::kDegPerSecond);
+    QCOMPARE(log.samples[0].accel, Eigen::Vector3d(0.01, -0.02, 1.0) * units::kG);
+    QCOMPARE(log.samples[1].t, 0.51);
+    QVERIFY(std::abs(log.sampleRate - 100.0) < 1e-9);
+    QCOMPARE(warningsText(log), QStringLiteral("line 3: ignored columns: 'temp_c'"));
+  }
+
+  void readsTimeInMillisecondsAndMicroseconds_data() {
+    QTest::addColumn<QByteArray>("timeColumn");
+    QTest::addColumn<QByteArray>("step");
+    QTest::newRow("ms") << QByteArray("t_ms") << QByteArray("2.5");
+    QTest::newRow("us") << QByteArray("t_us") << QByteArray("2500");
+  }
+
+  void readsTimeInMillisecondsAndMicroseconds() {
+    QFETCH(QByteArray, timeColumn);
+    QFETCH(QByteArray, step);
+    const QByteArray header = timeColumn + kHeader.mid(3);
+    const std::string path =
+        fixture(QStringLiteral("time.csv"), header + row("0") + row(step.constData()));
+    const ImuLog log = readImuLog(path, SensorSpec::defaults());
+    QVERIFY(std::abs(log.samples[1].t - 0.0025) < 1e-15);
+    QVERIFY(std::abs(log.sampleRate - 400.0) < 1e-9);
+  }
+
+  void readsASampleCounter() {
+    SensorSpec spec = SensorSpec::defaults();
+    spec.sampleRate = 200.0;
+    const QByteArray header = "sample,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n";
+    const std::string path =
+        fixture(QStringLiteral("counter.csv"), header + row("100") + row("101") + row("105"));
+    const ImuLog log = readImuLog(path, spec);
+    QCOMPARE(log.sampleRate, 200.0);
+    QCOMPARE(log.samples.size(), std::size_t{3});
+    QCOMPARE(log.samples[0].t, 0.0);
+    QCOMPARE(log.samples[1].t, 0.005);
+    QCOMPARE(log.samples[2].t, 0.025);
+    QCOMPARE(warningsText(log), QStringLiteral("line 4: gap of 3 samples (0.015 s)"));
+  }
+
+  void readsRawCounts() {
+    SensorSpec spec = SensorSpec::defaults();
+    spec.raw.gyroScale = Eigen::Vector3d::Constant(0.01 * units::kDegPerSecond);
+    spec.raw.gyroOffset = Eigen::Vector3d(10, 20, 30);
+    spec.raw.accelScale = Eigen::Vector3d::Constant(units::kMilliG);
+    spec.raw.accelOffset = Eigen::Vector3d(0, 0, -5);
+    const std::string path =
+        fixture(QStringLiteral("counts.csv"),
+                "t_s,gx_counts,gy_counts,gz_counts,ax_counts,ay_counts,az_counts\n"
+                "0,110,20,-70,0,-500,995\n");
+    const ImuLog log = readImuLog(path, spec);
+    const double dps = units::kDegPerSecond;
+    QCOMPARE(log.samples[0].gyro, Eigen::Vector3d(100 * 0.01 * dps, 0.0, -100 * 0.01 * dps));
+    QCOMPARE(log.samples[0].accel,
+             Eigen::Vector3d(0.0, -500 * units::kMilliG, 1000 * units::kMilliG));
+  }
+
+  void mapsTheSpecsColumnNames() {
+    SensorSpec spec = SensorSpec::defaults();
+    spec.logColumns = {{"Time", "t_s"},       {"GyroX", "gx_deg_s"}, {"GyroY", "gy_deg_s"},
+                       {"GyroZ", "gz_deg_s"}, {"AccX", "ax_m_s2"},   {"AccY", "ay_m_s2"},
+                       {"AccZ", "az_m_s2"}};
+    const std::string path = fixture(QStringLiteral("mapped.csv"),
+                                     "Time,GyroX,GyroY,GyroZ,AccX,AccY,AccZ,Status\n"
+                                     "1.0,90,0,0,0,0,9.81,ok\n");
+    const ImuLog log = readImuLog(path, spec);
+    QCOMPARE(log.samples[0].gyro.x(), 90 * units::kDegPerSecond);
+    QCOMPARE(log.samples[0].accel.z(), 9.81);
+    QCOMPARE(warningsText(log), QStringLiteral("line 1: ignored columns: 'Status'"));
+  }
+
+  void warnsAboutTimeGaps() {
+    QByteArray content = kHeader;
+    for (const char* t : {"0", "0.01", "0.02", "0.03", "0.09", "0.1", "0.11", "0.13"})
+      content += row(t);
+    const ImuLog log =
+        readImuLog(fixture(QStringLiteral("gaps.csv"), content), SensorSpec::defaults());
+    QCOMPARE(log.samples.size(), std::size_t{8});
+    QCOMPARE(warningsText(log), QStringLiteral("line 6: gap of 5 samples (0.05 s)\n"
+                                               "line 9: gap of 1 sample (0.01 s)"));
+  }
+
+  void summarisesManyGaps() {
+    QByteArray content = kHeader;
+    for (int i = 0; i < 62; ++i)  // every fourth sample missing: 15 gaps
+      if (i % 4 != 3) content += row(QByteArray::number(i * 0.01).constData());
+    const ImuLog log =
+        readImuLog(fixture(QStringLiteral("many-gaps.csv"), content), SensorSpec::defaults());
+    QCOMPARE(log.warnings.size(), std::size_t{11});
+    QCOMPARE(QString::fromStdString(log.warnings.front()),
+             QStringLiteral("line 5: gap of 1 sample (0.01 s)"));
+    QCOMPARE(QString::fromStdString(log.warnings.back()),
+             QStringLiteral("line 35: 5 more gaps not listed, the first on this line; 15 samples "
+                            "missing in all"));
+  }
+
+  void warnsAboutSaturation() {
+    SensorSpec spec = SensorSpec::defaults();
+    spec.gyro.range = 300.0 * units::kDegPerSecond;
+    spec.accel.range = 2.0 * units::kG;
+    QByteArray content = "t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g\n";
+    const char* rows[] = {"0,1,2,3,0,0,1",     "0.01,1,2,3,0,0,1",    "0.02,299.8,2,3,0,0,1",
+                          "0.03,1,2,3,0,-2,1", "0.04,1,-300,3,0,0,1", "0.05,1,2,3,0,0,1.99"};
+    for (const char* r : rows) content += QByteArray(r) + '\n';
+    const ImuLog log = readImuLog(fixture(QStringLiteral("saturated.csv"), content), spec);
+    QCOMPARE(
+        warningsText(log),
+        QStringLiteral("line 4: 2 gyro samples at or beyond 99.9 % of the range of 300 deg/s "
+                       "(the first on this line)\n"
+                       "line 5: 1 accelerometer sample at or beyond 99.9 % of the range of 2 g "
+                       "(the first on this line)"));
+  }
+
+  void roundTripsBitExactly() {
+    std::mt19937 random(20240601);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    std::uniform_int_distribution<int> exponent(-12, 3);
+    std::vector<ImuSample> samples(2000);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      samples[i].t = 12.5 + static_cast<double>(i) / 400.0 + 1e-7 * uniform(random);
+      for (int k = 0; k < 3; ++k) {
+        samples[i].gyro(k) = uniform(random) * std::pow(10.0, exponent(random));
+        samples[i].accel(k) = (k == 2 ? 9.8 : 0.0) + uniform(random) * 0.3;
+      }
+    }
+    samples[7].gyro = Eigen::Vector3d(-0.0, std::numeric_limits<double>::denorm_min(), 0.1);
+    samples[8].gyro = Eigen::Vector3d(std::numeric_limits<double>::max(), 1.0 / 3.0, -1e-300);
+    const std::vector<std::string> comments = {"simulated, seed 20240601", "", "#two hashes"};
+    const std::string path = dir_.filePath(QStringLiteral("roundtrip.csv")).toStdString();
+    writeImuLog(path, samples, comments);
+    const ImuLog log = readImuLog(path, SensorSpec::defaults());
+    QCOMPARE(log.comments, comments);
+    QVERIFY(log.warnings.empty());
+    QCOMPARE(log.samples.size(), samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      QVERIFY(sameBits(log.samples[i].t, samples[i].t));
+      for (int k = 0; k < 3; ++k) {
+        QVERIFY2(sameBits(log.samples[i].gyro(k), samples[i].gyro(k)),
+                 qPrintable(QString::number(i)));
+        QVERIFY(sameBits(log.samples[i].accel(k), samples[i].accel(k)));
+      }
+    }
+  }
+
+  void writesDegreesPerSecondAndG() {
+    ImuSample sample;
+    sample.gyro = Eigen::Vector3d(10, -20, 30) * units::kDegPerSecond;
+    sample.accel = Eigen::Vector3d(0.1, 0.2, 1.0) * units::kG;
+    const std::string path = dir_.filePath(QStringLiteral("deg-g.csv")).toStdString();
+    writeImuLog(path, {sample}, {"units"}, LogUnits{true, true});
+    QFile file(QString::fromStdString(path));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QVERIFY(
+        file.readAll().startsWith("# units\nt_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g\n0,10,"));
+    const ImuLog log = readImuLog(path, SensorSpec::defaults());
+    QVERIFY((log.samples[0].gyro - sample.gyro).norm() < 1e-15);
+    QVERIFY((log.samples[0].accel - sample.accel).norm() < 1e-14);
+  }
+
+  void failedWriteLeavesNoFile() {
+    const std::string path = dir_.filePath(QStringLiteral("no-such-dir/log.csv")).toStdString();
+    IMUCAL_VERIFY_INPUT_ERROR(writeImuLog(path, {ImuSample{}}, {}), 0, "", "cannot");
+    QVERIFY(!QFile::exists(QString::fromStdString(path)));
+    ImuSample bad;
+    bad.gyro.x() = std::numeric_limits<double>::quiet_NaN();
+    const std::string badPath = dir_.filePath(QStringLiteral("nan-out.csv")).toStdString();
+    IMUCAL_VERIFY_INPUT_ERROR(writeImuLog(badPath, {ImuSample{}, bad}, {}), 0, "",
+                              "sample 1 is not finite");
+    QVERIFY(!QFile::exists(QString::fromStdString(badPath)));
+  }
+
+  void readsAnHourAt400HzQuickly() {
+    std::vector<ImuSample> samples(3600 * 400);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      samples[i].t = static_cast<double>(i) / 400.0;
+      samples[i].gyro =
+          Eigen::Vector3d(1e-3, -2e-4, 7.3e-5) * std::sin(0.001 * static_cast<double>(i));
+      samples[i].accel = Eigen::Vector3d(0.01, -0.02, 9.80665);
+    }
+    const std::string path = dir_.filePath(QStringLiteral("hour.csv")).toStdString();
+    QElapsedTimer timer;
+    timer.start();
+    writeImuLog(path, samples, {"one hour at 400 Hz"});
+    const qint64 writeMs = timer.restart();
+    const ImuLog log = readImuLog(path, SensorSpec::defaults());
+    const qint64 readMs = timer.elapsed();
+    qInfo("1.44 M samples: written in %lld ms, read in %lld ms", writeMs, readMs);
+    QCOMPARE(log.samples.size(), samples.size());
+    QVERIFY(std::abs(log.sampleRate - 400.0) < 1e-6);
+    QVERIFY(log.warnings.empty());
+  }
+};
+
+QTEST_GUILESS_MAIN(TestImuLogCsv)
+#include "test_imu_log_csv.moc"
