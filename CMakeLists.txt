@@ -13,8 +13,9 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(IMUCAL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
 option(IMUCAL_BUILD_TESTS "Build the QtTest suites and benchmarks" ON)
+option(IMUCAL_BUILD_GUI "Build the widgets and the workbench (needs Qt Widgets and Qwt); OFF: core, files and command line only" ON)
 set(IMUCAL_QT_MAJOR "" CACHE STRING
-    "Force the Qt major version (5 or 6); empty: the major for which a Qwt is installed")
+    "Force the Qt major version (5 or 6); empty: the major for which a Qwt is installed (without the GUI: Qt 6 if installed)")
 
 include(ImucalQt)       # chooses the Qt major by where Qwt is, finds Qt and Qwt
 include(ImucalCommon)   # imucal::common INTERFACE target with the shared flags
@@ -22,7 +23,9 @@ include(ImucalCommon)   # imucal::common INTERFACE target with the shared flags
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
-add_subdirectory(widgets)
+if(IMUCAL_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
 add_subdirectory(app)
 
 if(IMUCAL_BUILD_TESTS)

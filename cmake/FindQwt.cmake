@@ -39,8 +39,12 @@ find_package_handle_standard_args(Qwt
   REQUIRED_VARS Qwt_LIBRARY Qwt_INCLUDE_DIR
   VERSION_VAR Qwt_VERSION)
 
-if(Qwt_FOUND AND NOT TARGET Qwt::Qwt)
-  add_library(Qwt::Qwt UNKNOWN IMPORTED)
+if(Qwt_FOUND)
+  # Set the properties even when the target exists: a probe for the Qt 6 Qwt that was
+  # then turned down (no Qt 6) may have made it, pointing at the other library.
+  if(NOT TARGET Qwt::Qwt)
+    add_library(Qwt::Qwt UNKNOWN IMPORTED)
+  endif()
   set_target_properties(Qwt::Qwt PROPERTIES
     IMPORTED_LOCATION "${Qwt_LIBRARY}"
     INTERFACE_INCLUDE_DIRECTORIES "${Qwt_INCLUDE_DIR}"

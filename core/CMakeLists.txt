@@ -11,6 +11,8 @@ add_library(imucal_core STATIC
   imucal/imu_simulator.cpp
   imucal/allan.cpp
   imucal/still_detector.cpp
+  imucal/error_state_model.cpp
+  imucal/calibration_filter.cpp
 )
 target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imucal_core PUBLIC Eigen3::Eigen PRIVATE imucal::common)

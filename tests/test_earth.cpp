@@ -14,6 +14,7 @@ class TestEarth : public QObject {
   void normalGravityPublishedValues_data();
   void normalGravityPublishedValues();
   void gravityDecreasesWithHeightByFreeAirGradient();
+  void latitudeDerivativeMatchesFiniteDifferences();
   void earthRateVector();
   void transportRate();
 };
@@ -54,6 +55,17 @@ void TestEarth::gravityDecreasesWithHeightByFreeAirGradient() {
   const double gradient = (earth::normalGravity(lat, 0.0) - earth::normalGravity(lat, 100.0)) / 100.0;
   QVERIFY2(std::abs(gradient - 3.086e-6) < 0.01e-6, qPrintable(QString::number(gradient, 'g', 8)));
   QCOMPARE(earth::gravityNav({lat, 0.0, 50.0}).z(), -earth::normalGravity(lat, 50.0));
+}
+
+void TestEarth::latitudeDerivativeMatchesFiniteDifferences() {
+  for (double deg : {-60.0, 0.0, 10.0, 40.0, 80.0}) {
+    const double L = deg * units::kDeg, h = 1e-5;
+    const double numeric = (earth::normalGravity(L + h, 50.0) - earth::normalGravity(L - h, 50.0)) / (2 * h);
+    QVERIFY2(std::abs(earth::normalGravityLatitudeDerivative(L, 50.0) - numeric) < 1e-9,
+             qPrintable(QStringLiteral("%1 deg: %2 vs %3").arg(deg).arg(earth::normalGravityLatitudeDerivative(L, 50.0)).arg(numeric)));
+    const double numericH = (earth::normalGravity(L, 60.0) - earth::normalGravity(L, 40.0)) / 20.0;
+    QVERIFY(std::abs(earth::normalGravityHeightDerivative(L, 50.0) - numericH) < 1e-12);
+  }
 }
 
 void TestEarth::earthRateVector() {

@@ -165,9 +165,10 @@ class TestTermsJson : public QObject {
     const QByteArray text = file.readAll();
     QVERIFY(text.startsWith(
         "{\n    \"units\": \"SI\",\n    \"terms\": {\n        \"Bgx\": {\"value\": "));
-    int previous = -1;
+    qsizetype previous = -1;
     for (int i = 0; i < kTermCount; ++i) {
-      const int at = text.indexOf("\"" + termName(i) + "\"");
+      const QByteArray quoted = "\"" + termName(i) + "\"";
+      const qsizetype at = text.indexOf(quoted);
       QVERIFY2(at > previous, kTermNames[i].data());
       previous = at;
     }

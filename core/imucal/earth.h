@@ -30,6 +30,11 @@ double primeVerticalRadius(double latitude);
 /// second-order free-air correction for height (NIMA TR8350.2, eq. 4-3).
 double normalGravity(double latitude, double height);
 
+/// d(normal gravity)/d(latitude) (m/s^2 per rad) and d/d(height) (s^-2, about
+/// -3.09e-6: the free-air gradient), both of normalGravity() exactly.
+double normalGravityLatitudeDerivative(double latitude, double height);
+double normalGravityHeightDerivative(double latitude, double height);
+
 /// Gravity vector in n (ENU): [0, 0, -g].
 Eigen::Vector3d gravityNav(const Site& site);
 

@@ -89,6 +89,7 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
   requirePositive(p, "filter.position_sigma_m", s.filter.positionSigma);
   requireAtLeast(p, "filter.turning_sigma_factor", s.filter.turningSigmaFactor, 1.0,
                  "must be at least 1");
+  requirePositive(p, "filter.update_rate_hz", s.filter.updateRate);
   requireAtLeast(p, "plan.rotation_rate_deg_s", s.plan.rotationRate, 0.0, nonNegative);
   requireAtLeast(p, "plan.rotation_angle_deg", s.plan.rotationAngle, 0.0, nonNegative);
   requireAtLeast(p, "plan.dwell_s", s.plan.dwell, 0.0, nonNegative);

@@ -46,6 +46,7 @@ struct FilterSpec {
   double zuptSigma = 0.01;          ///< zero-velocity measurement sigma (m/s)
   double positionSigma = 0.01;      ///< zero-position-change sigma (m)
   double turningSigmaFactor = 1.0;  ///< measurement sigma multiplier while turning
+  double updateRate = 100.0;        ///< zero-velocity updates per second (at most the sample rate)
 };
 
 struct PlanSpec {

@@ -31,20 +31,22 @@ void Strapdown::update(const ImuSample& previous, const ImuSample& current) {
     dV_b = dV + 0.5 * dTheta.cross(dV);
   }
 
-  // Navigation-frame rate and gravity at the start of the interval (mid-height for g).
+  // Gravity at the mid-interval height; the velocity-dependent rates (transport rate,
+  // Coriolis) at the velocity extrapolated to mid-interval.
   earth::Site& pos = state_.position;
   Eigen::Vector3d& v = state_.velocity_n;
-  const Eigen::Vector3d omega_ie = earth::earthRateNav(pos.latitude);
-  const Eigen::Vector3d omega_en = earth::transportRateNav(pos, v);
-  const Eigen::Vector3d zeta = (omega_ie + omega_en) * T;  // n-frame rotation over T
   earth::Site mid = pos;
   mid.height += 0.5 * v.z() * T;
   const Eigen::Vector3d g = earth::gravityNav(mid);
+  const Eigen::Vector3d dV_n = state_.q_nb * dV_b;
+  const Eigen::Vector3d vMid = v + 0.5 * (dV_n + g * T);
+  const Eigen::Vector3d omega_ie = earth::earthRateNav(pos.latitude);
+  const Eigen::Vector3d omega_en = earth::transportRateNav(pos, vMid);
+  const Eigen::Vector3d zeta = (omega_ie + omega_en) * T;  // n-frame rotation over T
 
   // Velocity: the body increment rotated into n with the half-interval n-frame rotation.
-  const Eigen::Vector3d dV_n = state_.q_nb * dV_b;
   const Eigen::Vector3d vNew =
-      v + dV_n - 0.5 * zeta.cross(dV_n) + (g - (2.0 * omega_ie + omega_en).cross(v)) * T;
+      v + dV_n - 0.5 * zeta.cross(dV_n) + (g - (2.0 * omega_ie + omega_en).cross(vMid)) * T;
 
   // Attitude: q_nb(k) = q_n(k)n(k-1) q_nb(k-1) q_b(k-1)b(k).
   state_.q_nb = (rotationVectorToQuaternion(-zeta) * state_.q_nb * rotationVectorToQuaternion(phi))

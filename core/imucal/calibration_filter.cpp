@@ -1,0 +1,302 @@
+#include "imucal/calibration_filter.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Cholesky>
+
+#include "imucal/earth.h"
+#include "imucal/trajectory.h"
+#include "imucal/units.h"
+
+namespace imucal {
+
+namespace {
+
+constexpr double kMinimumStartStill = 10.0;  ///< s (DESIGN.md section 5)
+constexpr double kHistoryInterval = 0.1;     ///< s: about 10 Hz
+/// Mean NIS over a second of still updates above this (its expectation is 6) means the
+/// zero-velocity assumption does not hold; far above it, the filter has diverged.
+constexpr double kZuptViolationNis = 18.0;
+constexpr double kDivergenceNis = 1000.0;
+
+std::string fixed(double value, int decimals) {
+  std::ostringstream s;
+  s.precision(decimals);
+  s << std::fixed << value;
+  return s.str();
+}
+
+/// "t = 12.34 s: text", the form of every event message.
+std::string format(double t, const std::string& text) { return "t = " + fixed(t, 2) + " s: " + text; }
+
+/// C_nb from the up direction in body axes and the azimuth of body x's horizontal part
+/// (of body y's, less 90 deg, where x is near vertical).
+Eigen::Matrix3d levelledAttitude(const Eigen::Vector3d& up_b, double heading) {
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  double azimuth = heading;
+  if (std::abs(up_b.x()) > 0.7) {
+    axis = Eigen::Vector3d::UnitY();
+    azimuth = heading - 0.5 * units::kPi;  // y is 90 deg counter-clockwise of x seen from above
+  }
+  const Eigen::Vector3d a = (axis - axis.dot(up_b) * up_b).normalized();  // azimuth `azimuth`
+  const Eigen::Vector3d b = a.cross(up_b);                               // azimuth + 90 deg
+  const Eigen::Vector3d north = std::cos(azimuth) * a - std::sin(azimuth) * b;
+  const Eigen::Vector3d east = std::sin(azimuth) * a + std::cos(azimuth) * b;
+  Eigen::Matrix3d C_nb;
+  C_nb.row(0) = east.transpose();
+  C_nb.row(1) = north.transpose();
+  C_nb.row(2) = up_b.transpose();
+  return C_nb;
+}
+
+}  // namespace
+
+CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode)
+    : spec_(spec),
+      mode_(mode),
+      stillDetector_(StillDetectorConfig::forSpec(spec), spec.sampleRate),
+      updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)) {
+  priorVariance_ = spec.termPriorSigma().cwiseAbs2();
+  recentNis_.assign(static_cast<std::size_t>(std::lround(1.0 / updateInterval_)), 6.0);
+  nisSum_ = 6.0 * static_cast<double>(recentNis_.size());
+}
+
+void CalibrationFilter::push(const ImuSample& sample) {
+  if (phase_ == Phase::Failed) return;
+  if (phase_ == Phase::Running) {
+    process(sample);
+    return;
+  }
+  startBuffer_.push_back(sample);
+  const bool still = stillDetector_.push(sample);
+  const double stillFor = sample.t - startBuffer_.front().t;
+  const double warmUp = StillDetectorConfig::forSpec(spec_).window + StillDetectorConfig::forSpec(spec_).holdTime;
+  if (!still && stillFor > warmUp + 1.0 / spec_.sampleRate) {
+    fail(format(sample.t, "the log must start with the unit still for at least " +
+                              std::to_string(int(kMinimumStartStill)) +
+                              " s, but it moved " + fixed(stillFor, 2) + " s after the start"));
+    return;
+  }
+  if (still && stillFor >= kMinimumStartStill) start();
+}
+
+void CalibrationFilter::fail(const std::string& message) {
+  phase_ = Phase::Failed;
+  events_.push_back({previous_ ? previous_->t : 0.0, FilterEvent::Severity::Error, message});
+}
+
+void CalibrationFilter::start() {
+  Eigen::Vector3d meanF = Eigen::Vector3d::Zero(), meanW = Eigen::Vector3d::Zero();
+  for (const ImuSample& s : startBuffer_) {
+    meanF += s.accel;
+    meanW += s.gyro;
+  }
+  meanF /= static_cast<double>(startBuffer_.size());
+  meanW /= static_cast<double>(startBuffer_.size());
+  const Eigen::Matrix3d C_nb = levelledAttitude(meanF.normalized(), spec_.site.heading);
+  coarseGyroBias_ = meanW - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
+
+  NavState initial;
+  initial.t = startBuffer_.front().t;
+  initial.q_nb = Quaternion(C_nb);
+  initial.position = siteOf(spec_);
+  nav_.emplace(initial);
+  P_ = initialCovariance(spec_, C_nb, meanF);
+  // Residual sensor terms relative to the compensation: the prior mean of every term is
+  // 0, so the residual of the gyro bias starts at minus the coarse bias.
+  x_.setZero();
+  x_.segment<3>(states::kSensor) = -coarseGyroBias_;
+  refreshLinearization();
+  intervalStart_ = initial.t;
+  nextRecord_ = initial.t;
+  phase_ = Phase::Running;
+
+  const double heading = spec_.site.heading / units::kDeg;
+  events_.push_back({initial.t, FilterEvent::Severity::Info,
+                     format(initial.t, "levelled from " + std::to_string(startBuffer_.size()) +
+                                           " still samples; heading " + fixed(heading, 2) +
+                                           " deg from the spec (site.heading_deg), 1-sigma " +
+                                           fixed(spec_.filter.attitudeSigma.z() / units::kArcmin, 1) +
+                                           " arcmin")});
+  const std::vector<ImuSample> buffered = std::move(startBuffer_);
+  startBuffer_.clear();
+  for (const ImuSample& s : buffered) process(s);
+}
+
+TermVector CalibrationFilter::estimate() const {
+  TermVector e = x_.tail<kSensorStateCount>();
+  e.head<3>() += coarseGyroBias_;
+  return e;
+}
+
+void CalibrationFilter::refreshLinearization() {
+  linearization_ = ErrorTerms::fromVector(estimate());
+  gyroInverse_ = (Eigen::Matrix3d::Identity() + linearization_.gyroMatrix).inverse();
+  accelInverse_ = (Eigen::Matrix3d::Identity() + linearization_.accelMatrix).inverse();
+}
+
+void CalibrationFilter::process(const ImuSample& raw) {
+  ImuSample s = raw;
+  s.gyro -= coarseGyroBias_;
+  if (previous_) nav_->update(*previous_, s);
+  previous_ = s;
+
+  const Eigen::Matrix3d C_nb = nav_->state().q_nb.toRotationMatrix();
+  const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
+  const bool turningNow = isTurning(omega_nb, spec_);
+  if (turningNow != turning_) {
+    if (turningNow) turns_.emplace_back(s.t, s.t);
+    else turns_.back().second = s.t;
+    turning_ = turningNow;
+  }
+  sumC_ += C_nb;
+  sumOmega_ += gyroInverse_ * (raw.gyro - linearization_.gyroBias);
+  sumF_ += accelInverse_ * (raw.accel - linearization_.accelBias);
+  intervalTurning_ = intervalTurning_ || turningNow;
+  ++intervalSamples_;
+  if (s.t - intervalStart_ >= updateInterval_ - 1e-9) propagateAndUpdate();
+  if (phase_ == Phase::Running && s.t >= nextRecord_ - 1e-9) {
+    record(s.t);
+    nextRecord_ += kHistoryInterval;
+  }
+}
+
+void CalibrationFilter::propagateAndUpdate() {
+  const double T = previous_->t - intervalStart_;
+  const double n = intervalSamples_;
+  LinearizationPoint point;
+  point.C_nb = sumC_ / n;
+  point.omega_b = sumOmega_ / n;
+  point.f_b = sumF_ / n;
+  point.latitude = nav_->state().position.latitude;
+  point.height = nav_->state().position.height;
+  const Transition Phi = discretize(errorDynamics(point), T);
+  const NavMatrix Qk = discreteProcessNoise(Phi, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
+
+  // Propagate: the navigation errors grow from themselves and the residual sensor terms.
+  x_.head<kNavStateCount>() = Phi.A * x_.head<kNavStateCount>() + Phi.B * x_.tail<kSensorStateCount>();
+  const ZeroMotionNoise noise = zeroMotionNoise(spec_, intervalTurning_);
+  Vector6 z;
+  z << nav_->state().velocity_n, nav_->state().displacement_n;
+  const Vector6 innovation = z - x_.segment<6>(states::kVelocity);
+  Eigen::Matrix<double, kStateCount, 6> K;
+  Matrix6 S;
+  if (mode_ == Covariance::Structured) {
+    propagateCovariance(P_, Phi, Qk);
+    const ZeroMotionGain gain = updateCovariance(P_, noise);
+    K = gain.K;
+    S = gain.S;
+  } else {
+    // The same filter with plain 30x30 matrices: P = Phi P Phi' + Q, then
+    // P = (I - K H) P (I - K H)' + K R K'.
+    const StateMatrix PhiD = Phi.dense();
+    StateMatrix Qd = StateMatrix::Zero();
+    Qd.topLeftCorner<kNavStateCount, kNavStateCount>() = Qk;
+    P_ = PhiD * P_ * PhiD.transpose() + Qd;
+    Eigen::Matrix<double, 6, kStateCount> H = Eigen::Matrix<double, 6, kStateCount>::Zero();
+    H.middleCols<6>(states::kVelocity).setIdentity();
+    Matrix6 R = Matrix6::Zero();
+    R.diagonal() << Eigen::Vector3d::Constant(noise.velocity * noise.velocity),
+        Eigen::Vector3d::Constant(noise.position * noise.position);
+    S = H * P_ * H.transpose() + R;
+    K = P_ * H.transpose() * S.inverse();
+    const StateMatrix IKH = StateMatrix::Identity() - K * H;
+    P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+    P_ = 0.5 * (P_ + P_.transpose()).eval();
+  }
+  x_ += K * innovation;
+  const double nis = innovation.dot(S.llt().solve(innovation));
+
+  // Closed loop: the navigation errors go back into the strapdown and are reset.
+  nav_->correct(x_.segment<3>(states::kAttitude), x_.segment<3>(states::kVelocity),
+                x_.segment<3>(states::kPosition));
+  x_.head<kNavStateCount>().setZero();
+  refreshLinearization();
+
+  if (!P_.allFinite() || (P_.diagonal().array() <= 0.0).any())
+    fail(format(previous_->t, "the filter diverged: its covariance is no longer positive"));
+  else
+    checkInnovation(nis, intervalTurning_);
+
+  intervalStart_ = previous_->t;
+  intervalSamples_ = 0;
+  sumC_.setZero();
+  sumOmega_.setZero();
+  sumF_.setZero();
+  intervalTurning_ = false;
+}
+
+void CalibrationFilter::checkInnovation(double nis, bool turning) {
+  // Moving mean over the last second of updates; while turning the noise is inflated
+  // and the test is left to the still periods.
+  const double value = turning ? 6.0 : nis;
+  nisSum_ += value - recentNis_[nisNext_];
+  recentNis_[nisNext_] = value;
+  nisNext_ = (nisNext_ + 1) % recentNis_.size();
+  const double meanNis = nisSum_ / static_cast<double>(recentNis_.size());
+  const double t = previous_->t;
+  if (!std::isfinite(nis) || meanNis > kDivergenceNis) {
+    fail(format(t, "the filter diverged: innovations far beyond their covariance (mean NIS " +
+                       fixed(meanNis, 1) + ", expected 6)"));
+  } else if (meanNis > kZuptViolationNis && !zuptWarningActive_) {
+    zuptWarningActive_ = true;
+    events_.push_back({t, FilterEvent::Severity::Warning,
+                       format(t, "zero-velocity assumption violated: the unit moved while it should "
+                                 "be still, or the spec's noise is too optimistic (mean NIS " +
+                                     fixed(meanNis, 1) + ", expected 6)")});
+  } else if (meanNis < 0.5 * kZuptViolationNis) {
+    zuptWarningActive_ = false;
+  }
+}
+
+void CalibrationFilter::record(double t) {
+  history_.push_back(snapshot());
+  history_.back().t = t;
+}
+
+CalibrationSnapshot CalibrationFilter::snapshot() const {
+  CalibrationSnapshot s;
+  s.t = previous_ ? previous_->t : 0.0;
+  s.turning = turning_;
+  if (phase_ != Phase::Running && phase_ != Phase::Failed) return s;
+  s.estimate = estimate();
+  const TermVector variance = P_.diagonal().tail<kSensorStateCount>();
+  s.sigma = variance.cwiseSqrt();
+  s.observability = priorVariance_.cwiseQuotient(variance).cwiseSqrt();
+  return s;
+}
+
+void CalibrationFilter::finish() {
+  if (phase_ == Phase::WaitingForStill) {
+    const double length = startBuffer_.empty() ? 0.0 : startBuffer_.back().t - startBuffer_.front().t;
+    fail("the log is too short to start: it needs at least " + std::to_string(int(kMinimumStartStill)) +
+         " s still at the start, and holds " + fixed(length, 2) + " s");
+  }
+  if (phase_ == Phase::Failed) {
+    for (const FilterEvent& e : events_)
+      if (e.severity == FilterEvent::Severity::Error) throw CalibrationInputError(e.message);
+  }
+  if (turning_ && !turns_.empty()) turns_.back().second = previous_->t;
+  if (phase_ == Phase::Running && (history_.empty() || history_.back().t < previous_->t)) record(previous_->t);
+}
+
+CalibrationRun calibrateLog(const std::vector<ImuSample>& samples, const SensorSpec& spec,
+                            CalibrationFilter::Covariance mode) {
+  CalibrationFilter filter(spec, mode);
+  for (const ImuSample& s : samples) filter.push(s);
+  CalibrationRun run;
+  try {
+    filter.finish();
+  } catch (const CalibrationInputError&) {
+    if (filter.phase() != CalibrationFilter::Phase::Failed || filter.history().empty()) throw;
+    run.failed = true;  // diverged after starting: the history up to then is still useful
+  }
+  run.final = filter.snapshot();
+  run.history = filter.history();
+  run.events = filter.events();
+  run.turns = filter.turns();
+  return run;
+}
+
+}  // namespace imucal

@@ -1,0 +1,241 @@
+// The error-state model against independent computation: Phi against finite
+// differences of the nonlinear strapdown, the block forms against plain 30x30 algebra.
+#include <QtTest>
+#include <random>
+
+#include "imucal/error_state_model.h"
+#include "imucal/imu_simulator.h"
+#include "imucal/strapdown.h"
+#include "imucal/units.h"
+
+using namespace imucal;
+
+namespace {
+
+/// A motion for the finite-difference check: from a start attitude, turn about a fixed
+/// body axis at a constant rate (after a raised-cosine start), sampled ideally.
+struct Scenario {
+  const char* name;
+  Eigen::Vector3d startRotation;  ///< rotation vector of the start attitude from level
+  Eigen::Vector3d axis;
+  double rateDegS;
+  double sampleRate;  ///< the paper's: 100 Hz at 3-10 deg/s, 400 Hz at 30 deg/s
+};
+
+struct NavError {
+  Eigen::Matrix<double, 9, 1> value;
+};
+
+/// Runs the strapdown over `samples` from `start`, the samples' sensor terms set to
+/// `terms` (applied to the ideal samples); returns the final state.
+NavState run(const std::vector<ImuSample>& ideal, NavState start, const ErrorTerms& terms) {
+  Strapdown nav(start);
+  ImuSample previous = ideal.front();
+  previous.gyro = terms.applyGyro(previous.gyro);
+  previous.accel = terms.applyAccel(previous.accel);
+  for (std::size_t k = 1; k < ideal.size(); ++k) {
+    ImuSample s = ideal[k];
+    s.gyro = terms.applyGyro(s.gyro);
+    s.accel = terms.applyAccel(s.accel);
+    nav.update(previous, s);
+    previous = s;
+  }
+  return nav.state();
+}
+
+/// The 9 navigation errors of `computed` relative to `reference` in the model's
+/// convention: C_computed = (I - [phi x]) C_reference, dv, dp = computed - reference.
+Eigen::Matrix<double, 9, 1> navError(const NavState& computed, const NavState& reference) {
+  Eigen::Matrix<double, 9, 1> e;
+  e.segment<3>(0) = -quaternionToRotationVector(computed.q_nb * reference.q_nb.conjugate());
+  e.segment<3>(3) = computed.velocity_n - reference.velocity_n;
+  e.segment<3>(6) = computed.displacement_n - reference.displacement_n;
+  return e;
+}
+
+/// The initial state perturbed by delta in navigation state i (0-8).
+NavState perturbed(NavState s, int i, double delta) {
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  d(i % 3) = delta;
+  if (i < 3) {
+    s.q_nb = (rotationVectorToQuaternion(-d) * s.q_nb).normalized();  // (I - [phi x]) C
+  } else if (i < 6) {
+    s.velocity_n += d;
+  } else {
+    s.displacement_n += d;
+    s.position.latitude += d.y() / (earth::meridianRadius(s.position.latitude) + s.position.height);
+    s.position.longitude += d.x() / ((earth::primeVerticalRadius(s.position.latitude) + s.position.height) *
+                                     std::cos(s.position.latitude));
+    s.position.height += d.z();
+  }
+  return s;
+}
+
+}  // namespace
+
+class TestErrorStateModel : public QObject {
+  Q_OBJECT
+ private slots:
+  void transitionMatchesFiniteDifferences_data();
+  void transitionMatchesFiniteDifferences();
+  void blockFormsMatchDenseAlgebra();
+  void jointUpdateMatchesJosephForm();
+  void initialCovarianceIsPositiveDefinite();
+};
+
+void TestErrorStateModel::transitionMatchesFiniteDifferences_data() {
+  QTest::addColumn<int>("scenario");
+  QTest::newRow("level, still") << 0;
+  QTest::newRow("tilted, 10 deg/s about x") << 1;
+  QTest::newRow("on its side, 30 deg/s about a skew axis") << 2;
+}
+
+void TestErrorStateModel::transitionMatchesFiniteDifferences() {
+  // Perturb each of the 30 states, run the nonlinear strapdown with and without the
+  // perturbation for 2 s, and compare the difference with Phi times the perturbation
+  // (central differences; Phi is the product of the per-sample discretised model).
+  QFETCH(int, scenario);
+  const Scenario scenarios[] = {
+      {"still", Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 0.0, 100.0},
+      {"x", Eigen::Vector3d(0.2, -0.1, 0.7), Eigen::Vector3d::UnitX(), 10.0, 100.0},
+      {"skew", Eigen::Vector3d(0.5 * units::kPi, 0.0, 1.0), Eigen::Vector3d(1.0, -2.0, 0.5).normalized(), 30.0,
+       400.0},
+  };
+  const Scenario& sc = scenarios[scenario];
+  SensorSpec spec = SensorSpec::defaults();
+  const double rate = sc.sampleRate, duration = 2.0;
+  Trajectory trajectory(siteOf(spec), levelAttitude(0.3) * rotationVectorToQuaternion(sc.startRotation));
+  if (sc.rateDegS > 0.0) {
+    TurnProfile profile;
+    profile.rampFraction = 0.25;
+    trajectory.addTurn(sc.axis, sc.rateDegS * units::kDeg * duration * 0.75, duration, profile);
+  } else {
+    trajectory.addStill(duration);
+  }
+  std::vector<ImuSample> ideal;
+  for (int k = 0; k <= int(duration * rate); ++k) ideal.push_back(idealImuSample(trajectory, k / rate));
+
+  // Phi over the interval from the model, linearised along the true motion.
+  StateMatrix Phi = StateMatrix::Identity();
+  for (std::size_t k = 1; k < ideal.size(); ++k) {
+    LinearizationPoint p;
+    const MotionState m0 = trajectory.at(ideal[k - 1].t), m1 = trajectory.at(ideal[k].t);
+    p.C_nb = 0.5 * (m0.q_nb.toRotationMatrix() + m1.q_nb.toRotationMatrix());
+    p.omega_b = 0.5 * (ideal[k - 1].gyro + ideal[k].gyro);
+    p.f_b = 0.5 * (ideal[k - 1].accel + ideal[k].accel);
+    p.latitude = spec.site.latitude;
+    p.height = spec.site.height;
+    Phi = discretize(errorDynamics(p), ideal[k].t - ideal[k - 1].t).dense() * Phi;
+  }
+
+  NavState start;
+  start.q_nb = trajectory.at(0.0).q_nb;
+  start.position = trajectory.site();
+  const NavState nominal = run(ideal, start, ErrorTerms{});
+  const TermVector prior = spec.termPriorSigma();
+  for (int i = 0; i < kStateCount; ++i) {
+    // Steps: 1e-5 rad, 1e-3 m/s, 1 m, and a tenth of each sensor term's prior.
+    const double delta = i < 3 ? 1e-5 : i < 6 ? 1e-3 : i < 9 ? 1.0 : 0.1 * prior(i - 9);
+    Eigen::Matrix<double, 9, 1> numeric;
+    if (i < kNavStateCount) {
+      numeric = (navError(run(ideal, perturbed(start, i, delta), ErrorTerms{}), nominal) -
+                 navError(run(ideal, perturbed(start, i, -delta), ErrorTerms{}), nominal)) / (2.0 * delta);
+    } else {
+      TermVector plus = TermVector::Zero(), minus = TermVector::Zero();
+      plus(i - 9) = delta;
+      minus(i - 9) = -delta;
+      numeric = (navError(run(ideal, start, ErrorTerms::fromVector(plus)), nominal) -
+                 navError(run(ideal, start, ErrorTerms::fromVector(minus)), nominal)) / (2.0 * delta);
+    }
+    // Block by block (attitude, velocity, position rows), so that a small coupling is
+    // not hidden behind a large one in the same column.
+    for (int b = 0; b < 3; ++b) {
+      const Eigen::Vector3d model = Phi.block<3, 1>(3 * b, i), fd = numeric.segment<3>(3 * b);
+      const double scale = std::max(model.norm(), fd.norm());
+      if (qEnvironmentVariableIsSet("FD_VERBOSE"))
+        qInfo("state %d block %d: %.3g of %.3g", i, b, (model - fd).norm(), scale);
+      // The floor is the round-off of the differences: ~1e-16 per step over the run,
+      // divided by the step.
+      QVERIFY2((model - fd).norm() <= 3e-3 * scale + 1e-13 + 1e-13 / delta,
+               qPrintable(QStringLiteral("state %1, rows %2-%3: |model - numeric| = %4 of %5")
+                              .arg(i).arg(3 * b).arg(3 * b + 2).arg((model - fd).norm()).arg(scale)));
+    }
+  }
+}
+
+void TestErrorStateModel::blockFormsMatchDenseAlgebra() {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0.0, 1.0);
+  LinearizationPoint p;
+  p.C_nb = rotationVectorToQuaternion(Eigen::Vector3d(0.3, -1.1, 2.0)).toRotationMatrix();
+  p.omega_b = Eigen::Vector3d(0.2, -0.4, 0.1);
+  p.f_b = p.C_nb.transpose() * Eigen::Vector3d(0.1, -0.2, 9.8);
+  p.latitude = 0.7;
+  p.height = 100.0;
+  const ErrorDynamics F = errorDynamics(p);
+  const double T = 0.01;
+  const StateMatrix FT = F.dense() * T;
+  const StateMatrix PhiDense = StateMatrix::Identity() + FT + 0.5 * FT * FT;
+  const Transition Phi = discretize(F, T);
+  QVERIFY((Phi.dense() - PhiDense).cwiseAbs().maxCoeff() < 1e-15);
+
+  // A random positive definite P; the block propagation against Phi P Phi' + Q.
+  StateMatrix A;
+  for (int i = 0; i < kStateCount * kStateCount; ++i) A.data()[i] = n(rng);
+  StateMatrix P = A * A.transpose() + StateMatrix::Identity();
+  const NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, 1e-4, 1e-3, T);
+  StateMatrix Qdense = StateMatrix::Zero();
+  Qdense.topLeftCorner<9, 9>() = Qk;
+  // Q of DESIGN.md section 5 with the dense G.
+  Eigen::Matrix<double, kStateCount, 6> G = Eigen::Matrix<double, kStateCount, 6>::Zero();
+  G.block<3, 3>(0, 0) = -p.C_nb;
+  G.block<3, 3>(3, 3) = p.C_nb;
+  Matrix6 Q = Matrix6::Zero();
+  Q.diagonal() << Eigen::Vector3d::Constant(1e-8), Eigen::Vector3d::Constant(1e-6);
+  const StateMatrix Qexpected = 0.5 * T * (PhiDense * G * Q * G.transpose() * PhiDense.transpose() + G * Q * G.transpose());
+  QVERIFY((Qdense - Qexpected).cwiseAbs().maxCoeff() < 1e-20);
+
+  const StateMatrix expected = PhiDense * P * PhiDense.transpose() + Qexpected;
+  propagateCovariance(P, Phi, Qk);
+  QVERIFY2((P - expected).cwiseAbs().maxCoeff() < 1e-10 * expected.cwiseAbs().maxCoeff(),
+           qPrintable(QString::number((P - expected).cwiseAbs().maxCoeff())));
+}
+
+void TestErrorStateModel::jointUpdateMatchesJosephForm() {
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> n(0.0, 1.0);
+  StateMatrix A;
+  for (int i = 0; i < kStateCount * kStateCount; ++i) A.data()[i] = n(rng);
+  StateMatrix P = 1e-4 * (A * A.transpose()) + 1e-6 * StateMatrix::Identity();
+  const ZeroMotionNoise noise{0.01, 0.02};
+  Eigen::Matrix<double, 6, kStateCount> H = Eigen::Matrix<double, 6, kStateCount>::Zero();
+  H.middleCols<6>(3).setIdentity();
+  Matrix6 R = Matrix6::Zero();
+  R.diagonal() << 1e-4, 1e-4, 1e-4, 4e-4, 4e-4, 4e-4;
+  const Matrix6 S = H * P * H.transpose() + R;
+  const Eigen::Matrix<double, kStateCount, 6> K = P * H.transpose() * S.inverse();
+  const StateMatrix IKH = StateMatrix::Identity() - K * H;
+  const StateMatrix expected = IKH * P * IKH.transpose() + K * R * K.transpose();
+  const ZeroMotionGain gain = updateCovariance(P, noise);
+  QVERIFY((gain.K - K).cwiseAbs().maxCoeff() < 1e-9 * K.cwiseAbs().maxCoeff());
+  QVERIFY((P - expected).cwiseAbs().maxCoeff() < 1e-9 * expected.cwiseAbs().maxCoeff());
+  QVERIFY((P - P.transpose()).cwiseAbs().maxCoeff() == 0.0);
+}
+
+void TestErrorStateModel::initialCovarianceIsPositiveDefinite() {
+  const SensorSpec spec = SensorSpec::defaults();
+  const Eigen::Matrix3d C = levelAttitude(0.2).toRotationMatrix();
+  const StateMatrix P0 = initialCovariance(spec, C, C.transpose() * Eigen::Vector3d(0, 0, 9.8));
+  QVERIFY((P0 - P0.transpose()).cwiseAbs().maxCoeff() == 0.0);
+  QCOMPARE(Eigen::LLT<StateMatrix>(P0).info(), Eigen::Success);
+  // The sensor block is the prior; the tilt carries the levelling correlation with Ba.
+  const TermVector prior = spec.termPriorSigma();
+  for (int i = 0; i < kTermCount; ++i) QCOMPARE(P0(9 + i, 9 + i), prior(i) * prior(i));
+  QVERIFY(std::abs(P0(0, 9 + 4)) > 0.0);   // phi_E with Bay (body y points North-ish)
+  QCOMPARE(P0(2, 9 + 4), 0.0);             // heading does not depend on it
+  QVERIFY(std::abs(P0(0, 0) - (std::pow(5 * units::kArcmin, 2) + std::pow(2e-3 * units::kG / 9.8, 2))) <
+          0.1 * P0(0, 0));
+}
+
+QTEST_GUILESS_MAIN(TestErrorStateModel)
+#include "test_error_state_model.moc"
