@@ -15,9 +15,12 @@ namespace {
 
 constexpr double kMinimumStartStill = 10.0;  ///< s (DESIGN.md section 5)
 constexpr double kHistoryInterval = 0.1;     ///< s: about 10 Hz
-/// Mean NIS over a second of still updates above this (its expectation is 6) means the
-/// zero-velocity assumption does not hold; far above it, the filter has diverged.
-constexpr double kZuptViolationNis = 18.0;
+/// Mean NIS over a second of still updates (expectation 6, standard deviation 0.35 at
+/// 100 Hz) at twice its expectation means the zero-velocity assumption does not hold
+/// (a 2 cm push of the unit reaches 18); the warning ends below 1.5 times. Far above,
+/// the filter has diverged.
+constexpr double kZuptViolationNis = 12.0;
+constexpr double kZuptClearNis = 9.0;
 constexpr double kDivergenceNis = 1000.0;
 
 std::string fixed(double value, int decimals) {
@@ -144,7 +147,8 @@ void CalibrationFilter::process(const ImuSample& raw) {
 
   const Eigen::Matrix3d C_nb = nav_->state().q_nb.toRotationMatrix();
   const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
-  const bool turningNow = isTurning(omega_nb, spec_);
+  // Hysteresis: a turn starts above the threshold and ends below half of it.
+  const bool turningNow = turning_ ? isTurning(2.0 * omega_nb, spec_) : isTurning(omega_nb, spec_);
   if (turningNow != turning_) {
     if (turningNow) turns_.emplace_back(s.t, s.t);
     else turns_.back().second = s.t;
@@ -245,7 +249,7 @@ void CalibrationFilter::checkInnovation(double nis, bool turning) {
                        format(t, "zero-velocity assumption violated: the unit moved while it should "
                                  "be still, or the spec's noise is too optimistic (mean NIS " +
                                      fixed(meanNis, 1) + ", expected 6)")});
-  } else if (meanNis < 0.5 * kZuptViolationNis) {
+  } else if (meanNis < kZuptClearNis) {
     zuptWarningActive_ = false;
   }
 }

@@ -1,0 +1,185 @@
+// The calibration filter on simulated sessions against truth: the paper's Table 1
+// scenario, a Monte Carlo NEES check of the printed sigma, unobservable terms, bad
+// starts, and the zero-velocity innovation test.
+#include <QtTest>
+#include <cmath>
+
+#include "imucal/calibration_filter.h"
+#include "imucal/imu_simulator.h"
+#include "imucal/units.h"
+
+using namespace imucal;
+
+namespace {
+
+std::vector<ImuSample> simulate(const SensorSpec& spec, const RotationSequence& path, const ErrorTerms& truth,
+                                std::uint64_t seed) {
+  const Trajectory trajectory = buildTrajectory(path, spec, seed);
+  SimulationOptions options;
+  options.seed = seed;
+  return ImuSimulator(trajectory, spec, truth, options).remaining();
+}
+
+/// sum over the 21 terms of ((estimate - truth) / sigma)^2.
+double normalizedError(const CalibrationSnapshot& s, const ErrorTerms& truth) {
+  return (s.estimate - truth.toVector()).cwiseQuotient(s.sigma).squaredNorm();
+}
+
+/// The chi-square quantile by Wilson and Hilferty (within 0.1 % at these dof).
+double chiSquareQuantile(double dof, double z) {
+  const double c = 2.0 / (9.0 * dof);
+  return dof * std::pow(1.0 - c + z * std::sqrt(c), 3);
+}
+
+/// Twelve turns visiting every face, 10 s still after each: 600 s.
+RotationSequence twelveTurns(SensorSpec& spec) {
+  spec.plan.dwell = 10.0;
+  return rotationsPath("+x,+y,-z,-x,+z,-y,+y,+x,-y,+z,-x,-z", spec);
+}
+
+}  // namespace
+
+class TestCalibrationFilter : public QObject {
+  Q_OBJECT
+ private slots:
+  void paperTableOneScenario();
+  void denseReferenceGivesTheSameFilter();
+  void monteCarloNeesIsInsideItsBand_data();
+  void monteCarloNeesIsInsideItsBand();
+  void stillLogLeavesScaleFactorsUnobserved();
+  void logThatStartsMovingIsRejected();
+  void logTooShortIsRejected();
+  void bumpDuringStillIsReported();
+};
+
+void TestCalibrationFilter::paperTableOneScenario() {
+  // Paper Table 1 spec, Table 2 truth (every term at its spec value, positive), the
+  // classic 19-position path at 3 deg/s: each estimate within 3 sigma of the truth.
+  const SensorSpec spec = SensorSpec::defaults();
+  const ErrorTerms truth = spec.termsAtSpecMagnitude();
+  const auto samples = simulate(spec, namedPath("classic-19-position", spec), truth, 1);
+  const CalibrationRun run = calibrateLog(samples, spec);
+  QVERIFY(!run.failed);
+  const TermVector t = truth.toVector();
+  for (int i = 0; i < kTermCount; ++i) {
+    const double z = (run.final.estimate(i) - t(i)) / run.final.sigma(i);
+    QVERIFY2(std::abs(z) < 3.0, qPrintable(QStringLiteral("%1: %2 sigma").arg(QLatin1String(kTermNames[i].data(), int(kTermNames[i].size()))).arg(z)));
+  }
+  // The history is at about 10 Hz over the whole log, and the filter saw the 18 turns.
+  QVERIFY(std::abs(double(run.history.size()) - 13400.0) < 5.0);
+  QCOMPARE(int(run.turns.size()), 18);
+}
+
+void TestCalibrationFilter::denseReferenceGivesTheSameFilter() {
+  SensorSpec spec = SensorSpec::defaults();
+  spec.plan.initialStill = spec.plan.finalStill = 20.0;
+  const ErrorTerms truth = drawTrueErrors(spec, 4);
+  const auto samples = simulate(spec, rotationsPath("+x,+y", spec), truth, 4);
+  const CalibrationRun structured = calibrateLog(samples, spec);
+  const CalibrationRun dense = calibrateLog(samples, spec, CalibrationFilter::Covariance::DenseReference);
+  for (int i = 0; i < kTermCount; ++i) {
+    QVERIFY(std::abs(structured.final.sigma(i) / dense.final.sigma(i) - 1.0) < 1e-6);
+    QVERIFY(std::abs(structured.final.estimate(i) - dense.final.estimate(i)) < 1e-6 * dense.final.sigma(i));
+  }
+}
+
+void TestCalibrationFilter::monteCarloNeesIsInsideItsBand_data() {
+  QTest::addColumn<double>("updateRate");
+  QTest::addColumn<double>("zuptSigma");
+  QTest::addColumn<bool>("consistent");
+  // A simulated unit at rest is exactly still: with updates at 10 Hz (so the trapezoid
+  // rule's sample-to-sample noise correlation does not matter) and a zero-motion sigma
+  // that says so, the model is the simulation's and the NEES must be in its band. The
+  // paper's 0.01 m/s and 0.01 m at every sample claim less than the data holds: the
+  // sigma is then conservative (never overconfident).
+  QTest::newRow("model matches the simulation: 10 Hz, 1e-5") << 10.0 << 1e-5 << true;
+  QTest::newRow("paper: 100 Hz, 0.01 m/s, 0.01 m") << 100.0 << 0.01 << false;
+}
+
+void TestCalibrationFilter::monteCarloNeesIsInsideItsBand() {
+  QFETCH(double, updateRate);
+  QFETCH(double, zuptSigma);
+  QFETCH(bool, consistent);
+  SensorSpec spec = SensorSpec::defaults();
+  spec.filter.updateRate = updateRate;
+  spec.filter.zuptSigma = spec.filter.positionSigma = zuptSigma;
+  const RotationSequence path = twelveTurns(spec);
+  const int runs = 20;
+  double sum = 0.0;
+  for (int seed = 1; seed <= runs; ++seed) {
+    const ErrorTerms truth = drawTrueErrors(spec, 1000 + seed);  // from the prior, random signs
+    const CalibrationRun run = calibrateLog(simulate(spec, path, truth, std::uint64_t(seed)), spec);
+    sum += normalizedError(run.final, truth);
+  }
+  const double mean = sum / runs;
+  const double dof = 21.0 * runs;
+  const double low = chiSquareQuantile(dof, -1.959964) / runs, high = chiSquareQuantile(dof, 1.959964) / runs;
+  qInfo("mean NEES %.2f, 95 %% band [%.2f, %.2f]", mean, low, high);
+  QVERIFY2(mean < high, qPrintable(QString::number(mean)));
+  if (consistent) QVERIFY2(mean > low, qPrintable(QString::number(mean)));
+}
+
+void TestCalibrationFilter::stillLogLeavesScaleFactorsUnobserved() {
+  // Two minutes still: the biases of the horizontal axes become observable, the gyro
+  // scale factors and non-orthogonality cannot (sigma stays at the prior).
+  SensorSpec spec = SensorSpec::defaults();
+  spec.plan.initialStill = 120.0;
+  spec.plan.finalStill = 0.0;
+  RotationSequence still;
+  still.initialStill = 120.0;
+  const CalibrationRun run = calibrateLog(simulate(spec, still, drawTrueErrors(spec, 2), 2), spec);
+  for (int i = 6; i < 15; ++i) QVERIFY2(run.final.observability(i) < 1.01, kTermNames[i].data());
+  QVERIFY(run.final.observability(0) > 3.0);  // Bgx: tilt drift on a level unit
+}
+
+void TestCalibrationFilter::logThatStartsMovingIsRejected() {
+  SensorSpec spec = SensorSpec::defaults();
+  RotationSequence path = rotationsPath("+x", spec);
+  path.initialStill = 0.0;
+  const auto samples = simulate(spec, path, {}, 3);
+  try {
+    calibrateLog(samples, spec);
+    QFAIL("a log that starts moving was accepted");
+  } catch (const CalibrationInputError& e) {
+    QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("must start with the unit still for at least 10 s")),
+             e.what());
+  }
+}
+
+void TestCalibrationFilter::logTooShortIsRejected() {
+  SensorSpec spec = SensorSpec::defaults();
+  RotationSequence path;
+  path.initialStill = 6.0;
+  try {
+    calibrateLog(simulate(spec, path, {}, 3), spec);
+    QFAIL("a 6 s log was accepted");
+  } catch (const CalibrationInputError& e) {
+    QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("too short")), e.what());
+  }
+}
+
+void TestCalibrationFilter::bumpDuringStillIsReported() {
+  // Someone pushes the unit 2 cm along x and back within a second, in the middle of a
+  // still period: the zero-velocity assumption is wrong there and the innovation test
+  // must say so.
+  SensorSpec spec = SensorSpec::defaults();
+  RotationSequence path;
+  path.initialStill = 60.0;
+  auto samples = simulate(spec, path, drawTrueErrors(spec, 5), 5);
+  const double twoPi = 2.0 * units::kPi;
+  for (ImuSample& s : samples)
+    if (s.t > 30.0 && s.t < 31.0) s.accel.x() += 0.02 * twoPi * twoPi * std::cos(twoPi * (s.t - 30.0)) / 2.0;
+  const CalibrationRun run = calibrateLog(samples, spec);
+  bool warned = false;
+  for (const FilterEvent& e : run.events)
+    warned = warned || (e.severity == FilterEvent::Severity::Warning &&
+                        QString::fromStdString(e.message).contains(QStringLiteral("zero-velocity assumption violated")) &&
+                        e.t > 30.0 && e.t < 34.0);
+  QVERIFY(warned);
+  // Without the bump, no warning.
+  const CalibrationRun clean = calibrateLog(simulate(spec, path, drawTrueErrors(spec, 5), 5), spec);
+  for (const FilterEvent& e : clean.events) QVERIFY2(e.severity == FilterEvent::Severity::Info, e.message.c_str());
+}
+
+QTEST_GUILESS_MAIN(TestCalibrationFilter)
+#include "test_calibration_filter.moc"
