@@ -141,7 +141,7 @@ void TestCalibrationFilter::logThatStartsMovingIsRejected() {
     calibrateLog(samples, spec);
     QFAIL("a log that starts moving was accepted");
   } catch (const CalibrationInputError& e) {
-    QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("must start with the unit still for at least 10 s")),
+    QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("must start with the unit still for at least 10.0 s")),
              e.what());
   }
 }

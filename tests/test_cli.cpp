@@ -3,6 +3,8 @@
 // no output file.
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -49,6 +51,8 @@ class TestCli : public QObject {
   void badSimulateInput();
   void badLogInput_data();
   void badLogInput();
+  void calibrateWritesTheResult();
+  void calibrateRejectsALogThatStartsMoving();
 
  private:
   QString path(const QString& name) const { return dir_->filePath(name); }
@@ -212,6 +216,50 @@ void TestCli::badLogInput() {
   // A reason follows the location.
   QVERIFY2(r.err.trimmed().length() > r.err.indexOf(QStringLiteral("log.csv:")) + 12, qPrintable(r.err));
   QVERIFY(!QFile::exists(summary));
+}
+
+void TestCli::calibrateWritesTheResult() {
+  QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--rotations"),
+                      QStringLiteral("+x,+y"), QStringLiteral("--out"), path(QStringLiteral("s.csv")), QStringLiteral("--truth"),
+                      path(QStringLiteral("t.json"))})
+               .exitCode,
+           0);
+  const Run r = runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"),
+                           path(QStringLiteral("s.csv")), QStringLiteral("--truth"), path(QStringLiteral("t.json")),
+                           QStringLiteral("--out"), path(QStringLiteral("r.json"))});
+  QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+  // Two turns about x and y leave the z scale factor unobserved: said by name.
+  QVERIFY(r.out.contains(QRegularExpression(QStringLiteral("Kgzz .*NOT OBSERVABLE"))));
+  const imucal::io::TermsFile result = imucal::io::readTermsFile(path(QStringLiteral("r.json")).toStdString());
+  QVERIFY(result.sigma.has_value());
+  const QJsonObject status = result.extra.value(QStringLiteral("status")).toObject();
+  QVERIFY(status.value(QStringLiteral("not_observable")).toArray().contains(QStringLiteral("Kgzz")));
+  const QJsonObject history = result.extra.value(QStringLiteral("history")).toObject();
+  QCOMPARE(history.value(QStringLiteral("t_s")).toArray().size(), 1801);  // 180 s at 10 Hz
+  QCOMPARE(history.value(QStringLiteral("sigma")).toObject().value(QStringLiteral("Bgx")).toArray().size(), 1801);
+  QVERIFY(result.extra.value(QStringLiteral("compensation")).toObject().contains(QStringLiteral("gyro_correction")));
+}
+
+void TestCli::calibrateRejectsALogThatStartsMoving() {
+  // A log cut 65 s in starts in the middle of the first turn.
+  QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--rotations"),
+                      QStringLiteral("+x,+y"), QStringLiteral("--out"), path(QStringLiteral("s.csv")), QStringLiteral("--truth"),
+                      path(QStringLiteral("t.json"))})
+               .exitCode,
+           0);
+  const QString result = path(QStringLiteral("r.json"));
+  const Run r = runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"),
+                           path(QStringLiteral("s.csv")), QStringLiteral("--start"), QStringLiteral("65"),
+                           QStringLiteral("--out"), result});
+  QCOMPARE(r.exitCode, 2);
+  QVERIFY2(r.err.contains(QStringLiteral("s.csv: t = ")) && r.err.contains(QStringLiteral("must start with the unit still")),
+           qPrintable(r.err));
+  QVERIFY(!QFile::exists(result));
+  QCOMPARE(runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"),
+                      path(QStringLiteral("s.csv")), QStringLiteral("--start"), QStringLiteral("-1"),
+                      QStringLiteral("--out"), result})
+               .exitCode,
+           2);
 }
 
 QTEST_GUILESS_MAIN(TestCli)

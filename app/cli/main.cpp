@@ -13,6 +13,8 @@ const std::vector<imucal::cli::Command>& commands() {
   static const std::vector<imucal::cli::Command> list = {
       {"simulate", "simulate an IMU along a path: a log and the true error terms",
        imucal::cli::runSimulate},
+      {"calibrate", "estimate the 21 error terms with 1-sigma from a calibration log",
+       imucal::cli::runCalibrate},
       {"inspect", "read and check an IMU log; list its still periods and gravity",
        imucal::cli::runInspect},
   };

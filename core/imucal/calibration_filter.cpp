@@ -13,7 +13,6 @@ namespace imucal {
 
 namespace {
 
-constexpr double kMinimumStartStill = 10.0;  ///< s (DESIGN.md section 5)
 constexpr double kHistoryInterval = 0.1;     ///< s: about 10 Hz
 /// Mean NIS over a second of still updates (expectation 6, standard deviation 0.35 at
 /// 100 Hz) at twice its expectation means the zero-velocity assumption does not hold
@@ -77,11 +76,11 @@ void CalibrationFilter::push(const ImuSample& sample) {
   const double warmUp = StillDetectorConfig::forSpec(spec_).window + StillDetectorConfig::forSpec(spec_).holdTime;
   if (!still && stillFor > warmUp + 1.0 / spec_.sampleRate) {
     fail(format(sample.t, "the log must start with the unit still for at least " +
-                              std::to_string(int(kMinimumStartStill)) +
-                              " s, but it moved " + fixed(stillFor, 2) + " s after the start"));
+                              fixed(spec_.filter.startStill, 1) + " s (filter.start_still_s), but it moved " +
+                              fixed(stillFor, 2) + " s after the start"));
     return;
   }
-  if (still && stillFor >= kMinimumStartStill) start();
+  if (still && stillFor >= spec_.filter.startStill) start();
 }
 
 void CalibrationFilter::fail(const std::string& message) {
@@ -274,8 +273,8 @@ CalibrationSnapshot CalibrationFilter::snapshot() const {
 void CalibrationFilter::finish() {
   if (phase_ == Phase::WaitingForStill) {
     const double length = startBuffer_.empty() ? 0.0 : startBuffer_.back().t - startBuffer_.front().t;
-    fail("the log is too short to start: it needs at least " + std::to_string(int(kMinimumStartStill)) +
-         " s still at the start, and holds " + fixed(length, 2) + " s");
+    fail("the log is too short to start: it needs at least " + fixed(spec_.filter.startStill, 1) +
+         " s still at the start (filter.start_still_s), and holds " + fixed(length, 2) + " s");
   }
   if (phase_ == Phase::Failed) {
     for (const FilterEvent& e : events_)

@@ -5,7 +5,7 @@
 // 1-sigma. Incremental: push samples as they arrive (a worker thread in the workbench,
 // a loop over a log in batch), read snapshots at any time.
 //
-// Start-up: the first still period (at least 10 s) levels the unit from its mean
+// Start-up: the first still period (filter.start_still_s, 10 s by default) levels the unit from its mean
 // specific force and gives a coarse gyro bias (mean rate minus the Earth rate) that
 // the strapdown compensates from then on, so that a MEMS bias of hundreds of deg/h
 // does not break the small-angle model. The filter then runs from the first sample.

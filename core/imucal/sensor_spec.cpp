@@ -90,6 +90,8 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
   requireAtLeast(p, "filter.turning_sigma_factor", s.filter.turningSigmaFactor, 1.0,
                  "must be at least 1");
   requirePositive(p, "filter.update_rate_hz", s.filter.updateRate);
+  requireAtLeast(p, "filter.start_still_s", s.filter.startStill, 2.0,
+                 "must be at least 2 (the still detector needs 1.8 s to decide)");
   requireAtLeast(p, "plan.rotation_rate_deg_s", s.plan.rotationRate, 0.0, nonNegative);
   requireAtLeast(p, "plan.rotation_angle_deg", s.plan.rotationAngle, 0.0, nonNegative);
   requireAtLeast(p, "plan.dwell_s", s.plan.dwell, 0.0, nonNegative);

@@ -47,6 +47,7 @@ struct FilterSpec {
   double positionSigma = 0.01;      ///< zero-position-change sigma (m)
   double turningSigmaFactor = 1.0;  ///< measurement sigma multiplier while turning
   double updateRate = 100.0;        ///< zero-velocity updates per second (at most the sample rate)
+  double startStill = 10.0;         ///< still time the filter starts from (s), DESIGN.md section 5
 };
 
 struct PlanSpec {

@@ -102,12 +102,11 @@ std::string compactJson(const QJsonValue& value) {
   return array.mid(1, array.size() - 2).toStdString();  // without the [ ]
 }
 
-/// `"key": value` indented as a member of the top-level object, the way QJsonDocument
-/// indents, for the extra keys.
+/// `"key": value` as a member of the top-level object, one line per extra key: scalars
+/// and small objects stay readable, and long series (a result's history) do not take
+/// a line per number.
 std::string topLevelMember(const QString& key, const QJsonValue& value) {
-  const QByteArray object =
-      QJsonDocument(QJsonObject{{key, value}}).toJson(QJsonDocument::Indented);
-  return object.mid(2, object.size() - 5).toStdString();  // without "{\n" and "\n}\n"
+  return "    " + compactJson(key) + ": " + compactJson(value);
 }
 
 std::string finiteNumberJson(const std::string& path, double value, const std::string& field) {

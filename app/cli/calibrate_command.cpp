@@ -1,0 +1,109 @@
+// imucal calibrate --spec S.json --log LOG.csv --out R.json [--start S]
+#include <QCommandLineParser>
+#include <cstdio>
+#include <optional>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "imucal/calibration_filter.h"
+#include "imucal/io/calibration_result_json.h"
+#include "imucal/io/imu_log_csv.h"
+#include "imucal/io/input_error.h"
+#include "imucal/io/sensor_spec_json.h"
+#include "imucal/io/terms_json.h"
+#include "imucal/units.h"
+
+namespace imucal::cli {
+
+namespace {
+
+/// The result table in display units, each term with what the log says about it; with
+/// a truth file (a simulated log), the truth, the relative error and the error in sigmas
+/// as in the paper's Table 2.
+void printResult(const CalibrationRun& run, const SensorSpec& spec, const std::optional<TermVector>& truth) {
+  std::printf("\n  term   %12s %10s  %-7s %6s", "estimate", "1-sigma", "unit", "obs");
+  if (truth) std::printf(" %12s %9s %8s", "truth", "rel. err", "err/sig");
+  std::printf("\n");
+  for (int i = 0; i < kTermCount; ++i) {
+    const units::Unit& unit = termDisplayUnit(i);
+    const double o = run.final.observability(i);
+    const char* verdict = o >= spec.plan.targetObservability ? ""
+                          : o >= io::kNotObservableBelow     ? "  below target"
+                                                             : "  NOT OBSERVABLE in this log: sigma stays near the prior";
+    std::printf("  %-5s  %12.3f %10.3f  %-7s %6.1f", std::string(kTermNames[i]).c_str(),
+                units::fromSi(run.final.estimate(i), unit), units::fromSi(run.final.sigma(i), unit),
+                std::string(unit.symbol).c_str(), o);
+    if (truth) {
+      const double error = run.final.estimate(i) - (*truth)(i);
+      std::printf(" %12.3f %8.2f%% %+8.2f", units::fromSi((*truth)(i), unit), 100.0 * error / std::abs((*truth)(i)),
+                  error / run.final.sigma(i));
+    }
+    std::printf("%s\n", verdict);
+  }
+  if (truth) {
+    const double nees = (run.final.estimate - *truth).cwiseQuotient(run.final.sigma).squaredNorm();
+    std::printf("\n  sum of squared errors in sigmas: %.1f (21 expected for honest sigmas)\n", nees);
+  }
+}
+
+}  // namespace
+
+int runCalibrate(const QStringList& arguments) {
+  return runGuarded("calibrate", [&]() {
+    QCommandLineParser parser;
+    parser.addOption({QStringLiteral("spec"), QStringLiteral("Sensor spec (JSON)."), QStringLiteral("S.json")});
+    parser.addOption({QStringLiteral("log"), QStringLiteral("IMU log (CSV)."), QStringLiteral("LOG.csv")});
+    parser.addOption({QStringLiteral("out"), QStringLiteral("The result to write (JSON)."), QStringLiteral("R.json")});
+    parser.addOption({QStringLiteral("truth"),
+                      QStringLiteral("A truth file from 'imucal simulate': also print the errors."),
+                      QStringLiteral("T.json")});
+    parser.addOption({QStringLiteral("start"),
+                      QStringLiteral("Skip the log before this time (s from its first sample), e.g. to "
+                                     "start at a still period."),
+                      QStringLiteral("S"), QStringLiteral("0")});
+    if (!parseCommandLine(parser, arguments, QStringLiteral("imucal calibrate"),
+                          QStringLiteral("Estimates the 21 error terms with their 1-sigma from a hand "
+                                         "calibration log (30-state system-level filter).")))
+      return int(kDone);
+    const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
+    const std::string logPath = requiredValue(parser, QStringLiteral("log"));
+    const std::string outPath = requiredValue(parser, QStringLiteral("out"));
+    bool ok = false;
+    const double start = parser.value(QStringLiteral("start")).toDouble(&ok);
+    if (!ok || start < 0.0)
+      throw UsageError("--start must be a time in seconds >= 0, not '" +
+                       parser.value(QStringLiteral("start")).toStdString() + "'");
+
+    const SensorSpec spec = io::readSensorSpec(specPath);
+    std::optional<TermVector> truth;
+    if (parser.isSet(QStringLiteral("truth")))
+      truth = io::readTermsFile(parser.value(QStringLiteral("truth")).toStdString()).value;
+    io::ImuLog log = io::readImuLog(logPath, spec);
+    for (const std::string& w : log.warnings) std::fprintf(stderr, "imucal calibrate: %s: warning: %s\n", logPath.c_str(), w.c_str());
+    const double t0 = log.samples.front().t + start;
+    std::vector<ImuSample> samples;
+    for (const ImuSample& s : log.samples)
+      if (s.t >= t0) samples.push_back(s);
+
+    CalibrationRun run;
+    try {
+      run = calibrateLog(samples, spec);
+    } catch (const CalibrationInputError& e) {
+      throw io::InputError(logPath, 0, "", e.what());
+    }
+    for (const FilterEvent& e : run.events)
+      std::fprintf(e.severity == FilterEvent::Severity::Info ? stdout : stderr, "%s%s\n",
+                   e.severity == FilterEvent::Severity::Info ? "  " : "imucal calibrate: ", e.message.c_str());
+    if (run.failed) {
+      std::fprintf(stderr, "imucal calibrate: no result: the estimates are not trustworthy\n");
+      return int(kJobFailed);
+    }
+    io::writeCalibrationResult(outPath, run, spec, logPath);
+    std::printf("imucal calibrate: %s\n  %zu samples, %.1f s, %zu turns seen -> %s\n", logPath.c_str(),
+                samples.size(), samples.back().t - samples.front().t, run.turns.size(), outPath.c_str());
+    printResult(run, spec, truth);
+    return int(kDone);
+  });
+}
+
+}  // namespace imucal::cli

@@ -1,0 +1,113 @@
+#include "imucal/io/calibration_result_json.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
+#include <string>
+
+#include "imucal/io/terms_json.h"
+
+namespace imucal::io {
+
+namespace {
+
+QString termName(int i) { return QString::fromLatin1(kTermNames[i].data(), int(kTermNames[i].size())); }
+
+QJsonObject perTerm(const TermVector& v) {
+  QJsonObject o;
+  for (int i = 0; i < kTermCount; ++i) o.insert(termName(i), v(i));
+  return o;
+}
+
+QJsonArray rows(const Eigen::Matrix3d& m) {
+  QJsonArray out;
+  for (int r = 0; r < 3; ++r) out.append(QJsonArray{m(r, 0), m(r, 1), m(r, 2)});
+  return out;
+}
+
+QJsonArray vector3(const Eigen::Vector3d& v) { return QJsonArray{v.x(), v.y(), v.z()}; }
+
+QJsonObject compensation(const TermVector& estimate) {
+  const ErrorTerms e = ErrorTerms::fromVector(estimate);
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  return QJsonObject{
+      {QStringLiteral("form"),
+       QStringLiteral("w = gyro_correction (w~ - gyro_bias_rad_s); f = accel_correction (f~ - accel_bias_m_s2)")},
+      {QStringLiteral("gyro_bias_rad_s"), vector3(e.gyroBias)},
+      {QStringLiteral("gyro_correction"), rows((I + e.gyroMatrix).inverse())},
+      {QStringLiteral("accel_bias_m_s2"), vector3(e.accelBias)},
+      {QStringLiteral("accel_correction"), rows((I + e.accelMatrix).inverse())}};
+}
+
+QJsonObject status(const TermVector& observability, double target) {
+  QJsonArray atTarget, belowTarget, notObservable;
+  for (int i = 0; i < kTermCount; ++i) {
+    if (observability(i) >= target) atTarget.append(termName(i));
+    else if (observability(i) >= kNotObservableBelow) belowTarget.append(termName(i));
+    else notObservable.append(termName(i));
+  }
+  return QJsonObject{{QStringLiteral("at_target"), atTarget},
+                     {QStringLiteral("below_target"), belowTarget},
+                     {QStringLiteral("not_observable"), notObservable}};
+}
+
+/// Seven significant digits: plenty for plots and reports, and a third of the text.
+double forHistory(double value) { return std::stod(QByteArray::number(value, 'g', 7).toStdString()); }
+
+QJsonObject history(const std::vector<CalibrationSnapshot>& snapshots) {
+  QJsonArray t;
+  QJsonArray estimate[kTermCount], sigma[kTermCount], observability[kTermCount];
+  for (const CalibrationSnapshot& s : snapshots) {
+    t.append(forHistory(s.t));
+    for (int i = 0; i < kTermCount; ++i) {
+      estimate[i].append(forHistory(s.estimate(i)));
+      sigma[i].append(forHistory(s.sigma(i)));
+      observability[i].append(forHistory(s.observability(i)));
+    }
+  }
+  QJsonObject e, sg, o;
+  for (int i = 0; i < kTermCount; ++i) {
+    e.insert(termName(i), estimate[i]);
+    sg.insert(termName(i), sigma[i]);
+    o.insert(termName(i), observability[i]);
+  }
+  return QJsonObject{{QStringLiteral("t_s"), t},
+                     {QStringLiteral("estimate"), e},
+                     {QStringLiteral("sigma"), sg},
+                     {QStringLiteral("observability"), o}};
+}
+
+QString severityName(FilterEvent::Severity s) {
+  switch (s) {
+    case FilterEvent::Severity::Info: return QStringLiteral("info");
+    case FilterEvent::Severity::Warning: return QStringLiteral("warning");
+    case FilterEvent::Severity::Error: break;
+  }
+  return QStringLiteral("error");
+}
+
+}  // namespace
+
+void writeCalibrationResult(const std::string& path, const CalibrationRun& run, const SensorSpec& spec,
+                            const std::string& logPath) {
+  TermsFile file;
+  file.value = run.final.estimate;
+  file.sigma = run.final.sigma;
+  QJsonArray events, turns;
+  for (const FilterEvent& e : run.events)
+    events.append(QJsonObject{{QStringLiteral("t_s"), e.t},
+                              {QStringLiteral("severity"), severityName(e.severity)},
+                              {QStringLiteral("message"), QString::fromStdString(e.message)}});
+  for (const auto& [start, end] : run.turns) turns.append(QJsonArray{start, end});
+  file.extra = QJsonObject{{QStringLiteral("generator"), QStringLiteral("imucal calibrate")},
+                           {QStringLiteral("spec"), QString::fromStdString(spec.name)},
+                           {QStringLiteral("log"), QString::fromStdString(logPath)},
+                           {QStringLiteral("observability"), perTerm(run.final.observability)},
+                           {QStringLiteral("status"), status(run.final.observability, spec.plan.targetObservability)},
+                           {QStringLiteral("compensation"), compensation(run.final.estimate)},
+                           {QStringLiteral("events"), events},
+                           {QStringLiteral("turns"), turns},
+                           {QStringLiteral("history"), history(run.history)}};
+  writeTermsFile(path, file);
+}
+
+}  // namespace imucal::io

@@ -1,0 +1,28 @@
+#pragma once
+// The result file of `imucal calibrate` (DESIGN.md section 9): the terms file form
+// {"units": "SI", "terms": {"Bgx": {"value", "sigma"}, ...}} followed by
+//   "observability": {"Bgx": o, ...}          sqrt(P0 / P) at the end (paper eq. 3)
+//   "status": {"at_target": [...], "below_target": [...], "not_observable": [...]}
+//   "compensation": the form of DESIGN.md section 5 with its numbers:
+//       w = gyro_correction (w~ - gyro_bias_rad_s), f = accel_correction (f~ - accel_bias_m_s2)
+//       gyro_correction = (I + dKg)^-1, accel_correction = (I + dKa)^-1 (rows)
+//   "events": [{"t_s", "severity", "message"}], "turns": [[start_s, end_s], ...]
+//   "history": {"t_s": [...], "estimate": {"Bgx": [...]}, "sigma": {...},
+//               "observability": {...}}   at about 10 Hz
+//   "spec", "log", "generator"
+
+#include <string>
+
+#include "imucal/calibration_filter.h"
+
+namespace imucal::io {
+
+/// A term below this observability degree barely moved from its prior: the log does
+/// not determine it.
+inline constexpr double kNotObservableBelow = 2.0;
+
+/// Writes the result atomically.
+void writeCalibrationResult(const std::string& path, const CalibrationRun& run, const SensorSpec& spec,
+                            const std::string& logPath);
+
+}  // namespace imucal::io
