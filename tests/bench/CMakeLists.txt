@@ -2,3 +2,6 @@
 # each compares two things in one run and prints the ratio; see README).
 add_executable(bench_simulate bench_simulate.cpp)
 target_link_libraries(bench_simulate PRIVATE imucal::io imucal::common)
+
+add_executable(bench_filter bench_filter.cpp)
+target_link_libraries(bench_filter PRIVATE imucal::core imucal::common)
