@@ -50,6 +50,7 @@ class TestCalibrationFilter : public QObject {
   void logThatStartsMovingIsRejected();
   void logTooShortIsRejected();
   void bumpDuringStillIsReported();
+  void tacticalGradeGyrocompasses();
 };
 
 void TestCalibrationFilter::paperTableOneScenario() {
@@ -179,6 +180,33 @@ void TestCalibrationFilter::bumpDuringStillIsReported() {
   // Without the bump, no warning.
   const CalibrationRun clean = calibrateLog(simulate(spec, path, drawTrueErrors(spec, 5), 5), spec);
   for (const FilterEvent& e : clean.events) QVERIFY2(e.severity == FilterEvent::Severity::Info, e.message.c_str());
+}
+
+void TestCalibrationFilter::tacticalGradeGyrocompasses() {
+  // A tactical-grade unit (0.05 deg/h bias, far below the 11.5 deg/h horizontal Earth
+  // rate at 40 deg) finds its heading itself: placed at 30 deg while the spec says 0.
+  SensorSpec truthSpec = SensorSpec::defaults();
+  truthSpec.gyro.bias = 0.05 * units::kDegPerHour;
+  truthSpec.gyro.arw = 0.005 * units::kDegPerSqrtHour;
+  truthSpec.site.heading = 30.0 * units::kDeg;
+  RotationSequence still;
+  still.initialStill = 120.0;
+  const ErrorTerms truth = drawTrueErrors(truthSpec, 6);
+  const auto samples = simulate(truthSpec, still, truth, 6);
+  SensorSpec spec = truthSpec;
+  spec.site.heading = 0.0;
+  QVERIFY(headingSource(spec) == HeadingSource::Gyrocompass);
+  CalibrationFilter filter(spec);
+  for (const ImuSample& s : samples) filter.push(s);
+  filter.finish();
+  const Eigen::Vector3d x_n = filter.startAttitude() * Eigen::Vector3d::UnitX();
+  const double heading = std::atan2(x_n.x(), x_n.y());
+  const double sigma = filter.startHeadingSigma();
+  qInfo("heading %.3f deg, 1-sigma %.3f deg", heading / units::kDeg, sigma / units::kDeg);
+  QVERIFY(sigma < 1.0 * units::kDeg);
+  QVERIFY2(std::abs(heading - 30.0 * units::kDeg) < 3.0 * sigma, qPrintable(QString::number(heading / units::kDeg)));
+  // The paper's MEMS (20 deg/h) cannot: it takes the spec's heading.
+  QVERIFY(headingSource(SensorSpec::defaults()) == HeadingSource::Spec);
 }
 
 QTEST_GUILESS_MAIN(TestCalibrationFilter)

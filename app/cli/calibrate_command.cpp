@@ -91,6 +91,8 @@ int runCalibrate(const QStringList& arguments) {
     } catch (const CalibrationInputError& e) {
       throw io::InputError(logPath, 0, "", e.what());
     }
+    std::printf("imucal calibrate: %s\n  %zu samples, %.1f s, %zu turns seen\n", logPath.c_str(), samples.size(),
+                samples.back().t - samples.front().t, run.turns.size());
     for (const FilterEvent& e : run.events)
       std::fprintf(e.severity == FilterEvent::Severity::Info ? stdout : stderr, "%s%s\n",
                    e.severity == FilterEvent::Severity::Info ? "  " : "imucal calibrate: ", e.message.c_str());
@@ -99,8 +101,7 @@ int runCalibrate(const QStringList& arguments) {
       return int(kJobFailed);
     }
     io::writeCalibrationResult(outPath, run, spec, logPath);
-    std::printf("imucal calibrate: %s\n  %zu samples, %.1f s, %zu turns seen -> %s\n", logPath.c_str(),
-                samples.size(), samples.back().t - samples.front().t, run.turns.size(), outPath.c_str());
+    std::printf("  result -> %s\n", outPath.c_str());
     printResult(run, spec, truth);
     return int(kDone);
   });

@@ -96,7 +96,15 @@ void CalibrationFilter::start() {
   }
   meanF /= static_cast<double>(startBuffer_.size());
   meanW /= static_cast<double>(startBuffer_.size());
-  const Eigen::Matrix3d C_nb = levelledAttitude(meanF.normalized(), spec_.site.heading);
+  Eigen::Matrix3d C_nb = levelledAttitude(meanF.normalized(), spec_.site.heading);
+  const bool gyrocompass = headingSource(spec_) == HeadingSource::Gyrocompass;
+  if (gyrocompass) {
+    // The mean rate's horizontal part is the Earth rate, pointing North: where it points
+    // in the guessed frame (azimuth a) is how far the guess is off.
+    const Eigen::Vector3d w_n = C_nb * meanW;
+    const double a = std::atan2(w_n.x(), w_n.y());
+    C_nb = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix() * C_nb;
+  }
   coarseGyroBias_ = meanW - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
 
   NavState initial;
@@ -104,7 +112,10 @@ void CalibrationFilter::start() {
   initial.q_nb = Quaternion(C_nb);
   initial.position = siteOf(spec_);
   nav_.emplace(initial);
-  P_ = initialCovariance(spec_, C_nb, meanF);
+  const double stillDuration = startBuffer_.back().t - startBuffer_.front().t;
+  P_ = initialCovariance(spec_, C_nb, meanF, stillDuration);
+  startAttitude_ = initial.q_nb;
+  startHeadingSigma_ = std::sqrt(P_(2, 2));
   // Residual sensor terms relative to the compensation: the prior mean of every term is
   // 0, so the residual of the gyro bias starts at minus the coarse bias.
   x_.setZero();
@@ -114,12 +125,15 @@ void CalibrationFilter::start() {
   nextRecord_ = initial.t;
   phase_ = Phase::Running;
 
-  const double heading = spec_.site.heading / units::kDeg;
+  // Heading of body x: azimuth of its horizontal part (of body y's where x is vertical).
+  const Eigen::Vector3d x_n = C_nb.col(std::abs(meanF.normalized().x()) > 0.7 ? 1 : 0);
+  double heading = std::atan2(x_n.x(), x_n.y()) / units::kDeg + (std::abs(meanF.normalized().x()) > 0.7 ? 90.0 : 0.0);
+  heading = std::fmod(heading + 360.0, 360.0);
+  const std::string source = gyrocompass ? "by gyrocompassing" : "from the spec (site.heading_deg)";
   events_.push_back({initial.t, FilterEvent::Severity::Info,
                      format(initial.t, "levelled from " + std::to_string(startBuffer_.size()) +
-                                           " still samples; heading " + fixed(heading, 2) +
-                                           " deg from the spec (site.heading_deg), 1-sigma " +
-                                           fixed(spec_.filter.attitudeSigma.z() / units::kArcmin, 1) +
+                                           " still samples; heading " + fixed(heading, 2) + " deg " + source +
+                                           ", 1-sigma " + fixed(startHeadingSigma_ / units::kArcmin, 1) +
                                            " arcmin")});
   const std::vector<ImuSample> buffered = std::move(startBuffer_);
   startBuffer_.clear();

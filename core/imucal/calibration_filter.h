@@ -69,6 +69,10 @@ class CalibrationFilter {
   const std::vector<std::pair<double, double>>& turns() const { return turns_; }
   /// The coarse gyro bias of the start-up (the strapdown's compensation), SI.
   const Eigen::Vector3d& coarseGyroBias() const { return coarseGyroBias_; }
+  /// The attitude the start-up found (levelled, heading from the spec or gyrocompassing)
+  /// and the 1-sigma of its heading (rad).
+  const Quaternion& startAttitude() const { return startAttitude_; }
+  double startHeadingSigma() const { return startHeadingSigma_; }
 
   /// Ends the run: throws CalibrationInputError when the filter never started (with
   /// the reason), and closes an open turn.
@@ -92,6 +96,8 @@ class CalibrationFilter {
 
   std::optional<Strapdown> nav_;
   Eigen::Vector3d coarseGyroBias_ = Eigen::Vector3d::Zero();
+  Quaternion startAttitude_ = Quaternion::Identity();
+  double startHeadingSigma_ = 0.0;
   StateVector x_ = StateVector::Zero();  ///< navigation errors and residual sensor terms
   StateMatrix P_ = StateMatrix::Zero();
   TermVector priorVariance_ = TermVector::Ones();

@@ -136,7 +136,13 @@ ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise) {
   return g;
 }
 
-StateMatrix initialCovariance(const SensorSpec& spec, const Matrix3d& C_nb, const Vector3d& f_b) {
+HeadingSource headingSource(const SensorSpec& spec) {
+  const double horizontalEarthRate = earth::kEarthRate * std::cos(spec.site.latitude);
+  return spec.gyro.bias < 0.1 * horizontalEarthRate ? HeadingSource::Gyrocompass : HeadingSource::Spec;
+}
+
+StateMatrix initialCovariance(const SensorSpec& spec, const Matrix3d& C_nb, const Vector3d& f_b,
+                              double stillDuration) {
   using namespace states;
   const TermVector prior = spec.termPriorSigma();
   StateMatrix P = StateMatrix::Zero();
@@ -151,11 +157,21 @@ StateMatrix initialCovariance(const SensorSpec& spec, const Matrix3d& C_nb, cons
   Eigen::Matrix<double, 3, kSensorStateCount> L = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();
   L.row(0) = -CdfJ.row(1) / g;
   L.row(1) = CdfJ.row(0) / g;
+  if (headingSource(spec) == HeadingSource::Gyrocompass) {
+    const Vector3d omega_ie_b = C_nb.transpose() * earth::earthRateNav(spec.site.latitude);
+    Eigen::Matrix<double, 3, kSensorStateCount> dwJ = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();
+    dwJ.block<3, 3>(0, 0) = Matrix3d::Identity();
+    for (int col = 0; col < 3; ++col) dwJ.block<3, 3>(0, 6 + 3 * col) = omega_ie_b(col) * Matrix3d::Identity();
+    L.row(2) = -(C_nb * dwJ).row(0) / (earth::kEarthRate * std::cos(spec.site.latitude));
+  }
   const auto Pss = P.bottomRightCorner<kSensorStateCount, kSensorStateCount>();
   P.block<3, 3>(kAttitude, kAttitude) = L * Pss * L.transpose();
   P.block<3, kSensorStateCount>(kAttitude, kSensor) = L * Pss;
   P.block<kSensorStateCount, 3>(kSensor, kAttitude) = (L * Pss).transpose();
-  P.block<3, 3>(kAttitude, kAttitude).diagonal() += spec.filter.attitudeSigma.cwiseAbs2();
+  Vector3d unexplained = spec.filter.attitudeSigma.cwiseAbs2();
+  if (headingSource(spec) == HeadingSource::Gyrocompass)  // white rate noise over the still period
+    unexplained.z() = std::pow(spec.gyro.arw / (earth::kEarthRate * std::cos(spec.site.latitude)), 2) / stillDuration;
+  P.block<3, 3>(kAttitude, kAttitude).diagonal() += unexplained;
   P.block<3, 3>(kVelocity, kVelocity).diagonal().setConstant(spec.filter.zuptSigma * spec.filter.zuptSigma);
   P.block<3, 3>(kPosition, kPosition).diagonal().setConstant(spec.filter.positionSigma * spec.filter.positionSigma);
   return P;

@@ -92,13 +92,22 @@ struct ZeroMotionGain {
 };
 ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise);
 
+/// Where the start heading comes from (DESIGN.md section 5): gyrocompassing from the
+/// mean rate where the gyro bias spec is well below (a tenth of) the horizontal Earth
+/// rate, otherwise the spec's site.heading_deg with filter.attitude_sigma_arcmin[2].
+enum class HeadingSource { Spec, Gyrocompass };
+HeadingSource headingSource(const SensorSpec& spec);
+
 /// Initial covariance (DESIGN.md section 5). The filter levels from the mean specific
 /// force of the first still period, so its tilt error is what the sensor errors made of
 /// that mean: phi_N = (C df)_E / g, phi_E = -(C df)_N / g with df = Ba + dKa f. P0
 /// holds that correlation exactly, plus the spec's attitude sigma (E, N) for what
-/// levelling leaves unexplained; phi_U has the spec's heading sigma; dv and dp start
-/// with the measurement sigmas; the sensor terms have the spec's prior.
+/// levelling leaves unexplained; phi_U has the spec's heading sigma or, when
+/// gyrocompassing over `stillDuration`, what the gyro errors make of it:
+/// phi_U = -(C dw)_E / (W cos L), dw = Bg + dKg w_ie, plus the ARW averaged over the
+/// still period; dv and dp start with the measurement sigmas; the sensor terms have the
+/// spec's prior.
 StateMatrix initialCovariance(const SensorSpec& spec, const Eigen::Matrix3d& C_nb,
-                              const Eigen::Vector3d& f_b);
+                              const Eigen::Vector3d& f_b, double stillDuration);
 
 }  // namespace imucal
