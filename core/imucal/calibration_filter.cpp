@@ -58,7 +58,9 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode)
     : spec_(spec),
       mode_(mode),
       stillDetector_(StillDetectorConfig::forSpec(spec), spec.sampleRate),
-      updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)) {
+      stillWarmUp_(StillDetectorConfig::forSpec(spec).window + StillDetectorConfig::forSpec(spec).holdTime),
+      updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)),
+      turningThreshold_(turningRateThreshold(spec)) {
   priorVariance_ = spec.termPriorSigma().cwiseAbs2();
   recentNis_.assign(static_cast<std::size_t>(std::lround(1.0 / updateInterval_)), 6.0);
   nisSum_ = 6.0 * static_cast<double>(recentNis_.size());
@@ -73,8 +75,7 @@ void CalibrationFilter::push(const ImuSample& sample) {
   startBuffer_.push_back(sample);
   const bool still = stillDetector_.push(sample);
   const double stillFor = sample.t - startBuffer_.front().t;
-  const double warmUp = StillDetectorConfig::forSpec(spec_).window + StillDetectorConfig::forSpec(spec_).holdTime;
-  if (!still && stillFor > warmUp + 1.0 / spec_.sampleRate) {
+  if (!still && stillFor > stillWarmUp_ + 1.0 / spec_.sampleRate) {
     fail(format(sample.t, "the log must start with the unit still for at least " +
                               fixed(spec_.filter.startStill, 1) + " s (filter.start_still_s), but it moved " +
                               fixed(stillFor, 2) + " s after the start"));
@@ -161,7 +162,7 @@ void CalibrationFilter::process(const ImuSample& raw) {
   const Eigen::Matrix3d C_nb = nav_->state().q_nb.toRotationMatrix();
   const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
   // Hysteresis: a turn starts above the threshold and ends below half of it.
-  const bool turningNow = turning_ ? isTurning(2.0 * omega_nb, spec_) : isTurning(omega_nb, spec_);
+  const bool turningNow = omega_nb.norm() > (turning_ ? 0.5 : 1.0) * turningThreshold_;
   if (turningNow != turning_) {
     if (turningNow) turns_.emplace_back(s.t, s.t);
     else turns_.back().second = s.t;

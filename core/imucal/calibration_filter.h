@@ -92,6 +92,7 @@ class CalibrationFilter {
   Covariance mode_;
   Phase phase_ = Phase::WaitingForStill;
   StillDetector stillDetector_;
+  double stillWarmUp_;  ///< how long the still detector needs before it can say "still" (s)
   std::vector<ImuSample> startBuffer_;
 
   std::optional<Strapdown> nav_;
@@ -117,6 +118,7 @@ class CalibrationFilter {
   bool intervalTurning_ = false;
   double updateInterval_;
 
+  double turningThreshold_;  ///< rad/s, turningRateThreshold()
   bool turning_ = false;
   std::vector<std::pair<double, double>> turns_;
   std::vector<double> recentNis_;  ///< NIS of the last second of still updates

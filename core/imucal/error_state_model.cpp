@@ -115,9 +115,7 @@ ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning) {
   return {spec.filter.zuptSigma * factor, spec.filter.positionSigma * factor};
 }
 
-bool isTurning(const Vector3d& omega_nb_b, const SensorSpec& spec) {
-  return omega_nb_b.norm() > StillDetectorConfig::forSpec(spec).rotationRate;
-}
+double turningRateThreshold(const SensorSpec& spec) { return StillDetectorConfig::forSpec(spec).rotationRate; }
 
 ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise) {
   // H selects states 3-8, so H P is six rows of P and H P H' a 6x6 block.

@@ -79,9 +79,10 @@ struct ZeroMotionNoise {
 };
 ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning);
 
-/// Whether the unit counts as turning for the noise inflation: the rate relative to the
-/// local level frame (Earth rate removed) above the still detector's rate threshold.
-bool isTurning(const Eigen::Vector3d& omega_nb_b, const SensorSpec& spec);
+/// The unit counts as turning, for the noise inflation, while its rate relative to the
+/// local level frame (Earth rate removed) is above this: the still detector's rate
+/// threshold (rad/s).
+double turningRateThreshold(const SensorSpec& spec);
 
 /// The Kalman update for z = [v; dp] = H x + noise, H = [0 I 0 0; 0 0 I 0], in the
 /// Joseph form written out for this H (P - K H P - (K H P)' + K S K', then symmetric).
