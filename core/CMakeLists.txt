@@ -13,9 +13,12 @@ add_library(imucal_core STATIC
   imucal/still_detector.cpp
   imucal/error_state_model.cpp
   imucal/calibration_filter.cpp
+  imucal/covariance_analysis.cpp
+  imucal/path_planner.cpp
 )
 target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imucal_core PUBLIC Eigen3::Eigen PRIVATE imucal::common)
+find_package(Threads REQUIRED)  # the planner weighs its candidates on all cores
+target_link_libraries(imucal_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE imucal::common)
 add_library(imucal::core ALIAS imucal_core)
 
 # imucal_io: file formats (logs, specs, term files). QtCore only.

@@ -207,6 +207,7 @@ void TestErrorStateModel::jointUpdateMatchesJosephForm() {
   StateMatrix A;
   for (int i = 0; i < kStateCount * kStateCount; ++i) A.data()[i] = n(rng);
   StateMatrix P = 1e-4 * (A * A.transpose()) + 1e-6 * StateMatrix::Identity();
+  P = 0.5 * (P + P.transpose()).eval();  // a product's two triangles can differ in the last bit
   const ZeroMotionNoise noise{0.01, 0.02};
   Eigen::Matrix<double, 6, kStateCount> H = Eigen::Matrix<double, 6, kStateCount>::Zero();
   H.middleCols<6>(3).setIdentity();

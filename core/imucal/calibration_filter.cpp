@@ -198,31 +198,16 @@ void CalibrationFilter::propagateAndUpdate() {
   Vector6 z;
   z << nav_->state().velocity_n, nav_->state().displacement_n;
   const Vector6 innovation = z - x_.segment<6>(states::kVelocity);
-  Eigen::Matrix<double, kStateCount, 6> K;
-  Matrix6 S;
+  ZeroMotionGain gain;
   if (mode_ == Covariance::Structured) {
     propagateCovariance(P_, Phi, Qk);
-    const ZeroMotionGain gain = updateCovariance(P_, noise);
-    K = gain.K;
-    S = gain.S;
+    gain = updateCovariance(P_, noise);
   } else {
-    // The same filter with plain 30x30 matrices: P = Phi P Phi' + Q, then
-    // P = (I - K H) P (I - K H)' + K R K'.
-    const StateMatrix PhiD = Phi.dense();
-    StateMatrix Qd = StateMatrix::Zero();
-    Qd.topLeftCorner<kNavStateCount, kNavStateCount>() = Qk;
-    P_ = PhiD * P_ * PhiD.transpose() + Qd;
-    Eigen::Matrix<double, 6, kStateCount> H = Eigen::Matrix<double, 6, kStateCount>::Zero();
-    H.middleCols<6>(states::kVelocity).setIdentity();
-    Matrix6 R = Matrix6::Zero();
-    R.diagonal() << Eigen::Vector3d::Constant(noise.velocity * noise.velocity),
-        Eigen::Vector3d::Constant(noise.position * noise.position);
-    S = H * P_ * H.transpose() + R;
-    K = P_ * H.transpose() * S.inverse();
-    const StateMatrix IKH = StateMatrix::Identity() - K * H;
-    P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
-    P_ = 0.5 * (P_ + P_.transpose()).eval();
+    propagateCovarianceDense(P_, Phi, Qk);
+    gain = updateCovarianceDense(P_, noise);
   }
+  const Eigen::Matrix<double, kStateCount, 6>& K = gain.K;
+  const Matrix6& S = gain.S;
   x_ += K * innovation;
   const double nis = innovation.dot(S.llt().solve(innovation));
 

@@ -99,11 +99,14 @@ void propagateCovariance(StateMatrix& P, const Transition& Phi, const NavMatrix&
   const auto Pnn = P.topLeftCorner<kNavStateCount, kNavStateCount>();
   const auto Pns = P.topRightCorner<kNavStateCount, kSensorStateCount>();
   const auto Pss = P.bottomRightCorner<kSensorStateCount, kSensorStateCount>();
-  const CouplingMatrix BPss = Phi.B * Pss;
-  const CouplingMatrix PnsNew = Phi.A * Pns + BPss;
-  const NavMatrix APnsBt = Phi.A * Pns * Phi.B.transpose();
-  NavMatrix PnnNew = Phi.A * Pnn * Phi.A.transpose() + APnsBt + APnsBt.transpose() +
-                     BPss * Phi.B.transpose() + Qk;
+  // Coefficient-based products: at these sizes faster than the blocked GEMM kernels.
+  const CouplingMatrix BPss = Phi.B.lazyProduct(Pss);
+  const CouplingMatrix APns = Phi.A.lazyProduct(Pns);
+  const CouplingMatrix PnsNew = APns + BPss;
+  const NavMatrix APnsBt = APns.lazyProduct(Phi.B.transpose());
+  const NavMatrix APnn = Phi.A.lazyProduct(Pnn);
+  NavMatrix PnnNew = APnn.lazyProduct(Phi.A.transpose()) + APnsBt + APnsBt.transpose() +
+                     BPss.lazyProduct(Phi.B.transpose()) + Qk;
   PnnNew = 0.5 * (PnnNew + PnnNew.transpose()).eval();
   P.topLeftCorner<kNavStateCount, kNavStateCount>() = PnnNew;
   P.topRightCorner<kNavStateCount, kSensorStateCount>() = PnsNew;
@@ -127,9 +130,36 @@ ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise) {
   g.S = HP.middleCols<6>(states::kVelocity);
   g.S.diagonal() += r;
   const Eigen::LLT<Matrix6> llt(g.S);
-  g.K = llt.solve(HP).transpose();  // K = P H' S^-1
-  const StateMatrix KHP = g.K * HP;
-  P += -KHP - KHP.transpose() + g.K * g.S * g.K.transpose();
+  // With S = L L' and M = L^-1 H P: K = M' L^-1 and the Joseph form
+  // P - K H P - (K H P)' + K S K' equals P - M' M for this (optimal) gain. The
+  // downdate is computed as one symmetric rank-6 product, so P stays symmetric to the
+  // last bit; the filter checks that it stays positive.
+  const Eigen::Matrix<double, 6, kStateCount> M = llt.matrixL().solve(HP);
+  g.K = llt.matrixU().solve(M).transpose();  // (L'^-1 M)' = P H' S^-1
+  StateMatrix MtM = M.transpose().lazyProduct(M);
+  MtM.triangularView<Eigen::StrictlyUpper>() = MtM.transpose();
+  P -= MtM;
+  return g;
+}
+
+void propagateCovarianceDense(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk) {
+  const StateMatrix PhiD = Phi.dense();
+  StateMatrix Qd = StateMatrix::Zero();
+  Qd.topLeftCorner<kNavStateCount, kNavStateCount>() = Qk;
+  P = PhiD * P * PhiD.transpose() + Qd;
+}
+
+ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& noise) {
+  Eigen::Matrix<double, 6, kStateCount> H = Eigen::Matrix<double, 6, kStateCount>::Zero();
+  H.middleCols<6>(states::kVelocity).setIdentity();
+  Matrix6 R = Matrix6::Zero();
+  R.diagonal() << Eigen::Vector3d::Constant(noise.velocity * noise.velocity),
+      Eigen::Vector3d::Constant(noise.position * noise.position);
+  ZeroMotionGain g;
+  g.S = H * P * H.transpose() + R;
+  g.K = P * H.transpose() * g.S.inverse();
+  const StateMatrix IKH = StateMatrix::Identity() - g.K * H;
+  P = IKH * P * IKH.transpose() + g.K * R * g.K.transpose();
   P = 0.5 * (P + P.transpose()).eval();
   return g;
 }

@@ -99,6 +99,12 @@ ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise);
 enum class HeadingSource { Spec, Gyrocompass };
 HeadingSource headingSource(const SensorSpec& spec);
 
+/// The same propagation and update written the straightforward way, with full 30x30
+/// matrices (P = Phi P Phi' + Q; P = (I - K H) P (I - K H)' + K R K'): the reference the
+/// benchmarks compare with and the tests check the block forms against.
+void propagateCovarianceDense(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk);
+ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& noise);
+
 /// Initial covariance (DESIGN.md section 5). The filter levels from the mean specific
 /// force of the first still period, so its tilt error is what the sensor errors made of
 /// that mean: phi_N = (C df)_E / g, phi_E = -(C df)_N / g with df = Ba + dKa f. P0

@@ -13,7 +13,10 @@ ErrorTerms drawTrueErrors(const SensorSpec& spec, std::uint64_t seed) {
 }
 
 ImuSample idealImuSample(const Trajectory& trajectory, double t) {
-  const MotionState m = trajectory.at(t);
+  return idealImuSample(trajectory, trajectory.at(t), t);
+}
+
+ImuSample idealImuSample(const Trajectory& trajectory, const MotionState& m, double t) {
   const earth::Site& start = trajectory.site();
   earth::Site here = start;
   here.latitude += m.position_n.y() / (earth::meridianRadius(start.latitude) + start.height);

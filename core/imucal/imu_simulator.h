@@ -28,6 +28,8 @@ ErrorTerms drawTrueErrors(const SensorSpec& spec, std::uint64_t seed);
 /// Error-free IMU output at time t: w_ib^b = w_nb^b + C_n^b (w_ie^n + w_en^n) and
 /// f^b = C_n^b (a^n + (2 w_ie^n + w_en^n) x v^n - g^n), at the sensor's position.
 ImuSample idealImuSample(const Trajectory& trajectory, double t);
+/// The same for a motion state already evaluated at t.
+ImuSample idealImuSample(const Trajectory& trajectory, const MotionState& motion, double t);
 
 class ImuSimulator {
  public:

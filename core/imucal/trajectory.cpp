@@ -50,6 +50,12 @@ void TurnProfile::evaluate(double s, double& angle, double& rate, double& accel)
   accel = ddR * dw * dw + dR * ddw;
 }
 
+TurnProfile nominalTurnProfile(double duration) {
+  TurnProfile profile;
+  profile.rampFraction = std::min(1.0 / duration, 0.25);
+  return profile;
+}
+
 Trajectory::Trajectory(const earth::Site& site, const Quaternion& start,
                        const Eigen::Vector3d& leverArm_b)
     : site_(site), start_(start.normalized()), leverArm_b_(leverArm_b) {}
@@ -121,6 +127,15 @@ MotionState Trajectory::at(double t) const {
   return m;
 }
 
+double Trajectory::rotationRate(double t) const {
+  if (segments_.empty()) return 0.0;
+  const TrajectorySegment& seg = segmentAt(t);
+  if (seg.angle == 0.0 || t < seg.t0 || t > seg.t0 + seg.duration) return 0.0;
+  double fraction = 0.0, rate = 0.0, accel = 0.0;
+  seg.profile.evaluate((t - seg.t0) / seg.duration, fraction, rate, accel);
+  return std::abs(seg.angle * rate / seg.duration);
+}
+
 earth::Site siteOf(const SensorSpec& spec) {
   return {spec.site.latitude, 0.0, spec.site.height};
 }
@@ -144,8 +159,7 @@ Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& s
     const double duration = turn.duration();
     const int index = static_cast<int>(i);
 
-    TurnProfile profile;
-    profile.rampFraction = std::min(1.0 / duration, 0.25);  // ramps of 1 s at most
+    TurnProfile profile = nominalTurnProfile(duration);
     profile.unevenness = hand.rateUnevenness;
     profile.cycles = 1 + static_cast<int>(uniform(rng) * 3.0);
     profile.phase = 2.0 * units::kPi * uniform(rng);

@@ -38,6 +38,10 @@ struct TurnProfile {
   void evaluate(double s, double& angle, double& rate, double& accel) const;
 };
 
+/// The rate profile of a turn of `duration` s as planned (and as a turntable turns):
+/// raised-cosine ramps of 1 s (a quarter of the turn at most), even rate.
+TurnProfile nominalTurnProfile(double duration);
+
 /// One piece of a trajectory: from t0 for `duration`, turning by `angle` about the unit
 /// body axis `axis_b` (fixed in the body) from attitude q0. A still period has angle 0.
 struct TrajectorySegment {
@@ -63,15 +67,17 @@ class Trajectory {
                const TurnProfile& profile = {}, int turnIndex = -1);
 
   MotionState at(double t) const;
+  /// |omega_nb^b| at t, without the rest of the motion state (cheap).
+  double rotationRate(double t) const;
   double duration() const;
   const earth::Site& site() const { return site_; }
   const std::vector<TrajectorySegment>& segments() const { return segments_; }
   /// The attitude at the end (of the last segment).
   Quaternion endAttitude() const;
-
- private:
+  /// The segment that holds time t (the first or last one outside the trajectory).
   const TrajectorySegment& segmentAt(double t) const;
 
+ private:
   earth::Site site_;
   Quaternion start_;
   Eigen::Vector3d leverArm_b_;

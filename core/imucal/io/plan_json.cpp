@@ -4,6 +4,9 @@
 #include <QJsonArray>
 #include <QString>
 
+#include <QJsonDocument>
+
+#include "imucal/io/atomic_file.h"
 #include "imucal/io/json_source.h"
 #include "imucal/units.h"
 
@@ -98,6 +101,52 @@ class PlanReader {
 
 RotationSequence readPlanFile(const std::string& path, const SensorSpec& spec) {
   return PlanReader(JsonSource::fromFile(path), spec).read();
+}
+
+namespace {
+
+QJsonObject perTermObservability(const TermVector& observability) {
+  QJsonObject o;
+  for (int i = 0; i < kTermCount; ++i)
+    o.insert(QString::fromLatin1(kTermNames[i].data(), int(kTermNames[i].size())), observability(i));
+  return o;
+}
+
+}  // namespace
+
+void writePlanFile(const std::string& path, const Plan& plan, const std::string& method) {
+  QJsonArray steps;
+  for (const PlannedStep& s : plan.steps)
+    steps.append(QJsonObject{{QStringLiteral("axis"), QString(QLatin1Char(char('x' + s.turn.axis.axis)))},
+                             {QStringLiteral("sign"), s.turn.axis.sign},
+                             {QStringLiteral("angle_deg"), s.turn.angle / units::kDeg},
+                             {QStringLiteral("rate_deg_s"), s.turn.rate / units::kDeg},
+                             {QStringLiteral("dwell_s"), s.turn.dwell},
+                             {QStringLiteral("start_s"), s.start},
+                             {QStringLiteral("duration_s"), s.turn.duration()},
+                             {QStringLiteral("down"), QString::fromStdString(s.downAfter.name())},
+                             {QStringLiteral("observability"), perTermObservability(s.observability)}});
+  const QJsonObject root{{QStringLiteral("steps"), steps},
+                         {QStringLiteral("initial_still_s"), plan.sequence.initialStill},
+                         {QStringLiteral("final_still_s"), plan.sequence.finalStill},
+                         {QStringLiteral("total_time_s"), plan.totalTime},
+                         {QStringLiteral("termination"), QString::fromStdString(plan.termination)},
+                         {QStringLiteral("method"), QString::fromStdString(method)},
+                         {QStringLiteral("final_observability"), perTermObservability(plan.finalObservability)}};
+  writeFileAtomically(path, QJsonDocument(root).toJson().toStdString());
+}
+
+void writeAnalysisFile(const std::string& path, const PathAnalysis& analysis, const std::string& pathName) {
+  QJsonObject terms;
+  for (int i = 0; i < kTermCount; ++i)
+    terms.insert(QString::fromLatin1(kTermNames[i].data(), int(kTermNames[i].size())),
+                 QJsonObject{{QStringLiteral("observability"), analysis.observability(i)},
+                             {QStringLiteral("sigma"), analysis.sigma(i)}});
+  const QJsonObject root{{QStringLiteral("total_time_s"), analysis.totalTime},
+                         {QStringLiteral("path"), QString::fromStdString(pathName)},
+                         {QStringLiteral("units"), QStringLiteral("SI")},
+                         {QStringLiteral("terms"), terms}};
+  writeFileAtomically(path, QJsonDocument(root).toJson().toStdString());
 }
 
 }  // namespace imucal::io

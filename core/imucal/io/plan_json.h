@@ -9,11 +9,23 @@
 
 #include <string>
 
+#include "imucal/covariance_analysis.h"
+#include "imucal/path_planner.h"
 #include "imucal/rotation_sequence.h"
 
 namespace imucal::io {
 
 /// Throws InputError (file, line, "steps[3].axis", reason) for a malformed plan.
 RotationSequence readPlanFile(const std::string& path, const SensorSpec& spec);
+
+/// Writes a plan atomically: the steps with axis, sign, angle_deg, rate_deg_s, dwell_s,
+/// start_s, duration_s, down and the predicted observability of every term, then
+/// initial_still_s, final_still_s, total_time_s, termination, method and the final
+/// observability (after the final still).
+void writePlanFile(const std::string& path, const Plan& plan, const std::string& method);
+
+/// Writes an analysis atomically (DESIGN.md section 9):
+/// {"total_time_s": T, "path": name, "terms": {"Bgx": {"observability": o, "sigma": s}, ...}}.
+void writeAnalysisFile(const std::string& path, const PathAnalysis& analysis, const std::string& pathName);
 
 }  // namespace imucal::io

@@ -1,0 +1,48 @@
+// imucal analyze --spec S.json PATH --out A.json
+#include <QCommandLineParser>
+#include <cstdio>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "imucal/covariance_analysis.h"
+#include "imucal/io/plan_json.h"
+#include "imucal/io/sensor_spec_json.h"
+#include "imucal/units.h"
+
+namespace imucal::cli {
+
+int runAnalyze(const QStringList& arguments) {
+  return runGuarded("analyze", [&]() {
+    QCommandLineParser parser;
+    parser.addOption({QStringLiteral("spec"), QStringLiteral("Sensor spec (JSON)."), QStringLiteral("S.json")});
+    addPathOptions(parser);
+    parser.addOption({QStringLiteral("out"), QStringLiteral("The analysis to write (JSON)."), QStringLiteral("A.json")});
+    if (!parseCommandLine(parser, arguments, QStringLiteral("imucal analyze"),
+                          QStringLiteral("Predicts the observability degree and sigma of the 21 terms along a "
+                                         "path, from the filter's covariance alone.")))
+      return int(kDone);
+    const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
+    const std::string outPath = requiredValue(parser, QStringLiteral("out"));
+    const SensorSpec spec = io::readSensorSpec(specPath);
+    const RotationSequence path = pathFromOptions(parser, spec);
+    const PathAnalysis analysis = analyzePath(path, spec);
+    io::writeAnalysisFile(outPath, analysis, path.name);
+
+    std::printf("imucal analyze: %s along %s: %zu turns, %.1f s -> %s\n\n", spec.name.c_str(), path.name.c_str(),
+                path.turns.size(), analysis.totalTime, outPath.c_str());
+    std::printf("  term   observability  %12s  unit\n", "1-sigma");
+    int below = 0;
+    for (int i = 0; i < kTermCount; ++i) {
+      const units::Unit& unit = termDisplayUnit(i);
+      const bool short_ = analysis.observability(i) < spec.plan.targetObservability;
+      below += short_;
+      std::printf("  %-5s  %13.2f  %12.3f  %-7s%s\n", std::string(kTermNames[i]).c_str(), analysis.observability(i),
+                  units::fromSi(analysis.sigma(i), unit), std::string(unit.symbol).c_str(),
+                  short_ ? "  below target" : "");
+    }
+    std::printf("\n  %d of 21 terms below the target %.1f\n", below, spec.plan.targetObservability);
+    return int(kDone);
+  });
+}
+
+}  // namespace imucal::cli

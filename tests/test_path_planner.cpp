@@ -1,0 +1,198 @@
+// The path planner and the covariance-only analysis: the paper's scenarios, greedy
+// against beam search, the coarse propagation step against full rate, the prediction
+// against the filter on simulated data, and specs that cannot be planned.
+#include <QtTest>
+
+#include "imucal/calibration_filter.h"
+#include "imucal/imu_simulator.h"
+#include "imucal/path_planner.h"
+#include "imucal/units.h"
+
+using namespace imucal;
+
+namespace {
+
+/// Paper Table 3 (Sec. IV): 40 deg/h, 400 Hz, 30 deg/s, 90 s still, r_max 50, hand.
+SensorSpec tableThree() {
+  SensorSpec spec = SensorSpec::defaults();
+  spec.gyro.bias = 40.0 * units::kDegPerHour;
+  spec.sampleRate = 400.0;
+  spec.plan.rotationRate = 30.0 * units::kDeg;
+  spec.plan.initialStill = spec.plan.finalStill = 90.0;
+  spec.filter.turningSigmaFactor = 10.0;
+  return spec;
+}
+
+QString axes(const Plan& plan) {
+  QString s;
+  for (const PlannedStep& step : plan.steps) s += QString::fromStdString(step.turn.axis.name());
+  return s;
+}
+
+double worstRelativeDifference(const TermVector& a, const TermVector& b) {
+  return (a.cwiseQuotient(b) - TermVector::Ones()).cwiseAbs().maxCoeff();
+}
+
+PlanOptions beam(int k, int d) {
+  PlanOptions o;
+  o.method = PlanOptions::Method::Beam;
+  o.beamWidth = k;
+  o.lookahead = d;
+  return o;
+}
+
+}  // namespace
+
+class TestPathPlanner : public QObject {
+  Q_OBJECT
+ private slots:
+  void greedyReachesTheTargetOnTableOne();
+  void beamOfOneIsExactlyGreedy_data();
+  void beamOfOneIsExactlyGreedy();
+  void beamNeverNeedsMoreTimeThanGreedy_data();
+  void beamNeverNeedsMoreTimeThanGreedy();
+  void referencePlannerGivesTheSamePlan();
+  void coarseStepKeepsSigmaWithinHalfAPercent_data();
+  void coarseStepKeepsSigmaWithinHalfAPercent();
+  void predictionMatchesTheFilterOnSimulatedData();
+  void classicPathLeavesTermsBelowTarget();
+  void unplannableSpecIsRejected_data();
+  void unplannableSpecIsRejected();
+};
+
+void TestPathPlanner::greedyReachesTheTargetOnTableOne() {
+  const SensorSpec spec = SensorSpec::defaults();
+  const Plan plan = planPath(spec);
+  qInfo("Table 1 greedy: %s, %d turns, %.0f s", qPrintable(axes(plan)), int(plan.steps.size()), plan.totalTime);
+  QCOMPARE(QString::fromStdString(plan.termination), QStringLiteral("target"));
+  QVERIFY(plan.steps.back().observability.minCoeff() >= spec.plan.targetObservability);
+  QVERIFY(plan.finalObservability.minCoeff() >= spec.plan.targetObservability);
+  // Each step's start follows from the ones before it; the total adds both stills.
+  double t = spec.plan.initialStill;
+  for (const PlannedStep& s : plan.steps) {
+    QCOMPARE(s.start, t);
+    t += s.turn.duration() + s.turn.dwell;
+  }
+  QCOMPARE(plan.totalTime, t + spec.plan.finalStill);
+  QCOMPARE(plan.sequence.totalTime(), plan.totalTime);
+}
+
+void TestPathPlanner::beamOfOneIsExactlyGreedy_data() {
+  QTest::addColumn<bool>("tableThree");
+  QTest::addColumn<bool>("perSecond");
+  QTest::newRow("Table 1") << false << false;
+  QTest::newRow("Table 3") << true << false;
+  QTest::newRow("Table 1, per second") << false << true;
+}
+
+void TestPathPlanner::beamOfOneIsExactlyGreedy() {
+  QFETCH(bool, tableThree);
+  QFETCH(bool, perSecond);
+  const SensorSpec spec = tableThree ? ::tableThree() : SensorSpec::defaults();
+  PlanOptions greedy;
+  greedy.perSecond = perSecond;
+  PlanOptions one = beam(1, 1);
+  one.perSecond = perSecond;
+  const Plan a = planPath(spec, greedy), b = planPath(spec, one);
+  QCOMPARE(axes(b), axes(a));
+  QCOMPARE(b.totalTime, a.totalTime);
+  QCOMPARE(b.finalObservability, a.finalObservability);
+}
+
+void TestPathPlanner::beamNeverNeedsMoreTimeThanGreedy_data() {
+  QTest::addColumn<bool>("tableThree");
+  QTest::newRow("Table 1") << false;
+  QTest::newRow("Table 3") << true;
+}
+
+void TestPathPlanner::beamNeverNeedsMoreTimeThanGreedy() {
+  QFETCH(bool, tableThree);
+  const SensorSpec spec = tableThree ? ::tableThree() : SensorSpec::defaults();
+  const Plan greedy = planPath(spec);
+  const Plan wide = planPath(spec, beam(6, 2));
+  qInfo("greedy %d turns %.0f s; beam k=6 d=2 %d turns %.0f s (%s)", int(greedy.steps.size()), greedy.totalTime,
+        int(wide.steps.size()), wide.totalTime, qPrintable(axes(wide)));
+  QCOMPARE(QString::fromStdString(wide.termination), QStringLiteral("target"));
+  QVERIFY(wide.totalTime <= greedy.totalTime);
+}
+
+void TestPathPlanner::referencePlannerGivesTheSamePlan() {
+  // Dense 30x30 at every filter update, candidates in turn: the plan of the fast one.
+  const SensorSpec spec = SensorSpec::defaults();
+  PlanOptions reference;
+  reference.reference = true;
+  QCOMPARE(axes(planPath(spec, reference)), axes(planPath(spec)));
+}
+
+void TestPathPlanner::coarseStepKeepsSigmaWithinHalfAPercent_data() {
+  QTest::addColumn<bool>("tableThree");
+  QTest::addColumn<bool>("classic");
+  QTest::newRow("Table 1, greedy plan") << false << false;
+  QTest::newRow("Table 3, greedy plan") << true << false;
+  QTest::newRow("Table 1, classic-19-position") << false << true;
+}
+
+void TestPathPlanner::coarseStepKeepsSigmaWithinHalfAPercent() {
+  QFETCH(bool, tableThree);
+  QFETCH(bool, classic);
+  const SensorSpec spec = tableThree ? ::tableThree() : SensorSpec::defaults();
+  const RotationSequence path = classic ? namedPath("classic-19-position", spec) : planPath(spec).sequence;
+  const PathAnalysis full = analyzePath(path, spec, 0.0);
+  for (double step : {CovarianceAnalysis::kDefaultStep, PlanOptions{}.step}) {
+    const double worst = worstRelativeDifference(analyzePath(path, spec, step).sigma, full.sigma);
+    QVERIFY2(worst < 0.005, qPrintable(QStringLiteral("step %1 s: %2").arg(step).arg(worst)));
+  }
+}
+
+void TestPathPlanner::predictionMatchesTheFilterOnSimulatedData() {
+  // Along the greedy plan, the filter's sigma on simulated data (truth from the prior,
+  // noise on) is the predicted sigma, every term within 1 %.
+  const SensorSpec spec = SensorSpec::defaults();
+  const Plan plan = planPath(spec);
+  const PathAnalysis predicted = analyzePath(plan.sequence, spec, 0.0);
+  const Trajectory trajectory = buildTrajectory(plan.sequence, spec, 7);
+  SimulationOptions options;
+  options.seed = 7;
+  const auto samples = ImuSimulator(trajectory, spec, drawTrueErrors(spec, 7), options).remaining();
+  const CalibrationRun run = calibrateLog(samples, spec);
+  QCOMPARE(run.history.back().t, predicted.totalTime);
+  const double worst = worstRelativeDifference(run.final.sigma, predicted.sigma);
+  QVERIFY2(worst < 0.01, qPrintable(QString::number(worst)));
+  QVERIFY(worstRelativeDifference(run.final.observability, predicted.observability) < 0.01);
+}
+
+void TestPathPlanner::classicPathLeavesTermsBelowTarget() {
+  const SensorSpec spec = SensorSpec::defaults();
+  const PathAnalysis classic = analyzePath(namedPath("classic-19-position", spec), spec);
+  QVERIFY(std::abs(classic.totalTime - 1340.0) < 1e-9);
+  QVERIFY(classic.observability(*termIndex("Kgzz")) < 2.0);  // turns about z only while z is vertical
+  QVERIFY(classic.observability(*termIndex("Bax")) > 100.0);
+}
+
+void TestPathPlanner::unplannableSpecIsRejected_data() {
+  QTest::addColumn<int>("which");
+  QTest::addColumn<QString>("reason");
+  QTest::newRow("target <= 1") << 0 << "plan.target_observability: must be greater than 1";
+  QTest::newRow("r_max = 0") << 1 << "plan.max_rotations: must allow at least one rotation";
+  QTest::newRow("zero rate") << 2 << "plan.rotation_rate_deg_s: must be greater than 0";
+  QTest::newRow("negative noise") << 3 << "gyro.arw_deg_sqrt_h: must not be negative";
+}
+
+void TestPathPlanner::unplannableSpecIsRejected() {
+  QFETCH(int, which);
+  QFETCH(QString, reason);
+  SensorSpec spec = SensorSpec::defaults();
+  if (which == 0) spec.plan.targetObservability = 1.0;
+  if (which == 1) spec.plan.maxRotations = 0;
+  if (which == 2) spec.plan.rotationRate = 0.0;
+  if (which == 3) spec.gyro.arw = -0.1;
+  try {
+    planPath(spec);
+    QFAIL("planned an unplannable spec");
+  } catch (const PlanError& e) {
+    QVERIFY2(QString::fromUtf8(e.what()).contains(reason), e.what());
+  }
+}
+
+QTEST_GUILESS_MAIN(TestPathPlanner)
+#include "test_path_planner.moc"
