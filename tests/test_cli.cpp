@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -51,6 +52,9 @@ class TestCli : public QObject {
   void badSimulateInput();
   void badLogInput_data();
   void badLogInput();
+  void planWritesAPlanThatSimulateReads();
+  void analyzeNamesTheTermsBelowTarget();
+  void unplannableSpecGivesExitTwo();
   void calibrateWritesTheResult();
   void calibrateRejectsALogThatStartsMoving();
 
@@ -216,6 +220,49 @@ void TestCli::badLogInput() {
   // A reason follows the location.
   QVERIFY2(r.err.trimmed().length() > r.err.indexOf(QStringLiteral("log.csv:")) + 12, qPrintable(r.err));
   QVERIFY(!QFile::exists(summary));
+}
+
+void TestCli::planWritesAPlanThatSimulateReads() {
+  const Run plan = runImucal({QStringLiteral("plan"), QStringLiteral("--spec"), kPreset, QStringLiteral("--out"),
+                              path(QStringLiteral("p.json"))});
+  QVERIFY2(plan.exitCode == 0, qPrintable(plan.err));
+  QVERIFY(plan.out.contains(QStringLiteral("ended on target")));
+  // The plan file is a path for simulate: same total time as the plan says.
+  const Run sim = runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--plan"),
+                             path(QStringLiteral("p.json")), QStringLiteral("--out"), path(QStringLiteral("s.csv")),
+                             QStringLiteral("--truth"), path(QStringLiteral("t.json"))});
+  QVERIFY2(sim.exitCode == 0, qPrintable(sim.err));
+  QFile f(path(QStringLiteral("p.json")));
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  const QJsonObject planJson = QJsonDocument::fromJson(f.readAll()).object();
+  const double total = planJson.value(QStringLiteral("total_time_s")).toDouble();
+  QVERIFY(sim.out.contains(QStringLiteral(", %1 s;").arg(total, 0, 'f', 1)));
+  QCOMPARE(planJson.value(QStringLiteral("steps")).toArray().first().toObject().value(QStringLiteral("down")).toString(),
+           QStringLiteral("-y"));
+}
+
+void TestCli::analyzeNamesTheTermsBelowTarget() {
+  const Run r = runImucal({QStringLiteral("analyze"), QStringLiteral("--spec"), kPreset, QStringLiteral("--path"),
+                           QStringLiteral("classic-19-position"), QStringLiteral("--out"), path(QStringLiteral("a.json"))});
+  QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+  QVERIFY(r.out.contains(QRegularExpression(QStringLiteral("Kgzz .*below target"))));
+  QVERIFY(r.out.contains(QStringLiteral("1340.0 s")));
+  QFile f(path(QStringLiteral("a.json")));
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  const QJsonObject terms = QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("terms")).toObject();
+  QCOMPARE(terms.size(), 21);
+  QVERIFY(terms.value(QStringLiteral("Bax")).toObject().value(QStringLiteral("observability")).toDouble() > 10.0);
+}
+
+void TestCli::unplannableSpecGivesExitTwo() {
+  const QString spec = path(QStringLiteral("spec.json"));
+  imucal::io::testing::writeFixture(spec, "{\"plan\": {\"target_observability\": 1}}\n");
+  const QString out = path(QStringLiteral("p.json"));
+  const Run r = runImucal({QStringLiteral("plan"), QStringLiteral("--spec"), spec, QStringLiteral("--out"), out});
+  QCOMPARE(r.exitCode, 2);
+  QVERIFY2(r.err.contains(QStringLiteral("spec.json: the spec cannot be planned: plan.target_observability: must be greater than 1")),
+           qPrintable(r.err));
+  QVERIFY(!QFile::exists(out));
 }
 
 void TestCli::calibrateWritesTheResult() {

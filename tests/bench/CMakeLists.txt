@@ -5,3 +5,6 @@ target_link_libraries(bench_simulate PRIVATE imucal::io imucal::common)
 
 add_executable(bench_filter bench_filter.cpp)
 target_link_libraries(bench_filter PRIVATE imucal::core imucal::common)
+
+add_executable(bench_planner bench_planner.cpp)
+target_link_libraries(bench_planner PRIVATE imucal::core imucal::common)
