@@ -6,6 +6,7 @@
 
 #include "imucal/calibration_filter.h"
 #include "imucal/imu_simulator.h"
+#include "imucal/path_planner.h"
 #include "imucal/units.h"
 
 using namespace imucal;
@@ -42,6 +43,7 @@ RotationSequence twelveTurns(SensorSpec& spec) {
 class TestCalibrationFilter : public QObject {
   Q_OBJECT
  private slots:
+  void paperTableOneScenario_data();
   void paperTableOneScenario();
   void denseReferenceGivesTheSameFilter();
   void monteCarloNeesIsInsideItsBand_data();
@@ -53,12 +55,21 @@ class TestCalibrationFilter : public QObject {
   void tacticalGradeGyrocompasses();
 };
 
+void TestCalibrationFilter::paperTableOneScenario_data() {
+  QTest::addColumn<bool>("planned");
+  QTest::newRow("classic-19-position") << false;
+  QTest::newRow("greedy plan") << true;
+}
+
 void TestCalibrationFilter::paperTableOneScenario() {
-  // Paper Table 1 spec, Table 2 truth (every term at its spec value, positive), the
-  // classic 19-position path at 3 deg/s: each estimate within 3 sigma of the truth.
+  // Paper Table 1 spec, Table 2 truth (every term at its spec value, positive), at
+  // 3 deg/s along the classic 19-position path and along the greedy plan: each
+  // estimate within 3 sigma of the truth.
+  QFETCH(bool, planned);
   const SensorSpec spec = SensorSpec::defaults();
   const ErrorTerms truth = spec.termsAtSpecMagnitude();
-  const auto samples = simulate(spec, namedPath("classic-19-position", spec), truth, 1);
+  const RotationSequence path = planned ? planPath(spec).sequence : namedPath("classic-19-position", spec);
+  const auto samples = simulate(spec, path, truth, 1);
   const CalibrationRun run = calibrateLog(samples, spec);
   QVERIFY(!run.failed);
   const TermVector t = truth.toVector();
@@ -66,9 +77,11 @@ void TestCalibrationFilter::paperTableOneScenario() {
     const double z = (run.final.estimate(i) - t(i)) / run.final.sigma(i);
     QVERIFY2(std::abs(z) < 3.0, qPrintable(QStringLiteral("%1: %2 sigma").arg(QLatin1String(kTermNames[i].data(), int(kTermNames[i].size()))).arg(z)));
   }
-  // The history is at about 10 Hz over the whole log, and the filter saw the 18 turns.
-  QVERIFY(std::abs(double(run.history.size()) - 13400.0) < 5.0);
-  QCOMPARE(int(run.turns.size()), 18);
+  // The history is at about 10 Hz over the whole log, and the filter saw every turn.
+  QVERIFY(std::abs(double(run.history.size()) - 10.0 * path.totalTime()) < 5.0);
+  QCOMPARE(run.turns.size(), path.turns.size());
+  // Along the plan every term is observable: the planned target is reached.
+  if (planned) QVERIFY(run.final.observability.minCoeff() >= spec.plan.targetObservability);
 }
 
 void TestCalibrationFilter::denseReferenceGivesTheSameFilter() {

@@ -37,9 +37,17 @@ if [ "$job" = test ]; then
 fi
 cmake --build "$build_dir" --parallel "$(nproc)" --target imucal
 
-# Main job: until the workbench window exists, the headless session: simulate a
-# calibration session of the default preset and summarise it.
+# Main job: until the workbench window exists, the headless session of the default
+# preset: plan the rotations, simulate the unit along the plan, calibrate it, and
+# compare with the truth.
 session="$build_dir/session"
+spec="$source_dir/resources/presets/mems-paper-table1.json"
+imucal="$build_dir/app/imucal"
 mkdir -p "$session"
-exec "$build_dir/app/imucal" simulate --spec "$source_dir/resources/presets/mems-paper-table1.json" \
-  --path classic-19-position --seed 1 --out "$session/imu.csv" --truth "$session/truth.json"
+"$imucal" plan --spec "$spec" --out "$session/plan.json"
+echo
+"$imucal" simulate --spec "$spec" --plan "$session/plan.json" --seed 1 \
+  --out "$session/imu.csv" --truth "$session/truth.json"
+echo
+exec "$imucal" calibrate --spec "$spec" --log "$session/imu.csv" --truth "$session/truth.json" \
+  --out "$session/result.json"
