@@ -27,7 +27,7 @@ imucal_add_test(test_imu_simulator LIBS imucal::core)
 imucal_add_test(test_still_detector LIBS imucal::io)
 imucal_add_test(test_error_state_model LIBS imucal::core)
 imucal_add_test(test_calibration_filter LIBS imucal::core)
-imucal_add_test(test_path_planner LIBS imucal::core)
+imucal_add_test(test_path_planner LIBS imucal::io)
 
 # files
 imucal_add_test(test_imu_log_csv LIBS imucal::io)

@@ -5,6 +5,7 @@
 
 #include "imucal/calibration_filter.h"
 #include "imucal/imu_simulator.h"
+#include "imucal/io/sensor_spec_json.h"
 #include "imucal/path_planner.h"
 #include "imucal/units.h"
 
@@ -12,15 +13,11 @@ using namespace imucal;
 
 namespace {
 
-/// Paper Table 3 (Sec. IV): 40 deg/h, 400 Hz, 30 deg/s, 90 s still, r_max 50, hand.
-SensorSpec tableThree() {
-  SensorSpec spec = SensorSpec::defaults();
-  spec.gyro.bias = 40.0 * units::kDegPerHour;
-  spec.sampleRate = 400.0;
-  spec.plan.rotationRate = 30.0 * units::kDeg;
-  spec.plan.initialStill = spec.plan.finalStill = 90.0;
-  spec.filter.turningSigmaFactor = 10.0;
-  return spec;
+/// The presets of the paper's Table 1 (simulation) and Table 3 (hand calibration:
+/// 40 deg/h, 400 Hz, 30 deg/s, 90 s still, r_max 50, noise x10 while turning).
+SensorSpec preset(bool tableThree) {
+  return io::readSensorSpec(std::string(IMUCAL_SOURCE_DIR "/resources/presets/") +
+                            (tableThree ? "mems-paper-table3.json" : "mems-paper-table1.json"));
 }
 
 QString axes(const Plan& plan) {
@@ -88,7 +85,7 @@ void TestPathPlanner::beamOfOneIsExactlyGreedy_data() {
 void TestPathPlanner::beamOfOneIsExactlyGreedy() {
   QFETCH(bool, tableThree);
   QFETCH(bool, perSecond);
-  const SensorSpec spec = tableThree ? ::tableThree() : SensorSpec::defaults();
+  const SensorSpec spec = preset(tableThree);
   PlanOptions greedy;
   greedy.perSecond = perSecond;
   PlanOptions one = beam(1, 1);
@@ -107,7 +104,7 @@ void TestPathPlanner::beamNeverNeedsMoreTimeThanGreedy_data() {
 
 void TestPathPlanner::beamNeverNeedsMoreTimeThanGreedy() {
   QFETCH(bool, tableThree);
-  const SensorSpec spec = tableThree ? ::tableThree() : SensorSpec::defaults();
+  const SensorSpec spec = preset(tableThree);
   const Plan greedy = planPath(spec);
   const Plan wide = planPath(spec, beam(6, 2));
   qInfo("greedy %d turns %.0f s; beam k=6 d=2 %d turns %.0f s (%s)", int(greedy.steps.size()), greedy.totalTime,
@@ -135,7 +132,7 @@ void TestPathPlanner::coarseStepKeepsSigmaWithinHalfAPercent_data() {
 void TestPathPlanner::coarseStepKeepsSigmaWithinHalfAPercent() {
   QFETCH(bool, tableThree);
   QFETCH(bool, classic);
-  const SensorSpec spec = tableThree ? ::tableThree() : SensorSpec::defaults();
+  const SensorSpec spec = preset(tableThree);
   const RotationSequence path = classic ? namedPath("classic-19-position", spec) : planPath(spec).sequence;
   const PathAnalysis full = analyzePath(path, spec, 0.0);
   for (double step : {CovarianceAnalysis::kDefaultStep, PlanOptions{}.step}) {

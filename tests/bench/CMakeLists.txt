@@ -4,7 +4,8 @@ add_executable(bench_simulate bench_simulate.cpp)
 target_link_libraries(bench_simulate PRIVATE imucal::io imucal::common)
 
 add_executable(bench_filter bench_filter.cpp)
-target_link_libraries(bench_filter PRIVATE imucal::core imucal::common)
+target_link_libraries(bench_filter PRIVATE imucal::io imucal::common)
+target_compile_definitions(bench_filter PRIVATE IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE imucal::core imucal::common)

@@ -7,7 +7,7 @@
 
 #include "imucal/calibration_filter.h"
 #include "imucal/imu_simulator.h"
-#include "imucal/units.h"
+#include "imucal/io/sensor_spec_json.h"
 
 using namespace imucal;
 using Clock = std::chrono::steady_clock;
@@ -24,16 +24,9 @@ double replay(const std::vector<ImuSample>& samples, const SensorSpec& spec, Cal
 }  // namespace
 
 int main() {
-  SensorSpec spec = SensorSpec::defaults();  // paper Table 3: 400 Hz, 30 deg/s, 90 s still
-  spec.gyro.bias = 40.0 * units::kDegPerHour;
-  spec.sampleRate = 400.0;
-  spec.plan.rotationRate = 30.0 * units::kDeg;
-  spec.plan.initialStill = spec.plan.finalStill = 90.0;
+  // Paper Table 3 (400 Hz, 30 deg/s, 90 s still, hand motion), with 5 s dwells.
+  SensorSpec spec = io::readSensorSpec(IMUCAL_SOURCE_DIR "/resources/presets/mems-paper-table3.json");
   spec.plan.dwell = 5.0;
-  spec.filter.turningSigmaFactor = 10.0;
-  spec.handMotion.axisError = 3.0 * units::kDeg;
-  spec.handMotion.rateUnevenness = 0.2;
-  spec.handMotion.leverArm = Eigen::Vector3d(0.05, 0.03, 0.02);
   // 15 turns of 3 s with 5 s dwells between the still periods: 300 s in all.
   const RotationSequence path = rotationsPath("+x,+y,-z,-x,+z,-y,+y,+x,-y,+z,-x,-z,+x,+y,+z", spec);
   const Trajectory trajectory = buildTrajectory(path, spec, 1);
