@@ -59,6 +59,7 @@ void TestStrapdown::tenMinutesStillDoesNotDrift() {
   Trajectory still(siteOf(spec), levelAttitude(0.4));
   still.addStill(600.0);
   const RunResult r = navigate(still, 100.0);
+  qInfo("drift over 10 min: %.3g m, %.3g rad", r.finalPositionError.norm(), r.maxAttitudeError);
   QVERIFY2(r.finalPositionError.norm() < 0.01, qPrintable(QString::number(r.finalPositionError.norm())));
   QVERIFY2(r.maxAttitudeError < 1e-8, qPrintable(QString::number(r.maxAttitudeError)));
 }
@@ -77,6 +78,7 @@ void TestStrapdown::classicPathIsReproduced() {
   spec.plan.rotationRate = turnRateDegS * units::kDeg;
   const Trajectory trajectory = buildTrajectory(namedPath("classic-19-position", spec), spec, 1);
   const RunResult r = navigate(trajectory, rateHz);
+  qInfo("final attitude error %.3g rad, max speed error %.3g m/s", r.finalAttitudeError, r.maxSpeedError);
   QVERIFY2(r.finalAttitudeError < 1e-6, qPrintable(QString::number(r.finalAttitudeError)));
   QVERIFY2(r.maxSpeedError < 1e-3, qPrintable(QString::number(r.maxSpeedError)));
 }

@@ -17,7 +17,10 @@ bool parseCommandLine(QCommandLineParser& parser, const QStringList& arguments,
   withProgram.prepend(commandLine);
   if (!parser.parse(withProgram)) throw UsageError(parser.errorText().toStdString());
   if (parser.isSet(help)) {
-    std::fputs(parser.helpText().toUtf8().constData(), stdout);
+    // Qt's first line names the executable's path; ours names the command.
+    QString text = parser.helpText();
+    text.replace(0, text.indexOf(QLatin1Char('\n')), QStringLiteral("Usage: ") + commandLine + QStringLiteral(" [options]"));
+    std::fputs(text.toUtf8().constData(), stdout);
     return false;
   }
   if (!parser.positionalArguments().isEmpty())
