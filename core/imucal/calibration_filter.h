@@ -67,8 +67,6 @@ class CalibrationFilter {
   const std::vector<FilterEvent>& events() const { return events_; }
   /// Start and end times of the turns the filter saw (measured rate above threshold).
   const std::vector<std::pair<double, double>>& turns() const { return turns_; }
-  /// The coarse gyro bias of the start-up (the strapdown's compensation), SI.
-  const Eigen::Vector3d& coarseGyroBias() const { return coarseGyroBias_; }
   /// The attitude the start-up found (levelled, heading from the spec or gyrocompassing)
   /// and the 1-sigma of its heading (rad).
   const Quaternion& startAttitude() const { return startAttitude_; }
