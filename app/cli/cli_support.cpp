@@ -43,6 +43,15 @@ std::uint64_t unsignedValue(const QCommandLineParser& parser, const QString& opt
   return value;
 }
 
+int positiveValue(const QCommandLineParser& parser, const QString& option) {
+  bool ok = false;
+  const int value = parser.value(option).toInt(&ok);
+  if (!ok || value < 1)
+    throw UsageError("--" + option.toStdString() + " must be a whole number >= 1, not '" +
+                     parser.value(option).toStdString() + "'");
+  return value;
+}
+
 int runGuarded(const char* command, const std::function<int()>& body) {
   try {
     return body();

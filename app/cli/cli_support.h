@@ -51,5 +51,7 @@ RotationSequence pathFromOptions(const QCommandLineParser& parser, const SensorS
 
 /// An unsigned integer option (--seed); UsageError when it is not one.
 std::uint64_t unsignedValue(const QCommandLineParser& parser, const QString& option);
+/// A whole number >= 1 (--beam-width); UsageError otherwise.
+int positiveValue(const QCommandLineParser& parser, const QString& option);
 
 }  // namespace imucal::cli

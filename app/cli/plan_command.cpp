@@ -23,15 +23,6 @@ std::string weakestTerm(const TermVector& observability) {
   return text;
 }
 
-int positiveInteger(const QCommandLineParser& parser, const QString& option) {
-  bool ok = false;
-  const int value = parser.value(option).toInt(&ok);
-  if (!ok || value < 1)
-    throw UsageError("--" + option.toStdString() + " must be a whole number >= 1, not '" +
-                     parser.value(option).toStdString() + "'");
-  return value;
-}
-
 }  // namespace
 
 int runPlan(const QStringList& arguments) {
@@ -58,8 +49,8 @@ int runPlan(const QStringList& arguments) {
     const QString method = parser.value(QStringLiteral("method"));
     if (method == QLatin1String("beam")) {
       options.method = PlanOptions::Method::Beam;
-      options.beamWidth = positiveInteger(parser, QStringLiteral("beam-width"));
-      options.lookahead = positiveInteger(parser, QStringLiteral("lookahead"));
+      options.beamWidth = positiveValue(parser, QStringLiteral("beam-width"));
+      options.lookahead = positiveValue(parser, QStringLiteral("lookahead"));
     } else if (method != QLatin1String("greedy")) {
       throw UsageError("--method must be greedy or beam, not '" + method.toStdString() + "'");
     }

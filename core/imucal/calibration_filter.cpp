@@ -32,16 +32,23 @@ std::string fixed(double value, int decimals) {
 /// "t = 12.34 s: text", the form of every event message.
 std::string format(double t, const std::string& text) { return "t = " + fixed(t, 2) + " s: " + text; }
 
-/// C_nb from the up direction in body axes and the azimuth of body x's horizontal part
-/// (of body y's, less 90 deg, where x is near vertical).
+/// The body axis whose horizontal part carries the heading: x, or y where x is near
+/// vertical; y points 90 deg counter-clockwise of x seen from above, so its azimuth is
+/// the heading less `offset`.
+struct HeadingAxis {
+  Eigen::Vector3d axis_b;
+  double offset;
+};
+HeadingAxis headingAxis(const Eigen::Vector3d& up_b) {
+  if (std::abs(up_b.x()) > 0.7) return {Eigen::Vector3d::UnitY(), 0.5 * units::kPi};
+  return {Eigen::Vector3d::UnitX(), 0.0};
+}
+
+/// C_nb from the up direction in body axes and the heading (of headingAxis()).
 Eigen::Matrix3d levelledAttitude(const Eigen::Vector3d& up_b, double heading) {
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
-  double azimuth = heading;
-  if (std::abs(up_b.x()) > 0.7) {
-    axis = Eigen::Vector3d::UnitY();
-    azimuth = heading - 0.5 * units::kPi;  // y is 90 deg counter-clockwise of x seen from above
-  }
-  const Eigen::Vector3d a = (axis - axis.dot(up_b) * up_b).normalized();  // azimuth `azimuth`
+  const HeadingAxis h = headingAxis(up_b);
+  const double azimuth = heading - h.offset;
+  const Eigen::Vector3d a = (h.axis_b - h.axis_b.dot(up_b) * up_b).normalized();  // azimuth `azimuth`
   const Eigen::Vector3d b = a.cross(up_b);                               // azimuth + 90 deg
   const Eigen::Vector3d north = std::cos(azimuth) * a - std::sin(azimuth) * b;
   const Eigen::Vector3d east = std::sin(azimuth) * a + std::cos(azimuth) * b;
@@ -126,10 +133,10 @@ void CalibrationFilter::start() {
   nextRecord_ = initial.t;
   phase_ = Phase::Running;
 
-  // Heading of body x: azimuth of its horizontal part (of body y's where x is vertical).
-  const Eigen::Vector3d x_n = C_nb.col(std::abs(meanF.normalized().x()) > 0.7 ? 1 : 0);
-  double heading = std::atan2(x_n.x(), x_n.y()) / units::kDeg + (std::abs(meanF.normalized().x()) > 0.7 ? 90.0 : 0.0);
-  heading = std::fmod(heading + 360.0, 360.0);
+  // The heading the start-up found, in the convention of levelledAttitude().
+  const HeadingAxis h = headingAxis(meanF.normalized());
+  const Eigen::Vector3d axis_n = C_nb * h.axis_b;
+  const double heading = std::fmod((std::atan2(axis_n.x(), axis_n.y()) + h.offset) / units::kDeg + 360.0, 360.0);
   const std::string source = gyrocompass ? "by gyrocompassing" : "from the spec (site.heading_deg)";
   events_.push_back({initial.t, FilterEvent::Severity::Info,
                      format(initial.t, "levelled from " + std::to_string(startBuffer_.size()) +
@@ -161,8 +168,7 @@ void CalibrationFilter::process(const ImuSample& raw) {
 
   const Eigen::Matrix3d C_nb = nav_->state().q_nb.toRotationMatrix();
   const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
-  // Hysteresis: a turn starts above the threshold and ends below half of it.
-  const bool turningNow = omega_nb.norm() > (turning_ ? 0.5 : 1.0) * turningThreshold_;
+  const bool turningNow = isTurning(omega_nb.norm(), turning_, turningThreshold_);
   if (turningNow != turning_) {
     if (turningNow) turns_.emplace_back(s.t, s.t);
     else turns_.back().second = s.t;

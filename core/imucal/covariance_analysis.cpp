@@ -61,7 +61,7 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     }
     for (int k = 1; segment.angle != 0.0 && k <= int(updates); ++k) {
       const double rate = trajectory.rotationRate(t + k * updateInterval_);
-      state.turning = rate > (state.turning ? 0.5 : 1.0) * turningThreshold_;
+      state.turning = isTurning(rate, state.turning, turningThreshold_);
       information += state.turning ? 1.0 / (factor * factor) : 1.0;
     }
     ZeroMotionNoise noise = zeroMotionNoise(spec_, false);

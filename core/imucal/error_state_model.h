@@ -84,6 +84,12 @@ ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning);
 /// threshold (rad/s).
 double turningRateThreshold(const SensorSpec& spec);
 
+/// The turn detector shared by the filter and the planner: a turn starts when the rate
+/// rises above the threshold and ends when it falls below half of it (hysteresis).
+inline bool isTurning(double rate, bool wasTurning, double threshold) {
+  return rate > (wasTurning ? 0.5 : 1.0) * threshold;
+}
+
 /// The Kalman update for z = [v; dp] = H x + noise, H = [0 I 0 0; 0 0 I 0], in the
 /// Joseph form written out for this H (P - K H P - (K H P)' + K S K', then symmetric).
 /// Returns the gain K (30x6); S is the innovation covariance.

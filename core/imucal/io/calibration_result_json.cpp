@@ -10,11 +10,9 @@ namespace imucal::io {
 
 namespace {
 
-QString termName(int i) { return QString::fromLatin1(kTermNames[i].data(), int(kTermNames[i].size())); }
-
 QJsonObject perTerm(const TermVector& v) {
   QJsonObject o;
-  for (int i = 0; i < kTermCount; ++i) o.insert(termName(i), v(i));
+  for (int i = 0; i < kTermCount; ++i) o.insert(termKey(i), v(i));
   return o;
 }
 
@@ -41,9 +39,9 @@ QJsonObject compensation(const TermVector& estimate) {
 QJsonObject status(const TermVector& observability, double target) {
   QJsonArray atTarget, belowTarget, notObservable;
   for (int i = 0; i < kTermCount; ++i) {
-    if (observability(i) >= target) atTarget.append(termName(i));
-    else if (observability(i) >= kNotObservableBelow) belowTarget.append(termName(i));
-    else notObservable.append(termName(i));
+    if (observability(i) >= target) atTarget.append(termKey(i));
+    else if (observability(i) >= kNotObservableBelow) belowTarget.append(termKey(i));
+    else notObservable.append(termKey(i));
   }
   return QJsonObject{{QStringLiteral("at_target"), atTarget},
                      {QStringLiteral("below_target"), belowTarget},
@@ -66,9 +64,9 @@ QJsonObject history(const std::vector<CalibrationSnapshot>& snapshots) {
   }
   QJsonObject e, sg, o;
   for (int i = 0; i < kTermCount; ++i) {
-    e.insert(termName(i), estimate[i]);
-    sg.insert(termName(i), sigma[i]);
-    o.insert(termName(i), observability[i]);
+    e.insert(termKey(i), estimate[i]);
+    sg.insert(termKey(i), sigma[i]);
+    o.insert(termKey(i), observability[i]);
   }
   return QJsonObject{{QStringLiteral("t_s"), t},
                      {QStringLiteral("estimate"), e},

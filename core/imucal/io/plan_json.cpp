@@ -8,6 +8,7 @@
 
 #include "imucal/io/atomic_file.h"
 #include "imucal/io/json_source.h"
+#include "imucal/io/terms_json.h"
 #include "imucal/units.h"
 
 namespace imucal::io {
@@ -108,7 +109,7 @@ namespace {
 QJsonObject perTermObservability(const TermVector& observability) {
   QJsonObject o;
   for (int i = 0; i < kTermCount; ++i)
-    o.insert(QString::fromLatin1(kTermNames[i].data(), int(kTermNames[i].size())), observability(i));
+    o.insert(termKey(i), observability(i));
   return o;
 }
 
@@ -139,7 +140,7 @@ void writePlanFile(const std::string& path, const Plan& plan, const std::string&
 void writeAnalysisFile(const std::string& path, const PathAnalysis& analysis, const std::string& pathName) {
   QJsonObject terms;
   for (int i = 0; i < kTermCount; ++i)
-    terms.insert(QString::fromLatin1(kTermNames[i].data(), int(kTermNames[i].size())),
+    terms.insert(termKey(i),
                  QJsonObject{{QStringLiteral("observability"), analysis.observability(i)},
                              {QStringLiteral("sigma"), analysis.sigma(i)}});
   const QJsonObject root{{QStringLiteral("total_time_s"), analysis.totalTime},

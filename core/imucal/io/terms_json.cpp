@@ -13,6 +13,8 @@
 
 namespace imucal::io {
 
+QString termKey(int i) { return QString::fromLatin1(kTermNames[i].data(), int(kTermNames[i].size())); }
+
 namespace {
 
 const QString kUnitsKey = QStringLiteral("units");

@@ -11,6 +11,9 @@
 
 namespace imucal::io {
 
+/// Term i's name as a JSON key ("Bgx", ...).
+QString termKey(int i);
+
 struct TermsFile {
   TermVector value = TermVector::Zero();
   std::optional<TermVector> sigma;  ///< present when every term has one
