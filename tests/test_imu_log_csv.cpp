@@ -38,12 +38,8 @@ class TestImuLogCsv : public QObject {
   Q_OBJECT
 
  private:
-  QTemporaryDir dir_;
+  imucal::io::testing::FixtureFolder dir_;
 
-  /// Writes `content` to a file in the temporary folder; returns its path.
-  std::string fixture(const QString& name, const QByteArray& content) {
-    return imucal::io::testing::writeFixture(dir_.filePath(name), content);
-  }
 
  private slots:
   void initTestCase() { QVERIFY(dir_.isValid()); }
@@ -153,7 +149,7 @@ class TestImuLogCsv : public QObject {
     QFETCH(int, line);
     QFETCH(QString, field);
     QFETCH(QString, reason);
-    const std::string path = fixture(QStringLiteral("malformed.csv"), content);
+    const std::string path = dir_.write(QStringLiteral("malformed.csv"), content);
     IMUCAL_VERIFY_INPUT_ERROR(readImuLog(path, SensorSpec::defaults()), line, field, reason);
   }
 
@@ -161,14 +157,14 @@ class TestImuLogCsv : public QObject {
     SensorSpec spec = SensorSpec::defaults();
     spec.sampleRate = 0.0;
     const std::string path =
-        fixture(QStringLiteral("counter-no-rate.csv"),
+        dir_.write(QStringLiteral("counter-no-rate.csv"),
                 "sample,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n" + row("1"));
     IMUCAL_VERIFY_INPUT_ERROR(readImuLog(path, spec), 1, "sample",
                               "a sample counter needs the spec's sample_rate_hz");
   }
 
   void reportsTheFileInTheMessage() {
-    const std::string path = fixture(QStringLiteral("nan.csv"), kHeader + "0,nan,0,0,0,0,9.8\n");
+    const std::string path = dir_.write(QStringLiteral("nan.csv"), kHeader + "0,nan,0,0,0,0,9.8\n");
     IMUCAL_VERIFY_INPUT_ERROR(readImuLog(path, SensorSpec::defaults()), 2, "gx_rad_s", "finite");
     try {
       readImuLog(path, SensorSpec::defaults());
@@ -180,13 +176,13 @@ class TestImuLogCsv : public QObject {
 
   void rejectsAMissingFile() {
     IMUCAL_VERIFY_INPUT_ERROR(
-        readImuLog(dir_.filePath(QStringLiteral("none.csv")).toStdString(), SensorSpec::defaults()),
+        readImuLog(dir_.path(QStringLiteral("none.csv")), SensorSpec::defaults()),
         0, "", "cannot read");
   }
 
   void readsUnitsCommentsAndSpaces() {
     const std::string path =
-        fixture(QStringLiteral("units.csv"),
+        dir_.write(QStringLiteral("units.csv"),
                 "# first comment\r\n#second\r\n"
                 "t_s, gx_deg_s ,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g,temp_c\r\n"
                 "0.5, 1.5 ,-2,+3,0.01,-0.02,1.0,25.1\r\n"
@@ -216,7 +212,7 @@ class TestImuLogCsv : public QObject {
     QFETCH(QByteArray, step);
     const QByteArray header = timeColumn + kHeader.mid(3);
     const std::string path =
-        fixture(QStringLiteral("time.csv"), header + row("0") + row(step.constData()));
+        dir_.write(QStringLiteral("time.csv"), header + row("0") + row(step.constData()));
     const ImuLog log = readImuLog(path, SensorSpec::defaults());
     QVERIFY(std::abs(log.samples[1].t - 0.0025) < 1e-15);
     QVERIFY(std::abs(log.sampleRate - 400.0) < 1e-9);
@@ -227,7 +223,7 @@ class TestImuLogCsv : public QObject {
     spec.sampleRate = 200.0;
     const QByteArray header = "sample,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n";
     const std::string path =
-        fixture(QStringLiteral("counter.csv"), header + row("100") + row("101") + row("105"));
+        dir_.write(QStringLiteral("counter.csv"), header + row("100") + row("101") + row("105"));
     const ImuLog log = readImuLog(path, spec);
     QCOMPARE(log.sampleRate, 200.0);
     QCOMPARE(log.samples.size(), std::size_t{3});
@@ -244,7 +240,7 @@ class TestImuLogCsv : public QObject {
     spec.raw.accelScale = Eigen::Vector3d::Constant(units::kMilliG);
     spec.raw.accelOffset = Eigen::Vector3d(0, 0, -5);
     const std::string path =
-        fixture(QStringLiteral("counts.csv"),
+        dir_.write(QStringLiteral("counts.csv"),
                 "t_s,gx_counts,gy_counts,gz_counts,ax_counts,ay_counts,az_counts\n"
                 "0,110,20,-70,0,-500,995\n");
     const ImuLog log = readImuLog(path, spec);
@@ -259,7 +255,7 @@ class TestImuLogCsv : public QObject {
     spec.logColumns = {{"Time", "t_s"},       {"GyroX", "gx_deg_s"}, {"GyroY", "gy_deg_s"},
                        {"GyroZ", "gz_deg_s"}, {"AccX", "ax_m_s2"},   {"AccY", "ay_m_s2"},
                        {"AccZ", "az_m_s2"}};
-    const std::string path = fixture(QStringLiteral("mapped.csv"),
+    const std::string path = dir_.write(QStringLiteral("mapped.csv"),
                                      "Time,GyroX,GyroY,GyroZ,AccX,AccY,AccZ,Status\n"
                                      "1.0,90,0,0,0,0,9.81,ok\n");
     const ImuLog log = readImuLog(path, spec);
@@ -273,7 +269,7 @@ class TestImuLogCsv : public QObject {
     for (const char* t : {"0", "0.01", "0.02", "0.03", "0.09", "0.1", "0.11", "0.13"})
       content += row(t);
     const ImuLog log =
-        readImuLog(fixture(QStringLiteral("gaps.csv"), content), SensorSpec::defaults());
+        readImuLog(dir_.write(QStringLiteral("gaps.csv"), content), SensorSpec::defaults());
     QCOMPARE(log.samples.size(), std::size_t{8});
     QCOMPARE(warningsText(log), QStringLiteral("line 6: gap of 5 samples (0.05 s)\n"
                                                "line 9: gap of 1 sample (0.01 s)"));
@@ -284,7 +280,7 @@ class TestImuLogCsv : public QObject {
     for (int i = 0; i < 62; ++i)  // every fourth sample missing: 15 gaps
       if (i % 4 != 3) content += row(QByteArray::number(i * 0.01).constData());
     const ImuLog log =
-        readImuLog(fixture(QStringLiteral("many-gaps.csv"), content), SensorSpec::defaults());
+        readImuLog(dir_.write(QStringLiteral("many-gaps.csv"), content), SensorSpec::defaults());
     QCOMPARE(log.warnings.size(), std::size_t{11});
     QCOMPARE(QString::fromStdString(log.warnings.front()),
              QStringLiteral("line 5: gap of 1 sample (0.01 s)"));
@@ -301,7 +297,7 @@ class TestImuLogCsv : public QObject {
     const char* rows[] = {"0,1,2,3,0,0,1",     "0.01,1,2,3,0,0,1",    "0.02,299.8,2,3,0,0,1",
                           "0.03,1,2,3,0,-2,1", "0.04,1,-300,3,0,0,1", "0.05,1,2,3,0,0,1.99"};
     for (const char* r : rows) content += QByteArray(r) + '\n';
-    const ImuLog log = readImuLog(fixture(QStringLiteral("saturated.csv"), content), spec);
+    const ImuLog log = readImuLog(dir_.write(QStringLiteral("saturated.csv"), content), spec);
     QCOMPARE(
         warningsText(log),
         QStringLiteral("line 4: 2 gyro samples at or beyond 99.9 % of the range of 300 deg/s "
@@ -325,7 +321,7 @@ class TestImuLogCsv : public QObject {
     samples[7].gyro = Eigen::Vector3d(-0.0, std::numeric_limits<double>::denorm_min(), 0.1);
     samples[8].gyro = Eigen::Vector3d(std::numeric_limits<double>::max(), 1.0 / 3.0, -1e-300);
     const std::vector<std::string> comments = {"simulated, seed 20240601", "", "#two hashes"};
-    const std::string path = dir_.filePath(QStringLiteral("roundtrip.csv")).toStdString();
+    const std::string path = dir_.path(QStringLiteral("roundtrip.csv"));
     writeImuLog(path, samples, comments);
     const ImuLog log = readImuLog(path, SensorSpec::defaults());
     QCOMPARE(log.comments, comments);
@@ -345,7 +341,7 @@ class TestImuLogCsv : public QObject {
     ImuSample sample;
     sample.gyro = Eigen::Vector3d(10, -20, 30) * units::kDegPerSecond;
     sample.accel = Eigen::Vector3d(0.1, 0.2, 1.0) * units::kG;
-    const std::string path = dir_.filePath(QStringLiteral("deg-g.csv")).toStdString();
+    const std::string path = dir_.path(QStringLiteral("deg-g.csv"));
     writeImuLog(path, {sample}, {"units"}, LogUnits{true, true});
     QFile file(QString::fromStdString(path));
     QVERIFY(file.open(QIODevice::ReadOnly));
@@ -357,12 +353,12 @@ class TestImuLogCsv : public QObject {
   }
 
   void failedWriteLeavesNoFile() {
-    const std::string path = dir_.filePath(QStringLiteral("no-such-dir/log.csv")).toStdString();
+    const std::string path = dir_.path(QStringLiteral("no-such-dir/log.csv"));
     IMUCAL_VERIFY_INPUT_ERROR(writeImuLog(path, {ImuSample{}}, {}), 0, "", "cannot");
     QVERIFY(!QFile::exists(QString::fromStdString(path)));
     ImuSample bad;
     bad.gyro.x() = std::numeric_limits<double>::quiet_NaN();
-    const std::string badPath = dir_.filePath(QStringLiteral("nan-out.csv")).toStdString();
+    const std::string badPath = dir_.path(QStringLiteral("nan-out.csv"));
     IMUCAL_VERIFY_INPUT_ERROR(writeImuLog(badPath, {ImuSample{}, bad}, {}), 0, "",
                               "sample 1 is not finite");
     QVERIFY(!QFile::exists(QString::fromStdString(badPath)));
@@ -376,7 +372,7 @@ class TestImuLogCsv : public QObject {
           Eigen::Vector3d(1e-3, -2e-4, 7.3e-5) * std::sin(0.001 * static_cast<double>(i));
       samples[i].accel = Eigen::Vector3d(0.01, -0.02, 9.80665);
     }
-    const std::string path = dir_.filePath(QStringLiteral("hour.csv")).toStdString();
+    const std::string path = dir_.path(QStringLiteral("hour.csv"));
     QElapsedTimer timer;
     timer.start();
     writeImuLog(path, samples, {"one hour at 400 Hz"});

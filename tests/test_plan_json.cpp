@@ -17,18 +17,15 @@ class TestPlanJson : public QObject {
   Q_OBJECT
 
  private:
-  QTemporaryDir dir_;
+  imucal::io::testing::FixtureFolder dir_;
 
-  std::string fixture(const QString& name, const QByteArray& content) {
-    return imucal::io::testing::writeFixture(dir_.filePath(name), content);
-  }
 
  private slots:
   void initTestCase() { QVERIFY(dir_.isValid()); }
 
   void readsAMinimalPlanWithTheSpecsDefaults() {
     const std::string path =
-        fixture(QStringLiteral("minimal-plan.json"),
+        dir_.write(QStringLiteral("minimal-plan.json"),
                 "{\"steps\": [{\"axis\": \"x\", \"sign\": 1, \"angle_deg\": 90},\n"
                 "            {\"axis\": \"z\", \"sign\": -1, \"angle_deg\": 180}]}");
     const SensorSpec spec = SensorSpec::defaults();
@@ -48,7 +45,7 @@ class TestPlanJson : public QObject {
   }
 
   void readsAPlannersFile() {
-    const std::string path = fixture(
+    const std::string path = dir_.write(
         QStringLiteral("plan.json"),
         "{\"steps\": [{\"axis\": \"y\", \"sign\": -1, \"angle_deg\": 90, \"rate_deg_s\": 30,\n"
         "              \"dwell_s\": 2.5, \"start_s\": 90, \"duration_s\": 3, \"down\": \"-x\",\n"
@@ -67,7 +64,7 @@ class TestPlanJson : public QObject {
 
   void readsAPlanWithoutSteps() {
     const RotationSequence plan = readPlanFile(
-        fixture(QStringLiteral("empty.json"), "{\"steps\": []}"), SensorSpec::defaults());
+        dir_.write(QStringLiteral("empty.json"), "{\"steps\": []}"), SensorSpec::defaults());
     QVERIFY(plan.turns.empty());
   }
 
@@ -138,7 +135,7 @@ class TestPlanJson : public QObject {
     QFETCH(QString, reason);
     SensorSpec spec = SensorSpec::defaults();
     spec.plan.rotationRate = specRateDegS * units::kDegPerSecond;
-    IMUCAL_VERIFY_INPUT_ERROR(readPlanFile(fixture(QStringLiteral("bad-plan.json"), content), spec),
+    IMUCAL_VERIFY_INPUT_ERROR(readPlanFile(dir_.write(QStringLiteral("bad-plan.json"), content), spec),
                               line, field, reason);
   }
 };

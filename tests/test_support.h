@@ -5,6 +5,7 @@
 #include <QByteArray>
 #include <QFile>
 #include <QString>
+#include <QTemporaryDir>
 #include <QTest>
 #include <optional>
 #include <string>
@@ -20,6 +21,21 @@ inline std::string writeFixture(const QString& path, const QByteArray& content) 
     qFatal("cannot write the fixture %s", qPrintable(path));
   return path.toStdString();
 }
+
+/// A test's temporary folder of fixtures, removed with it.
+class FixtureFolder {
+ public:
+  bool isValid() const { return dir_.isValid(); }
+  /// The path of `name` in the folder.
+  std::string path(const QString& name) const { return dir_.filePath(name).toStdString(); }
+  /// Writes `content` to `name` in the folder; returns its path.
+  std::string write(const QString& name, const QByteArray& content) const {
+    return writeFixture(dir_.filePath(name), content);
+  }
+
+ private:
+  QTemporaryDir dir_;
+};
 
 /// The InputError that `read` throws, or nothing when it returns.
 template <typename Read>

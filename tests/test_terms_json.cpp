@@ -42,11 +42,8 @@ class TestTermsJson : public QObject {
   Q_OBJECT
 
  private:
-  QTemporaryDir dir_;
+  imucal::io::testing::FixtureFolder dir_;
 
-  std::string fixture(const QString& name, const QByteArray& content) {
-    return imucal::io::testing::writeFixture(dir_.filePath(name), content);
-  }
 
   static TermsFile randomTerms(bool withSigma) {
     std::mt19937 random(7);
@@ -62,7 +59,7 @@ class TestTermsJson : public QObject {
   void initTestCase() { QVERIFY(dir_.isValid()); }
 
   void readsAWellFormedFile() {
-    const TermsFile terms = readTermsFile(fixture(QStringLiteral("good.json"), termsFileText()));
+    const TermsFile terms = readTermsFile(dir_.write(QStringLiteral("good.json"), termsFileText()));
     QVERIFY(terms.sigma.has_value());
     for (int i = 0; i < kTermCount; ++i) {
       QCOMPARE(terms.value(i), (i + 1) * 1e-4);
@@ -77,7 +74,7 @@ class TestTermsJson : public QObject {
       text += "\"" + termName(i) + "\": {\"value\": " + QByteArray::number(i) + "}" +
               (i > 0 ? "," : "");
     text += "}, \"units\": \"SI\", \"samples\": 42}";
-    const TermsFile terms = readTermsFile(fixture(QStringLiteral("any-order.json"), text));
+    const TermsFile terms = readTermsFile(dir_.write(QStringLiteral("any-order.json"), text));
     QVERIFY(!terms.sigma.has_value());
     for (int i = 0; i < kTermCount; ++i) QCOMPARE(terms.value(i), static_cast<double>(i));
     QCOMPARE(terms.extra.value(QStringLiteral("log")).toString(), QStringLiteral("session.csv"));
@@ -129,7 +126,7 @@ class TestTermsJson : public QObject {
     QFETCH(int, line);
     QFETCH(QString, field);
     QFETCH(QString, reason);
-    IMUCAL_VERIFY_INPUT_ERROR(readTermsFile(fixture(QStringLiteral("bad.json"), content)), line,
+    IMUCAL_VERIFY_INPUT_ERROR(readTermsFile(dir_.write(QStringLiteral("bad.json"), content)), line,
                               field, reason);
   }
 
@@ -139,7 +136,7 @@ class TestTermsJson : public QObject {
     terms.extra.insert(QStringLiteral("filter"),
                        QJsonObject{{QStringLiteral("diverged"), false},
                                    {QStringLiteral("nis"), QJsonArray{1.25, 3.5}}});
-    const std::string path = dir_.filePath(QStringLiteral("result.json")).toStdString();
+    const std::string path = dir_.path(QStringLiteral("result.json"));
     writeTermsFile(path, terms);
     const TermsFile read = readTermsFile(path);
     QCOMPARE(read.value, terms.value);  // shortest round-trip form: the same doubles
@@ -150,7 +147,7 @@ class TestTermsJson : public QObject {
 
   void roundTripsATruthWithoutSigma() {
     const TermsFile terms = randomTerms(false);
-    const std::string path = dir_.filePath(QStringLiteral("truth.json")).toStdString();
+    const std::string path = dir_.path(QStringLiteral("truth.json"));
     writeTermsFile(path, terms);
     const TermsFile read = readTermsFile(path);
     QCOMPARE(read.value, terms.value);
@@ -158,7 +155,7 @@ class TestTermsJson : public QObject {
   }
 
   void writesTermsInStateOrder() {
-    const std::string path = dir_.filePath(QStringLiteral("ordered.json")).toStdString();
+    const std::string path = dir_.path(QStringLiteral("ordered.json"));
     writeTermsFile(path, randomTerms(true));
     QFile file(QString::fromStdString(path));
     QVERIFY(file.open(QIODevice::ReadOnly));
@@ -177,7 +174,7 @@ class TestTermsJson : public QObject {
   void refusesToWriteANonFiniteValue() {
     TermsFile terms = randomTerms(true);
     terms.value(5) = std::numeric_limits<double>::quiet_NaN();
-    const std::string path = dir_.filePath(QStringLiteral("nan.json")).toStdString();
+    const std::string path = dir_.path(QStringLiteral("nan.json"));
     IMUCAL_VERIFY_INPUT_ERROR(writeTermsFile(path, terms), 0, "terms.Baz.value",
                               "not a finite number");
     QVERIFY(!QFile::exists(QString::fromStdString(path)));
@@ -185,7 +182,7 @@ class TestTermsJson : public QObject {
 
   void rejectsAMissingFile() {
     IMUCAL_VERIFY_INPUT_ERROR(
-        readTermsFile(dir_.filePath(QStringLiteral("none.json")).toStdString()), 0, "",
+        readTermsFile(dir_.path(QStringLiteral("none.json"))), 0, "",
         "cannot read");
   }
 };
