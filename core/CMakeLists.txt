@@ -15,6 +15,7 @@ add_library(imucal_core STATIC
   imucal/calibration_filter.cpp
   imucal/covariance_analysis.cpp
   imucal/path_planner.cpp
+  imucal/comparison.cpp
 )
 target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the planner weighs its candidates on all cores

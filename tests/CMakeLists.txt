@@ -40,4 +40,9 @@ imucal_add_test(test_ferraris_log LIBS imucal::io)
 imucal_add_test(test_cli LIBS imucal::io)
 add_dependencies(test_cli imucal)
 
+# widgets (offscreen)
+if(IMUCAL_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+
 add_subdirectory(bench)

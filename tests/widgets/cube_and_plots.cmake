@@ -1,0 +1,1 @@
+# Tests of the cube view and the convergence plots.

@@ -1,0 +1,1 @@
+# Tests of the spec panel, plan table and comparison table.
