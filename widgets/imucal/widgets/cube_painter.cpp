@@ -1,0 +1,231 @@
+#include "imucal/widgets/cube_painter.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include <QFont>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPolygonF>
+#include <QTransform>
+
+#include "imucal/units.h"
+#include "imucal/widgets/cube_projection.h"
+
+namespace imucal::widgets {
+
+namespace {
+
+// Light from above and a little south-west, fixed in n: the top is brightest, the two
+// sides the camera sees differ. Fill = base * (ambient + diffuse * max(0, n.L)).
+const Eigen::Vector3d kLight_n = Eigen::Vector3d(-0.2, -0.6, 1.0).normalized();
+constexpr double kAmbient = 0.62;
+constexpr double kDiffuse = 0.38;
+
+constexpr double kAxisLength = 1.85;     // body axis arrow tips, from the centre
+constexpr double kTurnOffset = 1.45;     // turn arrow plane, along its axis
+constexpr double kTurnRadius = 0.8;
+constexpr double kTurnSweep = 1.5 * units::kPi;  // drawn arc; its gap faces away
+constexpr int kArcSegments = 64;
+
+/// The two in-face directions of a face, right-handed about its outward normal
+/// (e1 x e2 = n): seen from outside, e1 points right and e2 up on the face.
+void faceBasis(const SignedAxis& face, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
+  const Eigen::Vector3d a = Eigen::Vector3d::Unit((face.axis + 1) % 3);
+  const Eigen::Vector3d b = Eigen::Vector3d::Unit((face.axis + 2) % 3);
+  e1 = face.sign > 0 ? a : b;
+  e2 = face.sign > 0 ? b : a;
+}
+
+std::array<SignedAxis, 6> allFaces() {
+  return {{{0, 1}, {0, -1}, {1, 1}, {1, -1}, {2, 1}, {2, -1}}};
+}
+
+double luminance(const QColor& c) { return 0.299 * c.red() + 0.587 * c.green() + 0.114 * c.blue(); }
+
+int fontPixels(double size) { return std::max(1, static_cast<int>(std::lround(size))); }
+
+/// A line with a filled triangular head at `to`, drawn twice: a white halo, then the
+/// colour, so that it reads over any face.
+void paintArrowPath(QPainter& painter, const QPainterPath& shaft, const QPointF& tip, const QPointF& direction,
+                    double width, const QColor& colour) {
+  const double length = std::hypot(direction.x(), direction.y());
+  QPolygonF head;
+  if (length > 1e-9) {
+    const QPointF u = direction / length;
+    const QPointF normal(-u.y(), u.x());
+    const double headLength = 4.5 * width, headHalfWidth = 2.2 * width;
+    head << tip + u * headLength << tip + normal * headHalfWidth << tip - normal * headHalfWidth;
+  }
+  for (const bool halo : {true, false}) {
+    const QColor c = halo ? QColor(255, 255, 255, 220) : colour;
+    QPen pen(c, halo ? 2.2 * width : width, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+    painter.setPen(pen);
+    painter.setBrush(Qt::NoBrush);
+    painter.drawPath(shaft);
+    if (!head.isEmpty()) {
+      painter.setBrush(c);
+      painter.drawPolygon(head);
+    }
+  }
+}
+
+QColor shaded(const SignedAxis& face, const Eigen::Vector3d& normal_n) {
+  const double k = kAmbient + kDiffuse * std::max(0.0, normal_n.dot(kLight_n));
+  const QColor base = faceBaseColour(face);
+  const auto shade = [k](int channel) { return std::min(255, static_cast<int>(std::lround(k * channel))); };
+  return {shade(base.red()), shade(base.green()), shade(base.blue())};
+}
+
+void paintFace(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
+               const SignedAxis& face, bool label) {
+  Eigen::Vector3d e1, e2;
+  faceBasis(face, e1, e2);
+  const Eigen::Vector3d centre_b = face.vector();
+  QPolygonF polygon;
+  for (const auto& [a, b] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}})
+    polygon << projection.toScreen(C_nb * (centre_b + a * e1 + b * e2));
+
+  const QColor fill = shaded(face, C_nb * face.vector());
+  painter.setPen(QPen(fill.darker(170), std::max(1.0, 0.02 * projection.scale()), Qt::SolidLine, Qt::SquareCap,
+                      Qt::RoundJoin));
+  painter.setBrush(fill);
+  painter.drawPolygon(polygon);
+  if (!label) return;
+
+  // The label lies on the face: an affine map from face units (1/100 of the half-edge,
+  // x along e1, y down along -e2) onto the screen (orthographic, so affine is exact).
+  const double k = projection.scale() / 100.0;
+  const Eigen::Vector3d x_n = C_nb * e1, y_n = -(C_nb * e2);
+  const QPointF origin = projection.toScreen(C_nb * centre_b);
+  const QTransform onFace(k * x_n.dot(projection.right()), -k * x_n.dot(projection.up()),
+                          k * y_n.dot(projection.right()), -k * y_n.dot(projection.up()), origin.x(), origin.y());
+  painter.save();
+  painter.setTransform(onFace, true);
+  QFont font = painter.font();
+  font.setPixelSize(62);
+  font.setBold(true);
+  painter.setFont(font);
+  painter.setPen(luminance(fill) < 140.0 ? QColor(Qt::white) : QColor(30, 30, 30));
+  painter.drawText(QRectF(-100.0, -100.0, 200.0, 200.0), Qt::AlignCenter,
+                   QString::fromStdString(face.name()).toUpper());
+  painter.restore();
+}
+
+QColor axisColour(int axis) {
+  static const std::array<QColor, 3> colours = {QColor(190, 20, 20), QColor(0, 130, 40), QColor(20, 50, 200)};
+  return colours[axis];
+}
+
+void paintBodyAxis(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb, int axis) {
+  const Eigen::Vector3d direction_n = C_nb.col(axis);
+  const QPointF from = projection.toScreen(direction_n);
+  const QPointF to = projection.toScreen(kAxisLength * direction_n);
+  QPainterPath shaft(from);
+  shaft.lineTo(to);
+  paintArrowPath(painter, shaft, to, to - from, 0.045 * projection.scale(), axisColour(axis));
+
+  QFont font = painter.font();
+  font.setPixelSize(fontPixels(0.32 * projection.scale()));
+  font.setBold(true);
+  painter.setFont(font);
+  painter.setPen(axisColour(axis));
+  const QPointF at = projection.toScreen((kAxisLength + 0.35) * direction_n);
+  const double half = 0.3 * projection.scale();
+  painter.drawText(QRectF(at.x() - half, at.y() - half, 2.0 * half, 2.0 * half), Qt::AlignCenter,
+                   QString(QChar(u'x' + axis)));
+}
+
+/// A 3/4 circle about the turn's axis in a plane beyond the cube on the camera's side,
+/// running in the positive (right-handed) sense about the signed axis, head at the end.
+void paintTurnArrow(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
+                    const TurnArrow& turn) {
+  const Eigen::Vector3d axis_n = C_nb * turn.axis.vector();
+  const Eigen::Vector3d& d = projection.towardsCamera();
+  const Eigen::Vector3d centre_n = (axis_n.dot(d) >= 0.0 ? kTurnOffset : -kTurnOffset) * axis_n;
+  // u: in the plane, as far towards the camera as it goes; (u, v, axis) right-handed.
+  Eigen::Vector3d u = d - d.dot(axis_n) * axis_n;
+  if (u.norm() < 1e-6) u = axis_n.unitOrthogonal();
+  u.normalize();
+  const Eigen::Vector3d v = axis_n.cross(u);
+  const auto at = [&](double phi) {
+    return projection.toScreen(centre_n + kTurnRadius * (std::cos(phi) * u + std::sin(phi) * v));
+  };
+
+  const double start = units::kPi + 0.5 * (2.0 * units::kPi - kTurnSweep);
+  QPainterPath arc(at(start));
+  for (int i = 1; i <= kArcSegments; ++i) arc.lineTo(at(start + kTurnSweep * i / kArcSegments));
+  const QPointF tip = at(start + kTurnSweep);
+  const QPointF beforeTip = at(start + kTurnSweep * (kArcSegments - 1) / kArcSegments);
+  const QColor colour(235, 120, 0);
+  paintArrowPath(painter, arc, tip, tip - beforeTip, 0.07 * projection.scale(), colour);
+
+  QFont font = painter.font();
+  font.setPixelSize(fontPixels(0.3 * projection.scale()));
+  font.setBold(true);
+  painter.setFont(font);
+  painter.setPen(colour.darker(130));
+  const QPointF label = at(0.0) + (at(0.0) - projection.toScreen(centre_n)) * 0.45;
+  const double half = 0.5 * projection.scale();
+  painter.drawText(QRectF(label.x() - half, label.y() - half, 2.0 * half, 2.0 * half), Qt::AlignCenter,
+                   QStringLiteral("%1\u00B0").arg(std::lround(turn.angle / units::kDeg)));
+}
+
+void paintInstruction(QPainter& painter, const QRectF& band, const QString& text) {
+  if (text.isEmpty()) return;
+  QFont font = painter.font();
+  font.setPixelSize(fontPixels(0.36 * band.height()));
+  font.setBold(false);
+  painter.setFont(font);
+  painter.setPen(QColor(25, 25, 25));
+  painter.drawText(band, Qt::AlignCenter | Qt::TextWordWrap, text);
+}
+
+}  // namespace
+
+QColor faceBaseColour(const SignedAxis& face) {
+  static const std::array<QColor, 6> colours = {
+      QColor(215, 48, 39),   QColor(250, 185, 175),  // +X, -X
+      QColor(35, 150, 60),   QColor(195, 235, 160),  // +Y, -Y
+      QColor(40, 90, 200),   QColor(175, 210, 250)}; // +Z, -Z
+  return colours[2 * face.axis + (face.sign > 0 ? 0 : 1)];
+}
+
+QColor faceFill(const SignedAxis& face, const Quaternion& q_nb) {
+  return shaded(face, q_nb.normalized() * face.vector());
+}
+
+void paintCube(QPainter& painter, const QRectF& rect, const CubeScene& scene) {
+  const CubeProjection projection(rect);
+  const Eigen::Matrix3d C_nb = scene.attitude.normalized().toRotationMatrix();
+  const Eigen::Vector3d& d = projection.towardsCamera();
+  const auto facesCamera = [&](const Eigen::Vector3d& direction_n) { return direction_n.dot(d) > 0.0; };
+
+  painter.save();
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  painter.setRenderHint(QPainter::TextAntialiasing, true);
+
+  if (scene.bodyAxes)
+    for (int axis = 0; axis < 3; ++axis)
+      if (!facesCamera(C_nb.col(axis))) paintBodyAxis(painter, projection, C_nb, axis);
+
+  std::vector<SignedAxis> visible;
+  for (const SignedAxis& face : allFaces())
+    if (facesCamera(C_nb * face.vector())) visible.push_back(face);
+  std::sort(visible.begin(), visible.end(), [&](const SignedAxis& a, const SignedAxis& b) {
+    return projection.depth(C_nb * a.vector()) < projection.depth(C_nb * b.vector());
+  });
+  for (const SignedAxis& face : visible) paintFace(painter, projection, C_nb, face, scene.faceLabels);
+
+  if (scene.bodyAxes)
+    for (int axis = 0; axis < 3; ++axis)
+      if (facesCamera(C_nb.col(axis))) paintBodyAxis(painter, projection, C_nb, axis);
+  if (scene.nextTurn) paintTurnArrow(painter, projection, C_nb, *scene.nextTurn);
+  paintInstruction(painter, projection.instructionRect(), scene.instruction);
+  painter.restore();
+}
+
+}  // namespace imucal::widgets

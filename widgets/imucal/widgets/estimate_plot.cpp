@@ -1,0 +1,75 @@
+#include "imucal/widgets/estimate_plot.h"
+
+#include <qwt_plot_curve.h>
+#include <qwt_plot_intervalcurve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_text.h>
+
+#include "imucal/widgets/display_text.h"
+#include "imucal/widgets/plot_style.h"
+
+namespace imucal::widgets {
+
+EstimatePlot::EstimatePlot(const SnapshotBuffer& buffer, TermGroup group, QWidget* parent)
+    : ConvergencePlot(buffer, parent), group_(group), terms_(termsOf(group)) {
+  setTitle(QwtText(termGroupTitle(group)));
+  setAxisTitle(QwtPlot::yLeft, QwtText(tr("Estimate (%1)").arg(unitText(termDisplayUnit(terms_.front())))));
+
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    const int term = terms_[i];
+    const int colour = static_cast<int>(i);
+
+    auto* band = new QwtPlotIntervalCurve;
+    QColor fill = seriesColour(colour);
+    fill.setAlpha(45);
+    band->setPen(QPen(Qt::NoPen));
+    band->setBrush(fill);
+    band->setItemAttribute(QwtPlotItem::Legend, false);
+    band->setData(new TermBandSeries(buffer, term, pointBudget()));
+    band->setZ(10.0);
+
+    auto* estimate = new QwtPlotCurve(QString::fromUtf8(kTermNames[term].data(), static_cast<int>(kTermNames[term].size())));
+    estimate->setPen(seriesPen(colour, 0, 1.6));
+    estimate->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    estimate->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
+    estimate->setData(new TermCurveSeries(buffer, term, TermCurveSeries::Quantity::Estimate, pointBudget()));
+    estimate->setZ(20.0);
+
+    auto* truth = new QwtPlotMarker;
+    truth->setLineStyle(QwtPlotMarker::HLine);
+    truth->setLinePen(seriesPen(colour, 1, 1.2));
+    truth->setZ(15.0);
+    truth->setItemAttribute(QwtPlotItem::AutoScale, true);  // only while visible
+    truth->setVisible(false);
+
+    estimate->attach(this);  // first: its legend entry leads
+    band->attach(this);
+    truth->attach(this);
+    estimates_.push_back(estimate);
+    bands_.push_back(band);
+    truths_.push_back(truth);
+    addTermItems(term, {estimate, band});
+  }
+}
+
+void EstimatePlot::setTruth(const TermVector& truth) {
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    truths_[i]->setYValue(truth(terms_[i]) / termDisplayUnit(terms_[i]).toSi);
+    truths_[i]->setVisible(isTermVisible(terms_[i]));
+  }
+  hasTruth_ = true;
+  requestReplot();
+}
+
+void EstimatePlot::clearTruth() {
+  for (QwtPlotMarker* marker : truths_) marker->setVisible(false);
+  hasTruth_ = false;
+  requestReplot();
+}
+
+void EstimatePlot::termVisibilityChanged(int term, bool visible) {
+  for (std::size_t i = 0; i < terms_.size(); ++i)
+    if (terms_[i] == term) truths_[i]->setVisible(visible && hasTruth_);
+}
+
+}  // namespace imucal::widgets

@@ -1,0 +1,15 @@
+#pragma once
+// Pens of the convergence plots: a colour-blind-safe palette (Okabe and Ito) and dash
+// patterns, so that up to six series of a group, or six groups, read apart.
+
+#include <QColor>
+#include <QPen>
+
+namespace imucal::widgets {
+
+/// Colour k (0-5; wraps).
+QColor seriesColour(int k);
+/// A pen of colour `colour` with dash pattern `dash` (0 solid, then 1-5 distinct dashes).
+QPen seriesPen(int colour, int dash, double width = 1.5);
+
+}  // namespace imucal::widgets

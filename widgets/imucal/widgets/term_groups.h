@@ -1,0 +1,34 @@
+#pragma once
+// The six groups the estimate plots show, as the paper's Figs. 5-8: gyro bias, scale
+// factor and non-orthogonality, then the same for the accelerometers.
+
+#include <array>
+#include <vector>
+
+#include <QString>
+
+namespace imucal::widgets {
+
+enum class TermGroup {
+  GyroBias,
+  GyroScaleFactor,
+  GyroNonOrthogonality,
+  AccelBias,
+  AccelScaleFactor,
+  AccelNonOrthogonality
+};
+
+inline constexpr std::array<TermGroup, 6> kTermGroups = {
+    TermGroup::GyroBias,  TermGroup::GyroScaleFactor,  TermGroup::GyroNonOrthogonality,
+    TermGroup::AccelBias, TermGroup::AccelScaleFactor, TermGroup::AccelNonOrthogonality};
+
+/// The group of a term (index in state order, error_model.h).
+TermGroup termGroup(int term);
+/// The terms of a group, in state order.
+std::vector<int> termsOf(TermGroup group);
+/// The position of a term among the terms of its group.
+int positionInGroup(int term);
+/// "Gyro bias", ..., translated.
+QString termGroupTitle(TermGroup group);
+
+}  // namespace imucal::widgets
