@@ -16,6 +16,8 @@ add_library(imucal_core STATIC
   imucal/covariance_analysis.cpp
   imucal/path_planner.cpp
   imucal/comparison.cpp
+  imucal/six_position.cpp
+  imucal/six_position_segments.cpp
 )
 target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the planner weighs its candidates on all cores

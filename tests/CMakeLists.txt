@@ -28,6 +28,8 @@ imucal_add_test(test_still_detector LIBS imucal::io)
 imucal_add_test(test_error_state_model LIBS imucal::core)
 imucal_add_test(test_calibration_filter LIBS imucal::core)
 imucal_add_test(test_path_planner LIBS imucal::io)
+imucal_add_test(test_six_position LIBS imucal::io)
+imucal_add_test(test_comparison LIBS imucal::core)
 
 # files
 imucal_add_test(test_imu_log_csv LIBS imucal::io)

@@ -88,9 +88,45 @@ RotationSequence fromAxes(std::string name, const std::vector<SignedAxis>& axes,
   return seq;
 }
 
+/// The six poses with a gyro spin about each axis while it points up (six_position.h):
+/// z up, spin; y up, spin; z down; y down; x up, spin; x down. `bothSenses`: each spin
+/// is followed by the same spin the other way (a rate table at +/-w). Every still
+/// period is `kPoseStill` s long except the spec's first and last.
+RotationSequence sixPositionPath(std::string name, double spinAngle, bool bothSenses, const SensorSpec& spec) {
+  requireTurnable(spec);
+  constexpr double kPoseStill = 30.0;
+  RotationSequence seq;
+  seq.name = std::move(name);
+  seq.initialStill = spec.plan.initialStill;
+  seq.finalStill = spec.plan.finalStill;
+  const auto turn = [&](const SignedAxis& axis, double angle) {
+    seq.turns.push_back({axis, angle, spec.plan.rotationRate, kPoseStill});
+  };
+  // A table spins at the spec's rate once it has run up: the mean rate is lower.
+  const double spinRate = spinAngle / (spinAngle / spec.plan.rotationRate + kTurnRampDuration);
+  const auto spin = [&](const char* axisName) {
+    const SignedAxis axis = *parseSignedAxis(axisName);
+    seq.turns.push_back({axis, spinAngle, bothSenses ? spinRate : spec.plan.rotationRate, kPoseStill});
+    if (bothSenses) seq.turns.push_back({{axis.axis, -axis.sign}, spinAngle, spinRate, kPoseStill});
+  };
+  const double quarter = 90.0 * units::kDeg;
+  spin("+z");
+  turn(*parseSignedAxis("+x"), quarter);  // y up
+  spin("+y");
+  turn(*parseSignedAxis("+x"), quarter);  // z down
+  turn(*parseSignedAxis("+x"), quarter);  // y down
+  turn(*parseSignedAxis("-z"), quarter);  // x up
+  spin("+x");
+  turn(*parseSignedAxis("+z"), 2.0 * quarter);  // x down
+  seq.turns.back().dwell = 0.0;  // the final still follows
+  return seq;
+}
+
 }  // namespace
 
-std::vector<std::string> namedPathNames() { return {"classic-19-position"}; }
+std::vector<std::string> namedPathNames() {
+  return {"classic-19-position", "six-position-turntable", "six-position-hand"};
+}
 
 RotationSequence namedPath(std::string_view name, const SensorSpec& spec) {
   if (name == "classic-19-position") {
@@ -109,6 +145,9 @@ RotationSequence namedPath(std::string_view name, const SensorSpec& spec) {
     seq.turns.back().dwell = 0.0;  // the dwell is between turns; the final still follows
     return seq;
   }
+  if (name == "six-position-turntable")
+    return sixPositionPath(std::string(name), 720.0 * units::kDeg, true, spec);
+  if (name == "six-position-hand") return sixPositionPath(std::string(name), 360.0 * units::kDeg, false, spec);
   std::string known;
   for (const std::string& n : namedPathNames()) known += (known.empty() ? "" : ", ") + n;
   throw PathError("unknown path '" + std::string(name) + "'; known paths: " + known);

@@ -38,6 +38,11 @@ SignedAxis downAxisFromSpecificForce(const Eigen::Vector3d& f_b);
 /// attitude at heading `heading`.
 std::array<Quaternion, 24> faceAttitudes(double heading);
 
+/// A turn starts and ends with a raised-cosine ramp of this length (s), a quarter of the
+/// turn at most (trajectory.h, nominalTurnProfile). A longer turn's constant rate is
+/// therefore angle / (duration - kTurnRampDuration).
+inline constexpr double kTurnRampDuration = 1.0;
+
 /// One turn: `angle` (rad, > 0) about the signed body axis at `rate` (rad/s, mean),
 /// then a still dwell (s).
 struct Turn {
@@ -63,12 +68,16 @@ class PathError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Names of the built-in reference paths (at least "classic-19-position").
+/// Names of the built-in reference paths.
 std::vector<std::string> namedPathNames();
 
-/// A built-in path at the spec's rate and still periods. classic-19-position: 18 turns
-/// of 90 deg, +y x3, -y x3, +z, +x x3, -x x3, +z x2, -z x3 (Xie Bo 2011), 40 s still
-/// between turns (DESIGN.md section 9).
+/// A built-in path at the spec's rate and still periods.
+///  * classic-19-position: 18 turns of 90 deg, +y x3, -y x3, +z, +x x3, -x x3, +z x2,
+///    -z x3 (Xie Bo 2011), 40 s still between turns (DESIGN.md section 9).
+///  * six-position-hand: the Ferraris procedure, six still poses of 30 s with a 360 deg
+///    turn about each axis while it points up (z, then y, then x).
+///  * six-position-turntable: the same poses with two revolutions at +w and then at -w
+///    about each axis instead (a rate table at the spec's rate).
 RotationSequence namedPath(std::string_view name, const SensorSpec& spec);
 
 /// "--rotations +x,+x,-y,+z": turns of the spec's angle at its rate and dwell.

@@ -52,7 +52,7 @@ void TurnProfile::evaluate(double s, double& angle, double& rate, double& accel)
 
 TurnProfile nominalTurnProfile(double duration) {
   TurnProfile profile;
-  profile.rampFraction = std::min(1.0 / duration, 0.25);
+  profile.rampFraction = std::min(kTurnRampDuration / duration, 0.25);
   return profile;
 }
 

@@ -39,7 +39,7 @@ struct TurnProfile {
 };
 
 /// The rate profile of a turn of `duration` s as planned (and as a turntable turns):
-/// raised-cosine ramps of 1 s (a quarter of the turn at most), even rate.
+/// raised-cosine ramps of kTurnRampDuration (a quarter of the turn at most), even rate.
 TurnProfile nominalTurnProfile(double duration);
 
 /// One piece of a trajectory: from t0 for `duration`, turning by `angle` about the unit
