@@ -24,6 +24,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
 if(IMUCAL_BUILD_GUI)
+  add_subdirectory(resources)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)

@@ -1,0 +1,249 @@
+// The sensor spec panel: presets, edits through the editors, what it rejects and how it
+// says so, and spec files loaded, edited and saved.
+#include <QComboBox>
+#include <QFile>
+#include <QLineEdit>
+#include <QSignalSpy>
+#include <QtTest>
+
+#include "../test_support.h"
+#include "imucal/io/sensor_spec_json.h"
+#include "imucal/units.h"
+#include "imucal/widgets/spec_panel.h"
+
+using namespace imucal;
+using imucal::widgets::SpecPanel;
+
+namespace {
+
+QString presetPath(const char* name) {
+  return QStringLiteral(IMUCAL_SOURCE_DIR "/resources/presets/") + QString::fromLatin1(name);
+}
+
+SensorSpec table1() { return io::readSensorSpec(presetPath("mems-paper-table1.json").toStdString()); }
+SensorSpec table3() { return io::readSensorSpec(presetPath("mems-paper-table3.json").toStdString()); }
+
+QByteArray fileBytes(const std::string& path) {
+  QFile file(QString::fromStdString(path));
+  if (!file.open(QIODevice::ReadOnly)) return {};
+  return file.readAll();
+}
+
+/// Types `text` over the editor's contents and presses Return, as a user would.
+void typeInto(QLineEdit* edit, const QString& text) {
+  edit->setFocus();
+  edit->selectAll();
+  QTest::keyClicks(edit, text);
+  QTest::keyClick(edit, Qt::Key_Return);
+}
+
+bool marked(const QLineEdit* edit) { return edit->property("specProblem").toBool(); }
+
+}  // namespace
+
+class TestSpecPanel : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<SpecPanel> panel_;
+
+  QLineEdit* editor(const QString& name) const {
+    auto* edit = panel_->findChild<QLineEdit*>(name);
+    if (!edit) qFatal("no editor %s", qPrintable(name));
+    return edit;
+  }
+
+ private slots:
+  void initTestCase() { QLocale::setDefault(QLocale::c()); }
+
+  void init() {
+    panel_ = std::make_unique<SpecPanel>();
+    panel_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(panel_.get()));
+  }
+  void cleanup() { panel_.reset(); }
+
+  void startsWithTheFirstPresetAndOffersBoth() {
+    QCOMPARE(io::sensorSpecToJson(panel_->spec()), io::sensorSpecToJson(table1()));
+    const auto* presets = panel_->findChild<QComboBox*>();
+    QVERIFY(presets);
+    QCOMPARE(presets->count(), 2);
+    QCOMPARE(presets->itemText(1), QStringLiteral("MEMS hand calibration (paper Table 3)"));
+    QVERIFY(panel_->problems().isEmpty());
+  }
+
+  void showsValuesInDisplayUnits() {
+    QCOMPARE(editor(QStringLiteral("gyro.bias_deg_h"))->text(), QStringLiteral("20"));
+    QCOMPARE(editor(QStringLiteral("gyro.arw_deg_sqrt_h"))->text(), QStringLiteral("0.25"));
+    QCOMPARE(editor(QStringLiteral("accel.vrw_ug_sqrt_hz"))->text(), QStringLiteral("100"));
+    QCOMPARE(editor(QStringLiteral("site.latitude_deg"))->text(), QStringLiteral("40"));
+    QCOMPARE(editor(QStringLiteral("filter.attitude_sigma_arcmin[2]"))->text(), QStringLiteral("5"));
+    QCOMPARE(editor(QStringLiteral("plan.max_rotations"))->text(), QStringLiteral("50"));
+  }
+
+  void rejectsBadInput_data() {
+    QTest::addColumn<QString>("editorName");
+    QTest::addColumn<QString>("typed");
+    QTest::addColumn<QString>("label");
+    QTest::addColumn<QString>("reason");
+    QTest::addColumn<QString>("correction");
+    QTest::newRow("negative ARW") << "gyro.arw_deg_sqrt_h" << "-0.1" << "Angle random walk"
+                                  << "must not be negative" << "0.3";
+    QTest::newRow("latitude 95") << "site.latitude_deg" << "95" << "Latitude"
+                                 << "must lie between -90 and 90" << "-33.9";
+    QTest::newRow("not a number") << "accel.bias_mg" << "2x" << "Bias" << "is not a number"
+                                  << "3";
+    QTest::newRow("implausible") << "gyro.bias_deg_h" << "2000000" << "Bias" << "plausible"
+                                 << "2000";
+    QTest::newRow("fraction of a count") << "plan.max_rotations" << "2.5" << "Maximum rotations"
+                                         << "whole number" << "30";
+    QTest::newRow("one of three") << "filter.attitude_sigma_arcmin[2]" << "-1"
+                                  << "Initial attitude 1σ Up" << "must not be negative" << "60";
+    QTest::newRow("turning factor") << "filter.turning_sigma_factor" << "0.5"
+                                    << "Factor while turning" << "at least 1" << "10";
+  }
+
+  void rejectsBadInput() {
+    QFETCH(QString, editorName);
+    QFETCH(QString, typed);
+    QFETCH(QString, label);
+    QFETCH(QString, reason);
+    QFETCH(QString, correction);
+    const QByteArray before = io::sensorSpecToJson(panel_->spec());
+    QSignalSpy changed(panel_.get(), &SpecPanel::specChanged);
+    QLineEdit* edit = editor(editorName);
+
+    typeInto(edit, typed);
+    QCOMPARE(changed.count(), 0);
+    QCOMPARE(io::sensorSpecToJson(panel_->spec()), before);
+    QCOMPARE(panel_->problems().size(), 1);
+    const QString message = panel_->problems().front();
+    const QString key = editorName.section(QLatin1Char('['), 0, 0);
+    QVERIFY2(message.contains(key), qPrintable(message));
+    QVERIFY2(message.contains(label), qPrintable(message));
+    QVERIFY2(message.contains(reason), qPrintable(message));
+    QVERIFY(marked(edit));
+    for (const QLineEdit* other : panel_->findChildren<QLineEdit*>())
+      if (other != edit) QVERIFY2(!marked(other), qPrintable(other->objectName()));
+
+    // Putting it right takes the edit, clears the message and the mark.
+    typeInto(edit, correction);
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(panel_->problems().isEmpty());
+    QVERIFY(!marked(edit));
+  }
+
+  void aValidEditEmitsTheNewSpecOnce() {
+    QSignalSpy changed(panel_.get(), &SpecPanel::specChanged);
+    typeInto(editor(QStringLiteral("gyro.arw_deg_sqrt_h")), QStringLiteral("0.3"));
+    QCOMPARE(changed.count(), 1);
+    const auto emitted = changed.front().front().value<SensorSpec>();
+    QCOMPARE(emitted.gyro.arw, 0.3 * units::kDegPerSqrtHour);
+    QCOMPARE(panel_->spec().gyro.arw, 0.3 * units::kDegPerSqrtHour);
+    // The rest is untouched, bit for bit.
+    SensorSpec expected = table1();
+    expected.gyro.arw = 0.3 * units::kDegPerSqrtHour;
+    QCOMPARE(io::sensorSpecToJson(emitted), io::sensorSpecToJson(expected));
+    QCOMPARE(emitted.site.latitude, expected.site.latitude);
+
+    // The same value again, or the same number written differently, is no change.
+    typeInto(editor(QStringLiteral("gyro.arw_deg_sqrt_h")), QStringLiteral("0.30"));
+    QCOMPARE(changed.count(), 1);
+  }
+
+  void setSpecDoesNotEmit() {
+    QSignalSpy changed(panel_.get(), &SpecPanel::specChanged);
+    panel_->setSpec(table3());
+    QCOMPARE(changed.count(), 0);
+    QCOMPARE(editor(QStringLiteral("sample_rate_hz"))->text(), QStringLiteral("400"));
+  }
+
+  void keepsTheHiddenPartsAcrossEdits() {
+    SensorSpec spec = table3();
+    spec.raw.gyroScale = Eigen::Vector3d(1e-4, 2e-4, 3e-4);
+    spec.raw.accelOffset = Eigen::Vector3d(10, 20, 30);
+    spec.logColumns = {{"gyr_x", "gx_deg_s"}, {"time", "t_s"}};
+    panel_->setSpec(spec);
+    typeInto(editor(QStringLiteral("plan.dwell_s")), QStringLiteral("5"));
+    typeInto(panel_->findChild<QLineEdit*>(QStringLiteral("name")), QStringLiteral("Renamed"));
+
+    const SensorSpec& edited = panel_->spec();
+    QCOMPARE(edited.plan.dwell, 5.0);
+    QCOMPARE(edited.name, std::string("Renamed"));
+    QVERIFY(edited.handMotion.leverArm == spec.handMotion.leverArm);
+    QCOMPARE(edited.handMotion.axisError, spec.handMotion.axisError);
+    QCOMPARE(edited.handMotion.rateUnevenness, spec.handMotion.rateUnevenness);
+    QVERIFY(edited.raw.gyroScale == spec.raw.gyroScale);
+    QVERIFY(edited.raw.accelOffset == spec.raw.accelOffset);
+    QVERIFY(edited.logColumns == spec.logColumns);
+  }
+
+  void loadEditSaveGivesTheEditedSpecFile() {
+    io::testing::FixtureFolder folder;
+    QSignalSpy changed(panel_.get(), &SpecPanel::specChanged);
+    QVERIFY(panel_->loadFile(presetPath("mems-paper-table3.json")));
+    QCOMPARE(changed.count(), 1);
+    typeInto(editor(QStringLiteral("site.latitude_deg")), QStringLiteral("31.2"));
+    const std::string saved = folder.path(QStringLiteral("edited.json"));
+    QVERIFY(panel_->saveFile(QString::fromStdString(saved)));
+
+    SensorSpec expected = table3();
+    expected.site.latitude = 31.2 * units::kDeg;
+    const SensorSpec readBack = io::readSensorSpec(saved);
+    QCOMPARE(readBack.site.latitude, expected.site.latitude);
+    QCOMPARE(io::sensorSpecToJson(readBack), io::sensorSpecToJson(expected));
+    QCOMPARE(fileBytes(saved), io::sensorSpecToJson(expected));
+  }
+
+  void loadAndSaveWithoutEditsKeepsTheFile() {
+    io::testing::FixtureFolder folder;
+    for (const char* preset : {"mems-paper-table1.json", "mems-paper-table3.json"}) {
+      QVERIFY(panel_->loadFile(presetPath(preset)));
+      const std::string saved = folder.path(QStringLiteral("same.json"));
+      QVERIFY(panel_->saveFile(QString::fromStdString(saved)));
+      const QByteArray original =
+          io::sensorSpecToJson(io::readSensorSpec(presetPath(preset).toStdString()));
+      QCOMPARE(fileBytes(saved), original);
+      QCOMPARE(io::sensorSpecToJson(io::readSensorSpec(saved)), original);
+    }
+  }
+
+  void showsWhyAFileDoesNotLoad() {
+    io::testing::FixtureFolder folder;
+    const std::string bad = folder.write(QStringLiteral("bad.json"),
+                                         "{\n  \"name\": \"bad\",\n"
+                                         "  \"gyro\": {\"arw_deg_sqrt_h\": -1}\n}\n");
+    const QByteArray before = io::sensorSpecToJson(panel_->spec());
+    QSignalSpy changed(panel_.get(), &SpecPanel::specChanged);
+    QVERIFY(!panel_->loadFile(QString::fromStdString(bad)));
+    QCOMPARE(changed.count(), 0);
+    QCOMPARE(io::sensorSpecToJson(panel_->spec()), before);
+    QCOMPARE(panel_->problems().size(), 1);
+    const QString message = panel_->problems().front();
+    QVERIFY2(message.contains(QStringLiteral("bad.json:3")), qPrintable(message));
+    QVERIFY2(message.contains(QStringLiteral("gyro.arw_deg_sqrt_h")), qPrintable(message));
+    QVERIFY2(message.contains(QStringLiteral("must not be negative")), qPrintable(message));
+  }
+
+  void doesNotSaveWhileAFieldIsWrong() {
+    io::testing::FixtureFolder folder;
+    typeInto(editor(QStringLiteral("gyro.arw_deg_sqrt_h")), QStringLiteral("-1"));
+    const std::string path = folder.path(QStringLiteral("never.json"));
+    QVERIFY(!panel_->saveFile(QString::fromStdString(path)));
+    QVERIFY(!QFile::exists(QString::fromStdString(path)));
+    QVERIFY(panel_->problems().last().contains(QStringLiteral("Not saved")));
+    QVERIFY(marked(editor(QStringLiteral("gyro.arw_deg_sqrt_h"))));
+  }
+
+  void aPresetChosenIsEmitted() {
+    QSignalSpy changed(panel_.get(), &SpecPanel::specChanged);
+    auto* presets = panel_->findChild<QComboBox*>();
+    presets->setCurrentIndex(1);
+    emit presets->activated(1);
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(io::sensorSpecToJson(panel_->spec()), io::sensorSpecToJson(table3()));
+  }
+};
+
+QTEST_MAIN(TestSpecPanel)
+#include "test_spec_panel.moc"

@@ -1,0 +1,31 @@
+#pragma once
+// How numbers and units read on screen: unit symbols with their typographic signs
+// ("°/h", "µg/√Hz") and numbers to a number of significant digits.
+
+#include <QLocale>
+#include <QString>
+
+#include "imucal/units.h"
+
+namespace imucal::widgets {
+
+/// The symbol of a display unit as shown in the UI: "deg/h" -> "°/h", "ug" -> "µg",
+/// "deg/sqrt(h)" -> "°/√h"; units without a nicer form keep their symbol.
+QString unitText(const units::Unit& unit);
+
+/// `locale` writing numbers without group separators ("1860", not "1,860").
+QLocale withoutGroupSeparator(const QLocale& locale);
+
+/// The decimals that show `value` with `digits` significant digits in fixed notation,
+/// between 0 and 6.
+int decimalsFor(double value, int digits);
+
+/// `value` with `decimals` decimals, in `locale` without group separators ("1860.0");
+/// empty for NaN.
+QString fixedText(double value, int decimals, const QLocale& locale = QLocale());
+
+/// `value` with `digits` significant digits in fixed notation ("20.03", "0.005200",
+/// "2000"), as fixedText().
+QString significantText(double value, int digits, const QLocale& locale = QLocale());
+
+}  // namespace imucal::widgets

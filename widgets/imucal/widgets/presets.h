@@ -1,0 +1,21 @@
+#pragma once
+// The sensor spec presets built into the program (resources/presets, embedded under
+// :/presets by the imucal::resources library).
+
+#include <QString>
+#include <vector>
+
+#include "imucal/sensor_spec.h"
+
+namespace imucal::widgets {
+
+struct Preset {
+  QString resourcePath;  ///< ":/presets/mems-paper-table1.json"
+  SensorSpec spec;       ///< its name is the preset's display name
+};
+
+/// Every built-in preset, ordered by file name. A preset that does not read is left out
+/// with a warning (it is a defect of the build, not of the user's input).
+std::vector<Preset> builtInPresets();
+
+}  // namespace imucal::widgets

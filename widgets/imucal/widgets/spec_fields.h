@@ -1,0 +1,46 @@
+#pragma once
+// The numbers of a sensor spec that the spec panel edits, one entry per editor: where
+// it stands in the JSON (the key path validateSpec() names in a SpecProblem), its group
+// and label, its display unit and the largest value that is plausible when typed.
+//
+// Raw counts, hand motion and log columns are not listed: the panel keeps them as they
+// come.
+
+#include <string_view>
+#include <vector>
+
+#include "imucal/sensor_spec.h"
+#include "imucal/units.h"
+
+namespace imucal::widgets {
+
+/// The panel's groups, in the order they are laid out.
+enum class SpecGroup { Gyro, Accel, Sampling, Site, Filter, Plan };
+
+struct SpecField {
+  SpecGroup group;
+  const char* label;     ///< English, translated in the context "imucal::widgets::SpecPanel"
+  std::string_view key;  ///< JSON key path, "gyro.arw_deg_sqrt_h"
+  int component;         ///< 0, 1, 2 of a three-number key; -1 for a single number
+  units::Unit unit;      ///< display unit (factor 1 for Hz, m/s, plain numbers, ...)
+  /// Largest |value| (display unit) accepted from the keyboard: a bigger one is most
+  /// likely typed in the wrong unit.
+  double plausibleMaximum;
+  bool whole;            ///< a whole number (max_rotations)
+  const char* note;      ///< tooltip beyond the key and unit, translated like `label`; may be null
+  double* (*number)(SensorSpec&);  ///< the SI double, unless `whole`
+  int* (*count)(SensorSpec&);      ///< the whole number, if `whole`
+
+  /// The value in the display unit, exactly as it was typed if it was (units::fromSi).
+  double displayValue(const SensorSpec& spec) const;
+  /// Sets the spec's value from a display value.
+  void setDisplayValue(SensorSpec& spec, double value) const;
+};
+
+/// All edited fields, grouped, in layout order.
+const std::vector<SpecField>& specFields();
+
+/// The English name of a group, translated in the context "imucal::widgets::SpecPanel".
+const char* specGroupTitle(SpecGroup group);
+
+}  // namespace imucal::widgets

@@ -1,0 +1,306 @@
+#include "imucal/widgets/spec_panel.h"
+
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QFileDialog>
+#include <QFontMetrics>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QPushButton>
+#include <QStyle>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "imucal/io/input_error.h"
+#include "imucal/io/sensor_spec_json.h"
+#include "imucal/widgets/display_text.h"
+
+namespace imucal::widgets {
+
+namespace {
+
+/// Dynamic property of an editor whose value is wrong; the style sheet colours it.
+const char* const kProblemProperty = "specProblem";
+
+QString qs(std::string_view text) {
+  return QString::fromUtf8(text.data(), static_cast<int>(text.size()));
+}
+
+/// A typed number in the panel's locale; the C locale's decimal point is accepted too.
+std::optional<double> parseNumber(const QString& text, const QLocale& locale) {
+  bool ok = false;
+  double value = locale.toDouble(text, &ok);
+  if (!ok) value = QLocale::c().toDouble(text, &ok);
+  if (!ok || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+void markProblem(QLineEdit* edit, bool problem) {
+  if (edit->property(kProblemProperty).toBool() == problem) return;
+  edit->setProperty(kProblemProperty, problem);
+  edit->style()->unpolish(edit);
+  edit->style()->polish(edit);
+}
+
+}  // namespace
+
+SpecPanel::SpecPanel(QWidget* parent) : QWidget(parent), presets_(builtInPresets()) {
+  qRegisterMetaType<SensorSpec>();
+  setStyleSheet(QStringLiteral("QLineEdit[%1=\"true\"] { background-color: #ffd5d5; border: 1px solid #b00000; }")
+                    .arg(QLatin1String(kProblemProperty)));
+
+  auto* columns = new QHBoxLayout;
+  const std::vector<std::vector<SpecGroup>> groupsByColumn = {
+      {SpecGroup::Gyro, SpecGroup::Accel},
+      {SpecGroup::Sampling, SpecGroup::Site, SpecGroup::Filter, SpecGroup::Plan}};
+  for (const std::vector<SpecGroup>& groups : groupsByColumn) {
+    auto* column = new QVBoxLayout;
+    std::vector<QLabel*> labels;
+    for (SpecGroup group : groups) column->addWidget(makeGroup(group, labels));
+    column->addStretch(1);
+    columns->addLayout(column);
+    // The same label width in every group of a column lines their editors up.
+    int width = 0;
+    for (const QLabel* label : labels) width = std::max(width, label->sizeHint().width());
+    for (QLabel* label : labels) label->setMinimumWidth(width);
+  }
+
+  messageLabel_ = new QLabel;
+  messageLabel_->setWordWrap(true);
+  messageLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(makeHeader());
+  layout->addLayout(columns);
+  layout->addWidget(messageLabel_);
+
+  setSpec(presets_.empty() ? SensorSpec::defaults() : presets_.front().spec);
+}
+
+SpecPanel::~SpecPanel() {
+  // QWidget's destructor hides the editors, and the one with focus then reports
+  // editingFinished: it must not reach the members destroyed before.
+  for (const Editor& e : editors_) e.edit->disconnect(this);
+  nameEdit_->disconnect(this);
+}
+
+QWidget* SpecPanel::makeHeader() {
+  auto* header = new QWidget;
+  auto* form = new QFormLayout(header);
+  form->setContentsMargins(0, 0, 0, 0);
+
+  nameEdit_ = new QLineEdit;
+  nameEdit_->setObjectName(QStringLiteral("name"));
+  connect(nameEdit_, &QLineEdit::editingFinished, this, [this] { applyEdits(); });
+  form->addRow(tr("Name"), nameEdit_);
+
+  auto* presetRow = new QHBoxLayout;
+  presetBox_ = new QComboBox;
+  for (const Preset& preset : presets_) presetBox_->addItem(QString::fromStdString(preset.spec.name));
+  connect(presetBox_, QOverload<int>::of(&QComboBox::activated), this, &SpecPanel::choosePreset);
+  auto* loadButton = new QPushButton(tr("Load…"));
+  auto* saveButton = new QPushButton(tr("Save…"));
+  connect(loadButton, &QPushButton::clicked, this, &SpecPanel::loadWithDialog);
+  connect(saveButton, &QPushButton::clicked, this, &SpecPanel::saveWithDialog);
+  presetRow->addWidget(presetBox_, 1);
+  presetRow->addWidget(loadButton);
+  presetRow->addWidget(saveButton);
+  form->addRow(tr("Preset"), presetRow);
+  return header;
+}
+
+QWidget* SpecPanel::makeGroup(SpecGroup group, std::vector<QLabel*>& labels) {
+  auto* box = new QGroupBox(tr(specGroupTitle(group)));
+  auto* form = new QFormLayout(box);
+  for (const SpecField& field : specFields()) {
+    if (field.group != group) continue;
+    auto* label = new QLabel(tr(field.label));
+    labels.push_back(label);
+    QWidget* editor = makeFieldEditor(field);
+    label->setToolTip(editor->toolTip());
+    form->addRow(label, editor);
+  }
+  return box;
+}
+
+QWidget* SpecPanel::makeFieldEditor(const SpecField& field) {
+  auto* edit = new QLineEdit;
+  const QString key = qs(field.key);
+  edit->setObjectName(field.component < 0 ? key : key % QLatin1Char('[') %
+                                                      QString::number(field.component) %
+                                                      QLatin1Char(']'));
+  edit->setAlignment(Qt::AlignRight);
+  QString tip = key;
+  if (field.note) tip += QStringLiteral("\n") % tr(field.note);
+  edit->setToolTip(tip);
+  connect(edit, &QLineEdit::editingFinished, this, [this] { applyEdits(); });
+  editors_.push_back({&field, edit, QString()});
+
+  // The widest unit sets the unit column, so that the editors line up.
+  auto* unit = new QLabel(unitText(field.unit));
+  unit->setMinimumWidth(unit->fontMetrics().horizontalAdvance(QStringLiteral("µg/√Hz__")));
+
+  auto* row = new QWidget;
+  row->setToolTip(tip);
+  auto* layout = new QHBoxLayout(row);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(edit, 1);
+  layout->addWidget(unit);
+  return row;
+}
+
+void SpecPanel::setSpec(const SensorSpec& spec) {
+  spec_ = spec;
+  const QLocale locale = withoutGroupSeparator(this->locale());
+  for (Editor& e : editors_) {
+    e.shownText = locale.toString(e.field->displayValue(spec_), 'f', QLocale::FloatingPointShortest);
+    e.edit->setText(e.shownText);
+  }
+  nameEdit_->setText(QString::fromStdString(spec_.name));
+  showProblems(problemsOf(validateSpec(spec_), {}));
+}
+
+bool SpecPanel::applyEdits() {
+  SensorSpec candidate = spec_;
+  candidate.name = nameEdit_->text().toStdString();
+  bool changed = candidate.name != spec_.name;
+  std::vector<Problem> problems;
+  std::vector<Editor*> edited;
+  const QLocale locale = this->locale();
+  for (Editor& e : editors_) {
+    const QString text = e.edit->text().trimmed();
+    if (text == e.shownText) continue;
+    edited.push_back(&e);
+    const SpecField& field = *e.field;
+    const std::optional<double> value = parseNumber(text, locale);
+    QString reason;
+    if (!value)
+      reason = tr("“%1” is not a number").arg(text);
+    else if (field.whole && std::floor(*value) != *value)
+      reason = tr("must be a whole number");
+    else if (std::abs(*value) > field.plausibleMaximum)
+      reason = tr("%1 %2 is more than is plausible (%3 %2); is it in the right unit?")
+                   .arg(text, unitText(field.unit), withoutGroupSeparator(locale).toString(field.plausibleMaximum));
+    if (!reason.isEmpty()) {
+      problems.push_back({messageFor(&field, field.key, reason), {&e}});
+      continue;
+    }
+    changed = changed || *value != field.displayValue(candidate);
+    field.setDisplayValue(candidate, *value);
+  }
+  for (Problem& p : problemsOf(validateSpec(candidate), edited)) problems.push_back(std::move(p));
+  showProblems(problems);
+  if (!problems.empty()) return false;
+
+  spec_ = candidate;
+  for (Editor* e : edited) e->shownText = e->edit->text().trimmed();
+  if (changed) emit specChanged(spec_);
+  return true;
+}
+
+std::vector<SpecPanel::Problem> SpecPanel::problemsOf(const std::vector<SpecProblem>& found,
+                                                      const std::vector<Editor*>& edited) {
+  std::vector<Problem> problems;
+  std::vector<std::string> seen;  // a three-number key is reported once per component
+  for (const SpecProblem& problem : found) {
+    if (std::find(seen.begin(), seen.end(), problem.key) != seen.end()) continue;
+    seen.push_back(problem.key);
+    // The editors of the key: those just edited if any (the one component of three
+    // the user changed), else all of them.
+    std::vector<Editor*> editors;
+    for (Editor* e : edited)
+      if (e->field->key == problem.key) editors.push_back(e);
+    if (editors.empty())
+      for (Editor& e : editors_)
+        if (e.field->key == problem.key) editors.push_back(&e);
+    const QString reason = QCoreApplication::translate("imucal::SpecProblem", problem.reason.c_str());
+    if (editors.empty()) {
+      problems.push_back({messageFor(nullptr, problem.key, reason), {}});
+      continue;
+    }
+    for (Editor* e : editors)
+      problems.push_back({messageFor(e->field, problem.key, reason), {e}});
+  }
+  return problems;
+}
+
+QString SpecPanel::messageFor(const SpecField* field, std::string_view key,
+                              const QString& reason) const {
+  if (!field) return tr("%1: %2").arg(qs(key), reason);
+  return tr("%1 › %2 (%3): %4")
+      .arg(tr(specGroupTitle(field->group)), tr(field->label), qs(key), reason);
+}
+
+void SpecPanel::showProblems(const std::vector<Problem>& problems) {
+  problems_.clear();
+  std::vector<const Editor*> marked;
+  for (const Problem& p : problems) {
+    problems_.push_back(p.message);
+    marked.insert(marked.end(), p.editors.begin(), p.editors.end());
+  }
+  for (const Editor& e : editors_)
+    markProblem(e.edit, std::find(marked.begin(), marked.end(), &e) != marked.end());
+  showMessage();
+}
+
+void SpecPanel::showMessage() {
+  if (problems_.isEmpty()) {
+    messageLabel_->setStyleSheet(QString());
+    messageLabel_->setText(tr("The spec is valid."));
+  } else {
+    messageLabel_->setStyleSheet(QStringLiteral("color: #b00000;"));
+    messageLabel_->setText(problems_.join(QLatin1Char('\n')));
+  }
+}
+
+bool SpecPanel::loadFile(const QString& path) {
+  try {
+    setSpec(io::readSensorSpec(path.toStdString()));
+  } catch (const io::InputError& error) {
+    showProblems({{tr("Not loaded: %1").arg(QString::fromStdString(error.what())), {}}});
+    return false;
+  }
+  emit specChanged(spec_);
+  return true;
+}
+
+bool SpecPanel::saveFile(const QString& path) {
+  if (!applyEdits()) {
+    problems_.push_back(tr("Not saved: correct the fields above first."));
+    showMessage();
+    return false;
+  }
+  try {
+    io::writeSensorSpec(path.toStdString(), spec_);
+  } catch (const io::InputError& error) {
+    showProblems({{tr("Not saved: %1").arg(QString::fromStdString(error.what())), {}}});
+    return false;
+  }
+  return true;
+}
+
+void SpecPanel::choosePreset(int index) {
+  if (index < 0 || index >= static_cast<int>(presets_.size())) return;
+  setSpec(presets_[static_cast<std::size_t>(index)].spec);
+  emit specChanged(spec_);
+}
+
+void SpecPanel::loadWithDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Load sensor spec"), QString(),
+                                                    tr("Sensor specs (*.json)"));
+  if (!path.isEmpty()) loadFile(path);
+}
+
+void SpecPanel::saveWithDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save sensor spec"), QString(),
+                                                    tr("Sensor specs (*.json)"));
+  if (!path.isEmpty()) saveFile(path);
+}
+
+}  // namespace imucal::widgets

@@ -1,0 +1,99 @@
+#pragma once
+// The sensor spec panel (DESIGN.md sections 9, 10): the numbers of a spec, grouped
+// (gyroscope, accelerometer, sampling, site, filter, plan), each with its display unit;
+// presets; loading and saving spec files; a message that says what is wrong and where.
+//
+// The panel knows nothing of the app. It emits specChanged for every edit that leaves
+// a valid spec, and for a preset chosen or a file loaded; setSpec() does not emit.
+// Parts of the spec it does not show (raw counts, hand motion, log columns) pass
+// through edits unchanged.
+
+#include <QMetaType>
+#include <QString>
+#include <QStringList>
+#include <QWidget>
+#include <string_view>
+#include <vector>
+
+#include "imucal/sensor_spec.h"
+#include "imucal/widgets/presets.h"
+#include "imucal/widgets/spec_fields.h"
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+
+namespace imucal::widgets {
+
+class SpecPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit SpecPanel(QWidget* parent = nullptr);
+  ~SpecPanel() override;
+
+  /// Shows `spec` and the problems validateSpec() finds in it; does not emit.
+  void setSpec(const SensorSpec& spec);
+  /// The spec last set, loaded, chosen as a preset or validly edited.
+  const SensorSpec& spec() const { return spec_; }
+
+  /// Reads a spec file and emits specChanged. When the file does not read, shows the
+  /// reader's "file:line: field: reason", keeps the current spec and returns false.
+  bool loadFile(const QString& path);
+  /// Takes the pending edits, then writes the spec file atomically. Returns false, and
+  /// says why, when an edit is invalid or the file cannot be written.
+  bool saveFile(const QString& path);
+
+  /// The messages shown now, one per problem ("Gyroscope › Angle random walk
+  /// (gyro.arw_deg_sqrt_h): must not be negative"); empty when the spec is valid.
+  QStringList problems() const { return problems_; }
+
+ signals:
+  void specChanged(const imucal::SensorSpec& spec);
+
+ private:
+  /// The line edit of one field and the text it was last given (by setSpec or a
+  /// valid edit): only fields whose text differs are read back, so the others keep
+  /// their SI value bit for bit.
+  struct Editor {
+    const SpecField* field;
+    QLineEdit* edit;
+    QString shownText;
+  };
+  /// A message, and the editors it is about (marked), if any.
+  struct Problem {
+    QString message;
+    std::vector<Editor*> editors;
+  };
+
+  QWidget* makeHeader();
+  /// A group box of the group's fields; adds its labels to `labels`.
+  QWidget* makeGroup(SpecGroup group, std::vector<QLabel*>& labels);
+  QWidget* makeFieldEditor(const SpecField& field);
+
+  /// Reads the edited fields into a copy of the spec; takes it (and emits when a value
+  /// changed) if it is valid; shows the problems otherwise. True when valid.
+  bool applyEdits();
+  std::vector<Problem> problemsOf(const std::vector<SpecProblem>& found,
+                                  const std::vector<Editor*>& edited);
+  QString messageFor(const SpecField* field, std::string_view key, const QString& reason) const;
+  /// Shows the problems and marks their editors (unmarks the others).
+  void showProblems(const std::vector<Problem>& problems);
+  /// Shows problems_ in the message label.
+  void showMessage();
+  void choosePreset(int index);
+  void loadWithDialog();
+  void saveWithDialog();
+
+  SensorSpec spec_;
+  std::vector<Preset> presets_;
+  std::vector<Editor> editors_;
+  QStringList problems_;
+  QLineEdit* nameEdit_ = nullptr;
+  QComboBox* presetBox_ = nullptr;
+  QLabel* messageLabel_ = nullptr;
+};
+
+}  // namespace imucal::widgets
+
+Q_DECLARE_METATYPE(imucal::SensorSpec)
