@@ -7,6 +7,8 @@ add_executable(imucal
   cli/calibrate_command.cpp
   cli/plan_command.cpp
   cli/analyze_command.cpp
+  cli/sixpos_command.cpp
+  cli/compare_command.cpp
 )
 target_include_directories(imucal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imucal PRIVATE IMUCAL_VERSION="${PROJECT_VERSION}")

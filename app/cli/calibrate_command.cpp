@@ -68,11 +68,7 @@ int runCalibrate(const QStringList& arguments) {
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
     const std::string logPath = requiredValue(parser, QStringLiteral("log"));
     const std::string outPath = requiredValue(parser, QStringLiteral("out"));
-    bool ok = false;
-    const double start = parser.value(QStringLiteral("start")).toDouble(&ok);
-    if (!ok || start < 0.0)
-      throw UsageError("--start must be a time in seconds >= 0, not '" +
-                       parser.value(QStringLiteral("start")).toStdString() + "'");
+    const double start = numberValue(parser, QStringLiteral("start"), false);
 
     const SensorSpec spec = io::readSensorSpec(specPath);
     std::optional<TermVector> truth;

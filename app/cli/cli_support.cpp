@@ -1,5 +1,6 @@
 #include "cli/cli_support.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "imucal/io/input_error.h"
@@ -49,6 +50,15 @@ int positiveValue(const QCommandLineParser& parser, const QString& option) {
   if (!ok || value < 1)
     throw UsageError("--" + option.toStdString() + " must be a whole number >= 1, not '" +
                      parser.value(option).toStdString() + "'");
+  return value;
+}
+
+double numberValue(const QCommandLineParser& parser, const QString& option, bool positive) {
+  bool ok = false;
+  const double value = parser.value(option).toDouble(&ok);
+  if (!ok || !std::isfinite(value) || value < 0.0 || (positive && value == 0.0))
+    throw UsageError("--" + option.toStdString() + " must be a number " + (positive ? "> 0" : ">= 0") +
+                     ", not '" + parser.value(option).toStdString() + "'");
   return value;
 }
 

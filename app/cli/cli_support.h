@@ -53,5 +53,7 @@ RotationSequence pathFromOptions(const QCommandLineParser& parser, const SensorS
 std::uint64_t unsignedValue(const QCommandLineParser& parser, const QString& option);
 /// A whole number >= 1 (--beam-width); UsageError otherwise.
 int positiveValue(const QCommandLineParser& parser, const QString& option);
+/// A finite number >= 0, or > 0 when `positive` (--start, --rate-table); UsageError otherwise.
+double numberValue(const QCommandLineParser& parser, const QString& option, bool positive);
 
 }  // namespace imucal::cli

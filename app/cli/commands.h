@@ -11,6 +11,10 @@ int runPlan(const QStringList& arguments);
 int runAnalyze(const QStringList& arguments);
 /// `imucal calibrate`: the 21 terms with sigma from a log.
 int runCalibrate(const QStringList& arguments);
+/// `imucal sixpos`: the six-position discrete calibration of a log.
+int runSixPosition(const QStringList& arguments);
+/// `imucal compare`: a system-level against a discrete result (paper, Table 5).
+int runCompare(const QStringList& arguments);
 /// `imucal inspect`: reads and checks a log, lists its still periods.
 int runInspect(const QStringList& arguments);
 

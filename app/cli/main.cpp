@@ -18,6 +18,10 @@ const std::vector<imucal::cli::Command>& commands() {
        imucal::cli::runSimulate},
       {"calibrate", "estimate the 21 error terms with 1-sigma from a calibration log",
        imucal::cli::runCalibrate},
+      {"sixpos", "six-position discrete calibration from still poses and known turns",
+       imucal::cli::runSixPosition},
+      {"compare", "compare a system-level and a discrete calibration term by term (Table 5)",
+       imucal::cli::runCompare},
       {"inspect", "read and check an IMU log; list its still periods and gravity",
        imucal::cli::runInspect},
   };

@@ -14,9 +14,7 @@ int poseIndex(const SignedAxis& down) { return 2 * down.axis + (down.sign > 0 ? 
 SignedAxis poseDownAxis(int pose) { return SignedAxis{pose / 2, pose % 2 == 0 ? -1 : 1}; }
 
 std::string poseName(int pose) {
-  const SignedAxis down = poseDownAxis(pose);
-  const char axis = static_cast<char>('x' + down.axis);
-  return down.name() + " down (" + axis + (down.sign > 0 ? " pointing down)" : " up)");
+  return std::string(1, static_cast<char>('x' + pose / 2)) + (pose % 2 == 0 ? " up" : " down");
 }
 
 LowerTriangularForm lowerTriangularForm(const Eigen::Matrix3d& full) {
@@ -67,11 +65,16 @@ class Solver {
   void solveAccel() {
     const auto& p = result_.poses;
     Eigen::Vector3d bias = Eigen::Vector3d::Zero(), biasVar = Eigen::Vector3d::Zero();
+    // A placement tilted by t moves the horizontal components of the mean by g t.
+    const double tiltVar = std::pow(result_.gravity * result_.placementSigma, 2);
     for (int k = 0; k < 3; ++k) {
       const DiscretePose& up = p[static_cast<std::size_t>(2 * k)];
       const DiscretePose& down = p[static_cast<std::size_t>(2 * k + 1)];
       bias += (up.meanAccel + down.meanAccel) / 6.0;
-      const Eigen::Vector3d varUp = meanVariance(up.accelNoise, up), varDown = meanVariance(down.accelNoise, down);
+      Eigen::Vector3d placement = Eigen::Vector3d::Constant(tiltVar);
+      placement(k) = 0.0;
+      const Eigen::Vector3d varUp = meanVariance(up.accelNoise, up) + placement,
+                            varDown = meanVariance(down.accelNoise, down) + placement;
       biasVar += (varUp + varDown) / 36.0;
       A_.col(k) = (up.meanAccel - down.meanAccel) / (2.0 * result_.gravity);
       accelColVar_.col(k) = (varUp + varDown) / std::pow(2.0 * result_.gravity, 2);
@@ -224,9 +227,12 @@ std::string degrees(double rad) {
 /// segments) to use: one turn per axis, or one segment of each sense per axis. Throws
 /// SixPositionError when an axis has none, with what was found about it.
 void classifyRotations(const std::vector<ImuSample>& samples, const std::vector<RotationCandidate>& candidates,
-                       const SixPositionOptions& options, const Eigen::Vector3d& gyroBias,
+                       const SensorSpec& spec, const SixPositionOptions& options, const Eigen::Vector3d& gyroBias,
                        SixPositionResult& result) {
   const bool rateTable = options.rateTableRate > 0.0;
+  const double turnTolerance = options.turnTolerance > 0.0
+                                   ? options.turnTolerance
+                                   : 10.0 * units::kDeg + 4.0 * spec.gyro.scale * options.turnAngle;
   std::array<std::array<bool, 2>, 3> taken{};  // [axis][sense < 0]
   for (const RotationCandidate& c : candidates) {
     DiscreteRotation r;
@@ -250,9 +256,9 @@ void classifyRotations(const std::vector<ImuSample>& samples, const std::vector<
       if (!c.sectionAxis && r.measured < options.turnAngle / 2.0) continue;
       if (c.sectionAxis && *c.sectionAxis != r.axis.axis)
         r.reason = "turned about " + r.axis.name() + ", not about the section's axis";
-      else if (std::abs(r.measured - options.turnAngle) > options.turnTolerance)
+      else if (std::abs(r.measured - options.turnAngle) > turnTolerance)
         r.reason = "turned " + degrees(r.measured) + ", expected " + degrees(options.turnAngle) + " +/- " +
-                   degrees(options.turnTolerance);
+                   degrees(turnTolerance);
     }
     r.startTime = samples[r.samples.first].t;
     r.endTime = samples[r.samples.last].t;
@@ -272,12 +278,16 @@ void classifyRotations(const std::vector<ImuSample>& samples, const std::vector<
   for (int k = 0; k < 3; ++k) {
     const auto& slots = taken[static_cast<std::size_t>(k)];
     const std::string axis(1, static_cast<char>('x' + k));
+    std::string rejected;
+    for (const DiscreteRotation& r : result.rotations)
+      if (r.axis.axis == k && !r.used)
+        rejected += "; at " + std::to_string(static_cast<int>(std::lround(r.startTime))) + " s it " + r.reason;
     if (!rateTable && !slots[0])
       throw SixPositionError("no usable turn of " + degrees(options.turnAngle) + " about " + axis +
-                             " between two still poses on the same face");
+                             " between two still poses on the same face" + rejected);
     if (rateTable && !(slots[0] && slots[1]))
       throw SixPositionError("no usable rate-table segment at " + std::string(slots[0] ? "-" : "+") +
-                             degrees(options.rateTableRate) + "/s about " + axis);
+                             degrees(options.rateTableRate) + "/s about " + axis + rejected);
   }
 }
 
@@ -293,7 +303,7 @@ SixPositionResult sixPositionCalibration(const std::vector<ImuSample>& samples, 
   Solver solver(samples, spec, options, result);
   solver.solveAccel();
   solver.solveGyroBias();  // a turn is told by its angle, which needs the bias
-  classifyRotations(samples, candidates, options, solver.gyroBias(), result);
+  classifyRotations(samples, candidates, spec, options, solver.gyroBias(), result);
   solver.solveGyro();
   solver.finish();
   return result;

@@ -52,7 +52,7 @@ struct SampleRange {
 inline constexpr int kPoseCount = 6;
 int poseIndex(const SignedAxis& down);
 SignedAxis poseDownAxis(int pose);
-/// "-x down (x up)".
+/// "x up", "x down", ...: where the axis points.
 std::string poseName(int pose);
 
 /// Where the poses and turns are, when the user knows (a section list) instead of
@@ -69,7 +69,10 @@ struct SixPositionOptions {
   double margin = 1.0;
   double maxPoseTilt = 10.0 * units::kDeg;  ///< specific force this close to a face axis
   double turnAngle = 2.0 * units::kPi;      ///< the known angle of each gyro turn (rad)
-  double turnTolerance = 10.0 * units::kDeg;  ///< a turn further off is reported, not used
+  /// A turn further off than this (rad) is reported, not used. 0: from the spec, 10 deg
+  /// for the hand plus what four sigmas of the gyro scale factor make of the angle (an
+  /// uncalibrated MEMS gyro may read a 360 deg turn as 370 deg).
+  double turnTolerance = 0.0;
   /// > 0: the gyro columns come from rate-table segments at +/- this rate (rad/s)
   /// instead of turns.
   double rateTableRate = 0.0;
@@ -106,6 +109,11 @@ struct SixPositionResult {
   /// Per term, the most the horizontal Earth rate (unknown heading) can have moved the
   /// estimate; included in sigma as a uniform error of this half-width.
   TermVector earthRateBound = TermVector::Zero();
+  /// How repeatably the unit was put down on a face (rad, 1-sigma tilt per axis),
+  /// measured from still periods on the same face, and from how many pairs; in the
+  /// accelerometer sigmas. 0 pairs: not measured, the sigmas hold the noise only.
+  double placementSigma = 0.0;
+  int placementPairs = 0;
   std::string gyroMethod;  ///< "turns" or "rate-table"
   double gravity = 0.0;    ///< the site's normal gravity used (m/s^2)
   Eigen::Matrix3d accelPoseFrame = Eigen::Matrix3d::Identity();  ///< I + S, pose frame

@@ -62,21 +62,63 @@ std::vector<RotationCandidate> fromSections(const std::vector<ImuSample>& sample
   return candidates;
 }
 
-std::vector<RotationCandidate> detect(const std::vector<ImuSample>& samples, const SensorSpec& spec,
-                                      const SixPositionOptions& options, SixPositionResult& result) {
+/// A still period the detector found: its face from the whole period, and the pose its
+/// inside gives (trimmed by the margin), when long enough.
+struct StillPose {
+  StillPeriod period;
+  SignedAxis face;
+  std::optional<DiscretePose> pose;
+};
+
+std::vector<StillPose> stillPoses(const std::vector<ImuSample>& samples, const SensorSpec& spec,
+                                  const SixPositionOptions& options) {
   const double rate = meanRate(samples);
   const std::size_t margin = samplesIn(options.margin, rate);
-  const std::vector<StillPeriod> periods = findStillPeriods(
-      samples, StillDetectorConfig::forSpec(spec), rate, options.minPoseDuration);
+  std::vector<StillPose> out;
+  for (const StillPeriod& period :
+       findStillPeriods(samples, StillDetectorConfig::forSpec(spec), rate, options.minPoseDuration)) {
+    StillPose p{period, downAxisFromSpecificForce(period.meanAccel), std::nullopt};
+    if (period.last >= period.first + 2 * margin + samplesIn(options.minPoseDuration, rate))
+      p.pose = measurePose(samples, {period.first + margin, period.last - margin});
+    out.push_back(p);
+  }
+  return out;
+}
 
+/// How repeatably the unit is put down on a face: from each pair of poses on the same
+/// face, the difference of their horizontal specific force less what the white noise
+/// of the two means explains.
+void measurePlacement(const std::vector<StillPose>& stills, SixPositionResult& result) {
+  double sum = 0.0;
+  int count = 0;
+  const auto meanVar = [](const DiscretePose& p, int i) {
+    return std::pow(p.accelNoise(i), 2) / double(p.samples.last - p.samples.first + 1);
+  };
+  for (std::size_t a = 0; a < stills.size(); ++a)
+    for (std::size_t b = a + 1; b < stills.size(); ++b) {
+      const auto &pa = stills[a].pose, &pb = stills[b].pose;
+      if (!pa || !pb || pa->down != pb->down) continue;
+      const double g = pa->meanAccel.norm();
+      for (int i = 0; i < 3; ++i) {
+        if (i == pa->down.axis) continue;  // a tilt shows across the vertical only
+        const double d = pa->meanAccel(i) - pb->meanAccel(i);
+        sum += (d * d - meanVar(*pa, i) - meanVar(*pb, i)) / (g * g);
+        ++count;
+      }
+      ++result.placementPairs;
+    }
+  // Each difference holds two placements' tilts.
+  if (count > 0) result.placementSigma = std::sqrt(std::max(0.0, sum / count / 2.0));
+}
+
+std::vector<RotationCandidate> detect(const std::vector<ImuSample>& samples, const std::vector<StillPose>& stills,
+                                      const SixPositionOptions& options, SixPositionResult& result) {
   std::array<bool, kPoseCount> found{};
-  std::vector<SignedAxis> faces;
-  for (const StillPeriod& period : periods) {
-    faces.push_back(downAxisFromSpecificForce(period.meanAccel));
-    if (period.last < period.first + 2 * margin + samplesIn(options.minPoseDuration, rate)) continue;
-    const DiscretePose pose = measurePose(samples, {period.first + margin, period.last - margin});
+  for (const StillPose& still : stills) {
+    if (!still.pose) continue;
+    const DiscretePose& pose = *still.pose;
     if (pose.tilt > options.maxPoseTilt) {
-      result.notes.push_back("the still period at " + timeText(period.startTime) + " is " +
+      result.notes.push_back("the still period at " + timeText(still.period.startTime) + " is " +
                              std::to_string(static_cast<int>(std::lround(pose.tilt / units::kDeg))) +
                              " deg from the nearest face; not used as a pose");
       continue;
@@ -98,13 +140,14 @@ std::vector<RotationCandidate> detect(const std::vector<ImuSample>& samples, con
 
   // A motion that starts and ends on the same face may be a turn about the vertical
   // or a rate-table segment; it is integrated from inside the still periods around it.
+  const std::size_t margin = samplesIn(options.margin, meanRate(samples));
   std::vector<RotationCandidate> candidates;
-  for (std::size_t j = 1; j < periods.size(); ++j) {
-    if (faces[j] != faces[j - 1]) continue;
-    const StillPeriod &before = periods[j - 1], &after = periods[j];
+  for (std::size_t j = 1; j < stills.size(); ++j) {
+    if (stills[j].face != stills[j - 1].face) continue;
+    const StillPeriod &before = stills[j - 1].period, &after = stills[j].period;
     const SampleRange whole{std::max(before.first, before.last - std::min(before.last, margin)),
                             std::min(after.last, after.first + margin)};
-    candidates.push_back({whole, faces[j - 1], std::nullopt});
+    candidates.push_back({whole, stills[j - 1].face, std::nullopt});
   }
   return candidates;
 }
@@ -176,12 +219,11 @@ std::vector<RotationCandidate> findPosesAndMotions(const std::vector<ImuSample>&
                                                    const std::optional<SixPositionSections>& sections,
                                                    SixPositionResult& result) {
   if (samples.size() < 2) throw SixPositionError("the log has fewer than two samples");
-  if (sections) {
-    if (options.rateTableRate > 0.0)
-      throw SixPositionError("rate-table segments are found by the still detector; a section list gives turns");
-    return fromSections(samples, *sections, result);
-  }
-  return detect(samples, spec, options, result);
+  if (sections && options.rateTableRate > 0.0)
+    throw SixPositionError("rate-table segments are found by the still detector; a section list gives turns");
+  const std::vector<StillPose> stills = stillPoses(samples, spec, options);
+  measurePlacement(stills, result);
+  return sections ? fromSections(samples, *sections, result) : detect(samples, stills, options, result);
 }
 
 }  // namespace imucal

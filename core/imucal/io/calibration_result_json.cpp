@@ -4,6 +4,7 @@
 #include <QJsonObject>
 #include <string>
 
+#include "imucal/io/compensation_json.h"
 #include "imucal/io/terms_json.h"
 
 namespace imucal::io {
@@ -14,26 +15,6 @@ QJsonObject perTerm(const TermVector& v) {
   QJsonObject o;
   for (int i = 0; i < kTermCount; ++i) o.insert(termKey(i), v(i));
   return o;
-}
-
-QJsonArray rows(const Eigen::Matrix3d& m) {
-  QJsonArray out;
-  for (int r = 0; r < 3; ++r) out.append(QJsonArray{m(r, 0), m(r, 1), m(r, 2)});
-  return out;
-}
-
-QJsonArray vector3(const Eigen::Vector3d& v) { return QJsonArray{v.x(), v.y(), v.z()}; }
-
-QJsonObject compensation(const TermVector& estimate) {
-  const ErrorTerms e = ErrorTerms::fromVector(estimate);
-  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  return QJsonObject{
-      {QStringLiteral("form"),
-       QStringLiteral("w = gyro_correction (w~ - gyro_bias_rad_s); f = accel_correction (f~ - accel_bias_m_s2)")},
-      {QStringLiteral("gyro_bias_rad_s"), vector3(e.gyroBias)},
-      {QStringLiteral("gyro_correction"), rows((I + e.gyroMatrix).inverse())},
-      {QStringLiteral("accel_bias_m_s2"), vector3(e.accelBias)},
-      {QStringLiteral("accel_correction"), rows((I + e.accelMatrix).inverse())}};
 }
 
 QJsonObject status(const TermVector& observability, double target) {
@@ -101,7 +82,7 @@ void writeCalibrationResult(const std::string& path, const CalibrationRun& run, 
                            {QStringLiteral("log"), QString::fromStdString(logPath)},
                            {QStringLiteral("observability"), perTerm(run.final.observability)},
                            {QStringLiteral("status"), status(run.final.observability, spec.plan.targetObservability)},
-                           {QStringLiteral("compensation"), compensation(run.final.estimate)},
+                           {QStringLiteral("compensation"), compensationJson(ErrorTerms::fromVector(run.final.estimate))},
                            {QStringLiteral("events"), events},
                            {QStringLiteral("turns"), turns},
                            {QStringLiteral("history"), history(run.history)}};
