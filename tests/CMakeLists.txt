@@ -36,6 +36,7 @@ imucal_add_test(test_imu_log_csv LIBS imucal::io)
 imucal_add_test(test_sensor_spec_json LIBS imucal::io)
 imucal_add_test(test_terms_json LIBS imucal::io)
 imucal_add_test(test_plan_json LIBS imucal::io)
+imucal_add_test(test_section_list_json LIBS imucal::io)
 imucal_add_test(test_ferraris_log LIBS imucal::io)
 
 # command line

@@ -14,6 +14,7 @@
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
+#include "imucal/units.h"
 #include "test_support.h"
 
 namespace {
@@ -57,6 +58,9 @@ class TestCli : public QObject {
   void unplannableSpecGivesExitTwo();
   void calibrateWritesTheResult();
   void calibrateRejectsALogThatStartsMoving();
+  void sixposAndCompareShowBothAgainstTruth();
+  void sixposFromARateTable();
+  void sixposNamesMissingPoses();
 
  private:
   QString path(const QString& name) const { return dir_->filePath(name); }
@@ -307,6 +311,82 @@ void TestCli::calibrateRejectsALogThatStartsMoving() {
                       QStringLiteral("--out"), result})
                .exitCode,
            2);
+}
+
+void TestCli::sixposAndCompareShowBothAgainstTruth() {
+  // One simulated hand session through both methods.
+  const QString log = path(QStringLiteral("hand.csv")), truth = path(QStringLiteral("t.json"));
+  QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--path"),
+                      QStringLiteral("six-position-hand"), QStringLiteral("--out"), log, QStringLiteral("--truth"), truth})
+               .exitCode,
+           0);
+  const Run discrete = runImucal({QStringLiteral("sixpos"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"), log,
+                                  QStringLiteral("--truth"), truth, QStringLiteral("--out"), path(QStringLiteral("d.json"))});
+  QVERIFY2(discrete.exitCode == 0, qPrintable(discrete.err));
+  QVERIFY(discrete.out.contains(QStringLiteral("err/sig")));
+  const Run system = runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"), log,
+                                QStringLiteral("--out"), path(QStringLiteral("r.json"))});
+  QVERIFY2(system.exitCode == 0, qPrintable(system.err));
+
+  const imucal::io::TermsFile d = imucal::io::readTermsFile(path(QStringLiteral("d.json")).toStdString());
+  QVERIFY(d.sigma.has_value());
+  QCOMPARE(d.extra.value(QStringLiteral("gyro_method")).toString(), QStringLiteral("turns"));
+  QCOMPARE(d.extra.value(QStringLiteral("poses")).toArray().size(), 6);
+  QVERIFY(d.extra.value(QStringLiteral("compensation")).toObject().contains(QStringLiteral("accel_correction")));
+
+  const Run compare = runImucal({QStringLiteral("compare"), QStringLiteral("--system"), path(QStringLiteral("r.json")),
+                                 QStringLiteral("--discrete"), path(QStringLiteral("d.json")), QStringLiteral("--truth"), truth});
+  QVERIFY2(compare.exitCode == 0, qPrintable(compare.err));
+  for (const char* column : {"discrete", "system", "difference", "truth", "disc. err", "sys. err"})
+    QVERIFY2(compare.out.contains(QLatin1String(column)), column);
+  // A row per term, in display units: the truth's Bgx as the simulate run printed it.
+  for (std::string_view name : imucal::kTermNames)
+    QVERIFY(compare.out.contains(QRegularExpression(QStringLiteral("\\n  %1 ").arg(QLatin1String(name.data(), int(name.size()))))));
+  const imucal::io::TermsFile t = imucal::io::readTermsFile(truth.toStdString());
+  const QString bgx = QString::number(t.value(0) / imucal::units::kDegPerHour, 'f', 3);
+  QVERIFY2(compare.out.contains(QRegularExpression(QStringLiteral("\\n  Bgx .* %1 ").arg(QRegularExpression::escape(bgx)))),
+           qPrintable(compare.out));
+}
+
+void TestCli::sixposFromARateTable() {
+  const QString log = path(QStringLiteral("table.csv"));
+  QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--path"),
+                      QStringLiteral("six-position-turntable"), QStringLiteral("--out"), log, QStringLiteral("--truth"),
+                      path(QStringLiteral("t.json"))})
+               .exitCode,
+           0);
+  const Run r = runImucal({QStringLiteral("sixpos"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"), log,
+                           QStringLiteral("--rate-table"), QStringLiteral("3"), QStringLiteral("--out"),
+                           path(QStringLiteral("d.json"))});
+  QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+  QVERIFY(r.out.contains(QStringLiteral("rate-table segments")));
+  const imucal::io::TermsFile d = imucal::io::readTermsFile(path(QStringLiteral("d.json")).toStdString());
+  QCOMPARE(d.extra.value(QStringLiteral("gyro_method")).toString(), QStringLiteral("rate-table"));
+  int used = 0;
+  for (const QJsonValue& rotation : d.extra.value(QStringLiteral("rotations")).toArray())
+    used += rotation.toObject().value(QStringLiteral("used")).toBool() ? 1 : 0;
+  QCOMPARE(used, 6);  // +w and -w about each axis
+  const Run bad = runImucal({QStringLiteral("sixpos"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"), log,
+                             QStringLiteral("--rate-table"), QStringLiteral("-3"), QStringLiteral("--out"),
+                             path(QStringLiteral("e.json"))});
+  QCOMPARE(bad.exitCode, 2);
+  QVERIFY2(bad.err.contains(QStringLiteral("--rate-table must be a number > 0")), qPrintable(bad.err));
+}
+
+void TestCli::sixposNamesMissingPoses() {
+  const QString log = path(QStringLiteral("two-turns.csv")), out = path(QStringLiteral("d.json"));
+  QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--rotations"),
+                      QStringLiteral("+x,+y"), QStringLiteral("--out"), log, QStringLiteral("--truth"), path(QStringLiteral("t.json"))})
+               .exitCode,
+           0);
+  const Run r = runImucal({QStringLiteral("sixpos"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"), log,
+                           QStringLiteral("--out"), out});
+  QCOMPARE(r.exitCode, 2);
+  // z up at the start; +x puts y up, and +y turns about the vertical y.
+  QVERIFY2(r.err.contains(QStringLiteral("two-turns.csv: the log has no still pose with x up, x down, y down, z down "
+                                         "(still poses found: y up, z up)")),
+           qPrintable(r.err));
+  QVERIFY(!QFile::exists(out));
 }
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -5,10 +5,15 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QtTest>
+#include <cmath>
+#include <optional>
 
 #include "imucal/io/imu_log_csv.h"
+#include "imucal/io/section_list_json.h"
 #include "imucal/io/sensor_spec_json.h"
+#include "imucal/six_position.h"
 
+using namespace imucal;
 using namespace imucal::io;
 
 namespace {
@@ -106,6 +111,45 @@ class TestFerrarisLog : public QObject {
     double mean = 0.0;
     for (const Pose& pose : poses) mean += meanAccelNorm(pose) / 6.0;
     QVERIFY2(std::abs(mean - kGravity) < 0.02 * kGravity, qPrintable(QString::number(mean)));
+  }
+
+  void sixPositionCalibrationShrinksGravityError_data() {
+    QTest::addColumn<bool>("fromSectionList");
+    QTest::newRow("sections from the list") << true;
+    QTest::newRow("found by the still detector") << false;
+  }
+
+  void sixPositionCalibrationShrinksGravityError() {
+    // The test of a real calibration: |f| - g over the six poses of the list,
+    // before and after applying the six-position terms.
+    QFETCH(bool, fromSectionList);
+    const SensorSpec spec = readSensorSpec(kSpecPath);
+    std::optional<SixPositionSections> sections;
+    if (fromSectionList)
+      sections = readSectionList(
+          QString(kSessionDir + QStringLiteral("example_ferraris_session_list.json")).toStdString());
+    const SixPositionResult result = sixPositionCalibration(log_.samples, spec, {}, sections);
+    const ErrorTerms terms = ErrorTerms::fromVector(result.terms.value);
+    double before = 0.0, after = 0.0;
+    for (const Pose& pose : stillPoses()) {
+      Eigen::Vector3d raw = Eigen::Vector3d::Zero(), corrected = Eigen::Vector3d::Zero();
+      for (int i = pose.start; i < pose.end; ++i) {
+        raw += log_.samples[static_cast<std::size_t>(i)].accel / (pose.end - pose.start);
+        corrected += terms.compensateAccel(log_.samples[static_cast<std::size_t>(i)].accel) / (pose.end - pose.start);
+      }
+      before += std::pow(raw.norm() - result.gravity, 2) / 6.0;
+      after += std::pow(corrected.norm() - result.gravity, 2) / 6.0;
+    }
+    before = std::sqrt(before);
+    after = std::sqrt(after);
+    qInfo("RMS of |f| - g over the six poses: %.4f m/s^2 raw, %.5f m/s^2 calibrated (%.0f times smaller)", before,
+          after, before / after);
+    QVERIFY(before > 5.0 * after);
+    // Each axis had its 360 deg turn, and repeated poses measured the placement spread.
+    int used = 0;
+    for (const DiscreteRotation& r : result.rotations) used += r.used ? 1 : 0;
+    QCOMPARE(used, 3);
+    QVERIFY(result.placementPairs > 0);
   }
 };
 
