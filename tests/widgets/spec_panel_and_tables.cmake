@@ -1,5 +1,5 @@
 # Tests of the spec panel, plan table and comparison table.
-imucal_add_test(test_spec_panel LIBS imucal::widgets imucal::io)
+imucal_add_test(test_spec_panel LIBS imucal::widgets)
 imucal_add_test(test_plan_table_model LIBS imucal::widgets)
 imucal_add_test(test_comparison_table_model LIBS imucal::widgets)
 
