@@ -41,6 +41,19 @@ std::optional<double> parseNumber(const QString& text, const QLocale& locale) {
   return value;
 }
 
+/// A number as the panel writes it: every digit it needs, no exponent, no grouping.
+QString numberText(double value, const QLocale& locale) {
+  return withoutGroupSeparator(locale).toString(value, 'f', QLocale::FloatingPointShortest);
+}
+
+/// The width of the widest unit, so that the editors of a group line up.
+int unitColumnWidth(const QFontMetrics& metrics) {
+  int width = 0;
+  for (const SpecField& field : specFields())
+    width = std::max(width, metrics.horizontalAdvance(unitText(field.unit)));
+  return width + metrics.averageCharWidth();
+}
+
 void markProblem(QLineEdit* edit, bool problem) {
   if (edit->property(kProblemProperty).toBool() == problem) return;
   edit->setProperty(kProblemProperty, problem);
@@ -142,9 +155,8 @@ QWidget* SpecPanel::makeFieldEditor(const SpecField& field) {
   connect(edit, &QLineEdit::editingFinished, this, [this] { applyEdits(); });
   editors_.push_back({&field, edit, QString()});
 
-  // The widest unit sets the unit column, so that the editors line up.
   auto* unit = new QLabel(unitText(field.unit));
-  unit->setMinimumWidth(unit->fontMetrics().horizontalAdvance(QStringLiteral("µg/√Hz__")));
+  unit->setMinimumWidth(unitColumnWidth(unit->fontMetrics()));
 
   auto* row = new QWidget;
   row->setToolTip(tip);
@@ -157,9 +169,8 @@ QWidget* SpecPanel::makeFieldEditor(const SpecField& field) {
 
 void SpecPanel::setSpec(const SensorSpec& spec) {
   spec_ = spec;
-  const QLocale locale = withoutGroupSeparator(this->locale());
   for (Editor& e : editors_) {
-    e.shownText = locale.toString(e.field->displayValue(spec_), 'f', QLocale::FloatingPointShortest);
+    e.shownText = numberText(e.field->displayValue(spec_), locale());
     e.edit->setText(e.shownText);
   }
   nameEdit_->setText(QString::fromStdString(spec_.name));
@@ -186,7 +197,7 @@ bool SpecPanel::applyEdits() {
       reason = tr("must be a whole number");
     else if (std::abs(*value) > field.plausibleMaximum)
       reason = tr("%1 %2 is more than is plausible (%3 %2); is it in the right unit?")
-                   .arg(text, unitText(field.unit), withoutGroupSeparator(locale).toString(field.plausibleMaximum));
+                   .arg(text, unitText(field.unit), numberText(field.plausibleMaximum, locale));
     if (!reason.isEmpty()) {
       problems.push_back({messageFor(&field, field.key, reason), {&e}});
       continue;
@@ -207,7 +218,7 @@ bool SpecPanel::applyEdits() {
 std::vector<SpecPanel::Problem> SpecPanel::problemsOf(const std::vector<SpecProblem>& found,
                                                       const std::vector<Editor*>& edited) {
   std::vector<Problem> problems;
-  std::vector<std::string> seen;  // a three-number key is reported once per component
+  std::vector<std::string> seen;  // validateSpec names a three-number key per bad number
   for (const SpecProblem& problem : found) {
     if (std::find(seen.begin(), seen.end(), problem.key) != seen.end()) continue;
     seen.push_back(problem.key);
