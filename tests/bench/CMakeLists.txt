@@ -9,3 +9,9 @@ target_compile_definitions(bench_filter PRIVATE IMUCAL_SOURCE_DIR="${PROJECT_SOU
 
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE imucal::core imucal::common)
+
+if(IMUCAL_BUILD_GUI)
+  # 21 live curves at 400 Hz with 10 Hz replots, and the cube's paint time (offscreen).
+  add_executable(bench_widgets bench_widgets.cpp)
+  target_link_libraries(bench_widgets PRIVATE imucal::widgets imucal::common)
+endif()

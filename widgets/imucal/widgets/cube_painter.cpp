@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/LU>
 #include <QFont>
 #include <QPainter>
 #include <QPainterPath>
@@ -26,8 +27,9 @@ constexpr double kAmbient = 0.62;
 constexpr double kDiffuse = 0.38;
 
 constexpr double kAxisLength = 1.85;     // body axis arrow tips, from the centre
-constexpr double kTurnOffset = 1.45;     // turn arrow plane, along its axis
-constexpr double kTurnRadius = 0.8;
+constexpr double kTurnOffset = 1.3;      // turn arrow plane, along its axis
+constexpr double kTurnRadius = 1.12;     // round the face's label, not through it
+constexpr double kLabelShift = 0.42;     // face label off an axis arrow's root
 constexpr double kTurnSweep = 1.5 * units::kPi;  // drawn arc; its gap faces away
 constexpr int kArcSegments = 64;
 
@@ -80,8 +82,63 @@ QColor shaded(const SignedAxis& face, const Eigen::Vector3d& normal_n) {
   return {shade(base.red()), shade(base.green()), shade(base.blue())};
 }
 
+/// The face's name printed on it, upright as far as a quarter turn on the face allows,
+/// and moved away from the body axis arrow that leaves its centre, if one does.
+void paintFaceLabel(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
+                    const SignedAxis& face, const QColor& fill, bool arrowLeaves) {
+  Eigen::Vector3d e1, e2;
+  faceBasis(face, e1, e2);
+  // Quarter turns about the normal keep e1 x e2 = n (no mirror image): take the one
+  // whose "up" points most nearly up on the screen.
+  const auto upness = [&](const Eigen::Vector3d& v_b) { return (C_nb * v_b).dot(projection.up()); };
+  Eigen::Vector3d bestE1 = e1, bestE2 = e2;
+  for (int turn = 0; turn < 3; ++turn) {
+    const Eigen::Vector3d turnedE1 = e2, turnedE2 = -e1;  // a quarter turn about n
+    e1 = turnedE1;
+    e2 = turnedE2;
+    if (upness(e2) > upness(bestE2)) {
+      bestE1 = e1;
+      bestE2 = e2;
+    }
+  }
+  e1 = bestE1;
+  e2 = bestE2;
+  const auto screen = [&](const Eigen::Vector3d& v_b) {
+    const Eigen::Vector3d v_n = C_nb * v_b;
+    return Eigen::Vector2d(v_n.dot(projection.right()), -v_n.dot(projection.up()));  // pixels / scale, y down
+  };
+  const Eigen::Vector3d normal_b = face.vector();
+  Eigen::Vector3d centre_b = normal_b;
+  if (arrowLeaves) {
+    // The in-face direction that looks opposite to the arrow on the screen.
+    Eigen::Matrix2d toScreen;
+    toScreen << screen(e1), screen(e2);
+    const Eigen::Vector2d away = toScreen.fullPivLu().solve(-screen(normal_b));
+    if (away.allFinite() && away.norm() > 1e-9) {
+      const Eigen::Vector2d w = away.normalized();
+      centre_b += kLabelShift * (w(0) * e1 + w(1) * e2);
+    }
+  }
+
+  // An affine map from face units (1/100 of the half-edge, x along e1, y down along
+  // -e2) onto the screen: exact, the projection being orthographic.
+  const double k = projection.scale() / 100.0;
+  const Eigen::Vector2d x = k * screen(e1), y = -k * screen(e2);
+  const QPointF origin = projection.toScreen(C_nb * centre_b);
+  painter.save();
+  painter.setTransform(QTransform(x(0), x(1), y(0), y(1), origin.x(), origin.y()), true);
+  QFont font = painter.font();
+  font.setPixelSize(56);
+  font.setBold(true);
+  painter.setFont(font);
+  painter.setPen(luminance(fill) < 140.0 ? QColor(Qt::white) : QColor(30, 30, 30));
+  painter.drawText(QRectF(-100.0, -100.0, 200.0, 200.0), Qt::AlignCenter,
+                   QString::fromStdString(face.name()).toUpper());
+  painter.restore();
+}
+
 void paintFace(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
-               const SignedAxis& face, bool label) {
+               const SignedAxis& face, bool label, bool arrowLeaves) {
   Eigen::Vector3d e1, e2;
   faceBasis(face, e1, e2);
   const Eigen::Vector3d centre_b = face.vector();
@@ -94,25 +151,7 @@ void paintFace(QPainter& painter, const CubeProjection& projection, const Eigen:
                       Qt::RoundJoin));
   painter.setBrush(fill);
   painter.drawPolygon(polygon);
-  if (!label) return;
-
-  // The label lies on the face: an affine map from face units (1/100 of the half-edge,
-  // x along e1, y down along -e2) onto the screen (orthographic, so affine is exact).
-  const double k = projection.scale() / 100.0;
-  const Eigen::Vector3d x_n = C_nb * e1, y_n = -(C_nb * e2);
-  const QPointF origin = projection.toScreen(C_nb * centre_b);
-  const QTransform onFace(k * x_n.dot(projection.right()), -k * x_n.dot(projection.up()),
-                          k * y_n.dot(projection.right()), -k * y_n.dot(projection.up()), origin.x(), origin.y());
-  painter.save();
-  painter.setTransform(onFace, true);
-  QFont font = painter.font();
-  font.setPixelSize(62);
-  font.setBold(true);
-  painter.setFont(font);
-  painter.setPen(luminance(fill) < 140.0 ? QColor(Qt::white) : QColor(30, 30, 30));
-  painter.drawText(QRectF(-100.0, -100.0, 200.0, 200.0), Qt::AlignCenter,
-                   QString::fromStdString(face.name()).toUpper());
-  painter.restore();
+  if (label) paintFaceLabel(painter, projection, C_nb, face, fill, arrowLeaves);
 }
 
 QColor axisColour(int axis) {
@@ -168,7 +207,7 @@ void paintTurnArrow(QPainter& painter, const CubeProjection& projection, const E
   font.setBold(true);
   painter.setFont(font);
   painter.setPen(colour.darker(130));
-  const QPointF label = at(0.0) + (at(0.0) - projection.toScreen(centre_n)) * 0.45;
+  const QPointF label = at(units::kPi);  // in the arc's gap
   const double half = 0.5 * projection.scale();
   painter.drawText(QRectF(label.x() - half, label.y() - half, 2.0 * half, 2.0 * half), Qt::AlignCenter,
                    QStringLiteral("%1\u00B0").arg(std::lround(turn.angle / units::kDeg)));
@@ -218,7 +257,8 @@ void paintCube(QPainter& painter, const QRectF& rect, const CubeScene& scene) {
   std::sort(visible.begin(), visible.end(), [&](const SignedAxis& a, const SignedAxis& b) {
     return projection.depth(C_nb * a.vector()) < projection.depth(C_nb * b.vector());
   });
-  for (const SignedAxis& face : visible) paintFace(painter, projection, C_nb, face, scene.faceLabels);
+  for (const SignedAxis& face : visible)
+    paintFace(painter, projection, C_nb, face, scene.faceLabels, scene.bodyAxes && face.sign > 0);
 
   if (scene.bodyAxes)
     for (int axis = 0; axis < 3; ++axis)

@@ -31,6 +31,8 @@ EstimatePlot::EstimatePlot(const SnapshotBuffer& buffer, TermGroup group, QWidge
     auto* estimate = new QwtPlotCurve(QString::fromUtf8(kTermNames[term].data(), static_cast<int>(kTermNames[term].size())));
     estimate->setPen(seriesPen(colour, 0, 1.6));
     estimate->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    estimate->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+    estimate->setLegendIconSize(QSize(28, 10));
     estimate->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
     estimate->setData(new TermCurveSeries(buffer, term, TermCurveSeries::Quantity::Estimate, pointBudget()));
     estimate->setZ(20.0);

@@ -25,6 +25,8 @@ ObservabilityPlot::ObservabilityPlot(const SnapshotBuffer& buffer, QWidget* pare
     auto* curve = new QwtPlotCurve(QString::fromUtf8(kTermNames[term].data(), static_cast<int>(kTermNames[term].size())));
     curve->setPen(seriesPen(static_cast<int>(termGroup(term)), positionInGroup(term)));
     curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+    curve->setLegendIconSize(QSize(28, 10));
     curve->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
     curve->setData(new TermCurveSeries(buffer, term, TermCurveSeries::Quantity::Observability, pointBudget()));
     curve->attach(this);

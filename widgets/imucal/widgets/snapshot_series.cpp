@@ -18,7 +18,7 @@ QRectF rectOf(const ValueRange& x, const ValueRange& y, double toSi) {
 
 }  // namespace
 
-Thinning::Thinning(std::size_t count, std::size_t budget) : count_(count) {
+Thinning::Thinning(std::size_t count, std::size_t budget) : count_(count), budget_(budget) {
   budget = std::max<std::size_t>(budget, 2);
   while ((count_ + stride_ - 1) / stride_ > budget) stride_ *= 2;
   const std::size_t strided = (count_ + stride_ - 1) / stride_;  // indices 0, s, 2s, ...
@@ -33,10 +33,10 @@ TermCurveSeries::TermCurveSeries(const SnapshotBuffer& buffer, int term, Quantit
       budget_(budget),
       toSi_(quantity == Quantity::Estimate ? termDisplayUnit(term).toSi : 1.0) {}
 
-size_t TermCurveSeries::size() const { return Thinning(buffer_.size(), budget_.points).size(); }
+size_t TermCurveSeries::size() const { return thinning_.of(buffer_.size(), budget_.points).size(); }
 
 QPointF TermCurveSeries::sample(size_t i) const {
-  const std::size_t k = Thinning(buffer_.size(), budget_.points).index(i);
+  const std::size_t k = thinning_.of(buffer_.size(), budget_.points).index(i);
   const double si = quantity_ == Quantity::Estimate ? buffer_.estimate(term_, k) : buffer_.observability(term_, k);
   return {buffer_.time(k), si / toSi_};
 }
@@ -50,10 +50,10 @@ QRectF TermCurveSeries::boundingRect() const {
 TermBandSeries::TermBandSeries(const SnapshotBuffer& buffer, int term, const PointBudget& budget)
     : buffer_(buffer), term_(term), budget_(budget), toSi_(termDisplayUnit(term).toSi) {}
 
-size_t TermBandSeries::size() const { return Thinning(buffer_.size(), budget_.points).size(); }
+size_t TermBandSeries::size() const { return thinning_.of(buffer_.size(), budget_.points).size(); }
 
 QwtIntervalSample TermBandSeries::sample(size_t i) const {
-  const std::size_t k = Thinning(buffer_.size(), budget_.points).index(i);
+  const std::size_t k = thinning_.of(buffer_.size(), budget_.points).index(i);
   const double estimate = buffer_.estimate(term_, k), sigma = buffer_.sigma(term_, k);
   return {buffer_.time(k), (estimate - sigma) / toSi_, (estimate + sigma) / toSi_};
 }

@@ -28,9 +28,24 @@ class Thinning {
   /// The buffer index of the i-th point drawn.
   std::size_t index(std::size_t i) const { return i + 1 < size_ ? i * stride_ : count_ - 1; }
   std::size_t stride() const { return stride_; }
+  /// Whether this is the thinning of `count` samples under `budget`.
+  bool isFor(std::size_t count, std::size_t budget) const { return count == count_ && budget == budget_; }
 
  private:
-  std::size_t count_, stride_ = 1, size_ = 0;
+  std::size_t count_, budget_, stride_ = 1, size_ = 0;
+};
+
+/// The thinning of a growing buffer under a budget, worked out again only when either
+/// changed: the adapters ask for it once per sample, and it divides.
+class ThinningCache {
+ public:
+  const Thinning& of(std::size_t count, std::size_t budget) const {
+    if (!thinning_.isFor(count, budget)) thinning_ = Thinning(count, budget);
+    return thinning_;
+  }
+
+ private:
+  mutable Thinning thinning_{0, 0};
 };
 
 /// A term's estimate (display unit) or observability degree against time (s).
@@ -48,6 +63,7 @@ class TermCurveSeries : public QwtSeriesData<QPointF> {
   int term_;
   Quantity quantity_;
   const PointBudget& budget_;
+  ThinningCache thinning_;
   /// Display value = SI / toSi_ (termDisplayUnit; 1 for the dimensionless degree): the
   /// plain quotient. units::fromSi's shortest-decimal search is for numbers people read
   /// back (tables, files); a plotted point does not need it and is drawn many times.
@@ -67,6 +83,7 @@ class TermBandSeries : public QwtSeriesData<QwtIntervalSample> {
   const SnapshotBuffer& buffer_;
   int term_;
   const PointBudget& budget_;
+  ThinningCache thinning_;
   double toSi_;
 };
 
