@@ -167,7 +167,7 @@ class TestCubeView : public QObject {
 
   void restartGoesBackToTheStartAndFinishesOnce() {
     CubeView view;
-    view.setAnimationDuration(300);
+    view.setAnimationDuration(800);  // long enough that a slow machine restarts it mid-way
     const Quaternion start = levelAttitude(0.0);
     view.setAttitude(start);
     view.showNextTurn({0, -1}, 90.0 * units::kDeg);
