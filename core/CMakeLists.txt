@@ -35,6 +35,7 @@ add_library(imucal_io STATIC
   imucal/io/plan_json.cpp
   imucal/io/calibration_result_json.cpp
   imucal/io/compensation_json.cpp
+  imucal/io/calibration_file.cpp
   imucal/io/section_list_json.cpp
   imucal/io/discrete_result_json.cpp
 )

@@ -11,6 +11,7 @@
 #include <QtTest>
 #include <memory>
 
+#include "imucal/imu_simulator.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
@@ -61,6 +62,9 @@ class TestCli : public QObject {
   void sixposAndCompareShowBothAgainstTruth();
   void sixposFromARateTable();
   void sixposNamesMissingPoses();
+  void applyWithTheTruthGivesTheIdealSignals();
+  void applyRefusesABadCalibration_data();
+  void applyRefusesABadCalibration();
 
  private:
   QString path(const QString& name) const { return dir_->filePath(name); }
@@ -386,6 +390,86 @@ void TestCli::sixposNamesMissingPoses() {
   QVERIFY2(r.err.contains(QStringLiteral("two-turns.csv: the log has no still pose with x up, x down, y down, z down "
                                          "(still poses found: y up, z up)")),
            qPrintable(r.err));
+  QVERIFY(!QFile::exists(out));
+}
+
+void TestCli::applyWithTheTruthGivesTheIdealSignals() {
+  const QString raw = path(QStringLiteral("raw.csv")), truth = path(QStringLiteral("t.json")),
+                corrected = path(QStringLiteral("corrected.csv"));
+  QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--rotations"),
+                      QStringLiteral("+x,-y,+z"), QStringLiteral("--seed"), QStringLiteral("7"), QStringLiteral("--no-noise"),
+                      QStringLiteral("--out"), raw, QStringLiteral("--truth"), truth})
+               .exitCode,
+           0);
+  const Run r = runImucal({QStringLiteral("apply"), QStringLiteral("--cal"), truth, QStringLiteral("--in"), raw,
+                           QStringLiteral("--out"), corrected});
+  QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+
+  const imucal::SensorSpec spec = imucal::io::readSensorSpec(kPreset.toStdString());
+  const imucal::io::ImuLog log = imucal::io::readImuLog(corrected.toStdString(), spec);
+  QVERIFY(!log.comments.empty());
+  QVERIFY2(QString::fromStdString(log.comments.back()).startsWith(QStringLiteral("corrected by imucal apply with ") + truth),
+           log.comments.back().c_str());
+  const imucal::Trajectory trajectory =
+      imucal::buildTrajectory(imucal::rotationsPath("+x,-y,+z", spec), spec, 7);
+  double worstGyro = 0.0, worstAccel = 0.0;
+  for (const imucal::ImuSample& s : log.samples) {
+    const imucal::ImuSample ideal = imucal::idealImuSample(trajectory, s.t);
+    worstGyro = std::max(worstGyro, (s.gyro - ideal.gyro).cwiseAbs().maxCoeff());
+    worstAccel = std::max(worstAccel, (s.accel - ideal.accel).cwiseAbs().maxCoeff());
+  }
+  qInfo("worst difference from the ideal signals: %.2g rad/s, %.2g m/s^2 over %zu samples", worstGyro, worstAccel,
+        log.samples.size());
+  QVERIFY(worstGyro < 1e-9);
+  QVERIFY(worstAccel < 1e-9);
+}
+
+void TestCli::applyRefusesABadCalibration_data() {
+  QTest::addColumn<QString>("expected");
+  QTest::newRow("missing term") << "terms.Kazz: missing term";
+  QTest::newRow("edited compensation") << "compensation.gyro_bias_rad_s: does not agree with the terms";
+  QTest::newRow("not SI") << "units: must be \"SI\"";
+  QTest::newRow("ppm written as SI") << "terms.Kgxx.value: a scale factor or misalignment of 2000";
+}
+
+void TestCli::applyRefusesABadCalibration() {
+  // A real result of `imucal calibrate`, spoiled one way per row.
+  QFETCH(QString, expected);
+  const QString raw = path(QStringLiteral("raw.csv")), out = path(QStringLiteral("corrected.csv"));
+  QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--rotations"),
+                      QStringLiteral("+x"), QStringLiteral("--out"), raw, QStringLiteral("--truth"), path(QStringLiteral("t.json"))})
+               .exitCode,
+           0);
+  QCOMPARE(runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"), raw,
+                      QStringLiteral("--out"), path(QStringLiteral("r.json"))})
+               .exitCode,
+           0);
+  QFile file(path(QStringLiteral("r.json")));
+  QVERIFY(file.open(QIODevice::ReadOnly));
+  QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+  QJsonObject terms = root.value(QStringLiteral("terms")).toObject();
+  const QString row = QString::fromLatin1(QTest::currentDataTag());
+  if (row == QLatin1String("missing term")) {
+    terms.remove(QStringLiteral("Kazz"));
+  } else if (row == QLatin1String("edited compensation")) {
+    QJsonObject compensation = root.value(QStringLiteral("compensation")).toObject();
+    QJsonArray bias = compensation.value(QStringLiteral("gyro_bias_rad_s")).toArray();
+    bias[0] = bias[0].toDouble() + 1e-4;
+    compensation.insert(QStringLiteral("gyro_bias_rad_s"), bias);
+    root.insert(QStringLiteral("compensation"), compensation);
+  } else if (row == QLatin1String("not SI")) {
+    root.insert(QStringLiteral("units"), QStringLiteral("display"));
+  } else {
+    QJsonObject kgxx = terms.value(QStringLiteral("Kgxx")).toObject();
+    kgxx.insert(QStringLiteral("value"), 2000.0);
+    terms.insert(QStringLiteral("Kgxx"), kgxx);
+  }
+  root.insert(QStringLiteral("terms"), terms);
+  imucal::io::testing::writeFixture(path(QStringLiteral("bad.json")), QJsonDocument(root).toJson());
+  const Run r = runImucal({QStringLiteral("apply"), QStringLiteral("--cal"), path(QStringLiteral("bad.json")),
+                           QStringLiteral("--in"), raw, QStringLiteral("--out"), out});
+  QCOMPARE(r.exitCode, 2);
+  QVERIFY2(r.err.contains(QStringLiteral("bad.json:")) && r.err.contains(expected), qPrintable(r.err));
   QVERIFY(!QFile::exists(out));
 }
 

@@ -15,6 +15,8 @@ int runCalibrate(const QStringList& arguments);
 int runSixPosition(const QStringList& arguments);
 /// `imucal compare`: a system-level against a discrete result (paper, Table 5).
 int runCompare(const QStringList& arguments);
+/// `imucal apply`: a raw log corrected with a calibration file.
+int runApply(const QStringList& arguments);
 /// `imucal inspect`: reads and checks a log, lists its still periods.
 int runInspect(const QStringList& arguments);
 

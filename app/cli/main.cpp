@@ -22,6 +22,7 @@ const std::vector<imucal::cli::Command>& commands() {
        imucal::cli::runSixPosition},
       {"compare", "compare a system-level and a discrete calibration term by term (Table 5)",
        imucal::cli::runCompare},
+      {"apply", "correct a raw log with a calibration file", imucal::cli::runApply},
       {"inspect", "read and check an IMU log; list its still periods and gravity",
        imucal::cli::runInspect},
   };

@@ -349,6 +349,9 @@ class LogReader {
           path_, 0, "",
           sawComment ? "no header: the file holds only comments" : "empty file: no header");
     layout_ = HeaderParser(path_, spec_).parse(line);
+    // Counts are written back in the units of the spec's raw scale.
+    log_.units.gyroDegPerSecond = column(layout_.gyro[0]).unit != "rad_s";
+    log_.units.accelG = column(layout_.accel[0]).unit != "m_s2";
     warnIgnoredColumns();
     reserveRows(text);
     while (cursor.next(line)) {

@@ -19,8 +19,16 @@
 
 namespace imucal::io {
 
+/// Units a log is written in.
+struct LogUnits {
+  bool gyroDegPerSecond = false;  ///< false: rad_s
+  bool accelG = false;            ///< false: m_s2
+};
+
 struct ImuLog {
   std::string file;                   ///< where it was read from
+  /// The units of its x columns (deg_s and g for counts, the raw scale's units).
+  LogUnits units;
   std::vector<std::string> comments;  ///< the `#` lines, without the `#` and one space
   std::vector<ImuSample> samples;     ///< SI, t from the first sample (s) or as written
   std::vector<std::string> warnings;  ///< gaps, saturation, ignored columns; "line N: ..."
@@ -35,12 +43,6 @@ struct ImuLog {
 /// column declared m_s2, about 9.8 in one declared g).
 /// Reports (does not reject) gaps, saturated samples and ignored columns as warnings.
 ImuLog readImuLog(const std::string& path, const SensorSpec& spec);
-
-/// Units a log is written in.
-struct LogUnits {
-  bool gyroDegPerSecond = false;  ///< false: rad_s
-  bool accelG = false;            ///< false: m_s2
-};
 
 /// Writes samples (SI) with a `t_s` column, each value in the shortest form that
 /// reads back to the same double; comment lines first. Atomic (temporary + rename).
