@@ -14,3 +14,8 @@ add_executable(imucal
 target_include_directories(imucal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imucal PRIVATE IMUCAL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(imucal PRIVATE imucal::io Qt${QT_VERSION_MAJOR}::Core imucal::common)
+
+if(IMUCAL_BUILD_GUI)
+  add_subdirectory(report)
+  add_subdirectory(workbench)
+endif()

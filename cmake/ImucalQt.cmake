@@ -10,7 +10,7 @@
 
 set(_imucal_qt_components Core Test)
 if(IMUCAL_BUILD_GUI)
-  list(APPEND _imucal_qt_components Gui Widgets)
+  list(APPEND _imucal_qt_components Gui Widgets SerialPort LinguistTools)
 endif()
 
 # The probes below load Qt 6's CMake files only where Qt 6 is then chosen (or, without the

@@ -46,6 +46,8 @@ add_dependencies(test_cli imucal)
 # widgets (offscreen)
 if(IMUCAL_BUILD_GUI)
   add_subdirectory(widgets)
+  add_subdirectory(report)
+  add_subdirectory(workbench)
 endif()
 
 add_subdirectory(bench)

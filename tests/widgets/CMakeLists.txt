@@ -1,3 +1,12 @@
-# Widget suites (offscreen) and the screenshot targets.
-include(spec_panel_and_tables.cmake)
-include(cube_and_plots.cmake)
+# Widget suites (offscreen), and the screenshot targets that write pictures of each
+# widget with realistic data to screenshots/ in this build folder, for people to look at.
+imucal_add_test(test_spec_panel LIBS imucal::widgets)
+imucal_add_test(test_plan_table_model LIBS imucal::widgets)
+imucal_add_test(test_comparison_table_model LIBS imucal::widgets)
+imucal_add_test(test_cube_view LIBS imucal::widgets)
+imucal_add_test(test_convergence_plot LIBS imucal::widgets)
+
+foreach(shots test_screenshots_tables test_screenshots_plots)
+  imucal_add_test(${shots} LIBS imucal::widgets)
+  target_compile_definitions(${shots} PRIVATE IMUCAL_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+endforeach()

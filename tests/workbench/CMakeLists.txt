@@ -1,0 +1,1 @@
+# Tests of the workbench: session, data sources, main window.
