@@ -48,6 +48,17 @@ Session session(const QString& name) {
   return s;
 }
 
+/// The named session simulated with truths drawn from the prior, and its calibration.
+struct Calibrated {
+  ErrorTerms truth;
+  SixPositionResult result;
+};
+Calibrated calibrate(const QString& name, std::uint64_t seed, bool noise) {
+  const Session s = session(name);
+  const ErrorTerms truth = drawTrueErrors(s.spec, seed);
+  return {truth, sixPositionCalibration(simulate(s.spec, s.path, truth, seed, noise), s.spec, s.options)};
+}
+
 /// Ba (states 12-14) and dKa (24-29) in term order (DESIGN.md section 4).
 bool isAccelTerm(int i) { return (i >= 3 && i < 6) || i >= 15; }
 
@@ -94,10 +105,7 @@ void TestSixPosition::noiseFreeSessionRecoversTruth_data() {
 
 void TestSixPosition::noiseFreeSessionRecoversTruth() {
   QFETCH(QString, path);
-  const Session s = session(path);
-  const ErrorTerms truth = drawTrueErrors(s.spec, 11);
-  const auto samples = simulate(s.spec, s.path, truth, 11, false);
-  const SixPositionResult result = sixPositionCalibration(samples, s.spec, s.options);
+  const auto [truth, result] = calibrate(path, 11, false);
   const TermVector error = result.terms.value - truth.toVector();
   for (int i = 0; i < kTermCount; ++i) {
     const double e = std::abs(error(i));
@@ -124,10 +132,7 @@ void TestSixPosition::noisySessionIsWithinThreeSigma_data() { noiseFreeSessionRe
 
 void TestSixPosition::noisySessionIsWithinThreeSigma() {
   QFETCH(QString, path);
-  const Session s = session(path);
-  const ErrorTerms truth = drawTrueErrors(s.spec, 5);
-  const auto samples = simulate(s.spec, s.path, truth, 5, true);
-  const SixPositionResult result = sixPositionCalibration(samples, s.spec, s.options);
+  const auto [truth, result] = calibrate(path, 5, true);
   QVERIFY(result.terms.sigma.has_value());
   const TermVector z = (result.terms.value - truth.toVector()).cwiseQuotient(*result.terms.sigma);
   for (int i = 0; i < kTermCount; ++i)
@@ -144,13 +149,10 @@ void TestSixPosition::sigmaIsHonestOverSeeds() {
   // case, taken as uniform) dominates. Sigma must not be optimistic (upper 99.9 %
   // quantile) nor grossly pessimistic (half the expectation).
   QFETCH(QString, path);
-  const Session s = session(path);
   constexpr int kSeeds = 8;
   double sum = 0.0;
   for (std::uint64_t seed = 100; seed < 100 + kSeeds; ++seed) {
-    const ErrorTerms truth = drawTrueErrors(s.spec, seed);
-    const SixPositionResult result =
-        sixPositionCalibration(simulate(s.spec, s.path, truth, seed, true), s.spec, s.options);
+    const auto [truth, result] = calibrate(path, seed, true);
     sum += (result.terms.value - truth.toVector()).cwiseQuotient(*result.terms.sigma).squaredNorm();
   }
   const double dof = kTermCount * kSeeds;
