@@ -7,6 +7,7 @@ add_library(imucal_widgets STATIC
   imucal/widgets/presets.h imucal/widgets/presets.cpp
   imucal/widgets/spec_fields.h imucal/widgets/spec_fields.cpp
   imucal/widgets/spec_panel.h imucal/widgets/spec_panel.cpp
+  imucal/widgets/spec_problem_texts.h imucal/widgets/spec_problem_texts.cpp
   imucal/widgets/plan_table_model.h imucal/widgets/plan_table_model.cpp
   imucal/widgets/comparison_table_model.h imucal/widgets/comparison_table_model.cpp
   imucal/widgets/table_view.h imucal/widgets/table_view.cpp

@@ -5,11 +5,14 @@
 #include <QLineEdit>
 #include <QSignalSpy>
 #include <QtTest>
+#include <algorithm>
+#include <cmath>
 
 #include "../test_support.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/units.h"
 #include "imucal/widgets/spec_panel.h"
+#include "imucal/widgets/spec_problem_texts.h"
 
 using namespace imucal;
 using imucal::widgets::SpecPanel;
@@ -242,6 +245,32 @@ class TestSpecPanel : public QObject {
     emit presets->activated(1);
     QCOMPARE(changed.count(), 1);
     QCOMPARE(io::sensorSpecToJson(panel_->spec()), io::sensorSpecToJson(table3()));
+  }
+
+  void everyReasonOfTheCoreIsMarkedForTranslation() {
+    // A spec wrong in every way validateSpec checks: each reason it gives must be one
+    // the panel can translate (the list lupdate reads).
+    SensorSpec s = table1();
+    for (double* v : {&s.gyro.bias, &s.gyro.scale, &s.gyro.nonorth, &s.gyro.arw, &s.accel.bias, &s.accel.vrw,
+                      &s.plan.rotationRate, &s.plan.dwell, &s.handMotion.axisError})
+      *v = -1.0;
+    s.gyro.biasCorrelationTime = 0.0;
+    s.sampleRate = 0.0;
+    s.site.latitude = 95.0 * units::kDeg;
+    s.site.height = 2e5;
+    s.site.heading = std::nan("");
+    s.filter.turningSigmaFactor = 0.5;
+    s.filter.startStill = 1.0;
+    s.plan.maxRotations = -1;
+    s.handMotion.rateUnevenness = 2.0;
+    s.handMotion.leverArm = Eigen::Vector3d(2.0, 0.0, 0.0);
+    const std::vector<SpecProblem> problems = validateSpec(s);
+    QVERIFY(problems.size() >= 15);
+    const auto& known = widgets::specProblemTexts();
+    for (const SpecProblem& problem : problems)
+      QVERIFY2(std::find_if(known.begin(), known.end(),
+                            [&](const char* text) { return problem.reason == text; }) != known.end(),
+               problem.reason.c_str());
   }
 };
 

@@ -3,8 +3,8 @@
 #include <QtGlobal>
 #include <limits>
 
-// Marks a text for translation in the panel's context; SpecPanel translates it.
-#define IMUCAL_PANEL_TEXT(text) QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", text)
+// Labels are marked for translation in the panel's context (QT_TRANSLATE_NOOP, written
+// out so that lupdate sees it); SpecPanel translates them.
 
 namespace imucal::widgets {
 
@@ -44,92 +44,92 @@ void SpecField::setDisplayValue(SensorSpec& spec, double value) const {
 const std::vector<SpecField>& specFields() {
   using G = SpecGroup;
   static const std::vector<SpecField> fields = {
-      number(G::Gyro, IMUCAL_PANEL_TEXT("Bias (1σ)"), "gyro.bias_deg_h", unit("deg_h"), 1e5,
+      number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Bias (1σ)"), "gyro.bias_deg_h", unit("deg_h"), 1e5,
              [](SensorSpec& s) { return &s.gyro.bias; }),
-      number(G::Gyro, IMUCAL_PANEL_TEXT("Scale factor (1σ)"), "gyro.scale_ppm", unit("ppm"), 1e5,
+      number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Scale factor (1σ)"), "gyro.scale_ppm", unit("ppm"), 1e5,
              [](SensorSpec& s) { return &s.gyro.scale; }),
-      number(G::Gyro, IMUCAL_PANEL_TEXT("Non-orthogonality (1σ)"), "gyro.nonorth_arcsec",
+      number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Non-orthogonality (1σ)"), "gyro.nonorth_arcsec",
              unit("arcsec"), 1e5, [](SensorSpec& s) { return &s.gyro.nonorth; }),
-      number(G::Gyro, IMUCAL_PANEL_TEXT("Angle random walk"), "gyro.arw_deg_sqrt_h",
+      number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Angle random walk"), "gyro.arw_deg_sqrt_h",
              unit("deg_sqrt_h"), 100, [](SensorSpec& s) { return &s.gyro.arw; }),
-      number(G::Gyro, IMUCAL_PANEL_TEXT("Bias instability"), "gyro.bias_instability_deg_h",
+      number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Bias instability"), "gyro.bias_instability_deg_h",
              unit("deg_h"), 1e5, [](SensorSpec& s) { return &s.gyro.biasInstability; },
-             IMUCAL_PANEL_TEXT("0: none")),
-      number(G::Gyro, IMUCAL_PANEL_TEXT("Bias correlation time"), "gyro.bias_correlation_s",
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "0: none")),
+      number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Bias correlation time"), "gyro.bias_correlation_s",
              unit("s"), 1e6, [](SensorSpec& s) { return &s.gyro.biasCorrelationTime; }),
-      number(G::Gyro, IMUCAL_PANEL_TEXT("Quantization"), "gyro.quantization_deg_s", unit("deg_s"),
-             10, [](SensorSpec& s) { return &s.gyro.quantization; }, IMUCAL_PANEL_TEXT("0: none")),
-      number(G::Gyro, IMUCAL_PANEL_TEXT("Full scale"), "gyro.range_deg_s", unit("deg_s"), 1e5,
-             [](SensorSpec& s) { return &s.gyro.range; }, IMUCAL_PANEL_TEXT("0: not known")),
+      number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Quantization"), "gyro.quantization_deg_s", unit("deg_s"),
+             10, [](SensorSpec& s) { return &s.gyro.quantization; }, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "0: none")),
+      number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Full scale"), "gyro.range_deg_s", unit("deg_s"), 1e5,
+             [](SensorSpec& s) { return &s.gyro.range; }, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "0: not known")),
 
-      number(G::Accel, IMUCAL_PANEL_TEXT("Bias (1σ)"), "accel.bias_mg", unit("mg"), 1e3,
+      number(G::Accel, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Bias (1σ)"), "accel.bias_mg", unit("mg"), 1e3,
              [](SensorSpec& s) { return &s.accel.bias; }),
-      number(G::Accel, IMUCAL_PANEL_TEXT("Scale factor (1σ)"), "accel.scale_ppm", unit("ppm"), 1e5,
+      number(G::Accel, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Scale factor (1σ)"), "accel.scale_ppm", unit("ppm"), 1e5,
              [](SensorSpec& s) { return &s.accel.scale; }),
-      number(G::Accel, IMUCAL_PANEL_TEXT("Non-orthogonality (1σ)"), "accel.nonorth_arcsec",
+      number(G::Accel, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Non-orthogonality (1σ)"), "accel.nonorth_arcsec",
              unit("arcsec"), 1e5, [](SensorSpec& s) { return &s.accel.nonorth; }),
-      number(G::Accel, IMUCAL_PANEL_TEXT("Velocity random walk"), "accel.vrw_ug_sqrt_hz",
+      number(G::Accel, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Velocity random walk"), "accel.vrw_ug_sqrt_hz",
              unit("ug_sqrt_hz"), 1e5, [](SensorSpec& s) { return &s.accel.vrw; }),
-      number(G::Accel, IMUCAL_PANEL_TEXT("Bias instability"), "accel.bias_instability_ug",
+      number(G::Accel, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Bias instability"), "accel.bias_instability_ug",
              unit("ug"), 1e6, [](SensorSpec& s) { return &s.accel.biasInstability; },
-             IMUCAL_PANEL_TEXT("0: none")),
-      number(G::Accel, IMUCAL_PANEL_TEXT("Bias correlation time"), "accel.bias_correlation_s",
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "0: none")),
+      number(G::Accel, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Bias correlation time"), "accel.bias_correlation_s",
              unit("s"), 1e6, [](SensorSpec& s) { return &s.accel.biasCorrelationTime; }),
-      number(G::Accel, IMUCAL_PANEL_TEXT("Quantization"), "accel.quantization_mg", unit("mg"), 1e3,
-             [](SensorSpec& s) { return &s.accel.quantization; }, IMUCAL_PANEL_TEXT("0: none")),
-      number(G::Accel, IMUCAL_PANEL_TEXT("Full scale"), "accel.range_g", unit("g"), 1e4,
-             [](SensorSpec& s) { return &s.accel.range; }, IMUCAL_PANEL_TEXT("0: not known")),
+      number(G::Accel, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Quantization"), "accel.quantization_mg", unit("mg"), 1e3,
+             [](SensorSpec& s) { return &s.accel.quantization; }, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "0: none")),
+      number(G::Accel, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Full scale"), "accel.range_g", unit("g"), 1e4,
+             [](SensorSpec& s) { return &s.accel.range; }, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "0: not known")),
 
-      number(G::Sampling, IMUCAL_PANEL_TEXT("Sample rate"), "sample_rate_hz", kHertz, 1e5,
+      number(G::Sampling, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Sample rate"), "sample_rate_hz", kHertz, 1e5,
              [](SensorSpec& s) { return &s.sampleRate; }),
-      number(G::Sampling, IMUCAL_PANEL_TEXT("Zero-motion updates"), "filter.update_rate_hz", kHertz,
+      number(G::Sampling, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Zero-motion updates"), "filter.update_rate_hz", kHertz,
              1e5, [](SensorSpec& s) { return &s.filter.updateRate; },
-             IMUCAL_PANEL_TEXT("Updates per second, at most the sample rate")),
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Updates per second, at most the sample rate")),
 
-      number(G::Site, IMUCAL_PANEL_TEXT("Latitude"), "site.latitude_deg", unit("deg"), kNoLimit,
-             [](SensorSpec& s) { return &s.site.latitude; }, IMUCAL_PANEL_TEXT("North positive")),
-      number(G::Site, IMUCAL_PANEL_TEXT("Height"), "site.height_m", unit("m"), kNoLimit,
+      number(G::Site, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Latitude"), "site.latitude_deg", unit("deg"), kNoLimit,
+             [](SensorSpec& s) { return &s.site.latitude; }, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "North positive")),
+      number(G::Site, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Height"), "site.height_m", unit("m"), kNoLimit,
              [](SensorSpec& s) { return &s.site.height; }),
-      number(G::Site, IMUCAL_PANEL_TEXT("Heading of body x"), "site.heading_deg", unit("deg"), 360,
+      number(G::Site, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Heading of body x"), "site.heading_deg", unit("deg"), 360,
              [](SensorSpec& s) { return &s.site.heading; },
-             IMUCAL_PANEL_TEXT("Azimuth of body x at the start, from north towards east, as far as "
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Azimuth of body x at the start, from north towards east, as far as "
                                "you know it. Its uncertainty is the initial attitude 1σ (Up); a "
                                "10° error misplaces the Earth rate by about 2 °/h.")),
 
-      number(G::Filter, IMUCAL_PANEL_TEXT("Initial attitude 1σ East"), "filter.attitude_sigma_arcmin",
+      number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Initial attitude 1σ East"), "filter.attitude_sigma_arcmin",
              unit("arcmin"), 10800, [](SensorSpec& s) { return s.filter.attitudeSigma.data(); },
              nullptr, 0),
-      number(G::Filter, IMUCAL_PANEL_TEXT("Initial attitude 1σ North"), "filter.attitude_sigma_arcmin",
+      number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Initial attitude 1σ North"), "filter.attitude_sigma_arcmin",
              unit("arcmin"), 10800, [](SensorSpec& s) { return s.filter.attitudeSigma.data(); },
              nullptr, 1),
-      number(G::Filter, IMUCAL_PANEL_TEXT("Initial attitude 1σ Up"), "filter.attitude_sigma_arcmin",
+      number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Initial attitude 1σ Up"), "filter.attitude_sigma_arcmin",
              unit("arcmin"), 10800, [](SensorSpec& s) { return s.filter.attitudeSigma.data(); },
-             IMUCAL_PANEL_TEXT("The uncertainty of the heading of body x"), 2),
-      number(G::Filter, IMUCAL_PANEL_TEXT("Zero-velocity 1σ"), "filter.zupt_sigma_m_s",
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "The uncertainty of the heading of body x"), 2),
+      number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Zero-velocity 1σ"), "filter.zupt_sigma_m_s",
              kMetrePerSecond, 10, [](SensorSpec& s) { return &s.filter.zuptSigma; }),
-      number(G::Filter, IMUCAL_PANEL_TEXT("Zero-position 1σ"), "filter.position_sigma_m", unit("m"),
+      number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Zero-position 1σ"), "filter.position_sigma_m", unit("m"),
              10, [](SensorSpec& s) { return &s.filter.positionSigma; }),
-      number(G::Filter, IMUCAL_PANEL_TEXT("Factor while turning"), "filter.turning_sigma_factor",
+      number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Factor while turning"), "filter.turning_sigma_factor",
              kPlainNumber, 1e3, [](SensorSpec& s) { return &s.filter.turningSigmaFactor; },
-             IMUCAL_PANEL_TEXT("Measurement 1σ multiplier while the unit turns: 1 for a turntable, "
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Measurement 1σ multiplier while the unit turns: 1 for a turntable, "
                                "more for hand rotation")),
-      number(G::Filter, IMUCAL_PANEL_TEXT("Still time to start"), "filter.start_still_s", unit("s"),
+      number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Still time to start"), "filter.start_still_s", unit("s"),
              3600, [](SensorSpec& s) { return &s.filter.startStill; }),
 
-      number(G::Plan, IMUCAL_PANEL_TEXT("Rotation rate"), "plan.rotation_rate_deg_s", unit("deg_s"),
+      number(G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Rotation rate"), "plan.rotation_rate_deg_s", unit("deg_s"),
              1e3, [](SensorSpec& s) { return &s.plan.rotationRate; }),
-      number(G::Plan, IMUCAL_PANEL_TEXT("Rotation angle"), "plan.rotation_angle_deg", unit("deg"),
+      number(G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Rotation angle"), "plan.rotation_angle_deg", unit("deg"),
              360, [](SensorSpec& s) { return &s.plan.rotationAngle; }),
-      number(G::Plan, IMUCAL_PANEL_TEXT("Still after each turn"), "plan.dwell_s", unit("s"), 3600,
+      number(G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Still after each turn"), "plan.dwell_s", unit("s"), 3600,
              [](SensorSpec& s) { return &s.plan.dwell; }),
-      number(G::Plan, IMUCAL_PANEL_TEXT("Initial still"), "plan.initial_still_s", unit("s"), 36000,
+      number(G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Initial still"), "plan.initial_still_s", unit("s"), 36000,
              [](SensorSpec& s) { return &s.plan.initialStill; }),
-      number(G::Plan, IMUCAL_PANEL_TEXT("Final still"), "plan.final_still_s", unit("s"), 36000,
+      number(G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Final still"), "plan.final_still_s", unit("s"), 36000,
              [](SensorSpec& s) { return &s.plan.finalStill; }),
-      number(G::Plan, IMUCAL_PANEL_TEXT("Target observability"), "plan.target_observability",
+      number(G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Target observability"), "plan.target_observability",
              kPlainNumber, 1e6, [](SensorSpec& s) { return &s.plan.targetObservability; },
-             IMUCAL_PANEL_TEXT("Planning stops when every term's degree reaches it")),
-      {G::Plan, IMUCAL_PANEL_TEXT("Maximum rotations"), "plan.max_rotations", -1, kPlainNumber, 1e4,
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Planning stops when every term's degree reaches it")),
+      {G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Maximum rotations"), "plan.max_rotations", -1, kPlainNumber, 1e4,
        true, nullptr, nullptr, [](SensorSpec& s) { return &s.plan.maxRotations; }},
   };
   return fields;
@@ -137,14 +137,14 @@ const std::vector<SpecField>& specFields() {
 
 const char* specGroupTitle(SpecGroup group) {
   switch (group) {
-    case SpecGroup::Gyro: return IMUCAL_PANEL_TEXT("Gyroscope");
-    case SpecGroup::Accel: return IMUCAL_PANEL_TEXT("Accelerometer");
-    case SpecGroup::Sampling: return IMUCAL_PANEL_TEXT("Sampling");
-    case SpecGroup::Site: return IMUCAL_PANEL_TEXT("Site");
-    case SpecGroup::Filter: return IMUCAL_PANEL_TEXT("Filter");
+    case SpecGroup::Gyro: return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Gyroscope");
+    case SpecGroup::Accel: return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Accelerometer");
+    case SpecGroup::Sampling: return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Sampling");
+    case SpecGroup::Site: return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Site");
+    case SpecGroup::Filter: return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Filter");
     case SpecGroup::Plan: break;
   }
-  return IMUCAL_PANEL_TEXT("Plan");
+  return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Plan");
 }
 
 }  // namespace imucal::widgets
