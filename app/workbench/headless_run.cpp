@@ -1,0 +1,125 @@
+#include "workbench/headless_run.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QDir>
+#include <cstdio>
+
+#include "imucal/io/input_error.h"
+#include "imucal/io/sensor_spec_json.h"
+#include "imucal/units.h"
+#include "imucal/widgets/presets.h"
+#include "workbench/session_controller.h"
+
+namespace imucal::workbench {
+
+namespace {
+
+void printLine(const QString& text) {
+  std::printf("%s\n", text.toLocal8Bit().constData());
+  std::fflush(stdout);
+}
+
+void printResult(const CalibrationRun& run, const std::optional<TermVector>& truth) {
+  std::printf("\n  term       estimate    1-sigma  unit");
+  if (truth) std::printf("          truth  err/sig");
+  std::printf("\n");
+  for (int i = 0; i < kTermCount; ++i) {
+    const units::Unit& unit = termDisplayUnit(i);
+    std::printf("  %-5s %12.3f %10.3f  %-7s", std::string(kTermNames[i]).c_str(),
+                units::fromSi(run.final.estimate(i), unit), units::fromSi(run.final.sigma(i), unit),
+                std::string(unit.symbol).c_str());
+    if (truth)
+      std::printf(" %12.3f %+8.2f", units::fromSi((*truth)(i), unit),
+                  (run.final.estimate(i) - (*truth)(i)) / run.final.sigma(i));
+    std::printf("\n");
+  }
+  std::fflush(stdout);
+}
+
+SensorSpec defaultSpec() {
+  for (const widgets::Preset& preset : widgets::builtInPresets())
+    if (preset.resourcePath.endsWith(QLatin1String("mems-paper-table1.json"))) return preset.spec;
+  return SensorSpec::defaults();
+}
+
+}  // namespace
+
+int runHeadless(const QStringList& arguments) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QCoreApplication::translate(
+      "headless", "Runs the simulated calibration session without a window and writes the session folder."));
+  parser.addHelpOption();
+  parser.addOption({QStringLiteral("headless"), QCoreApplication::translate("headless", "Run without a window.")});
+  parser.addOption({QStringLiteral("out"), QCoreApplication::translate("headless", "The session folder to write."),
+                    QStringLiteral("DIR")});
+  parser.addOption({QStringLiteral("spec"),
+                    QCoreApplication::translate("headless", "Sensor spec (JSON); default the paper's Table 1 preset."),
+                    QStringLiteral("S.json")});
+  parser.addOption({QStringLiteral("seed"), QCoreApplication::translate("headless", "Seed of the simulated unit."),
+                    QStringLiteral("N"), QStringLiteral("1")});
+  parser.addOption({QStringLiteral("speed"),
+                    QCoreApplication::translate("headless", "Times real time; 0: as fast as possible."),
+                    QStringLiteral("X"), QStringLiteral("0")});
+  if (!parser.parse(arguments)) {
+    printLine(parser.errorText());
+    return 2;
+  }
+  if (parser.isSet(QStringLiteral("help"))) {
+    printLine(parser.helpText());
+    return 0;
+  }
+  bool seedOk = false, speedOk = false;
+  const qulonglong seed = parser.value(QStringLiteral("seed")).toULongLong(&seedOk);
+  const double speed = parser.value(QStringLiteral("speed")).toDouble(&speedOk);
+  if (!parser.isSet(QStringLiteral("out")) || !seedOk || !speedOk || speed < 0.0) {
+    printLine(QCoreApplication::translate("headless", "usage: imucal-workbench --headless --out DIR "
+                                                      "[--spec S.json] [--seed N] [--speed X]"));
+    return 2;
+  }
+  SensorSpec spec = defaultSpec();
+  if (parser.isSet(QStringLiteral("spec"))) {
+    try {
+      spec = io::readSensorSpec(parser.value(QStringLiteral("spec")).toStdString());
+    } catch (const io::InputError& error) {
+      printLine(QString::fromStdString(error.what()));
+      return 2;
+    }
+  }
+
+  SessionController controller;
+  int status = 0;
+  QObject::connect(&controller, &SessionController::problem, [](const QString& message) { printLine(message); });
+  QString lastInstruction;
+  int lastStep = -1;
+  QObject::connect(&controller.session(), &Session::guidanceChanged, [&](const Guidance& g) {
+    // One line per change of what to do (not per second of a countdown).
+    const QString what = stateName(g.state);
+    if (what == lastInstruction && g.step == lastStep) return;
+    lastInstruction = what;
+    lastStep = g.step;
+    printLine(QCoreApplication::translate("headless", "step %1 of %2: %3 (%4 %)")
+                  .arg(g.step)
+                  .arg(g.stepCount)
+                  .arg(g.instruction)
+                  .arg(g.progress * 100.0, 0, 'f', 0));
+  });
+  QObject::connect(&controller, &SessionController::resultReady, [&](const CalibrationRun& run) {
+    printResult(run, controller.truth());
+    printLine(QCoreApplication::translate("headless", "session folder: %1").arg(controller.folder()));
+    status = run.failed ? 1 : 0;
+    QCoreApplication::exit(status);
+  });
+  QObject::connect(&controller.session(), &Session::stateChanged, [&](SessionState state) {
+    if (state == SessionState::Stopped) QCoreApplication::exit(1);
+  });
+
+  controller.newSession(spec);
+  if (!controller.plan()) return 2;
+  controller.setNextSessionFolder(QDir(parser.value(QStringLiteral("out"))).absolutePath());
+  if (!controller.startSimulated(seed, speed)) return 1;
+  printLine(QCoreApplication::translate("headless", "session folder: %1").arg(controller.folder()));
+  return QCoreApplication::exec();
+}
+
+}  // namespace imucal::workbench

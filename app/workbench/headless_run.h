@@ -1,0 +1,16 @@
+#pragma once
+// The workbench without a window (no display, scripts, CI): the simulated default
+// session planned, run and calibrated, writing the session folder. The report library,
+// when it lands, takes spec.json, plan.json and result.json from that folder.
+//
+//   imucal-workbench --headless --out DIR [--spec S.json] [--seed N] [--speed X]
+
+#include <QStringList>
+
+namespace imucal::workbench {
+
+/// Runs the headless session in the running QCoreApplication; returns the exit status
+/// (0 done, 1 the session failed, 2 bad usage or input).
+int runHeadless(const QStringList& arguments);
+
+}  // namespace imucal::workbench

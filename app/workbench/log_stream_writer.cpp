@@ -1,0 +1,67 @@
+#include "workbench/log_stream_writer.h"
+
+#include <array>
+#include <charconv>
+#include <limits>
+#include <unistd.h>
+
+#include "imucal/io/input_error.h"
+
+namespace imucal::workbench {
+
+namespace {
+
+void appendNumber(std::string& out, double value) {
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  out.append(buffer.data(), result.ptr);
+}
+
+}  // namespace
+
+std::string logHeaderLine() { return "t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n"; }
+
+void appendLogLine(std::string& out, const ImuSample& s) {
+  const std::array<double, 7> values = {s.t,         s.gyro.x(),  s.gyro.y(), s.gyro.z(),
+                                        s.accel.x(), s.accel.y(), s.accel.z()};
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (k > 0) out += ',';
+    appendNumber(out, values[k]);
+  }
+  out += '\n';
+}
+
+LogStreamWriter::LogStreamWriter(const QString& path, const std::vector<std::string>& comments)
+    : file_(path),
+      pendingUntil_(-std::numeric_limits<double>::infinity()),
+      flushedUntil_(-std::numeric_limits<double>::infinity()) {
+  if (!file_.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Unbuffered))
+    throw io::InputError(path.toStdString(), 0, "", file_.errorString().toStdString());
+  for (const std::string& comment : comments) pending_ += "# " + comment + "\n";
+  pending_ += logHeaderLine();
+  flush();
+}
+
+LogStreamWriter::~LogStreamWriter() {
+  try {
+    flush();
+  } catch (const io::InputError&) {
+    // Nothing to tell anyone any more; the last flush that worked is on the disk.
+  }
+}
+
+void LogStreamWriter::append(const std::vector<ImuSample>& samples) {
+  for (const ImuSample& s : samples) appendLogLine(pending_, s);
+  if (!samples.empty()) pendingUntil_ = samples.back().t;
+}
+
+void LogStreamWriter::flush() {
+  if (pending_.empty()) return;
+  const auto size = static_cast<qint64>(pending_.size());
+  if (file_.write(pending_.data(), size) != size || ::fsync(file_.handle()) != 0)
+    throw io::InputError(file_.fileName().toStdString(), 0, "", file_.errorString().toStdString());
+  pending_.clear();
+  flushedUntil_ = pendingUntil_;
+}
+
+}  // namespace imucal::workbench

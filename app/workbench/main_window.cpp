@@ -1,0 +1,354 @@
+#include "workbench/main_window.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTableView>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "imucal/comparison.h"
+#include "imucal/io/calibration_result_json.h"
+#include "imucal/io/imu_log_csv.h"
+#include "imucal/io/input_error.h"
+#include "imucal/io/sensor_spec_json.h"
+#include "imucal/io/terms_json.h"
+#include "imucal/widgets/comparison_table_model.h"
+#include "imucal/widgets/estimate_plot.h"
+#include "imucal/widgets/observability_plot.h"
+#include "imucal/widgets/plan_table_model.h"
+#include "imucal/widgets/spec_panel.h"
+#include "imucal/widgets/table_view.h"
+#include "imucal/widgets/term_groups.h"
+#include "workbench/guidance_panel.h"
+#include "workbench/replay_source.h"
+#include "workbench/result_table_model.h"
+#include "workbench/serial_source.h"
+#include "workbench/source_panel.h"
+
+namespace imucal::workbench {
+
+namespace {
+
+constexpr int kMessageMs = 15000;  ///< how long a problem stays in the status bar
+
+/// The Table 1 preset, the default spec of a first run.
+SensorSpec defaultSpec() {
+  for (const widgets::Preset& preset : widgets::builtInPresets())
+    if (preset.resourcePath.endsWith(QLatin1String("mems-paper-table1.json"))) return preset.spec;
+  return SensorSpec::defaults();
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QSettings& settings, QWidget* parent)
+    : QMainWindow(parent),
+      settings_(settings),
+      planModel_(std::make_unique<widgets::PlanTableModel>()),
+      resultModel_(std::make_unique<ResultTableModel>()),
+      comparisonModel_(std::make_unique<widgets::ComparisonTableModel>()) {
+  setWindowTitle(tr("imucal workbench"));
+  splitter_ = new QSplitter(Qt::Horizontal);
+  splitter_->addWidget(makeLeft());
+  guidance_ = new GuidancePanel;
+  splitter_->addWidget(guidance_);
+  splitter_->addWidget(makeRight());
+  splitter_->setStretchFactor(0, 0);
+  splitter_->setStretchFactor(1, 1);
+  splitter_->setStretchFactor(2, 2);
+  setCentralWidget(splitter_);
+  makeActions();
+
+  rateLabel_ = new QLabel;
+  lostLabel_ = new QLabel;
+  healthLabel_ = new QLabel;
+  statusBar()->addPermanentWidget(rateLabel_);
+  statusBar()->addPermanentWidget(lostLabel_);
+  statusBar()->addPermanentWidget(healthLabel_);
+
+  Session& session = controller_.session();
+  connect(&session, &Session::guidanceChanged, this, [this]() { guidance_->show(controller_.session()); });
+  connect(&session, &Session::stateChanged, this, &MainWindow::onStateChanged);
+  connect(&session, &Session::rotationStarted, this, [this]() {
+    for (widgets::ConvergencePlot* plot : std::initializer_list<widgets::ConvergencePlot*>{observabilityPlot_})
+      plot->setRotationTimes(controller_.session().rotationTimes());
+    for (widgets::EstimatePlot* plot : estimatePlots_) plot->setRotationTimes(controller_.session().rotationTimes());
+  });
+  connect(&controller_, &SessionController::sessionReset, this, [this]() {
+    buffer_.clear();
+    resultModel_->clear();
+    comparisonModel_->clear();
+    observabilityPlot_->setRotationTimes({});
+    for (widgets::EstimatePlot* plot : estimatePlots_) plot->setRotationTimes({});
+  });
+  connect(&controller_, &SessionController::snapshotsArrived, this,
+          [this](const SnapshotBatch& batch) { buffer_.append(batch); });
+  connect(&controller_, &SessionController::statusChanged, this, &MainWindow::onStatus);
+  connect(&controller_, &SessionController::resultReady, this, &MainWindow::onResult);
+  connect(&controller_, &SessionController::problem, this, &MainWindow::showProblem);
+  connect(specPanel_, &widgets::SpecPanel::specChanged, this, [this](const SensorSpec& spec) {
+    if (!controller_.session().isRunning()) controller_.newSession(spec);
+  });
+
+  // What the last run left: layout, source, spec.
+  restoreGeometry(settings_.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings_.value(QStringLiteral("window/state")).toByteArray());
+  splitter_->restoreState(settings_.value(QStringLiteral("window/splitter")).toByteArray());
+  sourcePanel_->load(settings_);
+  SensorSpec spec = defaultSpec();
+  const QByteArray savedSpec = settings_.value(QStringLiteral("spec")).toByteArray();
+  if (!savedSpec.isEmpty()) {
+    try {
+      spec = io::parseSensorSpec(savedSpec, "settings");
+    } catch (const io::InputError& error) {
+      showProblem(tr("the spec of the last run does not read (%1); the default preset is used")
+                      .arg(QString::fromStdString(error.reason())));
+    }
+  }
+  specPanel_->setSpec(spec);
+  controller_.newSession(spec);
+  onStateChanged(session.state());
+  guidance_->show(session);
+}
+
+MainWindow::~MainWindow() { controller_.stop(); }
+
+QWidget* MainWindow::makeLeft() {
+  auto* tabs = new QTabWidget;
+  specPanel_ = new widgets::SpecPanel;
+  tabs->addTab(specPanel_, tr("Spec"));
+  auto* planView = new QTableView;
+  planView->setModel(planModel_.get());
+  widgets::setUpReadOnlyTable(*planView);
+  tabs->addTab(planView, tr("Plan"));
+  sourcePanel_ = new SourcePanel;
+  tabs->addTab(sourcePanel_, tr("Source"));
+  return tabs;
+}
+
+QWidget* MainWindow::makeRight() {
+  rightTabs_ = new QTabWidget;
+  observabilityPlot_ = new widgets::ObservabilityPlot(buffer_);
+  rightTabs_->addTab(observabilityPlot_, tr("Observability"));
+
+  auto* estimates = new QWidget;
+  auto* grid = new QGridLayout(estimates);
+  for (std::size_t i = 0; i < widgets::kTermGroups.size(); ++i) {
+    auto* plot = new widgets::EstimatePlot(buffer_, widgets::kTermGroups[i]);
+    estimatePlots_.push_back(plot);
+    grid->addWidget(plot, static_cast<int>(i % 3), static_cast<int>(i / 3));
+  }
+  rightTabs_->addTab(estimates, tr("Estimates"));
+
+  auto* results = new QWidget;
+  auto* layout = new QVBoxLayout(results);
+  auto* resultView = new QTableView;
+  resultView->setModel(resultModel_.get());
+  widgets::setUpReadOnlyTable(*resultView);
+  layout->addWidget(resultView, 2);
+  auto* compare = new QPushButton(tr("Compare with a discrete calibration…"));
+  connect(compare, &QPushButton::clicked, this, &MainWindow::compareWithDiscrete);
+  layout->addWidget(compare, 0, Qt::AlignLeft);
+  comparisonView_ = new QTableView;
+  comparisonView_->setModel(comparisonModel_.get());
+  widgets::setUpReadOnlyTable(*comparisonView_);
+  layout->addWidget(comparisonView_, 1);
+  rightTabs_->addTab(results, tr("Results"));
+  return rightTabs_;
+}
+
+void MainWindow::makeActions() {
+  struct Spec {
+    Action which;
+    QString text;
+    QKeySequence keys;
+    void (MainWindow::*slot)();
+  };
+  const std::vector<Spec> specs = {
+      {Action::NewSession, tr("&New session"), QKeySequence::New, &MainWindow::newSession},
+      {Action::Plan, tr("&Plan"), QKeySequence(Qt::CTRL | Qt::Key_P), &MainWindow::planSession},
+      {Action::Start, tr("&Start"), QKeySequence(Qt::Key_F5), &MainWindow::startSession},
+      {Action::Stop, tr("S&top"), QKeySequence(Qt::SHIFT | Qt::Key_F5), nullptr},
+      {Action::Open, tr("&Open session…"), QKeySequence::Open, &MainWindow::openWithDialog},
+      {Action::Export, tr("&Export result…"), QKeySequence(Qt::CTRL | Qt::Key_E), &MainWindow::exportResult},
+      {Action::Quit, tr("&Quit"), QKeySequence::Quit, nullptr},
+  };
+  QMenu* menu = menuBar()->addMenu(tr("&Session"));
+  QToolBar* toolbar = addToolBar(tr("Session"));
+  toolbar->setObjectName(QStringLiteral("sessionToolbar"));
+  for (const Spec& s : specs) {
+    auto* action = new QAction(s.text, this);
+    action->setShortcut(s.keys);
+    if (s.slot) connect(action, &QAction::triggered, this, s.slot);
+    actions_.push_back(action);
+    if (s.which == Action::Quit) menu->addSeparator();
+    menu->addAction(action);
+    if (s.which != Action::Quit) toolbar->addAction(action);
+  }
+  connect(action(Action::Stop), &QAction::triggered, &controller_, &SessionController::stop);
+  connect(action(Action::Quit), &QAction::triggered, this, &QWidget::close);
+}
+
+QAction* MainWindow::action(Action which) const { return actions_[static_cast<std::size_t>(which)]; }
+
+void MainWindow::showResultTab(int index) { rightTabs_->setCurrentIndex(index); }
+
+QString MainWindow::statusFields() const {
+  return rateLabel_->text() + QStringLiteral(" | ") + lostLabel_->text() + QStringLiteral(" | ") +
+         healthLabel_->text();
+}
+
+void MainWindow::newSession() {
+  controller_.newSession(specPanel_->spec());
+  planModel_->clear();
+}
+
+void MainWindow::planSession() {
+  if (controller_.session().isRunning()) return;
+  controller_.newSession(specPanel_->spec());
+  controller_.plan();
+}
+
+void MainWindow::startSession() {
+  if (controller_.session().isRunning()) return;
+  if (!controller_.session().plan() && !controller_.plan()) return;
+  const SourceChoice choice = sourcePanel_->choice();
+  const SensorSpec& spec = controller_.session().spec();
+  switch (choice.kind) {
+    case SourceChoice::Kind::Simulated: controller_.startSimulated(choice.seed, choice.speed); break;
+    case SourceChoice::Kind::Replay: {
+      io::ImuLog log;
+      try {
+        log = io::readImuLog(choice.logPath.toStdString(), spec);
+      } catch (const io::InputError& error) {
+        showProblem(tr("cannot replay: %1").arg(QString::fromStdString(error.what())));
+        return;
+      }
+      controller_.start(std::make_unique<ReplaySource>(std::move(log.samples), log.sampleRate, choice.speed,
+                                                       QFileInfo(choice.logPath).fileName()),
+                        std::nullopt);
+      break;
+    }
+    case SourceChoice::Kind::Serial:
+      controller_.start(std::make_unique<SerialSource>(choice.port, choice.baud, spec.sampleRate), std::nullopt);
+      break;
+  }
+}
+
+bool MainWindow::openSession(const QString& folder) {
+  if (!controller_.openSaved(folder, sourcePanel_->choice().speed)) return false;
+  specPanel_->setSpec(controller_.session().spec());
+  return true;
+}
+
+void MainWindow::openWithDialog() {
+  const QString folder = QFileDialog::getExistingDirectory(
+      this, tr("Open a saved session"), settings_.value(QStringLiteral("session/lastFolder")).toString());
+  if (folder.isEmpty()) return;
+  settings_.setValue(QStringLiteral("session/lastFolder"), folder);
+  openSession(folder);
+}
+
+void MainWindow::exportResult() {
+  if (!controller_.result()) {
+    showProblem(tr("no result to export yet"));
+    return;
+  }
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export the result"), QString(),
+                                                    tr("Result files (*.json)"));
+  if (path.isEmpty()) return;
+  try {
+    io::writeCalibrationResult(path.toStdString(), *controller_.result(), controller_.session().spec(),
+                               sessionFile(controller_.folder(), session_files::kLog).toStdString());
+    statusBar()->showMessage(tr("result written to %1").arg(path), kMessageMs);
+  } catch (const io::InputError& error) {
+    showProblem(tr("cannot export: %1").arg(QString::fromStdString(error.what())));
+  }
+}
+
+void MainWindow::compareWithDiscrete() {
+  if (!controller_.result()) {
+    showProblem(tr("run a session first: there is no system-level result to compare"));
+    return;
+  }
+  const QString path = QFileDialog::getOpenFileName(this, tr("Discrete calibration (imucal sixpos)"), QString(),
+                                                    tr("Result files (*.json)"));
+  if (path.isEmpty()) return;
+  try {
+    const io::TermsFile discreteFile = io::readTermsFile(path.toStdString());
+    TermEstimates system{controller_.result()->final.estimate, controller_.result()->final.sigma};
+    TermEstimates discrete{discreteFile.value, discreteFile.sigma};
+    comparisonModel_->setRows(compareCalibrations(system, discrete, controller_.truth()));
+  } catch (const io::InputError& error) {
+    showProblem(tr("cannot compare: %1").arg(QString::fromStdString(error.what())));
+  }
+}
+
+void MainWindow::onStateChanged(SessionState state) {
+  const Session& session = controller_.session();
+  if (state == SessionState::Planned && session.plan()) planModel_->setPlan(*session.plan());
+  if (state == SessionState::SetUp) planModel_->clear();
+  if (state == SessionState::InitialStill) {
+    observabilityPlot_->setTarget(session.spec().plan.targetObservability);
+    for (widgets::EstimatePlot* plot : estimatePlots_) {
+      if (controller_.truth())
+        plot->setTruth(*controller_.truth());
+      else
+        plot->clearTruth();
+    }
+  }
+  updateActions();
+}
+
+void MainWindow::updateActions() {
+  const bool running = controller_.session().isRunning();
+  action(Action::NewSession)->setEnabled(!running);
+  action(Action::Plan)->setEnabled(!running);
+  action(Action::Start)->setEnabled(!running);
+  action(Action::Stop)->setEnabled(running || controller_.session().state() == SessionState::Finishing);
+  action(Action::Open)->setEnabled(!running);
+  action(Action::Export)->setEnabled(controller_.result().has_value());
+  specPanel_->setEnabled(!running);
+  sourcePanel_->setEnabled(!running);
+}
+
+void MainWindow::onStatus(const SessionStatus& status) {
+  rateLabel_->setText(tr("rate %1").arg(sampleRateText(status)));
+  lostLabel_->setText(lostText(status));
+  healthLabel_->setText(healthText(status));
+}
+
+void MainWindow::onResult(const CalibrationRun& run) {
+  resultModel_->setResult(run.final, controller_.truth());
+  rightTabs_->setCurrentIndex(2);
+  if (run.failed) showProblem(tr("the filter diverged: the estimates are those before it did"));
+  updateActions();
+}
+
+void MainWindow::showProblem(const QString& message) { statusBar()->showMessage(message, kMessageMs); }
+
+void MainWindow::saveSettings() {
+  settings_.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings_.setValue(QStringLiteral("window/state"), saveState());
+  settings_.setValue(QStringLiteral("window/splitter"), splitter_->saveState());
+  settings_.setValue(QStringLiteral("spec"), io::sensorSpecToJson(specPanel_->spec()));
+  sourcePanel_->save(settings_);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  saveSettings();
+  controller_.stop();
+  event->accept();
+}
+
+}  // namespace imucal::workbench

@@ -1,0 +1,99 @@
+#pragma once
+// The workbench's main window (DESIGN.md section 10): the spec, plan and source on the
+// left, the cube and what to do now in the middle, the live plots and the results on
+// the right; a toolbar and menus for the workflow (new session, plan, start, stop, open
+// a saved session, export the result) with keyboard shortcuts; the sample rate, the
+// samples lost and the filter's health in the status bar; problems in the status bar's
+// message area. Layout, source and spec are kept between runs in QSettings.
+
+#include <QMainWindow>
+#include <memory>
+
+#include "imucal/widgets/snapshot_buffer.h"
+#include "workbench/session_controller.h"
+
+class QAction;
+class QLabel;
+class QSettings;
+class QSplitter;
+class QTabWidget;
+class QTableView;
+
+namespace imucal::widgets {
+class ComparisonTableModel;
+class EstimatePlot;
+class ObservabilityPlot;
+class PlanTableModel;
+class SpecPanel;
+}  // namespace imucal::widgets
+
+namespace imucal::workbench {
+
+class GuidancePanel;
+class ResultTableModel;
+class SourcePanel;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  enum class Action { NewSession, Plan, Start, Stop, Open, Export, Quit };
+
+  /// `settings` must outlive the window; it is read here and written on close.
+  explicit MainWindow(QSettings& settings, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  SessionController& controller() { return controller_; }
+  SourcePanel& sourcePanel() { return *sourcePanel_; }
+  widgets::SpecPanel& specPanel() { return *specPanel_; }
+  GuidancePanel& guidancePanel() { return *guidance_; }
+  QAction* action(Action which) const;
+  /// Shows one of the right-hand tabs: 0 observability, 1 estimates, 2 results.
+  void showResultTab(int index);
+  /// The texts of the status bar's permanent fields: rate, lost, filter.
+  QString statusFields() const;
+
+  /// Opens a saved session folder and replays it at the source panel's speed.
+  bool openSession(const QString& folder);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  QWidget* makeLeft();
+  QWidget* makeRight();
+  void makeActions();
+  void newSession();
+  void planSession();
+  void startSession();
+  void openWithDialog();
+  void exportResult();
+  void compareWithDiscrete();
+  void onStateChanged(SessionState state);
+  void onStatus(const SessionStatus& status);
+  void onResult(const CalibrationRun& run);
+  void showProblem(const QString& message);
+  void updateActions();
+  void saveSettings();
+
+  QSettings& settings_;
+  SessionController controller_;
+  widgets::SnapshotBuffer buffer_;
+  std::unique_ptr<widgets::PlanTableModel> planModel_;
+  std::unique_ptr<ResultTableModel> resultModel_;
+  std::unique_ptr<widgets::ComparisonTableModel> comparisonModel_;
+  widgets::SpecPanel* specPanel_ = nullptr;
+  SourcePanel* sourcePanel_ = nullptr;
+  GuidancePanel* guidance_ = nullptr;
+  widgets::ObservabilityPlot* observabilityPlot_ = nullptr;
+  std::vector<widgets::EstimatePlot*> estimatePlots_;
+  QTabWidget* rightTabs_ = nullptr;
+  QTableView* comparisonView_ = nullptr;
+  QSplitter* splitter_ = nullptr;
+  QLabel* rateLabel_ = nullptr;
+  QLabel* lostLabel_ = nullptr;
+  QLabel* healthLabel_ = nullptr;
+  std::vector<QAction*> actions_;
+};
+
+}  // namespace imucal::workbench

@@ -1,0 +1,36 @@
+#pragma once
+// Replay of recorded samples (a log file or a saved session's imu.csv) in real time,
+// `speed` times faster, or (speed 0) as fast as the batches go; ended() after the last.
+
+#include <QElapsedTimer>
+#include <QTimer>
+
+#include "workbench/data_source.h"
+
+namespace imucal::workbench {
+
+class ReplaySource : public DataSource {
+  Q_OBJECT
+
+ public:
+  ReplaySource(SampleBatch samples, double sampleRate, double speed, QString name,
+               QObject* parent = nullptr);
+
+  void start() override;
+  void stop() override;
+  QString description() const override;
+
+ private:
+  void tick();
+
+  SampleBatch samples_;
+  double sampleRate_;
+  double speed_;
+  QString name_;
+  std::size_t next_ = 0;
+  double owed_ = 0.0;
+  QTimer timer_;
+  QElapsedTimer clock_;
+};
+
+}  // namespace imucal::workbench

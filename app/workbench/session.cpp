@@ -1,0 +1,324 @@
+#include "workbench/session.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "imucal/units.h"
+
+namespace imucal::workbench {
+
+namespace {
+
+/// Time constant of the moving average of the specific force that tells the face (s).
+constexpr double kFaceAverageTime = 0.25;
+
+/// "+90" for a turn's angle in degrees.
+QString signedDegrees(double angle) {
+  return QStringLiteral("+") + QString::number(angle / units::kDeg, 'f', 0);
+}
+
+QString axisText(const SignedAxis& axis) { return QString::fromStdString(axis.name()); }
+
+}  // namespace
+
+bool Guidance::operator==(const Guidance& o) const {
+  return state == o.state && cue == o.cue && instruction == o.instruction && step == o.step &&
+         stepCount == o.stepCount && std::lround(progress * 1000.0) == std::lround(o.progress * 1000.0) &&
+         stillRestarts == o.stillRestarts;
+}
+
+QString stateName(SessionState state) {
+  switch (state) {
+    case SessionState::SetUp: return Session::tr("set-up");
+    case SessionState::Planned: return Session::tr("planned");
+    case SessionState::InitialStill: return Session::tr("initial still period");
+    case SessionState::Rotate: return Session::tr("rotate");
+    case SessionState::CheckFace: return Session::tr("check the face");
+    case SessionState::Dwell: return Session::tr("dwell");
+    case SessionState::FinalStill: return Session::tr("final still period");
+    case SessionState::Finishing: return Session::tr("finishing");
+    case SessionState::Results: return Session::tr("results");
+    case SessionState::Stopped: return Session::tr("stopped");
+  }
+  return {};
+}
+
+Session::Session(QObject* parent) : QObject(parent), spec_(SensorSpec::defaults()) {
+  guidance_ = makeGuidance();
+}
+
+Session::~Session() = default;
+
+void Session::setSpec(const SensorSpec& spec) {
+  spec_ = spec;
+  plan_.reset();
+  stepAttitudes_.clear();
+  attitude_ = levelAttitude(spec.site.heading);
+  enterState(SessionState::SetUp);
+  publishGuidance();
+}
+
+void Session::setPlan(const Plan& plan) {
+  plan_ = plan;
+  stepAttitudes_.assign(1, levelAttitude(spec_.site.heading));
+  for (const PlannedStep& step : plan.steps)
+    stepAttitudes_.push_back(
+        (stepAttitudes_.back() * rotationVectorToQuaternion(step.turn.axis.vector() * step.turn.angle))
+            .normalized());
+  attitude_ = stepAttitudes_.front();
+  enterState(SessionState::Planned);
+  publishGuidance();
+}
+
+bool Session::isRunning() const {
+  switch (state_) {
+    case SessionState::InitialStill:
+    case SessionState::Rotate:
+    case SessionState::CheckFace:
+    case SessionState::Dwell:
+    case SessionState::FinalStill: return true;
+    default: return false;
+  }
+}
+
+void Session::start() {
+  if (state_ != SessionState::Planned && state_ != SessionState::Results && state_ != SessionState::Stopped)
+    return;
+  if (!plan_) return;
+  detector_ = std::make_unique<StillDetector>(StillDetectorConfig::forSpec(spec_), spec_.sampleRate);
+  still_ = wasStill_ = moved_ = turnSeen_ = wrongFace_ = haveAccel_ = false;
+  step_ = 0;
+  stillElapsed_ = 0.0;
+  stillRestarts_ = 0;
+  rotationTimes_.clear();
+  attitude_ = stepAttitudes_.front();
+  enterState(SessionState::InitialStill);
+  publishGuidance();
+}
+
+void Session::stop() {
+  if (!isRunning() && state_ != SessionState::Finishing) return;
+  enterState(SessionState::Stopped);
+  publishGuidance();
+}
+
+void Session::markFinishing() {
+  if (!isRunning()) return;
+  enterState(SessionState::Finishing);
+  publishGuidance();
+}
+
+void Session::markResults() {
+  enterState(SessionState::Results);
+  publishGuidance();
+}
+
+std::optional<Turn> Session::currentTurn() const {
+  if (!plan_ || step_ >= plan_->steps.size()) return std::nullopt;
+  if (state_ != SessionState::Rotate && state_ != SessionState::CheckFace) return std::nullopt;
+  return plan_->steps[step_].turn;
+}
+
+void Session::process(const std::vector<ImuSample>& samples) {
+  for (const ImuSample& s : samples) {
+    if (!isRunning()) break;
+    processSample(s);
+  }
+  publishGuidance();
+}
+
+void Session::processSample(const ImuSample& s) {
+  still_ = detector_->push(s);
+  lastTime_ = s.t;
+  const double alpha = std::min(1.0, 1.0 / (kFaceAverageTime * spec_.sampleRate));
+  meanAccel_ = haveAccel_ ? Eigen::Vector3d(meanAccel_ + alpha * (s.accel - meanAccel_)) : s.accel;
+  haveAccel_ = true;
+
+  switch (state_) {
+    case SessionState::InitialStill:
+    case SessionState::Dwell:
+    case SessionState::FinalStill:
+      if (still_) {
+        wasStill_ = true;
+        // The detector's time in state counts from where the quiet window began.
+        stillElapsed_ = detector_->timeInState();
+        if (stillElapsed_ >= stillTarget()) completeStill();
+      } else if (wasStill_) {
+        // Moved during a still period: it starts again.
+        wasStill_ = false;
+        moved_ = true;
+        stillElapsed_ = 0.0;
+        ++stillRestarts_;
+      }
+      break;
+    case SessionState::Rotate:
+      if (!still_) {
+        if (!turnSeen_) {
+          turnSeen_ = true;
+          turnStart_ = s.t;
+          rotationTimes_.push_back(s.t);
+          emit rotationStarted(s.t);
+        }
+      } else if (turnSeen_) {
+        enterState(SessionState::CheckFace);
+        checkFace();
+      }
+      break;
+    case SessionState::CheckFace:
+      if (!still_) {
+        wrongFace_ = false;  // being moved onto another face
+        enterState(SessionState::Rotate);
+      }
+      break;
+    default: break;
+  }
+}
+
+double Session::stillTarget() const {
+  switch (state_) {
+    case SessionState::InitialStill: return plan_->sequence.initialStill;
+    case SessionState::FinalStill: return plan_->sequence.finalStill;
+    case SessionState::Dwell: return plan_->steps[step_ - 1].turn.dwell;
+    default: return 0.0;
+  }
+}
+
+void Session::completeStill() {
+  moved_ = false;
+  wasStill_ = false;
+  stillElapsed_ = 0.0;
+  if (state_ == SessionState::FinalStill) {
+    enterState(SessionState::Finishing);
+    emit dataComplete();
+    return;
+  }
+  if (step_ < plan_->steps.size()) {
+    enterRotate();
+  } else {
+    enterState(SessionState::FinalStill);
+    wasStill_ = still_;
+  }
+}
+
+void Session::enterRotate() {
+  turnSeen_ = false;
+  wrongFace_ = false;
+  enterState(SessionState::Rotate);
+  emit turnRequested(plan_->steps[step_].turn);
+}
+
+void Session::checkFace() {
+  const SignedAxis down = downAxisFromSpecificForce(meanAccel_);
+  const PlannedStep& planned = plan_->steps[step_];
+  if (down != planned.downAfter) {
+    wrongFace_ = true;
+    return;
+  }
+  wrongFace_ = false;
+  ++step_;
+  attitude_ = stepAttitudes_[step_];
+  // The still period after the turn began when the unit stopped.
+  enterState(SessionState::Dwell);
+  wasStill_ = true;
+  stillElapsed_ = detector_->timeInState();
+  if (stillElapsed_ >= stillTarget()) completeStill();
+}
+
+void Session::enterState(SessionState state) {
+  if (state == state_) return;
+  state_ = state;
+  emit stateChanged(state);
+}
+
+double Session::timeDone() const {
+  if (!plan_) return 0.0;
+  const RotationSequence& seq = plan_->sequence;
+  double done = 0.0;
+  const auto stepTime = [&](std::size_t i) {
+    return plan_->steps[i].turn.duration() + plan_->steps[i].turn.dwell;
+  };
+  switch (state_) {
+    case SessionState::Planned:
+    case SessionState::SetUp: return 0.0;
+    case SessionState::Finishing:
+    case SessionState::Results: return plan_->totalTime;
+    case SessionState::InitialStill: return std::min(stillElapsed_, seq.initialStill);
+    default: break;
+  }
+  done = seq.initialStill;
+  for (std::size_t i = 0; i < step_ && i < plan_->steps.size(); ++i) done += stepTime(i);
+  if (state_ == SessionState::Rotate && turnSeen_ && step_ < plan_->steps.size())
+    done += std::min(lastTime_ - turnStart_, plan_->steps[step_].turn.duration());
+  else if (state_ == SessionState::Dwell)
+    done -= std::max(0.0, stillTarget() - stillElapsed_);
+  else if (state_ == SessionState::FinalStill)
+    done += std::min(stillElapsed_, seq.finalStill);
+  return std::min(done, plan_->totalTime);
+}
+
+QString Session::instructionText() const {
+  const auto holdStill = [&]() {
+    if (!still_ && moved_) return tr("moved during the still period: hold still, it starts again");
+    if (!still_) return tr("hold still");
+    const int seconds = static_cast<int>(std::ceil(std::max(0.0, stillTarget() - stillElapsed_)));
+    return tr("hold still %1 s").arg(seconds);
+  };
+  switch (state_) {
+    case SessionState::SetUp: return tr("set up the sensor spec, then plan the session");
+    case SessionState::Planned:
+      return tr("place the unit with %1 down, then start")
+          .arg(axisText(downAxis(stepAttitudes_.front())));
+    case SessionState::InitialStill:
+    case SessionState::Dwell:
+    case SessionState::FinalStill: return holdStill();
+    case SessionState::Rotate: {
+      const Turn& turn = plan_->steps[step_].turn;
+      return tr("rotate %1° about %2").arg(signedDegrees(turn.angle), axisText(turn.axis));
+    }
+    case SessionState::CheckFace:
+      if (wrongFace_)
+        return tr("wrong face: expected %1 down").arg(axisText(plan_->steps[step_].downAfter));
+      return tr("hold still: checking the face");
+    case SessionState::Finishing: return tr("done turning: the filter is finishing");
+    case SessionState::Results: return tr("results ready");
+    case SessionState::Stopped: return tr("stopped");
+  }
+  return {};
+}
+
+Guidance Session::makeGuidance() const {
+  Guidance g;
+  g.state = state_;
+  g.instruction = instructionText();
+  g.stepCount = plan_ ? static_cast<int>(plan_->steps.size()) : 0;
+  g.stillRestarts = stillRestarts_;
+  switch (state_) {
+    case SessionState::InitialStill:
+    case SessionState::Dwell:
+    case SessionState::FinalStill:
+      g.cue = !still_ && moved_ ? Guidance::Cue::MovedRestart : Guidance::Cue::HoldStill;
+      g.remaining = std::max(0.0, stillTarget() - stillElapsed_);
+      break;
+    case SessionState::Rotate: g.cue = Guidance::Cue::Rotate; break;
+    case SessionState::CheckFace: g.cue = wrongFace_ ? Guidance::Cue::WrongFace : Guidance::Cue::HoldStill; break;
+    case SessionState::Finishing: g.cue = Guidance::Cue::Wait; break;
+    case SessionState::Results: g.cue = Guidance::Cue::Done; break;
+    default: break;
+  }
+  const bool turning = state_ == SessionState::Rotate || state_ == SessionState::CheckFace;
+  g.step = static_cast<int>(step_) + (turning ? 1 : 0);
+  if (state_ == SessionState::FinalStill || state_ == SessionState::Finishing || state_ == SessionState::Results)
+    g.step = g.stepCount;
+  if (state_ == SessionState::SetUp || state_ == SessionState::Planned) g.step = 0;
+  g.progress = plan_ && plan_->totalTime > 0.0 ? timeDone() / plan_->totalTime : 0.0;
+  return g;
+}
+
+void Session::publishGuidance() {
+  const Guidance g = makeGuidance();
+  if (g == guidance_) return;
+  guidance_ = g;
+  emit guidanceChanged(guidance_);
+}
+
+}  // namespace imucal::workbench

@@ -1,0 +1,141 @@
+#pragma once
+// The guided calibration session as an explicit state machine (DESIGN.md sections 1, 10):
+//
+//   SetUp -> Planned -> InitialStill -> { Rotate -> CheckFace -> Dwell } per step
+//         -> FinalStill -> Finishing -> Results          (Stopped from anywhere)
+//
+// It sees every sample, runs the one still detector (still_detector.h, with its
+// hysteresis) and decides what the operator must do now: hold still with a countdown,
+// rotate, put the unit on the expected face, or hold still again after moving during a
+// still period (that period starts again). It knows no widget, no thread and no filter:
+// the controller feeds it samples and acts on its signals.
+
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "imucal/attitude.h"
+#include "imucal/path_planner.h"
+#include "imucal/sensor_spec.h"
+#include "imucal/still_detector.h"
+
+namespace imucal::workbench {
+
+enum class SessionState {
+  SetUp,         ///< no plan yet
+  Planned,       ///< a plan, waiting for start
+  InitialStill,  ///< the still period the filter starts from
+  Rotate,        ///< waiting for the turn of the current step, or in it
+  CheckFace,     ///< the unit stopped: is the expected face down?
+  Dwell,         ///< still after a step's turn
+  FinalStill,
+  Finishing,     ///< data complete, the filter is finishing
+  Results,
+  Stopped
+};
+
+/// What to tell the operator now.
+struct Guidance {
+  enum class Cue { None, HoldStill, Rotate, WrongFace, MovedRestart, Wait, Done };
+  SessionState state = SessionState::SetUp;
+  Cue cue = Cue::None;
+  QString instruction;       ///< "hold still 23 s", "rotate +90° about +y", ...
+  int step = 0;              ///< the current step, 1-based; 0 before the first turn
+  int stepCount = 0;
+  double remaining = 0.0;    ///< s left in the current still period
+  double progress = 0.0;     ///< 0..1 over the plan's time
+  int stillRestarts = 0;     ///< still periods started again because the unit moved
+  bool operator==(const Guidance& o) const;
+  bool operator!=(const Guidance& o) const { return !(*this == o); }
+};
+
+/// The short name of a state ("initial still", "rotate", ...), translated.
+QString stateName(SessionState state);
+
+class Session : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit Session(QObject* parent = nullptr);
+  ~Session() override;
+
+  /// A new spec: back to SetUp (the plan is dropped).
+  void setSpec(const SensorSpec& spec);
+  const SensorSpec& spec() const { return spec_; }
+  /// The plan to follow: SetUp -> Planned.
+  void setPlan(const Plan& plan);
+  const std::optional<Plan>& plan() const { return plan_; }
+
+  /// Planned -> InitialStill: the next sample is the first of the session.
+  void start();
+  /// Any running state -> Stopped.
+  void stop();
+  /// The data is complete (or ended): -> Finishing; results are then expected.
+  void markFinishing();
+  /// Finishing -> Results.
+  void markResults();
+
+  /// Feeds samples (times increasing); ignored unless running.
+  void process(const std::vector<ImuSample>& samples);
+
+  SessionState state() const { return state_; }
+  bool isRunning() const;
+  const Guidance& guidance() const { return guidance_; }
+  /// The nominal attitude of the unit now (the face it is on, as planned), for the cube.
+  const Quaternion& attitude() const { return attitude_; }
+  /// The turn of the current step while one is due; nothing otherwise.
+  std::optional<Turn> currentTurn() const;
+  /// When the unit started each turn so far (s, sample time).
+  const std::vector<double>& rotationTimes() const { return rotationTimes_; }
+
+ signals:
+  void stateChanged(imucal::workbench::SessionState state);
+  /// At most once per batch of samples, when something the operator sees changed.
+  void guidanceChanged(const imucal::workbench::Guidance& guidance);
+  /// The operator should now make this turn (the simulated unit makes it).
+  void turnRequested(const imucal::Turn& turn);
+  /// The unit started a turn at sample time t.
+  void rotationStarted(double t);
+  /// The final still period is complete: the data of the session is all there.
+  void dataComplete();
+
+ private:
+  void processSample(const ImuSample& sample);
+  void enterState(SessionState state);
+  void enterRotate();
+  void checkFace();
+  void completeStill();
+  double stillTarget() const;
+  /// Planned time done so far (s), for the progress.
+  double timeDone() const;
+  Guidance makeGuidance() const;
+  QString instructionText() const;
+  void publishGuidance();
+
+  SensorSpec spec_;
+  std::optional<Plan> plan_;
+  std::vector<Quaternion> stepAttitudes_;  ///< nominal attitude before step i (and after the last)
+  SessionState state_ = SessionState::SetUp;
+  std::unique_ptr<StillDetector> detector_;
+  bool still_ = false;
+  bool wasStill_ = false;     ///< still at some point in the current still period
+  bool moved_ = false;        ///< moved during the current still period
+  bool turnSeen_ = false;     ///< the unit moved since the current Rotate began
+  bool wrongFace_ = false;
+  std::size_t step_ = 0;      ///< index of the current step
+  double stillElapsed_ = 0.0; ///< s of the current still period so far
+  double turnStart_ = 0.0;
+  double lastTime_ = 0.0;
+  Eigen::Vector3d meanAccel_ = Eigen::Vector3d::Zero();  ///< short moving average of f^b
+  bool haveAccel_ = false;
+  int stillRestarts_ = 0;
+  Quaternion attitude_ = Quaternion::Identity();
+  std::vector<double> rotationTimes_;
+  Guidance guidance_;
+};
+
+}  // namespace imucal::workbench
+
+Q_DECLARE_METATYPE(imucal::workbench::Guidance)

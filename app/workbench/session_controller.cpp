@@ -1,0 +1,263 @@
+#include "workbench/session_controller.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QStandardPaths>
+#include <algorithm>
+
+#include "imucal/io/input_error.h"
+#include "workbench/replay_source.h"
+#include "workbench/simulated_source.h"
+
+namespace imucal::workbench {
+
+namespace {
+constexpr int kFlushIntervalMs = 500;  ///< imu.csv reaches the disk at least this often
+constexpr double kRateWindow = 1.0;    ///< s of samples the rate is measured over
+}  // namespace
+
+QString sampleRateText(const SessionStatus& status) {
+  return SessionController::tr("%1 Hz").arg(status.sampleRate, 0, 'f', 1);
+}
+
+QString lostText(const SessionStatus& status) {
+  return SessionController::tr("lost %1 samples (%2 garbled lines)")
+      .arg(status.counters.samplesLost)
+      .arg(status.counters.garbledLines);
+}
+
+QString healthText(const SessionStatus& status) {
+  if (!status.filterRunning && status.health.phase != CalibrationFilter::Phase::Failed)
+    return SessionController::tr("filter idle");
+  switch (status.health.phase) {
+    case CalibrationFilter::Phase::WaitingForStill: return SessionController::tr("filter waiting for the still start");
+    case CalibrationFilter::Phase::Failed:
+      return SessionController::tr("filter failed: %1").arg(status.health.lastMessage);
+    case CalibrationFilter::Phase::Running: break;
+  }
+  if (status.health.warnings > 0)
+    return SessionController::tr("filter running, %1 warnings: %2")
+        .arg(status.health.warnings)
+        .arg(status.health.lastMessage);
+  return SessionController::tr("filter healthy");
+}
+
+SessionController::SessionController(QObject* parent) : QObject(parent) {
+  registerWorkbenchTypes();
+  qRegisterMetaType<SessionStatus>();
+  sessionRoot_ = QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+                     .filePath(QStringLiteral("sessions"));
+  flushTimer_.setInterval(kFlushIntervalMs);
+  connect(&flushTimer_, &QTimer::timeout, this, &SessionController::flushFolder);
+  connect(&session_, &Session::dataComplete, this, &SessionController::onDataComplete);
+}
+
+SessionController::~SessionController() { stop(); }
+
+void SessionController::newSession(const SensorSpec& spec) {
+  stop();
+  filter_.reset();
+  source_.reset();
+  writer_.reset();
+  folderPath_.clear();
+  snapshots_.clear();
+  result_.reset();
+  truth_.reset();
+  snapshotWritten_ = -1.0;
+  recentTimes_.clear();
+  status_ = SessionStatus{};
+  session_.setSpec(spec);
+  emit sessionReset();
+  emit statusChanged(status_);
+}
+
+bool SessionController::plan() {
+  try {
+    session_.setPlan(planPath(session_.spec()));
+    return true;
+  } catch (const PlanError& error) {
+    emit problem(tr("cannot plan: %1").arg(QString::fromStdString(error.what())));
+    return false;
+  }
+}
+
+bool SessionController::startSimulated(std::uint64_t seed, double speed) {
+  auto source = std::make_unique<SimulatedSource>(session_.spec(), seed, speed);
+  const ErrorTerms truth = source->truth();
+  return start(std::move(source), truth);
+}
+
+bool SessionController::start(std::unique_ptr<DataSource> source, const std::optional<ErrorTerms>& truth,
+                              bool record) {
+  if (!session_.plan()) {
+    emit problem(tr("plan the session before starting it"));
+    return false;
+  }
+  const SensorSpec spec = session_.spec();
+  const Plan plan = *session_.plan();
+  newSession(spec);
+  session_.setPlan(plan);
+  if (truth) truth_ = truth->toVector();
+  if (record) {
+    folderPath_ = !nextFolder_.isEmpty()
+                      ? nextFolder_
+                      : QDir(sessionRoot_).filePath(
+                            QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
+    nextFolder_.clear();
+    try {
+      writer_ = std::make_unique<SessionFolderWriter>(folderPath_, spec, plan, truth);
+    } catch (const io::InputError& error) {
+      emit problem(tr("cannot write the session folder: %1").arg(QString::fromStdString(error.what())));
+      folderPath_.clear();
+      return false;
+    }
+  }
+  source_ = std::move(source);
+  filter_ = std::make_unique<FilterThread>(spec);
+  connect(filter_.get(), &FilterThread::snapshotsReady, this, [this](const SnapshotBatch& batch) {
+    snapshots_.insert(snapshots_.end(), batch.begin(), batch.end());
+    emit snapshotsArrived(batch);
+  });
+  connect(filter_.get(), &FilterThread::healthChanged, this, [this](const FilterHealth& health) {
+    status_.health = health;
+    emit statusChanged(status_);
+  });
+  connect(filter_.get(), &FilterThread::finished, this, &SessionController::onFilterFinished);
+  connect(filter_.get(), &FilterThread::failed, this, &SessionController::onFilterFailed);
+  connect(source_.get(), &DataSource::samplesArrived, this, &SessionController::onSamples);
+  connect(source_.get(), &DataSource::countersChanged, this, [this](const SourceCounters& counters) {
+    status_.counters = counters;
+  });
+  connect(source_.get(), &DataSource::failed, this, &SessionController::onSourceFailed);
+  connect(source_.get(), &DataSource::warning, this, &SessionController::problem);
+  connect(source_.get(), &DataSource::ended, this, [this]() {
+    if (!session_.isRunning()) return;
+    emit problem(tr("the data ended before the session was complete: results up to the last sample"));
+    onDataComplete();
+  });
+  connect(&session_, &Session::turnRequested, source_.get(), &DataSource::requestTurn);
+  status_.source = source_->description();
+  status_.filterRunning = true;
+  session_.start();
+  source_->start();
+  if (writer_) flushTimer_.start();
+  emit statusChanged(status_);
+  return true;
+}
+
+bool SessionController::openSaved(const QString& folder, double speed) {
+  SavedSession saved;
+  try {
+    saved = openSessionFolder(folder);
+  } catch (const io::InputError& error) {
+    emit problem(tr("cannot open the session: %1").arg(QString::fromStdString(error.what())));
+    return false;
+  }
+  newSession(saved.spec);
+  session_.setPlan(saved.plan);
+  if (saved.cutShort) emit problem(tr("the session's last line was cut short (a crash?) and is left out"));
+  auto source = std::make_unique<ReplaySource>(std::move(saved.samples), saved.sampleRate, speed,
+                                               QDir(folder).dirName());
+  if (!start(std::move(source), std::nullopt, false)) return false;
+  truth_ = saved.truth;
+  folderPath_ = folder;
+  return true;
+}
+
+void SessionController::onSamples(const SampleBatch& samples) {
+  if (!session_.isRunning()) return;
+  if (writer_) writer_->append(samples);
+  filter_->push(samples);
+  measureRate(samples);
+  session_.process(samples);
+  emit statusChanged(status_);
+}
+
+void SessionController::measureRate(const SampleBatch& samples) {
+  for (const ImuSample& s : samples) recentTimes_.push_back(s.t);
+  while (recentTimes_.size() > 2 && recentTimes_.front() < recentTimes_.back() - kRateWindow)
+    recentTimes_.pop_front();
+  if (recentTimes_.size() >= 2)
+    status_.sampleRate =
+        static_cast<double>(recentTimes_.size() - 1) / (recentTimes_.back() - recentTimes_.front());
+}
+
+void SessionController::endSource() {
+  if (source_) {
+    source_->stop();
+    disconnect(source_.get(), nullptr, this, nullptr);
+  }
+}
+
+void SessionController::onDataComplete() {
+  endSource();
+  session_.markFinishing();
+  flushFolder();
+  if (filter_) filter_->finish();
+}
+
+void SessionController::onFilterFinished(const CalibrationRun& run) {
+  result_ = run;
+  status_.filterRunning = false;
+  flushTimer_.stop();
+  if (writer_) {
+    try {
+      writer_->flush();
+      writer_->writeResult(run, session_.spec());
+    } catch (const io::InputError& error) {
+      emit problem(tr("cannot write the result: %1").arg(QString::fromStdString(error.what())));
+    }
+  }
+  session_.markResults();
+  emit statusChanged(status_);
+  emit resultReady(run);
+}
+
+void SessionController::onFilterFailed(const QString& reason) {
+  status_.filterRunning = false;
+  flushTimer_.stop();
+  emit problem(tr("the filter did not run: %1").arg(reason));
+  session_.stop();
+  emit statusChanged(status_);
+}
+
+void SessionController::onSourceFailed(const QString& reason) {
+  emit problem(reason);
+  stop();
+}
+
+void SessionController::stop() {
+  endSource();
+  if (session_.isRunning() || session_.state() == SessionState::Finishing) session_.stop();
+  flushFolder();
+  flushTimer_.stop();
+  if (filter_) {
+    disconnect(filter_.get(), nullptr, this, nullptr);
+    filter_.reset();
+  }
+  if (status_.filterRunning) {
+    status_.filterRunning = false;
+    emit statusChanged(status_);
+  }
+}
+
+void SessionController::flushFolder() {
+  if (!writer_) return;
+  try {
+    writer_->flush();
+    // The latest snapshot whose samples are all on the disk: replaying the folder
+    // reaches it again.
+    const double onDisk = writer_->flushedUntil();
+    const auto past = std::upper_bound(snapshots_.begin(), snapshots_.end(), onDisk,
+                                       [](double t, const CalibrationSnapshot& s) { return t < s.t; });
+    if (past != snapshots_.begin() && std::prev(past)->t > snapshotWritten_) {
+      writer_->writeSnapshot(*std::prev(past));
+      snapshotWritten_ = std::prev(past)->t;
+    }
+  } catch (const io::InputError& error) {
+    emit problem(tr("cannot write the session folder: %1").arg(QString::fromStdString(error.what())));
+    writer_.reset();
+  }
+}
+
+}  // namespace imucal::workbench

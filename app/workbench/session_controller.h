@@ -1,0 +1,110 @@
+#pragma once
+// Wires one calibration session together: data source -> session (guidance) -> session
+// folder (raw samples) -> filter thread -> snapshots and results. The main window and
+// the headless run both drive a session through this class; it holds no widget.
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <deque>
+#include <memory>
+#include <optional>
+
+#include "imucal/path_planner.h"
+#include "workbench/data_source.h"
+#include "workbench/filter_worker.h"
+#include "workbench/session.h"
+#include "workbench/session_folder.h"
+
+namespace imucal::workbench {
+
+/// What the status bar shows.
+struct SessionStatus {
+  QString source;          ///< the source's description; empty when none
+  double sampleRate = 0.0; ///< measured over the last second of samples (Hz)
+  SourceCounters counters;
+  FilterHealth health;
+  bool filterRunning = false;
+};
+
+QString sampleRateText(const SessionStatus& status);  ///< "100.0 Hz"
+QString lostText(const SessionStatus& status);        ///< "lost 12 samples (7 garbled lines)"
+QString healthText(const SessionStatus& status);      ///< "filter running", "filter: <warning>"
+
+class SessionController : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit SessionController(QObject* parent = nullptr);
+  ~SessionController() override;
+
+  Session& session() { return session_; }
+  const Session& session() const { return session_; }
+
+  /// Where new session folders go (a time-stamped folder per run).
+  void setSessionRoot(const QString& root) { sessionRoot_ = root; }
+  const QString& sessionRoot() const { return sessionRoot_; }
+  /// The next session's folder exactly (headless --out); cleared when used.
+  void setNextSessionFolder(const QString& folder) { nextFolder_ = folder; }
+
+  /// Stops any session and starts over with `spec` (state SetUp).
+  void newSession(const SensorSpec& spec);
+  /// Plans for the spec; false, with the reasons through problem(), when it cannot.
+  bool plan();
+  /// Starts the planned session on `source` (ownership taken). `truth`: the simulated
+  /// unit's, written to the folder. `record`: write a session folder. False and
+  /// problem() when the folder cannot be written.
+  bool start(std::unique_ptr<DataSource> source, const std::optional<ErrorTerms>& truth, bool record = true);
+  /// Starts the simulated unit (seed, speed; 0 = as fast as possible).
+  bool startSimulated(std::uint64_t seed, double speed);
+  /// Opens a saved session folder and replays it at `speed` (nothing is written).
+  bool openSaved(const QString& folder, double speed);
+  void stop();
+
+  DataSource* source() const { return source_.get(); }
+  const SessionStatus& status() const { return status_; }
+  /// Every snapshot of this session so far.
+  const SnapshotBatch& snapshots() const { return snapshots_; }
+  const std::optional<CalibrationRun>& result() const { return result_; }
+  /// The true terms when known (simulated unit, or a saved folder with truth.json).
+  const std::optional<TermVector>& truth() const { return truth_; }
+  /// The folder of the running or last session; empty when none was written.
+  QString folder() const { return folderPath_; }
+
+ signals:
+  void sessionReset();
+  void snapshotsArrived(const imucal::workbench::SnapshotBatch& snapshots);
+  void statusChanged(const imucal::workbench::SessionStatus& status);
+  void resultReady(const imucal::CalibrationRun& run);
+  /// Something went wrong that the user must see (status bar, message area).
+  void problem(const QString& message);
+
+ private:
+  void onSamples(const SampleBatch& samples);
+  void onDataComplete();
+  void onFilterFinished(const CalibrationRun& run);
+  void onFilterFailed(const QString& reason);
+  void onSourceFailed(const QString& reason);
+  void flushFolder();
+  void measureRate(const SampleBatch& samples);
+  void endSource();
+
+  Session session_;
+  QString sessionRoot_;
+  QString nextFolder_;
+  QString folderPath_;
+  std::unique_ptr<DataSource> source_;
+  std::unique_ptr<FilterThread> filter_;
+  std::unique_ptr<SessionFolderWriter> writer_;
+  QTimer flushTimer_;
+  SessionStatus status_;
+  std::deque<double> recentTimes_;
+  SnapshotBatch snapshots_;
+  double snapshotWritten_ = -1.0;  ///< t of the snapshot last written to the folder
+  std::optional<CalibrationRun> result_;
+  std::optional<TermVector> truth_;
+};
+
+}  // namespace imucal::workbench
+
+Q_DECLARE_METATYPE(imucal::workbench::SessionStatus)

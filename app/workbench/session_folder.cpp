@@ -1,0 +1,108 @@
+#include "workbench/session_folder.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonObject>
+#include <QTemporaryDir>
+
+#include "imucal/io/calibration_result_json.h"
+#include "imucal/io/imu_log_csv.h"
+#include "imucal/io/input_error.h"
+#include "imucal/io/plan_json.h"
+#include "imucal/io/sensor_spec_json.h"
+#include "imucal/io/terms_json.h"
+
+namespace imucal::workbench {
+
+QString sessionFile(const QString& folder, const char* name) {
+  return QDir(folder).filePath(QString::fromLatin1(name));
+}
+
+Plan planOfSequence(const RotationSequence& sequence, const SensorSpec& spec) {
+  Plan plan;
+  plan.sequence = sequence;
+  plan.termination = "file";
+  Quaternion attitude = levelAttitude(spec.site.heading);
+  double t = sequence.initialStill;
+  for (const Turn& turn : sequence.turns) {
+    PlannedStep step;
+    step.turn = turn;
+    step.start = t;
+    attitude = (attitude * rotationVectorToQuaternion(turn.axis.vector() * turn.angle)).normalized();
+    step.downAfter = downAxis(attitude);
+    plan.steps.push_back(step);
+    t += turn.duration() + turn.dwell;
+  }
+  plan.totalTime = sequence.totalTime();
+  return plan;
+}
+
+SavedSession openSessionFolder(const QString& folder) {
+  SavedSession saved;
+  saved.folder = folder;
+  saved.spec = io::readSensorSpec(sessionFile(folder, session_files::kSpec).toStdString());
+  saved.plan = planOfSequence(
+      io::readPlanFile(sessionFile(folder, session_files::kPlan).toStdString(), saved.spec), saved.spec);
+  const QString truthPath = sessionFile(folder, session_files::kTruth);
+  if (QFile::exists(truthPath)) saved.truth = io::readTermsFile(truthPath.toStdString()).value;
+
+  // A crash may have cut the last line short: read the complete lines only.
+  const QString logPath = sessionFile(folder, session_files::kLog);
+  QFile log(logPath);
+  if (!log.open(QIODevice::ReadOnly))
+    throw io::InputError(logPath.toStdString(), 0, "", log.errorString().toStdString());
+  const QByteArray bytes = log.readAll();
+  io::ImuLog read;
+  if (bytes.endsWith('\n')) {
+    read = io::readImuLog(logPath.toStdString(), saved.spec);
+  } else {
+    saved.cutShort = true;
+    QTemporaryDir scratch;
+    const QString complete = scratch.filePath(QStringLiteral("imu.csv"));
+    QFile copy(complete);
+    if (!copy.open(QIODevice::WriteOnly) || copy.write(bytes.left(bytes.lastIndexOf('\n') + 1)) < 0)
+      throw io::InputError(logPath.toStdString(), 0, "", "cannot copy its complete lines: " +
+                                                            copy.errorString().toStdString());
+    copy.close();
+    try {
+      read = io::readImuLog(complete.toStdString(), saved.spec);
+    } catch (const io::InputError& error) {  // name the session's file, not the copy
+      throw io::InputError(logPath.toStdString(), error.line(), error.field(), error.reason());
+    }
+  }
+  saved.samples = std::move(read.samples);
+  saved.sampleRate = read.sampleRate > 0.0 ? read.sampleRate : saved.spec.sampleRate;
+  return saved;
+}
+
+SessionFolderWriter::SessionFolderWriter(const QString& folder, const SensorSpec& spec, const Plan& plan,
+                                         const std::optional<ErrorTerms>& truth)
+    : folder_(folder) {
+  if (!QDir().mkpath(folder))
+    throw io::InputError(folder.toStdString(), 0, "", "cannot create the session folder");
+  io::writeSensorSpec(sessionFile(folder, session_files::kSpec).toStdString(), spec);
+  io::writePlanFile(sessionFile(folder, session_files::kPlan).toStdString(), plan, "workbench");
+  if (truth) {
+    io::TermsFile file;
+    file.value = truth->toVector();
+    file.extra.insert(QStringLiteral("generator"), QStringLiteral("imucal-workbench simulated IMU"));
+    io::writeTermsFile(sessionFile(folder, session_files::kTruth).toStdString(), file);
+  }
+  log_ = std::make_unique<LogStreamWriter>(sessionFile(folder, session_files::kLog),
+                                           std::vector<std::string>{"imucal-workbench session: " + spec.name});
+}
+
+void SessionFolderWriter::writeSnapshot(const CalibrationSnapshot& snapshot) {
+  io::TermsFile file;
+  file.value = snapshot.estimate;
+  file.sigma = snapshot.sigma;
+  file.extra.insert(QStringLiteral("t_s"), snapshot.t);
+  io::writeTermsFile(sessionFile(folder_, session_files::kSnapshot).toStdString(), file);
+}
+
+void SessionFolderWriter::writeResult(const CalibrationRun& run, const SensorSpec& spec) {
+  io::writeCalibrationResult(sessionFile(folder_, session_files::kResult).toStdString(), run, spec,
+                             sessionFile(folder_, session_files::kLog).toStdString());
+}
+
+}  // namespace imucal::workbench

@@ -1,0 +1,75 @@
+#pragma once
+// The session folder (DESIGN.md section 10): one per run, holding
+//   spec.json      the sensor spec
+//   plan.json      the plan followed
+//   truth.json     the true error terms (simulated unit only)
+//   imu.csv        the raw samples, appended as they arrive, flushed at least every second
+//   snapshot.json  the latest estimates whose samples are all in imu.csv (rewritten atomically)
+//   result.json    the calibration result, on finish
+// A folder opens again and replays through the same session and filter code; after a
+// crash, a last line cut short is left out.
+
+#include <QString>
+#include <memory>
+#include <optional>
+
+#include "imucal/calibration_filter.h"
+#include "imucal/error_model.h"
+#include "imucal/path_planner.h"
+#include "workbench/log_stream_writer.h"
+#include "workbench/workbench_types.h"
+
+namespace imucal::workbench {
+
+namespace session_files {
+inline const char* const kSpec = "spec.json";
+inline const char* const kPlan = "plan.json";
+inline const char* const kTruth = "truth.json";
+inline const char* const kLog = "imu.csv";
+inline const char* const kSnapshot = "snapshot.json";
+inline const char* const kResult = "result.json";
+}  // namespace session_files
+
+/// The path of one of the files above in `folder`.
+QString sessionFile(const QString& folder, const char* name);
+
+/// A plan for a rotation sequence read from a plan file: when each step starts and the
+/// face down after it, from the spec's level start attitude.
+Plan planOfSequence(const RotationSequence& sequence, const SensorSpec& spec);
+
+struct SavedSession {
+  QString folder;
+  SensorSpec spec;
+  Plan plan;
+  SampleBatch samples;
+  double sampleRate = 0.0;
+  std::optional<TermVector> truth;
+  bool cutShort = false;  ///< the last line of imu.csv was incomplete and left out
+};
+
+/// Reads a session folder. Throws io::InputError (file, line, reason) when a file is
+/// missing or malformed.
+SavedSession openSessionFolder(const QString& folder);
+
+/// Writes a session folder as the session runs.
+class SessionFolderWriter {
+ public:
+  /// Creates the folder and writes spec.json, plan.json (and truth.json) and the head of
+  /// imu.csv. Throws io::InputError when it cannot.
+  SessionFolderWriter(const QString& folder, const SensorSpec& spec, const Plan& plan,
+                      const std::optional<ErrorTerms>& truth);
+
+  const QString& folder() const { return folder_; }
+  void append(const SampleBatch& samples) { log_->append(samples); }
+  void flush() { log_->flush(); }
+  double flushedUntil() const { return log_->flushedUntil(); }
+  /// Rewrites snapshot.json with `snapshot` (its t_s beside the terms).
+  void writeSnapshot(const CalibrationSnapshot& snapshot);
+  void writeResult(const CalibrationRun& run, const SensorSpec& spec);
+
+ private:
+  QString folder_;
+  std::unique_ptr<LogStreamWriter> log_;
+};
+
+}  // namespace imucal::workbench

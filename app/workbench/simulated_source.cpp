@@ -1,0 +1,93 @@
+#include "workbench/simulated_source.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "imucal/units.h"
+
+namespace imucal::workbench {
+
+namespace {
+constexpr int kTickMs = 20;
+constexpr double kStillPiece = 10.0;     ///< a still piece's length (s); another follows
+constexpr double kMaxBatchTime = 10.0;   ///< at most this much data per tick (s)
+}  // namespace
+
+SimulatedSource::SimulatedSource(const SensorSpec& spec, std::uint64_t seed, double speed, QObject* parent)
+    : DataSource(parent),
+      spec_(spec),
+      seed_(seed),
+      speed_(speed),
+      truth_(drawTrueErrors(spec, seed)),
+      attitude_(levelAttitude(spec.site.heading)) {
+  timer_.setInterval(kTickMs);
+  connect(&timer_, &QTimer::timeout, this, &SimulatedSource::tick);
+}
+
+SimulatedSource::~SimulatedSource() = default;
+
+void SimulatedSource::start() {
+  if (!trajectory_) startPiece(std::nullopt);
+  clock_.start();
+  timer_.start();
+}
+
+void SimulatedSource::stop() { timer_.stop(); }
+
+void SimulatedSource::requestTurn(const Turn& turn) { pendingTurn_ = turn; }
+
+QString SimulatedSource::description() const {
+  if (speed_ <= 0.0) return tr("simulated IMU, as fast as possible");
+  return tr("simulated IMU, %1× real time").arg(speed_);
+}
+
+void SimulatedSource::startPiece(const std::optional<Turn>& turn) {
+  if (trajectory_) attitude_ = trajectory_->endAttitude();
+  trajectory_ = std::make_unique<Trajectory>(siteOf(spec_), attitude_, spec_.handMotion.leverArm);
+  double length = kStillPiece;
+  if (turn) {
+    length = turn->duration();
+    trajectory_->addTurn(turn->axis.vector(), turn->angle, length, nominalTurnProfile(length));
+  } else {
+    trajectory_->addStill(length);
+  }
+  SimulationOptions options;
+  options.seed = seed_ * 1000003u + static_cast<std::uint64_t>(++pieces_);
+  simulator_ = std::make_unique<ImuSimulator>(*trajectory_, spec_, truth_, options);
+  pieceStart_ = index_;
+  pieceLength_ = static_cast<long long>(std::ceil(length * spec_.sampleRate - 1e-9));
+}
+
+ImuSample SimulatedSource::nextSample() {
+  if (pendingTurn_) {
+    // The turn starts from wherever the unit lies now (it is still).
+    const Turn turn = *pendingTurn_;
+    pendingTurn_.reset();
+    if (trajectory_) attitude_ = trajectory_->at(static_cast<double>(index_ - pieceStart_) / spec_.sampleRate).q_nb;
+    trajectory_.reset();
+    startPiece(turn);
+  } else if (index_ - pieceStart_ >= pieceLength_) {
+    startPiece(std::nullopt);
+  }
+  ImuSample sample;
+  simulator_->next(sample);
+  sample.t = static_cast<double>(index_) / spec_.sampleRate;
+  ++index_;
+  return sample;
+}
+
+void SimulatedSource::tick() {
+  const double maxBatch = kMaxBatchTime * spec_.sampleRate;
+  if (speed_ > 0.0)
+    owed_ = std::min(owed_ + static_cast<double>(clock_.restart()) * 1e-3 * spec_.sampleRate * speed_, maxBatch);
+  else
+    owed_ = maxBatch;
+  const auto count = static_cast<std::size_t>(owed_);
+  owed_ -= static_cast<double>(count);
+  SampleBatch batch;
+  batch.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) batch.push_back(nextSample());
+  deliver(batch);
+}
+
+}  // namespace imucal::workbench

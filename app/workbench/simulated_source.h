@@ -1,0 +1,63 @@
+#pragma once
+// The built-in simulated IMU (DESIGN.md section 10), the default source: a unit with
+// true error terms drawn from the spec's prior that lies still until the session asks
+// for a turn, then makes exactly that turn (at the spec's rate, nominal profile) and
+// lies still again. Samples come in real time or `speed` times faster, in batches on a
+// 20 ms timer; speed 0 means as fast as the batches go.
+//
+// The motion is built piece by piece, each piece a Trajectory from the attitude where
+// the last one ended, sampled by its own ImuSimulator (seeded from the source's seed
+// and the piece's number) at the source's running sample times.
+
+#include <QElapsedTimer>
+#include <QTimer>
+#include <memory>
+
+#include "imucal/error_model.h"
+#include "imucal/imu_simulator.h"
+#include "imucal/sensor_spec.h"
+#include "imucal/trajectory.h"
+#include "workbench/data_source.h"
+
+namespace imucal::workbench {
+
+class SimulatedSource : public DataSource {
+  Q_OBJECT
+
+ public:
+  SimulatedSource(const SensorSpec& spec, std::uint64_t seed, double speed, QObject* parent = nullptr);
+  ~SimulatedSource() override;
+
+  void start() override;
+  void stop() override;
+  void requestTurn(const Turn& turn) override;
+  QString description() const override;
+
+  /// The true error terms of the simulated unit.
+  const ErrorTerms& truth() const { return truth_; }
+  double speed() const { return speed_; }
+
+ private:
+  void tick();
+  /// Starts a new piece from the current attitude: the turn, or (none) a still period.
+  void startPiece(const std::optional<Turn>& turn);
+  ImuSample nextSample();
+
+  SensorSpec spec_;
+  std::uint64_t seed_;
+  double speed_;
+  ErrorTerms truth_;
+  QTimer timer_;
+  QElapsedTimer clock_;
+  double owed_ = 0.0;           ///< samples due but not yet produced
+  long long index_ = 0;         ///< samples produced
+  Quaternion attitude_;         ///< where the current piece started
+  long long pieceStart_ = 0;    ///< index of its first sample
+  long long pieceLength_ = 0;   ///< its samples
+  int pieces_ = 0;
+  std::optional<Turn> pendingTurn_;
+  std::unique_ptr<Trajectory> trajectory_;
+  std::unique_ptr<ImuSimulator> simulator_;
+};
+
+}  // namespace imucal::workbench

@@ -1,0 +1,14 @@
+#include "workbench/workbench_types.h"
+
+namespace imucal::workbench {
+
+void registerWorkbenchTypes() {
+  qRegisterMetaType<SampleBatch>();
+  qRegisterMetaType<SnapshotBatch>();
+  qRegisterMetaType<SourceCounters>();
+  qRegisterMetaType<FilterHealth>();
+  qRegisterMetaType<CalibrationRun>();
+  qRegisterMetaType<Turn>();
+}
+
+}  // namespace imucal::workbench

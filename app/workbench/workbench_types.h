@@ -1,0 +1,43 @@
+#pragma once
+// Values that cross threads or signals in the workbench, registered with Qt's meta-type
+// system so that queued connections can carry them.
+
+#include <QMetaType>
+#include <QString>
+#include <vector>
+
+#include "imucal/calibration_filter.h"
+#include "imucal/imu_sample.h"
+#include "imucal/rotation_sequence.h"
+
+namespace imucal::workbench {
+
+using SampleBatch = std::vector<ImuSample>;
+using SnapshotBatch = std::vector<CalibrationSnapshot>;
+
+/// What a data source counts: lines it could not read and samples missing from the
+/// stream (gaps in the time stamps, garbled lines included).
+struct SourceCounters {
+  long long samples = 0;       ///< samples delivered
+  long long garbledLines = 0;  ///< lines that did not read as a sample
+  long long samplesLost = 0;   ///< samples missing from the time series
+};
+
+/// How the filter is doing, for the status bar.
+struct FilterHealth {
+  CalibrationFilter::Phase phase = CalibrationFilter::Phase::WaitingForStill;
+  int warnings = 0;
+  QString lastMessage;  ///< the latest warning or error, empty when none
+};
+
+/// Registers the types above for queued connections; call once before any thread starts.
+void registerWorkbenchTypes();
+
+}  // namespace imucal::workbench
+
+Q_DECLARE_METATYPE(imucal::workbench::SampleBatch)
+Q_DECLARE_METATYPE(imucal::workbench::SnapshotBatch)
+Q_DECLARE_METATYPE(imucal::workbench::SourceCounters)
+Q_DECLARE_METATYPE(imucal::workbench::FilterHealth)
+Q_DECLARE_METATYPE(imucal::CalibrationRun)
+Q_DECLARE_METATYPE(imucal::Turn)
