@@ -38,6 +38,8 @@ add_library(imucal_io STATIC
   imucal/io/calibration_file.cpp
   imucal/io/section_list_json.cpp
   imucal/io/discrete_result_json.cpp
+  imucal/io/calibration_result_reader.cpp
+  imucal/io/plan_steps_reader.cpp
 )
 target_include_directories(imucal_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imucal_io PUBLIC imucal_core Qt${QT_VERSION_MAJOR}::Core PRIVATE imucal::common)

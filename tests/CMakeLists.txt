@@ -38,6 +38,8 @@ imucal_add_test(test_terms_json LIBS imucal::io)
 imucal_add_test(test_plan_json LIBS imucal::io)
 imucal_add_test(test_section_list_json LIBS imucal::io)
 imucal_add_test(test_ferraris_log LIBS imucal::io)
+imucal_add_test(test_calibration_result_reader LIBS imucal::io)
+imucal_add_test(test_plan_steps_reader LIBS imucal::io)
 
 # command line
 imucal_add_test(test_cli LIBS imucal::io)

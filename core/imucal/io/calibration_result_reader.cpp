@@ -1,0 +1,146 @@
+#include "imucal/io/calibration_result_reader.h"
+
+#include <QJsonArray>
+#include <QString>
+#include <vector>
+
+#include "imucal/io/json_source.h"
+#include "imucal/io/terms_json.h"
+
+namespace imucal::io {
+
+namespace {
+
+using KeyPath = std::vector<std::string>;
+
+std::string indexed(const std::string& key, int index) { return key + "[" + std::to_string(index) + "]"; }
+
+class ResultReader {
+ public:
+  explicit ResultReader(const JsonSource& source) : source_(source) {}
+
+  void read(const TermsFile& terms, CalibrationResultFile& file) const {
+    const QJsonObject& root = source_.root();
+    if (!terms.sigma) source_.fail({"terms", "Bgx", "sigma"}, "missing: a result gives every term's sigma");
+    CalibrationRun& run = file.run;
+    run.final.estimate = terms.value;
+    run.final.sigma = *terms.sigma;
+    run.final.observability = perTerm(object(root, {"observability"}), {"observability"});
+    file.specName = optionalString(root, {"spec"});
+    file.logPath = optionalString(root, {"log"});
+    readEvents(run);
+    readTurns(run);
+    readHistory(run);
+    if (!run.history.empty()) run.final.t = run.history.back().t;
+  }
+
+ private:
+  /// The object at `path` (whose last key is looked up in `parent`).
+  QJsonObject object(const QJsonObject& parent, const KeyPath& path) const {
+    const QJsonValue value = parent.value(QString::fromStdString(path.back()));
+    if (!value.isObject()) source_.fail(path, value.isUndefined() ? "missing" : "must be an object {...}");
+    return value.toObject();
+  }
+
+  QJsonArray array(const QJsonObject& parent, const KeyPath& path) const {
+    const QJsonValue value = parent.value(QString::fromStdString(path.back()));
+    if (!value.isArray()) source_.fail(path, value.isUndefined() ? "missing" : "must be an array [...]");
+    return value.toArray();
+  }
+
+  double number(const QJsonValue& value, const KeyPath& path) const {
+    if (!value.isDouble()) source_.fail(path, value.isUndefined() ? "missing" : "must be a number");
+    return value.toDouble();
+  }
+
+  std::string optionalString(const QJsonObject& parent, const KeyPath& path) const {
+    const QJsonValue value = parent.value(QString::fromStdString(path.back()));
+    if (value.isUndefined()) return {};
+    if (!value.isString()) source_.fail(path, "must be a string");
+    return value.toString().toStdString();
+  }
+
+  TermVector perTerm(const QJsonObject& terms, const KeyPath& path) const {
+    TermVector v;
+    for (int i = 0; i < kTermCount; ++i) {
+      KeyPath at = path;
+      at.emplace_back(kTermNames[i]);
+      v(i) = number(terms.value(termKey(i)), at);
+    }
+    return v;
+  }
+
+  void readEvents(CalibrationRun& run) const {
+    const QJsonArray events = array(source_.root(), {"events"});
+    for (int k = 0; k < events.size(); ++k) {
+      const std::string at = indexed("events", k);
+      if (!events[k].isObject()) source_.fail({at}, "must be an object {\"t_s\", \"severity\", \"message\"}");
+      const QJsonObject e = events[k].toObject();
+      FilterEvent event;
+      event.t = number(e.value(QStringLiteral("t_s")), {at, "t_s"});
+      event.severity = severity(e.value(QStringLiteral("severity")), {at, "severity"});
+      const QJsonValue message = e.value(QStringLiteral("message"));
+      if (!message.isString()) source_.fail({at, "message"}, message.isUndefined() ? "missing" : "must be a string");
+      event.message = message.toString().toStdString();
+      if (event.severity == FilterEvent::Severity::Error) run.failed = true;
+      run.events.push_back(event);
+    }
+  }
+
+  FilterEvent::Severity severity(const QJsonValue& value, const KeyPath& path) const {
+    if (value == QJsonValue(QStringLiteral("info"))) return FilterEvent::Severity::Info;
+    if (value == QJsonValue(QStringLiteral("warning"))) return FilterEvent::Severity::Warning;
+    if (value == QJsonValue(QStringLiteral("error"))) return FilterEvent::Severity::Error;
+    source_.fail(path, value.isUndefined() ? "missing" : "must be \"info\", \"warning\" or \"error\"");
+  }
+
+  void readTurns(CalibrationRun& run) const {
+    const QJsonArray turns = array(source_.root(), {"turns"});
+    for (int k = 0; k < turns.size(); ++k) {
+      const QJsonArray pair = turns[k].toArray();
+      if (!turns[k].isArray() || pair.size() != 2) source_.fail({indexed("turns", k)}, "must be [start_s, end_s]");
+      const double start = number(pair[0], {indexed("turns", k) + "[0]"});
+      const double end = number(pair[1], {indexed("turns", k) + "[1]"});
+      if (end < start) source_.fail({indexed("turns", k)}, "ends before it starts");
+      run.turns.emplace_back(start, end);
+    }
+  }
+
+  void readHistory(CalibrationRun& run) const {
+    const QJsonObject history = object(source_.root(), {"history"});
+    const QJsonArray t = array(history, {"history", "t_s"});
+    run.history.resize(static_cast<std::size_t>(t.size()));
+    for (int k = 0; k < t.size(); ++k) run.history[std::size_t(k)].t = number(t[k], {"history", indexed("t_s", k)});
+    readColumns(history, "estimate", &CalibrationSnapshot::estimate, run.history);
+    readColumns(history, "sigma", &CalibrationSnapshot::sigma, run.history);
+    readColumns(history, "observability", &CalibrationSnapshot::observability, run.history);
+  }
+
+  /// history.<key>.<term>: one array per term, as long as t_s.
+  void readColumns(const QJsonObject& history, const std::string& key, TermVector CalibrationSnapshot::*member,
+                   std::vector<CalibrationSnapshot>& snapshots) const {
+    const QJsonObject columns = object(history, {"history", key});
+    for (int i = 0; i < kTermCount; ++i) {
+      const std::string name(kTermNames[i]);
+      const QJsonArray column = array(columns, {"history", key, name});
+      if (column.size() != int(snapshots.size()))
+        source_.fail({"history", key, name}, "has " + std::to_string(column.size()) + " values where t_s has " +
+                                                 std::to_string(snapshots.size()));
+      for (int k = 0; k < column.size(); ++k)
+        (snapshots[std::size_t(k)].*member)(i) = number(column[k], {"history", key, indexed(name, k)});
+    }
+  }
+
+  const JsonSource& source_;
+};
+
+}  // namespace
+
+CalibrationResultFile readCalibrationResult(const std::string& path) {
+  const TermsFile terms = readTermsFile(path);
+  CalibrationResultFile file;
+  ResultReader(JsonSource::fromFile(path)).read(terms, file);
+  return file;
+}
+
+}  // namespace imucal::io

@@ -1,0 +1,152 @@
+// The result file of `imucal calibrate` read back into a CalibrationRun: the numbers
+// come back as written (the history at 7 significant digits), and a malformed file is
+// rejected with its line and field.
+
+#include <QFile>
+#include <QtTest>
+
+#include "imucal/io/calibration_result_json.h"
+#include "imucal/io/calibration_result_reader.h"
+#include "imucal/io/terms_json.h"
+#include "test_support.h"
+
+using namespace imucal;
+using namespace imucal::io;
+
+namespace {
+
+/// A run with values of every magnitude a result holds, not rounded to anything.
+CalibrationRun sampleRun() {
+  CalibrationRun run;
+  for (int k = 0; k < 5; ++k) {
+    CalibrationSnapshot s;
+    s.t = 10.0 + 0.1 * k + 1e-9 / 3.0;
+    for (int i = 0; i < kTermCount; ++i) {
+      s.estimate(i) = (i % 2 ? -1.0 : 1.0) * (1.0 + i) * 1.234567891e-5 * (k + 1) / 3.0;
+      s.sigma(i) = 2.0e-4 / (k + 1.0 + i / 7.0);
+      s.observability(i) = 1.0 + (k + 1) * (i + 1) / 3.0;
+    }
+    run.history.push_back(s);
+  }
+  run.final = run.history.back();
+  run.final.t = run.history.back().t;
+  run.final.estimate(4) = -2.0 / 3.0 * 1e-3;  // the final differs from the last history entry
+  run.events = {{10.0, FilterEvent::Severity::Info, "t = 10.0 s: levelled; heading 0.00 deg from the spec"},
+                {42.5, FilterEvent::Severity::Warning, "t = 42.5 s: the unit moved while it should be still"}};
+  run.turns = {{60.0, 90.25}, {100.0 / 3.0 + 100.0, 160.0}};
+  return run;
+}
+
+/// Seven significant digits, as the writer keeps the history.
+double seven(double value) { return QByteArray::number(value, 'g', 7).toDouble(); }
+
+QByteArray readAll(const std::string& path) {
+  QFile file(QString::fromStdString(path));
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+/// The 1-based line of `text` holding `part`.
+int lineHolding(const QByteArray& text, const QByteArray& part) {
+  return 1 + int(text.left(text.indexOf(part)).count('\n'));
+}
+
+}  // namespace
+
+class TestCalibrationResultReader : public QObject {
+  Q_OBJECT
+
+ private:
+  testing::FixtureFolder dir_;
+  std::string written_;
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    written_ = dir_.path(QStringLiteral("result.json"));
+    writeCalibrationResult(written_, sampleRun(), SensorSpec::defaults(), "session/log.csv");
+  }
+
+  void readsBackWhatWasWritten() {
+    const CalibrationRun expected = sampleRun();
+    const CalibrationResultFile file = readCalibrationResult(written_);
+    const CalibrationRun& run = file.run;
+    QCOMPARE(file.logPath, std::string("session/log.csv"));
+    QCOMPARE(file.specName, SensorSpec::defaults().name);
+    QVERIFY(!run.failed);
+    for (int i = 0; i < kTermCount; ++i) {
+      QCOMPARE(run.final.estimate(i), expected.final.estimate(i));
+      QCOMPARE(run.final.sigma(i), expected.final.sigma(i));
+      QCOMPARE(run.final.observability(i), expected.final.observability(i));
+    }
+    QCOMPARE(run.final.t, seven(expected.history.back().t));
+    QCOMPARE(run.history.size(), expected.history.size());
+    for (std::size_t k = 0; k < run.history.size(); ++k) {
+      QCOMPARE(run.history[k].t, seven(expected.history[k].t));
+      for (int i = 0; i < kTermCount; ++i) {
+        QCOMPARE(run.history[k].estimate(i), seven(expected.history[k].estimate(i)));
+        QCOMPARE(run.history[k].sigma(i), seven(expected.history[k].sigma(i)));
+        QCOMPARE(run.history[k].observability(i), seven(expected.history[k].observability(i)));
+      }
+    }
+    QCOMPARE(run.events.size(), expected.events.size());
+    for (std::size_t k = 0; k < run.events.size(); ++k) {
+      QCOMPARE(run.events[k].t, expected.events[k].t);
+      QVERIFY(run.events[k].severity == expected.events[k].severity);
+      QCOMPARE(run.events[k].message, expected.events[k].message);
+    }
+    QVERIFY(run.turns == expected.turns);
+  }
+
+  void anErrorEventMarksTheRunFailed() {
+    QByteArray text = readAll(written_);
+    text.replace("\"severity\":\"warning\"", "\"severity\":\"error\"");
+    QVERIFY(readCalibrationResult(dir_.write(QStringLiteral("failed.json"), text)).run.failed);
+  }
+
+  void rejectsMalformedResults_data() {
+    QTest::addColumn<QByteArray>("from");
+    QTest::addColumn<QByteArray>("to");
+    QTest::addColumn<int>("line");  // -1: the line of `to`
+    QTest::addColumn<QString>("field");
+    QTest::addColumn<QString>("reason");
+    QTest::newRow("unknown severity") << QByteArray("\"severity\":\"warning\"") << QByteArray("\"severity\":\"loud\"") << -1
+                                      << QStringLiteral("events[1].severity") << QStringLiteral("\"info\", \"warning\"");
+    QTest::newRow("turn backwards") << QByteArray("[60,90.25]") << QByteArray("[60,50]") << -1
+                                    << QStringLiteral("turns[0]") << QStringLiteral("ends before it starts");
+    QTest::newRow("turn not a pair") << QByteArray("[60,90.25]") << QByteArray("[60]") << -1
+                                     << QStringLiteral("turns[0]") << QStringLiteral("[start_s, end_s]");
+    QTest::newRow("history column too short") << QByteArray("\"sigma\":{\"Bax\":[") << QByteArray("\"sigma\":{\"Bax\":[1,") << -1
+                                              << QStringLiteral("history.sigma.Bax") << QStringLiteral("6 values where t_s has 5");
+    QTest::newRow("history value not a number") << QByteArray("\"t_s\":[") << QByteArray("\"t_s\":[\"x\",") << -1
+                                                << QStringLiteral("history.t_s[0]") << QStringLiteral("must be a number");
+    QTest::newRow("observability missing a term") << QByteArray("\"observability\": {\"Bax\"")
+                                                  << QByteArray("\"observability\": {\"Bax_\"") << -1
+                                                  << QStringLiteral("observability.Bax") << QStringLiteral("missing");
+    QTest::newRow("no events") << QByteArray("\"events\":") << QByteArray("\"events_\":") << 0
+                               << QStringLiteral("events") << QStringLiteral("missing");
+  }
+
+  void rejectsMalformedResults() {
+    QFETCH(QByteArray, from);
+    QFETCH(QByteArray, to);
+    QFETCH(int, line);
+    QFETCH(QString, field);
+    QFETCH(QString, reason);
+    QByteArray text = readAll(written_);
+    QVERIFY2(text.contains(from), from.constData());
+    text.replace(text.indexOf(from), from.size(), to);
+    const std::string path = dir_.write(QStringLiteral("bad.json"), text);
+    IMUCAL_VERIFY_INPUT_ERROR(readCalibrationResult(path), line < 0 ? lineHolding(text, to) : line, field, reason);
+  }
+
+  void rejectsAResultWithoutSigmas() {
+    TermsFile terms;
+    const std::string path = dir_.path(QStringLiteral("no-sigma.json"));
+    writeTermsFile(path, terms);
+    IMUCAL_VERIFY_INPUT_ERROR(readCalibrationResult(path), lineHolding(readAll(path), "\"Bgx\""),
+                              "terms.Bgx.sigma", "every term's sigma");
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCalibrationResultReader)
+#include "test_calibration_result_reader.moc"
