@@ -88,7 +88,7 @@ void Session::start() {
   detector_ = std::make_unique<StillDetector>(StillDetectorConfig::forSpec(spec_), spec_.sampleRate);
   still_ = wasStill_ = moved_ = turnSeen_ = wrongFace_ = haveAccel_ = false;
   step_ = 0;
-  stillElapsed_ = 0.0;
+  stillElapsed_ = stillOffset_ = 0.0;
   stillRestarts_ = 0;
   rotationTimes_.clear();
   attitude_ = stepAttitudes_.front();
@@ -141,13 +141,14 @@ void Session::processSample(const ImuSample& s) {
       if (still_) {
         wasStill_ = true;
         // The detector's time in state counts from where the quiet window began.
-        stillElapsed_ = detector_->timeInState();
+        stillElapsed_ = detector_->timeInState() - stillOffset_;
         if (stillElapsed_ >= stillTarget()) completeStill();
       } else if (wasStill_) {
         // Moved during a still period: it starts again.
         wasStill_ = false;
         moved_ = true;
         stillElapsed_ = 0.0;
+        stillOffset_ = 0.0;
         ++stillRestarts_;
       }
       break;
@@ -197,6 +198,7 @@ void Session::completeStill() {
   } else {
     enterState(SessionState::FinalStill);
     wasStill_ = still_;
+    stillOffset_ = still_ ? detector_->timeInState() : 0.0;
   }
 }
 
@@ -220,6 +222,7 @@ void Session::checkFace() {
   // The still period after the turn began when the unit stopped.
   enterState(SessionState::Dwell);
   wasStill_ = true;
+  stillOffset_ = 0.0;
   stillElapsed_ = detector_->timeInState();
   if (stillElapsed_ >= stillTarget()) completeStill();
 }

@@ -126,6 +126,9 @@ class Session : public QObject {
   bool wrongFace_ = false;
   std::size_t step_ = 0;      ///< index of the current step
   double stillElapsed_ = 0.0; ///< s of the current still period so far
+  /// The detector's time in state when the current still period began (a final still
+  /// that follows a dwell without motion between them starts where the dwell ended).
+  double stillOffset_ = 0.0;
   double turnStart_ = 0.0;
   double lastTime_ = 0.0;
   Eigen::Vector3d meanAccel_ = Eigen::Vector3d::Zero();  ///< short moving average of f^b

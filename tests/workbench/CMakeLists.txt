@@ -1,1 +1,15 @@
-# Tests of the workbench: session, data sources, main window.
+# Tests of the workbench: session state machine, data sources, session folder, main window.
+imucal_add_test(test_session LIBS imucal::workbench)
+imucal_add_test(test_workbench_end_to_end LIBS imucal::workbench)
+imucal_add_test(test_serial_source LIBS imucal::workbench)
+target_link_libraries(test_serial_source PRIVATE util)  # openpty
+
+# Kills the headless workbench mid-session, then replays its folder.
+imucal_add_test(test_session_kill LIBS imucal::workbench)
+target_compile_definitions(test_session_kill PRIVATE IMUCAL_WORKBENCH_PATH="$<TARGET_FILE:imucal-workbench>")
+add_dependencies(test_session_kill imucal-workbench)
+
+# Pictures of the window at each stage of a session, in screenshots/ of this build folder.
+imucal_add_test(test_workbench_screenshots LIBS imucal::workbench)
+target_compile_definitions(test_workbench_screenshots PRIVATE
+  IMUCAL_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")

@@ -1,0 +1,83 @@
+// The whole workflow through the main window, offscreen: the simulated unit as fast as
+// it goes, planned and started from the window's actions, to the results. Every one of
+// the 21 estimates must lie within 3 sigma of the simulated unit's true terms, and the
+// session folder must hold what the design says.
+#include <QAction>
+#include <QDir>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "imucal/io/terms_json.h"
+#include "workbench/guidance_panel.h"
+#include "workbench/main_window.h"
+#include "workbench/session_folder.h"
+#include "workbench/source_panel.h"
+
+using namespace imucal;
+using namespace imucal::workbench;
+
+class TestWorkbenchEndToEnd : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void simulatedSessionReachesTheTruth() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    QSettings settings(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+    MainWindow window(settings);
+    window.controller().setSessionRoot(dir.filePath(QStringLiteral("sessions")));
+    window.resize(1400, 900);
+    window.show();
+
+    SourceChoice choice;
+    choice.kind = SourceChoice::Kind::Simulated;
+    choice.seed = 1;
+    choice.speed = 0.0;  // as fast as it goes
+    window.sourcePanel().setChoice(choice);
+
+    QCOMPARE(window.action(MainWindow::Action::Start)->shortcut(), QKeySequence(Qt::Key_F5));
+    window.action(MainWindow::Action::Plan)->trigger();
+    const Session& session = window.controller().session();
+    QCOMPARE(session.state(), SessionState::Planned);
+    const std::size_t steps = session.plan()->steps.size();
+    QVERIFY(steps >= 6);
+
+    window.action(MainWindow::Action::Start)->trigger();
+    QVERIFY(session.isRunning());
+    QVERIFY(!window.action(MainWindow::Action::Start)->isEnabled());
+    QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Results, 120000);
+
+    const auto& result = window.controller().result();
+    const auto& truth = window.controller().truth();
+    QVERIFY(result && truth);
+    QVERIFY(!result->failed);
+    double worst = 0.0;
+    for (int i = 0; i < kTermCount; ++i) {
+      const double errorInSigma = (result->final.estimate(i) - (*truth)(i)) / result->final.sigma(i);
+      worst = std::max(worst, std::abs(errorInSigma));
+      QVERIFY2(std::abs(errorInSigma) < 3.0,
+               qPrintable(QStringLiteral("%1: %2 sigma").arg(QString::fromLatin1(kTermNames[i].data())).arg(errorInSigma)));
+    }
+    qInfo("largest error of the 21 terms: %.2f sigma", worst);
+
+    // Every planned turn was seen; the plots got the history; the operator was told.
+    QCOMPARE(session.rotationTimes().size(), steps);
+    QVERIFY(window.controller().snapshots().size() > 3000);  // 10 Hz over more than 300 s
+    QCOMPARE(window.guidancePanel().instruction(), QStringLiteral("results ready"));
+    QVERIFY(window.statusFields().contains(QStringLiteral("lost 0 samples")));
+    QVERIFY(window.action(MainWindow::Action::Export)->isEnabled());
+
+    // The session folder: spec, plan, raw log, truth and the result with the same numbers.
+    const QString folder = window.controller().folder();
+    for (const char* name : {session_files::kSpec, session_files::kPlan, session_files::kLog,
+                             session_files::kTruth, session_files::kResult})
+      QVERIFY2(QFile::exists(sessionFile(folder, name)), name);
+    const io::TermsFile written = io::readTermsFile(sessionFile(folder, session_files::kResult).toStdString());
+    QCOMPARE(written.value, result->final.estimate);
+  }
+};
+
+QTEST_MAIN(TestWorkbenchEndToEnd)
+#include "test_workbench_end_to_end.moc"
