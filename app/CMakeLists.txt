@@ -17,5 +17,9 @@ target_link_libraries(imucal PRIVATE imucal::io Qt${QT_VERSION_MAJOR}::Core imuc
 
 if(IMUCAL_BUILD_GUI)
   add_subdirectory(report)
+  # `imucal report` paints with the report library.
+  target_sources(imucal PRIVATE cli/report_command.cpp)
+  target_compile_definitions(imucal PRIVATE IMUCAL_WITH_REPORT)
+  target_link_libraries(imucal PRIVATE imucal::report)
   add_subdirectory(workbench)
 endif()

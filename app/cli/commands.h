@@ -1,5 +1,9 @@
 #pragma once
 #include <QStringList>
+#ifdef IMUCAL_WITH_REPORT
+#include <QCoreApplication>
+#include <memory>
+#endif
 
 namespace imucal::cli {
 
@@ -19,5 +23,11 @@ int runCompare(const QStringList& arguments);
 int runApply(const QStringList& arguments);
 /// `imucal inspect`: reads and checks a log, lists its still periods.
 int runInspect(const QStringList& arguments);
+#ifdef IMUCAL_WITH_REPORT
+/// `imucal report`: the PDF report of a calibration.
+int runReport(const QStringList& arguments);
+/// The application the report needs (a QApplication, off screen without a display).
+std::unique_ptr<QCoreApplication> reportApplication(int& argc, char* argv[]);
+#endif
 
 }  // namespace imucal::cli

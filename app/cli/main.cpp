@@ -2,6 +2,7 @@
 #include <QCoreApplication>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "cli/cli_support.h"
@@ -25,6 +26,9 @@ const std::vector<imucal::cli::Command>& commands() {
       {"apply", "correct a raw log with a calibration file", imucal::cli::runApply},
       {"inspect", "read and check an IMU log; list its still periods and gravity",
        imucal::cli::runInspect},
+#ifdef IMUCAL_WITH_REPORT
+      {"report", "write the PDF report of a calibration", imucal::cli::runReport},
+#endif
   };
   return list;
 }
@@ -40,12 +44,23 @@ void printToolHelp(std::FILE* out) {
       "\n'imucal <command> --help' describes a command.\n"
       "Exit status: 0 done, 1 the job failed, 2 bad input or usage.\n",
       out);
+#ifndef IMUCAL_WITH_REPORT
+  std::fputs("This imucal was built without the GUI libraries (IMUCAL_BUILD_GUI=OFF): no 'report' command.\n", out);
+#endif
+}
+
+/// QCoreApplication, or for `imucal report` the GUI application it paints with.
+std::unique_ptr<QCoreApplication> application(int& argc, char* argv[]) {
+#ifdef IMUCAL_WITH_REPORT
+  if (argc > 1 && std::strcmp(argv[1], "report") == 0) return imucal::cli::reportApplication(argc, argv);
+#endif
+  return std::make_unique<QCoreApplication>(argc, argv);
 }
 
 }  // namespace
 
 int main(int argc, char* argv[]) {
-  QCoreApplication app(argc, argv);
+  const std::unique_ptr<QCoreApplication> app = application(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("imucal"));
   QCoreApplication::setApplicationVersion(QStringLiteral(IMUCAL_VERSION));
   QStringList arguments = QCoreApplication::arguments();

@@ -1,0 +1,92 @@
+// imucal report --spec S.json --plan P.json --result R.json [--discrete D.json]
+//               [--truth T.json] --out REPORT.pdf
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <cstdio>
+
+#include "cli/cli_support.h"
+#include "cli/commands.h"
+#include "imucal/io/calibration_result_reader.h"
+#include "imucal/io/input_error.h"
+#include "imucal/io/plan_steps_reader.h"
+#include "imucal/io/sensor_spec_json.h"
+#include "imucal/io/terms_json.h"
+#include "report/report_writer.h"
+
+namespace imucal::cli {
+
+namespace {
+
+/// A discrete result file (`imucal sixpos`): its terms and its "notes".
+report::DiscreteInput readDiscrete(const std::string& path) {
+  const io::TermsFile file = io::readTermsFile(path);
+  report::DiscreteInput discrete;
+  discrete.terms = {file.value, file.sigma};
+  for (const QJsonValue& note : file.extra.value(QStringLiteral("notes")).toArray())
+    discrete.notes.push_back(note.toString().toStdString());
+  return discrete;
+}
+
+}  // namespace
+
+std::unique_ptr<QCoreApplication> reportApplication(int& argc, char* argv[]) {
+  // Fonts and the plots need a GUI application; without a display, draw off screen.
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+      qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+  return std::make_unique<QApplication>(argc, argv);
+}
+
+int runReport(const QStringList& arguments) {
+  return runGuarded("report", [&]() {
+    QCommandLineParser parser;
+    parser.addOption({QStringLiteral("spec"), QStringLiteral("Sensor spec (JSON)."), QStringLiteral("S.json")});
+    parser.addOption({QStringLiteral("plan"), QStringLiteral("The plan that was followed ('imucal plan')."),
+                      QStringLiteral("P.json")});
+    parser.addOption({QStringLiteral("result"), QStringLiteral("The result ('imucal calibrate')."),
+                      QStringLiteral("R.json")});
+    parser.addOption({QStringLiteral("discrete"),
+                      QStringLiteral("A six-position result ('imucal sixpos'): adds the comparison (Table 5)."),
+                      QStringLiteral("D.json")});
+    parser.addOption({QStringLiteral("truth"),
+                      QStringLiteral("A truth file from 'imucal simulate': adds the truth and the errors."),
+                      QStringLiteral("T.json")});
+    parser.addOption({QStringLiteral("out"), QStringLiteral("The report to write (PDF)."), QStringLiteral("REPORT.pdf")});
+    if (!parseCommandLine(parser, arguments, QStringLiteral("imucal report"),
+                          QStringLiteral("Writes the calibration report as a PDF: verdict, spec, plan with a cube "
+                                         "picture per step, result table, convergence plots, comparison, "
+                                         "assumptions and warnings.")))
+      return int(kDone);
+    const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
+    const std::string planPath = requiredValue(parser, QStringLiteral("plan"));
+    const std::string resultPath = requiredValue(parser, QStringLiteral("result"));
+    const std::string outPath = requiredValue(parser, QStringLiteral("out"));
+
+    report::ReportInput input;
+    input.spec = io::readSensorSpec(specPath);
+    const io::PlanFile plan = io::readPlanSteps(planPath, input.spec);
+    input.plan = plan.plan;
+    input.planPredicted = plan.predicted;
+    const io::CalibrationResultFile result = io::readCalibrationResult(resultPath);
+    input.run = result.run;
+    if (parser.isSet(QStringLiteral("discrete"))) {
+      input.discrete = readDiscrete(parser.value(QStringLiteral("discrete")).toStdString());
+      input.discreteSource = parser.value(QStringLiteral("discrete"));
+    }
+    if (parser.isSet(QStringLiteral("truth")))
+      input.truth = io::readTermsFile(parser.value(QStringLiteral("truth")).toStdString()).value;
+    input.date = QFileInfo(QString::fromStdString(resultPath)).lastModified();  // when it was calibrated
+    input.specSource = QString::fromStdString(specPath);
+    input.planSource = QString::fromStdString(planPath);
+    input.resultSource = QString::fromStdString(resultPath);
+    input.logSource = QString::fromStdString(result.logPath);
+
+    const int pages = report::writeReportPdf(input, QString::fromStdString(outPath));
+    std::printf("imucal report: %d pages -> %s\n", pages, outPath.c_str());
+    return int(kDone);
+  });
+}
+
+}  // namespace imucal::cli

@@ -1,0 +1,110 @@
+// The plan as the operator follows it: a summary, then per step the cube at the
+// attitude before the turn with the turn drawn on it, and when it starts, how long it
+// takes, the face down after it and what the planner predicted.
+#include <QPainter>
+
+#include "imucal/io/plan_steps_reader.h"
+#include "imucal/units.h"
+#include "imucal/widgets/cube_painter.h"
+#include "imucal/widgets/display_text.h"
+#include "report/report_sections.h"
+#include "report/report_text.h"
+#include "report/report_verdict.h"
+
+namespace imucal::report {
+
+namespace {
+
+constexpr double kGridTopMm = 24.0;   // below the page's heading and summary
+constexpr double kCaptionMm = 15.0;   // four lines of caption text under each cube
+
+QString axisText(const SignedAxis& axis) { return QString::fromStdString(axis.name()); }
+
+QString summaryText(const ReportInput& input) {
+  const Plan& plan = input.plan;
+  const QLocale& locale = input.locale;
+  QString text = Report::tr("Turns: %1; %2 in all, still %3 before the first and %4 after the last.")
+                     .arg(plan.steps.size())
+                     .arg(secondsText(plan.totalTime, locale), secondsText(plan.sequence.initialStill, locale),
+                          secondsText(plan.sequence.finalStill, locale));
+  if (!plan.termination.empty())
+    text += QLatin1Char(' ') + Report::tr("The planner stopped at: %1.").arg(QString::fromStdString(plan.termination));
+  if (input.planPredicted) {
+    const Verdict verdict = verdictOf(plan.finalObservability, input.spec.plan.targetObservability);
+    text += QLatin1Char(' ') + Report::tr("Predicted at the end: %1 of %2 terms at target.")
+                                   .arg(verdict.atTarget.size())
+                                   .arg(kTermCount);
+  }
+  return text;
+}
+
+QStringList captionLines(const ReportInput& input, const PlannedStep& step) {
+  const QLocale& locale = input.locale;
+  QStringList lines;
+  lines << Report::tr("at %1: turn %2, still %3")
+               .arg(secondsText(step.start, locale), secondsText(step.turn.duration(), locale),
+                    secondsText(step.turn.dwell, locale));
+  lines << Report::tr("then %1 down").arg(axisText(step.downAfter));
+  if (input.planPredicted) {
+    int lowest = 0;
+    step.observability.minCoeff(&lowest);
+    const Verdict verdict = verdictOf(step.observability, input.spec.plan.targetObservability);
+    lines << Report::tr("predicted: %1 of %2 at target").arg(verdict.atTarget.size()).arg(kTermCount);
+    lines << Report::tr("lowest: %1 %2").arg(termName(lowest), observabilityText(step.observability(lowest), locale));
+  }
+  return lines;
+}
+
+void paintStep(ReportCanvas& canvas, const ReportInput& input, int index, const Quaternion& before,
+               const QRectF& cell) {
+  const PlannedStep& step = input.plan.steps[std::size_t(index)];
+  QPainter& painter = canvas.painter();
+  painter.save();
+  painter.setPen(QPen(QColor(150, 150, 150), canvas.mm(0.15)));
+  painter.setBrush(Qt::white);
+  painter.drawRect(cell);
+  widgets::CubeScene scene;
+  scene.attitude = before;
+  scene.nextTurn = widgets::TurnArrow{step.turn.axis, step.turn.angle};
+  scene.instruction = Report::tr("Step %1: rotate %2° about %3")
+                          .arg(index + 1)
+                          .arg(std::lround(step.turn.angle / units::kDeg))
+                          .arg(axisText(step.turn.axis));
+  const QRectF cube(cell.left(), cell.top(), cell.width(), cell.height() - canvas.mm(kCaptionMm));
+  widgets::paintCube(painter, cube, scene);
+  painter.setFont(canvas.font(TextStyle::Caption));
+  painter.setPen(QColor(20, 20, 20));
+  const QRectF caption(cell.left() + canvas.mm(2.0), cube.bottom(), cell.width() - canvas.mm(4.0),
+                       canvas.mm(kCaptionMm - 1.0));
+  painter.drawText(caption, Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
+                   captionLines(input, step).join(QLatin1Char('\n')));
+  painter.restore();
+}
+
+}  // namespace
+
+void paintPlanPages(ReportCanvas& canvas, const ReportInput& input) {
+  const int steps = int(input.plan.steps.size());
+  const std::vector<Quaternion> attitudes = io::nominalStepAttitudes(input.plan.sequence, input.spec.site.heading);
+  const int pages = std::max(1, (steps + kPlanStepsPerPage - 1) / kPlanStepsPerPage);
+  for (int page = 0; page < pages; ++page) {
+    canvas.newPage();
+    const int first = page * kPlanStepsPerPage;
+    const int last = std::min(steps, first + kPlanStepsPerPage);
+    canvas.heading(steps == 0 ? Report::tr("Plan") : Report::tr("Plan: steps %1 to %2 of %3").arg(first + 1).arg(last).arg(steps));
+    canvas.paragraph(page == 0 ? summaryText(input) : Report::tr("(continued)"), TextStyle::Body);
+    const QRectF body = canvas.body();
+    const double top = body.top() + canvas.mm(kGridTopMm);
+    const double width = body.width() / kPlanColumns, height = (body.bottom() - top) / kPlanRows;
+    for (int k = first; k < last; ++k) {
+      const int slot = k - first;
+      const QRectF cell(body.left() + (slot % kPlanColumns) * width, top + (slot / kPlanColumns) * height, width,
+                        height);
+      paintStep(canvas, input, k, attitudes[std::size_t(k)], cell.adjusted(canvas.mm(1.0), canvas.mm(1.0),
+                                                                          -canvas.mm(1.0), -canvas.mm(1.0)));
+    }
+    canvas.setY(body.bottom());
+  }
+}
+
+}  // namespace imucal::report

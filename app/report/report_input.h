@@ -1,0 +1,43 @@
+#pragma once
+// What a calibration report shows (DESIGN.md section 10), all in memory, so that the
+// workbench exports a report of the session it holds and `imucal report` one of files.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QDateTime>
+#include <QLocale>
+#include <QString>
+
+#include "imucal/calibration_filter.h"
+#include "imucal/comparison.h"
+#include "imucal/path_planner.h"
+#include "imucal/sensor_spec.h"
+
+namespace imucal::report {
+
+/// A discrete (six-position) calibration of the same unit, for the comparison in the
+/// layout of the paper's Table 5; in the system-level frame (comparison.h).
+struct DiscreteInput {
+  TermEstimates terms;
+  std::vector<std::string> notes;  ///< what the calibration skipped and why
+};
+
+struct ReportInput {
+  SensorSpec spec;
+  /// The plan the operator followed: each step's turn, start, face down after it and
+  /// predicted observability (`planPredicted` false: the plan holds no prediction).
+  Plan plan;
+  bool planPredicted = true;
+  CalibrationRun run;
+  std::optional<DiscreteInput> discrete;
+  std::optional<TermVector> truth;  ///< the true terms of a simulation (SI)
+  QDateTime date;                   ///< when the calibration was made
+  QString title;                    ///< empty: "IMU calibration report"
+  /// Where the inputs came from (file names, or a session name); empty ones are left out.
+  QString specSource, planSource, resultSource, logSource, discreteSource;
+  QLocale locale;                   ///< how numbers and the date are written
+};
+
+}  // namespace imucal::report

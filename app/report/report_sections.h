@@ -1,0 +1,28 @@
+#pragma once
+// The sections of the report, each painted into the flow of a ReportCanvas in this
+// order (DESIGN.md section 10). Each starts on a new page except the first.
+
+#include "report/report_canvas.h"
+#include "report/report_input.h"
+
+namespace imucal::report {
+
+/// Sensor, site, date, sources, the overall verdict and the spec.
+void paintTitlePage(ReportCanvas& canvas, const ReportInput& input);
+/// The plan: a summary, then a cube picture per step, kPlanStepsPerPage to a page.
+void paintPlanPages(ReportCanvas& canvas, const ReportInput& input);
+/// The result table in display units and the observability plot.
+void paintResultPage(ReportCanvas& canvas, const ReportInput& input);
+/// The estimate plots of the six groups (paper Figs. 5-8), two to a page.
+void paintEstimatePages(ReportCanvas& canvas, const ReportInput& input);
+/// The comparison with the discrete calibration (paper Table 5); only with one.
+void paintComparisonPage(ReportCanvas& canvas, const ReportInput& input);
+/// The assumptions of the run and everything it flagged.
+void paintNotesPages(ReportCanvas& canvas, const ReportInput& input);
+
+/// Cube pictures per plan page: kPlanColumns across, kPlanRows down.
+inline constexpr int kPlanColumns = 3;
+inline constexpr int kPlanRows = 4;
+inline constexpr int kPlanStepsPerPage = kPlanColumns * kPlanRows;
+
+}  // namespace imucal::report

@@ -1,0 +1,19 @@
+#pragma once
+// The overall verdict of a run: which terms reached the spec's target observability
+// degree (plan.target_observability), which stayed below it, and which the log does
+// not determine at all (below io::kNotObservableBelow), as the result file's "status".
+
+#include <vector>
+
+#include "imucal/error_model.h"
+
+namespace imucal::report {
+
+struct Verdict {
+  std::vector<int> atTarget, belowTarget, notObservable;  ///< term indices, state order
+  bool reached() const { return belowTarget.empty() && notObservable.empty(); }
+};
+
+Verdict verdictOf(const TermVector& observability, double target);
+
+}  // namespace imucal::report
