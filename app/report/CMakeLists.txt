@@ -6,6 +6,7 @@ add_library(imucal_report STATIC
   report_verdict.h report_verdict.cpp
   report_canvas.h report_canvas.cpp
   report_sections.h
+  plot_labels.h plot_labels.cpp
   title_page.cpp
   plan_pages.cpp
   result_pages.cpp

@@ -1,14 +1,12 @@
 // The result: the 21 terms in display units with sigma, observability and status,
 // under it the observability plot; then the estimate plots of the six groups.
 #include <QPainter>
-#include <qwt_plot_marker.h>
-#include <qwt_text.h>
 
-#include "imucal/units.h"
 
 #include "imucal/widgets/display_text.h"
 #include "imucal/widgets/estimate_plot.h"
 #include "imucal/widgets/observability_plot.h"
+#include "report/plot_labels.h"
 #include "report/report_sections.h"
 #include "report/report_text.h"
 #include "report/report_verdict.h"
@@ -18,6 +16,7 @@ namespace imucal::report {
 namespace {
 
 constexpr double kPlotGapMm = 4.0;
+constexpr int kRotationLabels = 15;  // numbered rotation markers a plot's width holds
 
 QString statusText(double observability, double target) {
   const Verdict verdict = verdictOf(TermVector::Constant(observability), target);
@@ -69,24 +68,6 @@ std::vector<double> rotationTimes(const CalibrationRun& run) {
   return times;
 }
 
-/// The term's name at the end of each estimate curve, so that the curves of a group
-/// read apart in grey print too (they differ by colour).
-void labelCurveEnds(widgets::EstimatePlot& plot, const CalibrationRun& run) {
-  if (run.history.empty()) return;
-  const CalibrationSnapshot& last = run.history.back();
-  for (const int term : plot.terms()) {
-    auto* marker = new QwtPlotMarker;
-    marker->setValue(last.t, units::fromSi(last.estimate(term), termDisplayUnit(term)));
-    QwtText label(termName(term));
-    QFont font = label.font();
-    font.setBold(true);
-    label.setFont(font);
-    marker->setLabel(label);
-    marker->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    marker->attach(&plot);  // the plot owns it
-  }
-}
-
 void paintPlot(ReportCanvas& canvas, widgets::ConvergencePlot& plot, double heightMm) {
   canvas.block(heightMm, [&plot](QPainter& painter, const QRectF& rect) { plot.renderTo(&painter, rect); });
 }
@@ -109,6 +90,7 @@ void paintResultPage(ReportCanvas& canvas, const ReportInput& input) {
   widgets::ObservabilityPlot plot(buffer);
   plot.setTarget(input.spec.plan.targetObservability);
   plot.setRotationTimes(rotationTimes(input.run));
+  thinRotationLabels(plot, kRotationLabels);
   paintPlot(canvas, plot, canvas.remaining() / canvas.mm(1.0));
 }
 
@@ -127,6 +109,7 @@ void paintEstimatePages(ReportCanvas& canvas, const ReportInput& input) {
     widgets::EstimatePlot plot(buffer, widgets::kTermGroups[k]);
     if (input.truth) plot.setTruth(*input.truth);
     plot.setRotationTimes(rotations);
+    thinRotationLabels(plot, kRotationLabels);
     labelCurveEnds(plot, input.run);
     const double heightMm = k % 2 == 0 ? (canvas.remaining() / canvas.mm(1.0) - kPlotGapMm) / 2.0
                                        : canvas.remaining() / canvas.mm(1.0);
