@@ -27,6 +27,7 @@ GuidancePanel::GuidancePanel(QWidget* parent)
   step_->setAlignment(Qt::AlignCenter);
   progress_->setRange(0, 1000);
   progress_->setFormat(tr("%p % of the plan"));
+  setMinimumWidth(360);
   layout->addWidget(cube_, 1);
   layout->addWidget(instruction_);
   layout->addWidget(step_);
@@ -46,7 +47,6 @@ void GuidancePanel::show(const Session& session) {
   if (g.stillRestarts > 0) stepText += QStringLiteral(" · ") + tr("still periods restarted: %1").arg(g.stillRestarts);
   step_->setText(stepText);
   progress_->setValue(static_cast<int>(g.progress * 1000.0 + 0.5));
-  cube_->setInstruction(g.instruction);
 
   // The cube: the face the unit is on, and the turn due (animated while it waits).
   const std::optional<Turn> turn = g.cue == Guidance::Cue::Rotate ? session.currentTurn() : std::nullopt;

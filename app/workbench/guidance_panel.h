@@ -1,6 +1,7 @@
 #pragma once
 // What the operator looks at: the cube with the next turn animated, what to do now in
-// large type, the step, and the progress over the whole plan.
+// large type below it (a label that wraps, rather than the cube's own instruction line,
+// which does not fit a narrow panel), the step, and the progress over the whole plan.
 
 #include <QWidget>
 

@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -40,6 +41,19 @@ namespace imucal::workbench {
 
 namespace {
 
+/// `content` in a scroll area, so that its minimum size does not set the window's.
+QScrollArea* scrolled(QWidget* content) {
+  auto* area = new QScrollArea;
+  area->setWidget(content);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  return area;
+}
+
+/// px beside the spec panel's narrowest layout: its vertical scroll bar, and room for
+/// four-digit values in its fields.
+constexpr int kSpecPanelRoom = 80;
+
 constexpr int kMessageMs = 15000;  ///< how long a problem stays in the status bar
 
 /// The Table 1 preset, the default spec of a first run.
@@ -66,6 +80,7 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   splitter_->setStretchFactor(0, 0);
   splitter_->setStretchFactor(1, 1);
   splitter_->setStretchFactor(2, 2);
+  splitter_->setSizes({560, 400, 640});  // until the last run's layout is restored
   setCentralWidget(splitter_);
   makeActions();
 
@@ -126,7 +141,11 @@ MainWindow::~MainWindow() { controller_.stop(); }
 QWidget* MainWindow::makeLeft() {
   auto* tabs = new QTabWidget;
   specPanel_ = new widgets::SpecPanel;
-  tabs->addTab(specPanel_, tr("Spec"));
+  // The spec panel scrolls down, never sideways: the panel is as wide as its fields.
+  QScrollArea* specArea = scrolled(specPanel_);
+  specArea->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  specArea->setMinimumWidth(specPanel_->minimumSizeHint().width() + kSpecPanelRoom);
+  tabs->addTab(specArea, tr("Spec"));
   auto* planView = new QTableView;
   planView->setModel(planModel_.get());
   widgets::setUpReadOnlyTable(*planView);
@@ -148,7 +167,7 @@ QWidget* MainWindow::makeRight() {
     estimatePlots_.push_back(plot);
     grid->addWidget(plot, static_cast<int>(i % 3), static_cast<int>(i / 3));
   }
-  rightTabs_->addTab(estimates, tr("Estimates"));
+  rightTabs_->addTab(scrolled(estimates), tr("Estimates"));
 
   auto* results = new QWidget;
   auto* layout = new QVBoxLayout(results);

@@ -57,9 +57,10 @@ class TestWorkbenchScreenshots : public QObject {
     int n = 3;
     const Session& session = window.controller().session();
     connect(&session, &Session::guidanceChanged, this, [&](const Guidance& g) {
+      if (g.state == SessionState::SetUp || g.state == SessionState::Planned) return;  // taken above
       if (!seen.insert(g.state).second) return;
       const QString name = QStringLiteral("workbench-%1-%2.png").arg(n++).arg(stateName(g.state).replace(QLatin1Char(' '), QLatin1Char('-')));
-      QTimer::singleShot(600, &window, [&window, name, &session]() {
+      QTimer::singleShot(200, &window, [&window, name, &session]() {
         window.showResultTab(session.state() == SessionState::Results ? 2 : 0);
         save(window, name);
       });
