@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's two commands: installs what the build needs (Debian 12), builds, then
-#   run   runs the workbench's main job on the built-in simulated IMU
+#   run   opens the workbench on the built-in simulated IMU (headless without a display)
 #   test  runs the test suite through ctest
 # Build folder: build/ (override with IMUCAL_BUILD_DIR). CI=true turns warnings into errors.
 set -euo pipefail
@@ -36,19 +36,16 @@ if [ "$job" = test ]; then
   cmake --build "$build_dir" --parallel "$(nproc)"
   exec ctest --test-dir "$build_dir" --output-on-failure --parallel "$(nproc)"
 fi
-cmake --build "$build_dir" --parallel "$(nproc)" --target imucal
+cmake --build "$build_dir" --parallel "$(nproc)" --target imucal-workbench
 
-# Main job: until the workbench window exists, the headless session of the default
-# preset: plan the rotations, simulate the unit along the plan, calibrate it, and
-# compare with the truth.
-session="$build_dir/session"
-spec="$source_dir/resources/presets/mems-paper-table1.json"
-imucal="$build_dir/app/imucal"
-mkdir -p "$session"
-"$imucal" plan --spec "$spec" --out "$session/plan.json"
-echo
-"$imucal" simulate --spec "$spec" --plan "$session/plan.json" --seed 1 \
-  --out "$session/imu.csv" --truth "$session/truth.json"
-echo
-exec "$imucal" calibrate --spec "$spec" --log "$session/imu.csv" --truth "$session/truth.json" \
-  --out "$session/result.json"
+# Main job: the workbench window on the simulated default session (paper Table 1 preset).
+# Without a display, the same session headless: it writes the session folder
+# build/session/ (spec.json, plan.json, imu.csv, truth.json, result.json) and prints the
+# estimates beside the truth. The report will be made from spec.json, plan.json and
+# result.json in that folder.
+workbench="$build_dir/app/workbench/imucal-workbench"
+if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ]; then
+  rm -rf "$build_dir/session"
+  exec "$workbench" --headless --out "$build_dir/session"
+fi
+exec "$workbench"
