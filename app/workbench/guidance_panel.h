@@ -21,7 +21,6 @@ class GuidancePanel : public QWidget {
 
   /// Shows the session's guidance; the cube follows its attitude and the turn due.
   void show(const Session& session);
-  widgets::CubeView& cube() { return *cube_; }
   QString instruction() const;
 
  private:

@@ -30,7 +30,6 @@ class LogStreamWriter {
   void flush();
   /// The time of the last sample on the disk (s); -inf before the first.
   double flushedUntil() const { return flushedUntil_; }
-  bool hasPending() const { return !pending_.empty(); }
 
  private:
   QFile file_;

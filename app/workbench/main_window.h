@@ -45,7 +45,6 @@ class MainWindow : public QMainWindow {
 
   SessionController& controller() { return controller_; }
   SourcePanel& sourcePanel() { return *sourcePanel_; }
-  widgets::SpecPanel& specPanel() { return *specPanel_; }
   GuidancePanel& guidancePanel() { return *guidance_; }
   QAction* action(Action which) const;
   /// Shows one of the right-hand tabs: 0 observability, 1 estimates, 2 results.

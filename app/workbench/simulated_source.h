@@ -35,7 +35,6 @@ class SimulatedSource : public DataSource {
 
   /// The true error terms of the simulated unit.
   const ErrorTerms& truth() const { return truth_; }
-  double speed() const { return speed_; }
 
  private:
   void tick();
