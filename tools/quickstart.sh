@@ -40,9 +40,8 @@ cmake --build "$build_dir" --parallel "$(nproc)" --target imucal-workbench
 
 # Main job: the workbench window on the simulated default session (paper Table 1 preset).
 # Without a display, the same session headless: it writes the session folder
-# build/session/ (spec.json, plan.json, imu.csv, truth.json, result.json) and prints the
-# estimates beside the truth. The report will be made from spec.json, plan.json and
-# result.json in that folder.
+# build/session/ (spec.json, plan.json, imu.csv, truth.json, result.json, report.pdf) and
+# prints the estimates beside the truth.
 workbench="$build_dir/app/workbench/imucal-workbench"
 if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ]; then
   rm -rf "$build_dir/session"

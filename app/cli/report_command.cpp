@@ -3,7 +3,6 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
-#include <QJsonArray>
 #include <cstdio>
 
 #include "cli/cli_support.h"
@@ -13,23 +12,10 @@
 #include "imucal/io/plan_steps_reader.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
+#include "report/discrete_input.h"
 #include "report/report_writer.h"
 
 namespace imucal::cli {
-
-namespace {
-
-/// A discrete result file (`imucal sixpos`): its terms and its "notes".
-report::DiscreteInput readDiscrete(const std::string& path) {
-  const io::TermsFile file = io::readTermsFile(path);
-  report::DiscreteInput discrete;
-  discrete.terms = {file.value, file.sigma};
-  for (const QJsonValue& note : file.extra.value(QStringLiteral("notes")).toArray())
-    discrete.notes.push_back(note.toString().toStdString());
-  return discrete;
-}
-
-}  // namespace
 
 std::unique_ptr<QCoreApplication> reportApplication(int& argc, char* argv[]) {
   // Fonts and the plots need a GUI application; without a display, draw off screen.
@@ -72,7 +58,7 @@ int runReport(const QStringList& arguments) {
     const io::CalibrationResultFile result = io::readCalibrationResult(resultPath);
     input.run = result.run;
     if (parser.isSet(QStringLiteral("discrete"))) {
-      input.discrete = readDiscrete(parser.value(QStringLiteral("discrete")).toStdString());
+      input.discrete = report::readDiscreteInput(parser.value(QStringLiteral("discrete")).toStdString());
       input.discreteSource = parser.value(QStringLiteral("discrete"));
     }
     if (parser.isSet(QStringLiteral("truth")))

@@ -2,6 +2,7 @@
 # plot rendering, for the workbench's export and `imucal report`.
 add_library(imucal_report STATIC
   report_input.h
+  discrete_input.h discrete_input.cpp
   report_text.h report_text.cpp
   report_verdict.h report_verdict.cpp
   report_canvas.h report_canvas.cpp

@@ -18,6 +18,7 @@ add_library(imucal_workbench_lib STATIC
   log_stream_writer.h log_stream_writer.cpp
   session_folder.h session_folder.cpp
   session_controller.h session_controller.cpp
+  session_report.h session_report.cpp
   headless_run.h headless_run.cpp
   # window
   result_table_model.h result_table_model.cpp
@@ -28,7 +29,7 @@ add_library(imucal_workbench_lib STATIC
 set_target_properties(imucal_workbench_lib PROPERTIES AUTOMOC ON)
 target_include_directories(imucal_workbench_lib PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(imucal_workbench_lib
-  PUBLIC imucal::widgets Qt${QT_VERSION_MAJOR}::SerialPort
+  PUBLIC imucal::widgets imucal::report Qt${QT_VERSION_MAJOR}::SerialPort
   PRIVATE imucal::common)
 add_library(imucal::workbench ALIAS imucal_workbench_lib)
 

@@ -10,6 +10,7 @@
 #include "imucal/units.h"
 #include "imucal/widgets/presets.h"
 #include "workbench/session_controller.h"
+#include "workbench/session_report.h"
 
 namespace imucal::workbench {
 
@@ -37,18 +38,14 @@ void printResult(const CalibrationRun& run, const std::optional<TermVector>& tru
   std::fflush(stdout);
 }
 
-SensorSpec defaultSpec() {
-  for (const widgets::Preset& preset : widgets::builtInPresets())
-    if (preset.resourcePath.endsWith(QLatin1String("mems-paper-table1.json"))) return preset.spec;
-  return SensorSpec::defaults();
-}
 
 }  // namespace
 
 int runHeadless(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription(QCoreApplication::translate(
-      "headless", "Runs the simulated calibration session without a window and writes the session folder."));
+      "headless", "Runs the simulated calibration session without a window and writes the session folder "
+                  "with its PDF report."));
   parser.addHelpOption();
   parser.addOption({QStringLiteral("headless"), QCoreApplication::translate("headless", "Run without a window.")});
   parser.addOption({QStringLiteral("out"), QCoreApplication::translate("headless", "The session folder to write."),
@@ -77,7 +74,7 @@ int runHeadless(const QStringList& arguments) {
                                                       "[--spec S.json] [--seed N] [--speed X]"));
     return 2;
   }
-  SensorSpec spec = defaultSpec();
+  SensorSpec spec = widgets::defaultPresetSpec();
   if (parser.isSet(QStringLiteral("spec"))) {
     try {
       spec = io::readSensorSpec(parser.value(QStringLiteral("spec")).toStdString());
@@ -106,8 +103,18 @@ int runHeadless(const QStringList& arguments) {
   });
   QObject::connect(&controller, &SessionController::resultReady, [&](const CalibrationRun& run) {
     printResult(run, controller.truth());
-    printLine(QCoreApplication::translate("headless", "session folder: %1").arg(controller.folder()));
     status = run.failed ? 1 : 0;
+    if (!run.failed) {
+      const QString report = sessionFile(controller.folder(), session_files::kReport);
+      try {
+        const int pages = writeSessionReport(controller, std::nullopt, report);
+        printLine(QCoreApplication::translate("headless", "report: %1 (%2 pages)").arg(report).arg(pages));
+      } catch (const io::InputError& error) {
+        printLine(QString::fromStdString(error.what()));
+        status = 1;
+      }
+    }
+    printLine(QCoreApplication::translate("headless", "session folder: %1").arg(controller.folder()));
     QCoreApplication::exit(status);
   });
   QObject::connect(&controller.session(), &Session::stateChanged, [&](SessionState state) {

@@ -1,7 +1,6 @@
-// imucal-workbench: the guided calibration session in a window, or (--headless, or no
-// display) the simulated default session writing its folder.
+// imucal-workbench: the guided calibration session in a window, or (--headless) the
+// simulated default session writing its folder and report.
 #include <QApplication>
-#include <QCoreApplication>
 #include <QSettings>
 #include <cstring>
 #include <memory>
@@ -15,7 +14,9 @@ int main(int argc, char** argv) {
   QCoreApplication::setOrganizationName(QStringLiteral("imucal"));
   QCoreApplication::setApplicationName(QStringLiteral("imucal-workbench"));
   if (headless) {
-    QCoreApplication app(argc, argv);
+    // No window, but the report draws the cube and the plots: a GUI application off screen.
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
     return imucal::workbench::runHeadless(QCoreApplication::arguments());
   }
   QApplication app(argc, argv);

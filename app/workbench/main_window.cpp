@@ -23,7 +23,6 @@
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/input_error.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/io/terms_json.h"
 #include "imucal/widgets/comparison_table_model.h"
 #include "imucal/widgets/estimate_plot.h"
 #include "imucal/widgets/observability_plot.h"
@@ -33,8 +32,10 @@
 #include "imucal/widgets/term_groups.h"
 #include "workbench/guidance_panel.h"
 #include "workbench/replay_source.h"
+#include "report/discrete_input.h"
 #include "workbench/result_table_model.h"
 #include "workbench/serial_source.h"
+#include "workbench/session_report.h"
 #include "workbench/source_panel.h"
 
 namespace imucal::workbench {
@@ -57,11 +58,6 @@ constexpr int kSpecPanelRoom = 80;
 constexpr int kMessageMs = 15000;  ///< how long a problem stays in the status bar
 
 /// The Table 1 preset, the default spec of a first run.
-SensorSpec defaultSpec() {
-  for (const widgets::Preset& preset : widgets::builtInPresets())
-    if (preset.resourcePath.endsWith(QLatin1String("mems-paper-table1.json"))) return preset.spec;
-  return SensorSpec::defaults();
-}
 
 }  // namespace
 
@@ -103,6 +99,7 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
     buffer_.clear();
     resultModel_->clear();
     comparisonModel_->clear();
+    discrete_.reset();
     observabilityPlot_->setRotationTimes({});
     for (widgets::EstimatePlot* plot : estimatePlots_) plot->setRotationTimes({});
   });
@@ -120,7 +117,7 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   restoreState(settings_.value(QStringLiteral("window/state")).toByteArray());
   splitter_->restoreState(settings_.value(QStringLiteral("window/splitter")).toByteArray());
   sourcePanel_->load(settings_);
-  SensorSpec spec = defaultSpec();
+  SensorSpec spec = widgets::defaultPresetSpec();
   const QByteArray savedSpec = settings_.value(QStringLiteral("spec")).toByteArray();
   if (!savedSpec.isEmpty()) {
     try {
@@ -199,7 +196,7 @@ void MainWindow::makeActions() {
       {Action::Start, tr("&Start"), QKeySequence(Qt::Key_F5), &MainWindow::startSession},
       {Action::Stop, tr("S&top"), QKeySequence(Qt::SHIFT | Qt::Key_F5), nullptr},
       {Action::Open, tr("&Open session…"), QKeySequence::Open, &MainWindow::openWithDialog},
-      {Action::Export, tr("&Export result…"), QKeySequence(Qt::CTRL | Qt::Key_E), &MainWindow::exportResult},
+      {Action::Export, tr("&Export report…"), QKeySequence(Qt::CTRL | Qt::Key_E), &MainWindow::exportResult},
       {Action::Quit, tr("&Quit"), QKeySequence::Quit, nullptr},
   };
   QMenu* menu = menuBar()->addMenu(tr("&Session"));
@@ -283,33 +280,49 @@ void MainWindow::exportResult() {
     showProblem(tr("no result to export yet"));
     return;
   }
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export the result"), QString(),
-                                                    tr("Result files (*.json)"));
-  if (path.isEmpty()) return;
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export the session"), QString(),
+                                                    tr("PDF report (*.pdf);;Result file (*.json)"));
+  if (!path.isEmpty()) exportTo(path);
+}
+
+bool MainWindow::exportTo(const QString& path) {
+  if (!controller_.result()) {
+    showProblem(tr("no result to export yet"));
+    return false;
+  }
   try {
-    io::writeCalibrationResult(path.toStdString(), *controller_.result(), controller_.session().spec(),
-                               sessionFile(controller_.folder(), session_files::kLog).toStdString());
-    statusBar()->showMessage(tr("result written to %1").arg(path), kMessageMs);
+    if (path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive))
+      io::writeCalibrationResult(path.toStdString(), *controller_.result(), controller_.session().spec(),
+                                 sessionFile(controller_.folder(), session_files::kLog).toStdString());
+    else
+      writeSessionReport(controller_, discrete_, path);
+    statusBar()->showMessage(tr("written to %1").arg(path), kMessageMs);
+    return true;
   } catch (const io::InputError& error) {
     showProblem(tr("cannot export: %1").arg(QString::fromStdString(error.what())));
+    return false;
   }
 }
 
 void MainWindow::compareWithDiscrete() {
-  if (!controller_.result()) {
-    showProblem(tr("run a session first: there is no system-level result to compare"));
-    return;
-  }
   const QString path = QFileDialog::getOpenFileName(this, tr("Discrete calibration (imucal sixpos)"), QString(),
                                                     tr("Result files (*.json)"));
-  if (path.isEmpty()) return;
+  if (!path.isEmpty()) compareWith(path);
+}
+
+bool MainWindow::compareWith(const QString& discretePath) {
+  if (!controller_.result()) {
+    showProblem(tr("run a session first: there is no system-level result to compare"));
+    return false;
+  }
   try {
-    const io::TermsFile discreteFile = io::readTermsFile(path.toStdString());
-    TermEstimates system{controller_.result()->final.estimate, controller_.result()->final.sigma};
-    TermEstimates discrete{discreteFile.value, discreteFile.sigma};
-    comparisonModel_->setRows(compareCalibrations(system, discrete, controller_.truth()));
+    discrete_ = report::readDiscreteInput(discretePath.toStdString());
+    const TermEstimates system{controller_.result()->final.estimate, controller_.result()->final.sigma};
+    comparisonModel_->setRows(compareCalibrations(system, discrete_->terms, controller_.truth()));
+    return true;
   } catch (const io::InputError& error) {
     showProblem(tr("cannot compare: %1").arg(QString::fromStdString(error.what())));
+    return false;
   }
 }
 

@@ -8,8 +8,10 @@
 
 #include <QMainWindow>
 #include <memory>
+#include <optional>
 
 #include "imucal/widgets/snapshot_buffer.h"
+#include "report/report_input.h"
 #include "workbench/session_controller.h"
 
 class QAction;
@@ -54,6 +56,10 @@ class MainWindow : public QMainWindow {
 
   /// Opens a saved session folder and replays it at the source panel's speed.
   bool openSession(const QString& folder);
+  /// Writes the finished session: a PDF report (".pdf") or the result file (".json").
+  bool exportTo(const QString& path);
+  /// Reads a discrete result (`imucal sixpos`) and compares it with the session's.
+  bool compareWith(const QString& discretePath);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -93,6 +99,7 @@ class MainWindow : public QMainWindow {
   QLabel* lostLabel_ = nullptr;
   QLabel* healthLabel_ = nullptr;
   std::vector<QAction*> actions_;
+  std::optional<report::DiscreteInput> discrete_;  ///< loaded for the comparison
 };
 
 }  // namespace imucal::workbench

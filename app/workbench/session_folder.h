@@ -28,6 +28,7 @@ inline const char* const kTruth = "truth.json";
 inline const char* const kLog = "imu.csv";
 inline const char* const kSnapshot = "snapshot.json";
 inline const char* const kResult = "result.json";
+inline const char* const kReport = "report.pdf";
 }  // namespace session_files
 
 /// The path of one of the files above in `folder`.

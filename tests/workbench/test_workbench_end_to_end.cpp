@@ -76,6 +76,20 @@ class TestWorkbenchEndToEnd : public QObject {
       QVERIFY2(QFile::exists(sessionFile(folder, name)), name);
     const io::TermsFile written = io::readTermsFile(sessionFile(folder, session_files::kResult).toStdString());
     QCOMPARE(written.value, result->final.estimate);
+
+    // Export: the result file again, and the PDF report with a Table 5 comparison (the
+    // session's own result standing in for a discrete one: every difference is 0).
+    const QString exported = dir.filePath(QStringLiteral("exported.json"));
+    QVERIFY(window.exportTo(exported));
+    QCOMPARE(io::readTermsFile(exported.toStdString()).value, result->final.estimate);
+    QVERIFY(window.compareWith(sessionFile(folder, session_files::kResult)));
+    const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+    QVERIFY(window.exportTo(pdf));
+    QFile report(pdf);
+    QVERIFY(report.open(QIODevice::ReadOnly));
+    QVERIFY(report.read(5) == "%PDF-");
+    QVERIFY(report.size() > 50000);
+    QVERIFY(!window.compareWith(dir.filePath(QStringLiteral("missing.json"))));
   }
 };
 

@@ -33,4 +33,10 @@ std::vector<Preset> builtInPresets() {
   return presets;
 }
 
+SensorSpec defaultPresetSpec() {
+  for (const Preset& preset : builtInPresets())
+    if (preset.resourcePath.endsWith(QLatin1String("mems-paper-table1.json"))) return preset.spec;
+  return SensorSpec::defaults();  // the same numbers (sensor_spec.h), should the resource be missing
+}
+
 }  // namespace imucal::widgets

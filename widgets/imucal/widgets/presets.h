@@ -18,4 +18,7 @@ struct Preset {
 /// with a warning (it is a defect of the build, not of the user's input).
 std::vector<Preset> builtInPresets();
 
+/// The workbench's default: the paper's Table 1 simulation preset.
+SensorSpec defaultPresetSpec();
+
 }  // namespace imucal::widgets
