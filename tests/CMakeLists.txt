@@ -47,6 +47,10 @@ add_dependencies(test_cli imucal)
 
 # widgets (offscreen)
 if(IMUCAL_BUILD_GUI)
+  # translations (lupdate comes with the GUI build's Qt LinguistTools)
+  imucal_add_test(test_translations)
+  target_compile_definitions(test_translations PRIVATE
+    IMUCAL_LUPDATE_PATH="$<TARGET_FILE:Qt${QT_VERSION_MAJOR}::lupdate>")
   add_subdirectory(widgets)
   add_subdirectory(report)
   add_subdirectory(workbench)

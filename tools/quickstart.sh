@@ -15,7 +15,7 @@ source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${IMUCAL_BUILD_DIR:-$source_dir/build}
 
 packages=(cmake ninja-build g++ pkg-config libeigen3-dev qtbase5-dev libqwt-qt5-dev libqt5serialport5-dev
-          qttools5-dev qttools5-dev-tools poppler-utils)
+          qttools5-dev qttools5-dev-tools poppler-utils fonts-wqy-microhei)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

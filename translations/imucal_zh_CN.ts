@@ -1,4 +1,1188 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
+<context>
+    <name>headless</name>
+    <message>
+        <source>Runs the simulated calibration session without a window and writes the session folder with its PDF report.</source>
+        <translation>在无窗口模式下运行仿真标定会话，写出会话文件夹及其 PDF 报告。</translation>
+    </message>
+    <message>
+        <source>Run without a window.</source>
+        <translation>无窗口运行。</translation>
+    </message>
+    <message>
+        <source>The session folder to write.</source>
+        <translation>要写入的会话文件夹。</translation>
+    </message>
+    <message>
+        <source>Sensor spec (JSON); default the paper&apos;s Table 1 preset.</source>
+        <translation>传感器规格（JSON）；默认为论文表 1 的预设。</translation>
+    </message>
+    <message>
+        <source>Seed of the simulated unit.</source>
+        <translation>仿真器件的随机种子。</translation>
+    </message>
+    <message>
+        <source>Times real time; 0: as fast as possible.</source>
+        <translation>相对实时的倍数；0：尽可能快。</translation>
+    </message>
+    <message>
+        <source>usage: imucal-workbench --headless --out DIR [--spec S.json] [--seed N] [--speed X]</source>
+        <translation>用法：imucal-workbench --headless --out 目录 [--spec S.json] [--seed N] [--speed X]</translation>
+    </message>
+    <message>
+        <source>step %1 of %2: %3 (%4 %)</source>
+        <translation>第 %1 步，共 %2 步：%3（%4 %）</translation>
+    </message>
+    <message>
+        <source>report: %1 (%2 pages)</source>
+        <translation>报告：%1（%2 页）</translation>
+    </message>
+    <message>
+        <source>session folder: %1</source>
+        <translation>会话文件夹：%1</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::SpecProblem</name>
+    <message>
+        <source>must be greater than 0</source>
+        <translation>必须大于 0</translation>
+    </message>
+    <message>
+        <source>must not be negative</source>
+        <translation>不能为负</translation>
+    </message>
+    <message>
+        <source>must lie between -90 and 90</source>
+        <translation>必须在 -90 到 90 之间</translation>
+    </message>
+    <message>
+        <source>must lie between -100000 and 100000</source>
+        <translation>必须在 -100000 到 100000 之间</translation>
+    </message>
+    <message>
+        <source>must be a number</source>
+        <translation>必须是数字</translation>
+    </message>
+    <message>
+        <source>must be at least 1</source>
+        <translation>必须至少为 1</translation>
+    </message>
+    <message>
+        <source>must be at least 2 (the still detector needs 1.8 s to decide)</source>
+        <translation>必须至少为 2（静止检测器需要 1.8 s 才能判定）</translation>
+    </message>
+    <message>
+        <source>must lie between 0 and 0.9</source>
+        <translation>必须在 0 到 0.9 之间</translation>
+    </message>
+    <message>
+        <source>must be finite and shorter than 1 m</source>
+        <translation>必须为有限值且短于 1 m</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::report::Report</name>
+    <message>
+        <source>Term</source>
+        <translation>误差项</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Discrete</source>
+        <translation>离散标定</translation>
+    </message>
+    <message>
+        <source>1σ</source>
+        <translation>1σ</translation>
+    </message>
+    <message>
+        <source>System</source>
+        <translation>系统级</translation>
+    </message>
+    <message>
+        <source>Difference</source>
+        <translation>差值</translation>
+    </message>
+    <message>
+        <source>Truth</source>
+        <translation>真值</translation>
+    </message>
+    <message>
+        <source>&gt; 3σ</source>
+        <translation>&gt; 3σ</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>Comparison with the six-position calibration</source>
+        <translation>与六位置标定的比较</translation>
+    </message>
+    <message>
+        <source>As in the paper&apos;s Table 5: the discrete and the system-level estimate with their 1σ, and the difference system minus discrete; its sigma treats the two as independent. Rows whose difference exceeds 3σ are bold on grey and marked.</source>
+        <translation>与论文表 5 相同：离散标定与系统级标定的估计值及其 1σ，以及差值（系统级减离散）；差值的 σ 按两者独立计算。差值超过 3σ 的行以灰底粗体标出。</translation>
+    </message>
+    <message>
+        <source>Info</source>
+        <translation>信息</translation>
+    </message>
+    <message>
+        <source>WARNING</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <source>ERROR</source>
+        <translation>错误</translation>
+    </message>
+    <message>
+        <source>Heading and levelling</source>
+        <translation>航向与调平</translation>
+    </message>
+    <message>
+        <source>Start-up: %1</source>
+        <translation>启动：%1</translation>
+    </message>
+    <message>
+        <source>Where the heading comes from the spec (site.heading_deg), its 1σ of %1 arcmin (filter.attitude_sigma_arcmin, third value) misplaces the horizontal Earth rate by %2 °/h at this latitude; the gyro biases carry that in their sigma only if the heading really is that good.</source>
+        <translation>航向取自规格（site.heading_deg）时，其 1σ 为 %1 角分（filter.attitude_sigma_arcmin 的第三个值），在此纬度下使地球自转角速度的水平分量偏差 %2 °/h；只有航向确实达到这一精度时，陀螺零偏的 σ 才包含了这一影响。</translation>
+    </message>
+    <message>
+        <source>Measurement model</source>
+        <translation>量测模型</translation>
+    </message>
+    <message>
+        <source>Zero-velocity and zero-position-change updates with 1σ %1 m/s and %2 m, %3 per second; the filter started from the first %4 still.</source>
+        <translation>零速与零位置变化更新，1σ 分别为 %1 m/s 和 %2 m，每秒 %3 次；滤波器从最初 %4 的静止开始。</translation>
+    </message>
+    <message>
+        <source>While the unit turned, these sigmas were multiplied by %1 (filter.turning_sigma_factor): a hand turn moves the sensor a few cm and it sees centripetal acceleration.</source>
+        <translation>转动期间，这些 σ 乘以 %1（filter.turning_sigma_factor）：手动转动会使传感器移动几厘米，并感受到向心加速度。</translation>
+    </message>
+    <message>
+        <source>WARNING: no noise inflation while turning (filter.turning_sigma_factor = %1): the model treats every turn as a rigid rotation in place, as on a turntable; a hand turn is not one.</source>
+        <translation>警告：转动期间未放大噪声（filter.turning_sigma_factor = %1）：模型把每次转动都当作转台上的原地刚体转动，而手动转动并非如此。</translation>
+    </message>
+    <message>
+        <source>What the filter reported</source>
+        <translation>滤波器报告的事项</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>WARNING: the filter saw %1 turns where the plan has %2.</source>
+        <translation>警告：滤波器检测到 %1 次转动，而计划中有 %2 次。</translation>
+    </message>
+    <message>
+        <source>WARNING: not observable in this log, their estimates stay near the prior: %1.</source>
+        <translation>警告：以下误差项在此记录中不可观，其估计值停留在先验附近：%1。</translation>
+    </message>
+    <message>
+        <source>Six-position calibration</source>
+        <translation>六位置标定</translation>
+    </message>
+    <message>
+        <source>Assumptions and warnings</source>
+        <translation>假设与警告</translation>
+    </message>
+    <message>
+        <source>The truth columns come from a simulation: the terms the simulator was given.</source>
+        <translation>真值列来自仿真：即仿真器所用的误差项。</translation>
+    </message>
+    <message>
+        <source>Turns: %1; %2 in all, still %3 before the first and %4 after the last.</source>
+        <translation>转动：%1 次；共 %2，首次转动前静止 %3，最后一次转动后静止 %4。</translation>
+    </message>
+    <message>
+        <source>The planner stopped at: %1.</source>
+        <translation>规划器停止原因：%1。</translation>
+    </message>
+    <message>
+        <source>Predicted at the end: %1 of %2 terms at target.</source>
+        <translation>预测结束时：%2 项中有 %1 项达到目标。</translation>
+    </message>
+    <message>
+        <source>at %1: turn %2, still %3</source>
+        <translation>于 %1：转动 %2，静止 %3</translation>
+    </message>
+    <message>
+        <source>then %1 down</source>
+        <translation>之后 %1 朝下</translation>
+    </message>
+    <message>
+        <source>predicted: %1 of %2 at target</source>
+        <translation>预测：%2 项中 %1 项达到目标</translation>
+    </message>
+    <message>
+        <source>lowest: %1 %2</source>
+        <translation>最低：%1 %2</translation>
+    </message>
+    <message>
+        <source>Step %1: rotate %2° about %3</source>
+        <translation>第 %1 步：绕 %3 转 %2°</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>计划</translation>
+    </message>
+    <message>
+        <source>Plan: steps %1 to %2 of %3</source>
+        <translation>计划：第 %1 至 %2 步（共 %3 步）</translation>
+    </message>
+    <message>
+        <source>(continued)</source>
+        <translation>（续）</translation>
+    </message>
+    <message>
+        <source>page %1 of %2</source>
+        <translation>第 %1 页，共 %2 页</translation>
+    </message>
+    <message>
+        <source>page %1</source>
+        <translation>第 %1 页</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>IMU calibration report</source>
+        <translation>IMU 标定报告</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <source>at target</source>
+        <translation>已达目标</translation>
+    </message>
+    <message>
+        <source>below target</source>
+        <translation>未达目标</translation>
+    </message>
+    <message>
+        <source>not observable</source>
+        <translation>不可观</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>估计值</translation>
+    </message>
+    <message>
+        <source>Observability</source>
+        <translation>可观度</translation>
+    </message>
+    <message>
+        <source>Predicted</source>
+        <translation>预测值</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Error/σ</source>
+        <translation>误差/σ</translation>
+    </message>
+    <message>
+        <source>n/a</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>The 21 terms at the end of the run (t = %1), in display units; observability is the degree sqrt(P0/P) the run reached, predicted the plan&apos;s; rows below target in bold on grey.</source>
+        <translation>运行结束时（t = %1）的 21 个误差项，以显示单位给出；可观度为运行达到的 sqrt(P0/P)，预测值为计划给出的值；未达目标的行以灰底粗体标出。</translation>
+    </message>
+    <message>
+        <source>Convergence of the estimates</source>
+        <translation>估计值的收敛过程</translation>
+    </message>
+    <message>
+        <source>Estimates with their ±1σ band; the truth dashed.</source>
+        <translation>估计值及其 ±1σ 带；虚线为真值。</translation>
+    </message>
+    <message>
+        <source>Estimates with their ±1σ band.</source>
+        <translation>估计值及其 ±1σ 带。</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <source>Verdict: the filter diverged; the estimates are not trustworthy.</source>
+        <translation>结论：滤波器发散，估计值不可信。</translation>
+    </message>
+    <message>
+        <source>Verdict: every term reached its target (observability degree at least %1).</source>
+        <translation>结论：所有误差项均达到目标（可观度至少为 %1）。</translation>
+    </message>
+    <message>
+        <source>Verdict: target not reached; %1 of %2 terms reached observability degree %3.</source>
+        <translation>结论：未达到目标；%2 项中有 %1 项的可观度达到 %3。</translation>
+    </message>
+    <message>
+        <source>Below target: %1.</source>
+        <translation>未达目标：%1。</translation>
+    </message>
+    <message>
+        <source>Not observable (degree below %1): %2.</source>
+        <translation>不可观（可观度低于 %1）：%2。</translation>
+    </message>
+    <message>
+        <source>Run: %1 of log from t = %2; %3 turns seen, %4 planned; %5 warnings and %6 errors from the filter (last page).</source>
+        <translation>运行：从 t = %2 起共 %1 的记录；检测到 %3 次转动，计划 %4 次；滤波器给出 %5 条警告和 %6 条错误（见最后一页）。</translation>
+    </message>
+    <message>
+        <source>Spec</source>
+        <translation>规格</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>记录</translation>
+    </message>
+    <message>
+        <source>Discrete result</source>
+        <translation>离散标定结果</translation>
+    </message>
+    <message>
+        <source>Sensor spec</source>
+        <translation>传感器规格</translation>
+    </message>
+    <message>
+        <source>%1 %2 %3</source>
+        <translation>%1 %2 %3</translation>
+    </message>
+    <message>
+        <source>Sensor: %1</source>
+        <translation>传感器：%1</translation>
+    </message>
+    <message>
+        <source>Date: %1</source>
+        <translation>日期：%1</translation>
+    </message>
+    <message>
+        <source>Site: latitude %1°, height %2 m; heading of body x at the start %3° (from north towards east)</source>
+        <translation>地点：纬度 %1°，高度 %2 m；起始时载体 x 轴航向 %3°（自北向东）</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::widgets::ComparisonTableModel</name>
+    <message>
+        <source>The difference is larger than 3σ of the difference</source>
+        <translation>差值大于差值的 3σ</translation>
+    </message>
+    <message>
+        <source>System-level minus discrete</source>
+        <translation>系统级减离散</translation>
+    </message>
+    <message>
+        <source>1σ of the value on its left</source>
+        <translation>左侧数值的 1σ</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>误差项</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Discrete</source>
+        <translation>离散标定</translation>
+    </message>
+    <message>
+        <source>System-level</source>
+        <translation>系统级</translation>
+    </message>
+    <message>
+        <source>Difference</source>
+        <translation>差值</translation>
+    </message>
+    <message>
+        <source>Truth</source>
+        <translation>真值</translation>
+    </message>
+    <message>
+        <source>±1σ</source>
+        <translation>±1σ</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::widgets::ConvergencePlot</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>时间 (s)</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::widgets::EstimatePlot</name>
+    <message>
+        <source>Estimate (%1)</source>
+        <translation>估计值 (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::widgets::ObservabilityPlot</name>
+    <message>
+        <source>Observability degree</source>
+        <translation>可观度</translation>
+    </message>
+    <message>
+        <source>Degree √(P₀/P)</source>
+        <translation>可观度 √(P₀/P)</translation>
+    </message>
+    <message>
+        <source>target %1</source>
+        <translation>目标 %1</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::widgets::PlanTableModel</name>
+    <message>
+        <source>Baseline</source>
+        <translation>基准</translation>
+    </message>
+    <message>
+        <source>End</source>
+        <translation>结束</translation>
+    </message>
+    <message>
+        <source>hold still</source>
+        <translation>保持静止</translation>
+    </message>
+    <message>
+        <source>+%1° about %2</source>
+        <translation>绕 %2 转 +%1°</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>步骤</translation>
+    </message>
+    <message>
+        <source>Rotation</source>
+        <translation>转动</translation>
+    </message>
+    <message>
+        <source>Start (s)</source>
+        <translation>开始 (s)</translation>
+    </message>
+    <message>
+        <source>Duration (s)</source>
+        <translation>时长 (s)</translation>
+    </message>
+    <message>
+        <source>Face down after</source>
+        <translation>转后朝下的面</translation>
+    </message>
+    <message>
+        <source>Smallest degree</source>
+        <translation>最小可观度</translation>
+    </message>
+    <message>
+        <source>Weakest term</source>
+        <translation>最弱误差项</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::widgets::SpecPanel</name>
+    <message>
+        <source>Bias (1σ)</source>
+        <translation>零偏 (1σ)</translation>
+    </message>
+    <message>
+        <source>Scale factor (1σ)</source>
+        <translation>标度因数 (1σ)</translation>
+    </message>
+    <message>
+        <source>Non-orthogonality (1σ)</source>
+        <translation>非正交 (1σ)</translation>
+    </message>
+    <message>
+        <source>Angle random walk</source>
+        <translation>角度随机游走</translation>
+    </message>
+    <message>
+        <source>Bias instability</source>
+        <translation>零偏不稳定性</translation>
+    </message>
+    <message>
+        <source>0: none</source>
+        <translation>0：无</translation>
+    </message>
+    <message>
+        <source>Bias correlation time</source>
+        <translation>零偏相关时间</translation>
+    </message>
+    <message>
+        <source>Quantization</source>
+        <translation>量化</translation>
+    </message>
+    <message>
+        <source>Full scale</source>
+        <translation>量程</translation>
+    </message>
+    <message>
+        <source>0: not known</source>
+        <translation>0：未知</translation>
+    </message>
+    <message>
+        <source>Velocity random walk</source>
+        <translation>速度随机游走</translation>
+    </message>
+    <message>
+        <source>Sample rate</source>
+        <translation>采样率</translation>
+    </message>
+    <message>
+        <source>Zero-motion updates</source>
+        <translation>零运动更新</translation>
+    </message>
+    <message>
+        <source>Updates per second, at most the sample rate</source>
+        <translation>每秒更新次数，不超过采样率</translation>
+    </message>
+    <message>
+        <source>Latitude</source>
+        <translation>纬度</translation>
+    </message>
+    <message>
+        <source>North positive</source>
+        <translation>北纬为正</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>高度</translation>
+    </message>
+    <message>
+        <source>Heading of body x</source>
+        <translation>载体 x 轴航向</translation>
+    </message>
+    <message>
+        <source>Azimuth of body x at the start, from north towards east, as far as you know it. Its uncertainty is the initial attitude 1σ (Up); a 10° error misplaces the Earth rate by about 2 °/h.</source>
+        <translation>起始时载体 x 轴的方位角，自北向东，按您所知填写。其不确定度即初始姿态 1σ（天向）；10° 的误差会使地球自转角速度偏差约 2 °/h。</translation>
+    </message>
+    <message>
+        <source>Initial attitude 1σ East</source>
+        <translation>初始姿态 1σ 东向</translation>
+    </message>
+    <message>
+        <source>Initial attitude 1σ North</source>
+        <translation>初始姿态 1σ 北向</translation>
+    </message>
+    <message>
+        <source>Initial attitude 1σ Up</source>
+        <translation>初始姿态 1σ 天向</translation>
+    </message>
+    <message>
+        <source>The uncertainty of the heading of body x</source>
+        <translation>载体 x 轴航向的不确定度</translation>
+    </message>
+    <message>
+        <source>Zero-velocity 1σ</source>
+        <translation>零速 1σ</translation>
+    </message>
+    <message>
+        <source>Zero-position 1σ</source>
+        <translation>零位置 1σ</translation>
+    </message>
+    <message>
+        <source>Factor while turning</source>
+        <translation>转动时放大系数</translation>
+    </message>
+    <message>
+        <source>Measurement 1σ multiplier while the unit turns: 1 for a turntable, more for hand rotation</source>
+        <translation>转动时量测 1σ 的放大倍数：转台为 1，手动转动应更大</translation>
+    </message>
+    <message>
+        <source>Still time to start</source>
+        <translation>起始静止时间</translation>
+    </message>
+    <message>
+        <source>Rotation rate</source>
+        <translation>转动角速度</translation>
+    </message>
+    <message>
+        <source>Rotation angle</source>
+        <translation>转动角度</translation>
+    </message>
+    <message>
+        <source>Still after each turn</source>
+        <translation>每次转动后静止</translation>
+    </message>
+    <message>
+        <source>Initial still</source>
+        <translation>初始静止</translation>
+    </message>
+    <message>
+        <source>Final still</source>
+        <translation>最终静止</translation>
+    </message>
+    <message>
+        <source>Target observability</source>
+        <translation>目标可观度</translation>
+    </message>
+    <message>
+        <source>Planning stops when every term&apos;s degree reaches it</source>
+        <translation>所有误差项的可观度都达到该值时停止规划</translation>
+    </message>
+    <message>
+        <source>Maximum rotations</source>
+        <translation>最大转动次数</translation>
+    </message>
+    <message>
+        <source>Gyroscope</source>
+        <translation>陀螺仪</translation>
+    </message>
+    <message>
+        <source>Accelerometer</source>
+        <translation>加速度计</translation>
+    </message>
+    <message>
+        <source>Sampling</source>
+        <translation>采样</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>地点</translation>
+    </message>
+    <message>
+        <source>Filter</source>
+        <translation>滤波器</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>计划</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>名称</translation>
+    </message>
+    <message>
+        <source>Load…</source>
+        <translation>加载…</translation>
+    </message>
+    <message>
+        <source>Save…</source>
+        <translation>保存…</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>预设</translation>
+    </message>
+    <message>
+        <source>“%1” is not a number</source>
+        <translation>“%1”不是数字</translation>
+    </message>
+    <message>
+        <source>must be a whole number</source>
+        <translation>必须是整数</translation>
+    </message>
+    <message>
+        <source>%1 %2 is more than is plausible (%3 %2); is it in the right unit?</source>
+        <translation>%1 %2 超出合理范围（%3 %2）；单位是否正确？</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>%1 › %2 (%3): %4</source>
+        <translation>%1 › %2（%3）：%4</translation>
+    </message>
+    <message>
+        <source>The spec is valid.</source>
+        <translation>规格有效。</translation>
+    </message>
+    <message>
+        <source>Not loaded: %1</source>
+        <translation>未加载：%1</translation>
+    </message>
+    <message>
+        <source>Not saved: correct the fields above first.</source>
+        <translation>未保存：请先更正上面的字段。</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>未保存：%1</translation>
+    </message>
+    <message>
+        <source>Load sensor spec</source>
+        <translation>加载传感器规格</translation>
+    </message>
+    <message>
+        <source>Sensor specs (*.json)</source>
+        <translation>传感器规格 (*.json)</translation>
+    </message>
+    <message>
+        <source>Save sensor spec</source>
+        <translation>保存传感器规格</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::widgets::TermGroup</name>
+    <message>
+        <source>Gyro bias</source>
+        <translation>陀螺零偏</translation>
+    </message>
+    <message>
+        <source>Gyro scale factor</source>
+        <translation>陀螺标度因数</translation>
+    </message>
+    <message>
+        <source>Gyro non-orthogonality</source>
+        <translation>陀螺非正交</translation>
+    </message>
+    <message>
+        <source>Accelerometer bias</source>
+        <translation>加速度计零偏</translation>
+    </message>
+    <message>
+        <source>Accelerometer scale factor</source>
+        <translation>加速度计标度因数</translation>
+    </message>
+    <message>
+        <source>Accelerometer non-orthogonality</source>
+        <translation>加速度计非正交</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::GuidancePanel</name>
+    <message>
+        <source>%p % of the plan</source>
+        <translation>已完成计划的 %p %</translation>
+    </message>
+    <message>
+        <source>step %1 of %2 · %3</source>
+        <translation>第 %1 步，共 %2 步 · %3</translation>
+    </message>
+    <message>
+        <source>still periods restarted: %1</source>
+        <translation>静止段重新开始次数：%1</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::Language</name>
+    <message>
+        <source>System language</source>
+        <translation>系统语言</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::MainWindow</name>
+    <message>
+        <source>imucal workbench</source>
+        <translation>imucal 标定工作台</translation>
+    </message>
+    <message>
+        <source>the spec of the last run does not read (%1); the default preset is used</source>
+        <translation>上次运行的规格无法读取（%1）；改用默认预设</translation>
+    </message>
+    <message>
+        <source>Spec</source>
+        <translation>规格</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>计划</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>数据源</translation>
+    </message>
+    <message>
+        <source>Observability</source>
+        <translation>可观度</translation>
+    </message>
+    <message>
+        <source>Estimates</source>
+        <translation>估计值</translation>
+    </message>
+    <message>
+        <source>Compare with a discrete calibration…</source>
+        <translation>与离散标定比较…</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>&amp;New session</source>
+        <translation>新建会话(&amp;N)</translation>
+    </message>
+    <message>
+        <source>&amp;Plan</source>
+        <translation>规划(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>开始(&amp;S)</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>停止(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Open session…</source>
+        <translation>打开会话(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>&amp;Export report…</source>
+        <translation>导出报告(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Session</source>
+        <translation>会话(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>会话</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>语言(&amp;L)</translation>
+    </message>
+    <message>
+        <source>cannot replay: %1</source>
+        <translation>无法回放：%1</translation>
+    </message>
+    <message>
+        <source>Open a saved session</source>
+        <translation>打开已保存的会话</translation>
+    </message>
+    <message>
+        <source>no result to export yet</source>
+        <translation>还没有可导出的结果</translation>
+    </message>
+    <message>
+        <source>Export the session</source>
+        <translation>导出会话</translation>
+    </message>
+    <message>
+        <source>PDF report (*.pdf);;Result file (*.json)</source>
+        <translation>PDF 报告 (*.pdf);;结果文件 (*.json)</translation>
+    </message>
+    <message>
+        <source>written to %1</source>
+        <translation>已写入 %1</translation>
+    </message>
+    <message>
+        <source>cannot export: %1</source>
+        <translation>无法导出：%1</translation>
+    </message>
+    <message>
+        <source>Discrete calibration (imucal sixpos)</source>
+        <translation>离散标定（imucal sixpos）</translation>
+    </message>
+    <message>
+        <source>Result files (*.json)</source>
+        <translation>结果文件 (*.json)</translation>
+    </message>
+    <message>
+        <source>run a session first: there is no system-level result to compare</source>
+        <translation>请先运行一次会话：还没有可供比较的系统级结果</translation>
+    </message>
+    <message>
+        <source>cannot compare: %1</source>
+        <translation>无法比较：%1</translation>
+    </message>
+    <message>
+        <source>rate %1</source>
+        <translation>采样率 %1</translation>
+    </message>
+    <message>
+        <source>the filter diverged: the estimates are those before it did</source>
+        <translation>滤波器发散：显示的是发散前的估计值</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::ReplaySource</name>
+    <message>
+        <source>replay of %1</source>
+        <translation>回放 %1</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::ResultTableModel</name>
+    <message>
+        <source>Term</source>
+        <translation>误差项</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>估计值</translation>
+    </message>
+    <message>
+        <source>1σ</source>
+        <translation>1σ</translation>
+    </message>
+    <message>
+        <source>Observability</source>
+        <translation>可观度</translation>
+    </message>
+    <message>
+        <source>Truth</source>
+        <translation>真值</translation>
+    </message>
+    <message>
+        <source>Error / σ</source>
+        <translation>误差 / σ</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::SerialSource</name>
+    <message>
+        <source>cannot open the serial port %1: %2</source>
+        <translation>无法打开串口 %1：%2</translation>
+    </message>
+    <message>
+        <source>serial %1 at %2 Bd</source>
+        <translation>串口 %1，%2 波特</translation>
+    </message>
+    <message>
+        <source>serial %1: %2</source>
+        <translation>串口 %1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::Session</name>
+    <message>
+        <source>set-up</source>
+        <translation>设置</translation>
+    </message>
+    <message>
+        <source>planned</source>
+        <translation>已规划</translation>
+    </message>
+    <message>
+        <source>initial still period</source>
+        <translation>初始静止段</translation>
+    </message>
+    <message>
+        <source>rotate</source>
+        <translation>转动</translation>
+    </message>
+    <message>
+        <source>check the face</source>
+        <translation>检查朝下的面</translation>
+    </message>
+    <message>
+        <source>dwell</source>
+        <translation>停留</translation>
+    </message>
+    <message>
+        <source>final still period</source>
+        <translation>最终静止段</translation>
+    </message>
+    <message>
+        <source>finishing</source>
+        <translation>收尾中</translation>
+    </message>
+    <message>
+        <source>results</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>已停止</translation>
+    </message>
+    <message>
+        <source>moved during the still period: hold still, it starts again</source>
+        <translation>静止段内发生了移动：请保持静止，静止段重新开始</translation>
+    </message>
+    <message>
+        <source>hold still</source>
+        <translation>保持静止</translation>
+    </message>
+    <message>
+        <source>hold still %1 s</source>
+        <translation>保持静止 %1 s</translation>
+    </message>
+    <message>
+        <source>set up the sensor spec, then plan the session</source>
+        <translation>请设置传感器规格，然后规划会话</translation>
+    </message>
+    <message>
+        <source>place the unit with %1 down, then start</source>
+        <translation>将器件 %1 面朝下放置，然后开始</translation>
+    </message>
+    <message>
+        <source>rotate %1° about %2</source>
+        <translation>绕 %2 转 %1°</translation>
+    </message>
+    <message>
+        <source>wrong face: expected %1 down</source>
+        <translation>朝下的面不对：应为 %1 朝下</translation>
+    </message>
+    <message>
+        <source>hold still: checking the face</source>
+        <translation>保持静止：正在检查朝下的面</translation>
+    </message>
+    <message>
+        <source>done turning: the filter is finishing</source>
+        <translation>转动完成：滤波器正在收尾</translation>
+    </message>
+    <message>
+        <source>results ready</source>
+        <translation>结果已就绪</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::SessionController</name>
+    <message>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <source>lost %1 samples (%2 garbled lines)</source>
+        <translation>丢失 %1 个采样（%2 行损坏）</translation>
+    </message>
+    <message>
+        <source>filter idle</source>
+        <translation>滤波器空闲</translation>
+    </message>
+    <message>
+        <source>filter waiting for the still start</source>
+        <translation>滤波器等待起始静止</translation>
+    </message>
+    <message>
+        <source>filter failed: %1</source>
+        <translation>滤波器失败：%1</translation>
+    </message>
+    <message>
+        <source>filter running, %1 warnings: %2</source>
+        <translation>滤波器运行中，%1 条警告：%2</translation>
+    </message>
+    <message>
+        <source>filter healthy</source>
+        <translation>滤波器正常</translation>
+    </message>
+    <message>
+        <source>cannot plan: %1</source>
+        <translation>无法规划：%1</translation>
+    </message>
+    <message>
+        <source>plan the session before starting it</source>
+        <translation>请先规划会话再开始</translation>
+    </message>
+    <message>
+        <source>cannot write the session folder: %1</source>
+        <translation>无法写入会话文件夹：%1</translation>
+    </message>
+    <message>
+        <source>the data ended before the session was complete: results up to the last sample</source>
+        <translation>数据在会话完成前结束：结果截至最后一个采样</translation>
+    </message>
+    <message>
+        <source>cannot open the session: %1</source>
+        <translation>无法打开会话：%1</translation>
+    </message>
+    <message>
+        <source>the session&apos;s last line was cut short (a crash?) and is left out</source>
+        <translation>会话的最后一行不完整（可能发生了崩溃），已舍弃</translation>
+    </message>
+    <message>
+        <source>cannot write the result: %1</source>
+        <translation>无法写入结果：%1</translation>
+    </message>
+    <message>
+        <source>the filter did not run: %1</source>
+        <translation>滤波器未运行：%1</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::SimulatedSource</name>
+    <message>
+        <source>simulated IMU, as fast as possible</source>
+        <translation>仿真 IMU，尽可能快</translation>
+    </message>
+    <message>
+        <source>simulated IMU, %1× real time</source>
+        <translation>仿真 IMU，%1 倍实时</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::SourcePanel</name>
+    <message>
+        <source>Simulated IMU</source>
+        <translation>仿真 IMU</translation>
+    </message>
+    <message>
+        <source>Replay a log file</source>
+        <translation>回放记录文件</translation>
+    </message>
+    <message>
+        <source>Serial port</source>
+        <translation>串口</translation>
+    </message>
+    <message>
+        <source>%1× real time</source>
+        <translation>%1 倍实时</translation>
+    </message>
+    <message>
+        <source>as fast as possible</source>
+        <translation>尽可能快</translation>
+    </message>
+    <message>
+        <source>IMU log (CSV)</source>
+        <translation>IMU 记录（CSV）</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>刷新</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>种子</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>端口</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>波特率</translation>
+    </message>
+    <message>
+        <source>Data source</source>
+        <translation>数据源</translation>
+    </message>
+    <message>
+        <source>Replay a log</source>
+        <translation>回放记录</translation>
+    </message>
+    <message>
+        <source>IMU logs (*.csv);;All files (*)</source>
+        <translation>IMU 记录 (*.csv);;所有文件 (*)</translation>
+    </message>
+</context>
 </TS>

@@ -21,6 +21,7 @@ add_library(imucal_workbench_lib STATIC
   session_report.h session_report.cpp
   headless_run.h headless_run.cpp
   # window
+  language.h language.cpp
   result_table_model.h result_table_model.cpp
   source_panel.h source_panel.cpp
   guidance_panel.h guidance_panel.cpp
@@ -29,7 +30,7 @@ add_library(imucal_workbench_lib STATIC
 set_target_properties(imucal_workbench_lib PROPERTIES AUTOMOC ON)
 target_include_directories(imucal_workbench_lib PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(imucal_workbench_lib
-  PUBLIC imucal::widgets imucal::report Qt${QT_VERSION_MAJOR}::SerialPort
+  PUBLIC imucal::widgets imucal::report imucal::translations Qt${QT_VERSION_MAJOR}::SerialPort
   PRIVATE imucal::common)
 add_library(imucal::workbench ALIAS imucal_workbench_lib)
 

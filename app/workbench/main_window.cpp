@@ -1,6 +1,7 @@
 #include "workbench/main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QCloseEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -31,6 +32,7 @@
 #include "imucal/widgets/table_view.h"
 #include "imucal/widgets/term_groups.h"
 #include "workbench/guidance_panel.h"
+#include "workbench/language.h"
 #include "workbench/replay_source.h"
 #include "report/discrete_input.h"
 #include "workbench/result_table_model.h"
@@ -213,6 +215,24 @@ void MainWindow::makeActions() {
   }
   connect(action(Action::Stop), &QAction::triggered, &controller_, &SessionController::stop);
   connect(action(Action::Quit), &QAction::triggered, this, &QWidget::close);
+  makeLanguageMenu();
+}
+
+void MainWindow::makeLanguageMenu() {
+  languageMenu_ = menuBar()->addMenu(tr("&Language"));
+  auto* group = new QActionGroup(this);
+  const QString chosen = chosenLanguage(settings_);
+  for (const Language& language : availableLanguages()) {
+    QAction* item = languageMenu_->addAction(language.nativeName);
+    item->setCheckable(true);
+    item->setChecked(language.locale == chosen);
+    group->addAction(item);
+    connect(item, &QAction::triggered, this, [this, locale = language.locale]() {
+      if (locale == chosenLanguage(settings_)) return;
+      chooseLanguage(settings_, locale);
+      emit languageChosen();
+    });
+  }
 }
 
 QAction* MainWindow::action(Action which) const { return actions_[static_cast<std::size_t>(which)]; }
@@ -352,6 +372,7 @@ void MainWindow::updateActions() {
   action(Action::Export)->setEnabled(controller_.result().has_value());
   specPanel_->setEnabled(!running);
   sourcePanel_->setEnabled(!running);
+  languageMenu_->setEnabled(!running);  // a new language means a new window
 }
 
 void MainWindow::onStatus(const SessionStatus& status) {

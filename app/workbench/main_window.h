@@ -60,6 +60,13 @@ class MainWindow : public QMainWindow {
   bool exportTo(const QString& path);
   /// Reads a discrete result (`imucal sixpos`) and compares it with the session's.
   bool compareWith(const QString& discretePath);
+  /// Writes the layout, source and spec to the settings (also done on close).
+  void saveSettings();
+
+ signals:
+  /// The user chose another language in the Language menu (already in the settings);
+  /// the application shows it in a new window (main.cpp).
+  void languageChosen();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -79,7 +86,7 @@ class MainWindow : public QMainWindow {
   void onResult(const CalibrationRun& run);
   void showProblem(const QString& message);
   void updateActions();
-  void saveSettings();
+  void makeLanguageMenu();
 
   QSettings& settings_;
   SessionController controller_;
@@ -99,6 +106,7 @@ class MainWindow : public QMainWindow {
   QLabel* lostLabel_ = nullptr;
   QLabel* healthLabel_ = nullptr;
   std::vector<QAction*> actions_;
+  QMenu* languageMenu_ = nullptr;
   std::optional<report::DiscreteInput> discrete_;  ///< loaded for the comparison
 };
 

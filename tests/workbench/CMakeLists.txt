@@ -13,3 +13,8 @@ add_dependencies(test_session_kill imucal-workbench)
 imucal_add_test(test_workbench_screenshots LIBS imucal::workbench)
 target_compile_definitions(test_workbench_screenshots PRIVATE
   IMUCAL_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+
+# The window in Simplified Chinese (and a picture of it).
+imucal_add_test(test_workbench_chinese LIBS imucal::workbench)
+target_compile_definitions(test_workbench_chinese PRIVATE
+  IMUCAL_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
