@@ -1,6 +1,7 @@
 // The convergence plots and their data: buffer ranges, series adapters read by index
 // (no copies), thinning, display units, curve counts, axis ranges after appends, the
-// log axis, legend toggles, rotation markers and coalesced replots.
+// log axis, legend toggles, dash patterns within a group, rotation markers and their
+// numbers, and coalesced replots.
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -11,6 +12,8 @@
 #include <qwt_plot_marker.h>
 #include <qwt_scale_div.h>
 #include <qwt_scale_engine.h>
+#include <qwt_scale_map.h>
+#include <qwt_text.h>
 
 #include "imucal/units.h"
 #include "imucal/widgets/estimate_plot.h"
@@ -49,6 +52,9 @@ int attachedItems(const QwtPlot& plot, int rtti) {
     if (item->rtti() == rtti) ++n;
   return n;
 }
+
+/// What tells a pen apart in grey: its dash pattern (empty when solid).
+QVector<qreal> dashOf(const QPen& pen) { return pen.style() == Qt::SolidLine ? QVector<qreal>() : pen.dashPattern(); }
 
 QwtLegendLabel* legendLabel(ConvergencePlot& plot, const QwtPlotItem* item) {
   auto* legend = qobject_cast<QwtLegend*>(plot.legend());
@@ -228,6 +234,49 @@ class TestConvergencePlot : public QObject {
     // and from code, with the legend following
     plot.setTermVisible(5, false);
     QVERIFY(!legendLabel(plot, plot.estimateCurve(2))->isChecked());
+  }
+
+  void termsOfAGroupHaveTheirOwnDash() {
+    SnapshotBuffer buffer;
+    for (const TermGroup group : kTermGroups) {
+      EstimatePlot plot(buffer, group);
+      const int count = static_cast<int>(plot.terms().size());
+      for (int i = 0; i < count; ++i) {
+        const QVector<qreal> dash = dashOf(plot.estimateCurve(i)->pen());
+        QCOMPARE(dashOf(plot.sigmaBand(i)->pen()), dash);  // the band's edges match
+        QVERIFY(plot.sigmaBand(i)->pen().style() != Qt::NoPen);
+        QCOMPARE(dashOf(plot.truthMarker(i)->linePen()), dash);
+        for (int j = 0; j < i; ++j) QVERIFY2(dashOf(plot.estimateCurve(j)->pen()) != dash, qPrintable(plot.title().text()));
+      }
+    }
+  }
+
+  void rotationNumbersThinOutOnANarrowPlot() {
+    SnapshotBuffer buffer;
+    buffer.append(syntheticRun(6000));  // 0 .. 600 s
+    std::vector<double> times;
+    for (int k = 0; k < 30; ++k) times.push_back(10.0 + 19.0 * k);
+    ObservabilityPlot plot(buffer);
+    plot.setRotationTimes(times);
+    plot.resize(320, 240);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    plot.replot();
+    const std::vector<int> narrow = plot.numberedRotations();
+    QCOMPARE(plot.rotationMarkerCount(), std::size_t(30));  // every marker stays
+    QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotMarker), 31);
+    QVERIFY2(!narrow.empty() && narrow.size() < 30, qPrintable(QString::number(narrow.size())));
+    const int step = narrow.front();
+    for (std::size_t k = 0; k < narrow.size(); ++k) QCOMPARE(narrow[k], step * static_cast<int>(k + 1));
+    // Side by side they fit: each number ends before the next one starts.
+    const QwtScaleMap x = plot.canvasMap(QwtPlot::xBottom);
+    const QFontMetricsF metrics(QwtText(QStringLiteral("1")).font());
+    for (std::size_t k = 1; k < narrow.size(); ++k)
+      QVERIFY(x.transform(times[std::size_t(narrow[k] - 1)]) - x.transform(times[std::size_t(narrow[k - 1] - 1)]) >
+              metrics.horizontalAdvance(QString::number(narrow[k - 1])));
+
+    plot.resize(2400, 240);  // wide enough for all thirty
+    QTRY_COMPARE(plot.numberedRotations().size(), std::size_t(30));
   }
 
   void rotationMarkersAreVerticalLines() {

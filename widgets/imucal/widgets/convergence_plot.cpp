@@ -3,11 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QFontMetricsF>
+#include <QPainter>
+#include <QPaintDevice>
 #include <qwt_legend.h>
 #include <qwt_legend_label.h>
+#include <qwt_painter.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_marker.h>
 #include <qwt_plot_renderer.h>
+#include <qwt_scale_div.h>
 #include <qwt_text.h>
 
 namespace imucal::widgets {
@@ -19,6 +24,33 @@ constexpr int kReplotIntervalMs = 100;  // 10 Hz
 constexpr std::size_t kVectorPointBudget = 2000;
 /// Points per curve on screen at least, however narrow (or not yet laid out) the canvas.
 constexpr double kMinimumScreenBudget = 1000.0;
+
+QwtText rotationLabel(int number) {
+  QwtText label(QString::number(number));
+  label.setColor(QColor(90, 90, 90));
+  return label;
+}
+
+/// Turns Qwt's polyline splitting off while it lives. On raster devices Qwt draws a
+/// curve in pieces of six points, each starting its dash pattern again: dashes would
+/// look solid on screen and in pictures.
+class WholePolylines {
+ public:
+  WholePolylines() : splitting_(QwtPainter::polylineSplitting()) { QwtPainter::setPolylineSplitting(false); }
+  ~WholePolylines() { QwtPainter::setPolylineSplitting(splitting_); }
+  WholePolylines(const WholePolylines&) = delete;
+  WholePolylines& operator=(const WholePolylines&) = delete;
+
+ private:
+  bool splitting_;
+};
+
+/// The step after `step` in 1, 2, 5, 10, 20, 50, ...: the numbers a reader counts in.
+int nextNumberStep(int step) {
+  int decade = 1;
+  while (decade * 10 <= step) decade *= 10;
+  return step == 2 * decade ? 5 * decade : 2 * step;
+}
 
 }  // namespace
 
@@ -46,15 +78,49 @@ void ConvergencePlot::setRotationTimes(const std::vector<double>& times) {
     marker->setLineStyle(QwtPlotMarker::VLine);
     marker->setLinePen(QColor(120, 120, 120), 1.0, Qt::DotLine);
     marker->setXValue(times[i]);
-    QwtText label(QString::number(i + 1));
-    label.setColor(QColor(90, 90, 90));
-    marker->setLabel(label);
+    marker->setLabel(rotationLabel(static_cast<int>(i) + 1));
     marker->setLabelAlignment(Qt::AlignTop | Qt::AlignRight);
     marker->setZ(-1.0);  // behind the curves
     marker->attach(this);
     rotationMarkers_.push_back(marker);
   }
   requestReplot();
+}
+
+std::vector<int> ConvergencePlot::numberedRotations() const {
+  std::vector<int> numbers;
+  for (std::size_t i = 0; i < rotationMarkers_.size(); ++i)
+    if (!rotationMarkers_[i]->label().isEmpty()) numbers.push_back(static_cast<int>(i) + 1);
+  return numbers;
+}
+
+void ConvergencePlot::numberRotations(double canvasWidth) {
+  const std::size_t count = rotationMarkers_.size();
+  if (count == 0) return;
+  const QwtScaleDiv& axis = axisScaleDiv(QwtPlot::xBottom);
+  const double span = axis.upperBound() - axis.lowerBound();
+  std::vector<double> x;  // canvas pixels
+  for (const QwtPlotMarker* marker : rotationMarkers_)
+    x.push_back(span > 0.0 ? (marker->xValue() - axis.lowerBound()) / span * canvasWidth : 0.0);
+  // A number starts `spacing` right of its line; the next one must start clear of it.
+  const QFontMetricsF metrics(rotationLabel(1).font());
+  const double clearance = 2.0 * rotationMarkers_.front()->spacing() + metrics.horizontalAdvance(QLatin1Char('0'));
+  const auto fits = [&](int step) {
+    std::size_t previous = count;  // none yet
+    for (std::size_t i = static_cast<std::size_t>(step) - 1; i < count; i += static_cast<std::size_t>(step)) {
+      if (previous < count &&
+          x[i] - x[previous] < metrics.horizontalAdvance(QString::number(previous + 1)) + clearance)
+        return false;
+      previous = i;
+    }
+    return true;
+  };
+  int step = 1;
+  while (!fits(step)) step = nextNumberStep(step);  // ends: a step beyond the count shows none
+  for (std::size_t i = 0; i < count; ++i) {
+    const int number = static_cast<int>(i) + 1;
+    rotationMarkers_[i]->setLabel(number % step == 0 ? rotationLabel(number) : QwtText());
+  }
 }
 
 std::vector<int> ConvergencePlot::terms() const {
@@ -89,18 +155,39 @@ void ConvergencePlot::replot() {
   // Two points per device pixel of the canvas keep a thinned curve's look.
   const double pixels = canvas()->width() * canvas()->devicePixelRatioF();
   pointBudget_.points = static_cast<std::size_t>(std::lround(std::max(2.0 * pixels, kMinimumScreenBudget)));
+  updateAxes();  // the rotation numbers need the x axis as the new data makes it
+  numberRotations(canvas()->contentsRect().width());
   QwtPlot::replot();
+}
+
+void ConvergencePlot::resizeEvent(QResizeEvent* event) {
+  QwtPlot::resizeEvent(event);
+  numberRotations(canvas()->contentsRect().width());
+}
+
+void ConvergencePlot::drawCanvas(QPainter* painter) {
+  const WholePolylines whole;
+  QwtPlot::drawCanvas(painter);
 }
 
 void ConvergencePlot::renderTo(QPainter* painter, const QRectF& rect) {
   const std::size_t screenBudget = pointBudget_.points;
   pointBudget_.points = kVectorPointBudget;
   updateAxes();  // the data may have grown since the last replot
+  // The renderer lays the plot out in the plot's own pixels, scaled to the device, with
+  // the axes as wide as on screen: the canvas is what they leave of the rect.
+  updateLayout();  // a plot never shown (the report's) has no layout yet
+  const double toPlotPixels = static_cast<double>(logicalDpiX()) / painter->device()->logicalDpiX();
+  numberRotations(rect.width() * toPlotPixels - (width() - canvas()->contentsRect().width()));
   QwtPlotRenderer renderer;
   renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground);
   renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasBackground);
-  renderer.render(this, painter, rect);
+  {
+    const WholePolylines whole;  // into a picture too (the screenshots)
+    renderer.render(this, painter, rect);
+  }
   pointBudget_.points = screenBudget;
+  numberRotations(canvas()->contentsRect().width());
 }
 
 void ConvergencePlot::addTermItems(int term, const std::vector<QwtPlotItem*>& items) {

@@ -27,8 +27,13 @@ class ConvergencePlot : public QwtPlot {
   explicit ConvergencePlot(const SnapshotBuffer& buffer, QWidget* parent = nullptr);
 
   /// Vertical markers where the rotations start (s, the buffer's time), numbered 1, 2, ...
+  /// Where the numbers would run together, only every 2nd, 5th, 10th, 20th, ... is
+  /// shown, as many as the canvas width holds (worked out again at each replot, resize
+  /// and vector output); the markers all stay.
   void setRotationTimes(const std::vector<double>& times);
   std::size_t rotationMarkerCount() const { return rotationMarkers_.size(); }
+  /// The numbers shown now (1-based), in order.
+  std::vector<int> numberedRotations() const;
 
   /// The terms this plot draws, in state order.
   std::vector<int> terms() const;
@@ -44,10 +49,13 @@ class ConvergencePlot : public QwtPlot {
   /// Paints the plot (title, axes, legend, curves) as vector graphics into `rect`.
   void renderTo(QPainter* painter, const QRectF& rect);
 
-  /// Sets the point budget from the canvas width, then replots.
+  /// Sets the point budget and the rotation numbers from the canvas width, then replots.
   void replot() override;
 
  protected:
+  void resizeEvent(QResizeEvent* event) override;
+  /// Paints the canvas with whole polylines, so that the dash patterns show.
+  void drawCanvas(QPainter* painter) override;
   const SnapshotBuffer& buffer() const { return buffer_; }
   const PointBudget& pointBudget() const { return pointBudget_; }
   /// Registers what is drawn for `term` (attached already); the first item is the one
@@ -58,6 +66,9 @@ class ConvergencePlot : public QwtPlot {
 
  private:
   void onLegendChecked(const QVariant& itemInfo, bool on);
+  /// Numbers the rotation markers that fit side by side on a canvas `canvasWidth` wide
+  /// (in the plot's own pixels), at the x axis as it stands.
+  void numberRotations(double canvasWidth);
 
   const SnapshotBuffer& buffer_;
   PointBudget pointBudget_;

@@ -17,29 +17,34 @@ EstimatePlot::EstimatePlot(const SnapshotBuffer& buffer, TermGroup group, QWidge
 
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const int term = terms_[i];
-    const int colour = static_cast<int>(i);
+    // Colour and dash both by position, so that the terms read apart in grey too.
+    const int style = static_cast<int>(i);
 
     auto* band = new QwtPlotIntervalCurve;
-    QColor fill = seriesColour(colour);
+    QColor fill = seriesColour(style);
     fill.setAlpha(45);
-    band->setPen(QPen(Qt::NoPen));
+    QPen edge = seriesPen(style, style, 1.0);  // the band's edges, lighter than the estimate
+    QColor edgeColour = edge.color();
+    edgeColour.setAlpha(130);
+    edge.setColor(edgeColour);
+    band->setPen(edge);
     band->setBrush(fill);
     band->setItemAttribute(QwtPlotItem::Legend, false);
     band->setData(new TermBandSeries(buffer, term, pointBudget()));
     band->setZ(10.0);
 
     auto* estimate = new QwtPlotCurve(QString::fromUtf8(kTermNames[term].data(), static_cast<int>(kTermNames[term].size())));
-    estimate->setPen(seriesPen(colour, 0, 1.6));
+    estimate->setPen(seriesPen(style, style, 1.6));
     estimate->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     estimate->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
-    estimate->setLegendIconSize(QSize(28, 10));
+    estimate->setLegendIconSize(QSize(36, 10));  // a whole dash pattern
     estimate->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
     estimate->setData(new TermCurveSeries(buffer, term, TermCurveSeries::Quantity::Estimate, pointBudget()));
     estimate->setZ(20.0);
 
     auto* truth = new QwtPlotMarker;
     truth->setLineStyle(QwtPlotMarker::HLine);
-    truth->setLinePen(seriesPen(colour, 1, 1.2));
+    truth->setLinePen(seriesPen(style, style, 1.0));  // the estimate's dash, thinner
     truth->setZ(15.0);
     truth->setItemAttribute(QwtPlotItem::AutoScale, true);  // only while visible
     truth->setVisible(false);
