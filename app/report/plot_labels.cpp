@@ -55,17 +55,4 @@ void labelCurveEnds(widgets::EstimatePlot& plot, const CalibrationRun& run) {
   }
 }
 
-void thinRotationLabels(widgets::ConvergencePlot& plot, int maxLabels) {
-  std::vector<QwtPlotMarker*> rotations;
-  for (QwtPlotItem* item : plot.itemList(QwtPlotItem::Rtti_PlotMarker)) {
-    auto* marker = static_cast<QwtPlotMarker*>(item);
-    if (marker->lineStyle() == QwtPlotMarker::VLine) rotations.push_back(marker);
-  }
-  const int count = int(rotations.size());
-  if (count <= maxLabels) return;
-  const int every = (count + maxLabels - 1) / maxLabels;
-  for (int i = 0; i < count; ++i)
-    if ((i + 1) % every != 0) rotations[std::size_t(i)]->setLabel(QwtText());
-}
-
 }  // namespace imucal::report

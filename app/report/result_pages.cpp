@@ -16,7 +16,6 @@ namespace imucal::report {
 namespace {
 
 constexpr double kPlotGapMm = 4.0;
-constexpr int kRotationLabels = 15;  // numbered rotation markers a plot's width holds
 
 QString statusText(double observability, double target) {
   const Verdict verdict = verdictOf(TermVector::Constant(observability), target);
@@ -90,7 +89,6 @@ void paintResultPage(ReportCanvas& canvas, const ReportInput& input) {
   widgets::ObservabilityPlot plot(buffer);
   plot.setTarget(input.spec.plan.targetObservability);
   plot.setRotationTimes(rotationTimes(input.run));
-  thinRotationLabels(plot, kRotationLabels);
   paintPlot(canvas, plot, canvas.remaining() / canvas.mm(1.0));
 }
 
@@ -102,15 +100,14 @@ void paintEstimatePages(ReportCanvas& canvas, const ReportInput& input) {
     if (k % 2 == 0) {
       canvas.newPage();
       canvas.heading(Report::tr("Convergence of the estimates"));
-      canvas.paragraph(input.truth ? Report::tr("Estimates with their ±1σ band; the truth dashed.")
+      canvas.paragraph(input.truth ? Report::tr("Estimates with their ±1σ band; the truth as a thin horizontal line in the same dash.")
                                    : Report::tr("Estimates with their ±1σ band."),
                        TextStyle::Small);
     }
     widgets::EstimatePlot plot(buffer, widgets::kTermGroups[k]);
     if (input.truth) plot.setTruth(*input.truth);
     plot.setRotationTimes(rotations);
-    thinRotationLabels(plot, kRotationLabels);
-    labelCurveEnds(plot, input.run);
+      labelCurveEnds(plot, input.run);
     const double heightMm = k % 2 == 0 ? (canvas.remaining() / canvas.mm(1.0) - kPlotGapMm) / 2.0
                                        : canvas.remaining() / canvas.mm(1.0);
     paintPlot(canvas, plot, heightMm);
