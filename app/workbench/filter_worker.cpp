@@ -42,21 +42,13 @@ void FilterWorker::finish() {
   done_ = true;
   CalibrationRun run;
   try {
-    filter_.finish();
+    run = finishRun(filter_);
   } catch (const CalibrationInputError& error) {
-    // As calibrateLog: a filter that diverged after starting still has a useful history.
-    if (filter_.phase() != CalibrationFilter::Phase::Failed || filter_.history().empty()) {
-      publish();
-      emit failed(QString::fromStdString(error.what()));
-      return;
-    }
-    run.failed = true;
+    publish();
+    emit failed(QString::fromStdString(error.what()));
+    return;
   }
-  publish();
-  run.final = filter_.snapshot();
-  run.history = filter_.history();
-  run.events = filter_.events();
-  run.turns = filter_.turns();
+  publish();  // the snapshot that finishing recorded
   emit finished(run);
 }
 

@@ -290,10 +290,7 @@ void CalibrationFilter::finish() {
   if (phase_ == Phase::Running && (history_.empty() || history_.back().t < previous_->t)) record(previous_->t);
 }
 
-CalibrationRun calibrateLog(const std::vector<ImuSample>& samples, const SensorSpec& spec,
-                            CalibrationFilter::Covariance mode) {
-  CalibrationFilter filter(spec, mode);
-  for (const ImuSample& s : samples) filter.push(s);
+CalibrationRun finishRun(CalibrationFilter& filter) {
   CalibrationRun run;
   try {
     filter.finish();
@@ -306,6 +303,13 @@ CalibrationRun calibrateLog(const std::vector<ImuSample>& samples, const SensorS
   run.events = filter.events();
   run.turns = filter.turns();
   return run;
+}
+
+CalibrationRun calibrateLog(const std::vector<ImuSample>& samples, const SensorSpec& spec,
+                            CalibrationFilter::Covariance mode) {
+  CalibrationFilter filter(spec, mode);
+  for (const ImuSample& s : samples) filter.push(s);
+  return finishRun(filter);
 }
 
 }  // namespace imucal

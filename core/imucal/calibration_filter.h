@@ -129,14 +129,21 @@ class CalibrationFilter {
   std::vector<FilterEvent> events_;
 };
 
-/// Replays a whole log through the filter (the same code as live).
+/// What a finished run of the filter leaves.
 struct CalibrationRun {
   CalibrationSnapshot final;
   std::vector<CalibrationSnapshot> history;
   std::vector<FilterEvent> events;
   std::vector<std::pair<double, double>> turns;
-  bool failed = false;
+  bool failed = false;  ///< diverged after starting; the history up to then is kept
 };
+
+/// Ends the run of `filter` (CalibrationFilter::finish) and collects it. Throws
+/// CalibrationInputError when the filter never started, or failed before its first
+/// snapshot; a filter that diverged later gives a run marked failed.
+CalibrationRun finishRun(CalibrationFilter& filter);
+
+/// Replays a whole log through the filter (the same code as live) and finishes the run.
 CalibrationRun calibrateLog(const std::vector<ImuSample>& samples, const SensorSpec& spec,
                             CalibrationFilter::Covariance mode = CalibrationFilter::Covariance::Structured);
 
