@@ -264,6 +264,79 @@ class TestImuLogCsv : public QObject {
     QCOMPARE(warningsText(log), QStringLiteral("line 1: ignored columns: 'Status'"));
   }
 
+  // The line-level API that readImuLog is built on (and the serial source uses).
+
+  void headerLineMapsForeignNamesAndCounts() {
+    SensorSpec spec = SensorSpec::defaults();
+    spec.raw.accelScale = Eigen::Vector3d::Constant(units::kMilliG);
+    spec.raw.accelOffset = Eigen::Vector3d(0, 0, -5);
+    spec.logColumns = {{"Counter", "sample"}, {"AccX", "ax_counts"}, {"AccY", "ay_counts"},
+                       {"AccZ", "az_counts"}};
+    const LogLayout layout =
+        parseLogHeader("Counter, Status ,gz_rad_s,gy_rad_s,gx_rad_s,AccX,AccY,AccZ", spec, "stream", 7);
+    QCOMPARE(layout.headerLine, 7);
+    QCOMPARE(layout.columns.size(), std::size_t(8));
+    QCOMPARE(layout.time, 0);
+    QVERIFY(layout.counter());
+    QCOMPARE(layout.gyro, (std::array<int, 3>{4, 3, 2}));
+    QCOMPARE(layout.accel, (std::array<int, 3>{5, 6, 7}));
+    const LogColumn& az = layout.columns[7];
+    QCOMPARE(az.name, std::string("AccZ"));
+    QCOMPARE(az.canonical, std::string("az_counts"));
+    QCOMPARE(az.quantity, LogQuantity::Accel);
+    QCOMPARE(az.axis, 2);
+    QCOMPARE(az.scale, units::kMilliG);
+    QCOMPARE(az.offset, -5.0);
+    QCOMPARE(layout.ignoredColumns(), std::vector<std::string>{"Status"});
+    QVERIFY(!layout.units().gyroDegPerSecond);
+    QVERIFY(layout.units().accelG);  // counts are in the raw scale's units
+
+    const ImuSample sample = parseLogRow(layout, "42,ok,0.3,0.2,0.1,0,-500,995", "stream", 8);
+    QCOMPARE(sample.t, 42.0);  // a counter as written
+    QCOMPARE(sample.gyro, Eigen::Vector3d(0.1, 0.2, 0.3));
+    QCOMPARE(sample.accel, Eigen::Vector3d(0.0, -500 * units::kMilliG, 1000 * units::kMilliG));
+  }
+
+  void headerLineErrorNamesFileLineAndColumn() {
+    const SensorSpec spec = SensorSpec::defaults();  // no raw scale
+    const auto error = imucal::io::testing::inputErrorOf(
+        [&] { parseLogHeader("t_s,gx_counts,gy_rad_s,gz_rad_s,ax_g,ay_g,az_g", spec, "stream", 3); });
+    QVERIFY(error);
+    QCOMPARE(error->file(), std::string("stream"));
+    QCOMPARE(error->line(), 3);
+    QCOMPARE(error->field(), std::string("gx_counts"));
+  }
+
+  void garbledRowThrowsWithItsLine_data() {
+    QTest::addColumn<QByteArray>("text");
+    QTest::addColumn<bool>("endsFile");
+    QTest::addColumn<QString>("field");
+    QTest::addColumn<QString>("reason");
+    QTest::newRow("text in a number") << QByteArray("0.01,0.001,x2,0.003,0.1,0.2,9.8") << false << "gy_rad_s"
+                                      << "not a number: 'x2'";
+    QTest::newRow("not finite") << QByteArray("0.01,0.001,0.002,0.003,0.1,inf,9.8") << false << "ay_m_s2"
+                                << "not a finite number: 'inf'";
+    QTest::newRow("a field short") << QByteArray("0.01,0.001,0.002,0.003,0.1,0.2") << false << ""
+                                   << "wrong number of fields: 6, the header has 7";
+    QTest::newRow("cut off at the end of a file") << QByteArray("0.01,0.001,0.002") << true << ""
+                                                  << "truncated line: file ends after 3 of 7 fields";
+  }
+
+  void garbledRowThrowsWithItsLine() {
+    QFETCH(QByteArray, text);
+    QFETCH(bool, endsFile);
+    QFETCH(QString, field);
+    QFETCH(QString, reason);
+    const SensorSpec spec = SensorSpec::defaults();
+    const LogLayout layout = parseLogHeader(kHeader.trimmed().toStdString(), spec, "log.csv", 1);
+    const auto error = imucal::io::testing::inputErrorOf(
+        [&] { parseLogRow(layout, text.toStdString(), "log.csv", 12, endsFile); });
+    QVERIFY(error);
+    QCOMPARE(error->line(), 12);
+    QCOMPARE(QString::fromStdString(error->field()), field);
+    QCOMPARE(QString::fromStdString(error->reason()), reason);
+  }
+
   void warnsAboutTimeGaps() {
     QByteArray content = kHeader;
     for (const char* t : {"0", "0.01", "0.02", "0.03", "0.09", "0.1", "0.11", "0.13"})

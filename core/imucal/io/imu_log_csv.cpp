@@ -147,18 +147,8 @@ std::string commentText(std::string_view text) {
 // ---------------------------------------------------------------------------------
 // Columns
 
-enum class Quantity { Time, Counter, Gyro, Accel, Ignored };
-
-/// One column of the header and how its values become SI: (value - offset) * scale.
-struct Column {
-  std::string name;       ///< as in the file
-  std::string canonical;  ///< after the spec's log.columns
-  Quantity quantity = Quantity::Ignored;
-  int axis = 0;  ///< x, y, z = 0, 1, 2 for the sensors
-  std::string unit;
-  double offset = 0.0;
-  double scale = 1.0;
-};
+using Quantity = LogQuantity;
+using Column = LogColumn;
 
 constexpr std::string_view kCounts = "counts";
 constexpr std::array<char, 3> kAxisLetters = {'x', 'y', 'z'};
@@ -192,27 +182,21 @@ const std::array<SensorColumns, 2>& sensorColumns() {
   return sensors;
 }
 
-/// The log's columns, with the index of each one the reader needs.
-struct Layout {
-  std::vector<Column> columns;
-  int headerLine = 0;
-  int time = -1;  ///< the time or counter column
-  std::array<int, 3> gyro = {-1, -1, -1};
-  std::array<int, 3> accel = {-1, -1, -1};
-  bool counter() const { return columns[time].quantity == Quantity::Counter; }
-  std::array<int, 3>& axes(Quantity sensor) { return sensor == Quantity::Gyro ? gyro : accel; }
-  const std::array<int, 3>& axes(Quantity sensor) const {
-    return sensor == Quantity::Gyro ? gyro : accel;
-  }
-};
+/// The gyro or accelerometer columns of a layout.
+std::array<int, 3>& axesOf(LogLayout& layout, Quantity sensor) {
+  return sensor == Quantity::Gyro ? layout.gyro : layout.accel;
+}
+const std::array<int, 3>& axesOf(const LogLayout& layout, Quantity sensor) {
+  return sensor == Quantity::Gyro ? layout.gyro : layout.accel;
+}
 
 class HeaderParser {
  public:
   HeaderParser(const std::string& path, const SensorSpec& spec) : path_(path), spec_(spec) {}
 
-  Layout parse(const Line& header) {
-    layout_.headerLine = header.number;
-    std::string_view rest = header.text;
+  LogLayout parse(std::string_view line, int lineNumber) {
+    layout_.headerLine = lineNumber;
+    std::string_view rest = line;
     for (bool more = true; more;) addColumn(std::string(trimSpaces(splitOff(rest, ',', more))));
     requireAllColumns();
     return layout_;
@@ -244,7 +228,7 @@ class HeaderParser {
       claim(layout_.time, column, "time");
     } else if (const SensorColumns* sensor = sensorOf(c)) {
       describeSensor(column, *sensor);
-      claim(layout_.axes(sensor->quantity)[column.axis], column, c.substr(0, 2));
+      claim(axesOf(layout_, sensor->quantity)[static_cast<std::size_t>(column.axis)], column, c.substr(0, 2));
     }
     layout_.columns.push_back(column);
   }
@@ -308,7 +292,7 @@ class HeaderParser {
     }
     for (const SensorColumns& sensor : sensorColumns()) {
       for (std::size_t axis = 0; axis < 3; ++axis) {
-        if (layout_.axes(sensor.quantity)[axis] >= 0) continue;
+        if (axesOf(layout_, sensor.quantity)[axis] >= 0) continue;
         const std::string prefix = std::string{sensor.letter, kAxisLetters[axis]};
         std::vector<std::string> names;
         for (const std::string& unit : sensor.units) names.push_back(prefix + '_' + unit);
@@ -319,11 +303,21 @@ class HeaderParser {
 
   const std::string& path_;
   const SensorSpec& spec_;
-  Layout layout_;
+  LogLayout layout_;
 };
 
+double numberIn(std::string_view field, const Column& c, const std::string& path, int line) {
+  const std::optional<double> value = parseNumber(field);
+  if (!value) throw InputError(path, line, c.name, notANumberReason(field));
+  if (!std::isfinite(*value))
+    throw InputError(path, line, c.name, "not a finite number: '" + std::string(trimSpaces(field)) + "'");
+  if (c.quantity == Quantity::Counter && std::floor(*value) != *value)
+    throw InputError(path, line, c.name, "a sample counter must be a whole number");
+  return *value;
+}
+
 // ---------------------------------------------------------------------------------
-// Rows and checks
+// Whole files: rows in order, and checks over all of them
 
 constexpr double kGapFactor = 1.5;  ///< a step longer than this many median steps is a gap
 constexpr std::size_t kMaxGapWarnings = 10;
@@ -348,10 +342,8 @@ class LogReader {
       throw InputError(
           path_, 0, "",
           sawComment ? "no header: the file holds only comments" : "empty file: no header");
-    layout_ = HeaderParser(path_, spec_).parse(line);
-    // Counts are written back in the units of the spec's raw scale.
-    log_.units.gyroDegPerSecond = column(layout_.gyro[0]).unit != "rad_s";
-    log_.units.accelG = column(layout_.accel[0]).unit != "m_s2";
+    layout_ = parseLogHeader(line.text, spec_, path_, line.number);
+    log_.units = layout_.units();  // counts are written back in the units of the raw scale
     warnIgnoredColumns();
     reserveRows(text);
     while (cursor.next(line)) {
@@ -371,7 +363,7 @@ class LogReader {
   }
 
  private:
-  const Column& column(int index) const { return layout_.columns[index]; }
+  const Column& column(int index) const { return layout_.columns[static_cast<std::size_t>(index)]; }
 
   void warn(int line, const std::string& text) {
     log_.warnings.push_back("line " + std::to_string(line) + ": " + text);
@@ -379,8 +371,7 @@ class LogReader {
 
   void warnIgnoredColumns() {
     std::string names;
-    for (const Column& c : layout_.columns)
-      if (c.quantity == Quantity::Ignored) names += (names.empty() ? "'" : ", '") + c.name + "'";
+    for (const std::string& name : layout_.ignoredColumns()) names += (names.empty() ? "'" : ", '") + name + "'";
     if (!names.empty()) warn(layout_.headerLine, "ignored columns: " + names);
   }
 
@@ -392,45 +383,10 @@ class LogReader {
   }
 
   void readRow(const Line& line) {
-    fields_.clear();
-    std::string_view rest = line.text;
-    for (bool more = true; more;) fields_.push_back(splitOff(rest, ',', more));
-    const std::size_t expected = layout_.columns.size();
-    if (fields_.size() != expected) {
-      const std::string found = std::to_string(fields_.size());
-      throw InputError(path_, line.number, "",
-                       line.last && fields_.size() < expected
-                           ? "truncated line: file ends after " + found + " of " +
-                                 std::to_string(expected) + " fields"
-                           : "wrong number of fields: " + found + ", the header has " +
-                                 std::to_string(expected));
-    }
-    ImuSample sample;
-    double time = 0.0;
-    for (std::size_t i = 0; i < expected; ++i) {
-      const Column& c = layout_.columns[i];
-      const std::string_view field = fields_[i];
-      if (c.quantity == Quantity::Ignored) continue;
-      const double value = (numberIn(field, c, line.number) - c.offset) * c.scale;
-      if (c.quantity == Quantity::Gyro) sample.gyro(c.axis) = value;
-      if (c.quantity == Quantity::Accel) sample.accel(c.axis) = value;
-      if (c.quantity == Quantity::Time || c.quantity == Quantity::Counter) time = value;
-    }
-    requireInOrder(time, line.number);
-    sample.t = time;
+    const ImuSample sample = parseLogRow(layout_, line.text, path_, line.number, line.last);
+    requireInOrder(sample.t, line.number);
     log_.samples.push_back(sample);
     lines_.push_back(line.number);
-  }
-
-  double numberIn(std::string_view field, const Column& c, int line) const {
-    const std::optional<double> value = parseNumber(field);
-    if (!value) throw InputError(path_, line, c.name, notANumberReason(field));
-    if (!std::isfinite(*value))
-      throw InputError(path_, line, c.name,
-                       "not a finite number: '" + std::string(trimSpaces(field)) + "'");
-    if (c.quantity == Quantity::Counter && std::floor(*value) != *value)
-      throw InputError(path_, line, c.name, "a sample counter must be a whole number");
-    return *value;
   }
 
   /// Times (or counter values) must increase from row to row.
@@ -445,7 +401,7 @@ class LogReader {
             ? "repeated " + what + ": " + shortest(time) + unit + " as" + previousLine
             : what + " goes backward: " + shortest(time) + unit + " after " +
                   shortest(log_.samples.back().t) + unit + previousLine;
-    throw InputError(path_, line, column(layout_.time).name, reason);
+    throw InputError(path_, line, layout_.timeColumn().name, reason);
   }
 
   /// A counter becomes time from the first sample at the spec's rate.
@@ -531,10 +487,9 @@ class LogReader {
 
   const std::string& path_;
   const SensorSpec& spec_;
-  Layout layout_;
+  LogLayout layout_;
   ImuLog log_;
-  std::vector<int> lines_;                ///< the file line of each sample
-  std::vector<std::string_view> fields_;  ///< the current row's, kept to save allocations
+  std::vector<int> lines_;  ///< the file line of each sample
 };
 
 /// One "# " line per line of each comment.
@@ -550,6 +505,51 @@ void appendComments(std::string& out, const std::vector<std::string>& comments) 
 }
 
 }  // namespace
+
+LogUnits LogLayout::units() const {
+  LogUnits result;
+  result.gyroDegPerSecond = columns[static_cast<std::size_t>(gyro[0])].unit != "rad_s";
+  result.accelG = columns[static_cast<std::size_t>(accel[0])].unit != "m_s2";
+  return result;
+}
+
+std::vector<std::string> LogLayout::ignoredColumns() const {
+  std::vector<std::string> names;
+  for (const LogColumn& c : columns)
+    if (c.quantity == LogQuantity::Ignored) names.push_back(c.name);
+  return names;
+}
+
+LogLayout parseLogHeader(std::string_view line, const SensorSpec& spec, const std::string& file,
+                         int lineNumber) {
+  return HeaderParser(file, spec).parse(line, lineNumber);
+}
+
+ImuSample parseLogRow(const LogLayout& layout, std::string_view line, const std::string& file,
+                      int lineNumber, bool endsFile) {
+  const std::size_t expected = layout.columns.size();
+  const auto fields = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+  if (fields != expected) {
+    const std::string found = std::to_string(fields);
+    throw InputError(file, lineNumber, "",
+                     endsFile && fields < expected
+                         ? "truncated line: file ends after " + found + " of " + std::to_string(expected) +
+                               " fields"
+                         : "wrong number of fields: " + found + ", the header has " + std::to_string(expected));
+  }
+  ImuSample sample;
+  std::string_view rest = line;
+  bool more = true;
+  for (const LogColumn& c : layout.columns) {
+    const std::string_view field = splitOff(rest, ',', more);
+    if (c.quantity == LogQuantity::Ignored) continue;
+    const double value = (numberIn(field, c, file, lineNumber) - c.offset) * c.scale;
+    if (c.quantity == LogQuantity::Gyro) sample.gyro(c.axis) = value;
+    if (c.quantity == LogQuantity::Accel) sample.accel(c.axis) = value;
+    if (c.quantity == LogQuantity::Time || c.quantity == LogQuantity::Counter) sample.t = value;
+  }
+  return sample;
+}
 
 ImuLog readImuLog(const std::string& path, const SensorSpec& spec) {
   QFile file(QString::fromStdString(path));

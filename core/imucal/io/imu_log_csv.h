@@ -11,7 +11,9 @@
 // software's column names are mapped to these by the spec's "log.columns". Columns
 // that are none of these are ignored (and listed in the warnings).
 
+#include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "imucal/imu_sample.h"
@@ -24,6 +26,57 @@ struct LogUnits {
   bool gyroDegPerSecond = false;  ///< false: rad_s
   bool accelG = false;            ///< false: m_s2
 };
+
+// ---------------------------------------------------------------------------------
+// One line at a time, for readImuLog and for readers of a stream (the workbench's
+// serial source): the header line becomes a LogLayout, each data line a sample.
+
+enum class LogQuantity { Time, Counter, Gyro, Accel, Ignored };
+
+/// One column of the header and how its values become SI: (value - offset) * scale.
+struct LogColumn {
+  std::string name;       ///< as in the header
+  std::string canonical;  ///< after the spec's log.columns
+  LogQuantity quantity = LogQuantity::Ignored;
+  int axis = 0;  ///< x, y, z = 0, 1, 2 for the sensors
+  std::string unit;
+  double offset = 0.0;
+  double scale = 1.0;
+};
+
+/// The columns a header names, with the index of each one a sample needs.
+struct LogLayout {
+  std::vector<LogColumn> columns;
+  int headerLine = 0;
+  int time = -1;  ///< the time or counter column
+  std::array<int, 3> gyro = {-1, -1, -1};
+  std::array<int, 3> accel = {-1, -1, -1};
+
+  const LogColumn& timeColumn() const { return columns[static_cast<std::size_t>(time)]; }
+  /// Whether time is a sample counter (to be divided by the spec's rate).
+  bool counter() const { return timeColumn().quantity == LogQuantity::Counter; }
+  /// The units of the x columns (counts as deg_s and g, the raw scale's units).
+  LogUnits units() const;
+  /// The names of the columns that are none of time, counter, gyro or accelerometer.
+  std::vector<std::string> ignoredColumns() const;
+};
+
+/// Reads a header line (without its line break). Throws InputError naming `file`,
+/// `lineNumber` and the column for: a missing column, an unknown unit, a second column
+/// of a kind, counts without the spec's raw scale, a counter without its sample rate.
+LogLayout parseLogHeader(std::string_view line, const SensorSpec& spec, const std::string& file,
+                         int lineNumber);
+
+/// Reads a data line (without its line break) in SI; `t` is the time column in s, or a
+/// counter's value as written. Throws InputError naming `file`, `lineNumber` and the
+/// column for: the wrong number of fields (a "truncated line" when `endsFile`: the
+/// file ends on it without a line break), text in a number, NaN or infinity, and a
+/// counter that is not a whole number. The order of times is the caller's to check.
+ImuSample parseLogRow(const LogLayout& layout, std::string_view line, const std::string& file,
+                      int lineNumber, bool endsFile = false);
+
+// ---------------------------------------------------------------------------------
+// Whole files
 
 struct ImuLog {
   std::string file;                   ///< where it was read from
