@@ -5,10 +5,20 @@ namespace imucal::workbench {
 namespace {
 /// A line longer than this without a line ending is noise, not a sample.
 constexpr int kMaxLineLength = 4096;
+
+SensorSpec specWithRate(double sampleRate) {
+  SensorSpec spec;
+  spec.sampleRate = sampleRate;
+  return spec;
 }
 
+}  // namespace
+
 SerialSource::SerialSource(const QString& portName, qint32 baudRate, double sampleRate, QObject* parent)
-    : DataSource(parent), parser_(sampleRate) {
+    : SerialSource(portName, baudRate, specWithRate(sampleRate), parent) {}
+
+SerialSource::SerialSource(const QString& portName, qint32 baudRate, const SensorSpec& spec, QObject* parent)
+    : DataSource(parent), parser_(spec) {
   port_.setPortName(portName);
   port_.setBaudRate(baudRate);
   port_.setDataBits(QSerialPort::Data8);

@@ -17,7 +17,10 @@ class SerialSource : public DataSource {
 
  public:
   /// `portName`: a name from QSerialPortInfo ("ttyUSB0") or a device path ("/dev/pts/3");
-  /// `sampleRate`: the unit's nominal rate (Hz), to count what is lost.
+  /// `spec`: the unit's; its sample rate counts what is lost (and times a sample
+  /// counter), its raw scale and log.columns read the header as the file reader does.
+  SerialSource(const QString& portName, qint32 baudRate, const SensorSpec& spec, QObject* parent = nullptr);
+  /// A unit known by its nominal rate (Hz) only: no raw counts, no foreign column names.
   SerialSource(const QString& portName, qint32 baudRate, double sampleRate, QObject* parent = nullptr);
 
   void start() override;

@@ -1,6 +1,8 @@
-// The serial source through a pseudo-terminal pair: a planned session's log, written
-// line by line into the master side, with 5 % of the lines dropped, cut short or garbled.
-// The session must complete, and the counts it shows must be what was injected.
+// The serial source's line parser on its own (garbled lines, lost samples, a counter,
+// raw counts, foreign column names, header problems), then the source through a
+// pseudo-terminal pair: a planned session's log, written line by line into the master
+// side, with 5 % of the lines dropped, cut short or garbled. The session must complete,
+// and the counts it shows must be what was injected.
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
@@ -12,6 +14,7 @@
 
 #include "imucal/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
+#include "imucal/units.h"
 #include "workbench/log_line_parser.h"
 #include "workbench/log_stream_writer.h"
 #include "workbench/serial_source.h"
@@ -73,7 +76,9 @@ class TestSerialSource : public QObject {
 
  private slots:
   void parserCountsWhatIsWrong() {
-    LogLineParser parser(100.0);
+    SensorSpec spec;
+    spec.sampleRate = 100.0;
+    LogLineParser parser(spec);
     QVERIFY(!parser.parse("# comment"));
     QVERIFY(!parser.parse("t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g"));
     QVERIFY(parser.hasHeader());
@@ -86,6 +91,46 @@ class TestSerialSource : public QObject {
     QVERIFY(parser.parse("0.05,1,0,0,0,0,1"));   // 0.01 .. 0.04 missing
     QCOMPARE(parser.garbledLines(), 3LL);
     QCOMPARE(parser.samplesLost(), 4LL);
+  }
+
+  void parserReadsACounterCountsAndForeignNames() {
+    // What the file reader takes: a sample counter at the spec's rate, raw counts, and
+    // other software's column names through log.columns.
+    SensorSpec spec;
+    spec.sampleRate = 200.0;
+    spec.raw.gyroScale = Eigen::Vector3d::Constant(0.01 * units::kDeg);  // 0.01 deg/s per count
+    spec.logColumns = {{"Counter", "sample"}, {"GyrX", "gx_counts"}, {"GyrY", "gy_counts"},
+                       {"GyrZ", "gz_counts"}};
+    LogLineParser parser(spec);
+    QVERIFY(!parser.parse("Counter,GyrX,GyrY,GyrZ,ax_g,ay_g,az_g,temperature"));
+    QVERIFY2(parser.hasHeader(), parser.headerProblem().c_str());
+    const auto first = parser.parse("1000,100,0,-50,0,0,1,21.5");
+    QVERIFY(first);
+    QCOMPARE(first->t, 0.0);
+    QVERIFY(std::abs(first->gyro.x() - units::kDeg) < 1e-15);  // 100 counts: 1 deg/s
+    QVERIFY(std::abs(first->gyro.z() + 0.5 * units::kDeg) < 1e-15);
+    const auto next = parser.parse("1001,0,0,0,0,0,1,21.5");
+    QVERIFY(next);
+    QCOMPARE(next->t, 1.0 / 200.0);
+    QVERIFY(!parser.parse("1001,0,0,0,0,0,1,21.5"));  // the same count again
+    QVERIFY(!parser.parse("1002.5,0,0,0,0,0,1,21.5"));  // not a whole count
+    const auto later = parser.parse("1005,0,0,0,0,0,1,21.5");  // 1002 .. 1004 missing
+    QVERIFY(later);
+    QCOMPARE(later->t, 5.0 / 200.0);
+    QCOMPARE(parser.garbledLines(), 2LL);
+    QCOMPARE(parser.samplesLost(), 3LL);
+  }
+
+  void parserSaysWhatIsWrongWithTheHeader() {
+    SensorSpec spec;
+    spec.sampleRate = 100.0;
+    LogLineParser parser(spec);
+    QVERIFY(!parser.parse("t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g"));
+    QVERIFY(!parser.hasHeader());
+    QCOMPARE(QString::fromStdString(parser.headerProblem()), QStringLiteral("missing column az (az_m_s2, az_g or az_counts)"));
+    QCOMPARE(parser.garbledLines(), 1LL);
+    QVERIFY(!parser.parse("t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g"));  // a later one is taken
+    QVERIFY(parser.hasHeader() && parser.headerProblem().empty());
   }
 
   void sessionSurvivesAFaultyLine() {
@@ -109,7 +154,7 @@ class TestSerialSource : public QObject {
     qInfo("%lld sample lines: %lld dropped, %lld garbled (%.1f %%)", lines, stream.dropped, stream.garbled,
           100.0 * static_cast<double>(stream.dropped + stream.garbled) / static_cast<double>(lines));
 
-    QVERIFY(controller.start(std::make_unique<SerialSource>(QString::fromLatin1(name), 115200, spec.sampleRate),
+    QVERIFY(controller.start(std::make_unique<SerialSource>(QString::fromLatin1(name), 115200, spec),
                              std::nullopt));
     // Feed the master side as fast as the terminal takes it, without blocking.
     qint64 written = 0;
