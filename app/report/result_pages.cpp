@@ -100,7 +100,7 @@ void paintEstimatePages(ReportCanvas& canvas, const ReportInput& input) {
     if (k % 2 == 0) {
       canvas.newPage();
       canvas.heading(Report::tr("Convergence of the estimates"));
-      canvas.paragraph(input.truth ? Report::tr("Estimates with their ±1σ band; the truth as a thin horizontal line in the same dash.")
+      canvas.paragraph(input.truth ? Report::tr("Estimates with their ±1σ band; the truth dashed.")
                                    : Report::tr("Estimates with their ±1σ band."),
                        TextStyle::Small);
     }

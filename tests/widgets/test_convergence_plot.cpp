@@ -245,7 +245,8 @@ class TestConvergencePlot : public QObject {
         const QVector<qreal> dash = dashOf(plot.estimateCurve(i)->pen());
         QCOMPARE(dashOf(plot.sigmaBand(i)->pen()), dash);  // the band's edges match
         QVERIFY(plot.sigmaBand(i)->pen().style() != Qt::NoPen);
-        QCOMPARE(dashOf(plot.truthMarker(i)->linePen()), dash);
+        QVERIFY(!dashOf(plot.truthMarker(i)->linePen()).isEmpty());  // the truth: thin and dashed
+        QVERIFY(plot.truthMarker(i)->linePen().widthF() < plot.estimateCurve(i)->pen().widthF());
         for (int j = 0; j < i; ++j) QVERIFY2(dashOf(plot.estimateCurve(j)->pen()) != dash, qPrintable(plot.title().text()));
       }
     }

@@ -44,7 +44,7 @@ EstimatePlot::EstimatePlot(const SnapshotBuffer& buffer, TermGroup group, QWidge
 
     auto* truth = new QwtPlotMarker;
     truth->setLineStyle(QwtPlotMarker::HLine);
-    truth->setLinePen(seriesPen(style, style, 1.0));  // the estimate's dash, thinner
+    truth->setLinePen(seriesPen(style, 1, 1.0));  // every truth thin and dashed, as the report's caption says
     truth->setZ(15.0);
     truth->setItemAttribute(QwtPlotItem::AutoScale, true);  // only while visible
     truth->setVisible(false);

@@ -1,8 +1,8 @@
 #pragma once
 // The estimates of one group of terms (paper Figs. 5-8) in display units against time:
 // each term's estimate, its +/- 1 sigma band, and the truth when known (simulation) as a
-// horizontal line. Colour and dash pattern by position in the group: the estimate, the
-// band's edges and the truth of a term share both, so that a grey print reads too.
+// thin dashed line. Colour and dash pattern by position in the group, the band's edges
+// as the estimate, so that a grey print reads too.
 
 #include <vector>
 
