@@ -276,7 +276,7 @@ void MainWindow::startSession() {
       break;
     }
     case SourceChoice::Kind::Serial:
-      controller_.start(std::make_unique<SerialSource>(choice.port, choice.baud, spec.sampleRate), std::nullopt);
+      controller_.start(std::make_unique<SerialSource>(choice.port, choice.baud, spec), std::nullopt);
       break;
   }
 }

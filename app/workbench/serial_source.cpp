@@ -6,16 +6,7 @@ namespace {
 /// A line longer than this without a line ending is noise, not a sample.
 constexpr int kMaxLineLength = 4096;
 
-SensorSpec specWithRate(double sampleRate) {
-  SensorSpec spec;
-  spec.sampleRate = sampleRate;
-  return spec;
-}
-
 }  // namespace
-
-SerialSource::SerialSource(const QString& portName, qint32 baudRate, double sampleRate, QObject* parent)
-    : SerialSource(portName, baudRate, specWithRate(sampleRate), parent) {}
 
 SerialSource::SerialSource(const QString& portName, qint32 baudRate, const SensorSpec& spec, QObject* parent)
     : DataSource(parent), parser_(spec) {

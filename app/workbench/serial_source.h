@@ -20,8 +20,6 @@ class SerialSource : public DataSource {
   /// `spec`: the unit's; its sample rate counts what is lost (and times a sample
   /// counter), its raw scale and log.columns read the header as the file reader does.
   SerialSource(const QString& portName, qint32 baudRate, const SensorSpec& spec, QObject* parent = nullptr);
-  /// A unit known by its nominal rate (Hz) only: no raw counts, no foreign column names.
-  SerialSource(const QString& portName, qint32 baudRate, double sampleRate, QObject* parent = nullptr);
 
   void start() override;
   void stop() override;
