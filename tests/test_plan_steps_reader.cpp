@@ -59,7 +59,7 @@ class TestPlanStepsReader : public QObject {
     // Level z up, +90 deg about +y: body x goes down. Then -90 deg about the new body x
     // (pointing down) brings body y... which way is checked against the attitudes.
     QVERIFY(file.plan.steps[0].downAfter == (SignedAxis{0, 1}));
-    const std::vector<Quaternion> attitudes = nominalStepAttitudes(file.plan.sequence, spec.site.heading);
+    const std::vector<Quaternion> attitudes = nominalAttitudes(file.plan.sequence, spec.site.heading);
     QCOMPARE(attitudes.size(), std::size_t{3});
     QVERIFY(file.plan.steps[1].downAfter == downAxis(attitudes[2]));
     QCOMPARE(file.plan.totalTime, file.plan.sequence.totalTime());

@@ -1,5 +1,6 @@
 // Rotation sequences, named paths and the 24 face-down attitudes.
 #include <QtTest>
+#include <set>
 
 #include "imucal/rotation_sequence.h"
 #include "imucal/units.h"
@@ -18,6 +19,9 @@ class TestRotationSequence : public QObject {
   void zeroRateIsRejected();
   void twentyFourDistinctFaceAttitudes();
   void downAxis();
+  void nominalAttitudesFollowTheTurns();
+  void sixPositionPathsVisitEveryFace_data();
+  void sixPositionPathsVisitEveryFace();
 };
 
 void TestRotationSequence::parsesSignedAxes() {
@@ -115,6 +119,47 @@ void TestRotationSequence::downAxis() {
   const Eigen::Vector3d down_b = turned.conjugate() * Eigen::Vector3d(0, 0, -1);
   QVERIFY((down_b - Eigen::Vector3d(1, 0, 0)).norm() < 1e-12);
   QCOMPARE(imucal::downAxis(turned), (SignedAxis{0, 1}));
+}
+
+void TestRotationSequence::nominalAttitudesFollowTheTurns() {
+  SensorSpec spec = SensorSpec::defaults();
+  const RotationSequence path = rotationsPath("+x,+x,-z", spec);
+  const auto attitudes = nominalAttitudes(path, 30.0 * units::kDeg);
+  QCOMPARE(attitudes.size(), std::size_t{4});
+  QVERIFY(angleBetween(attitudes[0], levelAttitude(30.0 * units::kDeg)) < 1e-15);
+  // z up; +x: y up (-y down); +x again: z down; -z about the vertical: still z down.
+  QCOMPARE(imucal::downAxis(attitudes[1]), (SignedAxis{1, -1}));
+  QCOMPARE(imucal::downAxis(attitudes[2]), (SignedAxis{2, 1}));
+  QCOMPARE(imucal::downAxis(attitudes[3]), (SignedAxis{2, 1}));
+  // Body x seen from above after turning 90 deg about body z: a quarter turn in azimuth.
+  const Eigen::Vector3d x2 = attitudes[2] * Eigen::Vector3d::UnitX(), x3 = attitudes[3] * Eigen::Vector3d::UnitX();
+  QVERIFY(std::abs(x2.head<2>().dot(x3.head<2>())) < 1e-12);
+}
+
+void TestRotationSequence::sixPositionPathsVisitEveryFace_data() {
+  QTest::addColumn<QString>("name");
+  QTest::addColumn<int>("spins");
+  QTest::newRow("hand") << "six-position-hand" << 3;
+  QTest::newRow("turntable") << "six-position-turntable" << 6;
+}
+
+void TestRotationSequence::sixPositionPathsVisitEveryFace() {
+  QFETCH(QString, name);
+  QFETCH(int, spins);
+  const RotationSequence path = namedPath(name.toStdString(), SensorSpec::defaults());
+  std::set<std::string> faces;
+  for (const Quaternion& q : nominalAttitudes(path, 0.0)) faces.insert(imucal::downAxis(q).name());
+  QCOMPARE(faces.size(), std::size_t{6});
+  // Each spin turns about the axis that points up at the time (Ferraris), at least 360 deg.
+  const auto attitudes = nominalAttitudes(path, 0.0);
+  int found = 0;
+  for (std::size_t i = 0; i < path.turns.size(); ++i) {
+    if (path.turns[i].angle < 350.0 * units::kDeg) continue;
+    ++found;
+    const Eigen::Vector3d axisUp = attitudes[i] * path.turns[i].axis.vector();
+    QVERIFY(std::abs(std::abs(axisUp.z()) - 1.0) < 1e-12);
+  }
+  QCOMPARE(found, spins);
 }
 
 QTEST_GUILESS_MAIN(TestRotationSequence)

@@ -85,7 +85,7 @@ void paintStep(ReportCanvas& canvas, const ReportInput& input, int index, const 
 
 void paintPlanPages(ReportCanvas& canvas, const ReportInput& input) {
   const int steps = int(input.plan.steps.size());
-  const std::vector<Quaternion> attitudes = io::nominalStepAttitudes(input.plan.sequence, input.spec.site.heading);
+  const std::vector<Quaternion> attitudes = nominalAttitudes(input.plan.sequence, input.spec.site.heading);
   const int pages = std::max(1, (steps + kPlanStepsPerPage - 1) / kPlanStepsPerPage);
   for (int page = 0; page < pages; ++page) {
     canvas.newPage();

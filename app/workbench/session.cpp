@@ -60,11 +60,7 @@ void Session::setSpec(const SensorSpec& spec) {
 
 void Session::setPlan(const Plan& plan) {
   plan_ = plan;
-  stepAttitudes_.assign(1, levelAttitude(spec_.site.heading));
-  for (const PlannedStep& step : plan.steps)
-    stepAttitudes_.push_back(
-        (stepAttitudes_.back() * rotationVectorToQuaternion(step.turn.axis.vector() * step.turn.angle))
-            .normalized());
+  stepAttitudes_ = nominalAttitudes(plan.sequence, spec_.site.heading);
   attitude_ = stepAttitudes_.front();
   enterState(SessionState::Planned);
   publishGuidance();

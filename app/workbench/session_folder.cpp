@@ -9,6 +9,7 @@
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/input_error.h"
 #include "imucal/io/plan_json.h"
+#include "imucal/io/plan_steps_reader.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
 
@@ -18,31 +19,11 @@ QString sessionFile(const QString& folder, const char* name) {
   return QDir(folder).filePath(QString::fromLatin1(name));
 }
 
-Plan planOfSequence(const RotationSequence& sequence, const SensorSpec& spec) {
-  Plan plan;
-  plan.sequence = sequence;
-  plan.termination = "file";
-  Quaternion attitude = levelAttitude(spec.site.heading);
-  double t = sequence.initialStill;
-  for (const Turn& turn : sequence.turns) {
-    PlannedStep step;
-    step.turn = turn;
-    step.start = t;
-    attitude = (attitude * rotationVectorToQuaternion(turn.axis.vector() * turn.angle)).normalized();
-    step.downAfter = downAxis(attitude);
-    plan.steps.push_back(step);
-    t += turn.duration() + turn.dwell;
-  }
-  plan.totalTime = sequence.totalTime();
-  return plan;
-}
-
 SavedSession openSessionFolder(const QString& folder) {
   SavedSession saved;
   saved.folder = folder;
   saved.spec = io::readSensorSpec(sessionFile(folder, session_files::kSpec).toStdString());
-  saved.plan = planOfSequence(
-      io::readPlanFile(sessionFile(folder, session_files::kPlan).toStdString(), saved.spec), saved.spec);
+  saved.plan = io::readPlanSteps(sessionFile(folder, session_files::kPlan).toStdString(), saved.spec).plan;
   const QString truthPath = sessionFile(folder, session_files::kTruth);
   if (QFile::exists(truthPath)) saved.truth = io::readTermsFile(truthPath.toStdString()).value;
 

@@ -34,10 +34,6 @@ inline const char* const kReport = "report.pdf";
 /// The path of one of the files above in `folder`.
 QString sessionFile(const QString& folder, const char* name);
 
-/// A plan for a rotation sequence read from a plan file: when each step starts and the
-/// face down after it, from the spec's level start attitude.
-Plan planOfSequence(const RotationSequence& sequence, const SensorSpec& spec);
-
 struct SavedSession {
   QString folder;
   SensorSpec spec;

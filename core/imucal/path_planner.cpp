@@ -188,4 +188,22 @@ Plan planPath(const SensorSpec& spec, const PlanOptions& options) {
   return Planner(ideal, options).run();
 }
 
+Plan planOfPath(const RotationSequence& sequence, double heading) {
+  Plan plan;
+  plan.sequence = sequence;
+  plan.termination = "file";
+  const std::vector<Quaternion> attitudes = nominalAttitudes(sequence, heading);
+  double t = sequence.initialStill;
+  for (std::size_t i = 0; i < sequence.turns.size(); ++i) {
+    PlannedStep step;
+    step.turn = sequence.turns[i];
+    step.start = t;
+    step.downAfter = downAxis(attitudes[i + 1]);
+    plan.steps.push_back(step);
+    t += step.turn.duration() + step.turn.dwell;
+  }
+  plan.totalTime = sequence.totalTime();
+  return plan;
+}
+
 }  // namespace imucal

@@ -61,6 +61,11 @@ class PlanError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The plan of a path made elsewhere (a file, a named path): each step's start and the
+/// face down after it, from a level start at `heading`; no predicted observability
+/// (every degree 1), termination "file".
+Plan planOfPath(const RotationSequence& sequence, double heading);
+
 /// Every reason the spec cannot be planned; empty when it can.
 std::vector<std::string> planningProblems(const SensorSpec& spec);
 

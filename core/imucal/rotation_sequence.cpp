@@ -61,6 +61,13 @@ std::array<Quaternion, 24> faceAttitudes(double heading) {
   return result;
 }
 
+std::vector<Quaternion> nominalAttitudes(const RotationSequence& sequence, double heading) {
+  std::vector<Quaternion> attitudes{levelAttitude(heading)};
+  for (const Turn& turn : sequence.turns)
+    attitudes.push_back((attitudes.back() * rotationVectorToQuaternion(turn.axis.vector() * turn.angle)).normalized());
+  return attitudes;
+}
+
 double RotationSequence::totalTime() const {
   double t = initialStill + finalStill;
   for (const Turn& turn : turns) t += turn.duration() + turn.dwell;

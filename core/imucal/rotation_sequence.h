@@ -62,6 +62,11 @@ struct RotationSequence {
   double totalTime() const;
 };
 
+/// The attitude before the first turn (level, z up, body x at `heading`) and after each
+/// turn, the turns composed in the body frame as the trajectory does:
+/// q_nb(after) = q_nb(before) * q(turn). One more than the turns.
+std::vector<Quaternion> nominalAttitudes(const RotationSequence& sequence, double heading);
+
 /// Thrown for a path that cannot be built (unknown name, bad rotation list, zero rate).
 class PathError : public std::runtime_error {
  public:

@@ -21,7 +21,7 @@ Plan twoTurnPlan(const SensorSpec& spec) {
   seq.initialStill = 60.0;
   seq.finalStill = 20.0;
   for (int axis : {0, 1}) seq.turns.push_back(Turn{SignedAxis{axis, 1}, 90.0 * units::kDeg, 9.0 * units::kDeg, 5.0});
-  return planOfSequence(seq, spec);
+  return planOfPath(seq, spec.site.heading);
 }
 
 /// Error-free samples along a trajectory from t0 to t1 (s), times offset by `offset`.

@@ -21,7 +21,7 @@ class PlanStepsReader {
   void read(const RotationSequence& sequence, double heading, PlanFile& file) const {
     const QJsonObject& root = source_.root();
     const QJsonArray steps = root.value(QStringLiteral("steps")).toArray();
-    const std::vector<Quaternion> attitudes = nominalStepAttitudes(sequence, heading);
+    const std::vector<Quaternion> attitudes = nominalAttitudes(sequence, heading);
     Plan& plan = file.plan;
     plan.sequence = sequence;
     int predictedSteps = 0;
@@ -106,13 +106,6 @@ PlanFile readPlanSteps(const std::string& path, const SensorSpec& spec) {
   PlanFile file;
   PlanStepsReader(JsonSource::fromFile(path)).read(sequence, spec.site.heading, file);
   return file;
-}
-
-std::vector<Quaternion> nominalStepAttitudes(const RotationSequence& sequence, double heading) {
-  std::vector<Quaternion> attitudes{levelAttitude(heading)};
-  for (const Turn& turn : sequence.turns)
-    attitudes.push_back((attitudes.back() * rotationVectorToQuaternion(turn.axis.vector() * turn.angle)).normalized());
-  return attitudes;
 }
 
 }  // namespace imucal::io

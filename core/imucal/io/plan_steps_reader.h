@@ -22,9 +22,4 @@ struct PlanFile {
 /// plan, or one where some steps carry a prediction and others do not.
 PlanFile readPlanSteps(const std::string& path, const SensorSpec& spec);
 
-/// The nominal attitude q_nb before each turn of `sequence` and after the last (size
-/// turns + 1): level, z up at `heading`, then each turn composed as the trajectory does
-/// (trajectory.cpp: q_nb(t2) = q_nb(t1) * rotation about the body axis).
-std::vector<Quaternion> nominalStepAttitudes(const RotationSequence& sequence, double heading);
-
 }  // namespace imucal::io
