@@ -24,7 +24,6 @@ class DataSource : public QObject {
   virtual void requestTurn(const Turn& turn);
   /// What the source is, for the status bar ("simulated IMU, 50x", "/dev/ttyUSB0").
   virtual QString description() const = 0;
-  const SourceCounters& counters() const { return counters_; }
 
  signals:
   void samplesArrived(const imucal::workbench::SampleBatch& samples);

@@ -1,7 +1,7 @@
 #pragma once
 // The workbench without a window (no display, scripts, CI): the simulated default
-// session planned, run and calibrated, writing the session folder. The report library,
-// when it lands, takes spec.json, plan.json and result.json from that folder.
+// session planned, run and calibrated, writing the session folder with its PDF report
+// (report.pdf).
 //
 //   imucal-workbench --headless --out DIR [--spec S.json] [--seed N] [--speed X]
 

@@ -59,8 +59,6 @@ constexpr int kSpecPanelRoom = 80;
 
 constexpr int kMessageMs = 15000;  ///< how long a problem stays in the status bar
 
-/// The Table 1 preset, the default spec of a first run.
-
 }  // namespace
 
 MainWindow::MainWindow(QSettings& settings, QWidget* parent)

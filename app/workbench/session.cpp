@@ -296,7 +296,6 @@ Guidance Session::makeGuidance() const {
     case SessionState::Dwell:
     case SessionState::FinalStill:
       g.cue = !still_ && moved_ ? Guidance::Cue::MovedRestart : Guidance::Cue::HoldStill;
-      g.remaining = std::max(0.0, stillTarget() - stillElapsed_);
       break;
     case SessionState::Rotate: g.cue = Guidance::Cue::Rotate; break;
     case SessionState::CheckFace: g.cue = wrongFace_ ? Guidance::Cue::WrongFace : Guidance::Cue::HoldStill; break;

@@ -44,7 +44,6 @@ struct Guidance {
   QString instruction;       ///< "hold still 23 s", "rotate +90° about +y", ...
   int step = 0;              ///< the current step, 1-based; 0 before the first turn
   int stepCount = 0;
-  double remaining = 0.0;    ///< s left in the current still period
   double progress = 0.0;     ///< 0..1 over the plan's time
   int stillRestarts = 0;     ///< still periods started again because the unit moved
   bool operator==(const Guidance& o) const;

@@ -43,7 +43,6 @@ class SessionController : public QObject {
 
   /// Where new session folders go (a time-stamped folder per run).
   void setSessionRoot(const QString& root) { sessionRoot_ = root; }
-  const QString& sessionRoot() const { return sessionRoot_; }
   /// The next session's folder exactly (headless --out); cleared when used.
   void setNextSessionFolder(const QString& folder) { nextFolder_ = folder; }
 
@@ -61,7 +60,6 @@ class SessionController : public QObject {
   bool openSaved(const QString& folder, double speed);
   void stop();
 
-  DataSource* source() const { return source_.get(); }
   const SessionStatus& status() const { return status_; }
   /// Every snapshot of this session so far.
   const SnapshotBatch& snapshots() const { return snapshots_; }

@@ -21,7 +21,6 @@ QString sessionFile(const QString& folder, const char* name) {
 
 SavedSession openSessionFolder(const QString& folder) {
   SavedSession saved;
-  saved.folder = folder;
   saved.spec = io::readSensorSpec(sessionFile(folder, session_files::kSpec).toStdString());
   saved.plan = io::readPlanSteps(sessionFile(folder, session_files::kPlan).toStdString(), saved.spec).plan;
   const QString truthPath = sessionFile(folder, session_files::kTruth);

@@ -35,7 +35,6 @@ inline const char* const kReport = "report.pdf";
 QString sessionFile(const QString& folder, const char* name);
 
 struct SavedSession {
-  QString folder;
   SensorSpec spec;
   Plan plan;
   SampleBatch samples;
@@ -56,7 +55,6 @@ class SessionFolderWriter {
   SessionFolderWriter(const QString& folder, const SensorSpec& spec, const Plan& plan,
                       const std::optional<ErrorTerms>& truth);
 
-  const QString& folder() const { return folder_; }
   void append(const SampleBatch& samples) { log_->append(samples); }
   void flush() { log_->flush(); }
   double flushedUntil() const { return log_->flushedUntil(); }
