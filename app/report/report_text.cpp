@@ -3,13 +3,12 @@
 #include <cmath>
 
 #include "imucal/error_model.h"
+#include "imucal/io/terms_json.h"
 #include "imucal/widgets/display_text.h"
 
 namespace imucal::report {
 
-QString termName(int term) {
-  return QString::fromLatin1(kTermNames[term].data(), static_cast<int>(kTermNames[term].size()));
-}
+QString termName(int term) { return io::termKey(term); }
 
 QString termUnitText(int term) { return widgets::unitText(termDisplayUnit(term)); }
 

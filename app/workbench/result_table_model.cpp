@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "imucal/io/terms_json.h"
 #include "imucal/widgets/display_text.h"
 
 namespace imucal::workbench {
@@ -41,7 +42,7 @@ QVariant ResultTableModel::data(const QModelIndex& index, int role) const {
   const units::Unit& unit = termDisplayUnit(term);
   const auto shown = [&](double si) { return widgets::significantText(units::fromSi(si, unit), 4); };
   switch (index.column()) {
-    case TermColumn: return QString::fromLatin1(kTermNames[term].data(), static_cast<int>(kTermNames[term].size()));
+    case TermColumn: return io::termKey(term);
     case UnitColumn: return widgets::unitText(unit);
     case EstimateColumn: return shown(result_->estimate(term));
     case SigmaColumn: return shown(result_->sigma(term));
