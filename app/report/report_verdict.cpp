@@ -4,12 +4,20 @@
 
 namespace imucal::report {
 
+TermStatus statusOf(double observability, double target) {
+  if (observability >= target) return TermStatus::AtTarget;
+  if (observability >= io::kNotObservableBelow) return TermStatus::BelowTarget;
+  return TermStatus::NotObservable;
+}
+
 Verdict verdictOf(const TermVector& observability, double target) {
   Verdict verdict;
   for (int i = 0; i < kTermCount; ++i) {
-    if (observability(i) >= target) verdict.atTarget.push_back(i);
-    else if (observability(i) >= io::kNotObservableBelow) verdict.belowTarget.push_back(i);
-    else verdict.notObservable.push_back(i);
+    switch (statusOf(observability(i), target)) {
+      case TermStatus::AtTarget: verdict.atTarget.push_back(i); break;
+      case TermStatus::BelowTarget: verdict.belowTarget.push_back(i); break;
+      case TermStatus::NotObservable: verdict.notObservable.push_back(i); break;
+    }
   }
   return verdict;
 }

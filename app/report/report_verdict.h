@@ -9,6 +9,11 @@
 
 namespace imucal::report {
 
+enum class TermStatus { AtTarget, BelowTarget, NotObservable };
+
+/// Where a term with this observability degree stands against `target`.
+TermStatus statusOf(double observability, double target);
+
 struct Verdict {
   std::vector<int> atTarget, belowTarget, notObservable;  ///< term indices, state order
   bool reached() const { return belowTarget.empty() && notObservable.empty(); }

@@ -2,7 +2,6 @@
 // under it the observability plot; then the estimate plots of the six groups.
 #include <QPainter>
 
-
 #include "imucal/widgets/display_text.h"
 #include "imucal/widgets/estimate_plot.h"
 #include "imucal/widgets/observability_plot.h"
@@ -17,10 +16,13 @@ namespace {
 
 constexpr double kPlotGapMm = 4.0;
 
-QString statusText(double observability, double target) {
-  const Verdict verdict = verdictOf(TermVector::Constant(observability), target);
-  if (verdict.reached()) return Report::tr("at target");
-  return verdict.notObservable.empty() ? Report::tr("below target") : Report::tr("not observable");
+QString statusText(TermStatus status) {
+  switch (status) {
+    case TermStatus::AtTarget: return Report::tr("at target");
+    case TermStatus::BelowTarget: return Report::tr("below target");
+    case TermStatus::NotObservable: break;
+  }
+  return Report::tr("not observable");
 }
 
 std::vector<TableColumn> resultColumns(bool truth) {
@@ -42,6 +44,7 @@ std::vector<TableRow> resultRows(const ReportInput& input) {
   const double target = input.spec.plan.targetObservability;
   std::vector<TableRow> rows;
   for (int i = 0; i < kTermCount; ++i) {
+    const TermStatus status = statusOf(final.observability(i), target);
     TableRow row;
     row.cells = {termName(i),
                  termUnitText(i),
@@ -50,12 +53,12 @@ std::vector<TableRow> resultRows(const ReportInput& input) {
                  observabilityText(final.observability(i), locale),
                  input.planPredicted ? observabilityText(input.plan.finalObservability(i), locale)
                                      : Report::tr("n/a"),
-                 statusText(final.observability(i), target)};
+                 statusText(status)};
     if (input.truth) {
       row.cells.push_back(termValueText(i, (*input.truth)(i), locale));
       row.cells.push_back(widgets::fixedText((final.estimate(i) - (*input.truth)(i)) / final.sigma(i), 2, locale));
     }
-    row.emphasised = final.observability(i) < target;
+    row.emphasised = status != TermStatus::AtTarget;
     rows.push_back(row);
   }
   return rows;
@@ -107,7 +110,7 @@ void paintEstimatePages(ReportCanvas& canvas, const ReportInput& input) {
     widgets::EstimatePlot plot(buffer, widgets::kTermGroups[k]);
     if (input.truth) plot.setTruth(*input.truth);
     plot.setRotationTimes(rotations);
-      labelCurveEnds(plot, input.run);
+    labelCurveEnds(plot, input.run);
     const double heightMm = k % 2 == 0 ? (canvas.remaining() / canvas.mm(1.0) - kPlotGapMm) / 2.0
                                        : canvas.remaining() / canvas.mm(1.0);
     paintPlot(canvas, plot, heightMm);
