@@ -7,6 +7,9 @@
 
 namespace imucal::report {
 
+/// The report's title: the input's, or "IMU calibration report".
+QString reportTitle(const ReportInput& input);
+
 /// Sensor, site, date, sources, the overall verdict and the spec.
 void paintTitlePage(ReportCanvas& canvas, const ReportInput& input);
 /// The plan: a summary, then a cube picture per step, kPlanStepsPerPage to a page.

@@ -22,7 +22,7 @@ int paintReport(QIODevice& device, const ReportInput& input, int pageCount, cons
   writer.setPageSize(QPageSize(QPageSize::A4));
   writer.setPageMargins(QMarginsF(0.0, 0.0, 0.0, 0.0));
   writer.setResolution(kResolution);
-  const QString title = input.title.isEmpty() ? Report::tr("IMU calibration report") : input.title;
+  const QString title = reportTitle(input);
   writer.setTitle(title);
   writer.setCreator(QStringLiteral("imucal"));
   QPainter painter;

@@ -114,8 +114,12 @@ void paintSpec(ReportCanvas& canvas, const ReportInput& input) {
 
 }  // namespace
 
+QString reportTitle(const ReportInput& input) {
+  return input.title.isEmpty() ? Report::tr("IMU calibration report") : input.title;
+}
+
 void paintTitlePage(ReportCanvas& canvas, const ReportInput& input) {
-  canvas.paragraph(input.title.isEmpty() ? Report::tr("IMU calibration report") : input.title, TextStyle::Title);
+  canvas.paragraph(reportTitle(input), TextStyle::Title);
   canvas.skip(3.0);
   const SensorSpec& spec = input.spec;
   canvas.paragraph(Report::tr("Sensor: %1").arg(QString::fromStdString(spec.name)));
