@@ -10,6 +10,7 @@ add_library(imucal_workbench_lib STATIC
   filter_worker.h filter_worker.cpp
   # data sources
   data_source.h data_source.cpp
+  sample_pacer.h sample_pacer.cpp
   simulated_source.h simulated_source.cpp
   replay_source.h replay_source.cpp
   log_line_parser.h log_line_parser.cpp

@@ -2,10 +2,10 @@
 // Replay of recorded samples (a log file or a saved session's imu.csv) in real time,
 // `speed` times faster, or (speed 0) as fast as the batches go; ended() after the last.
 
-#include <QElapsedTimer>
 #include <QTimer>
 
 #include "workbench/data_source.h"
+#include "workbench/sample_pacer.h"
 
 namespace imucal::workbench {
 
@@ -24,13 +24,10 @@ class ReplaySource : public DataSource {
   void tick();
 
   SampleBatch samples_;
-  double sampleRate_;
-  double speed_;
   QString name_;
   std::size_t next_ = 0;
-  double owed_ = 0.0;
+  SamplePacer pacer_;
   QTimer timer_;
-  QElapsedTimer clock_;
 };
 
 }  // namespace imucal::workbench

@@ -1,6 +1,5 @@
 #include "workbench/simulated_source.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "imucal/units.h"
@@ -8,9 +7,7 @@
 namespace imucal::workbench {
 
 namespace {
-constexpr int kTickMs = 20;
-constexpr double kStillPiece = 10.0;     ///< a still piece's length (s); another follows
-constexpr double kMaxBatchTime = 10.0;   ///< at most this much data per tick (s)
+constexpr double kStillPiece = 10.0;  ///< a still piece's length (s); another follows
 }  // namespace
 
 SimulatedSource::SimulatedSource(const SensorSpec& spec, std::uint64_t seed, double speed, QObject* parent)
@@ -19,8 +16,9 @@ SimulatedSource::SimulatedSource(const SensorSpec& spec, std::uint64_t seed, dou
       seed_(seed),
       speed_(speed),
       truth_(drawTrueErrors(spec, seed)),
+      pacer_(spec.sampleRate, speed),
       attitude_(levelAttitude(spec.site.heading)) {
-  timer_.setInterval(kTickMs);
+  timer_.setInterval(SamplePacer::kTickMs);
   connect(&timer_, &QTimer::timeout, this, &SimulatedSource::tick);
 }
 
@@ -28,7 +26,7 @@ SimulatedSource::~SimulatedSource() = default;
 
 void SimulatedSource::start() {
   if (!trajectory_) startPiece(std::nullopt);
-  clock_.start();
+  pacer_.start();
   timer_.start();
 }
 
@@ -77,13 +75,7 @@ ImuSample SimulatedSource::nextSample() {
 }
 
 void SimulatedSource::tick() {
-  const double maxBatch = kMaxBatchTime * spec_.sampleRate;
-  if (speed_ > 0.0)
-    owed_ = std::min(owed_ + static_cast<double>(clock_.restart()) * 1e-3 * spec_.sampleRate * speed_, maxBatch);
-  else
-    owed_ = maxBatch;
-  const auto count = static_cast<std::size_t>(owed_);
-  owed_ -= static_cast<double>(count);
+  const std::size_t count = pacer_.due();
   SampleBatch batch;
   batch.reserve(count);
   for (std::size_t i = 0; i < count; ++i) batch.push_back(nextSample());

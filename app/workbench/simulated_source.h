@@ -9,7 +9,6 @@
 // the last one ended, sampled by its own ImuSimulator (seeded from the source's seed
 // and the piece's number) at the source's running sample times.
 
-#include <QElapsedTimer>
 #include <QTimer>
 #include <memory>
 
@@ -18,6 +17,7 @@
 #include "imucal/sensor_spec.h"
 #include "imucal/trajectory.h"
 #include "workbench/data_source.h"
+#include "workbench/sample_pacer.h"
 
 namespace imucal::workbench {
 
@@ -46,9 +46,8 @@ class SimulatedSource : public DataSource {
   std::uint64_t seed_;
   double speed_;
   ErrorTerms truth_;
+  SamplePacer pacer_;
   QTimer timer_;
-  QElapsedTimer clock_;
-  double owed_ = 0.0;           ///< samples due but not yet produced
   long long index_ = 0;         ///< samples produced
   Quaternion attitude_;         ///< where the current piece started
   long long pieceStart_ = 0;    ///< index of its first sample
