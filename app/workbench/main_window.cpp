@@ -90,18 +90,14 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   Session& session = controller_.session();
   connect(&session, &Session::guidanceChanged, this, [this]() { guidance_->show(controller_.session()); });
   connect(&session, &Session::stateChanged, this, &MainWindow::onStateChanged);
-  connect(&session, &Session::rotationStarted, this, [this]() {
-    for (widgets::ConvergencePlot* plot : std::initializer_list<widgets::ConvergencePlot*>{observabilityPlot_})
-      plot->setRotationTimes(controller_.session().rotationTimes());
-    for (widgets::EstimatePlot* plot : estimatePlots_) plot->setRotationTimes(controller_.session().rotationTimes());
-  });
+  connect(&session, &Session::rotationStarted, this,
+          [this]() { setRotationTimes(controller_.session().rotationTimes()); });
   connect(&controller_, &SessionController::sessionReset, this, [this]() {
     buffer_.clear();
     resultModel_->clear();
     comparisonModel_->clear();
     discrete_.reset();
-    observabilityPlot_->setRotationTimes({});
-    for (widgets::EstimatePlot* plot : estimatePlots_) plot->setRotationTimes({});
+    setRotationTimes({});
   });
   connect(&controller_, &SessionController::snapshotsArrived, this,
           [this](const SnapshotBatch& batch) { buffer_.append(batch); });
@@ -384,6 +380,11 @@ void MainWindow::onResult(const CalibrationRun& run) {
   rightTabs_->setCurrentIndex(2);
   if (run.failed) showProblem(tr("the filter diverged: the estimates are those before it did"));
   updateActions();
+}
+
+void MainWindow::setRotationTimes(const std::vector<double>& times) {
+  observabilityPlot_->setRotationTimes(times);
+  for (widgets::EstimatePlot* plot : estimatePlots_) plot->setRotationTimes(times);
 }
 
 void MainWindow::showProblem(const QString& message) { statusBar()->showMessage(message, kMessageMs); }

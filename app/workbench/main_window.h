@@ -85,6 +85,8 @@ class MainWindow : public QMainWindow {
   void onStatus(const SessionStatus& status);
   void onResult(const CalibrationRun& run);
   void showProblem(const QString& message);
+  /// The rotation markers of every plot.
+  void setRotationTimes(const std::vector<double>& times);
   void updateActions();
   void makeLanguageMenu();
 
