@@ -64,8 +64,8 @@ class CompensationCheck {
 }  // namespace
 
 CalibrationFile readCalibrationFile(const std::string& path) {
-  const TermsFile file = readTermsFile(path);
   const JsonSource source = JsonSource::fromFile(path);
+  const TermsFile file = readTermsFile(source);
   CalibrationFile cal;
   cal.terms = ErrorTerms::fromVector(file.value);
   cal.generator = file.extra.value(QStringLiteral("generator")).toString().toStdString();

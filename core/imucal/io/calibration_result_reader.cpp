@@ -137,9 +137,9 @@ class ResultReader {
 }  // namespace
 
 CalibrationResultFile readCalibrationResult(const std::string& path) {
-  const TermsFile terms = readTermsFile(path);
+  const JsonSource source = JsonSource::fromFile(path);
   CalibrationResultFile file;
-  ResultReader(JsonSource::fromFile(path)).read(terms, file);
+  ResultReader(source).read(readTermsFile(source), file);
   return file;
 }
 

@@ -101,7 +101,11 @@ class PlanReader {
 }  // namespace
 
 RotationSequence readPlanFile(const std::string& path, const SensorSpec& spec) {
-  return PlanReader(JsonSource::fromFile(path), spec).read();
+  return readPlanFile(JsonSource::fromFile(path), spec);
+}
+
+RotationSequence readPlanFile(const JsonSource& source, const SensorSpec& spec) {
+  return PlanReader(source, spec).read();
 }
 
 namespace {

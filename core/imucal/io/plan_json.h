@@ -15,8 +15,12 @@
 
 namespace imucal::io {
 
+class JsonSource;
+
 /// Throws InputError (file, line, "steps[3].axis", reason) for a malformed plan.
 RotationSequence readPlanFile(const std::string& path, const SensorSpec& spec);
+/// The same from a file already parsed, for readers that need more of it.
+RotationSequence readPlanFile(const JsonSource& source, const SensorSpec& spec);
 
 /// Writes a plan atomically: the steps with axis, sign, angle_deg, rate_deg_s, dwell_s,
 /// start_s, duration_s, down and the predicted observability of every term, then

@@ -102,9 +102,10 @@ class PlanStepsReader {
 }  // namespace
 
 PlanFile readPlanSteps(const std::string& path, const SensorSpec& spec) {
-  const RotationSequence sequence = readPlanFile(path, spec);  // the turns, with their errors
+  const JsonSource source = JsonSource::fromFile(path);
+  const RotationSequence sequence = readPlanFile(source, spec);  // the turns, with their errors
   PlanFile file;
-  PlanStepsReader(JsonSource::fromFile(path)).read(sequence, spec.site.heading, file);
+  PlanStepsReader(source).read(sequence, spec.site.heading, file);
   return file;
 }
 

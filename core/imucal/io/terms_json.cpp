@@ -138,9 +138,9 @@ std::string termsFileText(const std::string& path, const TermsFile& terms) {
 
 }  // namespace
 
-TermsFile readTermsFile(const std::string& path) {
-  return TermsReader(JsonSource::fromFile(path)).read();
-}
+TermsFile readTermsFile(const std::string& path) { return readTermsFile(JsonSource::fromFile(path)); }
+
+TermsFile readTermsFile(const JsonSource& source) { return TermsReader(source).read(); }
 
 void writeTermsFile(const std::string& path, const TermsFile& terms) {
   writeFileAtomically(path, termsFileText(path, terms));

@@ -11,6 +11,8 @@
 
 namespace imucal::io {
 
+class JsonSource;
+
 /// Term i's name as a JSON key ("Bgx", ...).
 QString termKey(int i);
 
@@ -23,6 +25,8 @@ struct TermsFile {
 /// Reads a terms file. Throws InputError for a missing term, a units other than "SI",
 /// a value that is not a finite number, a negative sigma, or sigma on some terms only.
 TermsFile readTermsFile(const std::string& path);
+/// The same from a file already parsed, for readers that need more of it.
+TermsFile readTermsFile(const JsonSource& source);
 
 /// Writes one atomically: units, terms (with sigma where given), then `extra`'s keys.
 void writeTermsFile(const std::string& path, const TermsFile& terms);
