@@ -99,10 +99,7 @@ QVariant ComparisonTableModel::data(const QModelIndex& index, int role) const {
     default: return highlight(row, role);
   }
 
-  if (column == TermColumn) {
-    const std::string_view name = kTermNames[static_cast<std::size_t>(row.term)];
-    return QString::fromLatin1(name.data(), static_cast<int>(name.size()));
-  }
+  if (column == TermColumn) return termName(row.term);
   if (column == UnitColumn) return unitText(unit);
   const double value = units::fromSi(siValue(row, column), unit);
   if (isSigma(column)) return significantText(value, kSigmaDigits);

@@ -5,7 +5,11 @@
 #include <cmath>
 #include <string_view>
 
+#include "imucal/io/terms_json.h"
+
 namespace imucal::widgets {
+
+QString termName(int term) { return io::termKey(term); }
 
 QString unitText(const units::Unit& unit) {
   struct Typeset {

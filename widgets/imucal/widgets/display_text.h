@@ -9,6 +9,9 @@
 
 namespace imucal::widgets {
 
+/// Term i's name ("Bgx", ...), as the tables and legends show it.
+QString termName(int term);
+
 /// The symbol of a display unit as shown in the UI: "deg/h" -> "°/h", "ug" -> "µg",
 /// "deg/sqrt(h)" -> "°/√h"; units without a nicer form keep their symbol.
 QString unitText(const units::Unit& unit);

@@ -33,7 +33,7 @@ EstimatePlot::EstimatePlot(const SnapshotBuffer& buffer, TermGroup group, QWidge
     band->setData(new TermBandSeries(buffer, term, pointBudget()));
     band->setZ(10.0);
 
-    auto* estimate = new QwtPlotCurve(QString::fromUtf8(kTermNames[term].data(), static_cast<int>(kTermNames[term].size())));
+    auto* estimate = new QwtPlotCurve(termName(term));
     estimate->setPen(seriesPen(style, style, 1.6));
     estimate->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     estimate->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);

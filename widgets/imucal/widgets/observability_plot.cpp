@@ -6,6 +6,7 @@
 #include <qwt_text.h>
 
 #include "imucal/error_model.h"
+#include "imucal/widgets/display_text.h"
 #include "imucal/widgets/plot_style.h"
 #include "imucal/widgets/term_groups.h"
 
@@ -22,7 +23,7 @@ ObservabilityPlot::ObservabilityPlot(const SnapshotBuffer& buffer, QWidget* pare
   setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine);
 
   for (int term = 0; term < kTermCount; ++term) {
-    auto* curve = new QwtPlotCurve(QString::fromUtf8(kTermNames[term].data(), static_cast<int>(kTermNames[term].size())));
+    auto* curve = new QwtPlotCurve(termName(term));
     curve->setPen(seriesPen(static_cast<int>(termGroup(term)), positionInGroup(term)));
     curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);

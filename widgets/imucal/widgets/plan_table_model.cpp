@@ -12,11 +12,6 @@ namespace {
 
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
-QString termName(int index) {
-  const std::string_view name = kTermNames[static_cast<std::size_t>(index)];
-  return QString::fromLatin1(name.data(), static_cast<int>(name.size()));
-}
-
 }  // namespace
 
 PlanTableModel::PlanTableModel(QObject* parent) : QAbstractTableModel(parent) {}
