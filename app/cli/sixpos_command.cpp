@@ -25,7 +25,7 @@ void printPoses(const SixPositionResult& r) {
     const DiscretePose& p = r.poses[static_cast<std::size_t>(i)];
     std::printf("  %-8s %-9s  %7.1f  %7.1f  %7zu   %10.4f  %10.2f\n", poseName(i).c_str(), p.down.name().c_str(),
                 p.startTime, p.endTime,
-                p.samples.last - p.samples.first + 1, p.meanAccel.norm(), p.tilt / units::kDeg);
+                p.samples.size(), p.meanAccel.norm(), p.tilt / units::kDeg);
   }
   const bool rateTable = r.gyroMethod == "rate-table";
   std::printf("\n  %-9s face down     from       to  %s\n", rateTable ? "segment" : "turn",
@@ -110,8 +110,7 @@ int runSixPosition(const QStringList& arguments) {
     if (parser.isSet(QStringLiteral("truth")))
       truth = io::readTermsFile(parser.value(QStringLiteral("truth")).toStdString()).value;
     const io::ImuLog log = io::readImuLog(logPath, spec);
-    for (const std::string& w : log.warnings)
-      std::fprintf(stderr, "imucal sixpos: %s: warning: %s\n", logPath.c_str(), w.c_str());
+    printLogWarnings("sixpos", logPath, log.warnings);
 
     SixPositionResult result;
     try {

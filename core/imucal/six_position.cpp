@@ -144,11 +144,6 @@ class Solver {
   }
 
  private:
-  /// Variance of a pose's mean from its per-sample noise (white).
-  static Eigen::Vector3d meanVariance(const Eigen::Vector3d& noise, const DiscretePose& pose) {
-    return noise.cwiseAbs2() / static_cast<double>(pose.samples.last - pose.samples.first + 1);
-  }
-
   /// The unknown horizontal Earth rate turns the integrated attitude by up to
   /// Omega_h t; that moves the integral of the Earth rate (magnitude Omega) by up to
   /// Omega Omega_h sum w_k t_k.

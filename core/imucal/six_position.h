@@ -44,6 +44,7 @@ namespace imucal {
 struct SampleRange {
   std::size_t first = 0;
   std::size_t last = 0;
+  std::size_t size() const { return last - first + 1; }
 };
 
 /// The six poses in the order x up, x down, y up, y down, z up, z down (the order of

@@ -91,18 +91,16 @@ std::vector<StillPose> stillPoses(const std::vector<ImuSample>& samples, const S
 void measurePlacement(const std::vector<StillPose>& stills, SixPositionResult& result) {
   double sum = 0.0;
   int count = 0;
-  const auto meanVar = [](const DiscretePose& p, int i) {
-    return std::pow(p.accelNoise(i), 2) / double(p.samples.last - p.samples.first + 1);
-  };
   for (std::size_t a = 0; a < stills.size(); ++a)
     for (std::size_t b = a + 1; b < stills.size(); ++b) {
       const auto &pa = stills[a].pose, &pb = stills[b].pose;
       if (!pa || !pb || pa->down != pb->down) continue;
       const double g = pa->meanAccel.norm();
+      const Eigen::Vector3d varA = meanVariance(pa->accelNoise, *pa), varB = meanVariance(pb->accelNoise, *pb);
       for (int i = 0; i < 3; ++i) {
         if (i == pa->down.axis) continue;  // a tilt shows across the vertical only
         const double d = pa->meanAccel(i) - pb->meanAccel(i);
-        sum += (d * d - meanVar(*pa, i) - meanVar(*pb, i)) / (g * g);
+        sum += (d * d - varA(i) - varB(i)) / (g * g);
         ++count;
       }
       ++result.placementPairs;
@@ -124,8 +122,7 @@ std::vector<RotationCandidate> detect(const std::vector<ImuSample>& samples, con
       continue;
     }
     const auto i = static_cast<std::size_t>(poseIndex(pose.down));
-    const auto length = [](const DiscretePose& p) { return p.samples.last - p.samples.first; };
-    if (!found[i] || length(pose) > length(result.poses[i])) result.poses[i] = pose;
+    if (!found[i] || pose.samples.size() > result.poses[i].samples.size()) result.poses[i] = pose;
     found[i] = true;
   }
 
@@ -159,7 +156,7 @@ DiscretePose measurePose(const std::vector<ImuSample>& samples, const SampleRang
   pose.samples = range;
   pose.startTime = samples[range.first].t;
   pose.endTime = samples[range.last].t;
-  const double n = static_cast<double>(range.last - range.first + 1);
+  const double n = static_cast<double>(range.size());
   for (std::size_t k = range.first; k <= range.last; ++k) {
     pose.meanGyro += samples[k].gyro / n;
     pose.meanAccel += samples[k].accel / n;
@@ -176,6 +173,10 @@ DiscretePose measurePose(const std::vector<ImuSample>& samples, const SampleRang
   const Eigen::Vector3d up = -pose.down.vector();
   pose.tilt = std::atan2(pose.meanAccel.cross(up).norm(), pose.meanAccel.dot(up));
   return pose;
+}
+
+Eigen::Vector3d meanVariance(const Eigen::Vector3d& noise, const DiscretePose& pose) {
+  return noise.cwiseAbs2() / static_cast<double>(pose.samples.size());
 }
 
 MotionIntegral integrateMotion(const std::vector<ImuSample>& samples, const SampleRange& whole,

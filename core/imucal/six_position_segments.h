@@ -45,6 +45,9 @@ std::vector<RotationCandidate> findPosesAndMotions(const std::vector<ImuSample>&
 /// Statistics of samples [first, last] as a pose facing `down`.
 DiscretePose measurePose(const std::vector<ImuSample>& samples, const SampleRange& range);
 
+/// Variance of a pose's mean from its per-sample noise (white): noise^2 / samples.
+Eigen::Vector3d meanVariance(const Eigen::Vector3d& noise, const DiscretePose& pose);
+
 /// The constant-rate part of a rate-table segment: from the first to the last sample
 /// whose rate (less the bias) is within the tolerance of `rate`, trimmed by the margin;
 /// nullopt when none is left.

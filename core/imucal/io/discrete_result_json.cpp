@@ -17,7 +17,7 @@ QJsonArray posesJson(const SixPositionResult& result) {
                              {QStringLiteral("down"), qs(p.down.name())},
                              {QStringLiteral("start_s"), p.startTime},
                              {QStringLiteral("end_s"), p.endTime},
-                             {QStringLiteral("samples"), double(p.samples.last - p.samples.first + 1)},
+                             {QStringLiteral("samples"), double(p.samples.size())},
                              {QStringLiteral("mean_gyro_rad_s"), vectorJson(p.meanGyro)},
                              {QStringLiteral("mean_accel_m_s2"), vectorJson(p.meanAccel)},
                              {QStringLiteral("tilt_deg"), p.tilt / units::kDeg}});
