@@ -41,8 +41,7 @@ int runApply(const QStringList& arguments) {
 
     const io::CalibrationFile cal = io::readCalibrationFile(calPath);
     io::ImuLog log = io::readImuLog(inPath, spec);
-    for (const std::string& w : log.warnings)
-      std::fprintf(stderr, "imucal apply: %s: warning: %s\n", inPath.c_str(), w.c_str());
+    printLogWarnings("apply", inPath, log.warnings);
     for (ImuSample& s : log.samples) {
       s.gyro = cal.terms.compensateGyro(s.gyro);
       s.accel = cal.terms.compensateAccel(s.accel);

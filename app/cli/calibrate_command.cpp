@@ -75,7 +75,7 @@ int runCalibrate(const QStringList& arguments) {
     if (parser.isSet(QStringLiteral("truth")))
       truth = io::readTermsFile(parser.value(QStringLiteral("truth")).toStdString()).value;
     io::ImuLog log = io::readImuLog(logPath, spec);
-    for (const std::string& w : log.warnings) std::fprintf(stderr, "imucal calibrate: %s: warning: %s\n", logPath.c_str(), w.c_str());
+    printLogWarnings("calibrate", logPath, log.warnings);
     const double t0 = log.samples.front().t + start;
     std::vector<ImuSample> samples;
     for (const ImuSample& s : log.samples)

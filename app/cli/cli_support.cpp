@@ -62,6 +62,11 @@ double numberValue(const QCommandLineParser& parser, const QString& option, bool
   return value;
 }
 
+void printLogWarnings(const char* command, const std::string& path, const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings)
+    std::fprintf(stderr, "imucal %s: %s: warning: %s\n", command, path.c_str(), w.c_str());
+}
+
 int runGuarded(const char* command, const std::function<int()>& body) {
   try {
     return body();

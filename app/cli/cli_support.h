@@ -9,6 +9,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "imucal/rotation_sequence.h"
 #include "imucal/sensor_spec.h"
@@ -55,5 +56,8 @@ std::uint64_t unsignedValue(const QCommandLineParser& parser, const QString& opt
 int positiveValue(const QCommandLineParser& parser, const QString& option);
 /// A finite number >= 0, or > 0 when `positive` (--start, --rate-table); UsageError otherwise.
 double numberValue(const QCommandLineParser& parser, const QString& option, bool positive);
+
+/// A log's warnings on stderr, one "imucal <command>: <path>: warning: ..." line each.
+void printLogWarnings(const char* command, const std::string& path, const std::vector<std::string>& warnings);
 
 }  // namespace imucal::cli
