@@ -71,9 +71,7 @@ int runCalibrate(const QStringList& arguments) {
     const double start = numberValue(parser, QStringLiteral("start"), false);
 
     const SensorSpec spec = io::readSensorSpec(specPath);
-    std::optional<TermVector> truth;
-    if (parser.isSet(QStringLiteral("truth")))
-      truth = io::readTermsFile(parser.value(QStringLiteral("truth")).toStdString()).value;
+    const std::optional<TermVector> truth = truthOption(parser);
     io::ImuLog log = io::readImuLog(logPath, spec);
     printLogWarnings("calibrate", logPath, log.warnings);
     const double t0 = log.samples.front().t + start;

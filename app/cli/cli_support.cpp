@@ -5,6 +5,7 @@
 
 #include "imucal/io/input_error.h"
 #include "imucal/io/plan_json.h"
+#include "imucal/io/terms_json.h"
 
 namespace imucal::cli {
 
@@ -107,6 +108,11 @@ RotationSequence pathFromOptions(const QCommandLineParser& parser, const SensorS
   if (parser.isSet(QStringLiteral("path")))
     return namedPath(parser.value(QStringLiteral("path")).toStdString(), spec);
   return rotationsPath(parser.value(QStringLiteral("rotations")).toStdString(), spec);
+}
+
+std::optional<TermVector> truthOption(const QCommandLineParser& parser) {
+  if (!parser.isSet(QStringLiteral("truth"))) return std::nullopt;
+  return io::readTermsFile(parser.value(QStringLiteral("truth")).toStdString()).value;
 }
 
 }  // namespace imucal::cli

@@ -7,10 +7,12 @@
 #include <QString>
 #include <QStringList>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "imucal/error_model.h"
 #include "imucal/rotation_sequence.h"
 #include "imucal/sensor_spec.h"
 
@@ -59,5 +61,8 @@ double numberValue(const QCommandLineParser& parser, const QString& option, bool
 
 /// A log's warnings on stderr, one "imucal <command>: <path>: warning: ..." line each.
 void printLogWarnings(const char* command, const std::string& path, const std::vector<std::string>& warnings);
+
+/// The terms of the --truth file (from `imucal simulate`) when the option is given.
+std::optional<TermVector> truthOption(const QCommandLineParser& parser);
 
 }  // namespace imucal::cli

@@ -60,9 +60,7 @@ int runCompare(const QStringList& arguments) {
       return int(kDone);
     const io::TermsFile system = io::readTermsFile(requiredValue(parser, QStringLiteral("system")));
     const io::TermsFile discrete = io::readTermsFile(requiredValue(parser, QStringLiteral("discrete")));
-    std::optional<TermVector> truth;
-    if (parser.isSet(QStringLiteral("truth")))
-      truth = io::readTermsFile(parser.value(QStringLiteral("truth")).toStdString()).value;
+    const std::optional<TermVector> truth = truthOption(parser);
     std::printf("imucal compare: system %s, discrete %s\n", parser.value(QStringLiteral("system")).toLocal8Bit().constData(),
                 parser.value(QStringLiteral("discrete")).toLocal8Bit().constData());
     printComparison(compareCalibrations(estimatesOf(system), estimatesOf(discrete), truth));

@@ -61,8 +61,7 @@ int runReport(const QStringList& arguments) {
       input.discrete = report::readDiscreteInput(parser.value(QStringLiteral("discrete")).toStdString());
       input.discreteSource = parser.value(QStringLiteral("discrete"));
     }
-    if (parser.isSet(QStringLiteral("truth")))
-      input.truth = io::readTermsFile(parser.value(QStringLiteral("truth")).toStdString()).value;
+    input.truth = truthOption(parser);
     input.date = QFileInfo(QString::fromStdString(resultPath)).lastModified();  // when it was calibrated
     input.specSource = QString::fromStdString(specPath);
     input.planSource = QString::fromStdString(planPath);

@@ -106,9 +106,7 @@ int runSixPosition(const QStringList& arguments) {
     std::optional<SixPositionSections> sections;
     if (parser.isSet(QStringLiteral("sections")))
       sections = io::readSectionList(parser.value(QStringLiteral("sections")).toStdString());
-    std::optional<TermVector> truth;
-    if (parser.isSet(QStringLiteral("truth")))
-      truth = io::readTermsFile(parser.value(QStringLiteral("truth")).toStdString()).value;
+    const std::optional<TermVector> truth = truthOption(parser);
     const io::ImuLog log = io::readImuLog(logPath, spec);
     printLogWarnings("sixpos", logPath, log.warnings);
 
