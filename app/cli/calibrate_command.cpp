@@ -27,9 +27,10 @@ void printResult(const CalibrationRun& run, const SensorSpec& spec, const std::o
   for (int i = 0; i < kTermCount; ++i) {
     const units::Unit& unit = termDisplayUnit(i);
     const double o = run.final.observability(i);
-    const char* verdict = o >= spec.plan.targetObservability ? ""
-                          : o >= io::kNotObservableBelow     ? "  below target"
-                                                             : "  NOT OBSERVABLE in this log: sigma stays near the prior";
+    const io::TermStatus status = io::termStatus(o, spec.plan.targetObservability);
+    const char* verdict = status == io::TermStatus::AtTarget      ? ""
+                          : status == io::TermStatus::BelowTarget ? "  below target"
+                                                                  : "  NOT OBSERVABLE in this log: sigma stays near the prior";
     std::printf("  %-5s  %12.3f %10.3f  %-7s %6.1f", std::string(kTermNames[i]).c_str(),
                 units::fromSi(run.final.estimate(i), unit), units::fromSi(run.final.sigma(i), unit),
                 std::string(unit.symbol).c_str(), o);

@@ -4,16 +4,10 @@
 
 namespace imucal::report {
 
-TermStatus statusOf(double observability, double target) {
-  if (observability >= target) return TermStatus::AtTarget;
-  if (observability >= io::kNotObservableBelow) return TermStatus::BelowTarget;
-  return TermStatus::NotObservable;
-}
-
 Verdict verdictOf(const TermVector& observability, double target) {
   Verdict verdict;
   for (int i = 0; i < kTermCount; ++i) {
-    switch (statusOf(observability(i), target)) {
+    switch (io::termStatus(observability(i), target)) {
       case TermStatus::AtTarget: verdict.atTarget.push_back(i); break;
       case TermStatus::BelowTarget: verdict.belowTarget.push_back(i); break;
       case TermStatus::NotObservable: verdict.notObservable.push_back(i); break;

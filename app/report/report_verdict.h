@@ -6,13 +6,11 @@
 #include <vector>
 
 #include "imucal/error_model.h"
+#include "imucal/io/calibration_result_json.h"
 
 namespace imucal::report {
 
-enum class TermStatus { AtTarget, BelowTarget, NotObservable };
-
-/// Where a term with this observability degree stands against `target`.
-TermStatus statusOf(double observability, double target);
+using io::TermStatus;
 
 struct Verdict {
   std::vector<int> atTarget, belowTarget, notObservable;  ///< term indices, state order

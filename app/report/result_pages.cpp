@@ -44,7 +44,7 @@ std::vector<TableRow> resultRows(const ReportInput& input) {
   const double target = input.spec.plan.targetObservability;
   std::vector<TableRow> rows;
   for (int i = 0; i < kTermCount; ++i) {
-    const TermStatus status = statusOf(final.observability(i), target);
+    const TermStatus status = io::termStatus(final.observability(i), target);
     TableRow row;
     row.cells = {termName(i),
                  termUnitText(i),

@@ -20,9 +20,11 @@ QJsonObject perTerm(const TermVector& v) {
 QJsonObject status(const TermVector& observability, double target) {
   QJsonArray atTarget, belowTarget, notObservable;
   for (int i = 0; i < kTermCount; ++i) {
-    if (observability(i) >= target) atTarget.append(termKey(i));
-    else if (observability(i) >= kNotObservableBelow) belowTarget.append(termKey(i));
-    else notObservable.append(termKey(i));
+    switch (termStatus(observability(i), target)) {
+      case TermStatus::AtTarget: atTarget.append(termKey(i)); break;
+      case TermStatus::BelowTarget: belowTarget.append(termKey(i)); break;
+      case TermStatus::NotObservable: notObservable.append(termKey(i)); break;
+    }
   }
   return QJsonObject{{QStringLiteral("at_target"), atTarget},
                      {QStringLiteral("below_target"), belowTarget},
@@ -65,6 +67,12 @@ QString severityName(FilterEvent::Severity s) {
 }
 
 }  // namespace
+
+TermStatus termStatus(double observability, double target) {
+  if (observability >= target) return TermStatus::AtTarget;
+  if (observability >= kNotObservableBelow) return TermStatus::BelowTarget;
+  return TermStatus::NotObservable;
+}
 
 void writeCalibrationResult(const std::string& path, const CalibrationRun& run, const SensorSpec& spec,
                             const std::string& logPath) {

@@ -21,6 +21,11 @@ namespace imucal::io {
 /// not determine it.
 inline constexpr double kNotObservableBelow = 2.0;
 
+/// Where a term with this observability degree stands against the spec's target: the
+/// result file's "status", the report's verdict and the command line's table.
+enum class TermStatus { AtTarget, BelowTarget, NotObservable };
+TermStatus termStatus(double observability, double target);
+
 /// Writes the result atomically.
 void writeCalibrationResult(const std::string& path, const CalibrationRun& run, const SensorSpec& spec,
                             const std::string& logPath);
