@@ -15,6 +15,8 @@ class TestErrorModel : public QObject {
   void vectorRoundTrip();
   void matrixEntriesFollowTheirNames();
   void compensateInvertsApply();
+  void composeIsCompensationInSeries();
+  void composeJacobianIsExact();
   void priorFollowsSpec();
   void displayUnits();
 };
@@ -64,6 +66,51 @@ void TestErrorModel::compensateInvertsApply() {
     QVERIFY((e.compensateGyro(e.applyGyro(w)) - w).norm() < 1e-15 * (1 + w.norm()) * 4);
     QVERIFY((e.compensateAccel(e.applyAccel(f)) - f).norm() < 1e-15 * (1 + f.norm()) * 4);
   }
+}
+
+namespace {
+ErrorTerms randomTerms(std::mt19937_64& rng, double size) {
+  std::normal_distribution<double> n(0.0, size);
+  TermVector v;
+  for (int i = 0; i < kTermCount; ++i) v(i) = n(rng);
+  return ErrorTerms::fromVector(v);
+}
+}  // namespace
+
+void TestErrorModel::composeIsCompensationInSeries() {
+  // Consumer-size terms (3 %, 0.3 g): compensating with `first` and then with `second`
+  // must equal compensating once with compose(first, second), to rounding.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const ErrorTerms first = randomTerms(rng, 0.03), second = randomTerms(rng, 0.01);
+    const ErrorTerms total = compose(first, second);
+    QCOMPARE(total.accelMatrix(0, 1), 0.0);
+    QCOMPARE(total.accelMatrix(0, 2), 0.0);
+    QCOMPARE(total.accelMatrix(1, 2), 0.0);
+    const Eigen::Vector3d w(n(rng), n(rng), n(rng)), f(10 * n(rng), 10 * n(rng), 10 * n(rng));
+    const Eigen::Vector3d rawW = total.applyGyro(w), rawF = total.applyAccel(f);
+    QVERIFY((second.compensateGyro(first.compensateGyro(rawW)) - w).norm() < 1e-14 * (1 + w.norm()));
+    QVERIFY((second.compensateAccel(first.compensateAccel(rawF)) - f).norm() < 1e-14 * (1 + f.norm()));
+  }
+  // The identity on either side.
+  const ErrorTerms e = randomTerms(rng, 0.02);
+  QVERIFY((compose(ErrorTerms{}, e).toVector() - e.toVector()).norm() < 1e-17);
+  QVERIFY((compose(e, ErrorTerms{}).toVector() - e.toVector()).norm() < 1e-17);
+}
+
+void TestErrorModel::composeJacobianIsExact() {
+  // compose is linear in `second`: a central difference of any step size is exact.
+  std::mt19937_64 rng(12);
+  const ErrorTerms first = randomTerms(rng, 0.03), second = randomTerms(rng, 0.01);
+  const TermMatrix J = composeJacobian(first);
+  for (int i = 0; i < kTermCount; ++i) {
+    const TermVector h = 1e-3 * TermVector::Unit(i);
+    const TermVector up = compose(first, ErrorTerms::fromVector(second.toVector() + h)).toVector();
+    const TermVector down = compose(first, ErrorTerms::fromVector(second.toVector() - h)).toVector();
+    QVERIFY(((up - down) / 2e-3 - J.col(i)).norm() < 1e-12);
+  }
+  QVERIFY((J - TermMatrix::Identity()).norm() > 0.01);  // not the identity for 3 % terms
 }
 
 void TestErrorModel::priorFollowsSpec() {

@@ -68,4 +68,24 @@ Eigen::Vector3d ErrorTerms::compensateAccel(const Eigen::Vector3d& measured) con
   return (Eigen::Matrix3d::Identity() + accelMatrix).partialPivLu().solve(measured - accelBias);
 }
 
+ErrorTerms compose(const ErrorTerms& first, const ErrorTerms& second) {
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  ErrorTerms total;
+  total.gyroBias = first.gyroBias + (I + first.gyroMatrix) * second.gyroBias;
+  total.accelBias = first.accelBias + (I + first.accelMatrix) * second.accelBias;
+  total.gyroMatrix = first.gyroMatrix + (I + first.gyroMatrix) * second.gyroMatrix;
+  total.accelMatrix = first.accelMatrix + (I + first.accelMatrix) * second.accelMatrix;
+  return total;
+}
+
+TermMatrix composeJacobian(const ErrorTerms& first) {
+  // Linear in `second` with no constant part once `first` is taken out: column i is
+  // what unit term i of `second` adds.
+  const TermVector offset = compose(first, ErrorTerms{}).toVector();
+  TermMatrix J;
+  for (int i = 0; i < kTermCount; ++i)
+    J.col(i) = compose(first, ErrorTerms::fromVector(TermVector::Unit(i))).toVector() - offset;
+  return J;
+}
+
 }  // namespace imucal

@@ -60,4 +60,15 @@ struct ErrorTerms {
   Eigen::Vector3d compensateAccel(const Eigen::Vector3d& measured) const;
 };
 
+/// The terms of a unit from two calibrations in series (DESIGN.md section 12.3):
+/// `first` of the raw output, `second` of the output compensated with `first`. With
+/// m = (I + K) x + b: I + K = (I + K1)(I + K2) and b = b1 + (I + K1) b2, exactly; a
+/// lower-triangular dKa stays lower triangular.
+ErrorTerms compose(const ErrorTerms& first, const ErrorTerms& second);
+
+using TermMatrix = Eigen::Matrix<double, kTermCount, kTermCount>;
+/// d compose(first, second) / d second in state order. compose() is linear in
+/// `second`, so this carries a covariance of `second` exactly: J P J'.
+TermMatrix composeJacobian(const ErrorTerms& first);
+
 }  // namespace imucal
