@@ -8,6 +8,7 @@ add_executable(imucal
   cli/plan_command.cpp
   cli/analyze_command.cpp
   cli/sixpos_command.cpp
+  cli/multipos_command.cpp
   cli/compare_command.cpp
   cli/apply_command.cpp
 )

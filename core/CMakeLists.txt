@@ -18,6 +18,13 @@ add_library(imucal_core STATIC
   imucal/comparison.cpp
   imucal/six_position.cpp
   imucal/six_position_segments.cpp
+  imucal/least_squares.cpp
+  imucal/held_poses.cpp
+  imucal/accel_pose_fit.cpp
+  imucal/gyro_rotation_fit.cpp
+  imucal/multi_position.cpp
+  imucal/unit_calibration.cpp
+  imucal/coarse_coverage.cpp
 )
 target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the planner weighs its candidates on all cores
@@ -38,6 +45,7 @@ add_library(imucal_io STATIC
   imucal/io/calibration_file.cpp
   imucal/io/section_list_json.cpp
   imucal/io/discrete_result_json.cpp
+  imucal/io/multi_position_json.cpp
   imucal/io/calibration_result_reader.cpp
   imucal/io/plan_steps_reader.cpp
 )

@@ -226,7 +226,7 @@ void TestErrorStateModel::jointUpdateMatchesJosephForm() {
 void TestErrorStateModel::initialCovarianceIsPositiveDefinite() {
   const SensorSpec spec = SensorSpec::defaults();
   const Eigen::Matrix3d C = levelAttitude(0.2).toRotationMatrix();
-  const StateMatrix P0 = initialCovariance(spec, C, C.transpose() * Eigen::Vector3d(0, 0, 9.8), 60.0);
+  const StateMatrix P0 = initialCovariance(spec, C, C.transpose() * Eigen::Vector3d(0, 0, 9.8), 60.0, spec.termPriorSigma());
   QVERIFY((P0 - P0.transpose()).cwiseAbs().maxCoeff() == 0.0);
   QCOMPARE(Eigen::LLT<StateMatrix>(P0).info(), Eigen::Success);
   // The sensor block is the prior; the tilt carries the levelling correlation with Ba.

@@ -5,7 +5,7 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "imucal/calibration_filter.h"
+#include "imucal/unit_calibration.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/input_error.h"
@@ -80,12 +80,13 @@ int runCalibrate(const QStringList& arguments) {
     for (const ImuSample& s : log.samples)
       if (s.t >= t0) samples.push_back(s);
 
-    CalibrationRun run;
+    UnitCalibration calibration;
     try {
-      run = calibrateLog(samples, spec);
+      calibration = calibrateUnit(samples, spec);
     } catch (const CalibrationInputError& e) {
       throw io::InputError(logPath, 0, "", e.what());
     }
+    const CalibrationRun& run = calibration.run;
     std::printf("imucal calibrate: %s\n  %zu samples, %.1f s, %zu turns seen\n", logPath.c_str(), samples.size(),
                 samples.back().t - samples.front().t, run.turns.size());
     for (const FilterEvent& e : run.events)

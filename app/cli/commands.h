@@ -17,6 +17,8 @@ int runAnalyze(const QStringList& arguments);
 int runCalibrate(const QStringList& arguments);
 /// `imucal sixpos`: the six-position discrete calibration of a log.
 int runSixPosition(const QStringList& arguments);
+/// `imucal multipos`: the multi-position (coarse-stage) calibration of a log.
+int runMultiPosition(const QStringList& arguments);
 /// `imucal compare`: a system-level against a discrete result (paper, Table 5).
 int runCompare(const QStringList& arguments);
 /// `imucal apply`: a raw log corrected with a calibration file.

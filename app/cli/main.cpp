@@ -21,6 +21,8 @@ const std::vector<imucal::cli::Command>& commands() {
        imucal::cli::runCalibrate},
       {"sixpos", "six-position discrete calibration from still poses and known turns",
        imucal::cli::runSixPosition},
+      {"multipos", "multi-position calibration from free still poses and the motions between them",
+       imucal::cli::runMultiPosition},
       {"compare", "compare a system-level and a discrete calibration term by term (Table 5)",
        imucal::cli::runCompare},
       {"apply", "correct a raw log with a calibration file", imucal::cli::runApply},

@@ -61,7 +61,7 @@ Eigen::Matrix3d levelledAttitude(const Eigen::Vector3d& up_b, double heading) {
 
 }  // namespace
 
-CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode)
+CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode, const std::optional<TermPrior>& prior)
     : spec_(spec),
       mode_(mode),
       stillDetector_(StillDetectorConfig::forSpec(spec), spec.sampleRate),
@@ -69,6 +69,7 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode)
       updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)),
       turningThreshold_(turningRateThreshold(spec)) {
   priorVariance_ = spec.termPriorSigma().cwiseAbs2();
+  prior_ = prior.value_or(TermPrior{TermVector::Zero(), spec.termPriorSigma()});
   recentNis_.assign(static_cast<std::size_t>(std::lround(1.0 / updateInterval_)), 6.0);
   nisSum_ = 6.0 * static_cast<double>(recentNis_.size());
 }
@@ -121,13 +122,14 @@ void CalibrationFilter::start() {
   initial.position = siteOf(spec_);
   nav_.emplace(initial);
   const double stillDuration = startBuffer_.back().t - startBuffer_.front().t;
-  P_ = initialCovariance(spec_, C_nb, meanF, stillDuration);
+  P_ = initialCovariance(spec_, C_nb, meanF, stillDuration, prior_.sigma);
   startAttitude_ = initial.q_nb;
   startHeadingSigma_ = std::sqrt(P_(2, 2));
-  // Residual sensor terms relative to the compensation: the prior mean of every term is
-  // 0, so the residual of the gyro bias starts at minus the coarse bias.
+  // Residual sensor terms relative to the compensation: every term starts at its prior
+  // mean, so the residual of the gyro bias starts at that less the coarse bias.
   x_.setZero();
-  x_.segment<3>(states::kSensor) = -coarseGyroBias_;
+  x_.tail<kSensorStateCount>() = prior_.mean;
+  x_.segment<3>(states::kSensor) -= coarseGyroBias_;
   refreshLinearization();
   intervalStart_ = initial.t;
   nextRecord_ = initial.t;
@@ -240,6 +242,10 @@ void CalibrationFilter::checkInnovation(double nis, bool turning) {
   // Moving mean over the last second of updates; while turning the noise is inflated
   // and the test is left to the still periods.
   const double value = turning ? 6.0 : nis;
+  if (!turning && std::isfinite(nis)) {
+    stillNis_.sum += nis;
+    ++stillNis_.count;
+  }
   nisSum_ += value - recentNis_[nisNext_];
   recentNis_[nisNext_] = value;
   nisNext_ = (nisNext_ + 1) % recentNis_.size();
@@ -299,6 +305,8 @@ CalibrationRun finishRun(CalibrationFilter& filter) {
     run.failed = true;  // diverged after starting: the history up to then is still useful
   }
   run.final = filter.snapshot();
+  run.covariance = filter.termCovariance();
+  run.stillNis = filter.stillNis();
   run.history = filter.history();
   run.events = filter.events();
   run.turns = filter.turns();
@@ -306,8 +314,8 @@ CalibrationRun finishRun(CalibrationFilter& filter) {
 }
 
 CalibrationRun calibrateLog(const std::vector<ImuSample>& samples, const SensorSpec& spec,
-                            CalibrationFilter::Covariance mode) {
-  CalibrationFilter filter(spec, mode);
+                            CalibrationFilter::Covariance mode, const std::optional<TermPrior>& prior) {
+  CalibrationFilter filter(spec, mode, prior);
   for (const ImuSample& s : samples) filter.push(s);
   return finishRun(filter);
 }

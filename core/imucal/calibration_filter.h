@@ -10,7 +10,8 @@
 // the strapdown compensates from then on, so that a MEMS bias of hundreds of deg/h
 // does not break the small-angle model. The filter then runs from the first sample.
 // The coarse bias is only the linearization point: each term's estimate starts at its
-// prior mean 0 with the spec's sigma, so the start-up data is not counted twice.
+// prior mean (0 with the spec's sigma unless given), so the start-up data is not counted
+// twice.
 
 #include <optional>
 #include <string>
@@ -30,6 +31,21 @@ struct CalibrationSnapshot {
   TermVector sigma = TermVector::Zero();
   TermVector observability = TermVector::Ones();  ///< sqrt(P0 / P) per term (paper eq. 3)
   bool turning = false;
+};
+
+/// The normalized innovation squared of the still updates over a run: for a filter whose
+/// model fits, each is chi-square with 6 degrees of freedom (at most: the zero-motion
+/// sigmas are an upper bound of what the data hold).
+struct NisStatistics {
+  double sum = 0.0;
+  int count = 0;
+  double mean() const { return count > 0 ? sum / count : 0.0; }
+};
+
+/// A Gaussian prior of the 21 terms, independent per term.
+struct TermPrior {
+  TermVector mean = TermVector::Zero();
+  TermVector sigma = TermVector::Zero();
 };
 
 /// Something the user must hear about, at a time in the log.
@@ -53,7 +69,12 @@ class CalibrationFilter {
 
   /// Structured: the block form of error_state_model.h. DenseReference: plain 30x30
   /// products, the same filter written the straightforward way (benchmarks, tests).
-  explicit CalibrationFilter(const SensorSpec& spec, Covariance mode = Covariance::Structured);
+  /// `prior`: the prior of the 21 terms, the spec's (mean 0) when not given; a coarse
+  /// stage narrows it and a pass on compensated samples moves its mean
+  /// (unit_calibration.h). The observability degree is always relative to the spec's
+  /// prior sigma (paper eq. 3).
+  explicit CalibrationFilter(const SensorSpec& spec, Covariance mode = Covariance::Structured,
+                             const std::optional<TermPrior>& prior = std::nullopt);
 
   /// Adds a sample (times strictly increasing).
   void push(const ImuSample& sample);
@@ -61,6 +82,10 @@ class CalibrationFilter {
 
   /// Estimates now; meaningful once running.
   CalibrationSnapshot snapshot() const;
+  /// The covariance of the 21 estimates now.
+  TermMatrix termCovariance() const { return P_.bottomRightCorner<kSensorStateCount, kSensorStateCount>(); }
+  /// NIS of the still (not turning) updates so far.
+  const NisStatistics& stillNis() const { return stillNis_; }
   /// Snapshots at about 10 Hz since the start, for plots and reports.
   const std::vector<CalibrationSnapshot>& history() const { return history_; }
   /// Start-up facts, warnings (zero-velocity assumption violated) and errors (divergence).
@@ -99,7 +124,8 @@ class CalibrationFilter {
   double startHeadingSigma_ = 0.0;
   StateVector x_ = StateVector::Zero();  ///< navigation errors and residual sensor terms
   StateMatrix P_ = StateMatrix::Zero();
-  TermVector priorVariance_ = TermVector::Ones();
+  TermVector priorVariance_ = TermVector::Ones();  ///< the spec's, for the observability degree
+  TermPrior prior_;                                 ///< what P0 and the initial estimate hold
   std::optional<ImuSample> previous_;  ///< last sample, compensated with the coarse gyro bias
   /// The model is linearised at the rate and specific force compensated with the
   /// current estimate of all 21 terms (the true input, as well as it is known): the
@@ -123,6 +149,7 @@ class CalibrationFilter {
   double nisSum_ = 0.0;
   std::size_t nisNext_ = 0;
   bool zuptWarningActive_ = false;
+  NisStatistics stillNis_;
 
   std::vector<CalibrationSnapshot> history_;
   double nextRecord_ = 0.0;
@@ -132,6 +159,8 @@ class CalibrationFilter {
 /// What a finished run of the filter leaves.
 struct CalibrationRun {
   CalibrationSnapshot final;
+  TermMatrix covariance = TermMatrix::Zero();  ///< of final.estimate
+  NisStatistics stillNis;
   std::vector<CalibrationSnapshot> history;
   std::vector<FilterEvent> events;
   std::vector<std::pair<double, double>> turns;
@@ -145,6 +174,7 @@ CalibrationRun finishRun(CalibrationFilter& filter);
 
 /// Replays a whole log through the filter (the same code as live) and finishes the run.
 CalibrationRun calibrateLog(const std::vector<ImuSample>& samples, const SensorSpec& spec,
-                            CalibrationFilter::Covariance mode = CalibrationFilter::Covariance::Structured);
+                            CalibrationFilter::Covariance mode = CalibrationFilter::Covariance::Structured,
+                            const std::optional<TermPrior>& prior = std::nullopt);
 
 }  // namespace imucal

@@ -19,7 +19,8 @@ CovarianceAnalysis::CovarianceAnalysis(const SensorSpec& spec, double step, bool
 CovarianceState CovarianceAnalysis::start(const Trajectory& trajectory, double initialStill) const {
   const ImuSample s = idealImuSample(trajectory, 0.0);
   CovarianceState state;
-  state.P = initialCovariance(spec_, trajectory.at(0.0).q_nb.toRotationMatrix(), s.accel, initialStill);
+  state.P = initialCovariance(spec_, trajectory.at(0.0).q_nb.toRotationMatrix(), s.accel, initialStill,
+                              spec_.termPriorSigma());
   return state;
 }
 

@@ -170,11 +170,10 @@ HeadingSource headingSource(const SensorSpec& spec) {
 }
 
 StateMatrix initialCovariance(const SensorSpec& spec, const Matrix3d& C_nb, const Vector3d& f_b,
-                              double stillDuration) {
+                              double stillDuration, const TermVector& termSigma) {
   using namespace states;
-  const TermVector prior = spec.termPriorSigma();
   StateMatrix P = StateMatrix::Zero();
-  P.bottomRightCorner<kSensorStateCount, kSensorStateCount>() = prior.cwiseAbs2().asDiagonal();
+  P.bottomRightCorner<kSensorStateCount, kSensorStateCount>() = termSigma.cwiseAbs2().asDiagonal();
 
   // Tilt from levelling: phi_E = -(C df)_N / g, phi_N = (C df)_E / g, df = Ba + dKa f.
   const double g = earth::normalGravity(spec.site.latitude, spec.site.height);

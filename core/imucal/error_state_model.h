@@ -119,8 +119,8 @@ ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& nois
 /// gyrocompassing over `stillDuration`, what the gyro errors make of it:
 /// phi_U = -(C dw)_E / (W cos L), dw = Bg + dKg w_ie, plus the ARW averaged over the
 /// still period; dv and dp start with the measurement sigmas; the sensor terms have the
-/// spec's prior.
+/// prior `termSigma` (the spec's, termPriorSigma(), unless a coarse stage narrowed it).
 StateMatrix initialCovariance(const SensorSpec& spec, const Eigen::Matrix3d& C_nb,
-                              const Eigen::Vector3d& f_b, double stillDuration);
+                              const Eigen::Vector3d& f_b, double stillDuration, const TermVector& termSigma);
 
 }  // namespace imucal

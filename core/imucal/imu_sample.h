@@ -1,4 +1,6 @@
 #pragma once
+#include <cstddef>
+
 #include <Eigen/Core>
 
 namespace imucal {
@@ -9,6 +11,13 @@ struct ImuSample {
   double t = 0.0;
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+};
+
+/// Samples [first, last] of a log, both included.
+struct SampleRange {
+  std::size_t first = 0;
+  std::size_t last = 0;
+  std::size_t size() const { return last - first + 1; }
 };
 
 }  // namespace imucal

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <thread>
 
+#include "imucal/coarse_coverage.h"
+#include "imucal/multi_position.h"
+#include "imucal/six_position.h"
 #include "imucal/units.h"
 
 namespace imucal {
@@ -115,11 +119,38 @@ class Planner {
     return plan;
   }
 
+  /// The node with the turns appended that put every face down (fewest turns to the
+  /// nearest missing face, repeated), for a spec whose coarse stage needs them.
+  Node coverFaces(Node node) const {
+    if (!coarseStageNeeded(spec_)) return node;
+    for (;;) {
+      std::array<bool, kPoseCount> seen{};
+      seen[static_cast<std::size_t>(poseIndex(downAxis(levelAttitude(spec_.site.heading))))] = true;
+      for (const PlannedStep& s : node.steps) seen[static_cast<std::size_t>(poseIndex(s.downAfter))] = true;
+      const auto missing = [&](const Quaternion& q) { return !seen[static_cast<std::size_t>(poseIndex(downAxis(q)))]; };
+      const auto after = [](const Quaternion& q, const Turn& t) {
+        return Quaternion(q * rotationVectorToQuaternion(t.axis.vector() * t.angle)).normalized();
+      };
+      std::vector<Turn> route;
+      for (const Turn& a : candidates_)  // one turn, in the fixed order
+        if (route.empty() && missing(after(node.attitude, a))) route = {a};
+      for (const Turn& a : candidates_)  // else two (any face is two 90 deg turns away)
+        for (const Turn& b : candidates_)
+          if (route.empty() && missing(after(after(node.attitude, a), b))) route = {a, b};
+      if (route.empty()) return node;
+      for (const Turn& t : route) node = expand(node, t);
+    }
+  }
+
+  Plan conclude(const Node& node, const std::string& termination) const {
+    return finish(coverFaces(node), termination);
+  }
+
   Plan run() const {
     std::vector<Node> beam{root()};
     const int width = options_.method == PlanOptions::Method::Greedy ? 1 : std::max(1, options_.beamWidth);
     const int depth = options_.method == PlanOptions::Method::Greedy ? 1 : std::max(1, options_.lookahead);
-    if (reachedTarget(beam.front())) return finish(beam.front(), "target");
+    if (reachedTarget(beam.front())) return conclude(beam.front(), "target");
     for (int r = 0; r < spec_.plan.maxRotations; ++r) {
       // Every child of every node of the beam, ranked by its best continuation.
       struct Ranked {
@@ -136,16 +167,16 @@ class Planner {
       std::stable_sort(children.begin(), children.end(),
                        [](const Ranked& a, const Ranked& b) { return a.rank > b.rank; });
       const double bestGain = children.front().node.score - beam.front().score;
-      if (width == 1 && bestGain <= kStagnation) return finish(beam.front(), "stagnation");
+      if (width == 1 && bestGain <= kStagnation) return conclude(beam.front(), "stagnation");
       beam.clear();
       for (std::size_t i = 0; i < children.size() && int(beam.size()) < width; ++i)
         beam.push_back(std::move(children[i].node));
       // The shortest finished plan of this round (all children have the same number of
       // turns); ties go to the higher rank.
       for (const Node& n : beam)
-        if (reachedTarget(n)) return finish(n, "target");
+        if (reachedTarget(n)) return conclude(n, "target");
     }
-    return finish(beam.front(), "max_rotations");
+    return conclude(beam.front(), "max_rotations");
   }
 
  private:
@@ -172,6 +203,14 @@ std::vector<std::string> planningProblems(const SensorSpec& spec) {
   if (spec.plan.maxRotations < 1) problems.push_back("plan.max_rotations: must allow at least one rotation");
   if (!(spec.plan.rotationRate > 0.0)) problems.push_back("plan.rotation_rate_deg_s: must be greater than 0");
   if (!(spec.plan.rotationAngle > 0.0)) problems.push_back("plan.rotation_angle_deg: must be greater than 0");
+  if (coarseStageNeeded(spec) && spec.plan.dwell < coarsePoseTime()) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "plan.dwell_s: the spec's prior is too wide for the filter alone, and its coarse stage needs "
+                  "still poses of at least %.1f s between turns",
+                  coarsePoseTime());
+    problems.push_back(text);
+  }
   return problems;
 }
 

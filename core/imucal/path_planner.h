@@ -11,6 +11,9 @@
 // best partial plans and scores each move by its best continuation d turns deep
 // (k = d = 1 is exactly greedy). Ties go to the first candidate in the fixed order
 // +x, -x, +y, -y, +z, -z, so plans are reproducible.
+//
+// For a spec whose prior needs the coarse stage (coarse_coverage.h), the plan then gets
+// the fewest turns that put every face down, each with the spec's dwell.
 
 #include <stdexcept>
 #include <string>

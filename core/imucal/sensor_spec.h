@@ -48,6 +48,8 @@ struct FilterSpec {
   double turningSigmaFactor = 1.0;  ///< measurement sigma multiplier while turning
   double updateRate = 100.0;        ///< zero-velocity updates per second (at most the sample rate)
   double startStill = 10.0;         ///< still time the filter starts from (s), DESIGN.md section 5
+  /// Filter passes at most when re-linearizing to a fixed point (DESIGN.md section 12.2).
+  int maxPasses = 5;
 };
 
 struct PlanSpec {

@@ -40,13 +40,6 @@
 
 namespace imucal {
 
-/// Samples [first, last] of a log, both included.
-struct SampleRange {
-  std::size_t first = 0;
-  std::size_t last = 0;
-  std::size_t size() const { return last - first + 1; }
-};
-
 /// The six poses in the order x up, x down, y up, y down, z up, z down (the order of
 /// mad-lab-fau/imucal's x_p x_a y_p y_a z_p z_a). Pose i has axis i / 2 up when i is
 /// even, down when odd.

@@ -111,10 +111,23 @@ const std::vector<NumberKey>& numberKeys() {
   return keys;
 }
 
-/// The keys that are not numbers in a unit, each read by its own function below.
+/// A key that holds a whole number (a count, no unit).
+struct WholeNumberKey {
+  std::string_view section;
+  std::string_view name;
+  int* (*field)(SensorSpec&);
+};
+
+const std::vector<WholeNumberKey>& wholeNumberKeys() {
+  static const std::vector<WholeNumberKey> keys = {
+      {"filter", "max_passes", [](SensorSpec& s) { return &s.filter.maxPasses; }},
+      {"plan", "max_rotations", [](SensorSpec& s) { return &s.plan.maxRotations; }},
+  };
+  return keys;
+}
+
+/// The keys that are not numbers, each read by its own function below.
 constexpr std::string_view kNameKey = "name";
-constexpr std::string_view kPlanSection = "plan";
-constexpr std::string_view kMaxRotationsKey = "max_rotations";
 constexpr std::string_view kLogSection = "log";
 constexpr std::string_view kColumnsKey = "columns";
 
@@ -128,7 +141,7 @@ const std::vector<KeyName>& allKeys() {
   static const std::vector<KeyName> keys = [] {
     std::vector<KeyName> all = {{"", kNameKey}};
     for (const NumberKey& key : numberKeys()) all.push_back({key.section, key.name});
-    all.push_back({kPlanSection, kMaxRotationsKey});
+    for (const WholeNumberKey& key : wholeNumberKeys()) all.push_back({key.section, key.name});
     all.push_back({kLogSection, kColumnsKey});
     return all;
   }();
@@ -180,7 +193,7 @@ class SpecReader {
     SensorSpec spec = SensorSpec::defaults();
     for (const NumberKey& key : numberKeys()) readNumbers(key, key.field(spec));
     readName(spec);
-    readMaxRotations(spec);
+    for (const WholeNumberKey& key : wholeNumberKeys()) readWholeNumber(key, key.field(spec));
     readColumns(spec);
     requireValid(spec);
     return spec;
@@ -232,13 +245,13 @@ class SpecReader {
     spec.name = value.toString().toStdString();
   }
 
-  void readMaxRotations(SensorSpec& spec) const {
-    const QJsonValue value = valueAt(kPlanSection, kMaxRotationsKey);
+  void readWholeNumber(const WholeNumberKey& key, int* field) const {
+    const QJsonValue value = valueAt(key.section, key.name);
     if (value.isUndefined()) return;
     const double number = value.toDouble();
     if (!value.isDouble() || std::floor(number) != number || std::abs(number) > 1e9)
-      source_.fail(keyPath(kPlanSection, kMaxRotationsKey), "must be a whole number");
-    spec.plan.maxRotations = static_cast<int>(number);
+      source_.fail(keyPath(key.section, key.name), "must be a whole number");
+    *field = static_cast<int>(number);
   }
 
   void readColumns(SensorSpec& spec) const {
@@ -315,7 +328,7 @@ QByteArray sensorSpecToJson(const SensorSpec& spec) {
       sections[key.section].insert(qs(key.name), value);
   }
   root.insert(qs(kNameKey), QString::fromStdString(spec.name));
-  sections[kPlanSection].insert(qs(kMaxRotationsKey), spec.plan.maxRotations);
+  for (const WholeNumberKey& key : wholeNumberKeys()) sections[key.section].insert(qs(key.name), *key.field(copy));
   QJsonObject columns;
   for (const auto& [theirs, canonical] : spec.logColumns)
     columns.insert(QString::fromStdString(theirs), QString::fromStdString(canonical));

@@ -4,7 +4,8 @@
 //
 // Keys beyond DESIGN.md's example (all optional):
 //   filter: update_rate_hz (zero-motion updates per second, default 100),
-//           start_still_s (the still period the filter starts from, default 10)
+//           start_still_s (the still period the filter starts from, default 10),
+//           max_passes (filter passes when re-linearizing to a fixed point, default 5)
 //   gyro:  bias_instability_deg_h, bias_correlation_s, quantization_deg_s, range_deg_s
 //   accel: bias_instability_ug, bias_correlation_s, quantization_mg, range_g
 //   raw:   gyro_deg_s_per_count, gyro_offset_counts, accel_mg_per_count,
