@@ -25,6 +25,7 @@ add_library(imucal_core STATIC
   imucal/multi_position.cpp
   imucal/unit_calibration.cpp
   imucal/coarse_coverage.cpp
+  imucal/model_check.cpp
 )
 target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the planner weighs its candidates on all cores

@@ -3,6 +3,8 @@
 // rejected with its line and field.
 
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QtTest>
 
 #include "imucal/io/calibration_result_json.h"
@@ -63,7 +65,14 @@ class TestCalibrationResultReader : public QObject {
   void initTestCase() {
     QVERIFY(dir_.isValid());
     written_ = dir_.path(QStringLiteral("result.json"));
-    writeCalibrationResult(written_, sampleRun(), SensorSpec::defaults(), "session/log.csv");
+    UnitCalibration calibration;
+    calibration.run = sampleRun();
+    calibration.passes.resize(2);
+    calibration.passes.back().change(7) = -0.04;
+    calibration.converged = true;
+    calibration.check.inflation = 2.5;
+    calibration.check.findings = {"the still poses do not fit the calibrated model"};
+    writeCalibrationResult(written_, calibration, SensorSpec::defaults(), "session/log.csv");
   }
 
   void readsBackWhatWasWritten() {
@@ -95,6 +104,32 @@ class TestCalibrationResultReader : public QObject {
       QCOMPARE(run.events[k].message, expected.events[k].message);
     }
     QVERIFY(run.turns == expected.turns);
+    // The stages and the model check.
+    QCOMPARE(file.stages.passes, 2);
+    QCOMPARE(file.stages.lastChange, 0.04);
+    QVERIFY(file.stages.converged);
+    QCOMPARE(file.stages.coarse, std::string("not needed"));
+    QCOMPARE(file.stages.inflation, 2.5);
+    QVERIFY(file.stages.mismatch());
+    QCOMPARE(file.stages.findings.size(), std::size_t(1));
+  }
+
+  void aFileWithoutStagesReadsAsOnePass() {
+    QJsonObject root = QJsonDocument::fromJson(readAll(written_)).object();
+    root.remove(QStringLiteral("stages"));
+    root.remove(QStringLiteral("model_check"));
+    const std::string old = dir_.write(QStringLiteral("old.json"), QJsonDocument(root).toJson());
+    const CalibrationResultFile file = readCalibrationResult(old);
+    QCOMPARE(file.stages.passes, 1);
+    QVERIFY(!file.stages.mismatch());
+  }
+
+  void anInflationBelowOneIsRefused() {
+    QByteArray text = readAll(written_);
+    text.replace("\"sigma_inflation\":2.5", "\"sigma_inflation\":0.5");  // in model_check
+    const std::string path = dir_.write(QStringLiteral("deflated.json"), text);
+    IMUCAL_VERIFY_INPUT_ERROR(readCalibrationResult(path), lineHolding(text, "\"model_check\""),
+                              "model_check.sigma_inflation", "at least 1");
   }
 
   void anErrorEventMarksTheRunFailed() {

@@ -58,7 +58,7 @@ class TestCli : public QObject {
   void analyzeNamesTheTermsBelowTarget();
   void unplannableSpecGivesExitTwo();
   void calibrateWritesTheResult();
-  void calibrateRejectsALogThatStartsMoving();
+  void calibrateStartsAtTheFirstLongStill();
   void sixposAndCompareShowBothAgainstTruth();
   void sixposFromARateTable();
   void sixposNamesMissingPoses();
@@ -295,19 +295,32 @@ void TestCli::calibrateWritesTheResult() {
   QVERIFY(result.extra.value(QStringLiteral("compensation")).toObject().contains(QStringLiteral("gyro_correction")));
 }
 
-void TestCli::calibrateRejectsALogThatStartsMoving() {
-  // A log cut 65 s in starts in the middle of the first turn.
+void TestCli::calibrateStartsAtTheFirstLongStill() {
+  // A log cut 65 s in starts in the middle of the first turn: the filter starts at the
+  // final still (60 s) and says so.
   QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--rotations"),
                       QStringLiteral("+x,+y"), QStringLiteral("--out"), path(QStringLiteral("s.csv")), QStringLiteral("--truth"),
                       path(QStringLiteral("t.json"))})
                .exitCode,
            0);
   const QString result = path(QStringLiteral("r.json"));
-  const Run r = runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"),
-                           path(QStringLiteral("s.csv")), QStringLiteral("--start"), QStringLiteral("65"),
-                           QStringLiteral("--out"), result});
+  const Run cut = runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"),
+                             path(QStringLiteral("s.csv")), QStringLiteral("--start"), QStringLiteral("65"),
+                             QStringLiteral("--out"), result});
+  QVERIFY2(cut.exitCode == 0, qPrintable(cut.err));
+  QVERIFY2(cut.out.contains(QStringLiteral("the filter starts at t = ")), qPrintable(cut.out));
+  QFile::remove(result);
+
+  // A spec that asks for a longer still than the log has anywhere: exit 2, nothing written.
+  imucal::SensorSpec spec = imucal::io::readSensorSpec(kPreset.toStdString());
+  spec.filter.startStill = 100.0;
+  const QString longStart = path(QStringLiteral("long-start.json"));
+  imucal::io::writeSensorSpec(longStart.toStdString(), spec);
+  const Run r = runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), longStart, QStringLiteral("--log"),
+                           path(QStringLiteral("s.csv")), QStringLiteral("--out"), result});
   QCOMPARE(r.exitCode, 2);
-  QVERIFY2(r.err.contains(QStringLiteral("s.csv: t = ")) && r.err.contains(QStringLiteral("must start with the unit still")),
+  QVERIFY2(r.err.contains(QStringLiteral("s.csv: the filter needs a still period of at least 100.0 s")) &&
+               r.err.contains(QStringLiteral("the longest in the log is 6")),
            qPrintable(r.err));
   QVERIFY(!QFile::exists(result));
   QCOMPARE(runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"),

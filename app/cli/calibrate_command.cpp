@@ -96,7 +96,7 @@ int runCalibrate(const QStringList& arguments) {
       std::fprintf(stderr, "imucal calibrate: no result: the estimates are not trustworthy\n");
       return int(kJobFailed);
     }
-    io::writeCalibrationResult(outPath, run, spec, logPath);
+    io::writeCalibrationResult(outPath, calibration, spec, logPath);
     std::printf("  result -> %s\n", outPath.c_str());
     printResult(run, spec, truth);
     return int(kDone);

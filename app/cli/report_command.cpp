@@ -1,5 +1,5 @@
 // imucal report --spec S.json --plan P.json --result R.json [--discrete D.json]
-//               [--truth T.json] --out REPORT.pdf
+//               [--multipos M.json] [--truth T.json] --out REPORT.pdf
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
@@ -36,6 +36,9 @@ int runReport(const QStringList& arguments) {
     parser.addOption({QStringLiteral("discrete"),
                       QStringLiteral("A six-position result ('imucal sixpos'): adds the comparison (Table 5)."),
                       QStringLiteral("D.json")});
+    parser.addOption({QStringLiteral("multipos"),
+                      QStringLiteral("A multi-position result ('imucal multipos'): a third column in the comparison."),
+                      QStringLiteral("M.json")});
     parser.addOption({QStringLiteral("truth"),
                       QStringLiteral("A truth file from 'imucal simulate': adds the truth and the errors."),
                       QStringLiteral("T.json")});
@@ -57,9 +60,14 @@ int runReport(const QStringList& arguments) {
     input.planPredicted = plan.predicted;
     const io::CalibrationResultFile result = io::readCalibrationResult(resultPath);
     input.run = result.run;
+    input.stages = result.stages;
     if (parser.isSet(QStringLiteral("discrete"))) {
       input.discrete = report::readDiscreteInput(parser.value(QStringLiteral("discrete")).toStdString());
       input.discreteSource = parser.value(QStringLiteral("discrete"));
+    }
+    if (parser.isSet(QStringLiteral("multipos"))) {
+      input.multiPosition = report::readDiscreteInput(parser.value(QStringLiteral("multipos")).toStdString());
+      input.multiPositionSource = parser.value(QStringLiteral("multipos"));
     }
     input.truth = truthOption(parser);
     input.date = QFileInfo(QString::fromStdString(resultPath)).lastModified();  // when it was calibrated

@@ -1,6 +1,7 @@
 #pragma once
-// A discrete result file of `imucal sixpos` (core/imucal/io/discrete_result_json.h) as
-// the report and the workbench's comparison take it: its terms and its notes.
+// A discrete result file of `imucal sixpos` (core/imucal/io/discrete_result_json.h) or
+// `imucal multipos` (multi_position_json.h) as the report and the workbench's
+// comparison take it: its terms and its notes.
 
 #include <string>
 

@@ -10,15 +10,16 @@
 #include <QLocale>
 #include <QString>
 
-#include "imucal/calibration_filter.h"
+#include "imucal/unit_calibration.h"
 #include "imucal/comparison.h"
 #include "imucal/path_planner.h"
 #include "imucal/sensor_spec.h"
 
 namespace imucal::report {
 
-/// A discrete (six-position) calibration of the same unit, for the comparison in the
-/// layout of the paper's Table 5; in the system-level frame (comparison.h).
+/// A discrete (six-position) or multi-position calibration of the same unit, for the
+/// comparison in the layout of the paper's Table 5; in the system-level frame
+/// (comparison.h).
 struct DiscreteInput {
   TermEstimates terms;
   std::vector<std::string> notes;  ///< what the calibration skipped and why
@@ -31,12 +32,15 @@ struct ReportInput {
   Plan plan;
   bool planPredicted = true;
   CalibrationRun run;
+  /// What the stages did: coarse stage, passes, model mismatch and sigma inflation.
+  CalibrationStages stages;
   std::optional<DiscreteInput> discrete;
+  std::optional<DiscreteInput> multiPosition;  ///< `imucal multipos`, a third column
   std::optional<TermVector> truth;  ///< the true terms of a simulation (SI)
   QDateTime date;                   ///< when the calibration was made
   QString title;                    ///< empty: "IMU calibration report"
   /// Where the inputs came from (file names, or a session name); empty ones are left out.
-  QString specSource, planSource, resultSource, logSource, discreteSource;
+  QString specSource, planSource, resultSource, logSource, discreteSource, multiPositionSource;
   QLocale locale;                   ///< how numbers and the date are written
 };
 

@@ -29,6 +29,9 @@ QStringList verdictLines(const ReportInput& input) {
   const Verdict verdict = verdictOf(o, target);
   const QString targetText = specNumberText(target, input.locale);
   QStringList lines;
+  if (input.stages.mismatch())
+    lines << Report::tr("Model mismatch: the data do not fit the error model; every sigma is inflated by %1.")
+                 .arg(widgets::fixedText(input.stages.inflation, 2, input.locale));
   if (input.run.failed)
     lines << Report::tr("Verdict: the filter diverged; the estimates are not trustworthy.");
   else if (verdict.reached())
@@ -44,6 +47,7 @@ QStringList verdictLines(const ReportInput& input) {
     lines << Report::tr("Not observable (degree below %1): %2.")
                  .arg(widgets::significantText(io::kNotObservableBelow, 2, input.locale),
                       termList(verdict.notObservable, o, input.locale));
+  for (const std::string& finding : input.stages.findings) lines << QString::fromStdString(finding) + QLatin1Char('.');
   return lines;
 }
 
@@ -82,11 +86,30 @@ void paintRun(ReportCanvas& canvas, const ReportInput& input) {
                        .arg(errors));
 }
 
+/// The stages: coarse stage, filter passes, the fixed point.
+void paintStages(ReportCanvas& canvas, const ReportInput& input) {
+  const CalibrationStages& s = input.stages;
+  const QString coarse = s.coarse == "gravity norm"   ? Report::tr("coarse stage from the gravity norm of the still poses")
+                         : s.coarse == "face vectors" ? Report::tr("coarse stage from the still poses on the six faces")
+                         : s.coarse == "skipped"      ? Report::tr("coarse stage skipped (see the last page)")
+                                                      : Report::tr("no coarse stage (the prior is within the filter's "
+                                                                   "linear range)");
+  const QString passes = s.converged
+                             ? Report::tr("%n filter passes to the fixed point (the last moved no term by more than %1 σ)",
+                                          nullptr, s.passes)
+                                   .arg(widgets::fixedText(s.lastChange, 2, input.locale))
+                             : Report::tr("%n filter passes, no fixed point (the last moved a term by %1 σ)", nullptr,
+                                          s.passes)
+                                   .arg(widgets::fixedText(s.lastChange, 2, input.locale));
+  canvas.paragraph(Report::tr("Calibration: %1; %2.").arg(coarse, passes));
+}
+
 void paintSources(ReportCanvas& canvas, const ReportInput& input) {
   const std::pair<QString, QString> sources[] = {
       {Report::tr("Spec"), input.specSource},          {Report::tr("Plan"), input.planSource},
       {Report::tr("Log"), input.logSource},            {Report::tr("Result"), input.resultSource},
-      {Report::tr("Discrete result"), input.discreteSource}};
+      {Report::tr("Discrete result"), input.discreteSource},
+      {Report::tr("Multi-position result"), input.multiPositionSource}};
   for (const auto& [what, source] : sources)
     if (!source.isEmpty()) canvas.paragraph(Report::tr("%1: %2").arg(what, source), TextStyle::Small);
 }
@@ -130,6 +153,7 @@ void paintTitlePage(ReportCanvas& canvas, const ReportInput& input) {
                             widgets::fixedText(spec.site.height, 1, input.locale),
                             widgets::fixedText(spec.site.heading / units::kDeg, 1, input.locale)));
   paintRun(canvas, input);
+  paintStages(canvas, input);
   paintSources(canvas, input);
   canvas.skip(4.0);
   paintVerdict(canvas, input);

@@ -1,29 +1,80 @@
 #include "workbench/filter_worker.h"
 
+#include <algorithm>
+
 namespace imucal::workbench {
 
 namespace {
 constexpr qint64 kPublishIntervalMs = 100;  // about 10 Hz, the plots' replot rate
-}
 
-FilterWorker::FilterWorker(const SensorSpec& spec) : filter_(spec) { sincePublish_.start(); }
+/// Whether the coarse stage determined every accelerometer term: only then is it a
+/// better linearization point than the prior for the whole session.
+bool accelerometerDetermined(const MultiPositionResult& coarse) {
+  const MultiPositionOptions options;
+  for (int i = 0; i < kTermCount; ++i) {
+    const TermKind kind = termKind(i);
+    const bool accel = kind == TermKind::AccelBias || i >= 15;
+    if (accel && coarse.determination(i) < options.determinedFactor) return false;
+  }
+  return true;
+}
+}  // namespace
+
+FilterWorker::FilterWorker(const SensorSpec& spec)
+    : spec_(spec), filter_(std::make_unique<CalibrationFilter>(spec)), nextCoarseTry_(kCoarseTryInterval) {
+  sincePublish_.start();
+}
 
 void FilterWorker::push(const SampleBatch& samples) {
   if (done_) return;
-  for (const ImuSample& s : samples) filter_.push(s);
+  for (const ImuSample& s : samples) {
+    samples_.push_back(s);
+    pushLive(s);
+    if (!onCoarseTerms_ && coarseStageNeeded(spec_) && s.t - samples_.front().t >= nextCoarseTry_) tryCoarseStage();
+  }
   if (sincePublish_.elapsed() >= kPublishIntervalMs) publish();
+}
+
+void FilterWorker::pushLive(const ImuSample& raw) {
+  ImuSample s = raw;
+  s.gyro = point_.compensateGyro(s.gyro);
+  s.accel = point_.compensateAccel(s.accel);
+  filter_->push(s);
+}
+
+void FilterWorker::tryCoarseStage() {
+  nextCoarseTry_ += kCoarseTryInterval;
+  MultiPositionResult coarse;
+  try {
+    coarse = multiPositionCalibration(samples_, spec_);
+  } catch (const MultiPositionError&) {
+    return;  // too few poses yet
+  }
+  if (!accelerometerDetermined(coarse)) return;
+  onCoarseTerms_ = true;
+  point_ = coarse.errorTerms();
+  filter_ = std::make_unique<CalibrationFilter>(spec_, CalibrationFilter::Covariance::Structured,
+                                                residualPrior(unitPrior(spec_, &coarse), point_));
+  for (const ImuSample& s : samples_) pushLive(s);
+  published_ = 0;
+  eventsSeen_ = 0;
+  health_ = FilterHealth{};
+  emit stageChanged(tr("live, on the coarse terms from %n still poses", nullptr, static_cast<int>(coarse.poses.size())));
 }
 
 void FilterWorker::publish() {
   sincePublish_.restart();
-  const auto& history = filter_.history();
+  const auto& history = filter_->history();
   if (history.size() > published_) {
-    emit snapshotsReady(SnapshotBatch(history.begin() + static_cast<std::ptrdiff_t>(published_), history.end()));
+    SnapshotBatch batch(history.begin() + static_cast<std::ptrdiff_t>(published_), history.end());
+    if (onCoarseTerms_)
+      for (CalibrationSnapshot& s : batch) composeSnapshot(s, point_);
+    emit snapshotsReady(batch);
     published_ = history.size();
   }
-  const auto& events = filter_.events();
+  const auto& events = filter_->events();
   FilterHealth health = health_;
-  health.phase = filter_.phase();
+  health.phase = filter_->phase();
   for (; eventsSeen_ < events.size(); ++eventsSeen_) {
     const FilterEvent& e = events[eventsSeen_];
     if (e.severity == FilterEvent::Severity::Info) continue;
@@ -40,16 +91,15 @@ void FilterWorker::publish() {
 void FilterWorker::finish() {
   if (done_) return;
   done_ = true;
-  CalibrationRun run;
+  publish();
+  UnitCalibration calibration;
   try {
-    run = finishRun(filter_);
+    calibration = calibrateUnit(samples_, spec_);
   } catch (const CalibrationInputError& error) {
-    publish();
     emit failed(QString::fromStdString(error.what()));
     return;
   }
-  publish();  // the snapshot that finishing recorded
-  emit finished(run);
+  emit finished(calibration);
 }
 
 FilterThread::FilterThread(const SensorSpec& spec, QObject* parent)
@@ -59,6 +109,7 @@ FilterThread::FilterThread(const SensorSpec& spec, QObject* parent)
   connect(this, &FilterThread::pushRequested, worker_, &FilterWorker::push, Qt::QueuedConnection);
   connect(this, &FilterThread::finishRequested, worker_, &FilterWorker::finish, Qt::QueuedConnection);
   connect(worker_, &FilterWorker::snapshotsReady, this, &FilterThread::snapshotsReady, Qt::QueuedConnection);
+  connect(worker_, &FilterWorker::stageChanged, this, &FilterThread::stageChanged, Qt::QueuedConnection);
   connect(worker_, &FilterWorker::healthChanged, this, &FilterThread::healthChanged, Qt::QueuedConnection);
   connect(worker_, &FilterWorker::finished, this, &FilterThread::finished, Qt::QueuedConnection);
   connect(worker_, &FilterWorker::failed, this, &FilterThread::failed, Qt::QueuedConnection);

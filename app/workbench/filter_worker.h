@@ -1,16 +1,24 @@
 #pragma once
-// The calibration filter in a worker thread (DESIGN.md section 2: the GUI never calls
-// the filter). FilterThread lives in the GUI thread and hands sample batches to a
+// The calibration in a worker thread (DESIGN.md section 2: the GUI never calls the
+// filter). FilterThread lives in the GUI thread and hands sample batches to a
 // FilterWorker in its own QThread through queued signals; the worker publishes the new
-// snapshots of the filter's history and its health at about 10 Hz (wall clock), and the
-// whole run when asked to finish.
+// snapshots of the live filter's history and its health at about 10 Hz (wall clock).
+//
+// Live: the filter runs on the spec's prior; where the spec needs the coarse stage
+// (DESIGN.md section 12), the worker tries it every kCoarseTryInterval of samples, and
+// once the poses determine every accelerometer term it starts the live filter over on
+// the samples compensated with the coarse terms (the snapshots are then terms of the
+// raw unit composed with them) and says so (stageChanged). At the end: the whole
+// calibration of unit_calibration.h on every sample, whose last pass is the result.
+// The decisions follow sample times, not batches, so a replay decides the same.
 
 #include <QElapsedTimer>
 #include <QObject>
 #include <QThread>
 #include <memory>
+#include <vector>
 
-#include "imucal/calibration_filter.h"
+#include "imucal/unit_calibration.h"
 #include "workbench/workbench_types.h"
 
 namespace imucal::workbench {
@@ -20,22 +28,35 @@ class FilterWorker : public QObject {
   Q_OBJECT
 
  public:
+  /// Seconds of samples between tries of the coarse stage.
+  static constexpr double kCoarseTryInterval = 5.0;
+
   explicit FilterWorker(const SensorSpec& spec);
 
   void push(const imucal::workbench::SampleBatch& samples);
-  /// Ends the run and emits finished() (or failed() when the filter never started).
+  /// Ends the run and emits finished() (or failed() when the filter cannot start).
   void finish();
 
  signals:
   void snapshotsReady(const imucal::workbench::SnapshotBatch& snapshots);
+  /// The live filter started over: the snapshots published so far are void; `stage`
+  /// says what the new ones are.
+  void stageChanged(const QString& stage);
   void healthChanged(const imucal::workbench::FilterHealth& health);
-  void finished(const imucal::CalibrationRun& run);
+  void finished(const imucal::UnitCalibration& calibration);
   void failed(const QString& reason);
 
  private:
+  void pushLive(const ImuSample& raw);
+  void tryCoarseStage();
   void publish();
 
-  CalibrationFilter filter_;
+  SensorSpec spec_;
+  std::vector<ImuSample> samples_;  ///< every raw sample, for the coarse stage and the passes
+  std::unique_ptr<CalibrationFilter> filter_;
+  ErrorTerms point_;  ///< what the live filter's samples are compensated with
+  bool onCoarseTerms_ = false;
+  double nextCoarseTry_ = 0.0;
   std::size_t published_ = 0;  ///< history entries sent so far
   std::size_t eventsSeen_ = 0;
   FilterHealth health_;
@@ -47,7 +68,7 @@ class FilterThread : public QObject {
   Q_OBJECT
 
  public:
-  /// Starts the thread with a filter for `spec`.
+  /// Starts the thread with a worker for `spec`.
   explicit FilterThread(const SensorSpec& spec, QObject* parent = nullptr);
   /// Stops the thread (what is still queued is dropped) and waits for it.
   ~FilterThread() override;
@@ -57,8 +78,9 @@ class FilterThread : public QObject {
 
  signals:
   void snapshotsReady(const imucal::workbench::SnapshotBatch& snapshots);
+  void stageChanged(const QString& stage);
   void healthChanged(const imucal::workbench::FilterHealth& health);
-  void finished(const imucal::CalibrationRun& run);
+  void finished(const imucal::UnitCalibration& calibration);
   void failed(const QString& reason);
   // To the worker (queued).
   void pushRequested(const imucal::workbench::SampleBatch& samples);

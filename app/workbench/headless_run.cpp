@@ -101,7 +101,11 @@ int runHeadless(const QStringList& arguments) {
                   .arg(g.instruction)
                   .arg(g.progress * 100.0, 0, 'f', 0));
   });
-  QObject::connect(&controller, &SessionController::resultReady, [&](const CalibrationRun& run) {
+  QObject::connect(&controller, &SessionController::stageChanged, [](const QString& stage) { printLine(stage); });
+  QObject::connect(&controller, &SessionController::resultReady, [&](const UnitCalibration& calibration) {
+    const CalibrationRun& run = calibration.run;
+    for (const FilterEvent& e : run.events)
+      if (e.severity != FilterEvent::Severity::Info) printLine(QString::fromStdString(e.message));
     printResult(run, controller.truth());
     status = run.failed ? 1 : 0;
     if (!run.failed) {

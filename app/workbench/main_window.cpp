@@ -101,6 +101,10 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   });
   connect(&controller_, &SessionController::snapshotsArrived, this,
           [this](const SnapshotBatch& batch) { buffer_.append(batch); });
+  connect(&controller_, &SessionController::stageChanged, this, [this](const QString& stage) {
+    buffer_.clear();
+    stageLabel_->setText(tr("Plots: %1").arg(stage));
+  });
   connect(&controller_, &SessionController::statusChanged, this, &MainWindow::onStatus);
   connect(&controller_, &SessionController::resultReady, this, &MainWindow::onResult);
   connect(&controller_, &SessionController::problem, this, &MainWindow::showProblem);
@@ -149,7 +153,14 @@ QWidget* MainWindow::makeLeft() {
 }
 
 QWidget* MainWindow::makeRight() {
+  auto* right = new QWidget;
+  auto* column = new QVBoxLayout(right);
+  column->setContentsMargins(0, 0, 0, 0);
+  stageLabel_ = new QLabel;
+  stageLabel_->setWordWrap(true);
+  column->addWidget(stageLabel_);
   rightTabs_ = new QTabWidget;
+  column->addWidget(rightTabs_, 1);
   observabilityPlot_ = new widgets::ObservabilityPlot(buffer_);
   rightTabs_->addTab(observabilityPlot_, tr("Observability"));
 
@@ -176,7 +187,7 @@ QWidget* MainWindow::makeRight() {
   widgets::setUpReadOnlyTable(*comparisonView_);
   layout->addWidget(comparisonView_, 1);
   rightTabs_->addTab(results, tr("Results"));
-  return rightTabs_;
+  return right;
 }
 
 void MainWindow::makeActions() {
@@ -331,7 +342,8 @@ bool MainWindow::compareWith(const QString& discretePath) {
   }
   try {
     discrete_ = report::readDiscreteInput(discretePath.toStdString());
-    const TermEstimates system{controller_.result()->final.estimate, controller_.result()->final.sigma};
+    const CalibrationSnapshot& final = controller_.result()->run.final;
+    const TermEstimates system{final.estimate, final.sigma};
     comparisonModel_->setRows(compareCalibrations(system, discrete_->terms, controller_.truth()));
     return true;
   } catch (const io::InputError& error) {
@@ -375,7 +387,10 @@ void MainWindow::onStatus(const SessionStatus& status) {
   healthLabel_->setText(healthText(status));
 }
 
-void MainWindow::onResult(const CalibrationRun& run) {
+void MainWindow::onResult(const UnitCalibration& calibration) {
+  const CalibrationRun& run = calibration.run;
+  buffer_.clear();  // the plots show the final pass
+  buffer_.append(run.history);
   resultModel_->setResult(run.final, controller_.truth());
   rightTabs_->setCurrentIndex(2);
   if (run.failed) showProblem(tr("the filter diverged: the estimates are those before it did"));

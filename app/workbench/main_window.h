@@ -83,7 +83,7 @@ class MainWindow : public QMainWindow {
   void compareWithDiscrete();
   void onStateChanged(SessionState state);
   void onStatus(const SessionStatus& status);
-  void onResult(const CalibrationRun& run);
+  void onResult(const UnitCalibration& calibration);
   void showProblem(const QString& message);
   /// The rotation markers of every plot.
   void setRotationTimes(const std::vector<double>& times);
@@ -104,6 +104,7 @@ class MainWindow : public QMainWindow {
   QTabWidget* rightTabs_ = nullptr;
   QTableView* comparisonView_ = nullptr;
   QSplitter* splitter_ = nullptr;
+  QLabel* stageLabel_ = nullptr;  ///< what the plots show: the live filter's stage, the final pass
   QLabel* rateLabel_ = nullptr;
   QLabel* lostLabel_ = nullptr;
   QLabel* healthLabel_ = nullptr;

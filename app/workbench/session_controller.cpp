@@ -42,6 +42,19 @@ QString healthText(const SessionStatus& status) {
   return SessionController::tr("filter healthy");
 }
 
+QString finalStageText(const CalibrationStages& stages) {
+  QString text = stages.converged
+                     ? SessionController::tr("final: pass %1 of %1, at the fixed point (last change %2 sigma)")
+                           .arg(stages.passes)
+                           .arg(stages.lastChange, 0, 'f', 2)
+                     : SessionController::tr("final: pass %1, no fixed point (last change %2 sigma)")
+                           .arg(stages.passes)
+                           .arg(stages.lastChange, 0, 'f', 2);
+  if (stages.mismatch())
+    text += SessionController::tr("; model mismatch: sigmas inflated by %1").arg(stages.inflation, 0, 'f', 2);
+  return text;
+}
+
 SessionController::SessionController(QObject* parent) : QObject(parent) {
   registerWorkbenchTypes();
   qRegisterMetaType<SessionStatus>();
@@ -68,6 +81,7 @@ void SessionController::newSession(const SensorSpec& spec) {
   status_ = SessionStatus{};
   session_.setSpec(spec);
   emit sessionReset();
+  emit stageChanged(tr("live, on the spec's prior"));
   emit statusChanged(status_);
 }
 
@@ -117,6 +131,11 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
   connect(filter_.get(), &FilterThread::snapshotsReady, this, [this](const SnapshotBatch& batch) {
     snapshots_.insert(snapshots_.end(), batch.begin(), batch.end());
     emit snapshotsArrived(batch);
+  });
+  connect(filter_.get(), &FilterThread::stageChanged, this, [this](const QString& stage) {
+    snapshots_.clear();
+    snapshotWritten_ = -1.0;
+    emit stageChanged(stage);
   });
   connect(filter_.get(), &FilterThread::healthChanged, this, [this](const FilterHealth& health) {
     status_.health = health;
@@ -196,21 +215,23 @@ void SessionController::onDataComplete() {
   if (filter_) filter_->finish();
 }
 
-void SessionController::onFilterFinished(const CalibrationRun& run) {
-  result_ = run;
+void SessionController::onFilterFinished(const UnitCalibration& calibration) {
+  result_ = calibration;
+  snapshots_ = calibration.run.history;
   status_.filterRunning = false;
   flushTimer_.stop();
   if (writer_) {
     try {
       writer_->flush();
-      writer_->writeResult(run, session_.spec());
+      writer_->writeResult(calibration, session_.spec());
     } catch (const io::InputError& error) {
       emit problem(tr("cannot write the result: %1").arg(QString::fromStdString(error.what())));
     }
   }
   session_.markResults();
   emit statusChanged(status_);
-  emit resultReady(run);
+  emit stageChanged(finalStageText(stagesOf(calibration)));
+  emit resultReady(calibration);
 }
 
 void SessionController::onFilterFailed(const QString& reason) {

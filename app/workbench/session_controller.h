@@ -30,6 +30,8 @@ struct SessionStatus {
 QString sampleRateText(const SessionStatus& status);  ///< "100.0 Hz"
 QString lostText(const SessionStatus& status);        ///< "lost 12 samples (7 garbled lines)"
 QString healthText(const SessionStatus& status);      ///< "filter running", "filter: <warning>"
+/// What the plots show at the end: the pass, the fixed point, an inflation.
+QString finalStageText(const CalibrationStages& stages);
 
 class SessionController : public QObject {
   Q_OBJECT
@@ -63,7 +65,9 @@ class SessionController : public QObject {
   const SessionStatus& status() const { return status_; }
   /// Every snapshot of this session so far.
   const SnapshotBatch& snapshots() const { return snapshots_; }
-  const std::optional<CalibrationRun>& result() const { return result_; }
+  /// The final calibration (unit_calibration.h); its run's history is what the plots
+  /// show once it is there.
+  const std::optional<UnitCalibration>& result() const { return result_; }
   /// The true terms when known (simulated unit, or a saved folder with truth.json).
   const std::optional<TermVector>& truth() const { return truth_; }
   /// The folder of the running or last session; empty when none was written.
@@ -73,14 +77,17 @@ class SessionController : public QObject {
   void sessionReset();
   void snapshotsArrived(const imucal::workbench::SnapshotBatch& snapshots);
   void statusChanged(const imucal::workbench::SessionStatus& status);
-  void resultReady(const imucal::CalibrationRun& run);
+  void resultReady(const imucal::UnitCalibration& calibration);
+  /// What the snapshots are from now on (the live filter on the prior or on the coarse
+  /// terms, the final pass); the ones before are void when it changes during a run.
+  void stageChanged(const QString& stage);
   /// Something went wrong that the user must see (status bar, message area).
   void problem(const QString& message);
 
  private:
   void onSamples(const SampleBatch& samples);
   void onDataComplete();
-  void onFilterFinished(const CalibrationRun& run);
+  void onFilterFinished(const UnitCalibration& calibration);
   void onFilterFailed(const QString& reason);
   void onSourceFailed(const QString& reason);
   void flushFolder();
@@ -99,7 +106,7 @@ class SessionController : public QObject {
   std::deque<double> recentTimes_;
   SnapshotBatch snapshots_;
   double snapshotWritten_ = -1.0;  ///< t of the snapshot last written to the folder
-  std::optional<CalibrationRun> result_;
+  std::optional<UnitCalibration> result_;
   std::optional<TermVector> truth_;
 };
 

@@ -80,8 +80,8 @@ void SessionFolderWriter::writeSnapshot(const CalibrationSnapshot& snapshot) {
   io::writeTermsFile(sessionFile(folder_, session_files::kSnapshot).toStdString(), file);
 }
 
-void SessionFolderWriter::writeResult(const CalibrationRun& run, const SensorSpec& spec) {
-  io::writeCalibrationResult(sessionFile(folder_, session_files::kResult).toStdString(), run, spec,
+void SessionFolderWriter::writeResult(const UnitCalibration& calibration, const SensorSpec& spec) {
+  io::writeCalibrationResult(sessionFile(folder_, session_files::kResult).toStdString(), calibration, spec,
                              sessionFile(folder_, session_files::kLog).toStdString());
 }
 

@@ -60,7 +60,7 @@ class SessionFolderWriter {
   double flushedUntil() const { return log_->flushedUntil(); }
   /// Rewrites snapshot.json with `snapshot` (its t_s beside the terms).
   void writeSnapshot(const CalibrationSnapshot& snapshot);
-  void writeResult(const CalibrationRun& run, const SensorSpec& spec);
+  void writeResult(const UnitCalibration& calibration, const SensorSpec& spec);
 
  private:
   QString folder_;

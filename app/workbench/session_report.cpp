@@ -10,7 +10,8 @@ report::ReportInput sessionReport(const SessionController& controller,
   report::ReportInput input;
   input.spec = session.spec();
   if (session.plan()) input.plan = *session.plan();
-  input.run = *controller.result();
+  input.run = controller.result()->run;
+  input.stages = stagesOf(*controller.result());
   input.discrete = discrete;
   input.truth = controller.truth();
   input.date = QDateTime::currentDateTime();

@@ -7,7 +7,7 @@ void registerWorkbenchTypes() {
   qRegisterMetaType<SnapshotBatch>();
   qRegisterMetaType<SourceCounters>();
   qRegisterMetaType<FilterHealth>();
-  qRegisterMetaType<CalibrationRun>();
+  qRegisterMetaType<UnitCalibration>();
   qRegisterMetaType<Turn>();
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "imucal/calibration_filter.h"
+#include "imucal/unit_calibration.h"
 #include "imucal/imu_sample.h"
 #include "imucal/rotation_sequence.h"
 
@@ -39,5 +40,5 @@ Q_DECLARE_METATYPE(imucal::workbench::SampleBatch)
 Q_DECLARE_METATYPE(imucal::workbench::SnapshotBatch)
 Q_DECLARE_METATYPE(imucal::workbench::SourceCounters)
 Q_DECLARE_METATYPE(imucal::workbench::FilterHealth)
-Q_DECLARE_METATYPE(imucal::CalibrationRun)
+Q_DECLARE_METATYPE(imucal::UnitCalibration)
 Q_DECLARE_METATYPE(imucal::Turn)

@@ -17,16 +17,10 @@ std::string number(double v, const char* format) {
 
 /// One filter pass over the samples from `first`, compensated with `terms`.
 /// One filter pass over the samples from `first`, compensated with `terms`, with the
-/// prior of the raw unit's terms `prior` expressed as residual terms of the compensated
-/// unit: compose(terms, r) = terms + J r (composeJacobian), so r = J^-1 (mean - terms),
-/// and the sigma carried by J^-1 term by term (J is within a few percent of I).
+/// prior of the raw unit's terms `prior`.
 CalibrationRun runPass(const std::vector<ImuSample>& samples, std::size_t first, const ErrorTerms& terms,
                        const SensorSpec& spec, const TermPrior& prior) {
-  const TermMatrix Jinv = composeJacobian(terms).inverse();
-  TermPrior residual;
-  residual.mean = Jinv * (prior.mean - terms.toVector());
-  residual.sigma = (Jinv.cwiseAbs2() * prior.sigma.cwiseAbs2()).cwiseSqrt();
-  CalibrationFilter filter(spec, CalibrationFilter::Covariance::Structured, residual);
+  CalibrationFilter filter(spec, CalibrationFilter::Covariance::Structured, residualPrior(prior, terms));
   for (std::size_t k = first; k < samples.size(); ++k) {
     ImuSample s = samples[k];
     s.gyro = terms.compensateGyro(s.gyro);
@@ -37,16 +31,10 @@ CalibrationRun runPass(const std::vector<ImuSample>& samples, std::size_t first,
 }
 
 /// The run's residual estimates as terms of the raw unit: composed with the
-/// linearization point, covariance J P J'; the history's sigmas with the diagonal of P
-/// only (they are for plots; J is within a few percent of the identity).
+/// linearization point, the final covariance J P J'.
 void composeRun(CalibrationRun& run, const ErrorTerms& point) {
+  for (CalibrationSnapshot& s : run.history) composeSnapshot(s, point);
   const TermMatrix J = composeJacobian(point);
-  const TermMatrix J2 = J.cwiseAbs2();
-  const auto composeSnapshot = [&](CalibrationSnapshot& s) {
-    s.estimate = compose(point, ErrorTerms::fromVector(s.estimate)).toVector();
-    s.sigma = (J2 * s.sigma.cwiseAbs2()).cwiseSqrt();
-  };
-  for (CalibrationSnapshot& s : run.history) composeSnapshot(s);
   run.final.estimate = compose(point, ErrorTerms::fromVector(run.final.estimate)).toVector();
   run.covariance = J * run.covariance * J.transpose();
   run.final.sigma = run.covariance.diagonal().cwiseSqrt();
@@ -54,18 +42,65 @@ void composeRun(CalibrationRun& run, const ErrorTerms& point) {
 
 }  // namespace
 
+TermPrior unitPrior(const SensorSpec& spec, const MultiPositionResult* coarse) {
+  TermPrior prior{TermVector::Zero(), spec.termPriorSigma()};
+  if (coarse) {
+    prior.mean = coarse->terms.value;
+    prior.sigma = prior.sigma.cwiseMin(kCoarsePriorFactor * *coarse->terms.sigma);
+  }
+  return prior;
+}
+
+TermPrior residualPrior(const TermPrior& prior, const ErrorTerms& point) {
+  const TermMatrix Jinv = composeJacobian(point).inverse();
+  TermPrior residual;
+  residual.mean = Jinv * (prior.mean - point.toVector());
+  residual.sigma = (Jinv.cwiseAbs2() * prior.sigma.cwiseAbs2()).cwiseSqrt();
+  return residual;
+}
+
+void composeSnapshot(CalibrationSnapshot& snapshot, const ErrorTerms& point) {
+  const TermMatrix J = composeJacobian(point);
+  snapshot.estimate = compose(point, ErrorTerms::fromVector(snapshot.estimate)).toVector();
+  snapshot.sigma = (J.cwiseAbs2() * snapshot.sigma.cwiseAbs2()).cwiseSqrt();
+}
+
 int CalibrationPass::largestTerm() const {
   int i = 0;
   change.cwiseAbs().maxCoeff(&i);
   return i;
 }
 
+CalibrationStages stagesOf(const UnitCalibration& calibration) {
+  CalibrationStages stages;
+  if (calibration.coarse)
+    stages.coarse = calibration.coarse->accelMethod == AccelCoarseMethod::GravityNorm ? "gravity norm" : "face vectors";
+  else if (calibration.coarseStage == UnitCalibration::Coarse::Skipped)
+    stages.coarse = "skipped";
+  stages.coarseNotes = calibration.coarseNotes;
+  stages.passes = static_cast<int>(calibration.passes.size());
+  if (!calibration.passes.empty()) stages.lastChange = calibration.passes.back().largestChange();
+  stages.converged = calibration.converged;
+  stages.inflation = calibration.check.inflation;
+  stages.findings = calibration.check.findings;
+  return stages;
+}
+
 std::size_t filterStartIndex(const std::vector<ImuSample>& samples, const SensorSpec& spec) {
-  if (samples.size() < 2) return 0;
+  const std::string needed = "the filter needs a still period of at least " + number(spec.filter.startStill, "%.1f") +
+                             " s (filter.start_still_s) to start from";
+  if (samples.size() < 2) throw CalibrationInputError(needed + ", and the log holds fewer than two samples");
   const double rate = static_cast<double>(samples.size() - 1) / (samples.back().t - samples.front().t);
-  const std::vector<StillPeriod> periods =
-      findStillPeriods(samples, StillDetectorConfig::forSpec(spec), rate, spec.filter.startStill);
-  return periods.empty() ? 0 : periods.front().first;
+  const std::vector<StillPeriod> periods = findStillPeriods(samples, StillDetectorConfig::forSpec(spec), rate, 0.0);
+  const StillPeriod* longest = nullptr;
+  for (const StillPeriod& p : periods) {
+    if (p.endTime - p.startTime >= spec.filter.startStill) return p.first;
+    if (!longest || p.endTime - p.startTime > longest->endTime - longest->startTime) longest = &p;
+  }
+  if (!longest) throw CalibrationInputError(needed + ", and the unit is never still in the log");
+  throw CalibrationInputError(needed + "; the longest in the log is " +
+                              number(longest->endTime - longest->startTime, "%.2f") + " s, from t = " +
+                              number(longest->startTime, "%.2f") + " s");
 }
 
 UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const SensorSpec& spec) {
@@ -82,6 +117,7 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
   } else {
     try {
       result.coarse = multiPositionCalibration(samples, spec);
+      result.coarseStage = UnitCalibration::Coarse::Done;
       point = result.coarse->errorTerms();
       result.coarseNotes = result.coarse->notes;
       info("coarse stage: " + std::to_string(result.coarse->poses.size()) + " still poses, " +
@@ -89,6 +125,7 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
            number(result.coarse->gravityNormRmsRaw, "%.4f") + " m/s^2 raw, " +
            number(result.coarse->gravityNormRms, "%.5f") + " m/s^2 after");
     } catch (const MultiPositionError& e) {
+      result.coarseStage = UnitCalibration::Coarse::Skipped;
       result.coarseNotes.push_back(std::string("coarse stage skipped: ") + e.what() +
                                    "; the filter runs on the raw samples, outside its linear range");
       stageEvents.push_back({t0, FilterEvent::Severity::Warning, result.coarseNotes.back()});
@@ -97,13 +134,9 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
   for (const std::string& note : result.coarse ? result.coarse->notes : std::vector<std::string>{})
     stageEvents.push_back({t0, FilterEvent::Severity::Warning, "coarse stage: " + note});
 
-  TermPrior prior{TermVector::Zero(), spec.termPriorSigma()};
-  if (result.coarse) {
-    prior.mean = result.coarse->terms.value;
-    prior.sigma = prior.sigma.cwiseMin(kCoarsePriorFactor * *result.coarse->terms.sigma);
-  }
+  const TermPrior prior = unitPrior(spec, result.coarse ? &*result.coarse : nullptr);
   const std::size_t first = filterStartIndex(samples, spec);
-  if (first < samples.size()) result.startTime = samples[first].t;
+  result.startTime = samples[first].t;
   if (first > 0)
     info("the filter starts at t = " + number(samples[first].t, "%.2f") +
          " s, the first still period of at least " + number(spec.filter.startStill, "%.1f") +
@@ -133,6 +166,21 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
                                " passes (filter.max_passes): the last pass still moved " +
                                std::string(kTermNames[static_cast<std::size_t>(last.largestTerm())]) + " by " +
                                number(last.largestChange(), "%.2f") + " sigma"});
+  }
+  if (!result.run.failed) {
+    result.check = checkModel(samples, first, ErrorTerms::fromVector(result.run.final.estimate),
+                              result.run.stillNis, spec);
+    const ModelCheck& check = result.check;
+    for (const std::string& finding : check.findings)
+      stageEvents.push_back({t0, FilterEvent::Severity::Warning, finding});
+    if (check.mismatch()) {
+      stageEvents.push_back({t0, FilterEvent::Severity::Warning,
+                             "model mismatch: the sigmas are inflated by " + number(check.inflation, "%.2f")});
+      CalibrationRun& run = result.run;
+      run.final.sigma *= check.inflation;
+      run.covariance *= check.inflation * check.inflation;
+      for (CalibrationSnapshot& s : run.history) s.sigma *= check.inflation;
+    }
   }
   result.run.events.insert(result.run.events.begin(), stageEvents.begin(), stageEvents.end());
   return result;

@@ -9,7 +9,8 @@
 //     terms; its estimates, residual terms of the compensated unit, composed exactly
 //     with the current terms (compose(), error_model.h), covariance J P J';
 //  3. step 2 again on the raw samples compensated with the new terms, until a pass moves
-//     no term by more than kFixedPointChange of its sigma, at most filter.max_passes.
+//     no term by more than kFixedPointChange of its sigma, at most filter.max_passes;
+//  4. the model checks of model_check.h, and the sigma inflation they call for.
 //
 // Every pass has the same prior of the raw unit's terms, expressed around its
 // linearization point. Without a coarse stage it is the spec's (mean 0). After one, the
@@ -32,6 +33,7 @@
 #include <vector>
 
 #include "imucal/calibration_filter.h"
+#include "imucal/model_check.h"
 #include "imucal/multi_position.h"
 
 namespace imucal {
@@ -53,19 +55,56 @@ struct UnitCalibration {
   /// The last pass with its estimates, sigmas and history as terms of the raw unit
   /// (composed with the linearization point), events of the stages and of that pass.
   CalibrationRun run;
-  std::optional<MultiPositionResult> coarse;
+  enum class Coarse { NotNeeded, Done, Skipped };
+  Coarse coarseStage = Coarse::NotNeeded;
+  std::optional<MultiPositionResult> coarse;  ///< when Done
   std::vector<std::string> coarseNotes;  ///< why the coarse stage was skipped, what it lacked
   std::vector<CalibrationPass> passes;
   bool converged = false;
   double startTime = 0.0;  ///< the time of the first sample the filter used
+  /// Whether the model fits; where it does not, run's sigmas (final, covariance and
+  /// history) are multiplied by check.inflation.
+  ModelCheck check;
 };
+
+/// What the stages of a calibration did, as the result file, the report and the
+/// workbench show it (and read back from a result file).
+struct CalibrationStages {
+  /// "gravity norm" | "face vectors" (the coarse stage's accelerometer method),
+  /// "not needed" or "skipped".
+  std::string coarse = "not needed";
+  std::vector<std::string> coarseNotes;
+  int passes = 1;
+  double lastChange = 0.0;  ///< the last pass's largest change (sigma)
+  bool converged = true;
+  double inflation = 1.0;   ///< the sigmas' factor; 1: the model fits
+  std::vector<std::string> findings;  ///< what the model checks found
+  bool mismatch() const { return inflation > 1.0; }
+};
+CalibrationStages stagesOf(const UnitCalibration& calibration);
 
 /// Calibrates. Throws CalibrationInputError when the filter cannot start (no still
 /// period of filter.start_still_s); a pass that diverges ends the run marked failed.
 UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const SensorSpec& spec);
 
+/// The prior of the raw unit's terms for the filter: the spec's (mean 0) without a coarse
+/// stage, else the coarse result with kCoarsePriorFactor times its sigma, at most the
+/// spec's.
+TermPrior unitPrior(const SensorSpec& spec, const MultiPositionResult* coarse);
+
+/// `prior` of the raw unit's terms as residual terms of the unit compensated with
+/// `point`: compose(point, r) = point + J r (composeJacobian), so r = J^-1 (mean - point),
+/// the sigma carried by J^-1 term by term (J is within a few percent of I).
+TermPrior residualPrior(const TermPrior& prior, const ErrorTerms& point);
+
+/// A snapshot of residual terms (the filter on samples compensated with `point`) as
+/// terms of the raw unit: estimate composed with `point`, sigma through J with P's
+/// diagonal only (for plots; the final covariance is carried whole).
+void composeSnapshot(CalibrationSnapshot& snapshot, const ErrorTerms& point);
+
 /// The index of the first sample of the first still period of at least
-/// filter.start_still_s (0 when there is none: the filter then says why it cannot start).
+/// filter.start_still_s. Throws CalibrationInputError when there is none, naming the
+/// longest there is.
 std::size_t filterStartIndex(const std::vector<ImuSample>& samples, const SensorSpec& spec);
 
 }  // namespace imucal

@@ -11,7 +11,7 @@
 #include <QtTest>
 #include <cmath>
 
-#include "imucal/calibration_filter.h"
+#include "imucal/unit_calibration.h"
 #include "imucal/imu_simulator.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/discrete_result_json.h"
@@ -93,8 +93,8 @@ class TestReportCli : public QObject {
     steps_ = plan.steps.size();
     QVERIFY(steps_ > 2 * 12);  // three plan pages
     const ErrorTerms truth = drawTrueErrors(spec, 11);
-    const CalibrationRun calibration = calibrateLog(simulate(plan.sequence, spec, truth, 11), spec);
-    QVERIFY(!calibration.failed);
+    const UnitCalibration calibration = calibrateUnit(simulate(plan.sequence, spec, truth, 11), spec);
+    QVERIFY(!calibration.run.failed);
     const SixPositionResult sixpos =
         sixPositionCalibration(simulate(namedPath("six-position-hand", spec), spec, truth, 12), spec);
 

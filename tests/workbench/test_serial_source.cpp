@@ -169,7 +169,7 @@ class TestSerialSource : public QObject {
     feeder.start();
 
     QTRY_COMPARE_WITH_TIMEOUT(controller.session().state(), SessionState::Results, 120000);
-    QVERIFY(controller.result() && !controller.result()->failed);
+    QVERIFY(controller.result() && !controller.result()->run.failed);
     QCOMPARE(controller.session().rotationTimes().size(), controller.session().plan()->steps.size());
     const SourceCounters counters = controller.status().counters;
     qInfo("shown: %s", qPrintable(lostText(controller.status())));

@@ -53,11 +53,14 @@ class TestSessionKill : public QObject {
     qInfo("imu.csv holds %zu samples up to %.2f s%s", saved.samples.size(), saved.samples.back().t,
           saved.cutShort ? ", its last line cut short" : "");
 
+    // The live snapshots of the replay (the final result's history is its last pass).
     SessionController replay;
+    SnapshotBatch history;
+    QObject::connect(&replay, &SessionController::snapshotsArrived,
+                     [&](const SnapshotBatch& batch) { history.insert(history.end(), batch.begin(), batch.end()); });
     QVERIFY(replay.openSaved(folder, 0.0));
     QTRY_VERIFY_WITH_TIMEOUT(replay.result().has_value(), 60000);
     QCOMPARE(replay.session().state(), SessionState::Results);
-    const auto& history = replay.result()->history;
     const auto at = std::find_if(history.begin(), history.end(),
                                  [&](const CalibrationSnapshot& s) { return std::abs(s.t - t) < 1e-9; });
     QVERIFY2(at != history.end(), "the replay has no snapshot at the killed process's last one");

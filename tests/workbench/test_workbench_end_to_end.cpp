@@ -52,10 +52,10 @@ class TestWorkbenchEndToEnd : public QObject {
     const auto& result = window.controller().result();
     const auto& truth = window.controller().truth();
     QVERIFY(result && truth);
-    QVERIFY(!result->failed);
+    QVERIFY(!result->run.failed);
     double worst = 0.0;
     for (int i = 0; i < kTermCount; ++i) {
-      const double errorInSigma = (result->final.estimate(i) - (*truth)(i)) / result->final.sigma(i);
+      const double errorInSigma = (result->run.final.estimate(i) - (*truth)(i)) / result->run.final.sigma(i);
       worst = std::max(worst, std::abs(errorInSigma));
       QVERIFY2(std::abs(errorInSigma) < 3.0,
                qPrintable(QStringLiteral("%1: %2 sigma").arg(QString::fromLatin1(kTermNames[i].data())).arg(errorInSigma)));
@@ -75,13 +75,13 @@ class TestWorkbenchEndToEnd : public QObject {
                              session_files::kTruth, session_files::kResult})
       QVERIFY2(QFile::exists(sessionFile(folder, name)), name);
     const io::TermsFile written = io::readTermsFile(sessionFile(folder, session_files::kResult).toStdString());
-    QCOMPARE(written.value, result->final.estimate);
+    QCOMPARE(written.value, result->run.final.estimate);
 
     // Export: the result file again, and the PDF report with a Table 5 comparison (the
     // session's own result standing in for a discrete one: every difference is 0).
     const QString exported = dir.filePath(QStringLiteral("exported.json"));
     QVERIFY(window.exportTo(exported));
-    QCOMPARE(io::readTermsFile(exported.toStdString()).value, result->final.estimate);
+    QCOMPARE(io::readTermsFile(exported.toStdString()).value, result->run.final.estimate);
     QVERIFY(window.compareWith(sessionFile(folder, session_files::kResult)));
     const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
     QVERIFY(window.exportTo(pdf));

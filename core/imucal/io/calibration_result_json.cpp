@@ -5,7 +5,9 @@
 #include <string>
 
 #include "imucal/io/compensation_json.h"
+#include "imucal/io/multi_position_json.h"
 #include "imucal/io/terms_json.h"
+#include "imucal/units.h"
 
 namespace imucal::io {
 
@@ -66,6 +68,46 @@ QString severityName(FilterEvent::Severity s) {
   return QStringLiteral("error");
 }
 
+QJsonArray strings(const std::vector<std::string>& texts) {
+  QJsonArray a;
+  for (const std::string& t : texts) a.append(QString::fromStdString(t));
+  return a;
+}
+
+QJsonObject stagesJson(const CalibrationStages& stages) {
+  return QJsonObject{{QStringLiteral("coarse"), QString::fromStdString(stages.coarse)},
+                     {QStringLiteral("coarse_notes"), strings(stages.coarseNotes)},
+                     {QStringLiteral("passes"), stages.passes},
+                     {QStringLiteral("last_change_sigma"), stages.lastChange},
+                     {QStringLiteral("converged"), stages.converged}};
+}
+
+QJsonObject modelCheckJson(const ModelCheck& check) {
+  const NoiseCheck& noise = check.noise;
+  const StillResidualCheck& stills = check.stills;
+  const NisCheck& nis = check.innovations;
+  return QJsonObject{
+      {QStringLiteral("mismatch"), check.mismatch()},
+      {QStringLiteral("sigma_inflation"), check.inflation},
+      {QStringLiteral("findings"), strings(check.findings)},
+      {QStringLiteral("noise"), QJsonObject{{QStringLiteral("measured"), noise.measured},
+                                            {QStringLiteral("arw_deg_sqrt_h"), noise.gyroDensity / units::kDegPerSqrtHour},
+                                            {QStringLiteral("vrw_ug_sqrt_hz"), noise.accelDensity / units::kMicroGPerSqrtHz},
+                                            {QStringLiteral("gyro_ratio"), noise.gyroRatio},
+                                            {QStringLiteral("accel_ratio"), noise.accelRatio}}},
+      {QStringLiteral("still_residuals"),
+       QJsonObject{{QStringLiteral("poses"), stills.poses},
+                   {QStringLiteral("gravity_norm_rms_m_s2"), stills.normRms},
+                   {QStringLiteral("rate_rms_deg_h"), stills.rateRms / units::kDegPerHour},
+                   {QStringLiteral("chi_square"), stills.test.chiSquare},
+                   {QStringLiteral("degrees_of_freedom"), stills.test.degreesOfFreedom},
+                   {QStringLiteral("bound_99"), stills.test.bound}}},
+      {QStringLiteral("nis"), QJsonObject{{QStringLiteral("mean"), nis.nis.mean()},
+                                          {QStringLiteral("updates"), nis.nis.count},
+                                          {QStringLiteral("bound_99"),
+                                           nis.nis.count > 0 ? nis.test.bound / nis.nis.count : 0.0}}}};
+}
+
 }  // namespace
 
 TermStatus termStatus(double observability, double target) {
@@ -74,8 +116,9 @@ TermStatus termStatus(double observability, double target) {
   return TermStatus::NotObservable;
 }
 
-void writeCalibrationResult(const std::string& path, const CalibrationRun& run, const SensorSpec& spec,
+void writeCalibrationResult(const std::string& path, const UnitCalibration& calibration, const SensorSpec& spec,
                             const std::string& logPath) {
+  const CalibrationRun& run = calibration.run;
   TermsFile file;
   file.value = run.final.estimate;
   file.sigma = run.final.sigma;
@@ -93,7 +136,19 @@ void writeCalibrationResult(const std::string& path, const CalibrationRun& run, 
                            {QStringLiteral("compensation"), compensationJson(ErrorTerms::fromVector(run.final.estimate))},
                            {QStringLiteral("events"), events},
                            {QStringLiteral("turns"), turns},
-                           {QStringLiteral("history"), history(run.history)}};
+                           {QStringLiteral("history"), history(run.history)},
+                           {QStringLiteral("sigma_inflation"), calibration.check.inflation},
+                           {QStringLiteral("stages"), stagesJson(stagesOf(calibration))},
+                           {QStringLiteral("model_check"), modelCheckJson(calibration.check)}};
+  if (calibration.coarse) {
+    QJsonObject coarse = multiPositionJson(*calibration.coarse, spec);
+    QJsonObject terms;
+    for (int i = 0; i < kTermCount; ++i)
+      terms.insert(termKey(i), QJsonObject{{QStringLiteral("value"), calibration.coarse->terms.value(i)},
+                                           {QStringLiteral("sigma"), (*calibration.coarse->terms.sigma)(i)}});
+    coarse.insert(QStringLiteral("terms"), terms);
+    file.extra.insert(QStringLiteral("coarse_stage"), coarse);
+  }
   writeTermsFile(path, file);
 }
 

@@ -9,11 +9,21 @@
 //   "events": [{"t_s", "severity", "message"}], "turns": [[start_s, end_s], ...]
 //   "history": {"t_s": [...], "estimate": {"Bgx": [...]}, "sigma": {...},
 //               "observability": {...}}   at about 10 Hz
+//   "sigma_inflation": f   the sigmas above are the filter's times f (1: the model fits)
+//   "stages": {"coarse": "gravity norm" | "face vectors" | "not needed" | "skipped",
+//              "coarse_notes": [...], "passes", "last_change_sigma", "converged"}
+//   "model_check": {"mismatch", "sigma_inflation", "findings": [...],
+//                   "noise": {"measured", "arw_deg_sqrt_h", "vrw_ug_sqrt_hz", "gyro_ratio",
+//                             "accel_ratio"},
+//                   "still_residuals": {"poses", "gravity_norm_rms_m_s2", "rate_rms_deg_h",
+//                                       "chi_square", "degrees_of_freedom", "bound_99"},
+//                   "nis": {"mean", "updates", "bound_99"}}
+//   "coarse_stage": the keys of multi_position_json.h with its own "terms", when it ran
 //   "spec", "log", "generator"
 
 #include <string>
 
-#include "imucal/calibration_filter.h"
+#include "imucal/unit_calibration.h"
 
 namespace imucal::io {
 
@@ -27,7 +37,7 @@ enum class TermStatus { AtTarget, BelowTarget, NotObservable };
 TermStatus termStatus(double observability, double target);
 
 /// Writes the result atomically.
-void writeCalibrationResult(const std::string& path, const CalibrationRun& run, const SensorSpec& spec,
+void writeCalibrationResult(const std::string& path, const UnitCalibration& calibration, const SensorSpec& spec,
                             const std::string& logPath);
 
 }  // namespace imucal::io

@@ -2,6 +2,7 @@
 
 #include <QJsonArray>
 #include <QString>
+#include <cmath>
 #include <vector>
 
 #include "imucal/io/json_source.h"
@@ -32,6 +33,7 @@ class ResultReader {
     readTurns(run);
     readHistory(run);
     if (!run.history.empty()) run.final.t = run.history.back().t;
+    readStages(file.stages);
   }
 
  private:
@@ -68,6 +70,42 @@ class ResultReader {
       v(i) = number(terms.value(termKey(i)), at);
     }
     return v;
+  }
+
+  std::vector<std::string> strings(const QJsonObject& parent, const KeyPath& path) const {
+    std::vector<std::string> out;
+    const QJsonArray a = array(parent, path);
+    for (int k = 0; k < a.size(); ++k) {
+      if (!a[k].isString()) source_.fail({path.front(), indexed(path.back(), k)}, "must be a string");
+      out.push_back(a[k].toString().toStdString());
+    }
+    return out;
+  }
+
+  bool boolean(const QJsonObject& parent, const KeyPath& path) const {
+    const QJsonValue value = parent.value(QString::fromStdString(path.back()));
+    if (!value.isBool()) source_.fail(path, value.isUndefined() ? "missing" : "must be true or false");
+    return value.toBool();
+  }
+
+  void readStages(CalibrationStages& stages) const {
+    const QJsonObject& root = source_.root();
+    if (root.contains(QStringLiteral("stages"))) {
+      const QJsonObject s = object(root, {"stages"});
+      stages.coarse = optionalString(s, {"stages", "coarse"});
+      stages.coarseNotes = strings(s, {"stages", "coarse_notes"});
+      const double passes = number(s.value(QStringLiteral("passes")), {"stages", "passes"});
+      if (passes < 1 || passes != std::floor(passes)) source_.fail({"stages", "passes"}, "must be a whole number >= 1");
+      stages.passes = static_cast<int>(passes);
+      stages.lastChange = number(s.value(QStringLiteral("last_change_sigma")), {"stages", "last_change_sigma"});
+      stages.converged = boolean(s, {"stages", "converged"});
+    }
+    if (root.contains(QStringLiteral("model_check"))) {
+      const QJsonObject m = object(root, {"model_check"});
+      stages.inflation = number(m.value(QStringLiteral("sigma_inflation")), {"model_check", "sigma_inflation"});
+      if (stages.inflation < 1.0) source_.fail({"model_check", "sigma_inflation"}, "must be at least 1");
+      stages.findings = strings(m, {"model_check", "findings"});
+    }
   }
 
   void readEvents(CalibrationRun& run) const {

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "imucal/calibration_filter.h"
+#include "imucal/unit_calibration.h"
 
 namespace imucal::io {
 
@@ -14,6 +14,9 @@ struct CalibrationResultFile {
   /// final: the terms with sigma and observability, at the time of the last history
   /// entry; failed when an event has severity "error".
   CalibrationRun run;
+  /// "stages" and "model_check" (the defaults of one pass with no coarse stage and no
+  /// mismatch where a file has neither).
+  CalibrationStages stages;
   std::string specName;  ///< "spec": the name of the spec it was calibrated with
   std::string logPath;   ///< "log": the log it was calibrated from
 };
