@@ -2,6 +2,8 @@
 // scenario, a Monte Carlo NEES check of the printed sigma, unobservable terms, bad
 // starts, and the zero-velocity innovation test.
 #include <QtTest>
+
+#include "simulation_support.h"
 #include <cmath>
 
 #include "imucal/calibration_filter.h"
@@ -15,10 +17,7 @@ namespace {
 
 std::vector<ImuSample> simulate(const SensorSpec& spec, const RotationSequence& path, const ErrorTerms& truth,
                                 std::uint64_t seed) {
-  const Trajectory trajectory = buildTrajectory(path, spec, seed);
-  SimulationOptions options;
-  options.seed = seed;
-  return ImuSimulator(trajectory, spec, truth, options).remaining();
+  return testing::simulateSession(spec, path, truth, seed);
 }
 
 /// sum over the 21 terms of ((estimate - truth) / sigma)^2.

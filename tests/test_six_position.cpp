@@ -8,6 +8,7 @@
 #include "imucal/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/six_position.h"
+#include "simulation_support.h"
 
 using namespace imucal;
 
@@ -19,11 +20,7 @@ SensorSpec tableOneSpec() {
 
 std::vector<ImuSample> simulate(const SensorSpec& spec, const RotationSequence& path, const ErrorTerms& truth,
                                 std::uint64_t seed, bool noise) {
-  const Trajectory trajectory = buildTrajectory(path, spec, seed);
-  SimulationOptions options;
-  options.seed = seed;
-  options.whiteNoise = options.biasDrift = options.quantization = noise;
-  return ImuSimulator(trajectory, spec, truth, options).remaining();
+  return testing::simulateSession(spec, path, truth, seed, noise);
 }
 
 /// A hand that turns unevenly but keeps the face on the table (the turn axis is the

@@ -57,32 +57,40 @@ double gravityNormRms(const std::vector<HeldPose>& poses, const std::vector<std:
   return std::sqrt(sum / static_cast<double>(used.size()));
 }
 
+Eigen::VectorXd gravityNormResiduals(const std::vector<HeldPose>& poses, double gravity, const AccelTermVector& x,
+                                     Eigen::MatrixXd* J) {
+  const Eigen::Vector3d b = x.head<3>();
+  const Eigen::Matrix3d M = (Eigen::Matrix3d::Identity() + lowerFromVector(x)).inverse();
+  const auto count = static_cast<Eigen::Index>(poses.size());
+  Eigen::VectorXd r(count);
+  if (J) J->setZero(count, kAccelTermCount);
+  for (Eigen::Index p = 0; p < count; ++p) {
+    const HeldPose& pose = poses[static_cast<std::size_t>(p)];
+    const Eigen::Vector3d c = M * (pose.meanAccel - b);
+    const Eigen::Vector3d u = c.normalized();
+    // The norm's sigma: the mean's scatter along the direction of gravity (the raw one,
+    // so that the sigma does not move with the terms).
+    const double sigma = std::max(pose.meanAccel.normalized().cwiseAbs().dot(meanSigma(pose)), 1e-9);
+    r(p) = (c.norm() - gravity) / sigma;
+    if (!J) continue;
+    // d|c| = u' dc; dc/dBa = -M; dc/d dKa(i,j) = -M e_i c_j.
+    const Eigen::RowVector3d uM = u.transpose() * M;
+    J->block<1, 3>(p, 0) = -uM / sigma;
+    for (int k = 0; k < 6; ++k) {
+      const int i = kAccelLowerEntries[k][0], j = kAccelLowerEntries[k][1];
+      (*J)(p, 3 + k) = -uM(i) * c(j) / sigma;
+    }
+  }
+  return r;
+}
+
 AccelPoseFit fitGravityNorm(const std::vector<HeldPose>& poses, double gravity, const SensorSpec& spec) {
   LeastSquaresProblem problem;
   problem.parameterCount = kAccelTermCount;
   problem.residualCount = static_cast<int>(poses.size());
   problem.priorSigma = accelPrior(spec);
   problem.evaluate = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
-    const Eigen::Vector3d b = x.head<3>();
-    const Eigen::Matrix3d M = (Eigen::Matrix3d::Identity() + lowerFromVector(x)).inverse();
-    r.resize(problem.residualCount);
-    if (J) J->setZero(problem.residualCount, kAccelTermCount);
-    for (int p = 0; p < problem.residualCount; ++p) {
-      const HeldPose& pose = poses[static_cast<std::size_t>(p)];
-      const Eigen::Vector3d c = M * (pose.meanAccel - b);
-      const Eigen::Vector3d u = c.normalized();
-      // The norm's sigma: the mean's scatter along the direction of gravity.
-      const double sigma = std::max(u.cwiseAbs().dot(meanSigma(pose)), 1e-9);
-      r(p) = (c.norm() - gravity) / sigma;
-      if (!J) continue;
-      // d|c| = u' dc; dc/dBa = -M; dc/d dKa(i,j) = -M e_i c_j.
-      J->block<1, 3>(p, 0) = -(u.transpose() * M) / sigma;
-      const Eigen::RowVector3d uM = u.transpose() * M;
-      for (int k = 0; k < 6; ++k) {
-        const int i = kAccelLowerEntries[k][0], j = kAccelLowerEntries[k][1];
-        (*J)(p, 3 + k) = -uM(i) * c(j) / sigma;
-      }
-    }
+    r = gravityNormResiduals(poses, gravity, x, J);
   };
   const LeastSquaresFit fit = solveLeastSquares(problem, Eigen::VectorXd::Zero(kAccelTermCount));
   AccelPoseFit out;

@@ -54,6 +54,11 @@ struct AccelPoseFit {
 /// The accelerometer prior of the spec in the order of AccelTermVector.
 AccelTermVector accelPrior(const SensorSpec& spec);
 
+/// The gravity-norm residuals (|(I + dKa)^-1 (f~_p - Ba)| - g over its sigma) at the
+/// terms x and, when `jacobian` is not null, d r / d x.
+Eigen::VectorXd gravityNormResiduals(const std::vector<HeldPose>& poses, double gravity, const AccelTermVector& x,
+                                     Eigen::MatrixXd* jacobian = nullptr);
+
 /// Gravity-norm fit over all poses.
 AccelPoseFit fitGravityNorm(const std::vector<HeldPose>& poses, double gravity, const SensorSpec& spec);
 

@@ -1,5 +1,6 @@
 #include "imucal/gyro_rotation_fit.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/LU>
@@ -39,6 +40,17 @@ void expAndRightJacobian(const Eigen::Vector3d& phi, Eigen::Matrix3d& R, Eigen::
   R = Eigen::Matrix3d::Identity() + a * W + b * W2;
   if (Jr) *Jr = Eigen::Matrix3d::Identity() - c * W + d * W2;
 }
+
+/// s of a pose at each end that its gravity direction there is taken from.
+constexpr double kGravityWindow = 4.0;
+/// Rounds of directions from the terms and terms from the directions, at most.
+constexpr int kDirectionRounds = 5;
+
+/// The smallest sigma of a pose's mean rate, in horizontal Earth rates.
+constexpr double kEarthRateShare = 0.1;
+/// The smallest sigma of a motion's rotation per second (rad/s), for noise-free
+/// simulations.
+constexpr double kRateFloor = 1e-9;
 
 /// Per tangent axis, the 1-sigma of a pose's gravity direction from its scatter.
 double directionSigma(const HeldPose& p, double gravity) {
@@ -90,21 +102,41 @@ Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const S
   return v;
 }
 
-PoseGravity poseGravity(const std::vector<ImuSample>& samples, const HeldPose& pose, const PoseCompensation& terms) {
+namespace {
+
+/// The gravity direction at sample `at` from samples [from, to] around it: each
+/// sample's compensated specific force turned to `at` with the compensated gyro.
+Eigen::Vector3d gravityAt(const std::vector<ImuSample>& samples, std::size_t from, std::size_t to, std::size_t at,
+                          const PoseCompensation& terms) {
   const Eigen::Vector3d b = terms.gyro.head<3>();
   const Eigen::Matrix3d M = (Eigen::Matrix3d::Identity() + gyroMatrixOf(terms.gyro)).inverse();
   const Eigen::Matrix3d A = (Eigen::Matrix3d::Identity() + terms.accelMatrix).inverse();
-  Eigen::Matrix3d C = Eigen::Matrix3d::Identity(), R;
-  Eigen::Vector3d sum = A * (samples[pose.samples.first].accel - terms.accelBias);
-  for (std::size_t k = pose.samples.first; k < pose.samples.last; ++k) {
+  // C: body at sample k relative to body at `from` (v_from = C v_k).
+  Eigen::Matrix3d C = Eigen::Matrix3d::Identity(), R, atC = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d sum = A * (samples[from].accel - terms.accelBias);
+  for (std::size_t k = from; k < to; ++k) {
     const double dt = samples[k + 1].t - samples[k].t;
     expAndRightJacobian(dt * (M * (0.5 * (samples[k].gyro + samples[k + 1].gyro) - b)), R, nullptr);
     C = C * R;
+    if (k + 1 == at) atC = C;
     sum += C * (A * (samples[k + 1].accel - terms.accelBias));
   }
+  return (atC.transpose() * sum).normalized();
+}
+
+}  // namespace
+
+PoseGravity poseGravity(const std::vector<ImuSample>& samples, const HeldPose& pose, const PoseCompensation& terms) {
+  // At most kGravityWindow of the pose at each end: the gyro also turns with the Earth,
+  // which the gravity direction does not, by up to Omega cos(L) times the window.
+  std::size_t firstEnd = pose.samples.first, lastStart = pose.samples.last;
+  while (firstEnd < pose.samples.last && samples[firstEnd + 1].t - samples[pose.samples.first].t <= kGravityWindow)
+    ++firstEnd;
+  while (lastStart > pose.samples.first && samples[pose.samples.last].t - samples[lastStart - 1].t <= kGravityWindow)
+    --lastStart;
   PoseGravity g;
-  g.first = sum.normalized();
-  g.last = C.transpose() * g.first;
+  g.first = gravityAt(samples, pose.samples.first, firstEnd, pose.samples.first, terms);
+  g.last = gravityAt(samples, lastStart, pose.samples.last, pose.samples.last, terms);
   return g;
 }
 
@@ -136,7 +168,8 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
       const Eigen::Vector3d v = turnThroughMotion(samples, motion.samples, g, uA, J ? &dv : nullptr);
       const double T = samples[motion.samples.last].t - samples[motion.samples.first].t;
       const double sigma = std::sqrt(std::pow(directionSigma(a, gravity), 2) + std::pow(directionSigma(b, gravity), 2) +
-                                     spec.gyro.arw * spec.gyro.arw * T + std::pow(horizontal * T, 2));
+                                     spec.gyro.arw * spec.gyro.arw * T + std::pow(horizontal * T, 2) +
+                                     std::pow(kRateFloor * T, 2));
       // All three differences: |u_B - v| = 2 sin(angle / 2) grows up to 180 deg, where
       // the two across u_B would vanish again; along u_B it is second order.
       const auto row = static_cast<Eigen::Index>(3 * m);
@@ -150,9 +183,10 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
       const Eigen::Vector3d known = vertical * up;  // the vertical Earth rate in body axes
       const double n = static_cast<double>(pose.samples.size());
       Eigen::Vector3d sigma;
-      for (int i = 0; i < 3; ++i)
-        sigma(i) = std::sqrt(pose.gyroNoise(i) * pose.gyroNoise(i) / n +
-                             horizontal * horizontal * (1.0 - up(i) * up(i)) / 2.0);
+      // At least a tenth of the horizontal Earth rate, which the fit cannot resolve: a pose
+      // with less noise (a simulation without any) would otherwise weigh without bound.
+      const double floor = kEarthRateShare * horizontal;
+      for (int i = 0; i < 3; ++i) sigma(i) = std::sqrt(pose.gyroNoise(i) * pose.gyroNoise(i) / n + floor * floor);
       const auto row = static_cast<Eigen::Index>(motionRows + 3 * p);
       r.segment<3>(row) = (pose.meanGyro - g.head<3>() - I_K * known).cwiseQuotient(sigma);
       if (!J) continue;
@@ -162,20 +196,33 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
     }
   };
 
+  // Start from the bias of the longest pose: the directions of the first round turn
+  // each pose's samples with it, and an uncompensated MEMS bias turns them by degrees.
   PoseCompensation terms = accel;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(kGyroTermCount);
+  const auto longest = std::max_element(poses.begin(), poses.end(), [](const HeldPose& a, const HeldPose& b) {
+    return a.samples.size() < b.samples.size();
+  });
+  if (longest != poses.end()) x.head<3>() = longest->meanGyro;
+  const GyroTermVector prior = gyroPrior(spec);
   LeastSquaresFit fit;
-  for (int round = 0; round < 2; ++round) {
+  for (int round = 0; round < kDirectionRounds; ++round) {
     terms.gyro = x;
     for (std::size_t p = 0; p < poses.size(); ++p) directions[p] = poseGravity(samples, poses[p], terms);
     fit = solveLeastSquares(problem, x);
+    const double change = (fit.x - x).cwiseQuotient(prior).cwiseAbs().maxCoeff();
     x = fit.x;
+    if (change < 1e-4) break;  // the directions no longer move the fit
   }
 
   GyroRotationFit out;
   out.bias = x.head<3>();
   out.matrix = gyroMatrixOf(x);
   out.covariance = fit.covariance * std::max(1.0, fit.varianceFactor());
+  // The horizontal Earth rate is one vector for the whole session, seen in every pose's
+  // mean rate: without the heading its part in each bias is unknown, up to
+  // Omega cos(L); taken as the spread over a heading at random, half its square.
+  out.covariance.diagonal().head<3>().array() += horizontal * horizontal / 2.0;
   out.varianceFactor = fit.varianceFactor();
   out.motions = static_cast<int>(motions.size());
   double sum = 0.0;

@@ -5,7 +5,8 @@
 //
 //  * each pose's mean rate is Bg + (I + dKg) w_ie^b, of which only the vertical part
 //    Omega sin(L) u (u up, from the calibrated accelerometers) is known; the horizontal
-//    part (it needs the heading) is counted as noise;
+//    part needs the heading: the fit leaves it in the residuals (the variance factor
+//    sees it) and the bias sigmas hold its spread over an unknown heading;
 //  * the gyro, compensated with the terms, integrated from the last sample of one pose
 //    to the first of the next, must turn the gravity direction of the first into that of
 //    the second: u_B = R' u_A, R = prod_k exp([phi_k x]), phi_k = dt (I + dKg)^-1 (w~ - Bg)
@@ -15,9 +16,10 @@
 // Levenberg-Marquardt on the 12 terms with the analytic Jacobian
 // d(R' u_A) = [v x] R' sum_k C_k Jr(phi_k) d phi_k (C_k = R_1 ... R_k, Jr the right
 // Jacobian of exp), the spec's prior on each term, sigma from the normal matrix scaled
-// by the variance factor. Each pose's gravity direction is the mean of its samples
-// turned to one instant with the gyro, so that a hand's shake does not blur it; the
-// fit is repeated once with the directions from its own terms.
+// by the variance factor. Each pose's gravity direction at an end is the mean of the
+// samples near that end (4 s at most: the gyro also turns with the Earth) turned to it
+// with the gyro, so that a hand's shake does not blur it; directions and fit are
+// repeated until the fit stops moving, from the bias of the longest pose.
 
 #include <vector>
 

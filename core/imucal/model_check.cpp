@@ -65,13 +65,14 @@ StillResidualCheck checkStills(const std::vector<ImuSample>& samples, const Erro
     const double n = static_cast<double>(p.samples.size());
     const Eigen::Vector3d f = terms.compensateAccel(p.meanAccel), w = terms.compensateGyro(p.meanGyro);
     const Eigen::Vector3d up = f.normalized();
-    const double normSigma = up.cwiseAbs().dot(p.accelNoise) / std::sqrt(n);
+    const double normSigma = std::max(up.cwiseAbs().dot(p.accelNoise) / std::sqrt(n), 1e-9);
     const double normResidual = f.norm() - g;
     chi2 += std::pow(normResidual / normSigma, 2);
     norm2 += normResidual * normResidual;
     const Eigen::Vector3d rate = w - w_ie.z() * up;
     for (int i = 0; i < 3; ++i) {
-      const double var = p.gyroNoise(i) * p.gyroNoise(i) / n + w_ie.y() * w_ie.y() * (1.0 - up(i) * up(i)) / 2.0;
+      const double var =
+          p.gyroNoise(i) * p.gyroNoise(i) / n + w_ie.y() * w_ie.y() * (1.0 - up(i) * up(i)) / 2.0 + 1e-18;
       chi2 += rate(i) * rate(i) / var;
     }
     rate2 += rate.squaredNorm() / 3.0;

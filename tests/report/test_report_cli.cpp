@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "imucal/unit_calibration.h"
+#include "../simulation_support.h"
 #include "imucal/imu_simulator.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/discrete_result_json.h"
@@ -45,9 +46,7 @@ Output run(const QString& program, const QStringList& arguments) {
 
 std::vector<ImuSample> simulate(const RotationSequence& path, const SensorSpec& spec, const ErrorTerms& truth,
                                 std::uint64_t seed) {
-  SimulationOptions options;
-  options.seed = seed;
-  return ImuSimulator(buildTrajectory(path, spec, seed), spec, truth, options).remaining();
+  return testing::simulateSession(spec, path, truth, seed);
 }
 
 /// A value as the report prints it: the display unit, three decimals.
