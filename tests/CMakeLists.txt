@@ -30,6 +30,7 @@ imucal_add_test(test_calibration_filter LIBS imucal::core)
 imucal_add_test(test_path_planner LIBS imucal::io)
 imucal_add_test(test_six_position LIBS imucal::io)
 imucal_add_test(test_multi_position LIBS imucal::io)
+imucal_add_test(test_unit_calibration LIBS imucal::io)
 imucal_add_test(test_comparison LIBS imucal::core)
 
 # files

@@ -29,10 +29,8 @@ inline std::vector<ImuSample> simulateSession(const SensorSpec& spec, const Rota
 
 /// The samples compensated with `terms`: what `imucal apply` writes.
 inline std::vector<ImuSample> compensated(std::vector<ImuSample> samples, const ErrorTerms& terms) {
-  for (ImuSample& s : samples) {
-    s.gyro = terms.compensateGyro(s.gyro);
-    s.accel = terms.compensateAccel(s.accel);
-  }
+  const SampleCompensation compensate(terms);
+  for (ImuSample& s : samples) s = compensate(s);
   return samples;
 }
 

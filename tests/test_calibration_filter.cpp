@@ -3,6 +3,7 @@
 // starts, and the zero-velocity innovation test.
 #include <QtTest>
 
+#include "imucal/chi_square.h"
 #include "simulation_support.h"
 #include <cmath>
 
@@ -23,12 +24,6 @@ std::vector<ImuSample> simulate(const SensorSpec& spec, const RotationSequence& 
 /// sum over the 21 terms of ((estimate - truth) / sigma)^2.
 double normalizedError(const CalibrationSnapshot& s, const ErrorTerms& truth) {
   return (s.estimate - truth.toVector()).cwiseQuotient(s.sigma).squaredNorm();
-}
-
-/// The chi-square quantile by Wilson and Hilferty (within 0.1 % at these dof).
-double chiSquareQuantile(double dof, double z) {
-  const double c = 2.0 / (9.0 * dof);
-  return dof * std::pow(1.0 - c + z * std::sqrt(c), 3);
 }
 
 /// Twelve turns visiting every face, 10 s still after each: 600 s.
@@ -126,7 +121,7 @@ void TestCalibrationFilter::monteCarloNeesIsInsideItsBand() {
   }
   const double mean = sum / runs;
   const double dof = 21.0 * runs;
-  const double low = chiSquareQuantile(dof, -1.959964) / runs, high = chiSquareQuantile(dof, 1.959964) / runs;
+  const double low = chiSquareQuantile(dof, -kNormal975) / runs, high = chiSquareQuantile(dof, kNormal975) / runs;
   qInfo("mean NEES %.2f, 95 %% band [%.2f, %.2f]", mean, low, high);
   QVERIFY2(mean < high, qPrintable(QString::number(mean)));
   if (consistent) QVERIFY2(mean > low, qPrintable(QString::number(mean)));

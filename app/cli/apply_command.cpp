@@ -42,10 +42,8 @@ int runApply(const QStringList& arguments) {
     const io::CalibrationFile cal = io::readCalibrationFile(calPath);
     io::ImuLog log = io::readImuLog(inPath, spec);
     printLogWarnings("apply", inPath, log.warnings);
-    for (ImuSample& s : log.samples) {
-      s.gyro = cal.terms.compensateGyro(s.gyro);
-      s.accel = cal.terms.compensateAccel(s.accel);
-    }
+    const SampleCompensation compensate(cal.terms);
+    for (ImuSample& s : log.samples) s = compensate(s);
     log.comments.push_back("corrected by imucal apply with " + calPath +
                            (cal.generator.empty() ? std::string() : " (written by " + cal.generator + ")") +
                            " from " + inPath);

@@ -35,12 +35,7 @@ void FilterWorker::push(const SampleBatch& samples) {
   if (sincePublish_.elapsed() >= kPublishIntervalMs) publish();
 }
 
-void FilterWorker::pushLive(const ImuSample& raw) {
-  ImuSample s = raw;
-  s.gyro = point_.compensateGyro(s.gyro);
-  s.accel = point_.compensateAccel(s.accel);
-  filter_->push(s);
-}
+void FilterWorker::pushLive(const ImuSample& raw) { filter_->push(compensation_(raw)); }
 
 void FilterWorker::tryCoarseStage() {
   nextCoarseTry_ += kCoarseTryInterval;
@@ -53,6 +48,7 @@ void FilterWorker::tryCoarseStage() {
   if (!accelerometerDetermined(coarse)) return;
   onCoarseTerms_ = true;
   point_ = coarse.errorTerms();
+  compensation_ = SampleCompensation(point_);
   filter_ = std::make_unique<CalibrationFilter>(spec_, CalibrationFilter::Covariance::Structured,
                                                 residualPrior(unitPrior(spec_, &coarse), point_));
   for (const ImuSample& s : samples_) pushLive(s);

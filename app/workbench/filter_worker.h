@@ -55,6 +55,7 @@ class FilterWorker : public QObject {
   std::vector<ImuSample> samples_;  ///< every raw sample, for the coarse stage and the passes
   std::unique_ptr<CalibrationFilter> filter_;
   ErrorTerms point_;  ///< what the live filter's samples are compensated with
+  SampleCompensation compensation_{ErrorTerms{}};
   bool onCoarseTerms_ = false;
   double nextCoarseTry_ = 0.0;
   std::size_t published_ = 0;  ///< history entries sent so far

@@ -68,6 +68,17 @@ Eigen::Vector3d ErrorTerms::compensateAccel(const Eigen::Vector3d& measured) con
   return (Eigen::Matrix3d::Identity() + accelMatrix).partialPivLu().solve(measured - accelBias);
 }
 
+SampleCompensation::SampleCompensation(const ErrorTerms& terms)
+    : terms_(terms),
+      gyroInverse_((Eigen::Matrix3d::Identity() + terms.gyroMatrix).inverse()),
+      accelInverse_((Eigen::Matrix3d::Identity() + terms.accelMatrix).inverse()) {}
+
+ImuSample SampleCompensation::operator()(ImuSample sample) const {
+  sample.gyro = gyroInverse_ * (sample.gyro - terms_.gyroBias);
+  sample.accel = accelInverse_ * (sample.accel - terms_.accelBias);
+  return sample;
+}
+
 ErrorTerms compose(const ErrorTerms& first, const ErrorTerms& second) {
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   ErrorTerms total;

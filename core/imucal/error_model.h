@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "imucal/imu_sample.h"
 #include "imucal/units.h"
 
 namespace imucal {
@@ -58,6 +59,18 @@ struct ErrorTerms {
   /// The true input from the sensor output: w = (I + dKg)^-1 (w~ - Bg), likewise f.
   Eigen::Vector3d compensateGyro(const Eigen::Vector3d& measured) const;
   Eigen::Vector3d compensateAccel(const Eigen::Vector3d& measured) const;
+};
+
+/// A log's samples compensated with a set of terms (what `imucal apply` writes), the
+/// two inverses computed once.
+class SampleCompensation {
+ public:
+  explicit SampleCompensation(const ErrorTerms& terms);
+  ImuSample operator()(ImuSample sample) const;
+
+ private:
+  ErrorTerms terms_;
+  Eigen::Matrix3d gyroInverse_, accelInverse_;
 };
 
 /// The terms of a unit from two calibrations in series (DESIGN.md section 12.3):

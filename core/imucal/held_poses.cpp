@@ -13,6 +13,17 @@ StillDetectorConfig heldPoseDetector(const SensorSpec& spec) {
   return c;
 }
 
+namespace {
+
+/// The same detector for rates from which the bias is already taken.
+StillDetectorConfig unbiasedDetector(const SensorSpec& spec) {
+  SensorSpec unbiased = spec;
+  unbiased.gyro.bias = 0.0;
+  return heldPoseDetector(unbiased);
+}
+
+}  // namespace
+
 HeldPose measureHeldPose(const std::vector<ImuSample>& samples, const SampleRange& range) {
   HeldPose p;
   p.samples = range;
@@ -43,7 +54,11 @@ std::vector<HeldPose> findHeldPoses(const std::vector<ImuSample>& samples, const
   if (samples.size() < 2) return poses;
   const double rate = static_cast<double>(samples.size() - 1) / (samples.back().t - samples.front().t);
   const auto trim = static_cast<std::size_t>(std::lround(margin * rate));
-  for (const StillPeriod& period : findStillPeriods(samples, heldPoseDetector(spec), rate, 0.0)) {
+  const std::vector<StillPeriod> first = findStillPeriods(samples, heldPoseDetector(spec), rate, minDuration);
+  if (first.empty()) return poses;
+  std::vector<ImuSample> unbiased = samples;
+  for (ImuSample& s : unbiased) s.gyro -= first.front().meanGyro;
+  for (const StillPeriod& period : findStillPeriods(unbiased, unbiasedDetector(spec), rate, 0.0)) {
     if (period.last < period.first + 2 * trim) continue;
     const SampleRange inside{period.first + trim, period.last - trim};
     if (samples[inside.last].t - samples[inside.first].t < minDuration) continue;

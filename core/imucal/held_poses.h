@@ -3,8 +3,13 @@
 // where the specific force is steady, the unit set down or held in a hand. A held unit
 // shakes by a few deg/s; that does not change the gravity norm and the coarse stage
 // follows it with the gyro, so the rate may scatter more here than the still
-// detector's default allows (StillDetectorConfig::forSpec); the mean rate and the
-// specific force must be as steady as there.
+// detector's default allows (StillDetectorConfig::forSpec); the specific force must be
+// as steady as there.
+//
+// The mean rate of a raw MEMS gyro holds a bias of degrees per second, which the
+// default detector allows for (five times the spec's bias): a slow turn would pass for
+// still. So the poses are found twice: first with that allowance, then on the rates less
+// the mean of the first still period found, with the detector's floor of 1 deg/s.
 
 #include <vector>
 
@@ -30,7 +35,7 @@ inline constexpr double kHeldTremorDegS = 3.0;
 StillDetectorConfig heldPoseDetector(const SensorSpec& spec);
 
 /// The held poses of a series in time order, each trimmed by `margin` (s) at both ends
-/// and kept when at least `minDuration` (s) is left.
+/// and kept when at least `minDuration` (s) is left (the means are of the raw samples).
 std::vector<HeldPose> findHeldPoses(const std::vector<ImuSample>& samples, const SensorSpec& spec,
                                     double minDuration, double margin);
 

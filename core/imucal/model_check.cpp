@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "imucal/allan.h"
+#include "imucal/chi_square.h"
 #include "imucal/earth.h"
 #include "imucal/held_poses.h"
 #include "imucal/multi_position.h"
@@ -21,7 +22,7 @@ std::string number(double v, const char* format) {
 }
 
 ChiSquareCheck chiSquareCheck(double chiSquare, double dof) {
-  return {chiSquare, dof, dof > 0.0 ? chiSquareQuantile99(dof) : 0.0};
+  return {chiSquare, dof, dof > 0.0 ? chiSquareQuantile(dof, kNormal99) : 0.0};
 }
 
 /// RMS over the axes of the Allan deviation at 1 s of one sensor's samples [first, end).
@@ -99,11 +100,6 @@ double NoiseCheck::factor() const {
 
 double ChiSquareCheck::factor() const { return exceeded() ? std::sqrt(chiSquare / degreesOfFreedom) : 1.0; }
 
-double chiSquareQuantile99(double dof) {
-  const double z = 2.3263478740408408;  // the standard normal's 99 % quantile
-  const double a = 2.0 / (9.0 * dof);
-  return dof * std::pow(1.0 - a + z * std::sqrt(a), 3);
-}
 
 ModelCheck checkModel(const std::vector<ImuSample>& samples, std::size_t first, const ErrorTerms& terms,
                       const NisStatistics& nis, const SensorSpec& spec) {

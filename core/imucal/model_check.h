@@ -71,9 +71,6 @@ struct ModelCheck {
   std::vector<std::string> findings;
 };
 
-/// The 99 % quantile of chi-square with `dof` degrees of freedom (Wilson-Hilferty).
-double chiSquareQuantile99(double dof);
-
 /// Checks a calibration `terms` of the raw `samples`; the filter started at `first`.
 ModelCheck checkModel(const std::vector<ImuSample>& samples, std::size_t first, const ErrorTerms& terms,
                       const NisStatistics& nis, const SensorSpec& spec);

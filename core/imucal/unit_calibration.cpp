@@ -21,12 +21,8 @@ std::string number(double v, const char* format) {
 CalibrationRun runPass(const std::vector<ImuSample>& samples, std::size_t first, const ErrorTerms& terms,
                        const SensorSpec& spec, const TermPrior& prior) {
   CalibrationFilter filter(spec, CalibrationFilter::Covariance::Structured, residualPrior(prior, terms));
-  for (std::size_t k = first; k < samples.size(); ++k) {
-    ImuSample s = samples[k];
-    s.gyro = terms.compensateGyro(s.gyro);
-    s.accel = terms.compensateAccel(s.accel);
-    filter.push(s);
-  }
+  const SampleCompensation compensate(terms);
+  for (std::size_t k = first; k < samples.size(); ++k) filter.push(compensate(samples[k]));
   return finishRun(filter);
 }
 

@@ -1,11 +1,14 @@
 // Replay of 5 minutes at 400 Hz (paper Table 3 hand calibration) through the filter:
 // the structured block-form filter against the same filter with plain dense 30x30
-// matrices. Prints one JSON object per line with the times, the ratio and the
-// real-time factor.
+// matrices, and the whole calibration of a unit (unit_calibration.h: coarse stage where
+// the spec needs it, then filter passes to the fixed point) against one pass, on that
+// log and on a consumer unit's of the same length. Prints one JSON object per line with
+// the times, the ratios and the real-time factor.
 #include <chrono>
 #include <cstdio>
 
 #include "imucal/calibration_filter.h"
+#include "imucal/unit_calibration.h"
 #include "imucal/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
 
@@ -19,6 +22,31 @@ double replay(const std::vector<ImuSample>& samples, const SensorSpec& spec, Cal
   const auto t0 = Clock::now();
   run = calibrateLog(samples, spec, mode);
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+template <typename F>
+double bestOfThree(F&& f) {
+  double best = 1e9;
+  for (int repeat = 0; repeat < 3; ++repeat) {  // best of three: the machine is shared
+    const auto t0 = Clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  return best;
+}
+
+/// The whole calibration beside one pass of the filter on the same log.
+void compareWithOnePass(const char* name, const std::vector<ImuSample>& samples, const SensorSpec& spec) {
+  CalibrationRun once;
+  UnitCalibration whole;
+  const double onePass = bestOfThree([&] { once = calibrateLog(samples, spec); });
+  const double all = bestOfThree([&] { whole = calibrateUnit(samples, spec); });
+  std::printf("{\"benchmark\": \"calibration_%s\", \"log_s\": %.1f, \"samples\": %zu, \"one_pass_seconds\": %.4f, "
+              "\"whole_seconds\": %.4f, \"coarse_stage\": %s, \"passes\": %zu, \"converged\": %s}\n",
+              name, samples.back().t - samples.front().t, samples.size(), onePass, all,
+              whole.coarse ? "true" : "false", whole.passes.size(), whole.converged ? "true" : "false");
+  std::printf("{\"ratio\": \"whole calibration / one pass (%s)\", \"value\": %.2f, \"target\": 3}\n", name,
+              all / onePass);
 }
 
 }  // namespace
@@ -50,5 +78,16 @@ int main() {
               logSeconds, samples.size(), bestDense, logSeconds / bestDense);
   std::printf("{\"ratio\": \"dense / structured\", \"value\": %.2f, \"max_relative_sigma_difference\": %.2e}\n",
               bestDense / best, sigmaDifference);
+
+  compareWithOnePass("table3_400hz", samples, spec);
+  // A consumer unit (raw errors of 10,000 deg/h, 100 mg, 2 %) along the same turns at
+  // 400 Hz with the same dwells: the coarse stage, then the passes.
+  SensorSpec consumer = io::readSensorSpec(IMUCAL_SOURCE_DIR "/resources/presets/consumer-mems-raw.json");
+  consumer.sampleRate = spec.sampleRate;
+  consumer.plan = spec.plan;
+  const RotationSequence consumerPath = rotationsPath("+x,+y,-z,-x,+z,-y,+y,+x,-y,+z,-x,-z,+x,+y,+z", consumer);
+  const std::vector<ImuSample> consumerSamples =
+      ImuSimulator(buildTrajectory(consumerPath, consumer, 1), consumer, drawTrueErrors(consumer, 1), options).remaining();
+  compareWithOnePass("consumer_400hz", consumerSamples, consumer);
   return 0;
 }

@@ -66,12 +66,13 @@ class TestSpecPanel : public QObject {
   }
   void cleanup() { panel_.reset(); }
 
-  void startsWithTheFirstPresetAndOffersBoth() {
+  void startsWithTheFirstPresetAndOffersTheOthers() {
     QCOMPARE(io::sensorSpecToJson(panel_->spec()), io::sensorSpecToJson(table1()));
     const auto* presets = panel_->findChild<QComboBox*>();
     QVERIFY(presets);
-    QCOMPARE(presets->count(), 2);
-    QCOMPARE(presets->itemText(1), QStringLiteral("MEMS hand calibration (paper Table 3)"));
+    QCOMPARE(presets->count(), 3);  // the default first, then by file name
+    QCOMPARE(presets->itemText(1), QStringLiteral("Consumer MEMS read with datasheet factors (raw errors)"));
+    QCOMPARE(presets->itemText(2), QStringLiteral("MEMS hand calibration (paper Table 3)"));
     QVERIFY(panel_->problems().isEmpty());
   }
 
@@ -241,8 +242,8 @@ class TestSpecPanel : public QObject {
   void aPresetChosenIsEmitted() {
     QSignalSpy changed(panel_.get(), &SpecPanel::specChanged);
     auto* presets = panel_->findChild<QComboBox*>();
-    presets->setCurrentIndex(1);
-    emit presets->activated(1);
+    presets->setCurrentIndex(2);
+    emit presets->activated(2);
     QCOMPARE(changed.count(), 1);
     QCOMPARE(io::sensorSpecToJson(panel_->spec()), io::sensorSpecToJson(table3()));
   }

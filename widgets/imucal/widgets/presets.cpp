@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QFile>
 #include <QtGlobal>
+#include <algorithm>
 
 #include "imucal/io/input_error.h"
 #include "imucal/io/sensor_spec_json.h"
@@ -12,6 +13,11 @@
 static void initPresetResources() { Q_INIT_RESOURCE(presets); }
 
 namespace imucal::widgets {
+
+namespace {
+/// The preset a new session starts from (paper Table 1), first in the list.
+const QLatin1String kDefaultPreset("mems-paper-table1.json");
+}  // namespace
 
 std::vector<Preset> builtInPresets() {
   initPresetResources();
@@ -30,12 +36,14 @@ std::vector<Preset> builtInPresets() {
       qWarning("%s", error.what());
     }
   }
+  std::stable_partition(presets.begin(), presets.end(),
+                        [](const Preset& p) { return p.resourcePath.endsWith(kDefaultPreset); });
   return presets;
 }
 
 SensorSpec defaultPresetSpec() {
   for (const Preset& preset : builtInPresets())
-    if (preset.resourcePath.endsWith(QLatin1String("mems-paper-table1.json"))) return preset.spec;
+    if (preset.resourcePath.endsWith(kDefaultPreset)) return preset.spec;
   return SensorSpec::defaults();  // the same numbers (sensor_spec.h), should the resource be missing
 }
 

@@ -14,8 +14,9 @@ struct Preset {
   SensorSpec spec;       ///< its name is the preset's display name
 };
 
-/// Every built-in preset, ordered by file name. A preset that does not read is left out
-/// with a warning (it is a defect of the build, not of the user's input).
+/// Every built-in preset: the default (defaultPresetSpec) first, the others by file name.
+/// A preset that does not read is left out with a warning (it is a defect of the build,
+/// not of the user's input).
 std::vector<Preset> builtInPresets();
 
 /// The workbench's default: the paper's Table 1 simulation preset.

@@ -1,0 +1,170 @@
+// The calibration of a unit (unit_calibration.h): the consumer preset along its own
+// plan over 20 seeds, the fixed point (a log compensated with its result calibrates to
+// zero), the Table 1 preset as one pass gave it, the prior carried exactly through a
+// linearization point, the model check on noise the spec understates, and a log without
+// poses for the coarse stage.
+#include <QtTest>
+#include <cmath>
+
+#include "imucal/chi_square.h"
+#include "imucal/path_planner.h"
+#include "imucal/unit_calibration.h"
+#include "simulation_support.h"
+
+using namespace imucal;
+
+namespace {
+
+SensorSpec consumerSpec() { return testing::presetSpec("consumer-mems-raw.json"); }
+
+TermVector errorInSigmas(const UnitCalibration& c, const ErrorTerms& truth) {
+  return (c.run.final.estimate - truth.toVector()).cwiseQuotient(c.run.final.sigma);
+}
+
+}  // namespace
+
+class TestUnitCalibration : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void consumerPresetMonteCarlo();
+  void aCalibratedLogCalibratesToZero();
+  void tableOneIsAsOnePassGaveIt();
+  void thePriorPassesExactlyThroughALinearizationPoint();
+  void understatedNoiseIsAMismatch();
+  void withoutPosesTheCoarseStageIsSkipped();
+};
+
+void TestUnitCalibration::consumerPresetMonteCarlo() {
+  // 20 seeds, truths drawn from the prior (errors of 10,000 deg/h, 100 mg, 2 %, 1 deg),
+  // along the preset's own plan. A consistent estimator's mean NEES of the 21 terms lies
+  // in its 95 % band (chi-square of 420 over 20); |z| > 3 happens with p = 0.0027, so 420
+  // term-seeds show 1.1 on average and 5 or more with probability 0.6 %: at most 4 are
+  // allowed, and at most one per term (the "within 3 sigma on 19 of 20 seeds").
+  const SensorSpec spec = consumerSpec();
+  const RotationSequence path = planPath(spec).sequence;
+  const int runs = 20;
+  double sum = 0.0;
+  int beyond = 0;
+  Eigen::Matrix<int, kTermCount, 1> beyondPerTerm = Eigen::Matrix<int, kTermCount, 1>::Zero();
+  for (int seed = 1; seed <= runs; ++seed) {
+    const ErrorTerms truth = drawTrueErrors(spec, std::uint64_t(seed));
+    const UnitCalibration c = calibrateUnit(testing::simulateSession(spec, path, truth, std::uint64_t(seed)), spec);
+    QVERIFY(!c.run.failed);
+    QVERIFY(c.coarse.has_value());
+    QVERIFY2(c.converged, qPrintable(QStringLiteral("seed %1").arg(seed)));
+    const TermVector z = errorInSigmas(c, truth);
+    sum += z.squaredNorm();
+    for (int i = 0; i < kTermCount; ++i)
+      if (std::abs(z(i)) > 3.0) {
+        ++beyond;
+        ++beyondPerTerm(i);
+      }
+  }
+  const double mean = sum / runs, dof = 21.0 * runs;
+  const double low = chiSquareQuantile(dof, -kNormal975) / runs, high = chiSquareQuantile(dof, kNormal975) / runs;
+  qInfo("mean NEES %.2f, 95 %% band [%.2f, %.2f]; %d of %d term-seeds beyond 3 sigma", mean, low, high, beyond,
+        kTermCount * runs);
+  QVERIFY(mean > low && mean < high);
+  QVERIFY(beyond <= 4);
+  QVERIFY(beyondPerTerm.maxCoeff() <= 1);
+}
+
+void TestUnitCalibration::aCalibratedLogCalibratesToZero() {
+  const SensorSpec spec = consumerSpec();
+  const ErrorTerms truth = drawTrueErrors(spec, 31);
+  const std::vector<ImuSample> log = testing::simulateSession(spec, planPath(spec).sequence, truth, 31);
+  const UnitCalibration first = calibrateUnit(log, spec);
+  const UnitCalibration again =
+      calibrateUnit(testing::compensated(log, ErrorTerms::fromVector(first.run.final.estimate)), spec);
+  const TermVector z = again.run.final.estimate.cwiseQuotient(again.run.final.sigma);
+  qInfo("largest term of the compensated log: %.3f sigma", z.cwiseAbs().maxCoeff());
+  QVERIFY(z.cwiseAbs().maxCoeff() < 1.0);
+}
+
+void TestUnitCalibration::tableOneIsAsOnePassGaveIt() {
+  // Errors of the paper's size are inside the filter's linear range: no coarse stage;
+  // re-linearizing moves the estimates by a fraction of a sigma (what one pass's
+  // linearization at its running estimate left), keeps the sigmas, and the squared
+  // errors in sigmas stay below the 97.5 % quantile of their chi-square (the paper's
+  // zero-motion sigmas make the filter conservative, test_calibration_filter).
+  const SensorSpec spec = testing::presetSpec("mems-paper-table1.json");
+  QVERIFY(!coarseStageNeeded(spec));
+  const RotationSequence path = planPath(spec).sequence;
+  const int runs = 5;
+  double sum = 0.0;
+  for (int seed = 1; seed <= runs; ++seed) {
+    const ErrorTerms truth = drawTrueErrors(spec, std::uint64_t(seed));
+    const std::vector<ImuSample> log = testing::simulateSession(spec, path, truth, std::uint64_t(seed));
+    const CalibrationRun once = calibrateLog(log, spec);
+    const UnitCalibration c = calibrateUnit(log, spec);
+    QVERIFY(c.coarseStage == UnitCalibration::Coarse::NotNeeded);
+    QVERIFY(c.converged);
+    const double moved = (c.run.final.estimate - once.final.estimate).cwiseQuotient(once.final.sigma).cwiseAbs().maxCoeff();
+    const double sigmaRatio = (c.run.final.sigma.cwiseQuotient(once.final.sigma).array() - 1.0).abs().maxCoeff();
+    qInfo("seed %d: %zu passes; the fixed point is %.3f sigma from one pass, sigmas within %.2f %%", seed,
+          c.passes.size(), moved, 100.0 * sigmaRatio);
+    QVERIFY(moved < 0.5);
+    QVERIFY(sigmaRatio < 0.02);
+    sum += errorInSigmas(c, truth).squaredNorm();
+  }
+  QVERIFY(sum < chiSquareQuantile(21.0 * runs, kNormal975));
+}
+
+void TestUnitCalibration::thePriorPassesExactlyThroughALinearizationPoint() {
+  // The prior of the raw unit's terms, expressed around a point and composed back, is
+  // itself: compose is linear in the residual terms.
+  const SensorSpec spec = consumerSpec();
+  const ErrorTerms point = drawTrueErrors(spec, 41);
+  TermPrior prior{drawTrueErrors(spec, 42).toVector(), spec.termPriorSigma()};
+  const TermPrior residual = residualPrior(prior, point);
+  const TermVector back = compose(point, ErrorTerms::fromVector(residual.mean)).toVector();
+  QVERIFY((back - prior.mean).cwiseQuotient(prior.sigma).cwiseAbs().maxCoeff() < 1e-12);
+  // The sigmas move by what (I + K) makes of them: a few percent for 2 % terms.
+  QVERIFY((residual.sigma.cwiseQuotient(prior.sigma).array() - 1.0).abs().maxCoeff() < 0.1);
+}
+
+void TestUnitCalibration::understatedNoiseIsAMismatch() {
+  // The same log with a spec that claims half the unit's noise: the noise check names
+  // both, the sigmas are inflated, and the inflated ones cover the errors.
+  const SensorSpec spec = consumerSpec();
+  const ErrorTerms truth = drawTrueErrors(spec, 51);
+  const std::vector<ImuSample> log = testing::simulateSession(spec, planPath(spec).sequence, truth, 51);
+  const UnitCalibration honest = calibrateUnit(log, spec);
+  QVERIFY(!honest.check.mismatch());
+  QVERIFY(!honest.check.noise.apart());
+  SensorSpec optimistic = spec;
+  optimistic.gyro.arw /= 2.0;
+  optimistic.accel.vrw /= 2.0;
+  const UnitCalibration c = calibrateUnit(log, optimistic);
+  QVERIFY(c.check.noise.apart());
+  QVERIFY(c.check.mismatch());
+  QVERIFY(c.check.inflation > 1.5);
+  QVERIFY(!c.check.findings.empty());
+  const QString finding = QString::fromStdString(c.check.findings.front());
+  QVERIFY2(finding.contains(QStringLiteral("ARW")) && finding.contains(QStringLiteral("VRW")), qPrintable(finding));
+  const CalibrationStages stages = stagesOf(c);
+  QVERIFY(stages.mismatch());
+  QCOMPARE(stages.inflation, c.check.inflation);
+  QVERIFY(errorInSigmas(c, truth).cwiseAbs().maxCoeff() < 3.5);
+}
+
+void TestUnitCalibration::withoutPosesTheCoarseStageIsSkipped() {
+  // A consumer unit along the Table 1 plan (no dwell: two still poses) cannot have a
+  // coarse stage; the calibration says why and the filter runs on the raw samples.
+  SensorSpec spec = consumerSpec();
+  const SensorSpec tableOne = testing::presetSpec("mems-paper-table1.json");
+  const RotationSequence path = planPath(tableOne).sequence;
+  const UnitCalibration c = calibrateUnit(testing::simulateSession(spec, path, drawTrueErrors(spec, 61), 61), spec);
+  QVERIFY(c.coarseStage == UnitCalibration::Coarse::Skipped);
+  QVERIFY(!c.coarseNotes.empty());
+  const QString note = QString::fromStdString(c.coarseNotes.front());
+  QVERIFY2(note.contains(QStringLiteral("coarse stage skipped: the log holds 2 still poses of at least 1.0 s")) &&
+               note.contains(QStringLiteral("outside its linear range")),
+           qPrintable(note));
+  QCOMPARE(stagesOf(c).coarse, std::string("skipped"));
+  QVERIFY(!c.passes.empty());
+}
+
+QTEST_GUILESS_MAIN(TestUnitCalibration)
+#include "test_unit_calibration.moc"
