@@ -1,5 +1,7 @@
 // A real recorded session (mad-lab-fau/imucal's Ferraris example, /work/shared/data),
-// read through the spec's log.columns: a sample counter, deg/s and m/s^2.
+// read through the spec's log.columns: a sample counter, deg/s and m/s^2; its
+// six-position calibration, and the whole calibration of the unit (coarse stage and
+// filter passes) with its fixed point.
 
 #include <QFile>
 #include <QJsonDocument>
@@ -11,7 +13,9 @@
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/section_list_json.h"
 #include "imucal/io/sensor_spec_json.h"
+#include "imucal/earth.h"
 #include "imucal/six_position.h"
+#include "imucal/unit_calibration.h"
 
 using namespace imucal;
 using namespace imucal::io;
@@ -45,6 +49,28 @@ std::vector<Pose> stillPoses() {
                      range.value(QStringLiteral("end")).toInt(-1)});
   }
   return poses;
+}
+
+/// RMS of |f| - g over the six poses of the list with the accelerometer compensated by
+/// `terms`, and raw.
+struct GravityFit {
+  double raw = 0.0;
+  double corrected = 0.0;
+};
+GravityFit gravityFit(const std::vector<ImuSample>& samples, const ErrorTerms& terms, double gravity) {
+  GravityFit fit;
+  for (const Pose& pose : stillPoses()) {
+    Eigen::Vector3d raw = Eigen::Vector3d::Zero(), corrected = Eigen::Vector3d::Zero();
+    for (int i = pose.start; i < pose.end; ++i) {
+      raw += samples[static_cast<std::size_t>(i)].accel / (pose.end - pose.start);
+      corrected += terms.compensateAccel(samples[static_cast<std::size_t>(i)].accel) / (pose.end - pose.start);
+    }
+    fit.raw += std::pow(raw.norm() - gravity, 2) / 6.0;
+    fit.corrected += std::pow(corrected.norm() - gravity, 2) / 6.0;
+  }
+  fit.raw = std::sqrt(fit.raw);
+  fit.corrected = std::sqrt(fit.corrected);
+  return fit;
 }
 
 /// Data rows of the CSV, counted without the reader.
@@ -129,27 +155,48 @@ class TestFerrarisLog : public QObject {
       sections = readSectionList(
           QString(kSessionDir + QStringLiteral("example_ferraris_session_list.json")).toStdString());
     const SixPositionResult result = sixPositionCalibration(log_.samples, spec, {}, sections);
-    const ErrorTerms terms = ErrorTerms::fromVector(result.terms.value);
-    double before = 0.0, after = 0.0;
-    for (const Pose& pose : stillPoses()) {
-      Eigen::Vector3d raw = Eigen::Vector3d::Zero(), corrected = Eigen::Vector3d::Zero();
-      for (int i = pose.start; i < pose.end; ++i) {
-        raw += log_.samples[static_cast<std::size_t>(i)].accel / (pose.end - pose.start);
-        corrected += terms.compensateAccel(log_.samples[static_cast<std::size_t>(i)].accel) / (pose.end - pose.start);
-      }
-      before += std::pow(raw.norm() - result.gravity, 2) / 6.0;
-      after += std::pow(corrected.norm() - result.gravity, 2) / 6.0;
-    }
-    before = std::sqrt(before);
-    after = std::sqrt(after);
-    qInfo("RMS of |f| - g over the six poses: %.4f m/s^2 raw, %.5f m/s^2 calibrated (%.0f times smaller)", before,
-          after, before / after);
-    QVERIFY(before > 5.0 * after);
+    const GravityFit fit = gravityFit(log_.samples, ErrorTerms::fromVector(result.terms.value), result.gravity);
+    qInfo("RMS of |f| - g over the six poses: %.4f m/s^2 raw, %.5f m/s^2 calibrated (%.0f times smaller)", fit.raw,
+          fit.corrected, fit.raw / fit.corrected);
+    QVERIFY(fit.raw > 5.0 * fit.corrected);
     // Each axis had its 360 deg turn, and repeated poses measured the placement spread.
     int used = 0;
     for (const DiscreteRotation& r : result.rotations) used += r.used ? 1 : 0;
     QCOMPARE(used, 3);
     QVERIFY(result.placementPairs > 0);
+  }
+
+  void systemCalibrationFitsGravity() {
+    // The whole calibration of a real unit (DESIGN.md section 12): coarse stage on the six
+    // faces, filter passes to the fixed point; applied, the poses' specific force is g to
+    // within 0.01 m/s^2 (RMS over the six poses of the list).
+    const SensorSpec spec = readSensorSpec(kSpecPath);
+    const UnitCalibration c = calibrateUnit(log_.samples, spec);
+    QVERIFY(!c.run.failed);
+    QVERIFY(c.coarse && c.coarse->accelMethod == AccelCoarseMethod::FaceVectors);
+    QVERIFY(c.converged);
+    const GravityFit fit = gravityFit(log_.samples, ErrorTerms::fromVector(c.run.final.estimate),
+                                      earth::normalGravity(spec.site.latitude, spec.site.height));
+    qInfo("%zu passes, sigma inflation %.2f; RMS of |f| - g over the six poses %.4f m/s^2 raw, %.5f m/s^2 calibrated",
+          c.passes.size(), c.check.inflation, fit.raw, fit.corrected);
+    QVERIFY(fit.corrected <= 0.01);
+  }
+
+  void calibratedLogCalibratesToZero() {
+    // The result is a fixed point: the log compensated with it calibrates to every term
+    // within one sigma of zero, the filter's own sigma before any inflation.
+    const SensorSpec spec = readSensorSpec(kSpecPath);
+    const UnitCalibration first = calibrateUnit(log_.samples, spec);
+    std::vector<ImuSample> corrected = log_.samples;
+    const SampleCompensation compensate(ErrorTerms::fromVector(first.run.final.estimate));
+    for (ImuSample& s : corrected) s = compensate(s);
+    const UnitCalibration again = calibrateUnit(corrected, spec);
+    const TermVector sigma = again.run.final.sigma / again.check.inflation;
+    const TermVector z = again.run.final.estimate.cwiseQuotient(sigma);
+    int worst = 0;
+    z.cwiseAbs().maxCoeff(&worst);
+    qInfo("the compensated log's largest term: %s at %.3f of its sigma", kTermNames[std::size_t(worst)].data(), z(worst));
+    QVERIFY(z.cwiseAbs().maxCoeff() < 1.0);
   }
 };
 
