@@ -4,7 +4,9 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
+#include "imucal/coarse_coverage.h"
 #include "imucal/covariance_analysis.h"
+#include "imucal/multi_position.h"
 #include "imucal/io/plan_json.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/units.h"
@@ -41,6 +43,14 @@ int runAnalyze(const QStringList& arguments) {
                   short_ ? "  below target" : "");
     }
     std::printf("\n  %d of 21 terms below the target %.1f\n", below, spec.plan.targetObservability);
+    // What the prediction assumes: a filter in its linear range, which a wide prior
+    // reaches only through the coarse stage.
+    const std::vector<std::string> coarse = coarseCoverageProblems(path, spec);
+    for (const std::string& problem : coarse)
+      std::fprintf(stderr, "imucal analyze: warning: the coarse stage cannot run on this path: %s; the prediction "
+                           "holds only for a filter in its linear range\n", problem.c_str());
+    if (coarseStageNeeded(spec) && coarse.empty())
+      std::printf("  the coarse stage the spec's prior needs can run: a still pose on every face\n");
     return int(kDone);
   });
 }

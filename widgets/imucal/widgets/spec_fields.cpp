@@ -115,6 +115,10 @@ const std::vector<SpecField>& specFields() {
                                "more for hand rotation")),
       number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Still time to start"), "filter.start_still_s", unit("s"),
              3600, [](SensorSpec& s) { return &s.filter.startStill; }),
+      {G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Filter passes at most"), "filter.max_passes", -1,
+       kPlainNumber, 20, true,
+       QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Passes of the filter when re-linearizing to a fixed point"),
+       nullptr, [](SensorSpec& s) { return &s.filter.maxPasses; }},
 
       number(G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Rotation rate"), "plan.rotation_rate_deg_s", unit("deg_s"),
              1e3, [](SensorSpec& s) { return &s.plan.rotationRate; }),
