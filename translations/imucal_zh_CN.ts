@@ -94,10 +94,6 @@
         <translation>单位</translation>
     </message>
     <message>
-        <source>Discrete</source>
-        <translation>离散标定</translation>
-    </message>
-    <message>
         <source>1σ</source>
         <translation>1σ</translation>
     </message>
@@ -376,6 +372,74 @@
     <message>
         <source>Site: latitude %1°, height %2 m; heading of body x at the start %3° (from north towards east)</source>
         <translation>地点：纬度 %1°，高度 %2 m；起始时载体 x 轴航向 %3°（自北向东）</translation>
+    </message>
+    <message>
+        <source>Six-pos.</source>
+        <translation>六位置</translation>
+    </message>
+    <message>
+        <source>6p</source>
+        <translation>六位置</translation>
+    </message>
+    <message>
+        <source>Multi-pos.</source>
+        <translation>多位置</translation>
+    </message>
+    <message>
+        <source>mp</source>
+        <translation>多位置</translation>
+    </message>
+    <message>
+        <source>Comparison with the multi-position calibration</source>
+        <translation>与多位置标定的比较</translation>
+    </message>
+    <message>
+        <source>Comparison with the six-position and multi-position calibrations</source>
+        <translation>与六位置及多位置标定的比较</translation>
+    </message>
+    <message>
+        <source>As in the paper&apos;s Table 5, with the multi-position calibration as a third column: each estimate with its 1σ. A row is bold on grey where the system-level estimate differs from one of the others by more than 3σ of the difference (the two taken as independent); the last column names which.</source>
+        <translation>与论文表 5 相同，并以多位置标定作为第三列：各估计值及其 1σ。系统级估计与其他任一方法之差超过差值的 3σ（两者按独立计算）时，该行以灰底粗体标出，最后一列注明是哪一种方法。</translation>
+    </message>
+    <message>
+        <source>Model mismatch: the data do not fit the error model; every sigma is inflated by %1.</source>
+        <translation>模型失配：数据与误差模型不符；所有 σ 均放大 %1 倍。</translation>
+    </message>
+    <message>
+        <source>coarse stage from the gravity norm of the still poses</source>
+        <translation>粗标定阶段基于各静止姿态的重力模值</translation>
+    </message>
+    <message>
+        <source>coarse stage from the still poses on the six faces</source>
+        <translation>粗标定阶段基于六个面上的静止姿态</translation>
+    </message>
+    <message>
+        <source>coarse stage skipped (see the last page)</source>
+        <translation>跳过粗标定阶段（见最后一页）</translation>
+    </message>
+    <message>
+        <source>no coarse stage (the prior is within the filter&apos;s linear range)</source>
+        <translation>无粗标定阶段（先验在滤波器的线性范围内）</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n filter passes to the fixed point (the last moved no term by more than %1 σ)</source>
+        <translation>
+            <numerusform>滤波 %n 遍后到达不动点（最后一遍对任何误差项的改变都不超过 %1 σ）</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n filter passes, no fixed point (the last moved a term by %1 σ)</source>
+        <translation>
+            <numerusform>滤波 %n 遍，未到达不动点（最后一遍使某误差项改变了 %1 σ）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Calibration: %1; %2.</source>
+        <translation>标定：%1；%2。</translation>
+    </message>
+    <message>
+        <source>Multi-position result</source>
+        <translation>多位置标定结果</translation>
     </message>
 </context>
 <context>
@@ -731,6 +795,14 @@
         <source>Save sensor spec</source>
         <translation>保存传感器规格</translation>
     </message>
+    <message>
+        <source>Filter passes at most</source>
+        <translation>滤波最多遍数</translation>
+    </message>
+    <message>
+        <source>Passes of the filter when re-linearizing to a fixed point</source>
+        <translation>重新线性化至不动点时滤波器的最多运行遍数</translation>
+    </message>
 </context>
 <context>
     <name>imucal::widgets::TermGroup</name>
@@ -757,6 +829,15 @@
     <message>
         <source>Accelerometer non-orthogonality</source>
         <translation>加速度计非正交</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::FilterWorker</name>
+    <message numerus="yes">
+        <source>live, on the coarse terms from %n still poses</source>
+        <translation>
+            <numerusform>实时，基于 %n 个静止姿态得到的粗标定误差项</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -910,6 +991,10 @@
     <message>
         <source>the filter diverged: the estimates are those before it did</source>
         <translation>滤波器发散：显示的是发散前的估计值</translation>
+    </message>
+    <message>
+        <source>Plots: %1</source>
+        <translation>曲线：%1</translation>
     </message>
 </context>
 <context>
@@ -1109,6 +1194,22 @@
     <message>
         <source>the filter did not run: %1</source>
         <translation>滤波器未运行：%1</translation>
+    </message>
+    <message>
+        <source>final: pass %1 of %1, at the fixed point (last change %2 sigma)</source>
+        <translation>最终：第 %1 遍（共 %1 遍），已到达不动点（最后一次改变 %2 σ）</translation>
+    </message>
+    <message>
+        <source>final: pass %1, no fixed point (last change %2 sigma)</source>
+        <translation>最终：第 %1 遍，未到达不动点（最后一次改变 %2 σ）</translation>
+    </message>
+    <message>
+        <source>; model mismatch: sigmas inflated by %1</source>
+        <translation>；模型失配：σ 放大 %1 倍</translation>
+    </message>
+    <message>
+        <source>live, on the spec&apos;s prior</source>
+        <translation>实时，基于规格的先验</translation>
     </message>
 </context>
 <context>
