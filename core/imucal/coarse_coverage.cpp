@@ -1,8 +1,8 @@
 #include "imucal/coarse_coverage.h"
 
-#include <cstdio>
 
 #include "imucal/multi_position.h"
+#include "imucal/number_text.h"
 #include "imucal/six_position.h"
 
 namespace imucal {
@@ -35,10 +35,9 @@ std::vector<std::string> coarseCoverageProblems(const RotationSequence& sequence
   for (int i = 0; i < kPoseCount; ++i)
     if (!faces[static_cast<std::size_t>(i)]) missing += (missing.empty() ? "" : ", ") + poseName(i);
   if (missing.empty()) return problems;
-  char time[32];
-  std::snprintf(time, sizeof time, "%.1f", coarsePoseTime());
+  const std::string time = numberText(coarsePoseTime(), "%.1f");
   problems.push_back("the spec's prior is too wide for the filter alone, and the path has no still pose of " +
-                     std::string(time) + " s with " + missing +
+                     time + " s with " + missing +
                      ": the coarse stage needs a pose on every face (plan.dwell_s of at least " + time + " s)");
   return problems;
 }

@@ -9,17 +9,13 @@
 #include "imucal/earth.h"
 #include "imucal/held_poses.h"
 #include "imucal/multi_position.h"
+#include "imucal/number_text.h"
 #include "imucal/units.h"
 
 namespace imucal {
 
 namespace {
 
-std::string number(double v, const char* format) {
-  char text[48];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
 
 ChiSquareCheck chiSquareCheck(double chiSquare, double dof) {
   return {chiSquare, dof, dof > 0.0 ? chiSquareQuantile(dof, kNormal99) : 0.0};
@@ -113,23 +109,23 @@ ModelCheck checkModel(const std::vector<ImuSample>& samples, std::size_t first, 
   if (noise.apart())
     check.findings.push_back(
         "the noise of the first still period is not the spec's: ARW " +
-        number(noise.gyroDensity / units::kDegPerSqrtHour, "%.3g") + " deg/sqrt(h) measured against " +
-        number(spec.gyro.arw / units::kDegPerSqrtHour, "%.3g") + ", VRW " +
-        number(noise.accelDensity / units::kMicroGPerSqrtHz, "%.3g") + " ug/sqrt(Hz) against " +
-        number(spec.accel.vrw / units::kMicroGPerSqrtHz, "%.3g") + " (Allan deviation at 1 s)");
+        numberText(noise.gyroDensity / units::kDegPerSqrtHour, "%.3g") + " deg/sqrt(h) measured against " +
+        numberText(spec.gyro.arw / units::kDegPerSqrtHour, "%.3g") + ", VRW " +
+        numberText(noise.accelDensity / units::kMicroGPerSqrtHz, "%.3g") + " ug/sqrt(Hz) against " +
+        numberText(spec.accel.vrw / units::kMicroGPerSqrtHz, "%.3g") + " (Allan deviation at 1 s)");
   const StillResidualCheck& stills = check.stills;
   if (stills.test.exceeded())
     check.findings.push_back("the still poses do not fit the calibrated model: over " + std::to_string(stills.poses) +
-                             " poses the residuals are " + number(stills.test.factor(), "%.2f") +
-                             " times what their scatter allows (|f| - g RMS " + number(stills.normRms, "%.4f") +
+                             " poses the residuals are " + numberText(stills.test.factor(), "%.2f") +
+                             " times what their scatter allows (|f| - g RMS " + numberText(stills.normRms, "%.4f") +
                              " m/s^2, rate less the vertical Earth rate RMS " +
-                             number(stills.rateRms / units::kDegPerHour, "%.1f") + " deg/h)");
+                             numberText(stills.rateRms / units::kDegPerHour, "%.1f") + " deg/h)");
   const NisCheck& innovations = check.innovations;
   if (innovations.test.exceeded())
     check.findings.push_back("the filter's innovations are larger than its model allows: mean NIS " +
-                             number(innovations.nis.mean(), "%.2f") + " over " +
+                             numberText(innovations.nis.mean(), "%.2f") + " over " +
                              std::to_string(innovations.nis.count) + " still updates, 99 % bound " +
-                             number(innovations.test.bound / std::max(1, innovations.nis.count), "%.2f"));
+                             numberText(innovations.test.bound / std::max(1, innovations.nis.count), "%.2f"));
   check.inflation = std::max({noise.factor(), stills.test.factor(), innovations.test.factor()});
   return check;
 }

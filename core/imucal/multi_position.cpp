@@ -7,6 +7,8 @@
 #include "imucal/accel_pose_fit.h"
 #include "imucal/earth.h"
 
+#include "imucal/number_text.h"
+
 namespace imucal {
 
 namespace {
@@ -17,11 +19,6 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
-std::string number(double v, const char* format) {
-  char text[48];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
 
 /// Gyro motions between consecutive poses that the gyro can measure: none of its
 /// samples at the spec's full scale.
@@ -35,8 +32,8 @@ std::vector<PoseMotion> measurableMotions(const std::vector<ImuSample>& samples,
       for (std::size_t k = range.first; k <= range.last && !saturated; ++k)
         saturated = samples[k].gyro.cwiseAbs().maxCoeff() >= 0.999 * spec.gyro.range;
     if (saturated)
-      notes.push_back("the motion from " + number(poses[p].endTime, "%.1f") + " s to " +
-                      number(poses[p + 1].startTime, "%.1f") +
+      notes.push_back("the motion from " + numberText(poses[p].endTime, "%.1f") + " s to " +
+                      numberText(poses[p + 1].startTime, "%.1f") +
                       " s reaches the gyro's full scale (gyro.range_deg_s) and is not used");
     else
       motions.push_back({p, range});
@@ -60,7 +57,7 @@ MultiPositionResult multiPositionCalibration(const std::vector<ImuSample>& sampl
   const std::size_t n = result.poses.size();
   if (n < 3)
     throw MultiPositionError("the log holds " + std::to_string(n) + " still pose" + (n == 1 ? "" : "s") + " of at least " +
-                             number(options.minPoseDuration, "%.1f") +
+                             numberText(options.minPoseDuration, "%.1f") +
                              " s; the coarse stage needs a pose on every face, or at least " +
                              std::to_string(options.minSpreadPoses) + " poses spread over the sphere");
   const double gravity = earth::normalGravity(spec.site.latitude, spec.site.height);
@@ -79,7 +76,7 @@ MultiPositionResult multiPositionCalibration(const std::vector<ImuSample>& sampl
       accel = onFaces;
       result.accelMethod = AccelCoarseMethod::FaceVectors;
     } else {
-      facesLack = "they do not lie on their faces (one is " + number(onFaces.maxFaceTilt / units::kDeg, "%.1f") +
+      facesLack = "they do not lie on their faces (one is " + numberText(onFaces.maxFaceTilt / units::kDeg, "%.1f") +
                   " deg off)";
     }
   }

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "imucal/comparison.h"
+#include "imucal/held_poses.h"
 #include "imucal/imu_sample.h"
 #include "imucal/rotation_sequence.h"
 #include "imucal/sensor_spec.h"
@@ -74,14 +75,9 @@ struct SixPositionOptions {
 };
 
 /// One still pose as used.
-struct DiscretePose {
+/// One still pose as used: its means and scatter (held_poses.h), and the face it is on.
+struct DiscretePose : HeldPose {
   SignedAxis down;
-  SampleRange samples;
-  double startTime = 0.0, endTime = 0.0;
-  Eigen::Vector3d meanGyro = Eigen::Vector3d::Zero();   ///< rad/s
-  Eigen::Vector3d meanAccel = Eigen::Vector3d::Zero();  ///< m/s^2
-  Eigen::Vector3d gyroNoise = Eigen::Vector3d::Zero();  ///< per-sample std (rad/s)
-  Eigen::Vector3d accelNoise = Eigen::Vector3d::Zero(); ///< per-sample std (m/s^2)
   double tilt = 0.0;  ///< angle between the mean specific force and the face axis (rad)
 };
 

@@ -153,22 +153,7 @@ std::vector<RotationCandidate> detect(const std::vector<ImuSample>& samples, con
 
 DiscretePose measurePose(const std::vector<ImuSample>& samples, const SampleRange& range) {
   DiscretePose pose;
-  pose.samples = range;
-  pose.startTime = samples[range.first].t;
-  pose.endTime = samples[range.last].t;
-  const double n = static_cast<double>(range.size());
-  for (std::size_t k = range.first; k <= range.last; ++k) {
-    pose.meanGyro += samples[k].gyro / n;
-    pose.meanAccel += samples[k].accel / n;
-  }
-  Eigen::Vector3d gyroSq = Eigen::Vector3d::Zero(), accelSq = Eigen::Vector3d::Zero();
-  for (std::size_t k = range.first; k <= range.last; ++k) {
-    gyroSq += (samples[k].gyro - pose.meanGyro).cwiseAbs2();
-    accelSq += (samples[k].accel - pose.meanAccel).cwiseAbs2();
-  }
-  const double dof = std::max(1.0, n - 1.0);
-  pose.gyroNoise = (gyroSq / dof).cwiseSqrt();
-  pose.accelNoise = (accelSq / dof).cwiseSqrt();
+  static_cast<HeldPose&>(pose) = measureHeldPose(samples, range);
   pose.down = downAxisFromSpecificForce(pose.meanAccel);
   const Eigen::Vector3d up = -pose.down.vector();
   pose.tilt = std::atan2(pose.meanAccel.cross(up).norm(), pose.meanAccel.dot(up));

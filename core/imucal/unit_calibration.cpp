@@ -5,15 +5,12 @@
 
 #include <Eigen/LU>
 
+#include "imucal/number_text.h"
+
 namespace imucal {
 
 namespace {
 
-std::string number(double v, const char* format) {
-  char text[48];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
 
 /// One filter pass over the samples from `first`, compensated with `terms`.
 /// One filter pass over the samples from `first`, compensated with `terms`, with the
@@ -83,7 +80,7 @@ CalibrationStages stagesOf(const UnitCalibration& calibration) {
 }
 
 std::size_t filterStartIndex(const std::vector<ImuSample>& samples, const SensorSpec& spec) {
-  const std::string needed = "the filter needs a still period of at least " + number(spec.filter.startStill, "%.1f") +
+  const std::string needed = "the filter needs a still period of at least " + numberText(spec.filter.startStill, "%.1f") +
                              " s (filter.start_still_s) to start from";
   if (samples.size() < 2) throw CalibrationInputError(needed + ", and the log holds fewer than two samples");
   const double rate = static_cast<double>(samples.size() - 1) / (samples.back().t - samples.front().t);
@@ -95,8 +92,8 @@ std::size_t filterStartIndex(const std::vector<ImuSample>& samples, const Sensor
   }
   if (!longest) throw CalibrationInputError(needed + ", and the unit is never still in the log");
   throw CalibrationInputError(needed + "; the longest in the log is " +
-                              number(longest->endTime - longest->startTime, "%.2f") + " s, from t = " +
-                              number(longest->startTime, "%.2f") + " s");
+                              numberText(longest->endTime - longest->startTime, "%.2f") + " s, from t = " +
+                              numberText(longest->startTime, "%.2f") + " s");
 }
 
 UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const SensorSpec& spec) {
@@ -118,8 +115,8 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
       result.coarseNotes = result.coarse->notes;
       info("coarse stage: " + std::to_string(result.coarse->poses.size()) + " still poses, " +
            std::to_string(result.coarse->motions.size()) + " motions; |f| - g RMS " +
-           number(result.coarse->gravityNormRmsRaw, "%.4f") + " m/s^2 raw, " +
-           number(result.coarse->gravityNormRms, "%.5f") + " m/s^2 after");
+           numberText(result.coarse->gravityNormRmsRaw, "%.4f") + " m/s^2 raw, " +
+           numberText(result.coarse->gravityNormRms, "%.5f") + " m/s^2 after");
     } catch (const MultiPositionError& e) {
       result.coarseStage = UnitCalibration::Coarse::Skipped;
       result.coarseNotes.push_back(std::string("coarse stage skipped: ") + e.what() +
@@ -134,8 +131,8 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
   const std::size_t first = filterStartIndex(samples, spec);
   result.startTime = samples[first].t;
   if (first > 0)
-    info("the filter starts at t = " + number(samples[first].t, "%.2f") +
-         " s, the first still period of at least " + number(spec.filter.startStill, "%.1f") +
+    info("the filter starts at t = " + numberText(samples[first].t, "%.2f") +
+         " s, the first still period of at least " + numberText(spec.filter.startStill, "%.1f") +
          " s (filter.start_still_s)");
 
   for (int pass = 1; pass <= spec.filter.maxPasses; ++pass) {
@@ -147,7 +144,7 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
     point = compose(point, ErrorTerms::fromVector(run.final.estimate));
     composeRun(run, linearization);
     result.run = std::move(run);
-    info("pass " + std::to_string(pass) + ": the largest change " + number(p.largestChange(), "%.3f") +
+    info("pass " + std::to_string(pass) + ": the largest change " + numberText(p.largestChange(), "%.3f") +
          " sigma (" + std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")");
     if (result.run.failed) break;
     if (p.largestChange() < kFixedPointChange) {
@@ -161,7 +158,7 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
                            "no fixed point within " + std::to_string(spec.filter.maxPasses) +
                                " passes (filter.max_passes): the last pass still moved " +
                                std::string(kTermNames[static_cast<std::size_t>(last.largestTerm())]) + " by " +
-                               number(last.largestChange(), "%.2f") + " sigma"});
+                               numberText(last.largestChange(), "%.2f") + " sigma"});
   }
   if (!result.run.failed) {
     result.check = checkModel(samples, first, ErrorTerms::fromVector(result.run.final.estimate),
@@ -171,7 +168,7 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
       stageEvents.push_back({t0, FilterEvent::Severity::Warning, finding});
     if (check.mismatch()) {
       stageEvents.push_back({t0, FilterEvent::Severity::Warning,
-                             "model mismatch: the sigmas are inflated by " + number(check.inflation, "%.2f")});
+                             "model mismatch: the sigmas are inflated by " + numberText(check.inflation, "%.2f")});
       CalibrationRun& run = result.run;
       run.final.sigma *= check.inflation;
       run.covariance *= check.inflation * check.inflation;
