@@ -96,45 +96,53 @@ std::size_t filterStartIndex(const std::vector<ImuSample>& samples, const Sensor
                               numberText(longest->startTime, "%.2f") + " s");
 }
 
-UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const SensorSpec& spec) {
-  UnitCalibration result;
-  ErrorTerms point;
-  std::vector<FilterEvent> stageEvents;
-  const double t0 = samples.empty() ? 0.0 : samples.front().t;
-  const auto info = [&](const std::string& text) {
-    stageEvents.push_back({t0, FilterEvent::Severity::Info, text});
-  };
+namespace {
 
+/// Events of the stages, all at the log's first time.
+class StageEvents {
+ public:
+  explicit StageEvents(double t0) : t0_(t0) {}
+  void info(const std::string& text) { events_.push_back({t0_, FilterEvent::Severity::Info, text}); }
+  void warning(const std::string& text) { events_.push_back({t0_, FilterEvent::Severity::Warning, text}); }
+  const std::vector<FilterEvent>& events() const { return events_; }
+
+ private:
+  double t0_;
+  std::vector<FilterEvent> events_;
+};
+
+/// Step 1: the coarse stage where the spec needs it; its terms are the first point.
+ErrorTerms runCoarseStage(const std::vector<ImuSample>& samples, const SensorSpec& spec, UnitCalibration& result,
+                          StageEvents& events) {
   if (!coarseStageNeeded(spec)) {
     result.coarseNotes.push_back("coarse stage not needed: the spec's prior is within the filter's linear range");
-  } else {
-    try {
-      result.coarse = multiPositionCalibration(samples, spec);
-      result.coarseStage = UnitCalibration::Coarse::Done;
-      point = result.coarse->errorTerms();
-      result.coarseNotes = result.coarse->notes;
-      info("coarse stage: " + std::to_string(result.coarse->poses.size()) + " still poses, " +
-           std::to_string(result.coarse->motions.size()) + " motions; |f| - g RMS " +
-           numberText(result.coarse->gravityNormRmsRaw, "%.4f") + " m/s^2 raw, " +
-           numberText(result.coarse->gravityNormRms, "%.5f") + " m/s^2 after");
-    } catch (const MultiPositionError& e) {
-      result.coarseStage = UnitCalibration::Coarse::Skipped;
-      result.coarseNotes.push_back(std::string("coarse stage skipped: ") + e.what() +
-                                   "; the filter runs on the raw samples, outside its linear range");
-      stageEvents.push_back({t0, FilterEvent::Severity::Warning, result.coarseNotes.back()});
-    }
+    return {};
   }
-  for (const std::string& note : result.coarse ? result.coarse->notes : std::vector<std::string>{})
-    stageEvents.push_back({t0, FilterEvent::Severity::Warning, "coarse stage: " + note});
+  try {
+    result.coarse = multiPositionCalibration(samples, spec);
+  } catch (const MultiPositionError& e) {
+    result.coarseStage = UnitCalibration::Coarse::Skipped;
+    result.coarseNotes.push_back(std::string("coarse stage skipped: ") + e.what() +
+                                 "; the filter runs on the raw samples, outside its linear range");
+    events.warning(result.coarseNotes.back());
+    return {};
+  }
+  const MultiPositionResult& coarse = *result.coarse;
+  result.coarseStage = UnitCalibration::Coarse::Done;
+  result.coarseNotes = coarse.notes;
+  events.info("coarse stage: " + std::to_string(coarse.poses.size()) + " still poses, " +
+              std::to_string(coarse.motions.size()) + " motions; |f| - g RMS " +
+              numberText(coarse.gravityNormRmsRaw, "%.4f") + " m/s^2 raw, " +
+              numberText(coarse.gravityNormRms, "%.5f") + " m/s^2 after");
+  for (const std::string& note : coarse.notes) events.warning("coarse stage: " + note);
+  return coarse.errorTerms();
+}
 
+/// Steps 2 and 3: filter passes from `point` until one moves no term by more than
+/// kFixedPointChange sigma.
+void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTerms point, const SensorSpec& spec,
+               UnitCalibration& result, StageEvents& events) {
   const TermPrior prior = unitPrior(spec, result.coarse ? &*result.coarse : nullptr);
-  const std::size_t first = filterStartIndex(samples, spec);
-  result.startTime = samples[first].t;
-  if (first > 0)
-    info("the filter starts at t = " + numberText(samples[first].t, "%.2f") +
-         " s, the first still period of at least " + numberText(spec.filter.startStill, "%.1f") +
-         " s (filter.start_still_s)");
-
   for (int pass = 1; pass <= spec.filter.maxPasses; ++pass) {
     CalibrationRun run = runPass(samples, first, point, spec, prior);
     CalibrationPass p;
@@ -144,38 +152,50 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
     point = compose(point, ErrorTerms::fromVector(run.final.estimate));
     composeRun(run, linearization);
     result.run = std::move(run);
-    info("pass " + std::to_string(pass) + ": the largest change " + numberText(p.largestChange(), "%.3f") +
-         " sigma (" + std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")");
-    if (result.run.failed) break;
+    events.info("pass " + std::to_string(pass) + ": the largest change " + numberText(p.largestChange(), "%.3f") +
+                " sigma (" + std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")");
+    if (result.run.failed) return;
     if (p.largestChange() < kFixedPointChange) {
       result.converged = true;
-      break;
+      return;
     }
   }
-  if (!result.converged && !result.run.failed) {
-    const CalibrationPass& last = result.passes.back();
-    stageEvents.push_back({t0, FilterEvent::Severity::Warning,
-                           "no fixed point within " + std::to_string(spec.filter.maxPasses) +
-                               " passes (filter.max_passes): the last pass still moved " +
-                               std::string(kTermNames[static_cast<std::size_t>(last.largestTerm())]) + " by " +
-                               numberText(last.largestChange(), "%.2f") + " sigma"});
-  }
-  if (!result.run.failed) {
-    result.check = checkModel(samples, first, ErrorTerms::fromVector(result.run.final.estimate),
-                              result.run.stillNis, spec);
-    const ModelCheck& check = result.check;
-    for (const std::string& finding : check.findings)
-      stageEvents.push_back({t0, FilterEvent::Severity::Warning, finding});
-    if (check.mismatch()) {
-      stageEvents.push_back({t0, FilterEvent::Severity::Warning,
-                             "model mismatch: the sigmas are inflated by " + numberText(check.inflation, "%.2f")});
-      CalibrationRun& run = result.run;
-      run.final.sigma *= check.inflation;
-      run.covariance *= check.inflation * check.inflation;
-      for (CalibrationSnapshot& s : run.history) s.sigma *= check.inflation;
-    }
-  }
-  result.run.events.insert(result.run.events.begin(), stageEvents.begin(), stageEvents.end());
+  const CalibrationPass& last = result.passes.back();
+  events.warning("no fixed point within " + std::to_string(spec.filter.maxPasses) +
+                 " passes (filter.max_passes): the last pass still moved " +
+                 std::string(kTermNames[static_cast<std::size_t>(last.largestTerm())]) + " by " +
+                 numberText(last.largestChange(), "%.2f") + " sigma");
+}
+
+/// Step 4: the model checks, and the inflation of every sigma of the run they call for.
+void checkAndInflate(const std::vector<ImuSample>& samples, std::size_t first, const SensorSpec& spec,
+                     UnitCalibration& result, StageEvents& events) {
+  CalibrationRun& run = result.run;
+  result.check = checkModel(samples, first, ErrorTerms::fromVector(run.final.estimate), run.stillNis, spec);
+  const ModelCheck& check = result.check;
+  for (const std::string& finding : check.findings) events.warning(finding);
+  if (!check.mismatch()) return;
+  events.warning("model mismatch: the sigmas are inflated by " + numberText(check.inflation, "%.2f"));
+  run.final.sigma *= check.inflation;
+  run.covariance *= check.inflation * check.inflation;
+  for (CalibrationSnapshot& s : run.history) s.sigma *= check.inflation;
+}
+
+}  // namespace
+
+UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const SensorSpec& spec) {
+  UnitCalibration result;
+  StageEvents events(samples.empty() ? 0.0 : samples.front().t);
+  const ErrorTerms point = runCoarseStage(samples, spec, result, events);
+  const std::size_t first = filterStartIndex(samples, spec);
+  result.startTime = samples[first].t;
+  if (first > 0)
+    events.info("the filter starts at t = " + numberText(samples[first].t, "%.2f") +
+                " s, the first still period of at least " + numberText(spec.filter.startStill, "%.1f") +
+                " s (filter.start_still_s)");
+  runPasses(samples, first, point, spec, result, events);
+  if (!result.run.failed) checkAndInflate(samples, first, spec, result, events);
+  result.run.events.insert(result.run.events.begin(), events.events().begin(), events.events().end());
   return result;
 }
 
