@@ -45,6 +45,7 @@ class TestCalibrationFilter : public QObject {
   void stillLogLeavesScaleFactorsUnobserved();
   void logThatStartsMovingIsRejected();
   void logTooShortIsRejected();
+  void clippedGyroLetsTheAttitudeGo();
   void bumpDuringStillIsReported();
   void tacticalGradeGyrocompasses();
 };
@@ -164,6 +165,26 @@ void TestCalibrationFilter::logTooShortIsRejected() {
   } catch (const CalibrationInputError& e) {
     QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("too short")), e.what());
   }
+}
+
+void TestCalibrationFilter::clippedGyroLetsTheAttitudeGo() {
+  // Turns at 3 deg/s mean peak at 3.1 deg/s; a full scale of 3.05 deg/s clips each
+  // plateau. The filter says so, once a clipped stretch, and stays in its model: the
+  // still periods after each turn find the attitude again instead of the clipped
+  // rate's error being taken for a scale factor.
+  SensorSpec spec = SensorSpec::defaults();
+  spec.gyro.range = 3.05 * units::kDeg;
+  const RotationSequence path = rotationsPath("+x,+y,-x,-y", spec);
+  const ErrorTerms truth = drawTrueErrors(spec, 7);
+  const CalibrationRun run = calibrateLog(simulate(spec, path, truth, 7), spec);
+  QVERIFY(!run.failed);
+  int clipped = 0;
+  for (const FilterEvent& e : run.events)
+    if (QString::fromStdString(e.message).contains(QStringLiteral("the gyro reads its full scale"))) ++clipped;
+  QCOMPARE(clipped, 4);
+  const TermVector z = (run.final.estimate - truth.toVector()).cwiseQuotient(run.final.sigma);
+  qInfo("largest error of the clipped log: %.2f sigma", z.cwiseAbs().maxCoeff());
+  QVERIFY(z.cwiseAbs().maxCoeff() < 4.0);
 }
 
 void TestCalibrationFilter::bumpDuringStillIsReported() {

@@ -173,6 +173,12 @@ void TestPathPlanner::unplannableSpecIsRejected_data() {
   QTest::newRow("r_max = 0") << 1 << "plan.max_rotations: must allow at least one rotation";
   QTest::newRow("zero rate") << 2 << "plan.rotation_rate_deg_s: must be greater than 0";
   QTest::newRow("negative noise") << 3 << "gyro.arw_deg_sqrt_h: must not be negative";
+  // 90 deg in 30 s with 1 s ramps peaks at 3.1 deg/s.
+  QTest::newRow("turns beyond the gyro's range")
+      << 4 << "the turns would peak at 3.1 deg/s, beyond the gyro's full scale of 3.0 deg/s";
+  QTest::newRow("dwell too short for the coarse stage")
+      << 5 << "plan.dwell_s: the spec's prior is too wide for the filter alone, and its coarse stage needs still "
+              "poses of at least 3.3 s";
 }
 
 void TestPathPlanner::unplannableSpecIsRejected() {
@@ -183,6 +189,8 @@ void TestPathPlanner::unplannableSpecIsRejected() {
   if (which == 1) spec.plan.maxRotations = 0;
   if (which == 2) spec.plan.rotationRate = 0.0;
   if (which == 3) spec.gyro.arw = -0.1;
+  if (which == 4) spec.gyro.range = 3.0 * units::kDeg;
+  if (which == 5) spec.accel.bias = 0.1 * units::kG;  // a consumer prior, the paper's dwell of 0
   try {
     planPath(spec);
     QFAIL("planned an unplannable spec");

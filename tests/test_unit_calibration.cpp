@@ -33,6 +33,7 @@ class TestUnitCalibration : public QObject {
   void thePriorPassesExactlyThroughALinearizationPoint();
   void understatedNoiseIsAMismatch();
   void withoutPosesTheCoarseStageIsSkipped();
+  void passesThatDoNotConvergeFail();
 };
 
 void TestUnitCalibration::consumerPresetMonteCarlo() {
@@ -164,6 +165,25 @@ void TestUnitCalibration::withoutPosesTheCoarseStageIsSkipped() {
            qPrintable(note));
   QCOMPARE(stagesOf(c).coarse, std::string("skipped"));
   QVERIFY(!c.passes.empty());
+}
+
+void TestUnitCalibration::passesThatDoNotConvergeFail() {
+  // One pass from the coarse terms moves them by many sigmas: with filter.max_passes 1
+  // that is no fixed point, and no result; with 2 the same log converges.
+  SensorSpec spec = consumerSpec();
+  const std::vector<ImuSample> log =
+      testing::simulateSession(spec, planPath(spec).sequence, drawTrueErrors(spec, 71), 71);
+  spec.filter.maxPasses = 1;
+  const UnitCalibration once = calibrateUnit(log, spec);
+  QVERIFY(once.run.failed);
+  QVERIFY(!once.converged);
+  bool said = false;
+  for (const FilterEvent& e : once.run.events)
+    said = said || (e.severity == FilterEvent::Severity::Error &&
+                    QString::fromStdString(e.message).contains(QStringLiteral("do not converge within 1")));
+  QVERIFY(said);
+  spec.filter.maxPasses = 2;
+  QVERIFY(calibrateUnit(log, spec).converged);
 }
 
 QTEST_GUILESS_MAIN(TestUnitCalibration)

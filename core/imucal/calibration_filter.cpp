@@ -21,6 +21,8 @@ constexpr double kHistoryInterval = 0.1;     ///< s: about 10 Hz
 constexpr double kZuptViolationNis = 12.0;
 constexpr double kZuptClearNis = 9.0;
 constexpr double kDivergenceNis = 1000.0;
+/// A gyro sample this close to the spec's full scale is clipped.
+constexpr double kSaturated = 0.999;
 
 std::string fixed(double value, int decimals) {
   std::ostringstream s;
@@ -180,6 +182,17 @@ void CalibrationFilter::process(const ImuSample& raw) {
   sumOmega_ += gyroInverse_ * (raw.gyro - linearization_.gyroBias);
   sumF_ += accelInverse_ * (raw.accel - linearization_.accelBias);
   intervalTurning_ = intervalTurning_ || turningNow;
+  if (spec_.gyro.range > 0.0 && raw.gyro.cwiseAbs().maxCoeff() >= kSaturated * spec_.gyro.range) {
+    ++intervalSaturated_;
+    if (!saturationReported_) {
+      saturationReported_ = true;
+      events_.push_back({s.t, FilterEvent::Severity::Warning,
+                         format(s.t, "the gyro reads its full scale (gyro.range_deg_s): the attitude is let go "
+                                     "while it does, and found again from the still periods after")});
+    }
+  } else if (!turningNow) {
+    saturationReported_ = false;  // one event a turn
+  }
   ++intervalSamples_;
   if (s.t - intervalStart_ >= updateInterval_ - 1e-9) propagateAndUpdate();
   if (phase_ == Phase::Running && s.t >= nextRecord_ - 1e-9) {
@@ -198,7 +211,13 @@ void CalibrationFilter::propagateAndUpdate() {
   point.latitude = nav_->state().position.latitude;
   point.height = nav_->state().position.height;
   const Transition Phi = discretize(errorDynamics(point), T);
-  const NavMatrix Qk = discreteProcessNoise(Phi, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
+  NavMatrix Qk = discreteProcessNoise(Phi, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
+  // A clipped rate is beyond the range by an unknown amount: the attitude may turn by up
+  // to a full-scale rate times the clipped samples' time, on any axis.
+  if (intervalSaturated_ > 0) {
+    const double angle = spec_.gyro.range * intervalSaturated_ / spec_.sampleRate;
+    Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() += angle * angle;
+  }
 
   // Propagate: the navigation errors grow from themselves and the residual sensor terms.
   x_.head<kNavStateCount>() = Phi.A * x_.head<kNavStateCount>() + Phi.B * x_.tail<kSensorStateCount>();
@@ -236,6 +255,7 @@ void CalibrationFilter::propagateAndUpdate() {
   sumOmega_.setZero();
   sumF_.setZero();
   intervalTurning_ = false;
+  intervalSaturated_ = 0;
 }
 
 void CalibrationFilter::checkInnovation(double nis, bool turning) {

@@ -140,6 +140,8 @@ class CalibrationFilter {
   Eigen::Matrix3d sumC_ = Eigen::Matrix3d::Zero();
   Eigen::Vector3d sumOmega_ = Eigen::Vector3d::Zero(), sumF_ = Eigen::Vector3d::Zero();
   bool intervalTurning_ = false;
+  int intervalSaturated_ = 0;  ///< gyro samples at full scale in the interval
+  bool saturationReported_ = false;  ///< the present turn's clipped samples have their event
   double updateInterval_;
 
   double turningThreshold_;  ///< rad/s, turningRateThreshold()

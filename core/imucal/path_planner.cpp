@@ -203,6 +203,19 @@ std::vector<std::string> planningProblems(const SensorSpec& spec) {
   if (spec.plan.maxRotations < 1) problems.push_back("plan.max_rotations: must allow at least one rotation");
   if (!(spec.plan.rotationRate > 0.0)) problems.push_back("plan.rotation_rate_deg_s: must be greater than 0");
   if (!(spec.plan.rotationAngle > 0.0)) problems.push_back("plan.rotation_angle_deg: must be greater than 0");
+  // The planned rate is a turn's mean; its plateau runs faster: with raised-cosine ramps
+  // of a share r at each end, angle = peak T (1 - r) (trajectory.h).
+  const double turnTime = spec.plan.rotationRate > 0.0 ? spec.plan.rotationAngle / spec.plan.rotationRate : 0.0;
+  const double peakRate =
+      turnTime > 0.0 ? spec.plan.rotationAngle / (turnTime * (1.0 - nominalTurnProfile(turnTime).rampFraction)) : 0.0;
+  if (spec.gyro.range > 0.0 && peakRate >= spec.gyro.range) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "plan.rotation_rate_deg_s: the turns would peak at %.1f deg/s, beyond the gyro's full scale of "
+                  "%.1f deg/s (gyro.range_deg_s), which clips them",
+                  peakRate / units::kDeg, spec.gyro.range / units::kDeg);
+    problems.push_back(text);
+  }
   if (coarseStageNeeded(spec) && spec.plan.dwell < coarsePoseTime()) {
     char text[160];
     std::snprintf(text, sizeof text,

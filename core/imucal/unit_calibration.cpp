@@ -161,10 +161,20 @@ void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTe
     }
   }
   const CalibrationPass& last = result.passes.back();
-  events.warning("no fixed point within " + std::to_string(spec.filter.maxPasses) +
-                 " passes (filter.max_passes): the last pass still moved " +
-                 std::string(kTermNames[static_cast<std::size_t>(last.largestTerm())]) + " by " +
-                 numberText(last.largestChange(), "%.2f") + " sigma");
+  const std::string moved = "the last pass still moved " +
+                            std::string(kTermNames[static_cast<std::size_t>(last.largestTerm())]) + " by " +
+                            numberText(last.largestChange(), "%.2f") + " sigma";
+  if (last.largestChange() < kUsableChange) {
+    events.warning("no fixed point within " + std::to_string(spec.filter.maxPasses) +
+                   " passes (filter.max_passes): " + moved);
+    return;
+  }
+  // Passes that still move a term by its sigma have not found the terms: their sigma
+  // says nothing of the error.
+  result.run.failed = true;
+  result.run.events.push_back({samples[first].t, FilterEvent::Severity::Error,
+                               "the filter passes do not converge within " + std::to_string(spec.filter.maxPasses) +
+                                   " (filter.max_passes): " + moved + "; the estimates are not trustworthy"});
 }
 
 /// Step 4: the model checks, and the inflation of every sigma of the run they call for.

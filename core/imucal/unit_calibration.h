@@ -40,6 +40,9 @@ namespace imucal {
 
 /// A pass is at the fixed point when it moves no term by more than this many sigmas.
 inline constexpr double kFixedPointChange = 0.1;
+/// Passes that end on a larger change than this (sigma) have not converged: the run
+/// fails. Below it and above kFixedPointChange the result stands with a warning.
+inline constexpr double kUsableChange = 1.0;
 /// The fine stage's prior, in coarse sigmas.
 inline constexpr double kCoarsePriorFactor = 3.0;
 
@@ -84,7 +87,8 @@ struct CalibrationStages {
 CalibrationStages stagesOf(const UnitCalibration& calibration);
 
 /// Calibrates. Throws CalibrationInputError when the filter cannot start (no still
-/// period of filter.start_still_s); a pass that diverges ends the run marked failed.
+/// period of filter.start_still_s); a pass that diverges, or passes that do not
+/// converge (kUsableChange), end the run marked failed with an error event.
 UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const SensorSpec& spec);
 
 /// The prior of the raw unit's terms for the filter: the spec's (mean 0) without a coarse
