@@ -29,6 +29,8 @@ add_library(imucal_io STATIC
   imucal/io/input_error.cpp
   imucal/io/atomic_file.cpp
   imucal/io/json_source.cpp
+  imucal/io/input_limits.cpp
+  imucal/io/line_reader.cpp
   imucal/io/imu_log_csv.cpp
   imucal/io/sensor_spec_json.cpp
   imucal/io/terms_json.cpp

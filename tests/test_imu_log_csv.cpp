@@ -9,6 +9,7 @@
 #include <random>
 
 #include "imucal/io/imu_log_csv.h"
+#include "imucal/io/input_limits.h"
 #include "imucal/units.h"
 #include "test_support.h"
 
@@ -94,6 +95,26 @@ class TestImuLogCsv : public QObject {
     QTest::newRow("number out of range") << kHeader + "0,1e999,0.002,0.003,0.1,0.2,9.8\n"
                                          << 2 << "gx_rad_s"
                                          << "number out of range: '1e999'";
+    QTest::newRow("time jump of 1e17 s") << kHeader + rows + row("1e17") << 4 << "t_s"
+                                         << "out of range: '1e17': the value must lie between -1e+12 and 1e+12 s";
+    QTest::newRow("1e308 in a g column")
+        << QByteArray("t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_g,ay_g,az_g\n0,0,0,0,0,0,1\n0.01,0,0,0,0,0,1e308\n") << 3
+        << "az_g"
+        << "out of range: '1e308': the value must lie between -100000 and 100000 m/s^2";
+    QTest::newRow("1e200 rad/s") << kHeader + "0,1e200,0.002,0.003,0.1,0.2,9.8\n" << 2 << "gx_rad_s"
+                                 << "out of range: '1e200'";
+    QTest::newRow("counter beyond the limit")
+        << "sample,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n" + row("1") + row("4e15") << 3 << "sample"
+        << "out of range: '4e15': the value must lie between -1e+12 and 1e+12 samples";
+    QTest::newRow("sample rate beyond the limit") << kHeader + row("0") + row("1e-9") + row("2e-9") << 1 << "t_s"
+                                                  << "a sample rate above the limit of 100000 Hz";
+    QTest::newRow("too many columns") << "t_s," + QByteArray("x,").repeated(300) + "gx_rad_s\n" << 1 << ""
+                                      << "302 columns, more than the limit of 256";
+    QTest::newRow("a line over the limit") << kHeader + row("0") + "# " + QByteArray(70000, 'c') + "\n" + row("0.01")
+                                           << 3 << ""
+                                           << "line longer than 65536 bytes, the limit of a line";
+    QTest::newRow("a last line over the limit") << kHeader + row("0") + QByteArray(70000, '1') << 3 << ""
+                                                << "line longer than 65536 bytes";
     QTest::newRow("empty field") << kHeader + "0, ,0.002,0.003,0.1,0.2,9.8\n"
                                  << 2 << "gx_rad_s"
                                  << "empty field";
@@ -151,6 +172,45 @@ class TestImuLogCsv : public QObject {
     QFETCH(QString, reason);
     const std::string path = dir_.write(QStringLiteral("malformed.csv"), content);
     IMUCAL_VERIFY_INPUT_ERROR(readImuLog(path, SensorSpec::defaults()), line, field, reason);
+  }
+
+  void readsALineAtTheLimit() {
+    // 65536 bytes before the line break: CR LF, the last line, and the widest comment.
+    const QByteArray comment = "#" + QByteArray(65535, 'c');
+    const std::string path = dir_.write(QStringLiteral("at-limit.csv"),
+                                        comment + "\r\n" + kHeader + row("0") + "0.01," + QByteArray(65506, '0') +
+                                            "1,0.002,0.003,0.1,0.2,9.8");
+    const ImuLog log = readImuLog(path, SensorSpec::defaults());
+    QCOMPARE(log.comments.front().size(), std::size_t{65535});
+    QCOMPARE(log.samples.size(), std::size_t{2});
+    QCOMPARE(log.samples[1].gyro.x(), 1.0);
+  }
+
+  void refusesAHugeLineWithoutHoldingIt() {
+    // 64 MiB without a line break: refused on line 1 after the first 64 KiB.
+    QFile file(QString::fromStdString(dir_.path(QStringLiteral("one-line.csv"))));
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    const QByteArray block(1 << 20, ',');
+    for (int i = 0; i < 64; ++i) QCOMPARE(file.write(block), qint64(block.size()));
+    file.close();
+    IMUCAL_VERIFY_INPUT_ERROR(readImuLog(file.fileName().toStdString(), SensorSpec::defaults()), 1, "",
+                              "line longer than 65536 bytes");
+  }
+
+  void ignoresAByteOrderMark_data() {
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<int>("comments");
+    QTest::newRow("before a comment") << "\xEF\xBB\xBF# made by a spreadsheet\n" + kHeader + row("0") + row("0.01") << 1;
+    QTest::newRow("before the header") << "\xEF\xBB\xBF" + kHeader + row("0") + row("0.01") << 0;
+  }
+
+  void ignoresAByteOrderMark() {
+    QFETCH(QByteArray, content);
+    QFETCH(int, comments);
+    const ImuLog log = readImuLog(dir_.write(QStringLiteral("bom.csv"), content), SensorSpec::defaults());
+    QCOMPARE(log.comments.size(), std::size_t(comments));
+    if (comments > 0) QCOMPARE(QString::fromStdString(log.comments.front()), QStringLiteral("made by a spreadsheet"));
+    QCOMPARE(log.samples.size(), std::size_t{2});
   }
 
   void rejectsACounterWithoutASampleRate() {
@@ -392,7 +452,7 @@ class TestImuLogCsv : public QObject {
       }
     }
     samples[7].gyro = Eigen::Vector3d(-0.0, std::numeric_limits<double>::denorm_min(), 0.1);
-    samples[8].gyro = Eigen::Vector3d(std::numeric_limits<double>::max(), 1.0 / 3.0, -1e-300);
+    samples[8].gyro = Eigen::Vector3d(limits::kGyroRadPerSecond, 1.0 / 3.0, -1e-300);  // the largest it reads
     const std::vector<std::string> comments = {"simulated, seed 20240601", "", "#two hashes"};
     const std::string path = dir_.path(QStringLiteral("roundtrip.csv"));
     writeImuLog(path, samples, comments);

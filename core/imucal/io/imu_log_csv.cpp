@@ -1,7 +1,5 @@
 #include "imucal/io/imu_log_csv.h"
 
-#include <QFile>
-#include <QString>
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -11,6 +9,8 @@
 
 #include "imucal/io/atomic_file.h"
 #include "imucal/io/input_error.h"
+#include "imucal/io/input_limits.h"
+#include "imucal/io/line_reader.h"
 #include "imucal/units.h"
 
 namespace imucal::io {
@@ -75,9 +75,9 @@ double median(std::vector<double> values) {
   return *middle;
 }
 
-/// "1 sample", "3 samples"
-std::string countOf(std::size_t count, const std::string& noun) {
-  return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
+/// "1 sample", "3 samples", "1e+17 samples"
+std::string countOf(double count, const std::string& noun) {
+  return formatted(count, 15) + " " + noun + (count == 1.0 ? "" : "s");
 }
 
 /// Why `field` is not a number, for the error message.
@@ -105,34 +105,6 @@ std::optional<double> parseNumber(std::string_view field) {
 
 // ---------------------------------------------------------------------------------
 // Lines
-
-struct Line {
-  std::string_view text;  ///< without the line break
-  int number = 0;         ///< 1-based
-  bool last = false;      ///< the file ends here without a line break
-};
-
-/// Hands out the lines of a text one by one.
-class LineCursor {
- public:
-  explicit LineCursor(std::string_view text) : text_(text) {}
-
-  bool next(Line& line) {
-    if (pos_ >= text_.size()) return false;
-    const std::size_t end = text_.find('\n', pos_);
-    line.number = ++number_;
-    line.last = end == std::string_view::npos;
-    line.text = text_.substr(pos_, line.last ? std::string_view::npos : end - pos_);
-    if (!line.text.empty() && line.text.back() == '\r') line.text.remove_suffix(1);
-    pos_ = line.last ? text_.size() : end + 1;
-    return true;
-  }
-
- private:
-  std::string_view text_;
-  std::size_t pos_ = 0;
-  int number_ = 0;
-};
 
 bool isBlank(std::string_view text) { return trimSpaces(text).empty(); }
 bool isComment(std::string_view text) { return !text.empty() && text.front() == '#'; }
@@ -196,6 +168,10 @@ class HeaderParser {
 
   LogLayout parse(std::string_view line, int lineNumber) {
     layout_.headerLine = lineNumber;
+    const auto columns = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+    if (columns > limits::kLogColumns)
+      fail("", std::to_string(columns) + " columns, more than the limit of " +
+                   std::to_string(limits::kLogColumns));
     std::string_view rest = line;
     for (bool more = true; more;) addColumn(std::string(trimSpaces(splitOff(rest, ',', more))));
     requireAllColumns();
@@ -306,14 +282,30 @@ class HeaderParser {
   LogLayout layout_;
 };
 
+/// The largest magnitude of a column's values in SI (a counter's as written), and its unit.
+std::pair<double, std::string_view> limitOf(Quantity quantity) {
+  switch (quantity) {
+    case Quantity::Gyro: return {limits::kGyroRadPerSecond, "rad/s"};
+    case Quantity::Accel: return {limits::kAccelMetrePerSecond2, "m/s^2"};
+    case Quantity::Counter: return {limits::kLogTimeSeconds, "samples"};
+    default: return {limits::kLogTimeSeconds, "s"};
+  }
+}
+
+/// The field's value in SI (a counter's as written).
 double numberIn(std::string_view field, const Column& c, const std::string& path, int line) {
   const std::optional<double> value = parseNumber(field);
+  const std::string text(trimSpaces(field));
   if (!value) throw InputError(path, line, c.name, notANumberReason(field));
-  if (!std::isfinite(*value))
-    throw InputError(path, line, c.name, "not a finite number: '" + std::string(trimSpaces(field)) + "'");
+  if (!std::isfinite(*value)) throw InputError(path, line, c.name, "not a finite number: '" + text + "'");
   if (c.quantity == Quantity::Counter && std::floor(*value) != *value)
     throw InputError(path, line, c.name, "a sample counter must be a whole number");
-  return *value;
+  const double si = (*value - c.offset) * c.scale;
+  const auto [limit, unit] = limitOf(c.quantity);
+  if (!(std::abs(si) <= limit))  // also where the conversion overflows to infinity
+    throw InputError(path, line, c.name,
+                     "out of range: '" + text + "': the value " + limits::between(-limit, limit, unit));
+  return si;
 }
 
 // ---------------------------------------------------------------------------------
@@ -330,11 +322,10 @@ class LogReader {
     log_.file = path;
   }
 
-  ImuLog read(std::string_view text) {
-    LineCursor cursor(text);
-    Line line;
+  ImuLog read(LineReader& lines) {
+    TextLine line;
     bool sawComment = false;
-    while (cursor.next(line) && (isBlank(line.text) || isComment(line.text))) {
+    while (lines.next(line) && (isBlank(line.text) || isComment(line.text))) {
       if (isComment(line.text)) log_.comments.push_back(commentText(line.text));
       sawComment = sawComment || isComment(line.text);
     }
@@ -345,8 +336,7 @@ class LogReader {
     layout_ = parseLogHeader(line.text, spec_, path_, line.number);
     log_.units = layout_.units();  // counts are written back in the units of the raw scale
     warnIgnoredColumns();
-    reserveRows(text);
-    while (cursor.next(line)) {
+    while (lines.next(line)) {
       if (isComment(line.text))
         log_.comments.push_back(commentText(line.text));
       else if (!isBlank(line.text))
@@ -375,14 +365,7 @@ class LogReader {
     if (!names.empty()) warn(layout_.headerLine, "ignored columns: " + names);
   }
 
-  /// Room for as many samples as lines follow, so that the vectors never reallocate.
-  void reserveRows(std::string_view text) {
-    const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-    log_.samples.reserve(lines + 1);
-    lines_.reserve(lines + 1);
-  }
-
-  void readRow(const Line& line) {
+  void readRow(const TextLine& line) {
     const ImuSample sample = parseLogRow(layout_, line.text, path_, line.number, line.last);
     requireInOrder(sample.t, line.number);
     log_.samples.push_back(sample);
@@ -409,6 +392,11 @@ class LogReader {
     if (!layout_.counter()) {
       const std::vector<double> steps = timeSteps();
       log_.sampleRate = steps.empty() ? spec_.sampleRate : 1.0 / median(steps);
+      if (!(log_.sampleRate <= limits::kLogSampleRateHz))
+        throw InputError(path_, layout_.headerLine, layout_.timeColumn().name,
+                         "the median time step is " + formatted(1.0 / log_.sampleRate, 6) +
+                             " s: a sample rate above the limit of " +
+                             formatted(limits::kLogSampleRateHz, 6) + " Hz");
       return;
     }
     log_.sampleRate = spec_.sampleRate;
@@ -450,12 +438,12 @@ class LogReader {
   void warnGaps() {
     const double step = 1.0 / log_.sampleRate;
     std::size_t gaps = 0;
-    std::size_t missing = 0;
+    double missing = 0.0;  // a count that may exceed every integer type
     int firstUnlistedLine = 0;
     for (std::size_t i = 1; i < log_.samples.size(); ++i) {
       const double dt = log_.samples[i].t - log_.samples[i - 1].t;
       if (dt <= kGapFactor * step) continue;
-      const auto samples = static_cast<std::size_t>(std::max(1L, std::lround(dt / step) - 1));
+      const double samples = std::max(1.0, std::round(dt / step) - 1.0);
       missing += samples;
       if (++gaps <= kMaxGapWarnings)
         warn(lines_[i],
@@ -464,7 +452,7 @@ class LogReader {
         firstUnlistedLine = lines_[i];
     }
     if (gaps > kMaxGapWarnings)
-      warn(firstUnlistedLine, countOf(gaps - kMaxGapWarnings, "more gap") +
+      warn(firstUnlistedLine, countOf(double(gaps - kMaxGapWarnings), "more gap") +
                                   " not listed, the first on this line; " +
                                   countOf(missing, "sample") + " missing in all");
   }
@@ -480,7 +468,7 @@ class LogReader {
       if (count++ == 0) firstLine = lines_[i];
     }
     if (count > 0)
-      warn(firstLine, countOf(count, name + " sample") + " at or beyond 99.9 % of the range of " +
+      warn(firstLine, countOf(double(count), name + " sample") + " at or beyond 99.9 % of the range of " +
                           formatted(range / unitToSi, 6) + " " + unit +
                           " (the first on this line)");
   }
@@ -543,7 +531,7 @@ ImuSample parseLogRow(const LogLayout& layout, std::string_view line, const std:
   for (const LogColumn& c : layout.columns) {
     const std::string_view field = splitOff(rest, ',', more);
     if (c.quantity == LogQuantity::Ignored) continue;
-    const double value = (numberIn(field, c, file, lineNumber) - c.offset) * c.scale;
+    const double value = numberIn(field, c, file, lineNumber);
     if (c.quantity == LogQuantity::Gyro) sample.gyro(c.axis) = value;
     if (c.quantity == LogQuantity::Accel) sample.accel(c.axis) = value;
     if (c.quantity == LogQuantity::Time || c.quantity == LogQuantity::Counter) sample.t = value;
@@ -552,18 +540,8 @@ ImuSample parseLogRow(const LogLayout& layout, std::string_view line, const std:
 }
 
 ImuLog readImuLog(const std::string& path, const SensorSpec& spec) {
-  QFile file(QString::fromStdString(path));
-  if (!file.open(QIODevice::ReadOnly))
-    throw InputError(path, 0, "", "cannot read: " + file.errorString().toStdString());
-  // The whole file in memory: mapped where possible (no copy), else read.
-  const qint64 size = file.size();
-  const uchar* mapped = size > 0 ? file.map(0, size) : nullptr;
-  const QByteArray bytes = mapped ? QByteArray() : file.readAll();
-  const std::string_view text =
-      mapped
-          ? std::string_view(reinterpret_cast<const char*>(mapped), static_cast<std::size_t>(size))
-          : std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size()));
-  return LogReader(path, spec).read(text);
+  LineReader lines(path, limits::kLogLineBytes);
+  return LogReader(path, spec).read(lines);
 }
 
 void writeImuLog(const std::string& path, const std::vector<ImuSample>& samples,
