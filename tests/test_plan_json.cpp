@@ -122,6 +122,14 @@ class TestPlanJson : public QObject {
         << plan("{\"axis\": \"x\", \"sign\": 1, \"angle_deg\": 90, \"dwell_s\": -1}") << 3.0 << 4
         << "steps[2].dwell_s"
         << "must not be negative";
+    QTest::newRow("duplicate key in a step")
+        << plan("{\"axis\": \"x\", \"sign\": 1,\n\"angle_deg\": 90, \"angle_deg\": 1e300}") << 3.0 << 5
+        << "steps[2].angle_deg"
+        << "duplicate key: it stands on line 5 and again on this line";
+    QTest::newRow("byte-order mark keeps the lines")
+        << "\xEF\xBB\xBF" + plan("{\"axis\": \"w\", \"sign\": 1, \"angle_deg\": 90}") << 3.0 << 4
+        << "steps[2].axis"
+        << "must be \"x\", \"y\" or \"z\"";
     QTest::newRow("negative initial still")
         << QByteArray("{\"steps\": [],\n\"initial_still_s\": -5}") << 3.0 << 2 << "initial_still_s"
         << "must not be negative";

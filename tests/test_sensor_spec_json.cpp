@@ -294,6 +294,27 @@ class TestSensorSpecJson : public QObject {
         << QByteArray("{\"filter\": {\"turning_sigma_factor\": 0.5}}") << 1
         << "filter.turning_sigma_factor"
         << "must be at least 1";
+    QTest::newRow("duplicate section")
+        << QByteArray("{\n  \"gyro\": {\"bias_deg_h\": 20},\n  \"gyro\": {\"bias_deg_h\": 30}\n}") << 3 << "gyro"
+        << "duplicate key: it stands on line 2 and again on this line";
+    QTest::newRow("duplicate key in a section")
+        << QByteArray("{\"gyro\": {\n\"scale_ppm\": 1,\n\"bias_deg_h\": 20,\n\"scale_ppm\": 2}}") << 4
+        << "gyro.scale_ppm"
+        << "duplicate key: it stands on line 2 and again on this line";
+    QTest::newRow("duplicate key written with an escape")
+        << QByteArray("{\"name\": \"a\",\n\"n\\u0061me\": \"b\"}") << 2 << "name"
+        << "duplicate key: it stands on line 1";
+    QTest::newRow("duplicate key in log columns")
+        << QByteArray("{\"log\": {\"columns\": {\"x\": \"gx_deg_s\",\n \"x\": \"gy_deg_s\"}}}") << 2
+        << "log.columns.x"
+        << "duplicate key: it stands on line 1";
+    QTest::newRow("byte-order mark keeps the lines")
+        << QByteArray("\xEF\xBB\xBF{\n  \"gyro\": {\n    \"arw_deg_sqrt_h\": -0.25\n  }\n}\n") << 3
+        << "gyro.arw_deg_sqrt_h"
+        << "must not be negative";
+    QTest::newRow("byte-order mark before a syntax error")
+        << QByteArray("\xEF\xBB\xBF{\n  \"name\": \"x\"\n  \"sample_rate_hz\": 100\n}\n") << 3 << ""
+        << "JSON syntax error";
     QTest::newRow("long lever arm") << QByteArray("{\"hand_motion\": {\"lever_arm_m\": [2, 0, 0]}}")
                                     << 1 << "hand_motion.lever_arm_m"
                                     << "shorter than 1 m";

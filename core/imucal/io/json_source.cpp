@@ -4,17 +4,22 @@
 #include <QJsonDocument>
 #include <QJsonParseError>
 #include <QString>
+#include <QJsonArray>
 #include <algorithm>
 #include <charconv>
+#include <map>
+#include <optional>
 #include <string_view>
 
 #include "imucal/io/input_error.h"
+#include "imucal/io/input_limits.h"
 
 namespace imucal::io {
 
 namespace {
 
 constexpr std::size_t kNotFound = std::string_view::npos;
+constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
 
 std::string_view view(const QByteArray& bytes) {
   return {bytes.constData(), static_cast<std::size_t>(bytes.size())};
@@ -23,6 +28,20 @@ std::string_view view(const QByteArray& bytes) {
 int lineAt(std::string_view text, std::size_t offset) {
   const auto end = text.begin() + static_cast<std::ptrdiff_t>(std::min(offset, text.size()));
   return 1 + static_cast<int>(std::count(text.begin(), end, '\n'));
+}
+
+/// A key that stands twice in one object: its key path and the positions of both.
+struct DuplicateKey {
+  std::vector<std::string> path;
+  std::size_t first = 0;
+  std::size_t second = 0;
+};
+
+/// The text of a JSON string (with its quotes) as the key QJsonDocument makes of it.
+std::string keyName(std::string_view quoted) {
+  if (quoted.find('\\') == std::string_view::npos) return std::string(quoted.substr(1, quoted.size() - 2));
+  const QByteArray array = "[" + QByteArray(quoted.data(), static_cast<int>(quoted.size())) + "]";
+  return QJsonDocument::fromJson(array).array().at(0).toString().toStdString();
 }
 
 // Walks JSON text that QJsonDocument has already accepted, to find where a key or an
@@ -51,6 +70,38 @@ class JsonText {
       pos = nextItem(value);
     }
     return kNotFound;
+  }
+
+  /// Looks through the value at `pos`, whose key path is `path` (an array's indices go
+  /// to its last step), for an object that holds a key twice. Returns the position past
+  /// the value.
+  std::size_t findDuplicate(std::size_t pos, std::vector<std::string>& path,
+                            std::optional<DuplicateKey>& found) const {
+    if (startsWith(pos, '[')) {
+      const std::string step = path.back();  // the top level is an object
+      pos = skipSpace(pos + 1);
+      for (int i = 0; !found && pos < text_.size() && text_[pos] != ']'; ++i) {
+        path.back() = step + '[' + std::to_string(i) + ']';
+        pos = afterItem(findDuplicate(pos, path, found));
+      }
+      if (!found) path.back() = step;
+      return pos + 1;
+    }
+    if (!startsWith(pos, '{')) return skipValue(pos);
+    std::map<std::string, std::size_t> seen;
+    pos = skipSpace(pos + 1);
+    while (!found && startsWith(pos, '"')) {
+      const std::size_t nameEnd = skipString(pos);
+      path.push_back(keyName(text_.substr(pos, nameEnd - pos)));
+      const auto [earlier, isNew] = seen.emplace(path.back(), pos);
+      if (!isNew) {
+        found = DuplicateKey{path, earlier->second, pos};
+        return pos;
+      }
+      pos = afterItem(findDuplicate(skipSpace(skipSpace(nameEnd) + 1), path, found));
+      if (!found) path.pop_back();
+    }
+    return pos + 1;
   }
 
   /// The position of element `index` of the array starting at `array`.
@@ -95,8 +146,11 @@ class JsonText {
   }
 
   /// From the start of a value to the start of the next item of its container.
-  std::size_t nextItem(std::size_t value) const {
-    const std::size_t pos = skipSpace(skipValue(value));
+  std::size_t nextItem(std::size_t value) const { return afterItem(skipValue(value)); }
+
+  /// From the end of a value to the start of the next item of its container.
+  std::size_t afterItem(std::size_t valueEnd) const {
+    const std::size_t pos = skipSpace(valueEnd);
     return startsWith(pos, ',') ? skipSpace(pos + 1) : pos;
   }
 
@@ -165,10 +219,18 @@ JsonSource JsonSource::fromFile(const std::string& path) {
   QFile file(QString::fromStdString(path));
   if (!file.open(QIODevice::ReadOnly))
     throw InputError(path, 0, "", "cannot read: " + file.errorString().toStdString());
+  if (file.size() > static_cast<qint64>(limits::kJsonFileBytes))
+    throw InputError(path, 0, "",
+                     std::to_string(file.size()) + " bytes, more than the limit of " +
+                         std::to_string(limits::kJsonFileBytes) + " for a JSON file");
   return fromBytes(file.readAll(), path);
 }
 
-JsonSource JsonSource::fromBytes(const QByteArray& bytes, const std::string& displayName) {
+JsonSource JsonSource::fromBytes(const QByteArray& bytesWithMark, const std::string& displayName) {
+  // A byte-order mark is no part of the text; it holds no line break, so lines stay.
+  const QByteArray bytes = bytesWithMark.startsWith(kByteOrderMark.data())
+                               ? bytesWithMark.mid(static_cast<int>(kByteOrderMark.size()))
+                               : bytesWithMark;
   QJsonParseError error{};
   const QJsonDocument document = QJsonDocument::fromJson(bytes, &error);
   const std::string_view text = view(bytes);
@@ -178,6 +240,13 @@ JsonSource JsonSource::fromBytes(const QByteArray& bytes, const std::string& dis
   if (!document.isObject())
     throw InputError(displayName, lineAt(text, JsonText(text).skipSpace(0)), "",
                      "the top level must be a JSON object {...}");
+  std::vector<std::string> path;
+  std::optional<DuplicateKey> duplicate;
+  JsonText(text).findDuplicate(JsonText(text).skipSpace(0), path, duplicate);
+  if (duplicate)
+    throw InputError(displayName, lineAt(text, duplicate->second), joinPath(duplicate->path),
+                     "duplicate key: it stands on line " + std::to_string(lineAt(text, duplicate->first)) +
+                         " and again on this line");
   JsonSource source;
   source.file_ = displayName;
   source.text_ = bytes;

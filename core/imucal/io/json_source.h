@@ -11,8 +11,10 @@ namespace imucal::io {
 
 class JsonSource {
  public:
-  /// Reads and parses `path`; throws InputError for a missing file, a syntax error
-  /// (with its line) or a top level that is not an object.
+  /// Reads and parses `path`; throws InputError for a missing file, a file larger than
+  /// limits::kJsonFileBytes, a syntax error (with its line), a top level that is not an
+  /// object, or a key that stands twice in one object (with both lines). A UTF-8
+  /// byte-order mark at the start is ignored.
   static JsonSource fromFile(const std::string& path);
   /// Parses `bytes` as if they came from `displayName` (presets in resources).
   static JsonSource fromBytes(const QByteArray& bytes, const std::string& displayName);
