@@ -122,6 +122,25 @@ class TestPlanJson : public QObject {
         << plan("{\"axis\": \"x\", \"sign\": 1, \"angle_deg\": 90, \"dwell_s\": -1}") << 3.0 << 4
         << "steps[2].dwell_s"
         << "must not be negative";
+    QTest::newRow("turn of 1e300 deg")
+        << plan("{\"axis\": \"x\", \"sign\": 1, \"angle_deg\": 1e300}") << 3.0 << 4 << "steps[2].angle_deg"
+        << "out of range: must lie between 0 and 3600 deg";
+    QTest::newRow("dwell of 1e9 s")
+        << plan("{\"axis\": \"x\", \"sign\": 1, \"angle_deg\": 90, \"dwell_s\": 1e9}") << 3.0 << 4
+        << "steps[2].dwell_s"
+        << "out of range: must lie between 0 and 86400 s";
+    QTest::newRow("rate of 1e-300 deg/s")
+        << plan("{\"axis\": \"x\", \"sign\": 1, \"angle_deg\": 90, \"rate_deg_s\": 1e-300}") << 3.0 << 4
+        << "steps[2].rate_deg_s"
+        << "out of range: must lie between 0.01 and 2000 deg/s";
+    QTest::newRow("plan longer than a day")
+        << plan("{\"axis\": \"x\", \"sign\": 1, \"angle_deg\": 3600, \"rate_deg_s\": 0.01}") << 3.0 << 4
+        << "steps[2]"
+        << "the plan would last 360180 s, more than the limit of 86400 s (a day)";
+    QTest::newRow("still periods longer than a day")
+        << QByteArray("{\"steps\": [], \"initial_still_s\": 50000,\n\"final_still_s\": 50000}") << 3.0 << 2
+        << "final_still_s"
+        << "more than the limit of 86400 s (a day)";
     QTest::newRow("duplicate key in a step")
         << plan("{\"axis\": \"x\", \"sign\": 1,\n\"angle_deg\": 90, \"angle_deg\": 1e300}") << 3.0 << 5
         << "steps[2].angle_deg"

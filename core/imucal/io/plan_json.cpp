@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 
 #include "imucal/io/atomic_file.h"
+#include "imucal/io/input_limits.h"
 #include "imucal/io/json_source.h"
 #include "imucal/io/terms_json.h"
 #include "imucal/units.h"
@@ -17,6 +18,16 @@ namespace {
 
 enum class Bound { Positive, NonNegative };
 
+/// The range a plan number must lie in (README, "Limits"), in the file's unit.
+struct Range {
+  double low;
+  double high;
+  std::string_view unit;
+};
+constexpr Range kAngleRange{0.0, limits::kTurnAngleDeg, "deg"};
+constexpr Range kRateRange{limits::kTurnRateMinDegS, limits::kTurnRateMaxDegS, "deg/s"};
+constexpr Range kTimeRange{0.0, limits::kPlanSeconds, "s"};
+
 class PlanReader {
  public:
   PlanReader(const JsonSource& source, const SensorSpec& spec) : source_(source), spec_(spec) {}
@@ -26,16 +37,25 @@ class PlanReader {
     RotationSequence sequence;
     sequence.name =
         QFileInfo(QString::fromStdString(source_.file())).completeBaseName().toStdString();
-    sequence.initialStill =
-        optionalSi(root, {"initial_still_s"}, 1.0, Bound::NonNegative, spec_.plan.initialStill);
+    sequence.initialStill = optionalSi(root, {"initial_still_s"}, 1.0, Bound::NonNegative, kTimeRange,
+                                       spec_.plan.initialStill);
     sequence.finalStill =
-        optionalSi(root, {"final_still_s"}, 1.0, Bound::NonNegative, spec_.plan.finalStill);
+        optionalSi(root, {"final_still_s"}, 1.0, Bound::NonNegative, kTimeRange, spec_.plan.finalStill);
     const QJsonValue steps = root.value(QStringLiteral("steps"));
     if (!steps.isArray())
       source_.fail({"steps"}, steps.isUndefined() ? "missing: a plan needs a \"steps\" array"
                                                   : "must be an array of steps");
     const QJsonArray array = steps.toArray();
-    for (int i = 0; i < array.size(); ++i) sequence.turns.push_back(readTurn(array[i], i));
+    if (static_cast<std::size_t>(array.size()) > limits::kPlanSteps)
+      source_.fail({"steps"}, std::to_string(array.size()) + " steps, more than the limit of " +
+                                  std::to_string(limits::kPlanSteps));
+    double total = sequence.initialStill + sequence.finalStill;
+    requireWithinADay(total, {"final_still_s"});
+    for (int i = 0; i < array.size(); ++i) {
+      sequence.turns.push_back(readTurn(array[i], i));
+      total += sequence.turns.back().duration() + sequence.turns.back().dwell;
+      requireWithinADay(total, {"steps[" + std::to_string(i) + "]"});
+    }
     return sequence;
   }
 
@@ -49,13 +69,22 @@ class PlanReader {
     Turn turn;
     turn.axis.axis = axisIndex(object, {at, "axis"});
     turn.axis.sign = sign(object, {at, "sign"});
-    turn.angle = number(object, {at, "angle_deg"}, Bound::Positive) * units::kDeg;
-    turn.rate = optionalSi(object, {at, "rate_deg_s"}, units::kDegPerSecond, Bound::Positive,
+    turn.angle = number(object, {at, "angle_deg"}, Bound::Positive, kAngleRange) * units::kDeg;
+    turn.rate = optionalSi(object, {at, "rate_deg_s"}, units::kDegPerSecond, Bound::Positive, kRateRange,
                            spec_.plan.rotationRate);
     if (!(turn.rate > 0.0))
       source_.fail({at, "rate_deg_s"}, "missing, and the spec's plan.rotation_rate_deg_s is 0");
-    turn.dwell = optionalSi(object, {at, "dwell_s"}, 1.0, Bound::NonNegative, spec_.plan.dwell);
+    turn.dwell = optionalSi(object, {at, "dwell_s"}, 1.0, Bound::NonNegative, kTimeRange, spec_.plan.dwell);
     return turn;
+  }
+
+  /// A plan of more than a day (still periods, turns and dwells) is refused at the key
+  /// `path` that made it so.
+  void requireWithinADay(double total, const std::vector<std::string>& path) const {
+    if (total > limits::kPlanSeconds)
+      source_.fail(path, "the plan would last " + std::to_string(static_cast<long long>(total)) +
+                             " s, more than the limit of " +
+                             std::to_string(static_cast<long long>(limits::kPlanSeconds)) + " s (a day)");
   }
 
   /// The value of the last key of `path` in `object` (the object at the rest of `path`).
@@ -78,20 +107,22 @@ class PlanReader {
     return number > 0.0 ? 1 : -1;
   }
 
-  double number(const QJsonObject& object, const std::vector<std::string>& path,
-                Bound bound) const {
+  double number(const QJsonObject& object, const std::vector<std::string>& path, Bound bound,
+                const Range& range) const {
     const QJsonValue value = valueAt(object, path);
     if (!value.isDouble()) source_.fail(path, value.isUndefined() ? "missing" : "must be a number");
     const double number = value.toDouble();
     if (bound == Bound::Positive && !(number > 0.0)) source_.fail(path, "must be greater than 0");
     if (bound == Bound::NonNegative && !(number >= 0.0)) source_.fail(path, "must not be negative");
+    if (!(number >= range.low && number <= range.high))
+      source_.fail(path, "out of range: " + limits::between(range.low, range.high, range.unit));
     return number;
   }
 
   /// The number in SI, or `fallbackSi` when the key is absent.
   double optionalSi(const QJsonObject& object, const std::vector<std::string>& path, double toSi,
-                    Bound bound, double fallbackSi) const {
-    return valueAt(object, path).isUndefined() ? fallbackSi : number(object, path, bound) * toSi;
+                    Bound bound, const Range& range, double fallbackSi) const {
+    return valueAt(object, path).isUndefined() ? fallbackSi : number(object, path, bound, range) * toSi;
   }
 
   const JsonSource& source_;
