@@ -32,6 +32,7 @@ add_library(imucal_io STATIC
   imucal/io/input_limits.cpp
   imucal/io/line_reader.cpp
   imucal/io/imu_log_csv.cpp
+  imucal/io/spec_limits.cpp
   imucal/io/sensor_spec_json.cpp
   imucal/io/terms_json.cpp
   imucal/io/plan_json.cpp

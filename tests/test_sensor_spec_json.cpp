@@ -1,5 +1,8 @@
 // The sensor spec file (DESIGN.md section 9): units in keys, defaults, bad input.
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <functional>
@@ -315,6 +318,26 @@ class TestSensorSpecJson : public QObject {
     QTest::newRow("byte-order mark before a syntax error")
         << QByteArray("\xEF\xBB\xBF{\n  \"name\": \"x\"\n  \"sample_rate_hz\": 100\n}\n") << 3 << ""
         << "JSON syntax error";
+    QTest::newRow("rotation rate below 0.01 deg/s")
+        << QByteArray("{\"plan\": {\n\"rotation_rate_deg_s\": 1e-300}}") << 2 << "plan.rotation_rate_deg_s"
+        << "out of range: must lie between 0.01 and 2000, or be 0";
+    QTest::newRow("turn of more than 3600 deg")
+        << QByteArray("{\"plan\": {\"rotation_angle_deg\": 3600.5}}") << 1 << "plan.rotation_angle_deg"
+        << "out of range: must lie between 0 and 3600";
+    QTest::newRow("dwell of more than a day")
+        << QByteArray("{\"plan\": {\"dwell_s\": 1e9}}") << 1 << "plan.dwell_s"
+        << "out of range: must lie between 0 and 86400";
+    QTest::newRow("tiny sample rate") << QByteArray("{\"sample_rate_hz\": 1e-300}") << 1 << "sample_rate_hz"
+                                      << "out of range: must lie between 1 and 100000";
+    QTest::newRow("huge bias") << QByteArray("{\"gyro\": {\"bias_deg_h\": 1e300}}") << 1 << "gyro.bias_deg_h"
+                               << "out of range: must lie between 0 and 1e+06";
+    QTest::newRow("huge attitude sigma")
+        << QByteArray("{\"filter\": {\"attitude_sigma_arcmin\": [5, 5, 1e300]}}") << 1
+        << "filter.attitude_sigma_arcmin"
+        << "out of range: must lie between 0 and 10800";
+    QTest::newRow("too many rotations") << QByteArray("{\"plan\": {\"max_rotations\": 10001}}") << 1
+                                        << "plan.max_rotations"
+                                        << "out of range: must lie between 0 and 10000";
     QTest::newRow("long lever arm") << QByteArray("{\"hand_motion\": {\"lever_arm_m\": [2, 0, 0]}}")
                                     << 1 << "hand_motion.lever_arm_m"
                                     << "shorter than 1 m";
@@ -326,6 +349,50 @@ class TestSensorSpecJson : public QObject {
     QFETCH(QString, field);
     QFETCH(QString, reason);
     IMUCAL_VERIFY_INPUT_ERROR(parse(json), line, field, reason);
+  }
+
+  void acceptsTheLimits() {
+    const SensorSpec spec = parse(
+        "\xEF\xBB\xBF{\"plan\": {\"rotation_rate_deg_s\": 2000, \"rotation_angle_deg\": 3600, \"dwell_s\": 86400},\n"
+        " \"sample_rate_hz\": 100000, \"site\": {\"heading_deg\": -360}}");
+    QCOMPARE(spec.plan.rotationRate, 2000.0 * units::kDegPerSecond);
+    QCOMPARE(spec.plan.dwell, 86400.0);
+    QCOMPARE(spec.sampleRate, 1e5);
+    QCOMPARE(parse("{\"plan\": {\"rotation_rate_deg_s\": 0}}").plan.rotationRate, 0.0);  // 0: none
+  }
+
+  // Each number of the spec, set far beyond any real unit, is refused at its key (a key
+  // added without a range in spec_limits.cpp fails here).
+  void everyNumberHasARange_data() {
+    QTest::addColumn<QString>("section");
+    QTest::addColumn<QString>("key");
+    const QJsonObject root = QJsonDocument::fromJson(sensorSpecToJson(SensorSpec::defaults())).object();
+    for (auto it = root.begin(); it != root.end(); ++it) {
+      if (it.value().isDouble()) QTest::newRow(qPrintable(it.key())) << QString() << it.key();
+      if (!it.value().isObject()) continue;
+      const QJsonObject section = it.value().toObject();
+      for (auto key = section.begin(); key != section.end(); ++key)
+        if (key.value().isDouble() || key.value().isArray())
+          QTest::newRow(qPrintable(it.key() + QLatin1Char('.') + key.key())) << it.key() << key.key();
+    }
+  }
+
+  void everyNumberHasARange() {
+    QFETCH(QString, section);
+    QFETCH(QString, key);
+    QJsonObject root = QJsonDocument::fromJson(sensorSpecToJson(SensorSpec::defaults())).object();
+    const QJsonValue huge = 1e300;
+    if (section.isEmpty()) {
+      root.insert(key, huge);
+    } else {
+      QJsonObject object = root.value(section).toObject();
+      object.insert(key, object.value(key).isArray() ? QJsonValue(QJsonArray{huge, huge, huge}) : huge);
+      root.insert(section, object);
+    }
+    const auto error = imucal::io::testing::inputErrorOf([&] { parse(QJsonDocument(root).toJson()); });
+    QVERIFY2(error.has_value(), "accepted");
+    QCOMPARE(QString::fromStdString(error->field()), section.isEmpty() ? key : section + QLatin1Char('.') + key);
+    QVERIFY(error->line() > 0);
   }
 
   void rejectsAMissingFile() {

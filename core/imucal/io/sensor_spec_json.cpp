@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "imucal/io/atomic_file.h"
+#include "imucal/io/input_limits.h"
 #include "imucal/io/json_source.h"
+#include "imucal/io/spec_limits.h"
 #include "imucal/units.h"
 
 namespace imucal::io {
@@ -183,6 +185,7 @@ class SpecReader {
     readMaxRotations(spec);
     readColumns(spec);
     requireValid(spec);
+    for (const NumberKey& key : numberKeys()) requireWithinLimits(key, key.field(spec));
     return spec;
   }
 
@@ -238,7 +241,26 @@ class SpecReader {
     const double number = value.toDouble();
     if (!value.isDouble() || std::floor(number) != number || std::abs(number) > 1e9)
       source_.fail(keyPath(kPlanSection, kMaxRotationsKey), "must be a whole number");
+    requireWithinLimit(kPlanSection, kMaxRotationsKey, number);
     spec.plan.maxRotations = static_cast<int>(number);
+  }
+
+  /// The 1 or 3 numbers of `key` (SI at `field`) must lie in its range (spec_limits.h).
+  void requireWithinLimits(const NumberKey& key, const double* field) const {
+    const int count = key.shape == Shape::One ? 1 : 3;
+    for (int i = 0; i < count; ++i) requireWithinLimit(key.section, key.name, field[i] / key.toSi);
+  }
+
+  void requireWithinLimit(std::string_view section, std::string_view name, double value) const {
+    const std::string key = section.empty() ? std::string(name) : std::string(section) + "." + std::string(name);
+    const std::optional<SpecLimit> limit = specLimit(key);
+    if (!limit || (limit->zeroAllowed && value == 0.0)) return;
+    // The value came back from SI: allow for the rounding of that round trip.
+    const double slack = 1e-12;
+    if (value >= limit->low - slack * std::abs(limit->low) && value <= limit->high + slack * std::abs(limit->high))
+      return;
+    source_.fail(keyPath(section, name), "out of range: " + limits::between(limit->low, limit->high, "") +
+                                             (limit->zeroAllowed ? ", or be 0" : ""));
   }
 
   void readColumns(SensorSpec& spec) const {

@@ -1,0 +1,70 @@
+#include "imucal/io/spec_limits.h"
+
+#include <array>
+#include <utility>
+
+#include "imucal/io/input_limits.h"
+
+namespace imucal::io {
+
+namespace {
+
+struct KeyLimit {
+  std::string_view key;
+  SpecLimit limit;
+};
+
+// Wide enough for any real unit, from navigation grade to the cheapest MEMS read with
+// datasheet factors; narrow enough that no product of two of them overflows.
+constexpr std::array kLimits = {
+    KeyLimit{"gyro.bias_deg_h", {0.0, 1e6}},
+    KeyLimit{"gyro.scale_ppm", {0.0, 1e5}},
+    KeyLimit{"gyro.nonorth_arcsec", {0.0, 1e5}},
+    KeyLimit{"gyro.arw_deg_sqrt_h", {0.0, 1e3}},
+    KeyLimit{"gyro.bias_instability_deg_h", {0.0, 1e6}},
+    KeyLimit{"gyro.bias_correlation_s", {1e-3, 1e7}},
+    KeyLimit{"gyro.quantization_deg_s", {0.0, 100.0}},
+    KeyLimit{"gyro.range_deg_s", {0.0, 1e5}},
+    KeyLimit{"accel.bias_mg", {0.0, 1e4}},
+    KeyLimit{"accel.scale_ppm", {0.0, 1e5}},
+    KeyLimit{"accel.nonorth_arcsec", {0.0, 1e5}},
+    KeyLimit{"accel.vrw_ug_sqrt_hz", {0.0, 1e6}},
+    KeyLimit{"accel.bias_instability_ug", {0.0, 1e7}},
+    KeyLimit{"accel.bias_correlation_s", {1e-3, 1e7}},
+    KeyLimit{"accel.quantization_mg", {0.0, 1e4}},
+    KeyLimit{"accel.range_g", {0.0, 1e4}},
+    KeyLimit{"sample_rate_hz", {1.0, limits::kLogSampleRateHz}},
+    KeyLimit{"site.latitude_deg", {-90.0, 90.0}},
+    KeyLimit{"site.height_m", {-1e5, 1e5}},
+    KeyLimit{"site.heading_deg", {-360.0, 360.0}},
+    KeyLimit{"filter.attitude_sigma_arcmin", {0.0, 10800.0}},
+    KeyLimit{"filter.zupt_sigma_m_s", {1e-6, 100.0}},
+    KeyLimit{"filter.position_sigma_m", {1e-6, 1000.0}},
+    KeyLimit{"filter.turning_sigma_factor", {1.0, 1e4}},
+    KeyLimit{"filter.update_rate_hz", {0.01, limits::kLogSampleRateHz}},
+    KeyLimit{"filter.start_still_s", {2.0, limits::kPlanSeconds}},
+    KeyLimit{"plan.rotation_rate_deg_s", {limits::kTurnRateMinDegS, limits::kTurnRateMaxDegS, true}},
+    KeyLimit{"plan.rotation_angle_deg", {0.0, limits::kTurnAngleDeg}},
+    KeyLimit{"plan.dwell_s", {0.0, limits::kPlanSeconds}},
+    KeyLimit{"plan.initial_still_s", {0.0, limits::kPlanSeconds}},
+    KeyLimit{"plan.final_still_s", {0.0, limits::kPlanSeconds}},
+    KeyLimit{"plan.target_observability", {0.0, 1e6}},
+    KeyLimit{"plan.max_rotations", {0.0, static_cast<double>(limits::kPlanSteps)}},
+    KeyLimit{"raw.gyro_deg_s_per_count", {-1e3, 1e3}},
+    KeyLimit{"raw.gyro_offset_counts", {-1e12, 1e12}},
+    KeyLimit{"raw.accel_mg_per_count", {-1e4, 1e4}},
+    KeyLimit{"raw.accel_offset_counts", {-1e12, 1e12}},
+    KeyLimit{"hand_motion.axis_error_deg", {0.0, 90.0}},
+    KeyLimit{"hand_motion.rate_unevenness", {0.0, 0.9}},
+    KeyLimit{"hand_motion.lever_arm_m", {-1.0, 1.0}},
+};
+
+}  // namespace
+
+std::optional<SpecLimit> specLimit(std::string_view key) {
+  for (const KeyLimit& entry : kLimits)
+    if (entry.key == key) return entry.limit;
+  return std::nullopt;
+}
+
+}  // namespace imucal::io
