@@ -65,6 +65,10 @@ class TestCli : public QObject {
   void applyWithTheTruthGivesTheIdealSignals();
   void applyRefusesABadCalibration_data();
   void applyRefusesABadCalibration();
+  void reproducersGiveExitTwoAndWriteNothing_data();
+  void reproducersGiveExitTwoAndWriteNothing();
+  void outputPathsAreCheckedBeforeAnyWork_data();
+  void outputPathsAreCheckedBeforeAnyWork();
 
  private:
   QString path(const QString& name) const { return dir_->filePath(name); }
@@ -471,6 +475,104 @@ void TestCli::applyRefusesABadCalibration() {
   QCOMPARE(r.exitCode, 2);
   QVERIFY2(r.err.contains(QStringLiteral("bad.json:")) && r.err.contains(expected), qPrintable(r.err));
   QVERIFY(!QFile::exists(out));
+}
+
+// The inputs of issue 15 that the command line took, crashed on or ran without end with:
+// each gives exit 2, names file, line, field and reason, and leaves the folder empty.
+void TestCli::reproducersGiveExitTwoAndWriteNothing_data() {
+  QTest::addColumn<QStringList>("arguments");  // "@in": the fixture, "@out": an output
+  QTest::addColumn<QString>("fixtureName");
+  QTest::addColumn<QByteArray>("fixture");
+  QTest::addColumn<QString>("expected");
+  const QString spec = QStringLiteral("--spec");
+  const QStringList inspect = {QStringLiteral("inspect"), spec, kPreset, QStringLiteral("--log"), QStringLiteral("@in"),
+                               QStringLiteral("--out"), QStringLiteral("@out")};
+  const QStringList calibrate = {QStringLiteral("calibrate"), spec, kPreset, QStringLiteral("--log"),
+                                 QStringLiteral("@in"), QStringLiteral("--out"), QStringLiteral("@out")};
+  const QStringList analyze = {QStringLiteral("analyze"), spec, kPreset, QStringLiteral("--plan"), QStringLiteral("@in"),
+                               QStringLiteral("--out"), QStringLiteral("@out")};
+  const QStringList simulate = {QStringLiteral("simulate"), spec, kPreset, QStringLiteral("--plan"),
+                                QStringLiteral("@in"), QStringLiteral("--out"), QStringLiteral("@out"),
+                                QStringLiteral("--truth"), QStringLiteral("@out2")};
+  QByteArray jump = "t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g\n";
+  for (int i = 0; i < 20; ++i) jump += QByteArray::number(i * 0.01) + ",0,0,0,0,0,1\n";
+  QByteArray overflow = jump;
+  jump += "1e17,0,0,0,0,0,1\n";
+  overflow += "0.2,0,0,0,0,0,1e308\n";
+  const QString log = QStringLiteral("log.csv"), plan = QStringLiteral("plan.json");
+  const auto step = [](const char* extra) -> QByteArray {
+    return QByteArray("{\"steps\": [\n  {\"axis\": \"x\", \"sign\": 1, ") + extra + "}\n]}\n";
+  };
+  QTest::newRow("1: time jump of 1e17 s") << inspect << log << jump << "log.csv:22: t_s: out of range: '1e17'";
+  QTest::newRow("2: 1e308 g, inspect") << inspect << log << overflow << "log.csv:22: az_g: out of range: '1e308'";
+  QTest::newRow("2: 1e308 g, calibrate") << calibrate << log << overflow << "log.csv:22: az_g: out of range";
+  QTest::newRow("3: angle 1e300, analyze") << analyze << plan << step("\"angle_deg\": 1e300")
+                                           << "plan.json:2: steps[0].angle_deg: out of range";
+  QTest::newRow("3: angle 1e300, simulate") << simulate << plan << step("\"angle_deg\": 1e300")
+                                            << "plan.json:2: steps[0].angle_deg: out of range";
+  QTest::newRow("3: dwell 1e9, analyze") << analyze << plan << step("\"angle_deg\": 90, \"dwell_s\": 1e9")
+                                         << "plan.json:2: steps[0].dwell_s: out of range";
+  QTest::newRow("3: dwell 1e9, simulate") << simulate << plan << step("\"angle_deg\": 90, \"dwell_s\": 1e9")
+                                          << "plan.json:2: steps[0].dwell_s: out of range";
+  QTest::newRow("3: rate 1e-300, analyze") << analyze << plan << step("\"angle_deg\": 90, \"rate_deg_s\": 1e-300")
+                                           << "plan.json:2: steps[0].rate_deg_s: out of range";
+  QTest::newRow("4: a header of 100,000 columns")
+      << inspect << log << "t_s," + QByteArray("c,").repeated(100000) + "\n" << "log.csv:1: line longer than";
+  QTest::newRow("6: duplicate key")
+      << QStringList{QStringLiteral("analyze"), spec, QStringLiteral("@in"), QStringLiteral("--path"),
+                     QStringLiteral("classic-19-position"), QStringLiteral("--out"), QStringLiteral("@out")}
+      << QStringLiteral("spec.json") << QByteArray("{\n  \"sample_rate_hz\": 100,\n  \"sample_rate_hz\": 1e9\n}\n")
+      << "spec.json:3: sample_rate_hz: duplicate key: it stands on line 2";
+}
+
+void TestCli::reproducersGiveExitTwoAndWriteNothing() {
+  QFETCH(QStringList, arguments);
+  QFETCH(QString, fixtureName);
+  QFETCH(QByteArray, fixture);
+  QFETCH(QString, expected);
+  imucal::io::testing::writeFixture(path(fixtureName), fixture);
+  for (QString& a : arguments) {
+    if (a == QLatin1String("@in")) a = path(fixtureName);
+    if (a == QLatin1String("@out")) a = path(QStringLiteral("out.file"));
+    if (a == QLatin1String("@out2")) a = path(QStringLiteral("out2.file"));
+  }
+  const Run r = runImucal(arguments);
+  QCOMPARE(r.exitCode, 2);
+  QVERIFY2(r.err.contains(expected), qPrintable(r.err));
+  QCOMPARE(QDir(dir_->path()).entryList(QDir::Files | QDir::Hidden), QStringList{fixtureName});
+}
+
+// A bad --out is refused before the inputs are read: the log named here does not exist,
+// so an error about it would mean that the work had begun.
+void TestCli::outputPathsAreCheckedBeforeAnyWork_data() {
+  QTest::addColumn<QString>("option");
+  QTest::addColumn<QString>("value");  // "@dir": the test's folder
+  QTest::addColumn<QString>("expected");
+  QTest::newRow("empty --out") << "out" << "" << "imucal calibrate: --out: the file name is empty";
+  QTest::newRow("empty --truth") << "truth" << "" << "imucal simulate: --truth: the file name is empty";
+  QTest::newRow("missing folder") << "out" << "@dir/none/r.json" << "none/r.json: --out: the folder '";
+  QTest::newRow("a folder") << "out" << "@dir" << ": --out: is a folder, not a file";
+  QTest::newRow("unwritable folder") << "out" << "/proc/r.json" << "/proc/r.json: --out: cannot write in the folder '/proc'";
+}
+
+void TestCli::outputPathsAreCheckedBeforeAnyWork() {
+  QFETCH(QString, option);
+  QFETCH(QString, value);
+  QFETCH(QString, expected);
+  value.replace(QStringLiteral("@dir"), dir_->path());
+  const QString missing = path(QStringLiteral("missing.csv"));
+  const QStringList arguments =
+      option == QLatin1String("truth")
+          ? QStringList{QStringLiteral("simulate"), QStringLiteral("--spec"), missing, QStringLiteral("--rotations"),
+                        QStringLiteral("+x"), QStringLiteral("--out"), path(QStringLiteral("s.csv")),
+                        QStringLiteral("--truth"), value}
+          : QStringList{QStringLiteral("calibrate"), QStringLiteral("--spec"), missing, QStringLiteral("--log"), missing,
+                        QStringLiteral("--out"), value};
+  const Run r = runImucal(arguments);
+  QCOMPARE(r.exitCode, 2);
+  QVERIFY2(r.err.contains(expected), qPrintable(r.err));
+  QVERIFY2(!r.err.contains(QStringLiteral("missing.csv")), qPrintable(r.err));
+  QVERIFY(QDir(dir_->path()).entryList(QDir::Files | QDir::Hidden).isEmpty());
 }
 
 QTEST_GUILESS_MAIN(TestCli)

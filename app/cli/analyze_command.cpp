@@ -22,7 +22,7 @@ int runAnalyze(const QStringList& arguments) {
                                          "path, from the filter's covariance alone.")))
       return int(kDone);
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
-    const std::string outPath = requiredValue(parser, QStringLiteral("out"));
+    const std::string outPath = outputPath(parser, QStringLiteral("out"));
     const SensorSpec spec = io::readSensorSpec(specPath);
     const RotationSequence path = pathFromOptions(parser, spec);
     const PathAnalysis analysis = analyzePath(path, spec);

@@ -32,7 +32,7 @@ int runApply(const QStringList& arguments) {
       return int(kDone);
     const std::string calPath = requiredValue(parser, QStringLiteral("cal"));
     const std::string inPath = requiredValue(parser, QStringLiteral("in"));
-    const std::string outPath = requiredValue(parser, QStringLiteral("out"));
+    const std::string outPath = outputPath(parser, QStringLiteral("out"));
     SensorSpec spec;
     if (parser.isSet(QStringLiteral("spec")))
       spec = io::readSensorSpec(parser.value(QStringLiteral("spec")).toStdString());

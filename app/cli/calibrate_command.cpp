@@ -68,7 +68,7 @@ int runCalibrate(const QStringList& arguments) {
       return int(kDone);
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
     const std::string logPath = requiredValue(parser, QStringLiteral("log"));
-    const std::string outPath = requiredValue(parser, QStringLiteral("out"));
+    const std::string outPath = outputPath(parser, QStringLiteral("out"));
     const double start = numberValue(parser, QStringLiteral("start"), false);
 
     const SensorSpec spec = io::readSensorSpec(specPath);

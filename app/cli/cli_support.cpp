@@ -1,5 +1,7 @@
 #include "cli/cli_support.h"
 
+#include <QFileInfo>
+#include <QTemporaryFile>
 #include <cmath>
 #include <cstdio>
 
@@ -34,6 +36,24 @@ bool parseCommandLine(QCommandLineParser& parser, const QStringList& arguments,
 std::string requiredValue(const QCommandLineParser& parser, const QString& option) {
   if (!parser.isSet(option)) throw UsageError("missing --" + option.toStdString());
   return parser.value(option).toStdString();
+}
+
+std::string outputPath(const QCommandLineParser& parser, const QString& option) {
+  const std::string path = requiredValue(parser, option);
+  const std::string field = "--" + option.toStdString();
+  if (path.empty()) throw UsageError(field + ": the file name is empty");
+  const QFileInfo file(QString::fromStdString(path));
+  if (file.isDir() || path.back() == '/') throw io::InputError(path, 0, field, "is a folder, not a file");
+  const QString folder = file.absolutePath();
+  if (!QFileInfo(folder).isDir())
+    throw io::InputError(path, 0, field, "the folder '" + folder.toStdString() + "' does not exist");
+  // Only writing tells (permissions, a read-only file system, a full disk); the probe
+  // is removed when it goes out of scope.
+  QTemporaryFile probe(folder + QStringLiteral("/.imucal-write-check-XXXXXX"));
+  if (!probe.open())
+    throw io::InputError(path, 0, field,
+                         "cannot write in the folder '" + folder.toStdString() + "': " + probe.errorString().toStdString());
+  return path;
 }
 
 std::uint64_t unsignedValue(const QCommandLineParser& parser, const QString& option) {

@@ -52,6 +52,11 @@ void addPathOptions(QCommandLineParser& parser);
 /// The rotation sequence those options name; exactly one of them must be given.
 RotationSequence pathFromOptions(const QCommandLineParser& parser, const SensorSpec& spec);
 
+/// The value of a required option naming a file to write, checked before any work:
+/// UsageError when it is missing or empty, InputError (the path, the option, the reason)
+/// when it names a folder or its folder cannot be written in.
+std::string outputPath(const QCommandLineParser& parser, const QString& option);
+
 /// An unsigned integer option (--seed); UsageError when it is not one.
 std::uint64_t unsignedValue(const QCommandLineParser& parser, const QString& option);
 /// A whole number >= 1 (--beam-width); UsageError otherwise.

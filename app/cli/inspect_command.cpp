@@ -31,6 +31,8 @@ int runInspect(const QStringList& arguments) {
       return int(kDone);
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
     const std::string logPath = requiredValue(parser, QStringLiteral("log"));
+    const bool summarize = parser.isSet(QStringLiteral("out"));
+    const std::string outPath = summarize ? outputPath(parser, QStringLiteral("out")) : std::string();
     const SensorSpec spec = io::readSensorSpec(specPath);
     const io::ImuLog log = io::readImuLog(logPath, spec);
     const double duration = log.samples.back().t - log.samples.front().t;
@@ -56,7 +58,7 @@ int runInspect(const QStringList& arguments) {
                                 {QStringLiteral("specific_force_norm_m_s2"), p.meanAccel.norm()},
                                 {QStringLiteral("mean_rate_norm_rad_s"), p.meanGyro.norm()}});
     }
-    if (parser.isSet(QStringLiteral("out"))) {
+    if (summarize) {
       QJsonArray warnings;
       for (const std::string& w : log.warnings) warnings.append(QString::fromStdString(w));
       const QJsonObject summary{{QStringLiteral("log"), QString::fromStdString(logPath)},
@@ -66,8 +68,7 @@ int runInspect(const QStringList& arguments) {
                                 {QStringLiteral("local_gravity_m_s2"), g},
                                 {QStringLiteral("warnings"), warnings},
                                 {QStringLiteral("still_periods"), stills}};
-      io::writeFileAtomically(parser.value(QStringLiteral("out")).toStdString(),
-                              QJsonDocument(summary).toJson().toStdString());
+      io::writeFileAtomically(outPath, QJsonDocument(summary).toJson().toStdString());
     }
     return int(kDone);
   });

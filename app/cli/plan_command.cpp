@@ -44,7 +44,7 @@ int runPlan(const QStringList& arguments) {
                                          "observable fastest (DESIGN.md section 6).")))
       return int(kDone);
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
-    const std::string outPath = requiredValue(parser, QStringLiteral("out"));
+    const std::string outPath = outputPath(parser, QStringLiteral("out"));
     PlanOptions options;
     const QString method = parser.value(QStringLiteral("method"));
     if (method == QLatin1String("beam")) {

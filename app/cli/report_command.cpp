@@ -48,7 +48,7 @@ int runReport(const QStringList& arguments) {
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
     const std::string planPath = requiredValue(parser, QStringLiteral("plan"));
     const std::string resultPath = requiredValue(parser, QStringLiteral("result"));
-    const std::string outPath = requiredValue(parser, QStringLiteral("out"));
+    const std::string outPath = outputPath(parser, QStringLiteral("out"));
 
     report::ReportInput input;
     input.spec = io::readSensorSpec(specPath);

@@ -95,8 +95,7 @@ int runSimulate(const QStringList& arguments) {
       return int(kDone);
 
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
-    const Outputs out{requiredValue(parser, QStringLiteral("out")),
-                      requiredValue(parser, QStringLiteral("truth"))};
+    const Outputs out{outputPath(parser, QStringLiteral("out")), outputPath(parser, QStringLiteral("truth"))};
     const std::uint64_t seed = unsignedValue(parser, QStringLiteral("seed"));
     const QString trueErrors = parser.value(QStringLiteral("true-errors"));
     if (trueErrors != QLatin1String("prior") && trueErrors != QLatin1String("spec"))

@@ -96,7 +96,7 @@ int runSixPosition(const QStringList& arguments) {
       return int(kDone);
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
     const std::string logPath = requiredValue(parser, QStringLiteral("log"));
-    const std::string outPath = requiredValue(parser, QStringLiteral("out"));
+    const std::string outPath = outputPath(parser, QStringLiteral("out"));
     SixPositionOptions options;
     options.turnAngle = numberValue(parser, QStringLiteral("turn-angle"), true) * units::kDeg;
     if (parser.isSet(QStringLiteral("rate-table")))
