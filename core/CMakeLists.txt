@@ -12,6 +12,7 @@ add_library(imucal_core STATIC
   imucal/allan.cpp
   imucal/still_detector.cpp
   imucal/error_state_model.cpp
+  imucal/turn_detector.cpp
   imucal/calibration_filter.cpp
   imucal/covariance_analysis.cpp
   imucal/path_planner.cpp

@@ -67,7 +67,7 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode)
       stillDetector_(StillDetectorConfig::forSpec(spec), spec.sampleRate),
       stillWarmUp_(StillDetectorConfig::forSpec(spec).window + StillDetectorConfig::forSpec(spec).holdTime),
       updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)),
-      turningThreshold_(turningRateThreshold(spec)) {
+      turns_(turningRateThreshold(spec)) {
   priorVariance_ = spec.termPriorSigma().cwiseAbs2();
   recentNis_.assign(static_cast<std::size_t>(std::lround(1.0 / updateInterval_)), 6.0);
   nisSum_ = 6.0 * static_cast<double>(recentNis_.size());
@@ -168,12 +168,7 @@ void CalibrationFilter::process(const ImuSample& raw) {
 
   const Eigen::Matrix3d C_nb = nav_->state().q_nb.toRotationMatrix();
   const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
-  const bool turningNow = isTurning(omega_nb.norm(), turning_, turningThreshold_);
-  if (turningNow != turning_) {
-    if (turningNow) turns_.emplace_back(s.t, s.t);
-    else turns_.back().second = s.t;
-    turning_ = turningNow;
-  }
+  const bool turningNow = turns_.push(s.t, omega_nb.norm());
   sumC_ += C_nb;
   sumOmega_ += gyroInverse_ * (raw.gyro - linearization_.gyroBias);
   sumF_ += accelInverse_ * (raw.accel - linearization_.accelBias);
@@ -267,7 +262,7 @@ void CalibrationFilter::record(double t) {
 CalibrationSnapshot CalibrationFilter::snapshot() const {
   CalibrationSnapshot s;
   s.t = previous_ ? previous_->t : 0.0;
-  s.turning = turning_;
+  s.turning = turns_.turning();
   if (phase_ != Phase::Running && phase_ != Phase::Failed) return s;
   s.estimate = estimate();
   const TermVector variance = P_.diagonal().tail<kSensorStateCount>();
@@ -286,7 +281,7 @@ void CalibrationFilter::finish() {
     for (const FilterEvent& e : events_)
       if (e.severity == FilterEvent::Severity::Error) throw CalibrationInputError(e.message);
   }
-  if (turning_ && !turns_.empty()) turns_.back().second = previous_->t;
+  if (previous_) turns_.finish(previous_->t);
   if (phase_ == Phase::Running && (history_.empty() || history_.back().t < previous_->t)) record(previous_->t);
 }
 

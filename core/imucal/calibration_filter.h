@@ -20,6 +20,7 @@
 #include "imucal/imu_sample.h"
 #include "imucal/still_detector.h"
 #include "imucal/strapdown.h"
+#include "imucal/turn_detector.h"
 
 namespace imucal {
 
@@ -66,7 +67,7 @@ class CalibrationFilter {
   /// Start-up facts, warnings (zero-velocity assumption violated) and errors (divergence).
   const std::vector<FilterEvent>& events() const { return events_; }
   /// Start and end times of the turns the filter saw (measured rate above threshold).
-  const std::vector<std::pair<double, double>>& turns() const { return turns_; }
+  const std::vector<std::pair<double, double>>& turns() const { return turns_.turns(); }
   /// The attitude the start-up found (levelled, heading from the spec or gyrocompassing)
   /// and the 1-sigma of its heading (rad).
   const Quaternion& startAttitude() const { return startAttitude_; }
@@ -116,9 +117,7 @@ class CalibrationFilter {
   bool intervalTurning_ = false;
   double updateInterval_;
 
-  double turningThreshold_;  ///< rad/s, turningRateThreshold()
-  bool turning_ = false;
-  std::vector<std::pair<double, double>> turns_;
+  TurnDetector turns_;  ///< at turningRateThreshold()
   std::vector<double> recentNis_;  ///< NIS of the last second of still updates
   double nisSum_ = 0.0;
   std::size_t nisNext_ = 0;
