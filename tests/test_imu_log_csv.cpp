@@ -113,6 +113,9 @@ class TestImuLogCsv : public QObject {
     QTest::newRow("a line over the limit") << kHeader + row("0") + "# " + QByteArray(70000, 'c') + "\n" + row("0.01")
                                            << 3 << ""
                                            << "line longer than 65536 bytes, the limit of a line";
+    QTest::newRow("comments over the limit")
+        << kHeader + row("0") + QByteArray("# " + QByteArray(60000, 'c') + "\n").repeated(18) + row("0.01") << 20 << ""
+        << "more than 1048576 bytes of comments, the limit of a log";
     QTest::newRow("a last line over the limit") << kHeader + row("0") + QByteArray(70000, '1') << 3 << ""
                                                 << "line longer than 65536 bytes";
     QTest::newRow("empty field") << kHeader + "0, ,0.002,0.003,0.1,0.2,9.8\n"

@@ -323,10 +323,11 @@ class LogReader {
   }
 
   ImuLog read(LineReader& lines) {
+    fileSize_ = static_cast<std::size_t>(std::max<qint64>(lines.fileSize(), 0));
     TextLine line;
     bool sawComment = false;
     while (lines.next(line) && (isBlank(line.text) || isComment(line.text))) {
-      if (isComment(line.text)) log_.comments.push_back(commentText(line.text));
+      if (isComment(line.text)) addComment(line);
       sawComment = sawComment || isComment(line.text);
     }
     if (isBlank(line.text) || isComment(line.text))
@@ -338,7 +339,7 @@ class LogReader {
     warnIgnoredColumns();
     while (lines.next(line)) {
       if (isComment(line.text))
-        log_.comments.push_back(commentText(line.text));
+        addComment(line);
       else if (!isBlank(line.text))
         readRow(line);
     }
@@ -365,11 +366,29 @@ class LogReader {
     if (!names.empty()) warn(layout_.headerLine, "ignored columns: " + names);
   }
 
+  /// Keeps a comment; all of them together may hold limits::kLogCommentBytes.
+  void addComment(const TextLine& line) {
+    log_.comments.push_back(commentText(line.text));
+    commentBytes_ += log_.comments.back().size();
+    if (commentBytes_ > limits::kLogCommentBytes)
+      throw InputError(path_, line.number, "",
+                       "more than " + std::to_string(limits::kLogCommentBytes) + " bytes of comments, the limit of a log");
+  }
+
   void readRow(const TextLine& line) {
     const ImuSample sample = parseLogRow(layout_, line.text, path_, line.number, line.last);
+    if (log_.samples.empty()) reserveRows(line.text.size() + 1);
     requireInOrder(sample.t, line.number);
     log_.samples.push_back(sample);
     lines_.push_back(line.number);
+  }
+
+  /// Room for as many rows as the file holds if all were as long as the first, so that
+  /// a log of even rows is read without growing the vectors (reserved, not touched).
+  void reserveRows(std::size_t firstRowBytes) {
+    const std::size_t rows = fileSize_ / firstRowBytes + 1;
+    log_.samples.reserve(rows);
+    lines_.reserve(rows);
   }
 
   /// Times (or counter values) must increase from row to row.
@@ -478,6 +497,8 @@ class LogReader {
   LogLayout layout_;
   ImuLog log_;
   std::vector<int> lines_;  ///< the file line of each sample
+  std::size_t fileSize_ = 0;
+  std::size_t commentBytes_ = 0;
 };
 
 /// One "# " line per line of each comment.

@@ -63,15 +63,17 @@ struct LogLayout {
 
 /// Reads a header line (without its line break). Throws InputError naming `file`,
 /// `lineNumber` and the column for: a missing column, an unknown unit, a second column
-/// of a kind, counts without the spec's raw scale, a counter without its sample rate.
+/// of a kind, counts without the spec's raw scale, a counter without its sample rate,
+/// more columns than limits::kLogColumns.
 LogLayout parseLogHeader(std::string_view line, const SensorSpec& spec, const std::string& file,
                          int lineNumber);
 
 /// Reads a data line (without its line break) in SI; `t` is the time column in s, or a
 /// counter's value as written. Throws InputError naming `file`, `lineNumber` and the
 /// column for: the wrong number of fields (a "truncated line" when `endsFile`: the
-/// file ends on it without a line break), text in a number, NaN or infinity, and a
-/// counter that is not a whole number. The order of times is the caller's to check.
+/// file ends on it without a line break), text in a number, NaN or infinity, a value
+/// beyond the limits of input_limits.h once in SI, and a counter that is not a whole
+/// number. The order of times is the caller's to check.
 ImuSample parseLogRow(const LogLayout& layout, std::string_view line, const std::string& file,
                       int lineNumber, bool endsFile = false);
 
@@ -95,6 +97,10 @@ struct ImuLog {
 /// scale, and an accelerometer unit that the gravity norm contradicts (about 1 in a
 /// column declared m_s2, about 9.8 in one declared g).
 /// Reports (does not reject) gaps, saturated samples and ignored columns as warnings.
+/// The file is read a line at a time; past the limits of input_limits.h (the longest
+/// line, the most columns, comments in all, the range of values and of the sample
+/// rate) it is refused at the line where the limit was passed. A UTF-8 byte-order mark
+/// at the start is ignored.
 ImuLog readImuLog(const std::string& path, const SensorSpec& spec);
 
 /// Writes samples (SI) with a `t_s` column, each value in the shortest form that

@@ -14,6 +14,8 @@ std::string between(double low, double high, std::string_view unit);
 
 /// Any line of a log (comment, header or row), in bytes without the line break.
 inline constexpr std::size_t kLogLineBytes = 64 * 1024;
+/// The comment lines of a log together, in bytes (without their `#`).
+inline constexpr std::size_t kLogCommentBytes = 1024 * 1024;
 /// Columns in a log's header.
 inline constexpr std::size_t kLogColumns = 256;
 /// A time value in a log, in s (after t_ms, t_us): 31,700 years either way.
