@@ -176,6 +176,9 @@ void TestCli::badSimulateInput_data() {
   QTest::newRow("two paths") << QString() << QStringList{QStringLiteral("--path"), QStringLiteral("classic-19-position"), QStringLiteral("--rotations"), good}
                              << "exactly one of --plan, --path and --rotations";
   QTest::newRow("bad plan") << QString() << QStringList{QStringLiteral("--plan"), QStringLiteral("@plan")} << "plan.json:";
+  QTest::newRow("rotations for more than a day")  // 3000 turns of 30 s
+      << QString() << QStringList{QStringLiteral("--rotations"), QStringLiteral("+x,").repeated(2999) + QStringLiteral("+x")}
+      << "--rotations: the plan would last 90120 s, more than the limit of 86400 s (a day)";
   QTest::newRow("bad seed") << QString() << QStringList{QStringLiteral("--rotations"), good, QStringLiteral("--seed"), QStringLiteral("x1")}
                             << "--seed must be a whole number";
 }

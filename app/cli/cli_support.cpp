@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "imucal/io/input_error.h"
+#include "imucal/io/input_limits.h"
 #include "imucal/io/plan_json.h"
 #include "imucal/io/terms_json.h"
 
@@ -124,10 +125,13 @@ RotationSequence pathFromOptions(const QCommandLineParser& parser, const SensorS
                     int(parser.isSet(QStringLiteral("rotations")));
   if (given != 1) throw UsageError("give exactly one of --plan, --path and --rotations");
   if (parser.isSet(QStringLiteral("plan")))
-    return io::readPlanFile(parser.value(QStringLiteral("plan")).toStdString(), spec);
-  if (parser.isSet(QStringLiteral("path")))
-    return namedPath(parser.value(QStringLiteral("path")).toStdString(), spec);
-  return rotationsPath(parser.value(QStringLiteral("rotations")).toStdString(), spec);
+    return io::readPlanFile(parser.value(QStringLiteral("plan")).toStdString(), spec);  // checks its length
+  const bool named = parser.isSet(QStringLiteral("path"));
+  const RotationSequence path = named ? namedPath(parser.value(QStringLiteral("path")).toStdString(), spec)
+                                      : rotationsPath(parser.value(QStringLiteral("rotations")).toStdString(), spec);
+  if (path.totalTime() > io::limits::kPlanSeconds)
+    throw UsageError((named ? "--path: " : "--rotations: ") + io::limits::planTooLong(path.totalTime()));
+  return path;
 }
 
 std::optional<TermVector> truthOption(const QCommandLineParser& parser) {

@@ -16,6 +16,10 @@ std::string text(double value) {
 
 }  // namespace
 
+std::string planTooLong(double seconds) {
+  return "the plan would last " + text(seconds) + " s, more than the limit of " + text(kPlanSeconds) + " s (a day)";
+}
+
 std::string between(double low, double high, std::string_view unit) {
   std::string reason = "must lie between " + text(low) + " and " + text(high);
   if (!unit.empty()) reason += " " + std::string(unit);

@@ -11,6 +11,8 @@ namespace imucal::io::limits {
 
 /// "must lie between LOW and HIGH UNIT", the reason a reader gives past a limit.
 std::string between(double low, double high, std::string_view unit);
+/// Why a plan of `seconds` is refused (more than kPlanSeconds).
+std::string planTooLong(double seconds);
 
 /// Any line of a log (comment, header or row), in bytes without the line break.
 inline constexpr std::size_t kLogLineBytes = 64 * 1024;

@@ -81,10 +81,7 @@ class PlanReader {
   /// A plan of more than a day (still periods, turns and dwells) is refused at the key
   /// `path` that made it so.
   void requireWithinADay(double total, const std::vector<std::string>& path) const {
-    if (total > limits::kPlanSeconds)
-      source_.fail(path, "the plan would last " + std::to_string(static_cast<long long>(total)) +
-                             " s, more than the limit of " +
-                             std::to_string(static_cast<long long>(limits::kPlanSeconds)) + " s (a day)");
+    if (total > limits::kPlanSeconds) source_.fail(path, limits::planTooLong(total));
   }
 
   /// The value of the last key of `path` in `object` (the object at the rest of `path`).
