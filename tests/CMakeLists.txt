@@ -58,3 +58,6 @@ if(IMUCAL_BUILD_GUI)
 endif()
 
 add_subdirectory(bench)
+if(IMUCAL_FUZZ)
+  add_subdirectory(fuzz)
+endif()

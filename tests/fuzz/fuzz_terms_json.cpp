@@ -1,0 +1,58 @@
+// libFuzzer target: the terms file reader (result, truth and discrete files) and the
+// reader of calibrate's whole result file, on the same input. What either accepts is
+// finite and reads back to the same numbers after writing.
+#include <cstdint>
+
+#include "fuzz_support.h"
+#include "imucal/io/calibration_result_json.h"
+#include "imucal/io/calibration_result_reader.h"
+#include "imucal/io/terms_json.h"
+
+using namespace imucal;
+
+namespace {
+
+void checkTermsFile(const std::string& in, const std::string& out) {
+  io::TermsFile terms;
+  if (!fuzz::accepts(in, [&] { terms = io::readTermsFile(in); })) return;
+  fuzz::require(terms.value.allFinite() && (!terms.sigma || terms.sigma->allFinite()), "a term that is not finite");
+  io::writeTermsFile(out, terms);
+  io::TermsFile back;
+  fuzz::require(fuzz::accepts(out, [&] { back = io::readTermsFile(out); }), "the terms written back are refused");
+  fuzz::require(back.value == terms.value && back.sigma.has_value() == terms.sigma.has_value() &&
+                    (!terms.sigma || *back.sigma == *terms.sigma) && back.extra == terms.extra,
+                "the terms read back differ");
+}
+
+bool finite(const CalibrationSnapshot& s) {
+  return std::isfinite(s.t) && s.estimate.allFinite() && s.sigma.allFinite() && s.observability.allFinite();
+}
+
+void checkResultFile(const std::string& in, const std::string& out) {
+  io::CalibrationResultFile result;
+  if (!fuzz::accepts(in, [&] { result = io::readCalibrationResult(in); })) return;
+  const CalibrationRun& run = result.run;
+  fuzz::require(finite(run.final), "a final estimate that is not finite");
+  for (const CalibrationSnapshot& s : run.history) fuzz::require(finite(s), "a history entry that is not finite");
+  for (const auto& [start, end] : run.turns)
+    fuzz::require(std::isfinite(start) && std::isfinite(end) && start <= end, "a turn that is not finite or backward");
+  SensorSpec spec = SensorSpec::defaults();
+  spec.name = result.specName;
+  io::writeCalibrationResult(out, run, spec, result.logPath);
+  io::CalibrationResultFile back;
+  fuzz::require(fuzz::accepts(out, [&] { back = io::readCalibrationResult(out); }), "the result written back is refused");
+  fuzz::require(back.run.final.estimate == run.final.estimate && back.run.final.sigma == run.final.sigma &&
+                    back.run.history.size() == run.history.size() && back.run.turns == run.turns &&
+                    back.run.events.size() == run.events.size() && back.run.failed == run.failed,
+                "the result read back differs");
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::string in = fuzz::scratchPath("terms.json"), out = fuzz::scratchPath("terms-back.json");
+  fuzz::writeInput(in, data, size);
+  checkTermsFile(in, out);
+  checkResultFile(in, out);
+  return 0;
+}
