@@ -2,8 +2,10 @@
 set(IMUCAL_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(IMUCAL_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
 
+# LABELS json: the test feeds malformed JSON to Qt's parser, whose leaks only whole
+# stacks can name (tests/lsan.supp; .ci/run runs these with the slow unwinder).
 function(imucal_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${name}.cpp)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt${QT_VERSION_MAJOR}::Test imucal::common)
@@ -13,7 +15,7 @@ function(imucal_add_test name)
     IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     IMUCAL_CLI_PATH="$<TARGET_FILE:imucal>")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS "${ARG_LABELS}")
 endfunction()
 
 # core maths
@@ -34,16 +36,16 @@ imucal_add_test(test_comparison LIBS imucal::core)
 
 # files
 imucal_add_test(test_imu_log_csv LIBS imucal::io)
-imucal_add_test(test_sensor_spec_json LIBS imucal::io)
-imucal_add_test(test_terms_json LIBS imucal::io)
-imucal_add_test(test_plan_json LIBS imucal::io)
-imucal_add_test(test_section_list_json LIBS imucal::io)
+imucal_add_test(test_sensor_spec_json LIBS imucal::io LABELS json)
+imucal_add_test(test_terms_json LIBS imucal::io LABELS json)
+imucal_add_test(test_plan_json LIBS imucal::io LABELS json)
+imucal_add_test(test_section_list_json LIBS imucal::io LABELS json)
 imucal_add_test(test_ferraris_log LIBS imucal::io)
-imucal_add_test(test_calibration_result_reader LIBS imucal::io)
-imucal_add_test(test_plan_steps_reader LIBS imucal::io)
+imucal_add_test(test_calibration_result_reader LIBS imucal::io LABELS json)
+imucal_add_test(test_plan_steps_reader LIBS imucal::io LABELS json)
 
 # command line
-imucal_add_test(test_cli LIBS imucal::io)
+imucal_add_test(test_cli LIBS imucal::io LABELS json)
 add_dependencies(test_cli imucal)
 
 # widgets (offscreen)
@@ -55,6 +57,10 @@ if(IMUCAL_BUILD_GUI)
   add_subdirectory(widgets)
   add_subdirectory(report)
   add_subdirectory(workbench)
+  # QApplication on the offscreen platform: .ci/run runs these without leak checking.
+  foreach(dir widgets report workbench)
+    set_property(DIRECTORY ${dir} PROPERTY LABELS gui)
+  endforeach()
 endif()
 
 add_subdirectory(bench)
