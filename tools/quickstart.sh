@@ -3,6 +3,7 @@
 #   run   opens the workbench on the built-in simulated IMU (headless without a display)
 #   test  runs the test suite through ctest
 # Build folder: build/ (override with IMUCAL_BUILD_DIR). CI=true turns warnings into errors.
+# IMUCAL_EXTRA_PACKAGES: more Debian packages to install with the build's (.ci/run's).
 set -euo pipefail
 
 job=${1:-}
@@ -15,7 +16,7 @@ source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${IMUCAL_BUILD_DIR:-$source_dir/build}
 
 packages=(cmake ninja-build g++ pkg-config libeigen3-dev qtbase5-dev libqwt-qt5-dev libqt5serialport5-dev
-          qttools5-dev qttools5-dev-tools poppler-utils fonts-wqy-microhei)
+          qttools5-dev qttools5-dev-tools poppler-utils fonts-wqy-microhei ${IMUCAL_EXTRA_PACKAGES:-})
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
