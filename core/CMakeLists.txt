@@ -12,6 +12,7 @@ add_library(imucal_core STATIC
   imucal/allan.cpp
   imucal/still_detector.cpp
   imucal/error_state_model.cpp
+  imucal/turn_detector.cpp
   imucal/calibration_filter.cpp
   imucal/covariance_analysis.cpp
   imucal/path_planner.cpp
@@ -37,7 +38,10 @@ add_library(imucal_io STATIC
   imucal/io/input_error.cpp
   imucal/io/atomic_file.cpp
   imucal/io/json_source.cpp
+  imucal/io/input_limits.cpp
+  imucal/io/line_reader.cpp
   imucal/io/imu_log_csv.cpp
+  imucal/io/spec_limits.cpp
   imucal/io/sensor_spec_json.cpp
   imucal/io/terms_json.cpp
   imucal/io/plan_json.cpp

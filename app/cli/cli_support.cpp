@@ -1,9 +1,12 @@
 #include "cli/cli_support.h"
 
+#include <QFileInfo>
+#include <QTemporaryFile>
 #include <cmath>
 #include <cstdio>
 
 #include "imucal/io/input_error.h"
+#include "imucal/io/input_limits.h"
 #include "imucal/io/plan_json.h"
 #include "imucal/io/terms_json.h"
 
@@ -34,6 +37,24 @@ bool parseCommandLine(QCommandLineParser& parser, const QStringList& arguments,
 std::string requiredValue(const QCommandLineParser& parser, const QString& option) {
   if (!parser.isSet(option)) throw UsageError("missing --" + option.toStdString());
   return parser.value(option).toStdString();
+}
+
+std::string outputPath(const QCommandLineParser& parser, const QString& option) {
+  const std::string path = requiredValue(parser, option);
+  const std::string field = "--" + option.toStdString();
+  if (path.empty()) throw UsageError(field + ": the file name is empty");
+  const QFileInfo file(QString::fromStdString(path));
+  if (file.isDir() || path.back() == '/') throw io::InputError(path, 0, field, "is a folder, not a file");
+  const QString folder = file.absolutePath();
+  if (!QFileInfo(folder).isDir())
+    throw io::InputError(path, 0, field, "the folder '" + folder.toStdString() + "' does not exist");
+  // Only writing tells (permissions, a read-only file system, a full disk); the probe
+  // is removed when it goes out of scope.
+  QTemporaryFile probe(folder + QStringLiteral("/.imucal-write-check-XXXXXX"));
+  if (!probe.open())
+    throw io::InputError(path, 0, field,
+                         "cannot write in the folder '" + folder.toStdString() + "': " + probe.errorString().toStdString());
+  return path;
 }
 
 std::uint64_t unsignedValue(const QCommandLineParser& parser, const QString& option) {
@@ -104,10 +125,13 @@ RotationSequence pathFromOptions(const QCommandLineParser& parser, const SensorS
                     int(parser.isSet(QStringLiteral("rotations")));
   if (given != 1) throw UsageError("give exactly one of --plan, --path and --rotations");
   if (parser.isSet(QStringLiteral("plan")))
-    return io::readPlanFile(parser.value(QStringLiteral("plan")).toStdString(), spec);
-  if (parser.isSet(QStringLiteral("path")))
-    return namedPath(parser.value(QStringLiteral("path")).toStdString(), spec);
-  return rotationsPath(parser.value(QStringLiteral("rotations")).toStdString(), spec);
+    return io::readPlanFile(parser.value(QStringLiteral("plan")).toStdString(), spec);  // checks its length
+  const bool named = parser.isSet(QStringLiteral("path"));
+  const RotationSequence path = named ? namedPath(parser.value(QStringLiteral("path")).toStdString(), spec)
+                                      : rotationsPath(parser.value(QStringLiteral("rotations")).toStdString(), spec);
+  if (path.totalTime() > io::limits::kPlanSeconds)
+    throw UsageError((named ? "--path: " : "--rotations: ") + io::limits::planTooLong(path.totalTime()));
+  return path;
 }
 
 std::optional<TermVector> truthOption(const QCommandLineParser& parser) {
