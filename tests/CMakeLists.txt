@@ -43,6 +43,7 @@ imucal_add_test(test_terms_json LIBS imucal::io LABELS json)
 imucal_add_test(test_plan_json LIBS imucal::io LABELS json)
 imucal_add_test(test_section_list_json LIBS imucal::io LABELS json)
 imucal_add_test(test_ferraris_log LIBS imucal::io)
+imucal_add_test(test_mpu6050_log LIBS imucal::io)
 imucal_add_test(test_calibration_result_reader LIBS imucal::io LABELS json)
 imucal_add_test(test_plan_steps_reader LIBS imucal::io LABELS json)
 

@@ -296,6 +296,37 @@ class TestImuLogCsv : public QObject {
     QCOMPARE(warningsText(log), QStringLiteral("line 4: gap of 3 samples (0.015 s)"));
   }
 
+  void readsAPreambleAndNumberedRows() {
+    // A logger's metadata before the header, no time column: the rows at the spec's rate.
+    SensorSpec spec = SensorSpec::defaults();
+    spec.sampleRate = 50.0;
+    spec.log.preambleLines = 2;
+    spec.log.timeFromRows = true;
+    const QByteArray content = "Fs,50\nWaiting time,3\ngx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n"
+                               "0.1,0,0,0,0,9.8\n0.2,0,0,0,0,9.8\n# a comment\n0.3,0,0,0,0,9.8\n";
+    const ImuLog log = readImuLog(dir_.write(QStringLiteral("numbered.csv"), content), spec);
+    QCOMPARE(log.samples.size(), std::size_t{3});
+    QCOMPARE(log.samples[1].t, 0.02);
+    QCOMPARE(log.samples[2].t, 0.04);
+    QCOMPARE(log.samples[2].gyro.x(), 0.3);
+    QCOMPARE(log.comments, (std::vector<std::string>{"Fs,50", "Waiting time,3", "a comment"}));
+    QCOMPARE(log.sampleRate, 50.0);
+  }
+
+  void rejectsAMisfitPreambleOrTime() {
+    SensorSpec spec = SensorSpec::defaults();
+    spec.log.preambleLines = 3;
+    IMUCAL_VERIFY_INPUT_ERROR(readImuLog(dir_.write(QStringLiteral("short-preamble.csv"), "Fs,100\n# only\n"), spec),
+                              2, "", "the file ends within its 3 preamble lines (log.preamble_lines)");
+    spec.log.preambleLines = 0;
+    spec.log.timeFromRows = true;
+    IMUCAL_VERIFY_INPUT_ERROR(
+        readImuLog(dir_.write(QStringLiteral("rows-with-time.csv"),
+                              "t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n0,0,0,0,0,0,9.8\n"),
+                   spec),
+        1, "t_s", "a time column, where the spec's log.time is \"rows\"");
+  }
+
   void readsRawCounts() {
     SensorSpec spec = SensorSpec::defaults();
     spec.raw.gyroScale = Eigen::Vector3d::Constant(0.01 * units::kDegPerSecond);
@@ -315,7 +346,7 @@ class TestImuLogCsv : public QObject {
 
   void mapsTheSpecsColumnNames() {
     SensorSpec spec = SensorSpec::defaults();
-    spec.logColumns = {{"Time", "t_s"},       {"GyroX", "gx_deg_s"}, {"GyroY", "gy_deg_s"},
+    spec.log.columns = {{"Time", "t_s"},       {"GyroX", "gx_deg_s"}, {"GyroY", "gy_deg_s"},
                        {"GyroZ", "gz_deg_s"}, {"AccX", "ax_m_s2"},   {"AccY", "ay_m_s2"},
                        {"AccZ", "az_m_s2"}};
     const std::string path = dir_.write(QStringLiteral("mapped.csv"),
@@ -333,7 +364,7 @@ class TestImuLogCsv : public QObject {
     SensorSpec spec = SensorSpec::defaults();
     spec.raw.accelScale = Eigen::Vector3d::Constant(units::kMilliG);
     spec.raw.accelOffset = Eigen::Vector3d(0, 0, -5);
-    spec.logColumns = {{"Counter", "sample"}, {"AccX", "ax_counts"}, {"AccY", "ay_counts"},
+    spec.log.columns = {{"Counter", "sample"}, {"AccX", "ax_counts"}, {"AccY", "ay_counts"},
                        {"AccZ", "az_counts"}};
     const LogLayout layout =
         parseLogHeader("Counter, Status ,gz_rad_s,gy_rad_s,gx_rad_s,AccX,AccY,AccZ", spec, "stream", 7);

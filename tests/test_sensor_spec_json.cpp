@@ -148,7 +148,7 @@ class TestSensorSpecJson : public QObject {
     expected.gyro.bias = 5.0 * units::kDegPerHour;
     QCOMPARE(firstDifference(spec, expected), QString());
     QCOMPARE(spec.name, expected.name);
-    QVERIFY(spec.logColumns.empty());
+    QVERIFY(spec.log.columns.empty());
   }
 
   void convertsDisplayUnits_data() {
@@ -222,7 +222,7 @@ class TestSensorSpecJson : public QObject {
   void readsLogColumns() {
     const SensorSpec spec =
         parse("{\"log\": {\"columns\": {\"n_samples\": \"sample\", \"gyr_x\": \"gx_deg_s\"}}}");
-    auto columns = spec.logColumns;
+    auto columns = spec.log.columns;
     std::sort(columns.begin(), columns.end());
     QCOMPARE(columns, (imucal::ColumnMap{{"gyr_x", "gx_deg_s"}, {"n_samples", "sample"}}));
   }
@@ -259,7 +259,7 @@ class TestSensorSpecJson : public QObject {
         << "unknown key 'bias_deg_hr'; allowed: bias_deg_h, scale_ppm";
     QTest::newRow("unknown key in log")
         << QByteArray("{\n  \"log\": {\"colums\": {}}\n}") << 2 << "log.colums"
-        << "unknown key 'colums'; allowed: columns";
+        << "unknown key 'colums'; allowed: preamble_lines, columns, time";
     QTest::newRow("text for a number")
         << QByteArray("{\n  \"accel\": {\n    \"bias_mg\": \"2\"\n  }\n}") << 3 << "accel.bias_mg"
         << "must be a number";
@@ -283,6 +283,14 @@ class TestSensorSpecJson : public QObject {
                                        << "must be a string";
     QTest::newRow("fractional max rotations")
         << QByteArray("{\"plan\": {\"max_rotations\": 2.5}}") << 1 << "plan.max_rotations"
+        << "must be a whole number";
+    QTest::newRow("log time neither column nor rows")
+        << QByteArray("{\"log\": {\n\"time\": \"row\"}}") << 2 << "log.time"
+        << "must be \"column\" (a time or sample counter column) or \"rows\"";
+    QTest::newRow("negative preamble")
+        << QByteArray("{\"log\": {\"preamble_lines\": -1}}") << 1 << "log.preamble_lines" << "out of range";
+    QTest::newRow("fractional passes")
+        << QByteArray("{\"filter\": {\"max_passes\": 2.5}}") << 1 << "filter.max_passes"
         << "must be a whole number";
     QTest::newRow("column name not a string")
         << QByteArray("{\"log\": {\"columns\": {\n  \"gyr_x\": 3\n}}}") << 2 << "log.columns.gyr_x"
@@ -421,12 +429,18 @@ class TestSensorSpecJson : public QObject {
     spec.raw.gyroOffset = Eigen::Vector3d(-3, 4, 5.5);
     spec.raw.accelScale = Eigen::Vector3d::Constant(5.9855e-4);
     spec.handMotion = {0.05, 0.3, Eigen::Vector3d(0.05, -0.03, 0.02)};
-    spec.logColumns = {{"acc_x", "ax_m_s2"}, {"n", "sample"}};
+    spec.log.columns = {{"acc_x", "ax_m_s2"}, {"n", "sample"}};
+    spec.log.preambleLines = 4;
+    spec.log.timeFromRows = true;
+    spec.filter.maxPasses = 7;
 
     const SensorSpec read = parse(sensorSpecToJson(spec));
     QCOMPARE(firstDifference(read, spec), QString());
     QCOMPARE(read.name, spec.name);
-    QCOMPARE(read.logColumns, spec.logColumns);
+    QCOMPARE(read.log.columns, spec.log.columns);
+    QCOMPARE(read.log.preambleLines, 4);
+    QVERIFY(read.log.timeFromRows);
+    QCOMPARE(read.filter.maxPasses, 7);
 
     QTemporaryDir dir;
     const std::string path = dir.filePath(QStringLiteral("spec.json")).toStdString();

@@ -38,6 +38,7 @@ std::optional<ImuSample> LogLineParser::readRow(std::string_view line) {
   } catch (const io::InputError&) {
     return std::nullopt;
   }
+  if (layout_->rowNumbered) sample.t = static_cast<double>(rows_++);
   if (layout_->counter()) {
     if (!firstCount_) firstCount_ = sample.t;
     sample.t = (sample.t - *firstCount_) / spec_.sampleRate;
@@ -48,6 +49,7 @@ std::optional<ImuSample> LogLineParser::readRow(std::string_view line) {
 
 std::optional<ImuSample> LogLineParser::parse(std::string_view line) {
   ++lineNumber_;
+  if (lineNumber_ <= spec_.log.preambleLines) return std::nullopt;  // a logger's metadata
   line = trimmed(line);
   if (line.empty() || line.front() == '#') return std::nullopt;
   if (!hasHeader()) {

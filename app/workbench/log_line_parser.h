@@ -43,6 +43,7 @@ class LogLineParser {
   std::optional<io::LogLayout> layout_;
   int lineNumber_ = 0;
   std::optional<double> firstCount_;  ///< a counter's first value
+  long long rows_ = 0;                 ///< data rows so far, the time of numbered rows
   std::optional<double> lastTime_;
   long long garbled_ = 0;
   long long lost_ = 0;

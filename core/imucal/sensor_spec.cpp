@@ -92,6 +92,7 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
   requirePositive(p, "filter.update_rate_hz", s.filter.updateRate);
   requireAtLeast(p, "filter.start_still_s", s.filter.startStill, 2.0,
                  "must be at least 2 (the still detector needs 1.8 s to decide)");
+  if (s.log.preambleLines < 0) p.push_back({"log.preamble_lines", nonNegative});
   if (s.filter.maxPasses < 1 || s.filter.maxPasses > 20)
     p.push_back({"filter.max_passes", "must lie between 1 and 20"});
   requireAtLeast(p, "plan.rotation_rate_deg_s", s.plan.rotationRate, 0.0, nonNegative);

@@ -81,6 +81,13 @@ struct HandMotionSpec {
 /// for logs written by other software.
 using ColumnMap = std::vector<std::pair<std::string, std::string>>;
 
+/// How a log written by other software differs from the canonical form (imu_log_csv.h).
+struct LogFormatSpec {
+  ColumnMap columns;          ///< log.columns
+  int preambleLines = 0;      ///< log.preamble_lines: lines before the header that are no `#` comments
+  bool timeFromRows = false;  ///< log.time "rows": no time column; row k at k / sample_rate_hz
+};
+
 struct SensorSpec {
   std::string name;
   GyroSpec gyro;
@@ -91,7 +98,7 @@ struct SensorSpec {
   PlanSpec plan;
   RawCountsSpec raw;
   HandMotionSpec handMotion;
-  ColumnMap logColumns;
+  LogFormatSpec log;
 
   /// The spec of DESIGN.md section 9 (paper, Table 1), also the defaults of missing keys.
   static SensorSpec defaults();

@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     s.raw.gyroScale.setConstant(0.01 * units::kDegPerSecond);
     s.raw.accelScale.setConstant(1e-3 * units::kG);
     s.raw.accelOffset = Eigen::Vector3d(1, -2, 3);
-    s.logColumns = {{"gyr_x", "gx_deg_s"}, {"n", "sample"}};
+    s.log.columns = {{"gyr_x", "gx_deg_s"}, {"n", "sample"}};
     return s;
   }();
   fuzz::writeInput(in, data, size);

@@ -166,7 +166,7 @@ class TestSpecPanel : public QObject {
     SensorSpec spec = table3();
     spec.raw.gyroScale = Eigen::Vector3d(1e-4, 2e-4, 3e-4);
     spec.raw.accelOffset = Eigen::Vector3d(10, 20, 30);
-    spec.logColumns = {{"gyr_x", "gx_deg_s"}, {"time", "t_s"}};
+    spec.log.columns = {{"gyr_x", "gx_deg_s"}, {"time", "t_s"}};
     panel_->setSpec(spec);
     typeInto(editor(QStringLiteral("plan.dwell_s")), QStringLiteral("5"));
     typeInto(panel_->findChild<QLineEdit*>(QStringLiteral("name")), QStringLiteral("Renamed"));
@@ -179,7 +179,7 @@ class TestSpecPanel : public QObject {
     QCOMPARE(edited.handMotion.rateUnevenness, spec.handMotion.rateUnevenness);
     QVERIFY(edited.raw.gyroScale == spec.raw.gyroScale);
     QVERIFY(edited.raw.accelOffset == spec.raw.accelOffset);
-    QVERIFY(edited.logColumns == spec.logColumns);
+    QVERIFY(edited.log.columns == spec.log.columns);
   }
 
   void loadEditSaveGivesTheEditedSpecFile() {

@@ -99,7 +99,7 @@ class TestSerialSource : public QObject {
     SensorSpec spec;
     spec.sampleRate = 200.0;
     spec.raw.gyroScale = Eigen::Vector3d::Constant(0.01 * units::kDeg);  // 0.01 deg/s per count
-    spec.logColumns = {{"Counter", "sample"}, {"GyrX", "gx_counts"}, {"GyrY", "gy_counts"},
+    spec.log.columns = {{"Counter", "sample"}, {"GyrX", "gx_counts"}, {"GyrY", "gy_counts"},
                        {"GyrZ", "gz_counts"}};
     LogLineParser parser(spec);
     QVERIFY(!parser.parse("Counter,GyrX,GyrY,GyrZ,ax_g,ay_g,az_g,temperature"));

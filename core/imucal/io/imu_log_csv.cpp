@@ -168,6 +168,9 @@ class HeaderParser {
 
   LogLayout parse(std::string_view line, int lineNumber) {
     layout_.headerLine = lineNumber;
+    layout_.rowNumbered = spec_.log.timeFromRows;
+    if (layout_.rowNumbered && !(spec_.sampleRate > 0.0))
+      fail("", "rows without a time column (log.time \"rows\") need the spec's sample_rate_hz");
     const auto columns = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
     if (columns > limits::kLogColumns)
       fail("", std::to_string(columns) + " columns, more than the limit of " +
@@ -184,7 +187,7 @@ class HeaderParser {
   }
 
   std::string canonicalName(const std::string& name) const {
-    for (const auto& [theirs, canonical] : spec_.logColumns)
+    for (const auto& [theirs, canonical] : spec_.log.columns)
       if (theirs == name) return canonical;
     return name;
   }
@@ -253,6 +256,8 @@ class HeaderParser {
 
   /// Makes the column being added the one for `slot`; a second one is an error.
   void claim(int& slot, const Column& column, const std::string& what) {
+    if (&slot == &layout_.time && layout_.rowNumbered)
+      fail(column.name, "a " + what + " column, where the spec's log.time is \"rows\" (no time column)");
     if (slot >= 0)
       fail(column.name, "a second " + what + " column: '" + layout_.columns[slot].name + "' and '" +
                             column.name + "'");
@@ -260,7 +265,7 @@ class HeaderParser {
   }
 
   void requireAllColumns() const {
-    if (layout_.time < 0) {
+    if (layout_.time < 0 && !layout_.rowNumbered) {
       std::vector<std::string> names;
       for (const std::string& unit : kTimeUnits) names.push_back("t_" + unit);
       names.emplace_back("sample");
@@ -325,6 +330,7 @@ class LogReader {
   ImuLog read(LineReader& lines) {
     fileSize_ = static_cast<std::size_t>(std::max<qint64>(lines.fileSize(), 0));
     TextLine line;
+    readPreamble(lines, line);
     bool sawComment = false;
     while (lines.next(line) && (isBlank(line.text) || isComment(line.text))) {
       if (isComment(line.text)) addComment(line);
@@ -366,9 +372,22 @@ class LogReader {
     if (!names.empty()) warn(layout_.headerLine, "ignored columns: " + names);
   }
 
+  /// The spec's log.preamble_lines first lines, kept as comments as they are.
+  void readPreamble(LineReader& lines, TextLine& line) {
+    for (int k = 0; k < spec_.log.preambleLines; ++k) {
+      if (!lines.next(line))
+        throw InputError(path_, line.number, "",
+                         "the file ends within its " + std::to_string(spec_.log.preambleLines) +
+                             " preamble lines (log.preamble_lines), before the header");
+      keepComment(line, std::string(line.text));
+    }
+  }
+
   /// Keeps a comment; all of them together may hold limits::kLogCommentBytes.
-  void addComment(const TextLine& line) {
-    log_.comments.push_back(commentText(line.text));
+  void addComment(const TextLine& line) { keepComment(line, commentText(line.text)); }
+
+  void keepComment(const TextLine& line, std::string text) {
+    log_.comments.push_back(std::move(text));
     commentBytes_ += log_.comments.back().size();
     if (commentBytes_ > limits::kLogCommentBytes)
       throw InputError(path_, line.number, "",
@@ -376,7 +395,8 @@ class LogReader {
   }
 
   void readRow(const TextLine& line) {
-    const ImuSample sample = parseLogRow(layout_, line.text, path_, line.number, line.last);
+    ImuSample sample = parseLogRow(layout_, line.text, path_, line.number, line.last);
+    if (layout_.rowNumbered) sample.t = static_cast<double>(log_.samples.size());
     if (log_.samples.empty()) reserveRows(line.text.size() + 1);
     requireInOrder(sample.t, line.number);
     log_.samples.push_back(sample);

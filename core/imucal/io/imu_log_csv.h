@@ -5,11 +5,13 @@
 //   t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g
 //   0.00,0.01,...
 //
-// Time: `t_s`, `t_ms` or `t_us`, or a sample counter `sample` with the spec's rate.
+// Time: `t_s`, `t_ms` or `t_us`, or a sample counter `sample` with the spec's rate, or
+// none where the spec's "log.time" is "rows" (row k at k / sample_rate_hz).
 // Gyro columns gx gy gz with unit rad_s | deg_s | counts; accelerometer ax ay az with
 // m_s2 | g | counts. `counts` use the spec's raw scale and offset per axis. Other
 // software's column names are mapped to these by the spec's "log.columns". Columns
-// that are none of these are ignored (and listed in the warnings).
+// that are none of these are ignored (and listed in the warnings). The spec's
+// "log.preamble_lines" first lines (a logger's metadata, "Fs,100") are kept as comments.
 
 #include <array>
 #include <string>
@@ -48,13 +50,17 @@ struct LogColumn {
 struct LogLayout {
   std::vector<LogColumn> columns;
   int headerLine = 0;
-  int time = -1;  ///< the time or counter column
+  int time = -1;  ///< the time or counter column; -1 when the rows are numbered instead
+  /// No time column (the spec's log.time "rows"): each row's t is its number, a counter
+  /// at the spec's rate that the reader of the rows keeps.
+  bool rowNumbered = false;
   std::array<int, 3> gyro = {-1, -1, -1};
   std::array<int, 3> accel = {-1, -1, -1};
 
+  /// The time or counter column; only where the rows are not numbered.
   const LogColumn& timeColumn() const { return columns[static_cast<std::size_t>(time)]; }
   /// Whether time is a sample counter (to be divided by the spec's rate).
-  bool counter() const { return timeColumn().quantity == LogQuantity::Counter; }
+  bool counter() const { return rowNumbered || timeColumn().quantity == LogQuantity::Counter; }
   /// The units of the x columns (counts as deg_s and g, the raw scale's units).
   LogUnits units() const;
   /// The names of the columns that are none of time, counter, gyro or accelerometer.

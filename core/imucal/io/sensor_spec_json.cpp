@@ -123,6 +123,7 @@ struct WholeNumberKey {
 const std::vector<WholeNumberKey>& wholeNumberKeys() {
   static const std::vector<WholeNumberKey> keys = {
       {"filter", "max_passes", [](SensorSpec& s) { return &s.filter.maxPasses; }},
+      {"log", "preamble_lines", [](SensorSpec& s) { return &s.log.preambleLines; }},
       {"plan", "max_rotations", [](SensorSpec& s) { return &s.plan.maxRotations; }},
   };
   return keys;
@@ -132,6 +133,10 @@ const std::vector<WholeNumberKey>& wholeNumberKeys() {
 constexpr std::string_view kNameKey = "name";
 constexpr std::string_view kLogSection = "log";
 constexpr std::string_view kColumnsKey = "columns";
+constexpr std::string_view kTimeKey = "time";
+/// The values of log.time: a time or counter column, or none (rows at the sample rate).
+constexpr std::string_view kTimeFromColumn = "column";
+constexpr std::string_view kTimeFromRows = "rows";
 
 struct KeyName {
   std::string_view section;
@@ -145,6 +150,7 @@ const std::vector<KeyName>& allKeys() {
     for (const NumberKey& key : numberKeys()) all.push_back({key.section, key.name});
     for (const WholeNumberKey& key : wholeNumberKeys()) all.push_back({key.section, key.name});
     all.push_back({kLogSection, kColumnsKey});
+    all.push_back({kLogSection, kTimeKey});
     return all;
   }();
   return keys;
@@ -197,6 +203,7 @@ class SpecReader {
     readName(spec);
     for (const WholeNumberKey& key : wholeNumberKeys()) readWholeNumber(key, key.field(spec));
     readColumns(spec);
+    readTime(spec);
     requireValid(spec);
     for (const NumberKey& key : numberKeys()) requireWithinLimits(key, key.field(spec));
     return spec;
@@ -276,6 +283,16 @@ class SpecReader {
                                              (limit->zeroAllowed ? ", or be 0" : ""));
   }
 
+  void readTime(SensorSpec& spec) const {
+    const QJsonValue value = valueAt(kLogSection, kTimeKey);
+    if (value.isUndefined()) return;
+    if (value != QJsonValue(qs(kTimeFromColumn)) && value != QJsonValue(qs(kTimeFromRows)))
+      source_.fail(keyPath(kLogSection, kTimeKey),
+                   "must be \"column\" (a time or sample counter column) or \"rows\" (no time column: the rows "
+                   "come at sample_rate_hz)");
+    spec.log.timeFromRows = value == QJsonValue(qs(kTimeFromRows));
+  }
+
   void readColumns(SensorSpec& spec) const {
     const QJsonValue value = valueAt(kLogSection, kColumnsKey);
     if (value.isUndefined()) return;
@@ -285,13 +302,13 @@ class SpecReader {
                    "must be an object mapping the log's column names to canonical "
                    "ones, e.g. {\"gyr_x\": \"gx_deg_s\"}");
     const QJsonObject columns = value.toObject();
-    spec.logColumns.clear();
+    spec.log.columns.clear();
     for (auto it = columns.begin(); it != columns.end(); ++it) {
       const std::string theirs = it.key().toStdString();
       if (!it.value().isString())
         source_.fail({path[0], path[1], theirs},
                      "must be a canonical column name such as \"gx_deg_s\"");
-      spec.logColumns.emplace_back(theirs, it.value().toString().toStdString());
+      spec.log.columns.emplace_back(theirs, it.value().toString().toStdString());
     }
   }
 
@@ -352,9 +369,10 @@ QByteArray sensorSpecToJson(const SensorSpec& spec) {
   root.insert(qs(kNameKey), QString::fromStdString(spec.name));
   for (const WholeNumberKey& key : wholeNumberKeys()) sections[key.section].insert(qs(key.name), *key.field(copy));
   QJsonObject columns;
-  for (const auto& [theirs, canonical] : spec.logColumns)
+  for (const auto& [theirs, canonical] : spec.log.columns)
     columns.insert(QString::fromStdString(theirs), QString::fromStdString(canonical));
   sections[kLogSection].insert(qs(kColumnsKey), columns);
+  sections[kLogSection].insert(qs(kTimeKey), qs(spec.log.timeFromRows ? kTimeFromRows : kTimeFromColumn));
   for (const auto& [name, object] : sections) root.insert(qs(name), object);
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }

@@ -11,7 +11,10 @@
 //   raw:   gyro_deg_s_per_count, gyro_offset_counts, accel_mg_per_count,
 //          accel_offset_counts (a number, or [x, y, z])
 //   hand_motion: axis_error_deg, rate_unevenness, lever_arm_m [x, y, z]
-//   log:   columns {"their_name": "gx_deg_s", ...}
+//   log:   columns {"their_name": "gx_deg_s", ...},
+//          preamble_lines (lines before the header that are not # comments: a logger's
+//          metadata such as "Fs,100"; kept as comments), time: "column" (default) or
+//          "rows" (no time column: row k at k / sample_rate_hz)
 
 #include <QByteArray>
 #include <string>

@@ -1,0 +1,92 @@
+// A real consumer unit (an MPU-6050 of tomisuarez2/ImuCalibration, /work/shared/data):
+// raw counts, four lines of a logger's metadata before the header, no time column,
+// nine free poses held by hand for 2-4 s. Read as it is, and calibrated in stages: the
+// gravity-norm fit of the free poses, filter passes to the fixed point, and the model
+// checks that say what of the model this session does not fit.
+#include <QtTest>
+#include <cmath>
+
+#include "imucal/earth.h"
+#include "imucal/held_poses.h"
+#include "imucal/io/imu_log_csv.h"
+#include "imucal/io/sensor_spec_json.h"
+#include "imucal/multi_position.h"
+#include "imucal/unit_calibration.h"
+
+using namespace imucal;
+
+namespace {
+
+const std::string kLogPath = IMUCAL_SHARED_DATA_DIR "/mpu6050-free-poses/example_data_calibration.csv";
+const std::string kSpecPath = IMUCAL_TEST_DATA_DIR "/mpu6050-session-spec.json";
+
+/// RMS of |f| - g over the log's held poses, with the accelerometer compensated by `terms`.
+double gravityRms(const std::vector<ImuSample>& samples, const SensorSpec& spec, const ErrorTerms& terms) {
+  const MultiPositionOptions options;
+  const std::vector<HeldPose> poses = findHeldPoses(samples, spec, options.minPoseDuration, options.poseMargin);
+  const double g = earth::normalGravity(spec.site.latitude, spec.site.height);
+  double sum = 0.0;
+  for (const HeldPose& p : poses) sum += std::pow(terms.compensateAccel(p.meanAccel).norm() - g, 2);
+  return std::sqrt(sum / static_cast<double>(poses.size()));
+}
+
+}  // namespace
+
+class TestMpu6050Log : public QObject {
+  Q_OBJECT
+
+ private:
+  SensorSpec spec_;
+  io::ImuLog log_;
+
+ private slots:
+  void initTestCase() {
+    spec_ = io::readSensorSpec(kSpecPath);
+    log_ = io::readImuLog(kLogPath, spec_);
+  }
+
+  void readsTheFileAsItIs() {
+    // 10,250 lines: 4 of metadata, the header, 10,245 rows at 100 Hz from t = 0.
+    QCOMPARE(log_.samples.size(), std::size_t(10245));
+    QCOMPARE(log_.samples[1].t, 0.01);
+    QCOMPARE(log_.samples.back().t, 102.44);
+    QCOMPARE(log_.comments.size(), std::size_t(4));
+    QCOMPARE(log_.comments.front(), std::string("Fs,100"));
+    // The first row, -12,-812,15032,-447,156,-86 in counts.
+    QCOMPARE(log_.samples.front().accel.z(), 15032 * 0.06103515625 * units::kMilliG);
+    QCOMPARE(log_.samples.front().gyro.x(), -447 * spec_.raw.gyroScale.x());
+  }
+
+  void calibrationFitsGravityAndSaysWhatDoesNotFit() {
+    const UnitCalibration c = calibrateUnit(log_.samples, spec_);
+    QVERIFY(!c.run.failed);
+    QVERIFY(c.converged);
+    QVERIFY(c.coarse && c.coarse->accelMethod == AccelCoarseMethod::GravityNorm);
+    const double raw = gravityRms(log_.samples, spec_, ErrorTerms{});
+    const double corrected = gravityRms(log_.samples, spec_, ErrorTerms::fromVector(c.run.final.estimate));
+    qInfo("%zu passes, inflation %.2f; |f| - g RMS over the held poses %.4f m/s^2 raw, %.4f calibrated",
+          c.passes.size(), c.check.inflation, raw, corrected);
+    QVERIFY(corrected <= 0.01);
+    // The hand-held poses and the datasheet's noise are not this unit's: said, with the
+    // numbers, and the sigmas inflated.
+    QVERIFY(c.check.noise.apart());
+    QVERIFY(c.check.mismatch());
+    QVERIFY(c.check.findings.size() >= 2);
+  }
+
+  void calibratedLogCalibratesToZero() {
+    const UnitCalibration first = calibrateUnit(log_.samples, spec_);
+    std::vector<ImuSample> corrected = log_.samples;
+    const SampleCompensation compensate(ErrorTerms::fromVector(first.run.final.estimate));
+    for (ImuSample& s : corrected) s = compensate(s);
+    const UnitCalibration again = calibrateUnit(corrected, spec_);
+    const TermVector z = again.run.final.estimate.cwiseQuotient(again.run.final.sigma / again.check.inflation);
+    int worst = 0;
+    z.cwiseAbs().maxCoeff(&worst);
+    qInfo("the compensated log's largest term: %s at %.3f of its sigma", kTermNames[std::size_t(worst)].data(), z(worst));
+    QVERIFY(z.cwiseAbs().maxCoeff() < 1.0);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestMpu6050Log)
+#include "test_mpu6050_log.moc"
