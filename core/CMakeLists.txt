@@ -1,32 +1,40 @@
 # imucal_core: the numerical library, C++17 + Eigen only (DESIGN.md section 2).
 add_library(imucal_core STATIC
-  imucal/units.cpp
-  imucal/earth.cpp
-  imucal/attitude.cpp
-  imucal/error_model.cpp
-  imucal/sensor_spec.cpp
-  imucal/rotation_sequence.cpp
-  imucal/trajectory.cpp
-  imucal/strapdown.cpp
-  imucal/imu_simulator.cpp
-  imucal/allan.cpp
-  imucal/still_detector.cpp
-  imucal/error_state_model.cpp
-  imucal/turn_detector.cpp
-  imucal/calibration_filter.cpp
-  imucal/covariance_analysis.cpp
-  imucal/path_planner.cpp
-  imucal/comparison.cpp
-  imucal/six_position.cpp
-  imucal/six_position_segments.cpp
-  imucal/least_squares.cpp
-  imucal/held_poses.cpp
-  imucal/accel_pose_fit.cpp
-  imucal/gyro_rotation_fit.cpp
-  imucal/multi_position.cpp
-  imucal/unit_calibration.cpp
-  imucal/coarse_coverage.cpp
-  imucal/model_check.cpp
+  # model: units, Earth, attitude, the error model and the spec
+  imucal/model/units.cpp
+  imucal/model/earth.cpp
+  imucal/model/attitude.cpp
+  imucal/model/error_model.cpp
+  imucal/model/sensor_spec.cpp
+  # sim: paths, trajectories and the simulated IMU
+  imucal/sim/rotation_sequence.cpp
+  imucal/sim/trajectory.cpp
+  imucal/sim/imu_simulator.cpp
+  # signal: strapdown, still, turn and pose detection, Allan deviation
+  imucal/signal/strapdown.cpp
+  imucal/signal/allan.cpp
+  imucal/signal/still_detector.cpp
+  imucal/signal/turn_detector.cpp
+  imucal/signal/held_poses.cpp
+  # filter: the 30-state model, the calibration filter, the covariance analysis
+  imucal/filter/error_state_model.cpp
+  imucal/filter/calibration_filter.cpp
+  imucal/filter/covariance_analysis.cpp
+  # plan: the path planner and what the coarse stage needs of a path
+  imucal/plan/path_planner.cpp
+  imucal/plan/coarse_coverage.cpp
+  # coarse: the multi-position stage
+  imucal/coarse/least_squares.cpp
+  imucal/coarse/accel_pose_fit.cpp
+  imucal/coarse/gyro_rotation_fit.cpp
+  imucal/coarse/multi_position.cpp
+  # discrete: six-position calibration and the comparison
+  imucal/discrete/six_position.cpp
+  imucal/discrete/six_position_segments.cpp
+  imucal/discrete/comparison.cpp
+  # calibration: a unit's calibration in stages and its model checks
+  imucal/calibration/unit_calibration.cpp
+  imucal/calibration/model_check.cpp
 )
 target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the planner weighs its candidates on all cores

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "imucal/imu_simulator.h"
+#include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/trajectory.h"
+#include "imucal/sim/trajectory.h"
 
 namespace imucal::testing {
 

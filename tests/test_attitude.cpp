@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include "imucal/attitude.h"
-#include "imucal/units.h"
+#include "imucal/model/attitude.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

@@ -3,14 +3,14 @@
 // starts, and the zero-velocity innovation test.
 #include <QtTest>
 
-#include "imucal/chi_square.h"
+#include "imucal/model/chi_square.h"
 #include "simulation_support.h"
 #include <cmath>
 
-#include "imucal/calibration_filter.h"
-#include "imucal/imu_simulator.h"
-#include "imucal/path_planner.h"
-#include "imucal/units.h"
+#include "imucal/filter/calibration_filter.h"
+#include "imucal/sim/imu_simulator.h"
+#include "imucal/plan/path_planner.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

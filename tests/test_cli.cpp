@@ -11,11 +11,11 @@
 #include <QtTest>
 #include <memory>
 
-#include "imucal/imu_simulator.h"
+#include "imucal/sim/imu_simulator.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "test_support.h"
 
 namespace {

@@ -2,7 +2,7 @@
 #include <QtTest>
 #include <cmath>
 
-#include "imucal/comparison.h"
+#include "imucal/discrete/comparison.h"
 
 using namespace imucal;
 

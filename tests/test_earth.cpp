@@ -2,8 +2,8 @@
 #include <QtTest>
 #include <cmath>
 
-#include "imucal/earth.h"
-#include "imucal/units.h"
+#include "imucal/model/earth.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

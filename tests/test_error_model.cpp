@@ -2,9 +2,9 @@
 #include <QtTest>
 #include <random>
 
-#include "imucal/error_model.h"
-#include "imucal/sensor_spec.h"
-#include "imucal/units.h"
+#include "imucal/model/error_model.h"
+#include "imucal/model/sensor_spec.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

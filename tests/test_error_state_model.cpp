@@ -3,10 +3,10 @@
 #include <QtTest>
 #include <random>
 
-#include "imucal/error_state_model.h"
-#include "imucal/imu_simulator.h"
-#include "imucal/strapdown.h"
-#include "imucal/units.h"
+#include "imucal/filter/error_state_model.h"
+#include "imucal/sim/imu_simulator.h"
+#include "imucal/signal/strapdown.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

@@ -13,9 +13,9 @@
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/section_list_json.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/earth.h"
-#include "imucal/six_position.h"
-#include "imucal/unit_calibration.h"
+#include "imucal/model/earth.h"
+#include "imucal/discrete/six_position.h"
+#include "imucal/calibration/unit_calibration.h"
 
 using namespace imucal;
 using namespace imucal::io;

@@ -10,7 +10,7 @@
 
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/input_limits.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "test_support.h"
 
 using imucal::ImuSample;

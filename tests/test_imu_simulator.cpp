@@ -3,9 +3,9 @@
 #include <QtTest>
 #include <cmath>
 
-#include "imucal/allan.h"
-#include "imucal/imu_simulator.h"
-#include "imucal/units.h"
+#include "imucal/signal/allan.h"
+#include "imucal/sim/imu_simulator.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

@@ -6,12 +6,12 @@
 #include <QtTest>
 #include <cmath>
 
-#include "imucal/earth.h"
-#include "imucal/held_poses.h"
+#include "imucal/model/earth.h"
+#include "imucal/signal/held_poses.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/multi_position.h"
-#include "imucal/unit_calibration.h"
+#include "imucal/coarse/multi_position.h"
+#include "imucal/calibration/unit_calibration.h"
 
 using namespace imucal;
 

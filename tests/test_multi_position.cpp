@@ -6,10 +6,10 @@
 #include <cmath>
 #include <random>
 
-#include "imucal/accel_pose_fit.h"
-#include "imucal/earth.h"
-#include "imucal/multi_position.h"
-#include "imucal/path_planner.h"
+#include "imucal/coarse/accel_pose_fit.h"
+#include "imucal/model/earth.h"
+#include "imucal/coarse/multi_position.h"
+#include "imucal/plan/path_planner.h"
 #include "simulation_support.h"
 
 using namespace imucal;

@@ -3,11 +3,11 @@
 // against the filter on simulated data, and specs that cannot be planned.
 #include <QtTest>
 
-#include "imucal/calibration_filter.h"
-#include "imucal/imu_simulator.h"
+#include "imucal/filter/calibration_filter.h"
+#include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/path_planner.h"
-#include "imucal/units.h"
+#include "imucal/plan/path_planner.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

@@ -5,7 +5,7 @@
 #include <QtTest>
 
 #include "imucal/io/plan_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "test_support.h"
 
 using imucal::RotationSequence;

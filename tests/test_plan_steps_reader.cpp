@@ -6,7 +6,7 @@
 
 #include "imucal/io/plan_json.h"
 #include "imucal/io/plan_steps_reader.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "test_support.h"
 
 using namespace imucal;

@@ -2,8 +2,8 @@
 #include <QtTest>
 #include <set>
 
-#include "imucal/rotation_sequence.h"
-#include "imucal/units.h"
+#include "imucal/sim/rotation_sequence.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

@@ -8,7 +8,7 @@
 #include <functional>
 
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "test_support.h"
 
 using imucal::SensorSpec;

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "imucal/imu_simulator.h"
+#include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/six_position.h"
+#include "imucal/discrete/six_position.h"
 #include "simulation_support.h"
 
 using namespace imucal;

@@ -5,11 +5,11 @@
 #include <QJsonObject>
 #include <QtTest>
 
-#include "imucal/imu_simulator.h"
+#include "imucal/sim/imu_simulator.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/still_detector.h"
-#include "imucal/units.h"
+#include "imucal/signal/still_detector.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

@@ -1,9 +1,9 @@
 // Strapdown navigation on noise-free simulated data: it must reproduce the trajectory.
 #include <QtTest>
 
-#include "imucal/imu_simulator.h"
-#include "imucal/strapdown.h"
-#include "imucal/units.h"
+#include "imucal/sim/imu_simulator.h"
+#include "imucal/signal/strapdown.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

@@ -2,10 +2,10 @@
 // simulator's uneven hand turns counted one for one through the calibration filter.
 #include <QtTest>
 
-#include "imucal/calibration_filter.h"
-#include "imucal/imu_simulator.h"
-#include "imucal/turn_detector.h"
-#include "imucal/units.h"
+#include "imucal/filter/calibration_filter.h"
+#include "imucal/sim/imu_simulator.h"
+#include "imucal/signal/turn_detector.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

@@ -6,9 +6,9 @@
 #include <QtTest>
 #include <cmath>
 
-#include "imucal/chi_square.h"
-#include "imucal/path_planner.h"
-#include "imucal/unit_calibration.h"
+#include "imucal/model/chi_square.h"
+#include "imucal/plan/path_planner.h"
+#include "imucal/calibration/unit_calibration.h"
 #include "simulation_support.h"
 
 using namespace imucal;

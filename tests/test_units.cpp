@@ -2,7 +2,7 @@
 #include <QtTest>
 #include <cmath>
 
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

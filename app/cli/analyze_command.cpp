@@ -4,12 +4,12 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "imucal/coarse_coverage.h"
-#include "imucal/covariance_analysis.h"
-#include "imucal/multi_position.h"
+#include "imucal/plan/coarse_coverage.h"
+#include "imucal/filter/covariance_analysis.h"
+#include "imucal/coarse/multi_position.h"
 #include "imucal/io/plan_json.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 
 namespace imucal::cli {
 

@@ -5,13 +5,13 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "imucal/unit_calibration.h"
+#include "imucal/calibration/unit_calibration.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/input_error.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 
 namespace imucal::cli {
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "imucal/error_model.h"
-#include "imucal/rotation_sequence.h"
-#include "imucal/sensor_spec.h"
+#include "imucal/model/error_model.h"
+#include "imucal/sim/rotation_sequence.h"
+#include "imucal/model/sensor_spec.h"
 
 namespace imucal::cli {
 

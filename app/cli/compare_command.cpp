@@ -6,7 +6,7 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "imucal/comparison.h"
+#include "imucal/discrete/comparison.h"
 #include "imucal/io/terms_json.h"
 
 namespace imucal::cli {

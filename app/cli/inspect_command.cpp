@@ -9,13 +9,13 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "imucal/earth.h"
+#include "imucal/model/earth.h"
 #include "imucal/io/atomic_file.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/rotation_sequence.h"
-#include "imucal/still_detector.h"
-#include "imucal/units.h"
+#include "imucal/sim/rotation_sequence.h"
+#include "imucal/signal/still_detector.h"
+#include "imucal/model/units.h"
 
 namespace imucal::cli {
 

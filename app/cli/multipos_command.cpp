@@ -9,7 +9,7 @@
 #include "imucal/io/input_error.h"
 #include "imucal/io/multi_position_json.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/multi_position.h"
+#include "imucal/coarse/multi_position.h"
 
 namespace imucal::cli {
 

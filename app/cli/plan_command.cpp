@@ -8,8 +8,8 @@
 #include "imucal/io/input_error.h"
 #include "imucal/io/plan_json.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/path_planner.h"
-#include "imucal/units.h"
+#include "imucal/plan/path_planner.h"
+#include "imucal/model/units.h"
 
 namespace imucal::cli {
 

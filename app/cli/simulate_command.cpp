@@ -6,11 +6,11 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "imucal/imu_simulator.h"
+#include "imucal/sim/imu_simulator.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 
 namespace imucal::cli {
 

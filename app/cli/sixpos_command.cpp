@@ -13,7 +13,7 @@
 #include "imucal/io/section_list_json.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
-#include "imucal/six_position.h"
+#include "imucal/discrete/six_position.h"
 
 namespace imucal::cli {
 

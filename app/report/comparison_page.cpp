@@ -4,7 +4,7 @@
 // where there is one discrete method, and the truth of a simulation.
 #include <QStringList>
 
-#include "imucal/comparison.h"
+#include "imucal/discrete/comparison.h"
 #include "report/report_sections.h"
 #include "report/report_text.h"
 

@@ -3,8 +3,8 @@
 // turns seen against turns planned, and the discrete calibration's notes.
 #include <cmath>
 
-#include "imucal/earth.h"
-#include "imucal/units.h"
+#include "imucal/model/earth.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/display_text.h"
 #include "report/report_sections.h"
 #include "report/report_text.h"

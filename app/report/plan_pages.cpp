@@ -4,7 +4,7 @@
 #include <QPainter>
 
 #include "imucal/io/plan_steps_reader.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/cube_painter.h"
 #include "imucal/widgets/display_text.h"
 #include "report/report_sections.h"

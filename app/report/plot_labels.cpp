@@ -9,7 +9,7 @@
 #include <qwt_scale_div.h>
 #include <qwt_text.h>
 
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "report/report_text.h"
 
 namespace imucal::report {

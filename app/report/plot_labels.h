@@ -3,7 +3,7 @@
 // group differ by dash pattern as well as colour, but in grey print a name where the
 // curve settles reads faster than matching one of six dash patterns in the legend.
 
-#include "imucal/calibration_filter.h"
+#include "imucal/filter/calibration_filter.h"
 #include "imucal/widgets/estimate_plot.h"
 
 namespace imucal::report {

@@ -10,10 +10,10 @@
 #include <QLocale>
 #include <QString>
 
-#include "imucal/unit_calibration.h"
-#include "imucal/comparison.h"
-#include "imucal/path_planner.h"
-#include "imucal/sensor_spec.h"
+#include "imucal/calibration/unit_calibration.h"
+#include "imucal/discrete/comparison.h"
+#include "imucal/plan/path_planner.h"
+#include "imucal/model/sensor_spec.h"
 
 namespace imucal::report {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "imucal/error_model.h"
+#include "imucal/model/error_model.h"
 #include "imucal/io/terms_json.h"
 #include "imucal/widgets/display_text.h"
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "imucal/error_model.h"
+#include "imucal/model/error_model.h"
 #include "imucal/io/calibration_result_json.h"
 
 namespace imucal::report {

@@ -4,7 +4,7 @@
 #include <QStringList>
 
 #include "imucal/io/calibration_result_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/display_text.h"
 #include "imucal/widgets/spec_fields.h"
 #include "report/report_sections.h"

@@ -6,7 +6,7 @@
 #include <QObject>
 #include <QString>
 
-#include "imucal/rotation_sequence.h"
+#include "imucal/sim/rotation_sequence.h"
 #include "workbench/workbench_types.h"
 
 namespace imucal::workbench {

@@ -18,7 +18,7 @@
 #include <memory>
 #include <vector>
 
-#include "imucal/unit_calibration.h"
+#include "imucal/calibration/unit_calibration.h"
 #include "workbench/workbench_types.h"
 
 namespace imucal::workbench {

@@ -7,7 +7,7 @@
 
 #include "imucal/io/input_error.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/presets.h"
 #include "workbench/session_controller.h"
 #include "workbench/session_report.h"

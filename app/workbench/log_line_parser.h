@@ -12,9 +12,9 @@
 #include <string>
 #include <string_view>
 
-#include "imucal/imu_sample.h"
+#include "imucal/model/imu_sample.h"
 #include "imucal/io/imu_log_csv.h"
-#include "imucal/sensor_spec.h"
+#include "imucal/model/sensor_spec.h"
 
 namespace imucal::workbench {
 

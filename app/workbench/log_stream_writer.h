@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "imucal/imu_sample.h"
+#include "imucal/model/imu_sample.h"
 
 namespace imucal::workbench {
 

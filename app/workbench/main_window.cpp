@@ -19,7 +19,7 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
-#include "imucal/comparison.h"
+#include "imucal/discrete/comparison.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/input_error.h"

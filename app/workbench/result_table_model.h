@@ -6,7 +6,7 @@
 #include <QAbstractTableModel>
 #include <optional>
 
-#include "imucal/calibration_filter.h"
+#include "imucal/filter/calibration_filter.h"
 
 namespace imucal::workbench {
 

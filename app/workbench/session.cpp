@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 
 namespace imucal::workbench {
 

@@ -16,10 +16,10 @@
 #include <optional>
 #include <vector>
 
-#include "imucal/attitude.h"
-#include "imucal/path_planner.h"
-#include "imucal/sensor_spec.h"
-#include "imucal/still_detector.h"
+#include "imucal/model/attitude.h"
+#include "imucal/plan/path_planner.h"
+#include "imucal/model/sensor_spec.h"
+#include "imucal/signal/still_detector.h"
 
 namespace imucal::workbench {
 

@@ -10,7 +10,7 @@
 #include <memory>
 #include <optional>
 
-#include "imucal/path_planner.h"
+#include "imucal/plan/path_planner.h"
 #include "workbench/data_source.h"
 #include "workbench/filter_worker.h"
 #include "workbench/session.h"

@@ -13,9 +13,9 @@
 #include <memory>
 #include <optional>
 
-#include "imucal/calibration_filter.h"
-#include "imucal/error_model.h"
-#include "imucal/path_planner.h"
+#include "imucal/filter/calibration_filter.h"
+#include "imucal/model/error_model.h"
+#include "imucal/plan/path_planner.h"
 #include "workbench/log_stream_writer.h"
 #include "workbench/workbench_types.h"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 
 namespace imucal::workbench {
 

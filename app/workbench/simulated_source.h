@@ -12,10 +12,10 @@
 #include <QTimer>
 #include <memory>
 
-#include "imucal/error_model.h"
-#include "imucal/imu_simulator.h"
-#include "imucal/sensor_spec.h"
-#include "imucal/trajectory.h"
+#include "imucal/model/error_model.h"
+#include "imucal/sim/imu_simulator.h"
+#include "imucal/model/sensor_spec.h"
+#include "imucal/sim/trajectory.h"
 #include "workbench/data_source.h"
 #include "workbench/sample_pacer.h"
 

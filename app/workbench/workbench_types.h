@@ -6,10 +6,10 @@
 #include <QString>
 #include <vector>
 
-#include "imucal/calibration_filter.h"
-#include "imucal/unit_calibration.h"
-#include "imucal/imu_sample.h"
-#include "imucal/rotation_sequence.h"
+#include "imucal/filter/calibration_filter.h"
+#include "imucal/calibration/unit_calibration.h"
+#include "imucal/model/imu_sample.h"
+#include "imucal/sim/rotation_sequence.h"
 
 namespace imucal::workbench {
 

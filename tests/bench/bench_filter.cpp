@@ -7,9 +7,9 @@
 #include <chrono>
 #include <cstdio>
 
-#include "imucal/calibration_filter.h"
-#include "imucal/unit_calibration.h"
-#include "imucal/imu_simulator.h"
+#include "imucal/filter/calibration_filter.h"
+#include "imucal/calibration/unit_calibration.h"
+#include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
 
 using namespace imucal;

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "imucal/path_planner.h"
+#include "imucal/plan/path_planner.h"
 
 using namespace imucal;
 using Clock = std::chrono::steady_clock;

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <string>
 
-#include "imucal/imu_simulator.h"
+#include "imucal/sim/imu_simulator.h"
 #include "imucal/io/imu_log_csv.h"
-#include "imucal/strapdown.h"
-#include "imucal/units.h"
+#include "imucal/signal/strapdown.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 using Clock = std::chrono::steady_clock;

@@ -20,7 +20,7 @@
 #include <qwt_plot_curve.h>
 #include <qwt_scale_engine.h>
 
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/cube_painter.h"
 #include "imucal/widgets/observability_plot.h"
 #include "imucal/widgets/turn_animation.h"

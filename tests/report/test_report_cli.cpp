@@ -11,16 +11,16 @@
 #include <QtTest>
 #include <cmath>
 
-#include "imucal/unit_calibration.h"
+#include "imucal/calibration/unit_calibration.h"
 #include "../simulation_support.h"
-#include "imucal/imu_simulator.h"
+#include "imucal/sim/imu_simulator.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/discrete_result_json.h"
 #include "imucal/io/plan_json.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
-#include "imucal/six_position.h"
-#include "imucal/units.h"
+#include "imucal/discrete/six_position.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 

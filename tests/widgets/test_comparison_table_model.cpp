@@ -6,8 +6,8 @@
 #include <QtTest>
 #include <cmath>
 
-#include "imucal/sensor_spec.h"
-#include "imucal/units.h"
+#include "imucal/model/sensor_spec.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/comparison_table_model.h"
 
 using namespace imucal;

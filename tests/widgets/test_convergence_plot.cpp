@@ -15,7 +15,7 @@
 #include <qwt_scale_map.h>
 #include <qwt_text.h>
 
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/estimate_plot.h"
 #include "imucal/widgets/observability_plot.h"
 #include "imucal/widgets/snapshot_series.h"

@@ -5,7 +5,7 @@
 #include <QSignalSpy>
 #include <QtTest>
 
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/cube_painter.h"
 #include "imucal/widgets/cube_projection.h"
 #include "imucal/widgets/cube_view.h"

@@ -3,7 +3,7 @@
 #include <QAbstractItemModelTester>
 #include <QtTest>
 
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/plan_table_model.h"
 
 using namespace imucal;

@@ -11,10 +11,10 @@
 #include <QSet>
 #include <QtTest>
 
-#include "imucal/calibration_filter.h"
-#include "imucal/imu_simulator.h"
+#include "imucal/filter/calibration_filter.h"
+#include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/cube_painter.h"
 #include "imucal/widgets/estimate_plot.h"
 #include "imucal/widgets/observability_plot.h"

@@ -9,9 +9,9 @@
 #include <QtTest>
 #include <random>
 
-#include "imucal/comparison.h"
-#include "imucal/covariance_analysis.h"
-#include "imucal/path_planner.h"
+#include "imucal/discrete/comparison.h"
+#include "imucal/filter/covariance_analysis.h"
+#include "imucal/plan/path_planner.h"
 #include "imucal/widgets/comparison_table_model.h"
 #include "imucal/widgets/plan_table_model.h"
 #include "imucal/widgets/presets.h"

@@ -10,7 +10,7 @@
 
 #include "../test_support.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/spec_panel.h"
 #include "imucal/widgets/spec_problem_texts.h"
 

@@ -12,9 +12,9 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include "imucal/imu_simulator.h"
+#include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "workbench/log_line_parser.h"
 #include "workbench/log_stream_writer.h"
 #include "workbench/serial_source.h"

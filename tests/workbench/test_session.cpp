@@ -4,8 +4,8 @@
 #include <QSignalSpy>
 #include <QtTest>
 
-#include "imucal/imu_simulator.h"
-#include "imucal/units.h"
+#include "imucal/sim/imu_simulator.h"
+#include "imucal/model/units.h"
 #include "workbench/session.h"
 #include "workbench/session_folder.h"
 #include "workbench/workbench_types.h"

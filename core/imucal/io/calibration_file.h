@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "imucal/error_model.h"
+#include "imucal/model/error_model.h"
 
 namespace imucal::io {
 

@@ -7,7 +7,7 @@
 #include "imucal/io/compensation_json.h"
 #include "imucal/io/multi_position_json.h"
 #include "imucal/io/terms_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 
 namespace imucal::io {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "imucal/unit_calibration.h"
+#include "imucal/calibration/unit_calibration.h"
 
 namespace imucal::io {
 

@@ -7,7 +7,7 @@
 #include <QJsonArray>
 #include <QJsonObject>
 
-#include "imucal/error_model.h"
+#include "imucal/model/error_model.h"
 
 namespace imucal::io {
 

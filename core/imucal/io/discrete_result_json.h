@@ -15,7 +15,7 @@
 
 #include <string>
 
-#include "imucal/six_position.h"
+#include "imucal/discrete/six_position.h"
 
 namespace imucal::io {
 

@@ -11,7 +11,7 @@
 #include "imucal/io/input_error.h"
 #include "imucal/io/input_limits.h"
 #include "imucal/io/line_reader.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 
 namespace imucal::io {
 

@@ -18,8 +18,8 @@
 #include <string_view>
 #include <vector>
 
-#include "imucal/imu_sample.h"
-#include "imucal/sensor_spec.h"
+#include "imucal/model/imu_sample.h"
+#include "imucal/model/sensor_spec.h"
 
 namespace imucal::io {
 

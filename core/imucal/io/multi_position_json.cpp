@@ -2,7 +2,7 @@
 
 #include <QJsonArray>
 
-#include "imucal/earth.h"
+#include "imucal/model/earth.h"
 #include "imucal/io/compensation_json.h"
 #include "imucal/io/terms_json.h"
 

@@ -12,7 +12,7 @@
 #include <QJsonObject>
 #include <string>
 
-#include "imucal/multi_position.h"
+#include "imucal/coarse/multi_position.h"
 
 namespace imucal::io {
 

@@ -10,7 +10,7 @@
 #include "imucal/io/input_limits.h"
 #include "imucal/io/json_source.h"
 #include "imucal/io/terms_json.h"
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 
 namespace imucal::io {
 

@@ -9,9 +9,9 @@
 
 #include <string>
 
-#include "imucal/covariance_analysis.h"
-#include "imucal/path_planner.h"
-#include "imucal/rotation_sequence.h"
+#include "imucal/filter/covariance_analysis.h"
+#include "imucal/plan/path_planner.h"
+#include "imucal/sim/rotation_sequence.h"
 
 namespace imucal::io {
 

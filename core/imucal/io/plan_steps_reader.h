@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "imucal/path_planner.h"
+#include "imucal/plan/path_planner.h"
 
 namespace imucal::io {
 

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "imucal/six_position.h"
+#include "imucal/discrete/six_position.h"
 
 namespace imucal::io {
 

@@ -19,7 +19,7 @@
 #include <QByteArray>
 #include <string>
 
-#include "imucal/sensor_spec.h"
+#include "imucal/model/sensor_spec.h"
 
 namespace imucal::io {
 

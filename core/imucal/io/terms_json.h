@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "imucal/error_model.h"
+#include "imucal/model/error_model.h"
 
 namespace imucal::io {
 

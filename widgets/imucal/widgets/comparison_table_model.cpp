@@ -8,7 +8,7 @@
 #include <limits>
 #include <utility>
 
-#include "imucal/error_model.h"
+#include "imucal/model/error_model.h"
 #include "imucal/widgets/display_text.h"
 
 namespace imucal::widgets {

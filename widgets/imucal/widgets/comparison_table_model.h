@@ -8,7 +8,7 @@
 #include <QAbstractTableModel>
 #include <vector>
 
-#include "imucal/comparison.h"
+#include "imucal/discrete/comparison.h"
 
 namespace imucal::widgets {
 

@@ -13,7 +13,7 @@
 #include <QPolygonF>
 #include <QTransform>
 
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 #include "imucal/widgets/cube_projection.h"
 
 namespace imucal::widgets {

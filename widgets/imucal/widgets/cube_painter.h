@@ -16,8 +16,8 @@
 #include <QRectF>
 #include <QString>
 
-#include "imucal/attitude.h"
-#include "imucal/rotation_sequence.h"
+#include "imucal/model/attitude.h"
+#include "imucal/sim/rotation_sequence.h"
 
 class QPainter;
 

@@ -5,7 +5,7 @@
 #include <QLocale>
 #include <QString>
 
-#include "imucal/units.h"
+#include "imucal/model/units.h"
 
 namespace imucal::widgets {
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "imucal/error_model.h"
+#include "imucal/model/error_model.h"
 #include "imucal/widgets/convergence_plot.h"
 #include "imucal/widgets/term_groups.h"
 

@@ -5,7 +5,7 @@
 #include <qwt_scale_engine.h>
 #include <qwt_text.h>
 
-#include "imucal/error_model.h"
+#include "imucal/model/error_model.h"
 #include "imucal/widgets/display_text.h"
 #include "imucal/widgets/plot_style.h"
 #include "imucal/widgets/term_groups.h"

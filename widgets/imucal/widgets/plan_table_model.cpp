@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "imucal/error_model.h"
+#include "imucal/model/error_model.h"
 #include "imucal/widgets/display_text.h"
 
 namespace imucal::widgets {

@@ -8,8 +8,8 @@
 #include <QString>
 #include <optional>
 
-#include "imucal/covariance_analysis.h"
-#include "imucal/path_planner.h"
+#include "imucal/filter/covariance_analysis.h"
+#include "imucal/plan/path_planner.h"
 
 namespace imucal::widgets {
 

@@ -5,7 +5,7 @@
 #include <QString>
 #include <vector>
 
-#include "imucal/sensor_spec.h"
+#include "imucal/model/sensor_spec.h"
 
 namespace imucal::widgets {
 

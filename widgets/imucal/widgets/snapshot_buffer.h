@@ -12,7 +12,7 @@
 
 #include <QObject>
 
-#include "imucal/calibration_filter.h"
+#include "imucal/filter/calibration_filter.h"
 
 namespace imucal::widgets {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "imucal/error_model.h"
+#include "imucal/model/error_model.h"
 
 namespace imucal::widgets {
 

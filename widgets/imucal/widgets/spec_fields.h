@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "imucal/sensor_spec.h"
-#include "imucal/units.h"
+#include "imucal/model/sensor_spec.h"
+#include "imucal/model/units.h"
 
 namespace imucal::widgets {
 

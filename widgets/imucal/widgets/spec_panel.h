@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "imucal/sensor_spec.h"
+#include "imucal/model/sensor_spec.h"
 #include "imucal/widgets/presets.h"
 #include "imucal/widgets/spec_fields.h"
 

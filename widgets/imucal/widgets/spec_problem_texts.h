@@ -1,5 +1,5 @@
 #pragma once
-// The reasons validateSpec() (core/imucal/sensor_spec.cpp) gives, marked for translation
+// The reasons validateSpec() (core/imucal/model/sensor_spec.cpp) gives, marked for translation
 // in the context "imucal::SpecProblem": core has no Qt, so the panel translates them.
 // Keep the list in step with validateSpec; test_spec_panel checks that every reason it
 // gives is here.

@@ -2,7 +2,7 @@
 
 #include <QCoreApplication>
 
-#include "imucal/error_model.h"
+#include "imucal/model/error_model.h"
 
 namespace imucal::widgets {
 

@@ -1,6 +1,6 @@
 #include "imucal/widgets/turn_animation.h"
 
-#include "imucal/trajectory.h"
+#include "imucal/sim/trajectory.h"
 
 namespace imucal::widgets {
 

@@ -4,8 +4,8 @@
 // with R the rate profile of a planned turn (trajectory.h: raised-cosine ramps, so the
 // cube starts and stops smoothly). No clock: the cube view drives it, tests call it.
 
-#include "imucal/attitude.h"
-#include "imucal/rotation_sequence.h"
+#include "imucal/model/attitude.h"
+#include "imucal/sim/rotation_sequence.h"
 
 namespace imucal::widgets {
 

@@ -1,0 +1,212 @@
+#include "imucal/calibration/unit_calibration.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/LU>
+
+#include "imucal/model/number_text.h"
+
+namespace imucal {
+
+namespace {
+
+
+/// One filter pass over the samples from `first`, compensated with `terms`.
+/// One filter pass over the samples from `first`, compensated with `terms`, with the
+/// prior of the raw unit's terms `prior`.
+CalibrationRun runPass(const std::vector<ImuSample>& samples, std::size_t first, const ErrorTerms& terms,
+                       const SensorSpec& spec, const TermPrior& prior) {
+  CalibrationFilter filter(spec, CalibrationFilter::Covariance::Structured, residualPrior(prior, terms));
+  const SampleCompensation compensate(terms);
+  for (std::size_t k = first; k < samples.size(); ++k) filter.push(compensate(samples[k]));
+  return finishRun(filter);
+}
+
+/// The run's residual estimates as terms of the raw unit: composed with the
+/// linearization point, the final covariance J P J'.
+void composeRun(CalibrationRun& run, const ErrorTerms& point) {
+  for (CalibrationSnapshot& s : run.history) composeSnapshot(s, point);
+  const TermMatrix J = composeJacobian(point);
+  run.final.estimate = compose(point, ErrorTerms::fromVector(run.final.estimate)).toVector();
+  run.covariance = J * run.covariance * J.transpose();
+  run.final.sigma = run.covariance.diagonal().cwiseSqrt();
+}
+
+}  // namespace
+
+TermPrior unitPrior(const SensorSpec& spec, const MultiPositionResult* coarse) {
+  TermPrior prior{TermVector::Zero(), spec.termPriorSigma()};
+  if (coarse) {
+    prior.mean = coarse->terms.value;
+    prior.sigma = prior.sigma.cwiseMin(kCoarsePriorFactor * *coarse->terms.sigma);
+  }
+  return prior;
+}
+
+TermPrior residualPrior(const TermPrior& prior, const ErrorTerms& point) {
+  const TermMatrix Jinv = composeJacobian(point).inverse();
+  TermPrior residual;
+  residual.mean = Jinv * (prior.mean - point.toVector());
+  residual.sigma = (Jinv.cwiseAbs2() * prior.sigma.cwiseAbs2()).cwiseSqrt();
+  return residual;
+}
+
+void composeSnapshot(CalibrationSnapshot& snapshot, const ErrorTerms& point) {
+  const TermMatrix J = composeJacobian(point);
+  snapshot.estimate = compose(point, ErrorTerms::fromVector(snapshot.estimate)).toVector();
+  snapshot.sigma = (J.cwiseAbs2() * snapshot.sigma.cwiseAbs2()).cwiseSqrt();
+}
+
+int CalibrationPass::largestTerm() const {
+  int i = 0;
+  change.cwiseAbs().maxCoeff(&i);
+  return i;
+}
+
+CalibrationStages stagesOf(const UnitCalibration& calibration) {
+  CalibrationStages stages;
+  if (calibration.coarse)
+    stages.coarse = calibration.coarse->accelMethod == AccelCoarseMethod::GravityNorm ? "gravity norm" : "face vectors";
+  else if (calibration.coarseStage == UnitCalibration::Coarse::Skipped)
+    stages.coarse = "skipped";
+  stages.coarseNotes = calibration.coarseNotes;
+  stages.passes = static_cast<int>(calibration.passes.size());
+  if (!calibration.passes.empty()) stages.lastChange = calibration.passes.back().largestChange();
+  stages.converged = calibration.converged;
+  stages.inflation = calibration.check.inflation;
+  stages.findings = calibration.check.findings;
+  return stages;
+}
+
+std::size_t filterStartIndex(const std::vector<ImuSample>& samples, const SensorSpec& spec) {
+  const std::string needed = "the filter needs a still period of at least " + numberText(spec.filter.startStill, "%.1f") +
+                             " s (filter.start_still_s) to start from";
+  if (samples.size() < 2) throw CalibrationInputError(needed + ", and the log holds fewer than two samples");
+  const double rate = static_cast<double>(samples.size() - 1) / (samples.back().t - samples.front().t);
+  const std::vector<StillPeriod> periods = findStillPeriods(samples, StillDetectorConfig::forSpec(spec), rate, 0.0);
+  const StillPeriod* longest = nullptr;
+  for (const StillPeriod& p : periods) {
+    if (p.endTime - p.startTime >= spec.filter.startStill) return p.first;
+    if (!longest || p.endTime - p.startTime > longest->endTime - longest->startTime) longest = &p;
+  }
+  if (!longest) throw CalibrationInputError(needed + ", and the unit is never still in the log");
+  throw CalibrationInputError(needed + "; the longest in the log is " +
+                              numberText(longest->endTime - longest->startTime, "%.2f") + " s, from t = " +
+                              numberText(longest->startTime, "%.2f") + " s");
+}
+
+namespace {
+
+/// Events of the stages, all at the log's first time.
+class StageEvents {
+ public:
+  explicit StageEvents(double t0) : t0_(t0) {}
+  void info(const std::string& text) { events_.push_back({t0_, FilterEvent::Severity::Info, text}); }
+  void warning(const std::string& text) { events_.push_back({t0_, FilterEvent::Severity::Warning, text}); }
+  const std::vector<FilterEvent>& events() const { return events_; }
+
+ private:
+  double t0_;
+  std::vector<FilterEvent> events_;
+};
+
+/// Step 1: the coarse stage where the spec needs it; its terms are the first point.
+ErrorTerms runCoarseStage(const std::vector<ImuSample>& samples, const SensorSpec& spec, UnitCalibration& result,
+                          StageEvents& events) {
+  if (!coarseStageNeeded(spec)) {
+    result.coarseNotes.push_back("coarse stage not needed: the spec's prior is within the filter's linear range");
+    return {};
+  }
+  try {
+    result.coarse = multiPositionCalibration(samples, spec);
+  } catch (const MultiPositionError& e) {
+    result.coarseStage = UnitCalibration::Coarse::Skipped;
+    result.coarseNotes.push_back(std::string("coarse stage skipped: ") + e.what() +
+                                 "; the filter runs on the raw samples, outside its linear range");
+    events.warning(result.coarseNotes.back());
+    return {};
+  }
+  const MultiPositionResult& coarse = *result.coarse;
+  result.coarseStage = UnitCalibration::Coarse::Done;
+  result.coarseNotes = coarse.notes;
+  events.info("coarse stage: " + std::to_string(coarse.poses.size()) + " still poses, " +
+              std::to_string(coarse.motions.size()) + " motions; |f| - g RMS " +
+              numberText(coarse.gravityNormRmsRaw, "%.4f") + " m/s^2 raw, " +
+              numberText(coarse.gravityNormRms, "%.5f") + " m/s^2 after");
+  for (const std::string& note : coarse.notes) events.warning("coarse stage: " + note);
+  return coarse.errorTerms();
+}
+
+/// Steps 2 and 3: filter passes from `point` until one moves no term by more than
+/// kFixedPointChange sigma.
+void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTerms point, const SensorSpec& spec,
+               UnitCalibration& result, StageEvents& events) {
+  const TermPrior prior = unitPrior(spec, result.coarse ? &*result.coarse : nullptr);
+  for (int pass = 1; pass <= spec.filter.maxPasses; ++pass) {
+    CalibrationRun run = runPass(samples, first, point, spec, prior);
+    CalibrationPass p;
+    p.change = run.final.estimate.cwiseQuotient(run.final.sigma);
+    result.passes.push_back(p);
+    const ErrorTerms linearization = point;
+    point = compose(point, ErrorTerms::fromVector(run.final.estimate));
+    composeRun(run, linearization);
+    result.run = std::move(run);
+    events.info("pass " + std::to_string(pass) + ": the largest change " + numberText(p.largestChange(), "%.3f") +
+                " sigma (" + std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")");
+    if (result.run.failed) return;
+    if (p.largestChange() < kFixedPointChange) {
+      result.converged = true;
+      return;
+    }
+  }
+  const CalibrationPass& last = result.passes.back();
+  const std::string moved = "the last pass still moved " +
+                            std::string(kTermNames[static_cast<std::size_t>(last.largestTerm())]) + " by " +
+                            numberText(last.largestChange(), "%.2f") + " sigma";
+  if (last.largestChange() < kUsableChange) {
+    events.warning("no fixed point within " + std::to_string(spec.filter.maxPasses) +
+                   " passes (filter.max_passes): " + moved);
+    return;
+  }
+  // Passes that still move a term by its sigma have not found the terms: their sigma
+  // says nothing of the error.
+  result.run.failed = true;
+  result.run.events.push_back({samples[first].t, FilterEvent::Severity::Error,
+                               "the filter passes do not converge within " + std::to_string(spec.filter.maxPasses) +
+                                   " (filter.max_passes): " + moved + "; the estimates are not trustworthy"});
+}
+
+/// Step 4: the model checks, and the inflation of every sigma of the run they call for.
+void checkAndInflate(const std::vector<ImuSample>& samples, std::size_t first, const SensorSpec& spec,
+                     UnitCalibration& result, StageEvents& events) {
+  CalibrationRun& run = result.run;
+  result.check = checkModel(samples, first, ErrorTerms::fromVector(run.final.estimate), run.stillNis, spec);
+  const ModelCheck& check = result.check;
+  for (const std::string& finding : check.findings) events.warning(finding);
+  if (!check.mismatch()) return;
+  events.warning("model mismatch: the sigmas are inflated by " + numberText(check.inflation, "%.2f"));
+  run.final.sigma *= check.inflation;
+  run.covariance *= check.inflation * check.inflation;
+  for (CalibrationSnapshot& s : run.history) s.sigma *= check.inflation;
+}
+
+}  // namespace
+
+UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const SensorSpec& spec) {
+  UnitCalibration result;
+  StageEvents events(samples.empty() ? 0.0 : samples.front().t);
+  const ErrorTerms point = runCoarseStage(samples, spec, result, events);
+  const std::size_t first = filterStartIndex(samples, spec);
+  result.startTime = samples[first].t;
+  if (first > 0)
+    events.info("the filter starts at t = " + numberText(samples[first].t, "%.2f") +
+                " s, the first still period of at least " + numberText(spec.filter.startStill, "%.1f") +
+                " s (filter.start_still_s)");
+  runPasses(samples, first, point, spec, result, events);
+  if (!result.run.failed) checkAndInflate(samples, first, spec, result, events);
+  result.run.events.insert(result.run.events.begin(), events.events().begin(), events.events().end());
+  return result;
+}
+
+}  // namespace imucal

@@ -1,0 +1,237 @@
+#include "imucal/coarse/gyro_rotation_fit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/LU>
+
+#include "imucal/model/attitude.h"
+#include "imucal/model/earth.h"
+#include "imucal/coarse/least_squares.h"
+
+namespace imucal {
+
+namespace {
+
+Eigen::Matrix3d gyroMatrixOf(const GyroTermVector& x) {
+  Eigen::Matrix3d K;
+  for (int col = 0; col < 3; ++col) K.col(col) = x.segment<3>(3 + 3 * col);
+  return K;
+}
+
+/// exp([phi x]) (Rodrigues) and the right Jacobian Jr(phi), with exp(phi + d) =
+/// exp(phi) exp(Jr(phi) d) to first order.
+void expAndRightJacobian(const Eigen::Vector3d& phi, Eigen::Matrix3d& R, Eigen::Matrix3d* Jr) {
+  const double theta = phi.norm();
+  const Eigen::Matrix3d W = skew(phi), W2 = W * W;
+  double a, b, c, d;  // R = I + a W + b W^2, Jr = I - c W + d W^2
+  if (theta < 1e-4) {
+    const double t2 = theta * theta;
+    a = 1.0 - t2 / 6.0;
+    b = 0.5 - t2 / 24.0;
+    c = 0.5 - t2 / 24.0;
+    d = 1.0 / 6.0 - t2 / 120.0;
+  } else {
+    a = std::sin(theta) / theta;
+    b = (1.0 - std::cos(theta)) / (theta * theta);
+    c = b;
+    d = (theta - std::sin(theta)) / (theta * theta * theta);
+  }
+  R = Eigen::Matrix3d::Identity() + a * W + b * W2;
+  if (Jr) *Jr = Eigen::Matrix3d::Identity() - c * W + d * W2;
+}
+
+/// s of a pose at each end that its gravity direction there is taken from.
+constexpr double kGravityWindow = 4.0;
+/// Rounds of directions from the terms and terms from the directions, at most.
+constexpr int kDirectionRounds = 5;
+
+/// The smallest sigma of a pose's mean rate, in horizontal Earth rates.
+constexpr double kEarthRateShare = 0.1;
+/// The smallest sigma of a motion's rotation per second (rad/s), for noise-free
+/// simulations.
+constexpr double kRateFloor = 1e-9;
+
+/// Per tangent axis, the 1-sigma of a pose's gravity direction from its scatter.
+double directionSigma(const HeldPose& p, double gravity) {
+  return p.accelNoise.norm() / std::sqrt(3.0 * static_cast<double>(p.samples.size())) / gravity;
+}
+
+}  // namespace
+
+GyroTermVector GyroRotationFit::vector() const {
+  GyroTermVector v;
+  v.head<3>() = bias;
+  for (int col = 0; col < 3; ++col) v.segment<3>(3 + 3 * col) = matrix.col(col);
+  return v;
+}
+
+GyroTermVector gyroPrior(const SensorSpec& spec) {
+  const TermVector prior = spec.termPriorSigma();
+  GyroTermVector v;
+  v << prior.segment<3>(0), prior.segment<9>(6);
+  return v;
+}
+
+GyroTermVector GyroRotationFit::determination(const SensorSpec& spec) const {
+  return gyroPrior(spec).cwiseQuotient(covariance.diagonal().cwiseSqrt());
+}
+
+Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const SampleRange& range,
+                                  const GyroTermVector& gyro, const Eigen::Vector3d& u,
+                                  Eigen::Matrix<double, 3, kGyroTermCount>* jacobian) {
+  const Eigen::Vector3d b = gyro.head<3>();
+  const Eigen::Matrix3d M = (Eigen::Matrix3d::Identity() + gyroMatrixOf(gyro)).inverse();
+  Eigen::Matrix3d C = Eigen::Matrix3d::Identity(), R, Jr;
+  Eigen::Matrix<double, 3, kGyroTermCount> sum = Eigen::Matrix<double, 3, kGyroTermCount>::Zero();
+  Eigen::Matrix<double, 3, kGyroTermCount> dPhi;
+  for (std::size_t k = range.first; k < range.last; ++k) {
+    const double dt = samples[k + 1].t - samples[k].t;
+    const Eigen::Vector3d omega = M * (0.5 * (samples[k].gyro + samples[k + 1].gyro) - b);
+    const Eigen::Vector3d phi = dt * omega;
+    expAndRightJacobian(phi, R, jacobian ? &Jr : nullptr);
+    C = C * R;
+    if (!jacobian) continue;
+    // phi = dt M (w - b): d/db = -dt M; d/d dKg(:, j) = -dt M omega_j (dM = -M dK M).
+    dPhi.leftCols<3>() = -dt * M;
+    for (int j = 0; j < 3; ++j) dPhi.block<3, 3>(0, 3 + 3 * j) = -dt * omega(j) * M;
+    sum += C * Jr * dPhi;
+  }
+  const Eigen::Vector3d v = C.transpose() * u;
+  if (jacobian) *jacobian = skew(v) * C.transpose() * sum;
+  return v;
+}
+
+namespace {
+
+/// The gravity direction at sample `at` from samples [from, to] around it: each
+/// sample's compensated specific force turned to `at` with the compensated gyro.
+Eigen::Vector3d gravityAt(const std::vector<ImuSample>& samples, std::size_t from, std::size_t to, std::size_t at,
+                          const PoseCompensation& terms) {
+  const Eigen::Vector3d b = terms.gyro.head<3>();
+  const Eigen::Matrix3d M = (Eigen::Matrix3d::Identity() + gyroMatrixOf(terms.gyro)).inverse();
+  const Eigen::Matrix3d A = (Eigen::Matrix3d::Identity() + terms.accelMatrix).inverse();
+  // C: body at sample k relative to body at `from` (v_from = C v_k).
+  Eigen::Matrix3d C = Eigen::Matrix3d::Identity(), R, atC = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d sum = A * (samples[from].accel - terms.accelBias);
+  for (std::size_t k = from; k < to; ++k) {
+    const double dt = samples[k + 1].t - samples[k].t;
+    expAndRightJacobian(dt * (M * (0.5 * (samples[k].gyro + samples[k + 1].gyro) - b)), R, nullptr);
+    C = C * R;
+    if (k + 1 == at) atC = C;
+    sum += C * (A * (samples[k + 1].accel - terms.accelBias));
+  }
+  return (atC.transpose() * sum).normalized();
+}
+
+}  // namespace
+
+PoseGravity poseGravity(const std::vector<ImuSample>& samples, const HeldPose& pose, const PoseCompensation& terms) {
+  // At most kGravityWindow of the pose at each end: the gyro also turns with the Earth,
+  // which the gravity direction does not, by up to Omega cos(L) times the window.
+  std::size_t firstEnd = pose.samples.first, lastStart = pose.samples.last;
+  while (firstEnd < pose.samples.last && samples[firstEnd + 1].t - samples[pose.samples.first].t <= kGravityWindow)
+    ++firstEnd;
+  while (lastStart > pose.samples.first && samples[pose.samples.last].t - samples[lastStart - 1].t <= kGravityWindow)
+    --lastStart;
+  PoseGravity g;
+  g.first = gravityAt(samples, pose.samples.first, firstEnd, pose.samples.first, terms);
+  g.last = gravityAt(samples, lastStart, pose.samples.last, pose.samples.last, terms);
+  return g;
+}
+
+GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const std::vector<HeldPose>& poses,
+                                 const std::vector<PoseMotion>& motions, const PoseCompensation& accel,
+                                 const SensorSpec& spec) {
+  const Eigen::Vector3d w_ie = earth::earthRateNav(spec.site.latitude);
+  const double vertical = w_ie.z(), horizontal = w_ie.y();
+  const double gravity = earth::normalGravity(spec.site.latitude, spec.site.height);
+  const int motionRows = 3 * static_cast<int>(motions.size());
+  const int biasRows = 3 * static_cast<int>(poses.size());
+
+  std::vector<PoseGravity> directions(poses.size());
+  LeastSquaresProblem problem;
+  problem.parameterCount = kGyroTermCount;
+  problem.residualCount = motionRows + biasRows;
+  problem.priorSigma = gyroPrior(spec);
+  problem.dataDegreesOfFreedom = 2.0 * static_cast<double>(motions.size()) + biasRows;
+  problem.evaluate = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
+    r.resize(problem.residualCount);
+    if (J) J->setZero(problem.residualCount, kGyroTermCount);
+    const GyroTermVector g = x;
+    Eigen::Matrix<double, 3, kGyroTermCount> dv;
+    for (std::size_t m = 0; m < motions.size(); ++m) {
+      const PoseMotion& motion = motions[m];
+      const HeldPose& a = poses[motion.from];
+      const HeldPose& b = poses[motion.from + 1];
+      const Eigen::Vector3d uA = directions[motion.from].last, uB = directions[motion.from + 1].first;
+      const Eigen::Vector3d v = turnThroughMotion(samples, motion.samples, g, uA, J ? &dv : nullptr);
+      const double T = samples[motion.samples.last].t - samples[motion.samples.first].t;
+      const double sigma = std::sqrt(std::pow(directionSigma(a, gravity), 2) + std::pow(directionSigma(b, gravity), 2) +
+                                     spec.gyro.arw * spec.gyro.arw * T + std::pow(horizontal * T, 2) +
+                                     std::pow(kRateFloor * T, 2));
+      // All three differences: |u_B - v| = 2 sin(angle / 2) grows up to 180 deg, where
+      // the two across u_B would vanish again; along u_B it is second order.
+      const auto row = static_cast<Eigen::Index>(3 * m);
+      r.segment<3>(row) = (uB - v) / sigma;
+      if (J) J->block<3, kGyroTermCount>(row, 0) = -dv / sigma;
+    }
+    const Eigen::Matrix3d I_K = Eigen::Matrix3d::Identity() + gyroMatrixOf(g);
+    for (std::size_t p = 0; p < poses.size(); ++p) {
+      const HeldPose& pose = poses[p];
+      const Eigen::Vector3d up = directions[p].first;
+      const Eigen::Vector3d known = vertical * up;  // the vertical Earth rate in body axes
+      const double n = static_cast<double>(pose.samples.size());
+      Eigen::Vector3d sigma;
+      // At least a tenth of the horizontal Earth rate, which the fit cannot resolve: a pose
+      // with less noise (a simulation without any) would otherwise weigh without bound.
+      const double floor = kEarthRateShare * horizontal;
+      for (int i = 0; i < 3; ++i) sigma(i) = std::sqrt(pose.gyroNoise(i) * pose.gyroNoise(i) / n + floor * floor);
+      const auto row = static_cast<Eigen::Index>(motionRows + 3 * p);
+      r.segment<3>(row) = (pose.meanGyro - g.head<3>() - I_K * known).cwiseQuotient(sigma);
+      if (!J) continue;
+      const Eigen::Matrix3d inv = sigma.cwiseInverse().asDiagonal();
+      J->block<3, 3>(row, 0) = -inv;
+      for (int j = 0; j < 3; ++j) J->block<3, 3>(row, 3 + 3 * j) = -known(j) * inv;
+    }
+  };
+
+  // Start from the bias of the longest pose: the directions of the first round turn
+  // each pose's samples with it, and an uncompensated MEMS bias turns them by degrees.
+  PoseCompensation terms = accel;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(kGyroTermCount);
+  const auto longest = std::max_element(poses.begin(), poses.end(), [](const HeldPose& a, const HeldPose& b) {
+    return a.samples.size() < b.samples.size();
+  });
+  if (longest != poses.end()) x.head<3>() = longest->meanGyro;
+  const GyroTermVector prior = gyroPrior(spec);
+  LeastSquaresFit fit;
+  for (int round = 0; round < kDirectionRounds; ++round) {
+    terms.gyro = x;
+    for (std::size_t p = 0; p < poses.size(); ++p) directions[p] = poseGravity(samples, poses[p], terms);
+    fit = solveLeastSquares(problem, x);
+    const double change = (fit.x - x).cwiseQuotient(prior).cwiseAbs().maxCoeff();
+    x = fit.x;
+    if (change < 1e-4) break;  // the directions no longer move the fit
+  }
+
+  GyroRotationFit out;
+  out.bias = x.head<3>();
+  out.matrix = gyroMatrixOf(x);
+  out.covariance = fit.covariance * std::max(1.0, fit.varianceFactor());
+  // The horizontal Earth rate is one vector for the whole session, seen in every pose's
+  // mean rate: without the heading its part in each bias is unknown, up to
+  // Omega cos(L); taken as the spread over a heading at random, half its square.
+  out.covariance.diagonal().head<3>().array() += horizontal * horizontal / 2.0;
+  out.varianceFactor = fit.varianceFactor();
+  out.motions = static_cast<int>(motions.size());
+  double sum = 0.0;
+  for (const PoseMotion& motion : motions) {
+    const Eigen::Vector3d v = turnThroughMotion(samples, motion.samples, x, directions[motion.from].last);
+    sum += std::pow(std::atan2(v.cross(directions[motion.from + 1].first).norm(), v.dot(directions[motion.from + 1].first)), 2);
+  }
+  out.directionRms = motions.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(motions.size()));
+  return out;
+}
+
+}  // namespace imucal

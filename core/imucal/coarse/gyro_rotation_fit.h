@@ -1,0 +1,84 @@
+#pragma once
+// The gyro part of the coarse stage (multi_position.h): bias Bg and the full dKg from
+// the still poses and the motions between them (Tedaldi, Pretto and Menegatti, ICRA
+// 2014, as in imu_tk), needing no heading:
+//
+//  * each pose's mean rate is Bg + (I + dKg) w_ie^b, of which only the vertical part
+//    Omega sin(L) u (u up, from the calibrated accelerometers) is known; the horizontal
+//    part needs the heading: the fit leaves it in the residuals (the variance factor
+//    sees it) and the bias sigmas hold its spread over an unknown heading;
+//  * the gyro, compensated with the terms, integrated from the last sample of one pose
+//    to the first of the next, must turn the gravity direction of the first into that of
+//    the second: u_B = R' u_A, R = prod_k exp([phi_k x]), phi_k = dt (I + dKg)^-1 (w~ - Bg)
+//    (rates at mid-interval). Residual u_B - R' u_A: three numbers, two of them
+//    independent (the one along u_B is second order), with no false zero at 180 deg.
+//
+// Levenberg-Marquardt on the 12 terms with the analytic Jacobian
+// d(R' u_A) = [v x] R' sum_k C_k Jr(phi_k) d phi_k (C_k = R_1 ... R_k, Jr the right
+// Jacobian of exp), the spec's prior on each term, sigma from the normal matrix scaled
+// by the variance factor. Each pose's gravity direction at an end is the mean of the
+// samples near that end (4 s at most: the gyro also turns with the Earth) turned to it
+// with the gyro, so that a hand's shake does not blur it; directions and fit are
+// repeated until the fit stops moving, from the bias of the longest pose.
+
+#include <vector>
+
+#include "imucal/model/error_model.h"
+#include "imucal/signal/held_poses.h"
+#include "imucal/model/sensor_spec.h"
+
+namespace imucal {
+
+inline constexpr int kGyroTermCount = 12;  ///< Bg (3), dKg column-major (9)
+using GyroTermVector = Eigen::Matrix<double, kGyroTermCount, 1>;
+using GyroTermMatrix = Eigen::Matrix<double, kGyroTermCount, kGyroTermCount>;
+
+/// From pose `from` to pose `from + 1`: samples from the last of one to the first of the
+/// next.
+struct PoseMotion {
+  std::size_t from = 0;
+  SampleRange samples;
+};
+
+struct GyroRotationFit {
+  Eigen::Vector3d bias = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d matrix = Eigen::Matrix3d::Zero();  ///< dKg
+  GyroTermMatrix covariance = GyroTermMatrix::Zero();
+  double directionRms = 0.0;    ///< RMS angle between measured and turned gravity (rad)
+  double varianceFactor = 1.0;  ///< chi^2 per degree of freedom (the sigmas hold max(1, it))
+  int motions = 0;
+
+  GyroTermVector vector() const;
+  /// Prior sigma over fit sigma per term.
+  GyroTermVector determination(const SensorSpec& spec) const;
+};
+
+GyroTermVector gyroPrior(const SensorSpec& spec);
+
+/// The gyro and accelerometer terms the coarse stage works with, as it compensates.
+struct PoseCompensation {
+  GyroTermVector gyro = GyroTermVector::Zero();
+  Eigen::Vector3d accelBias = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d accelMatrix = Eigen::Matrix3d::Zero();
+};
+
+/// v = R' u, R the rotation the compensated gyro integrates over `range` (body at its
+/// last sample relative to body at its first), and dv / d(gyro terms) when `jacobian`
+/// is not null.
+Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const SampleRange& range,
+                                  const GyroTermVector& gyro, const Eigen::Vector3d& u,
+                                  Eigen::Matrix<double, 3, kGyroTermCount>* jacobian = nullptr);
+
+/// A pose's gravity direction (unit, up) at its first and at its last sample.
+struct PoseGravity {
+  Eigen::Vector3d first = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d last = Eigen::Vector3d::UnitZ();
+};
+PoseGravity poseGravity(const std::vector<ImuSample>& samples, const HeldPose& pose, const PoseCompensation& terms);
+
+/// Fits Bg and dKg; `accel` holds the accelerometer terms (its gyro part is ignored).
+GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const std::vector<HeldPose>& poses,
+                                 const std::vector<PoseMotion>& motions, const PoseCompensation& accel,
+                                 const SensorSpec& spec);
+
+}  // namespace imucal

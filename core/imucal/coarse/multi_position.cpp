@@ -1,0 +1,130 @@
+#include "imucal/coarse/multi_position.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "imucal/coarse/accel_pose_fit.h"
+#include "imucal/model/earth.h"
+
+#include "imucal/model/number_text.h"
+
+namespace imucal {
+
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+
+/// Gyro motions between consecutive poses that the gyro can measure: none of its
+/// samples at the spec's full scale.
+std::vector<PoseMotion> measurableMotions(const std::vector<ImuSample>& samples, const std::vector<HeldPose>& poses,
+                                          const SensorSpec& spec, std::vector<std::string>& notes) {
+  std::vector<PoseMotion> motions;
+  for (std::size_t p = 0; p + 1 < poses.size(); ++p) {
+    const SampleRange range{poses[p].samples.last, poses[p + 1].samples.first};
+    bool saturated = false;
+    if (spec.gyro.range > 0.0)
+      for (std::size_t k = range.first; k <= range.last && !saturated; ++k)
+        saturated = samples[k].gyro.cwiseAbs().maxCoeff() >= 0.999 * spec.gyro.range;
+    if (saturated)
+      notes.push_back("the motion from " + numberText(poses[p].endTime, "%.1f") + " s to " +
+                      numberText(poses[p + 1].startTime, "%.1f") +
+                      " s reaches the gyro's full scale (gyro.range_deg_s) and is not used");
+    else
+      motions.push_back({p, range});
+  }
+  return motions;
+}
+
+}  // namespace
+
+std::vector<std::string> MultiPositionResult::undeterminedTerms(double determinedFactor) const {
+  std::vector<std::string> names;
+  for (int i = 0; i < kTermCount; ++i)
+    if (determination(i) < determinedFactor) names.emplace_back(kTermNames[i]);
+  return names;
+}
+
+MultiPositionResult multiPositionCalibration(const std::vector<ImuSample>& samples, const SensorSpec& spec,
+                                             const MultiPositionOptions& options) {
+  MultiPositionResult result;
+  result.poses = findHeldPoses(samples, spec, options.minPoseDuration, options.poseMargin);
+  const std::size_t n = result.poses.size();
+  if (n < 3)
+    throw MultiPositionError("the log holds " + std::to_string(n) + " still pose" + (n == 1 ? "" : "s") + " of at least " +
+                             numberText(options.minPoseDuration, "%.1f") +
+                             " s; the coarse stage needs a pose on every face, or at least " +
+                             std::to_string(options.minSpreadPoses) + " poses spread over the sphere");
+  const double gravity = earth::normalGravity(spec.site.latitude, spec.site.height);
+
+  // Accelerometer: the norm where it determines everything, else the faces, else what
+  // the norm can do.
+  AccelPoseFit accel = fitGravityNorm(result.poses, gravity, spec);
+  const bool normDetermines = static_cast<int>(n) >= options.minSpreadPoses &&
+                              accel.determination(spec).minCoeff() >= options.determinedFactor;
+  const auto faces = poseFaces(result.poses, options.maxFaceTilt);
+  const std::vector<std::string> missing = missingFaces(faces);
+  std::string facesLack = missing.empty() ? std::string() : "none with " + joined(missing);
+  if (!normDetermines && missing.empty()) {
+    const AccelPoseFit onFaces = fitFaceVectors(result.poses, faces, gravity);
+    if (onFaces.maxFaceTilt <= options.faceAlignment) {
+      accel = onFaces;
+      result.accelMethod = AccelCoarseMethod::FaceVectors;
+    } else {
+      facesLack = "they do not lie on their faces (one is " + numberText(onFaces.maxFaceTilt / units::kDeg, "%.1f") +
+                  " deg off)";
+    }
+  }
+  if (!normDetermines && result.accelMethod == AccelCoarseMethod::GravityNorm)
+    result.notes.push_back("the still poses do not determine every accelerometer term: " + std::to_string(n) +
+                           " poses, " + facesLack + "; the coarse stage needs a pose on every face, or at least " +
+                           std::to_string(options.minSpreadPoses) + " poses spread over the sphere");
+  result.gravityNormRmsRaw = gravityNormRms(result.poses, accel.poses, Eigen::Vector3d::Zero(),
+                                            Eigen::Matrix3d::Zero(), gravity);
+  result.gravityNormRms = accel.normRms;
+  result.accelVarianceFactor = accel.varianceFactor;
+
+  // Gyro, on the accelerometer terms.
+  result.motions = measurableMotions(samples, result.poses, spec, result.notes);
+  PoseCompensation compensation;
+  compensation.accelBias = accel.bias;
+  compensation.accelMatrix = accel.matrix;
+  const GyroRotationFit gyro = fitGyroRotations(samples, result.poses, result.motions, compensation, spec);
+  result.directionRms = gyro.directionRms;
+  result.gyroVarianceFactor = gyro.varianceFactor;
+
+  ErrorTerms terms;
+  terms.gyroBias = gyro.bias;
+  terms.gyroMatrix = gyro.matrix;
+  terms.accelBias = accel.bias;
+  terms.accelMatrix = accel.matrix;
+  result.terms.value = terms.toVector();
+  TermVector sigma;
+  const GyroTermVector gyroSigma = gyro.covariance.diagonal().cwiseSqrt();
+  const AccelTermVector accelSigma = accel.covariance.diagonal().cwiseSqrt();
+  sigma << gyroSigma.head<3>(), accelSigma.head<3>(), gyroSigma.tail<9>(), accelSigma.tail<6>();
+  result.terms.sigma = sigma;
+  result.determination = spec.termPriorSigma().cwiseQuotient(sigma);
+
+  const std::vector<std::string> undetermined = result.undeterminedTerms(options.determinedFactor);
+  if (!undetermined.empty())
+    result.notes.push_back("not determined by the poses and motions (sigma above a third of the prior): " +
+                           joined(undetermined));
+  return result;
+}
+
+bool coarseStageNeeded(const SensorSpec& spec) {
+  const double turn = spec.plan.rotationAngle;
+  const double turnTime = spec.plan.rotationRate > 0.0 ? turn / spec.plan.rotationRate : 0.0;
+  const double g = units::kG;
+  const double angle = std::max({spec.gyro.scale * turn, spec.gyro.nonorth * turn, spec.gyro.bias * turnTime,
+                                 spec.accel.bias / g, spec.accel.scale, spec.accel.nonorth});
+  return angle > kLinearRangeAngle;
+}
+
+}  // namespace imucal

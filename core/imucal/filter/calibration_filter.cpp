@@ -1,0 +1,338 @@
+#include "imucal/filter/calibration_filter.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Cholesky>
+
+#include "imucal/model/earth.h"
+#include "imucal/sim/trajectory.h"
+#include "imucal/model/units.h"
+
+namespace imucal {
+
+namespace {
+
+constexpr double kHistoryInterval = 0.1;     ///< s: about 10 Hz
+/// Mean NIS over a second of still updates (expectation 6, standard deviation 0.35 at
+/// 100 Hz) at twice its expectation means the zero-velocity assumption does not hold
+/// (a 2 cm push of the unit reaches 18); the warning ends below 1.5 times. Far above,
+/// the filter has diverged.
+constexpr double kZuptViolationNis = 12.0;
+constexpr double kZuptClearNis = 9.0;
+constexpr double kDivergenceNis = 1000.0;
+/// A gyro sample this close to the spec's full scale is clipped.
+constexpr double kSaturated = 0.999;
+
+std::string fixed(double value, int decimals) {
+  std::ostringstream s;
+  s.precision(decimals);
+  s << std::fixed << value;
+  return s.str();
+}
+
+/// "t = 12.34 s: text", the form of every event message.
+std::string format(double t, const std::string& text) { return "t = " + fixed(t, 2) + " s: " + text; }
+
+/// The body axis whose horizontal part carries the heading: x, or y where x is near
+/// vertical; y points 90 deg counter-clockwise of x seen from above, so its azimuth is
+/// the heading less `offset`.
+struct HeadingAxis {
+  Eigen::Vector3d axis_b;
+  double offset;
+};
+HeadingAxis headingAxis(const Eigen::Vector3d& up_b) {
+  if (std::abs(up_b.x()) > 0.7) return {Eigen::Vector3d::UnitY(), 0.5 * units::kPi};
+  return {Eigen::Vector3d::UnitX(), 0.0};
+}
+
+/// C_nb from the up direction in body axes and the heading (of headingAxis()).
+Eigen::Matrix3d levelledAttitude(const Eigen::Vector3d& up_b, double heading) {
+  const HeadingAxis h = headingAxis(up_b);
+  const double azimuth = heading - h.offset;
+  const Eigen::Vector3d a = (h.axis_b - h.axis_b.dot(up_b) * up_b).normalized();  // azimuth `azimuth`
+  const Eigen::Vector3d b = a.cross(up_b);                               // azimuth + 90 deg
+  const Eigen::Vector3d north = std::cos(azimuth) * a - std::sin(azimuth) * b;
+  const Eigen::Vector3d east = std::sin(azimuth) * a + std::cos(azimuth) * b;
+  Eigen::Matrix3d C_nb;
+  C_nb.row(0) = east.transpose();
+  C_nb.row(1) = north.transpose();
+  C_nb.row(2) = up_b.transpose();
+  return C_nb;
+}
+
+}  // namespace
+
+CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode, const std::optional<TermPrior>& prior)
+    : spec_(spec),
+      mode_(mode),
+      stillDetector_(StillDetectorConfig::forSpec(spec), spec.sampleRate),
+      stillWarmUp_(StillDetectorConfig::forSpec(spec).window + StillDetectorConfig::forSpec(spec).holdTime),
+      updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)),
+      turns_(turningRateThreshold(spec)) {
+  priorVariance_ = spec.termPriorSigma().cwiseAbs2();
+  prior_ = prior.value_or(TermPrior{TermVector::Zero(), spec.termPriorSigma()});
+  recentNis_.assign(static_cast<std::size_t>(std::lround(1.0 / updateInterval_)), 6.0);
+  nisSum_ = 6.0 * static_cast<double>(recentNis_.size());
+}
+
+void CalibrationFilter::push(const ImuSample& sample) {
+  if (phase_ == Phase::Failed) return;
+  if (phase_ == Phase::Running) {
+    process(sample);
+    return;
+  }
+  startBuffer_.push_back(sample);
+  const bool still = stillDetector_.push(sample);
+  const double stillFor = sample.t - startBuffer_.front().t;
+  if (!still && stillFor > stillWarmUp_ + 1.0 / spec_.sampleRate) {
+    fail(format(sample.t, "the log must start with the unit still for at least " +
+                              fixed(spec_.filter.startStill, 1) + " s (filter.start_still_s), but it moved " +
+                              fixed(stillFor, 2) + " s after the start"));
+    return;
+  }
+  if (still && stillFor >= spec_.filter.startStill) start();
+}
+
+void CalibrationFilter::fail(const std::string& message) {
+  phase_ = Phase::Failed;
+  events_.push_back({previous_ ? previous_->t : 0.0, FilterEvent::Severity::Error, message});
+}
+
+void CalibrationFilter::start() {
+  Eigen::Vector3d meanF = Eigen::Vector3d::Zero(), meanW = Eigen::Vector3d::Zero();
+  for (const ImuSample& s : startBuffer_) {
+    meanF += s.accel;
+    meanW += s.gyro;
+  }
+  meanF /= static_cast<double>(startBuffer_.size());
+  meanW /= static_cast<double>(startBuffer_.size());
+  Eigen::Matrix3d C_nb = levelledAttitude(meanF.normalized(), spec_.site.heading);
+  const bool gyrocompass = headingSource(spec_) == HeadingSource::Gyrocompass;
+  if (gyrocompass) {
+    // The mean rate's horizontal part is the Earth rate, pointing North: where it points
+    // in the guessed frame (azimuth a) is how far the guess is off.
+    const Eigen::Vector3d w_n = C_nb * meanW;
+    const double a = std::atan2(w_n.x(), w_n.y());
+    C_nb = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix() * C_nb;
+  }
+  coarseGyroBias_ = meanW - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
+
+  NavState initial;
+  initial.t = startBuffer_.front().t;
+  initial.q_nb = Quaternion(C_nb);
+  initial.position = siteOf(spec_);
+  nav_.emplace(initial);
+  const double stillDuration = startBuffer_.back().t - startBuffer_.front().t;
+  P_ = initialCovariance(spec_, C_nb, meanF, stillDuration, prior_.sigma);
+  startAttitude_ = initial.q_nb;
+  startHeadingSigma_ = std::sqrt(P_(2, 2));
+  // Residual sensor terms relative to the compensation: every term starts at its prior
+  // mean, so the residual of the gyro bias starts at that less the coarse bias.
+  x_.setZero();
+  x_.tail<kSensorStateCount>() = prior_.mean;
+  x_.segment<3>(states::kSensor) -= coarseGyroBias_;
+  refreshLinearization();
+  intervalStart_ = initial.t;
+  nextRecord_ = initial.t;
+  phase_ = Phase::Running;
+
+  // The heading the start-up found, in the convention of levelledAttitude().
+  const HeadingAxis h = headingAxis(meanF.normalized());
+  const Eigen::Vector3d axis_n = C_nb * h.axis_b;
+  const double heading = std::fmod((std::atan2(axis_n.x(), axis_n.y()) + h.offset) / units::kDeg + 360.0, 360.0);
+  const std::string source = gyrocompass ? "by gyrocompassing" : "from the spec (site.heading_deg)";
+  events_.push_back({initial.t, FilterEvent::Severity::Info,
+                     format(initial.t, "levelled from " + std::to_string(startBuffer_.size()) +
+                                           " still samples; heading " + fixed(heading, 2) + " deg " + source +
+                                           ", 1-sigma " + fixed(startHeadingSigma_ / units::kArcmin, 1) +
+                                           " arcmin")});
+  const std::vector<ImuSample> buffered = std::move(startBuffer_);
+  startBuffer_.clear();
+  for (const ImuSample& s : buffered) process(s);
+}
+
+TermVector CalibrationFilter::estimate() const {
+  TermVector e = x_.tail<kSensorStateCount>();
+  e.head<3>() += coarseGyroBias_;
+  return e;
+}
+
+void CalibrationFilter::refreshLinearization() {
+  linearization_ = ErrorTerms::fromVector(estimate());
+  gyroInverse_ = (Eigen::Matrix3d::Identity() + linearization_.gyroMatrix).inverse();
+  accelInverse_ = (Eigen::Matrix3d::Identity() + linearization_.accelMatrix).inverse();
+}
+
+void CalibrationFilter::process(const ImuSample& raw) {
+  ImuSample s = raw;
+  s.gyro -= coarseGyroBias_;
+  if (previous_) nav_->update(*previous_, s);
+  previous_ = s;
+
+  const Eigen::Matrix3d C_nb = nav_->state().q_nb.toRotationMatrix();
+  const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
+  const bool turningNow = turns_.push(s.t, omega_nb.norm());
+  sumC_ += C_nb;
+  sumOmega_ += gyroInverse_ * (raw.gyro - linearization_.gyroBias);
+  sumF_ += accelInverse_ * (raw.accel - linearization_.accelBias);
+  intervalTurning_ = intervalTurning_ || turningNow;
+  if (spec_.gyro.range > 0.0 && raw.gyro.cwiseAbs().maxCoeff() >= kSaturated * spec_.gyro.range) {
+    ++intervalSaturated_;
+    if (!saturationReported_) {
+      saturationReported_ = true;
+      events_.push_back({s.t, FilterEvent::Severity::Warning,
+                         format(s.t, "the gyro reads its full scale (gyro.range_deg_s): the attitude is let go "
+                                     "while it does, and found again from the still periods after")});
+    }
+  } else if (!turningNow) {
+    saturationReported_ = false;  // one event a turn
+  }
+  ++intervalSamples_;
+  if (s.t - intervalStart_ >= updateInterval_ - 1e-9) propagateAndUpdate();
+  if (phase_ == Phase::Running && s.t >= nextRecord_ - 1e-9) {
+    record(s.t);
+    nextRecord_ += kHistoryInterval;
+  }
+}
+
+void CalibrationFilter::propagateAndUpdate() {
+  const double T = previous_->t - intervalStart_;
+  const double n = intervalSamples_;
+  LinearizationPoint point;
+  point.C_nb = sumC_ / n;
+  point.omega_b = sumOmega_ / n;
+  point.f_b = sumF_ / n;
+  point.latitude = nav_->state().position.latitude;
+  point.height = nav_->state().position.height;
+  const Transition Phi = discretize(errorDynamics(point), T);
+  NavMatrix Qk = discreteProcessNoise(Phi, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
+  // A clipped rate is beyond the range by an unknown amount: the attitude may turn by up
+  // to a full-scale rate times the clipped samples' time, on any axis.
+  if (intervalSaturated_ > 0) {
+    const double angle = spec_.gyro.range * intervalSaturated_ / spec_.sampleRate;
+    Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() += angle * angle;
+  }
+
+  // Propagate: the navigation errors grow from themselves and the residual sensor terms.
+  x_.head<kNavStateCount>() = Phi.A * x_.head<kNavStateCount>() + Phi.B * x_.tail<kSensorStateCount>();
+  const ZeroMotionNoise noise = zeroMotionNoise(spec_, intervalTurning_);
+  Vector6 z;
+  z << nav_->state().velocity_n, nav_->state().displacement_n;
+  const Vector6 innovation = z - x_.segment<6>(states::kVelocity);
+  ZeroMotionGain gain;
+  if (mode_ == Covariance::Structured) {
+    propagateCovariance(P_, Phi, Qk);
+    gain = updateCovariance(P_, noise);
+  } else {
+    propagateCovarianceDense(P_, Phi, Qk);
+    gain = updateCovarianceDense(P_, noise);
+  }
+  const Eigen::Matrix<double, kStateCount, 6>& K = gain.K;
+  const Matrix6& S = gain.S;
+  x_ += K * innovation;
+  const double nis = innovation.dot(S.llt().solve(innovation));
+
+  // Closed loop: the navigation errors go back into the strapdown and are reset.
+  nav_->correct(x_.segment<3>(states::kAttitude), x_.segment<3>(states::kVelocity),
+                x_.segment<3>(states::kPosition));
+  x_.head<kNavStateCount>().setZero();
+  refreshLinearization();
+
+  if (!P_.allFinite() || (P_.diagonal().array() <= 0.0).any())
+    fail(format(previous_->t, "the filter diverged: its covariance is no longer positive"));
+  else
+    checkInnovation(nis, intervalTurning_);
+
+  intervalStart_ = previous_->t;
+  intervalSamples_ = 0;
+  sumC_.setZero();
+  sumOmega_.setZero();
+  sumF_.setZero();
+  intervalTurning_ = false;
+  intervalSaturated_ = 0;
+}
+
+void CalibrationFilter::checkInnovation(double nis, bool turning) {
+  // Moving mean over the last second of updates; while turning the noise is inflated
+  // and the test is left to the still periods.
+  const double value = turning ? 6.0 : nis;
+  if (!turning && std::isfinite(nis)) {
+    stillNis_.sum += nis;
+    ++stillNis_.count;
+  }
+  nisSum_ += value - recentNis_[nisNext_];
+  recentNis_[nisNext_] = value;
+  nisNext_ = (nisNext_ + 1) % recentNis_.size();
+  const double meanNis = nisSum_ / static_cast<double>(recentNis_.size());
+  const double t = previous_->t;
+  if (!std::isfinite(nis) || meanNis > kDivergenceNis) {
+    fail(format(t, "the filter diverged: innovations far beyond their covariance (mean NIS " +
+                       fixed(meanNis, 1) + ", expected 6)"));
+  } else if (meanNis > kZuptViolationNis && !zuptWarningActive_) {
+    zuptWarningActive_ = true;
+    events_.push_back({t, FilterEvent::Severity::Warning,
+                       format(t, "zero-velocity assumption violated: the unit moved while it should "
+                                 "be still, or the spec's noise is too optimistic (mean NIS " +
+                                     fixed(meanNis, 1) + ", expected 6)")});
+  } else if (meanNis < kZuptClearNis) {
+    zuptWarningActive_ = false;
+  }
+}
+
+void CalibrationFilter::record(double t) {
+  history_.push_back(snapshot());
+  history_.back().t = t;
+}
+
+CalibrationSnapshot CalibrationFilter::snapshot() const {
+  CalibrationSnapshot s;
+  s.t = previous_ ? previous_->t : 0.0;
+  s.turning = turns_.turning();
+  if (phase_ != Phase::Running && phase_ != Phase::Failed) return s;
+  s.estimate = estimate();
+  const TermVector variance = P_.diagonal().tail<kSensorStateCount>();
+  s.sigma = variance.cwiseSqrt();
+  s.observability = priorVariance_.cwiseQuotient(variance).cwiseSqrt();
+  return s;
+}
+
+void CalibrationFilter::finish() {
+  if (phase_ == Phase::WaitingForStill) {
+    const double length = startBuffer_.empty() ? 0.0 : startBuffer_.back().t - startBuffer_.front().t;
+    fail("the log is too short to start: it needs at least " + fixed(spec_.filter.startStill, 1) +
+         " s still at the start (filter.start_still_s), and holds " + fixed(length, 2) + " s");
+  }
+  if (phase_ == Phase::Failed) {
+    for (const FilterEvent& e : events_)
+      if (e.severity == FilterEvent::Severity::Error) throw CalibrationInputError(e.message);
+  }
+  if (previous_) turns_.finish(previous_->t);
+  if (phase_ == Phase::Running && (history_.empty() || history_.back().t < previous_->t)) record(previous_->t);
+}
+
+CalibrationRun finishRun(CalibrationFilter& filter) {
+  CalibrationRun run;
+  try {
+    filter.finish();
+  } catch (const CalibrationInputError&) {
+    if (filter.phase() != CalibrationFilter::Phase::Failed || filter.history().empty()) throw;
+    run.failed = true;  // diverged after starting: the history up to then is still useful
+  }
+  run.final = filter.snapshot();
+  run.covariance = filter.termCovariance();
+  run.stillNis = filter.stillNis();
+  run.history = filter.history();
+  run.events = filter.events();
+  run.turns = filter.turns();
+  return run;
+}
+
+CalibrationRun calibrateLog(const std::vector<ImuSample>& samples, const SensorSpec& spec,
+                            CalibrationFilter::Covariance mode, const std::optional<TermPrior>& prior) {
+  CalibrationFilter filter(spec, mode, prior);
+  for (const ImuSample& s : samples) filter.push(s);
+  return finishRun(filter);
+}
+
+}  // namespace imucal

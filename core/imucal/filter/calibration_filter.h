@@ -1,0 +1,181 @@
+#pragma once
+// The 30-state system-level calibration filter (DESIGN.md section 5): strapdown
+// navigation of the raw samples, zero-velocity and zero-position-change updates,
+// closed-loop correction of the navigation states, and the 21 sensor terms with honest
+// 1-sigma. Incremental: push samples as they arrive (a worker thread in the workbench,
+// a loop over a log in batch), read snapshots at any time.
+//
+// Start-up: the first still period (filter.start_still_s, 10 s by default) levels the unit from its mean
+// specific force and gives a coarse gyro bias (mean rate minus the Earth rate) that
+// the strapdown compensates from then on, so that a MEMS bias of hundreds of deg/h
+// does not break the small-angle model. The filter then runs from the first sample.
+// The coarse bias is only the linearization point: each term's estimate starts at its
+// prior mean (0 with the spec's sigma unless given), so the start-up data is not counted
+// twice.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "imucal/filter/error_state_model.h"
+#include "imucal/model/imu_sample.h"
+#include "imucal/signal/still_detector.h"
+#include "imucal/signal/strapdown.h"
+#include "imucal/signal/turn_detector.h"
+
+namespace imucal {
+
+/// The filter's estimates at one moment, in SI.
+struct CalibrationSnapshot {
+  double t = 0.0;
+  TermVector estimate = TermVector::Zero();
+  TermVector sigma = TermVector::Zero();
+  TermVector observability = TermVector::Ones();  ///< sqrt(P0 / P) per term (paper eq. 3)
+  bool turning = false;
+};
+
+/// The normalized innovation squared of the still updates over a run: for a filter whose
+/// model fits, each is chi-square with 6 degrees of freedom (at most: the zero-motion
+/// sigmas are an upper bound of what the data hold).
+struct NisStatistics {
+  double sum = 0.0;
+  int count = 0;
+  double mean() const { return count > 0 ? sum / count : 0.0; }
+};
+
+/// A Gaussian prior of the 21 terms, independent per term.
+struct TermPrior {
+  TermVector mean = TermVector::Zero();
+  TermVector sigma = TermVector::Zero();
+};
+
+/// Something the user must hear about, at a time in the log.
+struct FilterEvent {
+  enum class Severity { Info, Warning, Error };
+  double t = 0.0;
+  Severity severity = Severity::Info;
+  std::string message;
+};
+
+/// Thrown when a log cannot be calibrated at all (no still start, too short).
+class CalibrationInputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class CalibrationFilter {
+ public:
+  enum class Phase { WaitingForStill, Running, Failed };
+  enum class Covariance { Structured, DenseReference };
+
+  /// Structured: the block form of error_state_model.h. DenseReference: plain 30x30
+  /// products, the same filter written the straightforward way (benchmarks, tests).
+  /// `prior`: the prior of the 21 terms, the spec's (mean 0) when not given; a coarse
+  /// stage narrows it and a pass on compensated samples moves its mean
+  /// (unit_calibration.h). The observability degree is always relative to the spec's
+  /// prior sigma (paper eq. 3).
+  explicit CalibrationFilter(const SensorSpec& spec, Covariance mode = Covariance::Structured,
+                             const std::optional<TermPrior>& prior = std::nullopt);
+
+  /// Adds a sample (times strictly increasing).
+  void push(const ImuSample& sample);
+  Phase phase() const { return phase_; }
+
+  /// Estimates now; meaningful once running.
+  CalibrationSnapshot snapshot() const;
+  /// The covariance of the 21 estimates now.
+  TermMatrix termCovariance() const { return P_.bottomRightCorner<kSensorStateCount, kSensorStateCount>(); }
+  /// NIS of the still (not turning) updates so far.
+  const NisStatistics& stillNis() const { return stillNis_; }
+  /// Snapshots at about 10 Hz since the start, for plots and reports.
+  const std::vector<CalibrationSnapshot>& history() const { return history_; }
+  /// Start-up facts, warnings (zero-velocity assumption violated) and errors (divergence).
+  const std::vector<FilterEvent>& events() const { return events_; }
+  /// Start and end times of the turns the filter saw (measured rate above threshold).
+  const std::vector<std::pair<double, double>>& turns() const { return turns_.turns(); }
+  /// The attitude the start-up found (levelled, heading from the spec or gyrocompassing)
+  /// and the 1-sigma of its heading (rad).
+  const Quaternion& startAttitude() const { return startAttitude_; }
+  double startHeadingSigma() const { return startHeadingSigma_; }
+
+  /// Ends the run: throws CalibrationInputError when the filter never started (with
+  /// the reason), and closes an open turn.
+  void finish();
+
+ private:
+  void start();
+  void process(const ImuSample& sample);
+  void propagateAndUpdate();
+  void record(double t);
+  void checkInnovation(double nis, bool turning);
+  void fail(const std::string& message);
+  TermVector estimate() const;
+  void refreshLinearization();
+
+  SensorSpec spec_;
+  Covariance mode_;
+  Phase phase_ = Phase::WaitingForStill;
+  StillDetector stillDetector_;
+  double stillWarmUp_;  ///< how long the still detector needs before it can say "still" (s)
+  std::vector<ImuSample> startBuffer_;
+
+  std::optional<Strapdown> nav_;
+  Eigen::Vector3d coarseGyroBias_ = Eigen::Vector3d::Zero();
+  Quaternion startAttitude_ = Quaternion::Identity();
+  double startHeadingSigma_ = 0.0;
+  StateVector x_ = StateVector::Zero();  ///< navigation errors and residual sensor terms
+  StateMatrix P_ = StateMatrix::Zero();
+  TermVector priorVariance_ = TermVector::Ones();  ///< the spec's, for the observability degree
+  TermPrior prior_;                                 ///< what P0 and the initial estimate hold
+  std::optional<ImuSample> previous_;  ///< last sample, compensated with the coarse gyro bias
+  /// The model is linearised at the rate and specific force compensated with the
+  /// current estimate of all 21 terms (the true input, as well as it is known): the
+  /// Jacobians multiply the terms by the true w and f (paper eqs. 4-5).
+  ErrorTerms linearization_;
+  Eigen::Matrix3d gyroInverse_ = Eigen::Matrix3d::Identity();   ///< (I + dKg)^-1
+  Eigen::Matrix3d accelInverse_ = Eigen::Matrix3d::Identity();  ///< (I + dKa)^-1
+
+  // The current update interval: sums for the mean linearization point.
+  double intervalStart_ = 0.0;
+  int intervalSamples_ = 0;
+  Eigen::Matrix3d sumC_ = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d sumOmega_ = Eigen::Vector3d::Zero(), sumF_ = Eigen::Vector3d::Zero();
+  bool intervalTurning_ = false;
+  int intervalSaturated_ = 0;  ///< gyro samples at full scale in the interval
+  bool saturationReported_ = false;  ///< the present turn's clipped samples have their event
+  double updateInterval_;
+
+  TurnDetector turns_;  ///< at turningRateThreshold()
+  std::vector<double> recentNis_;  ///< NIS of the last second of still updates
+  double nisSum_ = 0.0;
+  std::size_t nisNext_ = 0;
+  bool zuptWarningActive_ = false;
+  NisStatistics stillNis_;
+
+  std::vector<CalibrationSnapshot> history_;
+  double nextRecord_ = 0.0;
+  std::vector<FilterEvent> events_;
+};
+
+/// What a finished run of the filter leaves.
+struct CalibrationRun {
+  CalibrationSnapshot final;
+  TermMatrix covariance = TermMatrix::Zero();  ///< of final.estimate
+  NisStatistics stillNis;
+  std::vector<CalibrationSnapshot> history;
+  std::vector<FilterEvent> events;
+  std::vector<std::pair<double, double>> turns;
+  bool failed = false;  ///< diverged after starting; the history up to then is kept
+};
+
+/// Ends the run of `filter` (CalibrationFilter::finish) and collects it. Throws
+/// CalibrationInputError when the filter never started, or failed before its first
+/// snapshot; a filter that diverged later gives a run marked failed.
+CalibrationRun finishRun(CalibrationFilter& filter);
+
+/// Replays a whole log through the filter (the same code as live) and finishes the run.
+CalibrationRun calibrateLog(const std::vector<ImuSample>& samples, const SensorSpec& spec,
+                            CalibrationFilter::Covariance mode = CalibrationFilter::Covariance::Structured,
+                            const std::optional<TermPrior>& prior = std::nullopt);
+
+}  // namespace imucal

@@ -1,0 +1,95 @@
+#include "imucal/filter/covariance_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "imucal/sim/imu_simulator.h"
+
+namespace imucal {
+
+CovarianceAnalysis::CovarianceAnalysis(const SensorSpec& spec, double step, bool dense)
+    : spec_(spec),
+      dense_(dense),
+      updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)),
+      turningThreshold_(turningRateThreshold(spec)),
+      priorVariance_(spec.termPriorSigma().cwiseAbs2()) {
+  step_ = step > 0.0 ? std::max(step, updateInterval_) : updateInterval_;
+}
+
+CovarianceState CovarianceAnalysis::start(const Trajectory& trajectory, double initialStill) const {
+  const ImuSample s = idealImuSample(trajectory, 0.0);
+  CovarianceState state;
+  state.P = initialCovariance(spec_, trajectory.at(0.0).q_nb.toRotationMatrix(), s.accel, initialStill,
+                              spec_.termPriorSigma());
+  return state;
+}
+
+void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& trajectory, double t0,
+                                   double t1) const {
+  const double lat = spec_.site.latitude;
+  double t = t0;
+  while (t < t1 - 1e-9) {
+    // A whole number of filter updates per step, the last step shortened to fit; within
+    // a turn at least 60 steps per turn, so that short fast turns keep their shape.
+    // Steps end at segment boundaries, so that a still step never holds part of a turn.
+    const TrajectorySegment& segment = trajectory.segmentAt(t + 0.5 * updateInterval_);
+    const double step = segment.angle != 0.0 ? std::min(step_, segment.duration / 60.0) : step_;
+    const double end = std::min(t1, segment.t0 + segment.duration);
+    const double updates = std::max(1.0, std::round(std::min(step, end - t) / updateInterval_));
+    const double T = updates * updateInterval_;
+    const double mid = t + 0.5 * T;
+    const MotionState m = trajectory.at(mid);
+    const ImuSample ideal = idealImuSample(trajectory, m, mid);
+    LinearizationPoint p;
+    p.C_nb = m.q_nb.toRotationMatrix();
+    p.omega_b = ideal.gyro;
+    p.f_b = ideal.accel;
+    p.latitude = lat;
+    p.height = spec_.site.height;
+    const Transition Phi = discretize(errorDynamics(p), T);
+    const NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
+    if (dense_) propagateCovarianceDense(state.P, Phi, Qk);
+    else propagateCovariance(state.P, Phi, Qk);
+
+    // The step's updates merged into one: information adds, so R_step = R / sum of
+    // 1 / f^2 over the updates, f the noise factor of each (the filter's turn detector
+    // with its hysteresis, at each update).
+    double information = 0.0;
+    const double factor = spec_.filter.turningSigmaFactor;
+    if (segment.angle == 0.0) {  // still: no rate, no inflation
+      state.turning = false;
+      information = updates;
+    }
+    for (int k = 1; segment.angle != 0.0 && k <= int(updates); ++k) {
+      const double rate = trajectory.rotationRate(t + k * updateInterval_);
+      state.turning = isTurning(rate, state.turning, turningThreshold_);
+      information += state.turning ? 1.0 / (factor * factor) : 1.0;
+    }
+    ZeroMotionNoise noise = zeroMotionNoise(spec_, false);
+    noise.velocity /= std::sqrt(information);
+    noise.position /= std::sqrt(information);
+    if (dense_) updateCovarianceDense(state.P, noise);
+    else updateCovariance(state.P, noise);
+    t += T;
+  }
+}
+
+TermVector CovarianceAnalysis::observability(const CovarianceState& state) const {
+  return priorVariance_.cwiseQuotient(state.P.diagonal().tail<kSensorStateCount>()).cwiseSqrt();
+}
+
+TermVector CovarianceAnalysis::sigma(const CovarianceState& state) {
+  return state.P.diagonal().tail<kSensorStateCount>().cwiseSqrt();
+}
+
+PathAnalysis analyzePath(const RotationSequence& sequence, const SensorSpec& spec, double step) {
+  SensorSpec ideal = spec;
+  ideal.handMotion = {};  // the planned motion, not a hand's
+  const Trajectory trajectory = buildTrajectory(sequence, ideal, 0);
+  const CovarianceAnalysis analysis(ideal, step);
+  CovarianceState state = analysis.start(trajectory, sequence.initialStill);
+  analysis.propagate(state, trajectory, 0.0, trajectory.duration());
+  return {trajectory.duration(), analysis.observability(state), CovarianceAnalysis::sigma(state)};
+}
+
+}  // namespace imucal

@@ -1,0 +1,63 @@
+#pragma once
+// Covariance-only analysis of a rotation sequence (DESIGN.md section 6): for a linear
+// Kalman filter the covariance depends on the trajectory and the noise, not on the
+// data, so the filter's P can be predicted without simulating a single sample. The
+// same model as the filter (error_state_model.h), linearised along the ideal
+// trajectory, with the filter's zero-motion updates and its noise inflation while
+// turning.
+//
+// Speed: the covariance is stepped at `step` seconds instead of at every update; the
+// n updates of a step are merged into one with R / n, which is exact when the state
+// changes little within the step. The default step keeps every sigma within 0.5 % of
+// the full-rate result (test_covariance_analysis).
+
+#include <vector>
+
+#include "imucal/filter/error_state_model.h"
+#include "imucal/sim/trajectory.h"
+
+namespace imucal {
+
+struct CovarianceState {
+  StateMatrix P = StateMatrix::Zero();
+  bool turning = false;  ///< the turn detector's state (it has hysteresis)
+};
+
+class CovarianceAnalysis {
+ public:
+  static constexpr double kDefaultStep = 0.1;  ///< s
+
+  /// step: the propagation step (s); 0 or less: one step per filter update. dense: the
+  /// plain 30x30 propagation and update (the reference for benchmarks).
+  explicit CovarianceAnalysis(const SensorSpec& spec, double step = kDefaultStep, bool dense = false);
+
+  /// P0 of the filter for a trajectory's start (levelled from the initial still).
+  CovarianceState start(const Trajectory& trajectory, double initialStill) const;
+  /// Propagates and updates over [t0, t1] of the trajectory.
+  void propagate(CovarianceState& state, const Trajectory& trajectory, double t0, double t1) const;
+
+  /// sqrt(P0 / P) of the 21 terms (paper eq. 3) and their sigma.
+  TermVector observability(const CovarianceState& state) const;
+  static TermVector sigma(const CovarianceState& state);
+
+  const SensorSpec& spec() const { return spec_; }
+
+ private:
+  SensorSpec spec_;
+  double step_;
+  bool dense_;
+  double updateInterval_;
+  double turningThreshold_;
+  TermVector priorVariance_;
+};
+
+/// The predicted result of a whole path.
+struct PathAnalysis {
+  double totalTime = 0.0;
+  TermVector observability = TermVector::Ones();
+  TermVector sigma = TermVector::Zero();
+};
+PathAnalysis analyzePath(const RotationSequence& sequence, const SensorSpec& spec,
+                         double step = CovarianceAnalysis::kDefaultStep);
+
+}  // namespace imucal

@@ -1,0 +1,207 @@
+#include "imucal/filter/error_state_model.h"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "imucal/model/attitude.h"
+#include "imucal/model/earth.h"
+#include "imucal/signal/still_detector.h"
+
+namespace imucal {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+Eigen::Matrix<double, 3, 6> accelMatrixJacobian(const Vector3d& f) {
+  Eigen::Matrix<double, 3, 6> M = Eigen::Matrix<double, 3, 6>::Zero();
+  M(0, 0) = f.x();
+  M(1, 1) = f.x();
+  M(1, 3) = f.y();
+  M(2, 2) = f.x();
+  M(2, 4) = f.y();
+  M(2, 5) = f.z();
+  return M;
+}
+
+ErrorDynamics errorDynamics(const LinearizationPoint& p) {
+  using namespace states;
+  const double L = p.latitude, h = p.height;
+  const double rm = earth::meridianRadius(L) + h, rn = earth::primeVerticalRadius(L) + h;
+  const double W = earth::kEarthRate;
+  const Vector3d omega_ie = earth::earthRateNav(L);
+  const Vector3d f_n = p.C_nb * p.f_b;
+
+  ErrorDynamics F;
+  // phi' = -[w_ie x] phi + F_phiv dv + F_phip dp - C (Bg + dKg w)
+  F.Fnn.block<3, 3>(kAttitude, kAttitude) = -skew(omega_ie);
+  F.Fnn(0, kVelocity + 1) = -1.0 / rm;
+  F.Fnn(1, kVelocity + 0) = 1.0 / rn;
+  F.Fnn(2, kVelocity + 0) = std::tan(L) / rn;
+  F.Fnn(1, kPosition + 1) = -W * std::sin(L) / rm;  // the Earth rate moves with latitude
+  F.Fnn(2, kPosition + 1) = W * std::cos(L) / rm;
+  // dv' = [f^n x] phi - [2 w_ie x] dv + F_vp dp + C (Ba + dKa f)
+  F.Fnn.block<3, 3>(kVelocity, kAttitude) = skew(f_n);
+  F.Fnn.block<3, 3>(kVelocity, kVelocity) = -2.0 * skew(omega_ie);
+  // Gravity with height and latitude: the exact gradients of the gravity model the
+  // strapdown uses. DESIGN.md section 5 writes 2g/R for the first (0.3 % smaller) and
+  // leaves out the second (1e-8 s^-2): the finite-difference test sees both.
+  F.Fnn(kVelocity + 2, kPosition + 2) = -earth::normalGravityHeightDerivative(L, h);
+  F.Fnn(kVelocity + 2, kPosition + 1) = -earth::normalGravityLatitudeDerivative(L, h) / rm;
+  // dp' = dv
+  F.Fnn.block<3, 3>(kPosition, kVelocity) = Matrix3d::Identity();
+
+  // Sensor columns (relative to state 9): Bg 0-2, Ba 3-5, dKg 6-14, dKa 15-20.
+  F.Fns.block<3, 3>(kAttitude, 0) = -p.C_nb;
+  for (int col = 0; col < 3; ++col)  // d(dKg w)/d(dKg column col) = w_col I3
+    F.Fns.block<3, 3>(kAttitude, 6 + 3 * col) = -p.C_nb * p.omega_b(col);
+  F.Fns.block<3, 3>(kVelocity, 3) = p.C_nb;
+  F.Fns.block<3, 6>(kVelocity, 15) = p.C_nb * accelMatrixJacobian(p.f_b);
+  return F;
+}
+
+StateMatrix ErrorDynamics::dense() const {
+  StateMatrix F = StateMatrix::Zero();
+  F.topLeftCorner<kNavStateCount, kNavStateCount>() = Fnn;
+  F.topRightCorner<kNavStateCount, kSensorStateCount>() = Fns;
+  return F;
+}
+
+Transition discretize(const ErrorDynamics& F, double T) {
+  // (F T)^2 = [[Fnn^2, Fnn Fns], [0, 0]] T^2.
+  Transition Phi;
+  const NavMatrix FnnT = F.Fnn * T;
+  Phi.A = NavMatrix::Identity() + FnnT + 0.5 * FnnT * FnnT;
+  Phi.B = F.Fns * T + 0.5 * FnnT * (F.Fns * T);
+  return Phi;
+}
+
+StateMatrix Transition::dense() const {
+  StateMatrix Phi = StateMatrix::Identity();
+  Phi.topLeftCorner<kNavStateCount, kNavStateCount>() = A;
+  Phi.topRightCorner<kNavStateCount, kSensorStateCount>() = B;
+  return Phi;
+}
+
+NavMatrix discreteProcessNoise(const Transition& Phi, const Matrix3d& C_nb, double arw, double vrw,
+                               double T) {
+  // G Q G' has blocks C ARW^2 C' = ARW^2 I (phi) and VRW^2 I (dv): C is a rotation.
+  NavMatrix GQG = NavMatrix::Zero();
+  GQG.block<3, 3>(0, 0) = arw * arw * (C_nb * C_nb.transpose());
+  GQG.block<3, 3>(3, 3) = vrw * vrw * (C_nb * C_nb.transpose());
+  return 0.5 * T * (Phi.A * GQG * Phi.A.transpose() + GQG);
+}
+
+void propagateCovariance(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk) {
+  // With P = [[Pnn, Pns], [Psn, Pss]] and Phi = [[A, B], [0, I]]:
+  //   Pnn' = A Pnn A' + A Pns B' + B Psn A' + B Pss B' + Qk
+  //   Pns' = A Pns + B Pss,   Pss' = Pss.
+  const auto Pnn = P.topLeftCorner<kNavStateCount, kNavStateCount>();
+  const auto Pns = P.topRightCorner<kNavStateCount, kSensorStateCount>();
+  const auto Pss = P.bottomRightCorner<kSensorStateCount, kSensorStateCount>();
+  // Coefficient-based products: at these sizes faster than the blocked GEMM kernels.
+  const CouplingMatrix BPss = Phi.B.lazyProduct(Pss);
+  const CouplingMatrix APns = Phi.A.lazyProduct(Pns);
+  const CouplingMatrix PnsNew = APns + BPss;
+  const NavMatrix APnsBt = APns.lazyProduct(Phi.B.transpose());
+  const NavMatrix APnn = Phi.A.lazyProduct(Pnn);
+  NavMatrix PnnNew = APnn.lazyProduct(Phi.A.transpose()) + APnsBt + APnsBt.transpose() +
+                     BPss.lazyProduct(Phi.B.transpose()) + Qk;
+  PnnNew = 0.5 * (PnnNew + PnnNew.transpose()).eval();
+  P.topLeftCorner<kNavStateCount, kNavStateCount>() = PnnNew;
+  P.topRightCorner<kNavStateCount, kSensorStateCount>() = PnsNew;
+  P.bottomLeftCorner<kSensorStateCount, kNavStateCount>() = PnsNew.transpose();
+}
+
+ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning) {
+  const double factor = turning ? spec.filter.turningSigmaFactor : 1.0;
+  return {spec.filter.zuptSigma * factor, spec.filter.positionSigma * factor};
+}
+
+double turningRateThreshold(const SensorSpec& spec) { return StillDetectorConfig::forSpec(spec).rotationRate; }
+
+ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise) {
+  // H selects states 3-8, so H P is six rows of P and H P H' a 6x6 block.
+  const Eigen::Matrix<double, 6, kStateCount> HP = P.middleRows<6>(states::kVelocity);
+  Vector6 r;
+  r << Eigen::Vector3d::Constant(noise.velocity * noise.velocity),
+      Eigen::Vector3d::Constant(noise.position * noise.position);
+  ZeroMotionGain g;
+  g.S = HP.middleCols<6>(states::kVelocity);
+  g.S.diagonal() += r;
+  const Eigen::LLT<Matrix6> llt(g.S);
+  // With S = L L' and M = L^-1 H P: K = M' L^-1 and the Joseph form
+  // P - K H P - (K H P)' + K S K' equals P - M' M for this (optimal) gain. The
+  // downdate is computed as one symmetric rank-6 product, so P stays symmetric to the
+  // last bit; the filter checks that it stays positive.
+  const Eigen::Matrix<double, 6, kStateCount> M = llt.matrixL().solve(HP);
+  g.K = llt.matrixU().solve(M).transpose();  // (L'^-1 M)' = P H' S^-1
+  StateMatrix MtM = M.transpose().lazyProduct(M);
+  MtM.triangularView<Eigen::StrictlyUpper>() = MtM.transpose();
+  P -= MtM;
+  return g;
+}
+
+void propagateCovarianceDense(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk) {
+  const StateMatrix PhiD = Phi.dense();
+  StateMatrix Qd = StateMatrix::Zero();
+  Qd.topLeftCorner<kNavStateCount, kNavStateCount>() = Qk;
+  P = PhiD * P * PhiD.transpose() + Qd;
+}
+
+ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& noise) {
+  Eigen::Matrix<double, 6, kStateCount> H = Eigen::Matrix<double, 6, kStateCount>::Zero();
+  H.middleCols<6>(states::kVelocity).setIdentity();
+  Matrix6 R = Matrix6::Zero();
+  R.diagonal() << Eigen::Vector3d::Constant(noise.velocity * noise.velocity),
+      Eigen::Vector3d::Constant(noise.position * noise.position);
+  ZeroMotionGain g;
+  g.S = H * P * H.transpose() + R;
+  g.K = P * H.transpose() * g.S.inverse();
+  const StateMatrix IKH = StateMatrix::Identity() - g.K * H;
+  P = IKH * P * IKH.transpose() + g.K * R * g.K.transpose();
+  P = 0.5 * (P + P.transpose()).eval();
+  return g;
+}
+
+HeadingSource headingSource(const SensorSpec& spec) {
+  const double horizontalEarthRate = earth::kEarthRate * std::cos(spec.site.latitude);
+  return spec.gyro.bias < 0.1 * horizontalEarthRate ? HeadingSource::Gyrocompass : HeadingSource::Spec;
+}
+
+StateMatrix initialCovariance(const SensorSpec& spec, const Matrix3d& C_nb, const Vector3d& f_b,
+                              double stillDuration, const TermVector& termSigma) {
+  using namespace states;
+  StateMatrix P = StateMatrix::Zero();
+  P.bottomRightCorner<kSensorStateCount, kSensorStateCount>() = termSigma.cwiseAbs2().asDiagonal();
+
+  // Tilt from levelling: phi_E = -(C df)_N / g, phi_N = (C df)_E / g, df = Ba + dKa f.
+  const double g = earth::normalGravity(spec.site.latitude, spec.site.height);
+  Eigen::Matrix<double, 3, kSensorStateCount> dfJ = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();
+  dfJ.block<3, 3>(0, 3) = Matrix3d::Identity();
+  dfJ.block<3, 6>(0, 15) = accelMatrixJacobian(f_b);
+  const Eigen::Matrix<double, 3, kSensorStateCount> CdfJ = C_nb * dfJ;
+  Eigen::Matrix<double, 3, kSensorStateCount> L = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();
+  L.row(0) = -CdfJ.row(1) / g;
+  L.row(1) = CdfJ.row(0) / g;
+  if (headingSource(spec) == HeadingSource::Gyrocompass) {
+    const Vector3d omega_ie_b = C_nb.transpose() * earth::earthRateNav(spec.site.latitude);
+    Eigen::Matrix<double, 3, kSensorStateCount> dwJ = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();
+    dwJ.block<3, 3>(0, 0) = Matrix3d::Identity();
+    for (int col = 0; col < 3; ++col) dwJ.block<3, 3>(0, 6 + 3 * col) = omega_ie_b(col) * Matrix3d::Identity();
+    L.row(2) = -(C_nb * dwJ).row(0) / (earth::kEarthRate * std::cos(spec.site.latitude));
+  }
+  const auto Pss = P.bottomRightCorner<kSensorStateCount, kSensorStateCount>();
+  P.block<3, 3>(kAttitude, kAttitude) = L * Pss * L.transpose();
+  P.block<3, kSensorStateCount>(kAttitude, kSensor) = L * Pss;
+  P.block<kSensorStateCount, 3>(kSensor, kAttitude) = (L * Pss).transpose();
+  Vector3d unexplained = spec.filter.attitudeSigma.cwiseAbs2();
+  if (headingSource(spec) == HeadingSource::Gyrocompass)  // white rate noise over the still period
+    unexplained.z() = std::pow(spec.gyro.arw / (earth::kEarthRate * std::cos(spec.site.latitude)), 2) / stillDuration;
+  P.block<3, 3>(kAttitude, kAttitude).diagonal() += unexplained;
+  P.block<3, 3>(kVelocity, kVelocity).diagonal().setConstant(spec.filter.zuptSigma * spec.filter.zuptSigma);
+  P.block<3, 3>(kPosition, kPosition).diagonal().setConstant(spec.filter.positionSigma * spec.filter.positionSigma);
+  return P;
+}
+
+}  // namespace imucal

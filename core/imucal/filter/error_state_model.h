@@ -1,0 +1,126 @@
+#pragma once
+// The 30-state error model of the system-level calibration (DESIGN.md sections 4-5,
+// paper eqs. 6-7): one implementation for the filter and the planner.
+//
+// States (DESIGN.md section 4): phi (0-2), dv (3-5), dp (6-8, ENU metres), then the 21
+// sensor terms in the order of kTermNames (9-29). The sensor terms are random
+// constants, so F = [[Fnn, Fns], [0, 0]]: nine navigation states driven by themselves
+// and by the 21 sensor terms. Every function here keeps that block form; dense()
+// builds the plain 30x30 matrix for tests and for the reference implementations.
+
+#include <Eigen/Core>
+
+#include "imucal/model/sensor_spec.h"
+
+namespace imucal {
+
+inline constexpr int kStateCount = 30;
+inline constexpr int kNavStateCount = 9;
+inline constexpr int kSensorStateCount = kTermCount;
+
+/// Offsets in the state vector.
+namespace states {
+inline constexpr int kAttitude = 0;
+inline constexpr int kVelocity = 3;
+inline constexpr int kPosition = 6;
+inline constexpr int kSensor = 9;  ///< first of the 21 terms; term i is state 9 + i
+}  // namespace states
+
+using StateVector = Eigen::Matrix<double, kStateCount, 1>;
+using StateMatrix = Eigen::Matrix<double, kStateCount, kStateCount>;
+using NavMatrix = Eigen::Matrix<double, kNavStateCount, kNavStateCount>;
+using CouplingMatrix = Eigen::Matrix<double, kNavStateCount, kSensorStateCount>;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+/// Where the model is linearised: attitude, the rate w_ib^b and specific force f^b the
+/// sensor sees (compensated with the current estimate), and the site.
+struct LinearizationPoint {
+  Eigen::Matrix3d C_nb = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d omega_b = Eigen::Vector3d::Zero();  ///< rad/s
+  Eigen::Vector3d f_b = Eigen::Vector3d::Zero();      ///< m/s^2
+  double latitude = 0.0;                              ///< rad
+  double height = 0.0;                                ///< m
+};
+
+/// Continuous-time F in block form (DESIGN.md section 5, unit at rest).
+struct ErrorDynamics {
+  NavMatrix Fnn = NavMatrix::Zero();
+  CouplingMatrix Fns = CouplingMatrix::Zero();
+  StateMatrix dense() const;
+};
+ErrorDynamics errorDynamics(const LinearizationPoint& point);
+
+/// d(dKa f)/d(dKa) for the six lower-triangular terms (DESIGN.md section 5):
+/// [[fx,0,0,0,0,0],[0,fx,0,fy,0,0],[0,0,fx,0,fy,fz]].
+Eigen::Matrix<double, 3, 6> accelMatrixJacobian(const Eigen::Vector3d& f_b);
+
+/// Phi = I + F T + (F T)^2 / 2 = [[A, B], [0, I]].
+struct Transition {
+  NavMatrix A = NavMatrix::Identity();
+  CouplingMatrix B = CouplingMatrix::Zero();
+  StateMatrix dense() const;
+};
+Transition discretize(const ErrorDynamics& F, double T);
+
+/// Qk = (Phi G Q G' Phi' + G Q G') T / 2 with Q = diag(ARW^2 I3, VRW^2 I3) and
+/// G = [-C_nb 0; 0 C_nb; 0]: only the navigation block is non-zero.
+NavMatrix discreteProcessNoise(const Transition& Phi, const Eigen::Matrix3d& C_nb, double arw,
+                               double vrw, double T);
+
+/// P <- Phi P Phi' + Qk, using the block form (the sensor block does not change).
+void propagateCovariance(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk);
+
+/// Measurement sigmas of the zero-velocity / zero-position-change update
+/// (DESIGN.md section 5), multiplied by filter.turning_sigma_factor while turning.
+struct ZeroMotionNoise {
+  double velocity = 0.01;  ///< m/s
+  double position = 0.01;  ///< m
+};
+ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning);
+
+/// The unit counts as turning, for the noise inflation, while its rate relative to the
+/// local level frame (Earth rate removed) is above this: the still detector's rate
+/// threshold (rad/s).
+double turningRateThreshold(const SensorSpec& spec);
+
+/// The turn detector shared by the filter and the planner: a turn starts when the rate
+/// rises above the threshold and ends when it falls below half of it (hysteresis).
+inline bool isTurning(double rate, bool wasTurning, double threshold) {
+  return rate > (wasTurning ? 0.5 : 1.0) * threshold;
+}
+
+/// The Kalman update for z = [v; dp] = H x + noise, H = [0 I 0 0; 0 0 I 0], in the
+/// Joseph form written out for this H (P - K H P - (K H P)' + K S K', then symmetric).
+/// Returns the gain K (30x6); S is the innovation covariance.
+struct ZeroMotionGain {
+  Eigen::Matrix<double, kStateCount, 6> K;
+  Matrix6 S;
+};
+ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise);
+
+/// Where the start heading comes from (DESIGN.md section 5): gyrocompassing from the
+/// mean rate where the gyro bias spec is well below (a tenth of) the horizontal Earth
+/// rate, otherwise the spec's site.heading_deg with filter.attitude_sigma_arcmin[2].
+enum class HeadingSource { Spec, Gyrocompass };
+HeadingSource headingSource(const SensorSpec& spec);
+
+/// The same propagation and update written the straightforward way, with full 30x30
+/// matrices (P = Phi P Phi' + Q; P = (I - K H) P (I - K H)' + K R K'): the reference the
+/// benchmarks compare with and the tests check the block forms against.
+void propagateCovarianceDense(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk);
+ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& noise);
+
+/// Initial covariance (DESIGN.md section 5). The filter levels from the mean specific
+/// force of the first still period, so its tilt error is what the sensor errors made of
+/// that mean: phi_N = (C df)_E / g, phi_E = -(C df)_N / g with df = Ba + dKa f. P0
+/// holds that correlation exactly, plus the spec's attitude sigma (E, N) for what
+/// levelling leaves unexplained; phi_U has the spec's heading sigma or, when
+/// gyrocompassing over `stillDuration`, what the gyro errors make of it:
+/// phi_U = -(C dw)_E / (W cos L), dw = Bg + dKg w_ie, plus the ARW averaged over the
+/// still period; dv and dp start with the measurement sigmas; the sensor terms have the
+/// prior `termSigma` (the spec's, termPriorSigma(), unless a coarse stage narrowed it).
+StateMatrix initialCovariance(const SensorSpec& spec, const Eigen::Matrix3d& C_nb,
+                              const Eigen::Vector3d& f_b, double stillDuration, const TermVector& termSigma);
+
+}  // namespace imucal

@@ -1,0 +1,102 @@
+#include "imucal/model/error_model.h"
+
+#include <Eigen/LU>
+
+namespace imucal {
+
+std::optional<int> termIndex(std::string_view name) {
+  for (int i = 0; i < kTermCount; ++i)
+    if (kTermNames[i] == name) return i;
+  return std::nullopt;
+}
+
+TermKind termKind(int index) {
+  if (index < 3) return TermKind::GyroBias;
+  if (index < 6) return TermKind::AccelBias;
+  const bool diagonal = index == 6 || index == 10 || index == 14 || index == 15 ||
+                        index == 18 || index == 20;
+  return diagonal ? TermKind::ScaleFactor : TermKind::NonOrthogonality;
+}
+
+const units::Unit& termDisplayUnit(int index) {
+  static const units::Unit degPerHour = *units::unitByKey("deg_h");
+  static const units::Unit microG = *units::unitByKey("ug");
+  static const units::Unit ppm = *units::unitByKey("ppm");
+  static const units::Unit arcsec = *units::unitByKey("arcsec");
+  switch (termKind(index)) {
+    case TermKind::GyroBias: return degPerHour;
+    case TermKind::AccelBias: return microG;
+    case TermKind::ScaleFactor: return ppm;
+    case TermKind::NonOrthogonality: break;
+  }
+  return arcsec;
+}
+
+TermVector ErrorTerms::toVector() const {
+  TermVector v;
+  v.segment<3>(0) = gyroBias;
+  v.segment<3>(3) = accelBias;
+  for (int col = 0; col < 3; ++col) v.segment<3>(6 + 3 * col) = gyroMatrix.col(col);
+  for (int k = 0; k < 6; ++k)
+    v(15 + k) = accelMatrix(kAccelLowerEntries[k][0], kAccelLowerEntries[k][1]);
+  return v;
+}
+
+ErrorTerms ErrorTerms::fromVector(const TermVector& v) {
+  ErrorTerms e;
+  e.gyroBias = v.segment<3>(0);
+  e.accelBias = v.segment<3>(3);
+  for (int col = 0; col < 3; ++col) e.gyroMatrix.col(col) = v.segment<3>(6 + 3 * col);
+  for (int k = 0; k < 6; ++k)
+    e.accelMatrix(kAccelLowerEntries[k][0], kAccelLowerEntries[k][1]) = v(15 + k);
+  return e;
+}
+
+Eigen::Vector3d ErrorTerms::applyGyro(const Eigen::Vector3d& omega) const {
+  return omega + gyroMatrix * omega + gyroBias;
+}
+
+Eigen::Vector3d ErrorTerms::applyAccel(const Eigen::Vector3d& f) const {
+  return f + accelMatrix * f + accelBias;
+}
+
+Eigen::Vector3d ErrorTerms::compensateGyro(const Eigen::Vector3d& measured) const {
+  return (Eigen::Matrix3d::Identity() + gyroMatrix).partialPivLu().solve(measured - gyroBias);
+}
+
+Eigen::Vector3d ErrorTerms::compensateAccel(const Eigen::Vector3d& measured) const {
+  return (Eigen::Matrix3d::Identity() + accelMatrix).partialPivLu().solve(measured - accelBias);
+}
+
+SampleCompensation::SampleCompensation(const ErrorTerms& terms)
+    : terms_(terms),
+      gyroInverse_((Eigen::Matrix3d::Identity() + terms.gyroMatrix).inverse()),
+      accelInverse_((Eigen::Matrix3d::Identity() + terms.accelMatrix).inverse()) {}
+
+ImuSample SampleCompensation::operator()(ImuSample sample) const {
+  sample.gyro = gyroInverse_ * (sample.gyro - terms_.gyroBias);
+  sample.accel = accelInverse_ * (sample.accel - terms_.accelBias);
+  return sample;
+}
+
+ErrorTerms compose(const ErrorTerms& first, const ErrorTerms& second) {
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  ErrorTerms total;
+  total.gyroBias = first.gyroBias + (I + first.gyroMatrix) * second.gyroBias;
+  total.accelBias = first.accelBias + (I + first.accelMatrix) * second.accelBias;
+  total.gyroMatrix = first.gyroMatrix + (I + first.gyroMatrix) * second.gyroMatrix;
+  total.accelMatrix = first.accelMatrix + (I + first.accelMatrix) * second.accelMatrix;
+  return total;
+}
+
+TermMatrix composeJacobian(const ErrorTerms& first) {
+  // Linear in `second` with no constant part once `first` is taken out: column i is
+  // what unit term i of `second` adds.
+  const TermVector offset = compose(first, ErrorTerms{}).toVector();
+  TermMatrix J;
+  for (int i = 0; i < kTermCount; ++i)
+    J.col(i) = compose(first, ErrorTerms::fromVector(TermVector::Unit(i))).toVector() - offset;
+  return J;
+}
+
+}  // namespace imucal

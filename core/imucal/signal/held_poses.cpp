@@ -1,0 +1,70 @@
+#include "imucal/signal/held_poses.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "imucal/model/units.h"
+
+namespace imucal {
+
+StillDetectorConfig heldPoseDetector(const SensorSpec& spec) {
+  StillDetectorConfig c = StillDetectorConfig::forSpec(spec);
+  c.gyroSpread = std::max(c.gyroSpread, kHeldTremorDegS * units::kDeg);
+  return c;
+}
+
+namespace {
+
+/// The same detector for rates from which the bias is already taken.
+StillDetectorConfig unbiasedDetector(const SensorSpec& spec) {
+  SensorSpec unbiased = spec;
+  unbiased.gyro.bias = 0.0;
+  return heldPoseDetector(unbiased);
+}
+
+}  // namespace
+
+HeldPose measureHeldPose(const std::vector<ImuSample>& samples, const SampleRange& range) {
+  HeldPose p;
+  p.samples = range;
+  p.startTime = samples[range.first].t;
+  p.endTime = samples[range.last].t;
+  const double n = static_cast<double>(range.size());
+  Eigen::Vector3d sumW = Eigen::Vector3d::Zero(), sumF = Eigen::Vector3d::Zero();
+  for (std::size_t k = range.first; k <= range.last; ++k) {
+    sumW += samples[k].gyro;
+    sumF += samples[k].accel;
+  }
+  p.meanGyro = sumW / n;
+  p.meanAccel = sumF / n;
+  Eigen::Vector3d varW = Eigen::Vector3d::Zero(), varF = Eigen::Vector3d::Zero();
+  for (std::size_t k = range.first; k <= range.last; ++k) {
+    varW += (samples[k].gyro - p.meanGyro).cwiseAbs2();
+    varF += (samples[k].accel - p.meanAccel).cwiseAbs2();
+  }
+  const double dof = std::max(1.0, n - 1.0);
+  p.gyroNoise = (varW / dof).cwiseSqrt();
+  p.accelNoise = (varF / dof).cwiseSqrt();
+  return p;
+}
+
+std::vector<HeldPose> findHeldPoses(const std::vector<ImuSample>& samples, const SensorSpec& spec,
+                                    double minDuration, double margin) {
+  std::vector<HeldPose> poses;
+  if (samples.size() < 2) return poses;
+  const double rate = static_cast<double>(samples.size() - 1) / (samples.back().t - samples.front().t);
+  const auto trim = static_cast<std::size_t>(std::lround(margin * rate));
+  const std::vector<StillPeriod> first = findStillPeriods(samples, heldPoseDetector(spec), rate, minDuration);
+  if (first.empty()) return poses;
+  std::vector<ImuSample> unbiased = samples;
+  for (ImuSample& s : unbiased) s.gyro -= first.front().meanGyro;
+  for (const StillPeriod& period : findStillPeriods(unbiased, unbiasedDetector(spec), rate, 0.0)) {
+    if (period.last < period.first + 2 * trim) continue;
+    const SampleRange inside{period.first + trim, period.last - trim};
+    if (samples[inside.last].t - samples[inside.first].t < minDuration) continue;
+    poses.push_back(measureHeldPose(samples, inside));
+  }
+  return poses;
+}
+
+}  // namespace imucal

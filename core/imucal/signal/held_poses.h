@@ -1,0 +1,45 @@
+#pragma once
+// The still poses of a log as the coarse stage (multi_position.h) needs them: periods
+// where the specific force is steady, the unit set down or held in a hand. A held unit
+// shakes by a few deg/s; that does not change the gravity norm and the coarse stage
+// follows it with the gyro, so the rate may scatter more here than the still
+// detector's default allows (StillDetectorConfig::forSpec); the specific force must be
+// as steady as there.
+//
+// The mean rate of a raw MEMS gyro holds a bias of degrees per second, which the
+// default detector allows for (five times the spec's bias): a slow turn would pass for
+// still. So the poses are found twice: first with that allowance, then on the rates less
+// the mean of the first still period found, with the detector's floor of 1 deg/s.
+
+#include <vector>
+
+#include "imucal/model/imu_sample.h"
+#include "imucal/model/sensor_spec.h"
+#include "imucal/signal/still_detector.h"
+
+namespace imucal {
+
+struct HeldPose {
+  SampleRange samples;
+  double startTime = 0.0, endTime = 0.0;
+  Eigen::Vector3d meanGyro = Eigen::Vector3d::Zero();    ///< raw (rad/s)
+  Eigen::Vector3d meanAccel = Eigen::Vector3d::Zero();   ///< raw (m/s^2)
+  Eigen::Vector3d gyroNoise = Eigen::Vector3d::Zero();   ///< per-sample std (rad/s)
+  Eigen::Vector3d accelNoise = Eigen::Vector3d::Zero();  ///< per-sample std (m/s^2)
+  double duration() const { return endTime - startTime; }
+};
+
+/// The detector of held poses: forSpec's, with the rate's scatter allowed up to a
+/// hand's tremor (kHeldTremor).
+inline constexpr double kHeldTremorDegS = 3.0;
+StillDetectorConfig heldPoseDetector(const SensorSpec& spec);
+
+/// The held poses of a series in time order, each trimmed by `margin` (s) at both ends
+/// and kept when at least `minDuration` (s) is left (the means are of the raw samples).
+std::vector<HeldPose> findHeldPoses(const std::vector<ImuSample>& samples, const SensorSpec& spec,
+                                    double minDuration, double margin);
+
+/// Means and per-sample scatter of samples [first, last].
+HeldPose measureHeldPose(const std::vector<ImuSample>& samples, const SampleRange& range);
+
+}  // namespace imucal

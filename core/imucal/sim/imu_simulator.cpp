@@ -1,0 +1,104 @@
+#include "imucal/sim/imu_simulator.h"
+
+#include <cmath>
+
+namespace imucal {
+
+ErrorTerms drawTrueErrors(const SensorSpec& spec, std::uint64_t seed) {
+  NormalStream normal(seed, RandomStream::TrueErrors);
+  const TermVector sigma = spec.termPriorSigma();
+  TermVector value;
+  for (int i = 0; i < kTermCount; ++i) value(i) = sigma(i) * normal.draw();
+  return ErrorTerms::fromVector(value);
+}
+
+ImuSample idealImuSample(const Trajectory& trajectory, double t) {
+  return idealImuSample(trajectory, trajectory.at(t), t);
+}
+
+ImuSample idealImuSample(const Trajectory& trajectory, const MotionState& m, double t) {
+  const earth::Site& start = trajectory.site();
+  earth::Site here = start;
+  here.latitude += m.position_n.y() / (earth::meridianRadius(start.latitude) + start.height);
+  here.longitude += m.position_n.x() / ((earth::primeVerticalRadius(start.latitude) + start.height) *
+                                       std::cos(start.latitude));
+  here.height += m.position_n.z();
+  const Eigen::Vector3d omega_ie = earth::earthRateNav(here.latitude);
+  const Eigen::Vector3d omega_en = earth::transportRateNav(here, m.velocity_n);
+  const Quaternion q_bn = m.q_nb.conjugate();
+
+  ImuSample s;
+  s.t = t;
+  s.gyro = m.omega_nb_b + q_bn * (omega_ie + omega_en);
+  s.accel = q_bn * (m.acceleration_n + (2.0 * omega_ie + omega_en).cross(m.velocity_n) -
+                    earth::gravityNav(here));
+  return s;
+}
+
+ImuSimulator::ImuSimulator(const Trajectory& trajectory, const SensorSpec& spec,
+                           const ErrorTerms& truth, const SimulationOptions& options)
+    : trajectory_(trajectory),
+      truth_(truth),
+      options_(options),
+      rate_(spec.sampleRate),
+      count_(static_cast<std::size_t>(std::floor(trajectory.duration() * spec.sampleRate + 1e-9)) + 1),
+      gyroSigma_(options.whiteNoise ? spec.gyro.arw * std::sqrt(spec.sampleRate) : 0.0),
+      accelSigma_(options.whiteNoise ? spec.accel.vrw * std::sqrt(spec.sampleRate) : 0.0),
+      gyroLsb_(options.quantization ? spec.gyro.quantization : 0.0),
+      accelLsb_(options.quantization ? spec.accel.quantization : 0.0),
+      gyroRange_(options.quantization ? spec.gyro.range : 0.0),
+      accelRange_(options.quantization ? spec.accel.range : 0.0),
+      gyroDrift_(makeDrift(spec.gyro.biasInstability, spec.gyro.biasCorrelationTime,
+                           1.0 / spec.sampleRate, options.biasDrift)),
+      accelDrift_(makeDrift(spec.accel.biasInstability, spec.accel.biasCorrelationTime,
+                            1.0 / spec.sampleRate, options.biasDrift)),
+      gyroNoise_(options.seed, RandomStream::GyroNoise),
+      accelNoise_(options.seed, RandomStream::AccelNoise),
+      gyroDriftNoise_(options.seed, RandomStream::GyroBiasDrift),
+      accelDriftNoise_(options.seed, RandomStream::AccelBiasDrift) {}
+
+ImuSimulator::Drift ImuSimulator::makeDrift(double sigma, double correlationTime, double dt,
+                                            bool enabled) {
+  Drift d;
+  if (!enabled || sigma <= 0.0) return d;
+  d.decay = std::exp(-dt / correlationTime);
+  d.drive = sigma * std::sqrt(1.0 - d.decay * d.decay);
+  return d;
+}
+
+void ImuSimulator::step(Drift& drift, NormalStream& stream) {
+  if (drift.drive <= 0.0) return;
+  drift.value = drift.decay * drift.value + stream.draw3(drift.drive);
+}
+
+Eigen::Vector3d ImuSimulator::quantize(const Eigen::Vector3d& v, double lsb, double range) {
+  Eigen::Vector3d out = v;
+  if (lsb > 0.0) out = (v / lsb).array().round() * lsb;
+  if (range > 0.0) out = out.cwiseMax(-range).cwiseMin(range);
+  return out;
+}
+
+bool ImuSimulator::next(ImuSample& sample) {
+  if (index_ >= count_) return false;
+  const ImuSample ideal = idealImuSample(trajectory_, static_cast<double>(index_) / rate_);
+  sample.t = ideal.t;
+  sample.gyro = quantize(truth_.applyGyro(ideal.gyro) + gyroDrift_.value + gyroNoise_.draw3(gyroSigma_),
+                         gyroLsb_, gyroRange_);
+  sample.accel = quantize(
+      truth_.applyAccel(ideal.accel) + accelDrift_.value + accelNoise_.draw3(accelSigma_), accelLsb_,
+      accelRange_);
+  step(gyroDrift_, gyroDriftNoise_);
+  step(accelDrift_, accelDriftNoise_);
+  ++index_;
+  return true;
+}
+
+std::vector<ImuSample> ImuSimulator::remaining() {
+  std::vector<ImuSample> samples;
+  samples.reserve(count_ - index_);
+  ImuSample s;
+  while (next(s)) samples.push_back(s);
+  return samples;
+}
+
+}  // namespace imucal

@@ -1,0 +1,99 @@
+#pragma once
+// A time-resolved motion of the unit: still periods and turns about axes fixed in the
+// body, with the sensor on a lever arm from the centre of rotation. Gives the true
+// attitude, body rate and the sensor's position, velocity and acceleration at any time;
+// the IMU simulator samples it.
+
+#include <cstdint>
+#include <vector>
+
+#include "imucal/model/attitude.h"
+#include "imucal/model/earth.h"
+#include "imucal/sim/rotation_sequence.h"
+
+namespace imucal {
+
+/// The true motion at one instant. Position is the sensor's displacement from where it
+/// started (ENU, m); the rotation centre stays where it is.
+struct MotionState {
+  Quaternion q_nb = Quaternion::Identity();
+  Eigen::Vector3d omega_nb_b = Eigen::Vector3d::Zero();     ///< body rate w.r.t. n (rad/s)
+  Eigen::Vector3d omegaDot_nb_b = Eigen::Vector3d::Zero();  ///< its derivative (rad/s^2)
+  Eigen::Vector3d position_n = Eigen::Vector3d::Zero();     ///< m
+  Eigen::Vector3d velocity_n = Eigen::Vector3d::Zero();     ///< m/s
+  Eigen::Vector3d acceleration_n = Eigen::Vector3d::Zero(); ///< m/s^2
+};
+
+/// The rate profile of one turn on normalised time s in [0, 1]: a plateau with raised-
+/// cosine ramps (so the rate is continuous and starts and ends at zero), optionally
+/// made uneven by a smooth, monotone warp of time (a hand's rate is not constant).
+/// The angle it turns is exact whatever the unevenness.
+struct TurnProfile {
+  double rampFraction = 0.25;  ///< each ramp's share of the turn, in (0, 0.5]
+  double unevenness = 0.0;     ///< relative rate modulation amplitude, in [0, 0.9]
+  int cycles = 1;              ///< modulation periods over the turn
+  double phase = 0.0;          ///< modulation phase (rad)
+
+  /// Fraction of the angle turned at s, and its first and second derivatives in s.
+  void evaluate(double s, double& angle, double& rate, double& accel) const;
+};
+
+/// The rate profile of a turn of `duration` s as planned (and as a turntable turns):
+/// raised-cosine ramps of kTurnRampDuration (a quarter of the turn at most), even rate.
+TurnProfile nominalTurnProfile(double duration);
+
+/// One piece of a trajectory: from t0 for `duration`, turning by `angle` about the unit
+/// body axis `axis_b` (fixed in the body) from attitude q0. A still period has angle 0.
+struct TrajectorySegment {
+  double t0 = 0.0;
+  double duration = 0.0;
+  Quaternion q0 = Quaternion::Identity();
+  Eigen::Vector3d axis_b = Eigen::Vector3d::UnitZ();
+  double angle = 0.0;
+  TurnProfile profile;
+  int turnIndex = -1;  ///< the turn of the sequence it belongs to; -1 for still periods
+};
+
+class Trajectory {
+ public:
+  /// Starts at attitude q_nb at the site, with the sensor `leverArm_b` from the centre.
+  Trajectory(const earth::Site& site, const Quaternion& start,
+             const Eigen::Vector3d& leverArm_b = Eigen::Vector3d::Zero());
+
+  /// Appends a still period; one that follows a still period extends it.
+  void addStill(double duration);
+  /// Turns by `angle` about body axis `axis_b` (normalised here) in `duration`.
+  void addTurn(const Eigen::Vector3d& axis_b, double angle, double duration,
+               const TurnProfile& profile = {}, int turnIndex = -1);
+
+  MotionState at(double t) const;
+  /// |omega_nb^b| at t, without the rest of the motion state (cheap).
+  double rotationRate(double t) const;
+  double duration() const;
+  const earth::Site& site() const { return site_; }
+  const std::vector<TrajectorySegment>& segments() const { return segments_; }
+  /// The attitude at the end (of the last segment).
+  Quaternion endAttitude() const;
+  /// The segment that holds time t (the first or last one outside the trajectory).
+  const TrajectorySegment& segmentAt(double t) const;
+
+ private:
+  earth::Site site_;
+  Quaternion start_;
+  Eigen::Vector3d leverArm_b_;
+  std::vector<TrajectorySegment> segments_;
+};
+
+/// Builds the trajectory of a rotation sequence from a level, z-up attitude at the
+/// spec's site and heading. With the spec's hand motion (DESIGN.md section 5: a hand
+/// rotation is not a rigid in-place rotation), each turn's axis is tilted at random by
+/// about hand_motion.axis_error, its rate made uneven, and the unit then settles onto
+/// the nominal face (a cube lands flat on the table) in the last part of the turn; the
+/// sensor sits on the lever arm. `seed` drives the hand motion only.
+Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& spec,
+                           std::uint64_t seed);
+
+/// The site of a spec (latitude, height; longitude 0).
+earth::Site siteOf(const SensorSpec& spec);
+
+}  // namespace imucal
