@@ -38,7 +38,10 @@ void checkResultFile(const std::string& in, const std::string& out) {
     fuzz::require(std::isfinite(start) && std::isfinite(end) && start <= end, "a turn that is not finite or backward");
   SensorSpec spec = SensorSpec::defaults();
   spec.name = result.specName;
-  io::writeCalibrationResult(out, run, spec, result.logPath);
+  UnitCalibration calibration;  // the file's stages beyond the run are not read back here
+  calibration.run = run;
+  calibration.converged = result.stages.converged;
+  io::writeCalibrationResult(out, calibration, spec, result.logPath);
   io::CalibrationResultFile back;
   fuzz::require(fuzz::accepts(out, [&] { back = io::readCalibrationResult(out); }), "the result written back is refused");
   fuzz::require(back.run.final.estimate == run.final.estimate && back.run.final.sigma == run.final.sigma &&
