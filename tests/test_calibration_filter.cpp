@@ -23,7 +23,7 @@ std::vector<ImuSample> simulate(const SensorSpec& spec, const RotationSequence& 
 
 /// sum over the 21 terms of ((estimate - truth) / sigma)^2.
 double normalizedError(const CalibrationSnapshot& s, const ErrorTerms& truth) {
-  return (s.estimate - truth.toVector()).cwiseQuotient(s.sigma).squaredNorm();
+  return inSigmas(s.estimate - truth.toVector(), s.sigma).squaredNorm();
 }
 
 /// Twelve turns visiting every face, 10 s still after each: 600 s.
@@ -68,7 +68,7 @@ void TestCalibrationFilter::paperTableOneScenario() {
   const CalibrationRun run = calibrateLog(samples, spec);
   QVERIFY(!run.failed);
   const TermVector t = truth.toVector();
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < kBaseTermCount; ++i) {
     const double z = (run.final.estimate(i) - t(i)) / run.final.sigma(i);
     QVERIFY2(std::abs(z) < 3.0, qPrintable(QStringLiteral("%1: %2 sigma").arg(QLatin1String(kTermNames[i].data(), int(kTermNames[i].size()))).arg(z)));
   }
@@ -76,7 +76,7 @@ void TestCalibrationFilter::paperTableOneScenario() {
   QVERIFY(std::abs(double(run.history.size()) - 10.0 * path.totalTime()) < 5.0);
   QCOMPARE(run.turns.size(), path.turns.size());
   // Along the plan every term is observable: the planned target is reached.
-  if (planned) QVERIFY(run.final.observability.minCoeff() >= spec.plan.targetObservability);
+  if (planned) QVERIFY(run.final.observability.head(spec.termCount()).minCoeff() >= spec.plan.targetObservability);
 }
 
 void TestCalibrationFilter::denseReferenceGivesTheSameFilter() {
@@ -86,7 +86,7 @@ void TestCalibrationFilter::denseReferenceGivesTheSameFilter() {
   const auto samples = simulate(spec, rotationsPath("+x,+y", spec), truth, 4);
   const CalibrationRun structured = calibrateLog(samples, spec);
   const CalibrationRun dense = calibrateLog(samples, spec, CalibrationFilter::Covariance::DenseReference);
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < kBaseTermCount; ++i) {
     QVERIFY(std::abs(structured.final.sigma(i) / dense.final.sigma(i) - 1.0) < 1e-6);
     QVERIFY(std::abs(structured.final.estimate(i) - dense.final.estimate(i)) < 1e-6 * dense.final.sigma(i));
   }
@@ -182,7 +182,7 @@ void TestCalibrationFilter::clippedGyroLetsTheAttitudeGo() {
   for (const FilterEvent& e : run.events)
     if (QString::fromStdString(e.message).contains(QStringLiteral("the gyro reads its full scale"))) ++clipped;
   QCOMPARE(clipped, 4);
-  const TermVector z = (run.final.estimate - truth.toVector()).cwiseQuotient(run.final.sigma);
+  const TermVector z = inSigmas(run.final.estimate - truth.toVector(), run.final.sigma);
   qInfo("largest error of the clipped log: %.2f sigma", z.cwiseAbs().maxCoeff());
   QVERIFY(z.cwiseAbs().maxCoeff() < 4.0);
 }

@@ -23,7 +23,7 @@ CalibrationRun sampleRun() {
   for (int k = 0; k < 5; ++k) {
     CalibrationSnapshot s;
     s.t = 10.0 + 0.1 * k + 1e-9 / 3.0;
-    for (int i = 0; i < kTermCount; ++i) {
+    for (int i = 0; i < kBaseTermCount; ++i) {
       s.estimate(i) = (i % 2 ? -1.0 : 1.0) * (1.0 + i) * 1.234567891e-5 * (k + 1) / 3.0;
       s.sigma(i) = 2.0e-4 / (k + 1.0 + i / 7.0);
       s.observability(i) = 1.0 + (k + 1) * (i + 1) / 3.0;
@@ -82,7 +82,7 @@ class TestCalibrationResultReader : public QObject {
     QCOMPARE(file.logPath, std::string("session/log.csv"));
     QCOMPARE(file.specName, SensorSpec::defaults().name);
     QVERIFY(!run.failed);
-    for (int i = 0; i < kTermCount; ++i) {
+    for (int i = 0; i < kBaseTermCount; ++i) {
       QCOMPARE(run.final.estimate(i), expected.final.estimate(i));
       QCOMPARE(run.final.sigma(i), expected.final.sigma(i));
       QCOMPARE(run.final.observability(i), expected.final.observability(i));
@@ -91,7 +91,7 @@ class TestCalibrationResultReader : public QObject {
     QCOMPARE(run.history.size(), expected.history.size());
     for (std::size_t k = 0; k < run.history.size(); ++k) {
       QCOMPARE(run.history[k].t, seven(expected.history[k].t));
-      for (int i = 0; i < kTermCount; ++i) {
+      for (int i = 0; i < kBaseTermCount; ++i) {
         QCOMPARE(run.history[k].estimate(i), seven(expected.history[k].estimate(i)));
         QCOMPARE(run.history[k].sigma(i), seven(expected.history[k].sigma(i)));
         QCOMPARE(run.history[k].observability(i), seven(expected.history[k].observability(i)));

@@ -364,8 +364,10 @@ void TestCli::sixposAndCompareShowBothAgainstTruth() {
   for (const char* column : {"discrete", "system", "difference", "truth", "disc. err", "sys. err"})
     QVERIFY2(compare.out.contains(QLatin1String(column)), column);
   // A row per term, in display units: the truth's Bgx as the simulate run printed it.
-  for (std::string_view name : imucal::kTermNames)
+  for (int i = 0; i < imucal::kBaseTermCount; ++i) {  // a model without G
+    const std::string_view name = imucal::kTermNames[i];
     QVERIFY(compare.out.contains(QRegularExpression(QStringLiteral("\\n  %1 ").arg(QLatin1String(name.data(), int(name.size()))))));
+  }
   const imucal::io::TermsFile t = imucal::io::readTermsFile(truth.toStdString());
   const QString bgx = QString::number(t.value(0) / imucal::units::kDegPerHour, 'f', 3);
   QVERIFY2(compare.out.contains(QRegularExpression(QStringLiteral("\\n  Bgx .* %1 ").arg(QRegularExpression::escape(bgx)))),

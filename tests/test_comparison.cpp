@@ -18,8 +18,8 @@ class TestComparison : public QObject {
     discrete.value(7) = -1.0;  // 2.0 off: beyond 3 x 0.5
     const TermVector truth = TermVector::Constant(0.9);
     const auto rows = compareCalibrations(system, discrete, truth);
-    QCOMPARE(static_cast<int>(rows.size()), kTermCount);
-    for (int i = 0; i < kTermCount; ++i) {
+    QCOMPARE(static_cast<int>(rows.size()), kBaseTermCount);
+    for (int i = 0; i < kBaseTermCount; ++i) {
       const ComparisonRow& row = rows[static_cast<std::size_t>(i)];
       QCOMPARE(row.term, i);
       QCOMPARE(row.difference, i == 7 ? 2.0 : 0.5);

@@ -1,4 +1,5 @@
-// The 21-term error model: state order, apply and compensate.
+// The error model (21 terms, 30 with the gyro's g-sensitivity): state order, apply and
+// compensate, composition.
 #include <QtTest>
 #include <random>
 
@@ -22,7 +23,11 @@ class TestErrorModel : public QObject {
 };
 
 void TestErrorModel::namesAreInStateOrder() {
-  QCOMPARE(int(kTermNames.size()), 21);
+  QCOMPARE(int(kTermNames.size()), 30);
+  QCOMPARE(termCount(false), 21);
+  QCOMPARE(termIndex("Gxx").value(), 21);
+  QCOMPARE(termIndex("Gyx").value(), 22);  // G column by column, as dKg
+  QCOMPARE(termIndex("Gzz").value(), 29);
   QCOMPARE(termIndex("Bgx").value(), 0);
   QCOMPARE(termIndex("Kgyx").value(), 7);
   QCOMPARE(termIndex("Kgxz").value(), 12);
@@ -42,14 +47,16 @@ void TestErrorModel::vectorRoundTrip() {
 }
 
 void TestErrorModel::matrixEntriesFollowTheirNames() {
-  // "Kg<row><col>": row = the sensor axis that sees it, col = the input axis.
+  // "Kg<row><col>", "G<row><col>": row = the sensor axis that sees it, col = the input
+  // axis (for G the specific-force axis).
   for (int i = 6; i < kTermCount; ++i) {
     TermVector v = TermVector::Zero();
     v(i) = 1.0;
     const ErrorTerms e = ErrorTerms::fromVector(v);
     const std::string_view name = kTermNames[i];
-    const int row = name[2] - 'x', col = name[3] - 'x';
-    const Eigen::Matrix3d& m = i < 15 ? e.gyroMatrix : e.accelMatrix;
+    const bool g = i >= kGSensitivityOffset;
+    const int row = name[g ? 1 : 2] - 'x', col = name[g ? 2 : 3] - 'x';
+    const Eigen::Matrix3d& m = g ? e.gSensitivity : i < 15 ? e.gyroMatrix : e.accelMatrix;
     QCOMPARE(m(row, col), 1.0);
     QCOMPARE(m.sum(), 1.0);
   }
@@ -63,16 +70,17 @@ void TestErrorModel::compensateInvertsApply() {
   const ErrorTerms e = ErrorTerms::fromVector(v);
   for (int k = 0; k < 100; ++k) {
     const Eigen::Vector3d w(n(rng), n(rng), n(rng)), f(10 * n(rng), 10 * n(rng), 10 * n(rng));
-    QVERIFY((e.compensateGyro(e.applyGyro(w)) - w).norm() < 1e-15 * (1 + w.norm()) * 4);
+    QVERIFY((e.compensateGyro(e.applyGyro(w, f), f) - w).norm() < 1e-15 * (1 + w.norm()) * 4);
     QVERIFY((e.compensateAccel(e.applyAccel(f)) - f).norm() < 1e-15 * (1 + f.norm()) * 4);
   }
 }
 
 namespace {
+/// Every term N(0, size^2); G a tenth of it per m/s^2 (0.03: 1.7 deg/s/g).
 ErrorTerms randomTerms(std::mt19937_64& rng, double size) {
   std::normal_distribution<double> n(0.0, size);
   TermVector v;
-  for (int i = 0; i < kTermCount; ++i) v(i) = n(rng);
+  for (int i = 0; i < kTermCount; ++i) v(i) = n(rng) * (i >= kGSensitivityOffset ? 0.1 : 1.0);
   return ErrorTerms::fromVector(v);
 }
 }  // namespace
@@ -89,9 +97,16 @@ void TestErrorModel::composeIsCompensationInSeries() {
     QCOMPARE(total.accelMatrix(0, 2), 0.0);
     QCOMPARE(total.accelMatrix(1, 2), 0.0);
     const Eigen::Vector3d w(n(rng), n(rng), n(rng)), f(10 * n(rng), 10 * n(rng), 10 * n(rng));
-    const Eigen::Vector3d rawW = total.applyGyro(w), rawF = total.applyAccel(f);
-    QVERIFY((second.compensateGyro(first.compensateGyro(rawW)) - w).norm() < 1e-14 * (1 + w.norm()));
-    QVERIFY((second.compensateAccel(first.compensateAccel(rawF)) - f).norm() < 1e-14 * (1 + f.norm()));
+    const Eigen::Vector3d rawW = total.applyGyro(w, f), rawF = total.applyAccel(f);
+    const Eigen::Vector3d f1 = first.compensateAccel(rawF), w1 = first.compensateGyro(rawW, f1);
+    const Eigen::Vector3d f2 = second.compensateAccel(f1), w2 = second.compensateGyro(w1, f2);
+    QVERIFY((w2 - w).norm() < 1e-14 * (1 + w.norm() + f.norm()));
+    QVERIFY((f2 - f).norm() < 1e-14 * (1 + f.norm()));
+    // The same through SampleCompensation, which `apply` uses.
+    const ImuSample once = SampleCompensation(total)(ImuSample{0.0, rawW, rawF});
+    const ImuSample twice = SampleCompensation(second)(SampleCompensation(first)(ImuSample{0.0, rawW, rawF}));
+    QVERIFY((once.gyro - w).norm() < 1e-14 * (1 + w.norm() + f.norm()));
+    QVERIFY((twice.gyro - w).norm() < 1e-14 * (1 + w.norm() + f.norm()));
   }
   // The identity on either side.
   const ErrorTerms e = randomTerms(rng, 0.02);
@@ -100,7 +115,7 @@ void TestErrorModel::composeIsCompensationInSeries() {
 }
 
 void TestErrorModel::composeJacobianIsExact() {
-  // compose is linear in `second`: a central difference of any step size is exact.
+  // compose is affine in `second`: a central difference of any step size is exact.
   std::mt19937_64 rng(12);
   const ErrorTerms first = randomTerms(rng, 0.03), second = randomTerms(rng, 0.01);
   const TermMatrix J = composeJacobian(first);
@@ -122,6 +137,14 @@ void TestErrorModel::priorFollowsSpec() {
   QCOMPARE(s(*termIndex("Kgzy")), 500.0 * units::kArcsec);
   QCOMPARE(s(*termIndex("Kazy")), 500.0 * units::kArcsec);
   QCOMPARE(s(*termIndex("Kazz")), 2000e-6);
+  QCOMPARE(spec.termCount(), 21);
+  QVERIFY(s.tail<9>().isZero(0.0));  // no G without g-sensitivity
+  SensorSpec g = spec;
+  g.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+  QCOMPARE(g.termCount(), 30);
+  QCOMPARE(g.termPriorSigma()(*termIndex("Gyz")), g.gyro.gSensitivity);
+  QCOMPARE(termCountOf(s), 21);
+  QCOMPARE(termCountOf(g.termPriorSigma()), 30);
 }
 
 void TestErrorModel::displayUnits() {
@@ -129,6 +152,9 @@ void TestErrorModel::displayUnits() {
   QVERIFY(termDisplayUnit(4).key == "ug");
   QVERIFY(termDisplayUnit(*termIndex("Kgxx")).key == "ppm");
   QVERIFY(termDisplayUnit(*termIndex("Kayx")).key == "arcsec");
+  QVERIFY(termDisplayUnit(*termIndex("Gxy")).key == "deg_h_g");
+  // 0.1 deg/s/g is 360 deg/h/g.
+  QCOMPARE(units::fromSi(0.1 * units::kDegPerSecond / units::kG, termDisplayUnit(*termIndex("Gxy"))), 360.0);
 }
 
 QTEST_GUILESS_MAIN(TestErrorModel)

@@ -1,5 +1,6 @@
 // The error-state model against independent computation: Phi against finite
-// differences of the nonlinear strapdown, the block forms against plain 30x30 algebra.
+// differences of the nonlinear strapdown (all 39 states, G included), the block forms
+// against plain algebra, for the 39-state model and for the 30-state one it holds.
 #include <QtTest>
 #include <random>
 
@@ -31,11 +32,11 @@ struct NavError {
 NavState run(const std::vector<ImuSample>& ideal, NavState start, const ErrorTerms& terms) {
   Strapdown nav(start);
   ImuSample previous = ideal.front();
-  previous.gyro = terms.applyGyro(previous.gyro);
+  previous.gyro = terms.applyGyro(previous.gyro, previous.accel);  // before accel: G sees the true f
   previous.accel = terms.applyAccel(previous.accel);
   for (std::size_t k = 1; k < ideal.size(); ++k) {
     ImuSample s = ideal[k];
-    s.gyro = terms.applyGyro(s.gyro);
+    s.gyro = terms.applyGyro(s.gyro, s.accel);
     s.accel = terms.applyAccel(s.accel);
     nav.update(previous, s);
     previous = s;
@@ -103,6 +104,7 @@ void TestErrorStateModel::transitionMatchesFiniteDifferences() {
   };
   const Scenario& sc = scenarios[scenario];
   SensorSpec spec = SensorSpec::defaults();
+  spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;  // a prior for the G steps
   const double rate = sc.sampleRate, duration = 2.0;
   Trajectory trajectory(siteOf(spec), levelAttitude(0.3) * rotationVectorToQuaternion(sc.startRotation));
   if (sc.rateDegS > 0.0) {
@@ -196,9 +198,19 @@ void TestErrorStateModel::blockFormsMatchDenseAlgebra() {
   QVERIFY((Qdense - Qexpected).cwiseAbs().maxCoeff() < 1e-20);
 
   const StateMatrix expected = PhiDense * P * PhiDense.transpose() + Qexpected;
-  propagateCovariance(P, Phi, Qk);
+  StateMatrix P30 = P;
+  propagateCovariance(P, Phi, Qk, kTermCount);
   QVERIFY2((P - expected).cwiseAbs().maxCoeff() < 1e-10 * expected.cwiseAbs().maxCoeff(),
            qPrintable(QString::number((P - expected).cwiseAbs().maxCoeff())));
+
+  // Without g-sensitivity the G rows and columns are zero and stay so; the 30-state
+  // corner is what the dense algebra gives for it.
+  P30.bottomRows<9>().setZero();
+  P30.rightCols<9>().setZero();
+  const StateMatrix expected30 = PhiDense * P30 * PhiDense.transpose() + Qexpected;
+  propagateCovariance(P30, Phi, Qk, kBaseTermCount);
+  QVERIFY((P30 - expected30).cwiseAbs().maxCoeff() < 1e-10 * expected30.cwiseAbs().maxCoeff());
+  QVERIFY(P30.bottomRows<9>().isZero(0.0) && P30.rightCols<9>().isZero(0.0));
 }
 
 void TestErrorStateModel::jointUpdateMatchesJosephForm() {
@@ -217,10 +229,27 @@ void TestErrorStateModel::jointUpdateMatchesJosephForm() {
   const Eigen::Matrix<double, kStateCount, 6> K = P * H.transpose() * S.inverse();
   const StateMatrix IKH = StateMatrix::Identity() - K * H;
   const StateMatrix expected = IKH * P * IKH.transpose() + K * R * K.transpose();
-  const ZeroMotionGain gain = updateCovariance(P, noise);
+  StateMatrix P30 = P;
+  const ZeroMotionGain gain = updateCovariance(P, noise, kTermCount);
   QVERIFY((gain.K - K).cwiseAbs().maxCoeff() < 1e-9 * K.cwiseAbs().maxCoeff());
   QVERIFY((P - expected).cwiseAbs().maxCoeff() < 1e-9 * expected.cwiseAbs().maxCoeff());
   QVERIFY((P - P.transpose()).cwiseAbs().maxCoeff() == 0.0);
+
+  // The 30-state form on a P whose G rows and columns are zero: the same as the dense
+  // update of that P, G untouched, and the same as the dense reference function.
+  P30.bottomRows<9>().setZero();
+  P30.rightCols<9>().setZero();
+  const Matrix6 S30 = H * P30 * H.transpose() + R;
+  const Eigen::Matrix<double, kStateCount, 6> K30 = P30 * H.transpose() * S30.inverse();
+  const StateMatrix IKH30 = StateMatrix::Identity() - K30 * H;
+  const StateMatrix expected30 = IKH30 * P30 * IKH30.transpose() + K30 * R * K30.transpose();
+  StateMatrix dense30 = P30;
+  const ZeroMotionGain gain30 = updateCovariance(P30, noise, kBaseTermCount);
+  updateCovarianceDense(dense30, noise, kBaseTermCount);
+  QVERIFY((gain30.K - K30).cwiseAbs().maxCoeff() < 1e-9 * K30.cwiseAbs().maxCoeff());
+  QVERIFY((P30 - expected30).cwiseAbs().maxCoeff() < 1e-9 * expected30.cwiseAbs().maxCoeff());
+  QVERIFY((dense30 - expected30).cwiseAbs().maxCoeff() < 1e-9 * expected30.cwiseAbs().maxCoeff());
+  QVERIFY(P30.bottomRows<9>().isZero(0.0) && gain30.K.bottomRows<9>().isZero(0.0));
 }
 
 void TestErrorStateModel::initialCovarianceIsPositiveDefinite() {
@@ -228,7 +257,14 @@ void TestErrorStateModel::initialCovarianceIsPositiveDefinite() {
   const Eigen::Matrix3d C = levelAttitude(0.2).toRotationMatrix();
   const StateMatrix P0 = initialCovariance(spec, C, C.transpose() * Eigen::Vector3d(0, 0, 9.8), 60.0, spec.termPriorSigma());
   QVERIFY((P0 - P0.transpose()).cwiseAbs().maxCoeff() == 0.0);
-  QCOMPARE(Eigen::LLT<StateMatrix>(P0).info(), Eigen::Success);
+  using Matrix30 = Eigen::Matrix<double, 30, 30>;
+  QCOMPARE(Eigen::LLT<Matrix30>(P0.topLeftCorner<30, 30>()).info(), Eigen::Success);
+  QVERIFY(P0.bottomRows<9>().isZero(0.0) && P0.rightCols<9>().isZero(0.0));  // no G
+  SensorSpec withG = spec;
+  withG.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+  const StateMatrix P0g =
+      initialCovariance(withG, C, C.transpose() * Eigen::Vector3d(0, 0, 9.8), 60.0, withG.termPriorSigma());
+  QCOMPARE(Eigen::LLT<StateMatrix>(P0g).info(), Eigen::Success);
   // The sensor block is the prior; the tilt carries the levelling correlation with Ba.
   const TermVector prior = spec.termPriorSigma();
   for (int i = 0; i < kTermCount; ++i) QCOMPARE(P0(9 + i, 9 + i), prior(i) * prior(i));

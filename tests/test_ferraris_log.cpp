@@ -192,7 +192,7 @@ class TestFerrarisLog : public QObject {
     for (ImuSample& s : corrected) s = compensate(s);
     const UnitCalibration again = calibrateUnit(corrected, spec);
     const TermVector sigma = again.run.final.sigma / again.check.inflation;
-    const TermVector z = again.run.final.estimate.cwiseQuotient(sigma);
+    const TermVector z = inSigmas(again.run.final.estimate, sigma);
     int worst = 0;
     z.cwiseAbs().maxCoeff(&worst);
     qInfo("the compensated log's largest term: %s at %.3f of its sigma", kTermNames[std::size_t(worst)].data(), z(worst));

@@ -30,7 +30,7 @@ Residuals residuals(const Trajectory& trajectory, const SensorSpec& spec, const 
   ImuSample s;
   while (sim.next(s)) {
     const ImuSample ideal = idealImuSample(trajectory, s.t);
-    const Eigen::Vector3d dg = s.gyro - truth.applyGyro(ideal.gyro);
+    const Eigen::Vector3d dg = s.gyro - truth.applyGyro(ideal.gyro, ideal.accel);
     const Eigen::Vector3d da = s.accel - truth.applyAccel(ideal.accel);
     for (int i = 0; i < 3; ++i) {
       r.gyro[i].push_back(dg(i));
@@ -78,7 +78,7 @@ void TestImuSimulator::compensationGivesBackIdealSignals() {
   ImuSample s;
   while (sim.next(s)) {
     const ImuSample ideal = idealImuSample(trajectory, s.t);
-    worstGyro = std::max(worstGyro, (truth.compensateGyro(s.gyro) - ideal.gyro).cwiseAbs().maxCoeff());
+    worstGyro = std::max(worstGyro, (truth.compensateGyro(s.gyro, truth.compensateAccel(s.accel)) - ideal.gyro).cwiseAbs().maxCoeff());
     worstAccel = std::max(worstAccel, (truth.compensateAccel(s.accel) - ideal.accel).cwiseAbs().maxCoeff());
   }
   QVERIFY2(worstGyro < 1e-12, qPrintable(QString::number(worstGyro)));
@@ -187,7 +187,7 @@ void TestImuSimulator::trueErrorsAreDrawnFromThePrior() {
   int negative = 0;
   for (int s = 0; s < seeds; ++s) {
     const TermVector x = drawTrueErrors(spec, std::uint64_t(s)).toVector();
-    chi2 += x.cwiseQuotient(sigma).squaredNorm();
+    chi2 += inSigmas(x, sigma).squaredNorm();
     negative += int((x.array() < 0.0).count());
   }
   const double dof = 21.0 * seeds;

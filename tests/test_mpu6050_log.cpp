@@ -80,7 +80,7 @@ class TestMpu6050Log : public QObject {
     const SampleCompensation compensate(ErrorTerms::fromVector(first.run.final.estimate));
     for (ImuSample& s : corrected) s = compensate(s);
     const UnitCalibration again = calibrateUnit(corrected, spec_);
-    const TermVector z = again.run.final.estimate.cwiseQuotient(again.run.final.sigma / again.check.inflation);
+    const TermVector z = inSigmas(again.run.final.estimate, again.run.final.sigma / again.check.inflation);
     int worst = 0;
     z.cwiseAbs().maxCoeff(&worst);
     qInfo("the compensated log's largest term: %s at %.3f of its sigma", kTermNames[std::size_t(worst)].data(), z(worst));

@@ -168,7 +168,7 @@ void TestMultiPosition::sigmasMatchTheScatterOfAMonteCarlo() {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const ErrorTerms truth = drawTrueErrors(spec, seed);
     const MultiPositionResult r = multiPositionCalibration(testing::simulateSession(spec, path, truth, seed), spec);
-    const TermVector z = (r.terms.value - truth.toVector()).cwiseQuotient(*r.terms.sigma);
+    const TermVector z = inSigmas(r.terms.value - truth.toVector(), *r.terms.sigma);
     accelSum += accelPart(z).squaredNorm();
     gyroSum += z.head<3>().squaredNorm() + z.segment<9>(6).squaredNorm();
   }

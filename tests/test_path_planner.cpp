@@ -26,8 +26,10 @@ QString axes(const Plan& plan) {
   return s;
 }
 
+/// Over the terms the model has (b's non-zero ones; b = 1 for an observability).
 double worstRelativeDifference(const TermVector& a, const TermVector& b) {
-  return (a.cwiseQuotient(b) - TermVector::Ones()).cwiseAbs().maxCoeff();
+  const int n = termCountOf(b);
+  return (a.head(n).cwiseQuotient(b.head(n)) - TermVector::Ones().head(n)).cwiseAbs().maxCoeff();
 }
 
 PlanOptions beam(int k, int d) {
@@ -62,8 +64,8 @@ void TestPathPlanner::greedyReachesTheTargetOnTableOne() {
   const Plan plan = planPath(spec);
   qInfo("Table 1 greedy: %s, %d turns, %.0f s", qPrintable(axes(plan)), int(plan.steps.size()), plan.totalTime);
   QCOMPARE(QString::fromStdString(plan.termination), QStringLiteral("target"));
-  QVERIFY(plan.steps.back().observability.minCoeff() >= spec.plan.targetObservability);
-  QVERIFY(plan.finalObservability.minCoeff() >= spec.plan.targetObservability);
+  QVERIFY(plan.steps.back().observability.head(spec.termCount()).minCoeff() >= spec.plan.targetObservability);
+  QVERIFY(plan.finalObservability.head(spec.termCount()).minCoeff() >= spec.plan.targetObservability);
   // Each step's start follows from the ones before it; the total adds both stills.
   double t = spec.plan.initialStill;
   for (const PlannedStep& s : plan.steps) {

@@ -40,9 +40,9 @@ class TestPlanStepsReader : public QObject {
       QCOMPARE(a.turn.angle, b.turn.angle);
       QCOMPARE(a.start, b.start);
       QVERIFY(a.downAfter == b.downAfter);
-      for (int i = 0; i < kTermCount; ++i) QCOMPARE(a.observability(i), b.observability(i));
+      for (int i = 0; i < kBaseTermCount; ++i) QCOMPARE(a.observability(i), b.observability(i));
     }
-    for (int i = 0; i < kTermCount; ++i) QCOMPARE(file.plan.finalObservability(i), planned.finalObservability(i));
+    for (int i = 0; i < kBaseTermCount; ++i) QCOMPARE(file.plan.finalObservability(i), planned.finalObservability(i));
   }
 
   void aMinimalPlanGetsTimesAndFacesFromItsTurns() {

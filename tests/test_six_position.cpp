@@ -104,7 +104,7 @@ void TestSixPosition::noiseFreeSessionRecoversTruth() {
   QFETCH(QString, path);
   const auto [truth, result] = calibrate(path, 11, false);
   const TermVector error = result.terms.value - truth.toVector();
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < kBaseTermCount; ++i) {
     const double e = std::abs(error(i));
     if (isAccelTerm(i)) {
       QVERIFY2(e < 1e-9, qPrintable(QStringLiteral("%1 off by %2").arg(QLatin1String(kTermNames[i].data())).arg(e)));
@@ -131,8 +131,8 @@ void TestSixPosition::noisySessionIsWithinThreeSigma() {
   QFETCH(QString, path);
   const auto [truth, result] = calibrate(path, 5, true);
   QVERIFY(result.terms.sigma.has_value());
-  const TermVector z = (result.terms.value - truth.toVector()).cwiseQuotient(*result.terms.sigma);
-  for (int i = 0; i < kTermCount; ++i)
+  const TermVector z = inSigmas(result.terms.value - truth.toVector(), *result.terms.sigma);
+  for (int i = 0; i < kBaseTermCount; ++i)
     QVERIFY2(std::abs(z(i)) < 3.0,
              qPrintable(QStringLiteral("%1 is %2 sigma off").arg(QLatin1String(kTermNames[i].data())).arg(z(i))));
   qInfo("%s: sum of squared normalized errors %.1f over 21 terms", qPrintable(path), z.squaredNorm());
@@ -150,9 +150,9 @@ void TestSixPosition::sigmaIsHonestOverSeeds() {
   double sum = 0.0;
   for (std::uint64_t seed = 100; seed < 100 + kSeeds; ++seed) {
     const auto [truth, result] = calibrate(path, seed, true);
-    sum += (result.terms.value - truth.toVector()).cwiseQuotient(*result.terms.sigma).squaredNorm();
+    sum += inSigmas(result.terms.value - truth.toVector(), *result.terms.sigma).squaredNorm();
   }
-  const double dof = kTermCount * kSeeds;
+  const double dof = kBaseTermCount * kSeeds;
   const double upper = dof * std::pow(1.0 - 2.0 / (9.0 * dof) + 3.09 * std::sqrt(2.0 / (9.0 * dof)), 3);
   qInfo("%s: %.1f over %g degrees of freedom (upper bound %.1f)", qPrintable(path), sum, dof, upper);
   QVERIFY(sum < upper);
@@ -228,7 +228,7 @@ void TestSixPosition::rotatedMountingIsExpressedInTheAccelerometerFrame() {
   const SixPositionResult result = sixPositionCalibration(samples, spec);
   QVERIFY((result.frameRotation - mount).cwiseAbs().maxCoeff() < 1e-9);
   const TermVector error = result.terms.value - truth.toVector();
-  for (int i = 0; i < kTermCount; ++i)
+  for (int i = 0; i < kBaseTermCount; ++i)
     if (isAccelTerm(i)) QVERIFY2(std::abs(error(i)) < 1e-9, kTermNames[i].data());
 }
 

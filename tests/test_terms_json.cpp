@@ -10,7 +10,7 @@
 #include "imucal/io/terms_json.h"
 #include "test_support.h"
 
-using imucal::kTermCount;
+using imucal::kBaseTermCount;
 using imucal::kTermNames;
 using imucal::TermVector;
 using namespace imucal::io;
@@ -26,7 +26,7 @@ QByteArray termName(int i) {
 QByteArray termsFileText(int index = -1, const QByteArray& entry = {},
                          const QByteArray& units = "\"units\": \"SI\",") {
   QByteArrayList entries;
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < kBaseTermCount; ++i) {
     const QByteArray line =
         i == index ? entry
                    : "\"" + termName(i) + "\": {\"value\": " + QByteArray::number(i + 1) +
@@ -49,7 +49,7 @@ class TestTermsJson : public QObject {
     std::mt19937 random(7);
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
     TermsFile terms;
-    for (int i = 0; i < kTermCount; ++i)
+    for (int i = 0; i < kBaseTermCount; ++i)
       terms.value(i) = uniform(random) * std::pow(10.0, -2 - i % 5);
     if (withSigma) terms.sigma = terms.value.cwiseAbs() / 3.0;
     return terms;
@@ -61,7 +61,7 @@ class TestTermsJson : public QObject {
   void readsAWellFormedFile() {
     const TermsFile terms = readTermsFile(dir_.write(QStringLiteral("good.json"), termsFileText()));
     QVERIFY(terms.sigma.has_value());
-    for (int i = 0; i < kTermCount; ++i) {
+    for (int i = 0; i < kBaseTermCount; ++i) {
       QCOMPARE(terms.value(i), (i + 1) * 1e-4);
       QCOMPARE((*terms.sigma)(i), (i + 1) * 1e-6);
     }
@@ -70,13 +70,13 @@ class TestTermsJson : public QObject {
 
   void readsTermsInAnyOrderWithExtraKeys() {
     QByteArray text = "{\"log\": \"session.csv\", \"terms\": {";
-    for (int i = kTermCount - 1; i >= 0; --i)
+    for (int i = kBaseTermCount - 1; i >= 0; --i)
       text += "\"" + termName(i) + "\": {\"value\": " + QByteArray::number(i) + "}" +
               (i > 0 ? "," : "");
     text += "}, \"units\": \"SI\", \"samples\": 42}";
     const TermsFile terms = readTermsFile(dir_.write(QStringLiteral("any-order.json"), text));
     QVERIFY(!terms.sigma.has_value());
-    for (int i = 0; i < kTermCount; ++i) QCOMPARE(terms.value(i), static_cast<double>(i));
+    for (int i = 0; i < kBaseTermCount; ++i) QCOMPARE(terms.value(i), static_cast<double>(i));
     QCOMPARE(terms.extra.value(QStringLiteral("log")).toString(), QStringLiteral("session.csv"));
     QCOMPARE(terms.extra.value(QStringLiteral("samples")).toInt(), 42);
     QCOMPARE(terms.extra.size(), 2);
@@ -163,7 +163,7 @@ class TestTermsJson : public QObject {
     QVERIFY(text.startsWith(
         "{\n    \"units\": \"SI\",\n    \"terms\": {\n        \"Bgx\": {\"value\": "));
     qsizetype previous = -1;
-    for (int i = 0; i < kTermCount; ++i) {
+    for (int i = 0; i < kBaseTermCount; ++i) {
       const QByteArray quoted = "\"" + termName(i) + "\"";
       const qsizetype at = text.indexOf(quoted);
       QVERIFY2(at > previous, kTermNames[i].data());

@@ -18,7 +18,7 @@ namespace {
 SensorSpec consumerSpec() { return testing::presetSpec("consumer-mems-raw.json"); }
 
 TermVector errorInSigmas(const UnitCalibration& c, const ErrorTerms& truth) {
-  return (c.run.final.estimate - truth.toVector()).cwiseQuotient(c.run.final.sigma);
+  return inSigmas(c.run.final.estimate - truth.toVector(), c.run.final.sigma);
 }
 
 }  // namespace
@@ -47,7 +47,7 @@ void TestUnitCalibration::consumerPresetMonteCarlo() {
   const int runs = 20;
   double sum = 0.0;
   int beyond = 0;
-  Eigen::Matrix<int, kTermCount, 1> beyondPerTerm = Eigen::Matrix<int, kTermCount, 1>::Zero();
+  Eigen::Matrix<int, kBaseTermCount, 1> beyondPerTerm = Eigen::Matrix<int, kBaseTermCount, 1>::Zero();
   for (int seed = 1; seed <= runs; ++seed) {
     const ErrorTerms truth = drawTrueErrors(spec, std::uint64_t(seed));
     const UnitCalibration c = calibrateUnit(testing::simulateSession(spec, path, truth, std::uint64_t(seed)), spec);
@@ -56,7 +56,7 @@ void TestUnitCalibration::consumerPresetMonteCarlo() {
     QVERIFY2(c.converged, qPrintable(QStringLiteral("seed %1").arg(seed)));
     const TermVector z = errorInSigmas(c, truth);
     sum += z.squaredNorm();
-    for (int i = 0; i < kTermCount; ++i)
+    for (int i = 0; i < kBaseTermCount; ++i)
       if (std::abs(z(i)) > 3.0) {
         ++beyond;
         ++beyondPerTerm(i);
@@ -65,7 +65,7 @@ void TestUnitCalibration::consumerPresetMonteCarlo() {
   const double mean = sum / runs, dof = 21.0 * runs;
   const double low = chiSquareQuantile(dof, -kNormal975) / runs, high = chiSquareQuantile(dof, kNormal975) / runs;
   qInfo("mean NEES %.2f, 95 %% band [%.2f, %.2f]; %d of %d term-seeds beyond 3 sigma", mean, low, high, beyond,
-        kTermCount * runs);
+        kBaseTermCount * runs);
   QVERIFY(mean > low && mean < high);
   QVERIFY(beyond <= 4);
   QVERIFY(beyondPerTerm.maxCoeff() <= 1);

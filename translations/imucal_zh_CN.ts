@@ -803,6 +803,22 @@
         <source>Passes of the filter when re-linearizing to a fixed point</source>
         <translation>重新线性化至不动点时滤波器的最多运行遍数</translation>
     </message>
+    <message>
+        <source>g-sensitivity (1σ)</source>
+        <translation>g 敏感度 (1σ)</translation>
+    </message>
+    <message>
+        <source>Rate error per g of specific force, each of the nine terms G: 0 leaves them out (21 terms, 30 filter states)</source>
+        <translation>每 g 比力引起的角速度误差，G 的九项各自的值：0 表示不含这些项（21 项，滤波器 30 个状态）</translation>
+    </message>
+    <message>
+        <source>Carried while turning</source>
+        <translation>转动时的搬移距离</translation>
+    </message>
+    <message>
+        <source>How far the unit may be moved during a turn: the position is held only within each still period. 0: it turns in place</source>
+        <translation>转动过程中器件可能被移动的距离：位置只在每个静止段内保持不变。0：原地转动</translation>
+    </message>
 </context>
 <context>
     <name>imucal::widgets::TermGroup</name>
@@ -829,6 +845,10 @@
     <message>
         <source>Accelerometer non-orthogonality</source>
         <translation>加速度计非正交</translation>
+    </message>
+    <message>
+        <source>Gyro g-sensitivity</source>
+        <translation>陀螺 g 敏感度</translation>
     </message>
 </context>
 <context>

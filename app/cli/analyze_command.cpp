@@ -34,7 +34,7 @@ int runAnalyze(const QStringList& arguments) {
                 path.turns.size(), analysis.totalTime, outPath.c_str());
     std::printf("  term   observability  %12s  unit\n", "1-sigma");
     int below = 0;
-    for (int i = 0; i < kTermCount; ++i) {
+    for (int i = 0; i < spec.termCount(); ++i) {
       const units::Unit& unit = termDisplayUnit(i);
       const bool short_ = analysis.observability(i) < spec.plan.targetObservability;
       below += short_;

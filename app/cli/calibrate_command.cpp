@@ -24,7 +24,7 @@ void printResult(const CalibrationRun& run, const SensorSpec& spec, const std::o
   std::printf("\n  term   %12s %10s  %-7s %6s", "estimate", "1-sigma", "unit", "obs");
   if (truth) std::printf(" %12s %9s %8s", "truth", "rel. err", "err/sig");
   std::printf("\n");
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < spec.termCount(); ++i) {
     const units::Unit& unit = termDisplayUnit(i);
     const double o = run.final.observability(i);
     const io::TermStatus status = io::termStatus(o, spec.plan.targetObservability);
@@ -42,8 +42,9 @@ void printResult(const CalibrationRun& run, const SensorSpec& spec, const std::o
     std::printf("%s\n", verdict);
   }
   if (truth) {
-    const double nees = (run.final.estimate - *truth).cwiseQuotient(run.final.sigma).squaredNorm();
-    std::printf("\n  sum of squared errors in sigmas: %.1f (21 expected for honest sigmas)\n", nees);
+    const int n = spec.termCount();
+    const double nees = (run.final.estimate - *truth).head(n).cwiseQuotient(run.final.sigma.head(n)).squaredNorm();
+    std::printf("\n  sum of squared errors in sigmas: %.1f (%d expected for honest sigmas)\n", nees, n);
   }
 }
 

@@ -28,7 +28,7 @@ void printTerms(const MultiPositionResult& r, const std::optional<TermVector>& t
   std::printf("\n  term   %12s %10s  %-7s %8s", "estimate", "1-sigma", "unit", "prior/s");
   if (truth) std::printf(" %12s %8s", "truth", "err/sig");
   std::printf("\n");
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < termCountOf(*r.terms.sigma); ++i) {
     const units::Unit& unit = termDisplayUnit(i);
     const double sigma = (*r.terms.sigma)(i);
     std::printf("  %-5s  %12.3f %10.3f  %-7s %8.1f", std::string(kTermNames[i]).c_str(),
@@ -39,8 +39,9 @@ void printTerms(const MultiPositionResult& r, const std::optional<TermVector>& t
     std::printf("\n");
   }
   if (truth) {
-    const double sum = (r.terms.value - *truth).cwiseQuotient(*r.terms.sigma).squaredNorm();
-    std::printf("\n  sum of squared errors in sigmas: %.1f (21 expected for honest sigmas)\n", sum);
+    const int n = termCountOf(*r.terms.sigma);
+    const double sum = (r.terms.value - *truth).head(n).cwiseQuotient(r.terms.sigma->head(n)).squaredNorm();
+    std::printf("\n  sum of squared errors in sigmas: %.1f (%d expected for honest sigmas)\n", sum, n);
   }
 }
 

@@ -15,9 +15,9 @@ namespace imucal::cli {
 
 namespace {
 
-std::string weakestTerm(const TermVector& observability) {
+std::string weakestTerm(const TermVector& observability, int termCount) {
   int i = 0;
-  const double o = observability.minCoeff(&i);
+  const double o = observability.head(termCount).minCoeff(&i);
   char text[64];
   std::snprintf(text, sizeof text, "%7.2f  %s", o, std::string(kTermNames[i]).c_str());
   return text;
@@ -79,10 +79,10 @@ int runPlan(const QStringList& arguments) {
       const PlannedStep& s = plan.steps[i];
       std::printf("  %4zu  %+4.0f deg about %s  %9.1f  %12.1f  %10s  %s\n", i + 1, s.turn.angle / units::kDeg,
                   s.turn.axis.name().c_str(), s.start, s.turn.duration() + s.turn.dwell, s.downAfter.name().c_str(),
-                  weakestTerm(s.observability).c_str());
+                  weakestTerm(s.observability, plan.termCount).c_str());
     }
     std::printf("        final still         %9.1f  %12.1f              %s\n", plan.totalTime - spec.plan.finalStill,
-                spec.plan.finalStill, weakestTerm(plan.finalObservability).c_str());
+                spec.plan.finalStill, weakestTerm(plan.finalObservability, plan.termCount).c_str());
     std::printf("\n  %zu turns, %.1f s in all; ended on %s (target %.1f); planned in %.3f s\n", plan.steps.size(),
                 plan.totalTime, plan.termination.c_str(), spec.plan.targetObservability, seconds);
     return int(kDone);

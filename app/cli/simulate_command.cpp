@@ -58,7 +58,7 @@ void printStillPeriods(const Trajectory& trajectory, const std::vector<ImuSample
 void printTerms(const ErrorTerms& truth) {
   std::printf("\n  true error terms\n");
   const TermVector v = truth.toVector();
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < termCountOf(v); ++i) {
     const units::Unit& unit = termDisplayUnit(i);
     std::printf("  %-5s %12.3f %s\n", std::string(kTermNames[i]).c_str(), units::fromSi(v(i), unit),
                 std::string(unit.symbol).c_str());

@@ -41,7 +41,7 @@ void printTerms(const SixPositionResult& r, const std::optional<TermVector>& tru
   std::printf("\n  term   %12s %10s  %-7s %11s", "estimate", "1-sigma", "unit", "Earth bound");
   if (truth) std::printf(" %12s %8s", "truth", "err/sig");
   std::printf("\n");
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < kBaseTermCount; ++i) {  // the six-position method has no G
     const units::Unit& unit = termDisplayUnit(i);
     const double sigma = (*r.terms.sigma)(i);
     std::printf("  %-5s  %12.3f %10.3f  %-7s %11.3f", std::string(kTermNames[i]).c_str(),

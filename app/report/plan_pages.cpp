@@ -30,10 +30,10 @@ QString summaryText(const ReportInput& input) {
   if (!plan.termination.empty())
     text += QLatin1Char(' ') + Report::tr("The planner stopped at: %1.").arg(QString::fromStdString(plan.termination));
   if (input.planPredicted) {
-    const Verdict verdict = verdictOf(plan.finalObservability, input.spec.plan.targetObservability);
+    const Verdict verdict = verdictOf(plan.finalObservability, input.spec.plan.targetObservability, input.spec.termCount());
     text += QLatin1Char(' ') + Report::tr("Predicted at the end: %1 of %2 terms at target.")
                                    .arg(verdict.atTarget.size())
-                                   .arg(kTermCount);
+                                   .arg(input.spec.termCount());
   }
   return text;
 }
@@ -47,9 +47,9 @@ QStringList captionLines(const ReportInput& input, const PlannedStep& step) {
   lines << Report::tr("then %1 down").arg(axisText(step.downAfter));
   if (input.planPredicted) {
     int lowest = 0;
-    step.observability.minCoeff(&lowest);
-    const Verdict verdict = verdictOf(step.observability, input.spec.plan.targetObservability);
-    lines << Report::tr("predicted: %1 of %2 at target").arg(verdict.atTarget.size()).arg(kTermCount);
+    step.observability.head(input.spec.termCount()).minCoeff(&lowest);
+    const Verdict verdict = verdictOf(step.observability, input.spec.plan.targetObservability, input.spec.termCount());
+    lines << Report::tr("predicted: %1 of %2 at target").arg(verdict.atTarget.size()).arg(input.spec.termCount());
     lines << Report::tr("lowest: %1 %2").arg(termName(lowest), observabilityText(step.observability(lowest), locale));
   }
   return lines;

@@ -4,9 +4,9 @@
 
 namespace imucal::report {
 
-Verdict verdictOf(const TermVector& observability, double target) {
+Verdict verdictOf(const TermVector& observability, double target, int termCount) {
   Verdict verdict;
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < termCount; ++i) {
     switch (io::termStatus(observability(i), target)) {
       case TermStatus::AtTarget: verdict.atTarget.push_back(i); break;
       case TermStatus::BelowTarget: verdict.belowTarget.push_back(i); break;

@@ -17,6 +17,7 @@ struct Verdict {
   bool reached() const { return belowTarget.empty() && notObservable.empty(); }
 };
 
-Verdict verdictOf(const TermVector& observability, double target);
+/// Over the first `termCount` terms (the model's: 21, or 30 with g-sensitivity).
+Verdict verdictOf(const TermVector& observability, double target, int termCount);
 
 }  // namespace imucal::report

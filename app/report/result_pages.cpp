@@ -43,7 +43,7 @@ std::vector<TableRow> resultRows(const ReportInput& input) {
   const QLocale& locale = input.locale;
   const double target = input.spec.plan.targetObservability;
   std::vector<TableRow> rows;
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < input.spec.termCount(); ++i) {
     const TermStatus status = io::termStatus(final.observability(i), target);
     TableRow row;
     row.cells = {termName(i),
@@ -99,7 +99,8 @@ void paintEstimatePages(ReportCanvas& canvas, const ReportInput& input) {
   widgets::SnapshotBuffer buffer;
   buffer.append(input.run.history);
   const std::vector<double> rotations = rotationTimes(input.run);
-  for (std::size_t k = 0; k < widgets::kTermGroups.size(); ++k) {
+  const std::vector<widgets::TermGroup> groups = widgets::termGroupsOf(input.spec.termCount());
+  for (std::size_t k = 0; k < groups.size(); ++k) {
     if (k % 2 == 0) {
       canvas.newPage();
       canvas.heading(Report::tr("Convergence of the estimates"));
@@ -107,7 +108,7 @@ void paintEstimatePages(ReportCanvas& canvas, const ReportInput& input) {
                                    : Report::tr("Estimates with their ±1σ band."),
                        TextStyle::Small);
     }
-    widgets::EstimatePlot plot(buffer, widgets::kTermGroups[k]);
+    widgets::EstimatePlot plot(buffer, groups[k]);
     if (input.truth) plot.setTruth(*input.truth);
     plot.setRotationTimes(rotations);
     labelCurveEnds(plot, input.run);

@@ -26,7 +26,7 @@ QString termList(const std::vector<int>& terms, const TermVector& observability,
 QStringList verdictLines(const ReportInput& input) {
   const TermVector& o = input.run.final.observability;
   const double target = input.spec.plan.targetObservability;
-  const Verdict verdict = verdictOf(o, target);
+  const Verdict verdict = verdictOf(o, target, input.spec.termCount());
   const QString targetText = specNumberText(target, input.locale);
   QStringList lines;
   if (input.stages.mismatch())
@@ -39,7 +39,7 @@ QStringList verdictLines(const ReportInput& input) {
   else
     lines << Report::tr("Verdict: target not reached; %1 of %2 terms reached observability degree %3.")
                  .arg(verdict.atTarget.size())
-                 .arg(kTermCount)
+                 .arg(input.spec.termCount())
                  .arg(targetText);
   if (!verdict.belowTarget.empty())
     lines << Report::tr("Below target: %1.").arg(termList(verdict.belowTarget, o, input.locale));

@@ -11,7 +11,7 @@ constexpr qint64 kPublishIntervalMs = 100;  // about 10 Hz, the plots' replot ra
 /// better linearization point than the prior for the whole session.
 bool accelerometerDetermined(const MultiPositionResult& coarse) {
   const MultiPositionOptions options;
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < kBaseTermCount; ++i) {
     const TermKind kind = termKind(i);
     const bool accel = kind == TermKind::AccelBias || i >= 15;
     if (accel && coarse.determination(i) < options.determinedFactor) return false;

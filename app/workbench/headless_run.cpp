@@ -25,7 +25,7 @@ void printResult(const CalibrationRun& run, const std::optional<TermVector>& tru
   std::printf("\n  term       estimate    1-sigma  unit");
   if (truth) std::printf("          truth  err/sig");
   std::printf("\n");
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < termCountOf(run.final.sigma); ++i) {
     const units::Unit& unit = termDisplayUnit(i);
     std::printf("  %-5s %12.3f %10.3f  %-7s", std::string(kTermNames[i]).c_str(),
                 units::fromSi(run.final.estimate(i), unit), units::fromSi(run.final.sigma(i), unit),

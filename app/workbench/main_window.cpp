@@ -110,6 +110,8 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   connect(&controller_, &SessionController::problem, this, &MainWindow::showProblem);
   connect(specPanel_, &widgets::SpecPanel::specChanged, this, [this](const SensorSpec& spec) {
     if (!controller_.session().isRunning()) controller_.newSession(spec);
+    estimatePlots_.back()->setVisible(spec.hasGSensitivity());  // the G group
+    observabilityPlot_->setTermCount(spec.termCount());
   });
 
   // What the last run left: layout, source, spec.
@@ -129,6 +131,8 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   }
   specPanel_->setSpec(spec);
   controller_.newSession(spec);
+  estimatePlots_.back()->setVisible(spec.hasGSensitivity());
+  observabilityPlot_->setTermCount(spec.termCount());
   onStateChanged(session.state());
   guidance_->show(session);
 }

@@ -24,7 +24,7 @@ void ResultTableModel::clear() {
 }
 
 int ResultTableModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() || !result_ ? 0 : kTermCount;
+  return parent.isValid() || !result_ ? 0 : termCountOf(result_->sigma);
 }
 
 int ResultTableModel::columnCount(const QModelIndex& parent) const {

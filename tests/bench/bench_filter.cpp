@@ -2,8 +2,9 @@
 // the structured block-form filter against the same filter with plain dense 30x30
 // matrices, and the whole calibration of a unit (unit_calibration.h: coarse stage where
 // the spec needs it, then filter passes to the fixed point) against one pass, on that
-// log and on a consumer unit's of the same length. Prints one JSON object per line with
-// the times, the ratios and the real-time factor.
+// log and on a consumer unit's of the same length, and the 39-state filter (with the
+// gyro's g-sensitivity) beside the 30-state one on that log. Prints one JSON object per
+// line with the times, the ratios and the real-time factor.
 #include <chrono>
 #include <cstdio>
 
@@ -11,6 +12,7 @@
 #include "imucal/calibration/unit_calibration.h"
 #include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
+#include "imucal/model/units.h"
 
 using namespace imucal;
 using Clock = std::chrono::steady_clock;
@@ -68,8 +70,9 @@ int main() {
     best = std::min(best, replay(samples, spec, CalibrationFilter::Covariance::Structured, structured));
     bestDense = std::min(bestDense, replay(samples, spec, CalibrationFilter::Covariance::DenseReference, dense));
   }
+  const int n = spec.termCount();
   const double sigmaDifference =
-      (structured.final.sigma.cwiseQuotient(dense.final.sigma) - TermVector::Ones()).cwiseAbs().maxCoeff();
+      (structured.final.sigma.head(n).cwiseQuotient(dense.final.sigma.head(n)).array() - 1.0).abs().maxCoeff();
   std::printf("{\"benchmark\": \"filter_replay_structured\", \"log_s\": %.1f, \"samples\": %zu, \"seconds\": %.4f, "
               "\"real_time_factor\": %.0f, \"target_seconds\": 0.3}\n",
               logSeconds, samples.size(), best, logSeconds / best);
@@ -78,6 +81,21 @@ int main() {
               logSeconds, samples.size(), bestDense, logSeconds / bestDense);
   std::printf("{\"ratio\": \"dense / structured\", \"value\": %.2f, \"max_relative_sigma_difference\": %.2e}\n",
               bestDense / best, sigmaDifference);
+
+  // The same log through the 39-state filter: the spec with g-sensitivity.
+  SensorSpec withG = spec;
+  withG.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+  CalibrationRun run39;
+  double best39 = 1e9, best30 = 1e9;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    best30 = std::min(best30, replay(samples, spec, CalibrationFilter::Covariance::Structured, structured));
+    best39 = std::min(best39, replay(samples, withG, CalibrationFilter::Covariance::Structured, run39));
+  }
+  std::printf("{\"benchmark\": \"filter_replay_39_states\", \"log_s\": %.1f, \"samples\": %zu, \"seconds\": %.4f, "
+              "\"real_time_factor\": %.0f}\n",
+              logSeconds, samples.size(), best39, logSeconds / best39);
+  std::printf("{\"ratio\": \"39 states / 30 states\", \"value\": %.2f, \"seconds_30\": %.4f}\n", best39 / best30,
+              best30);
 
   compareWithOnePass("table3_400hz", samples, spec);
   // A consumer unit (raw errors of 10,000 deg/h, 100 mg, 2 %) along the same turns at

@@ -43,7 +43,7 @@ CalibrationSnapshot syntheticSnapshot(std::size_t k) {
   CalibrationSnapshot s;
   s.t = static_cast<double>(k) / kRate;
   const double rotations = std::floor(s.t / 40.0);
-  for (int term = 0; term < kTermCount; ++term) {
+  for (int term = 0; term < kBaseTermCount; ++term) {
     const double degree = 1.0 + (term % 7 + 1) * rotations * (1.0 + 0.1 * std::sin(0.01 * s.t + term));
     s.observability(term) = degree;
     s.sigma(term) = termDisplayUnit(term).toSi * 20.0 / degree;
@@ -78,7 +78,7 @@ struct BarePlot {
   BarePlot() {
     plot.setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine);
     plot.setCanvasBackground(Qt::white);
-    for (int term = 0; term < kTermCount; ++term) {
+    for (int term = 0; term < kBaseTermCount; ++term) {
       auto* curve = new QwtPlotCurve;
       curve->setPen(QColor::fromHsv(term * 17, 200, 200), 1.5);
       curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
@@ -100,7 +100,7 @@ void showForTiming(QwtPlot& plot) {
 void printTiming(const char* name, const Timing& t, std::size_t points) {
   std::printf("{\"benchmark\": \"%s\", \"curves\": %d, \"points_per_curve_at_end\": %zu, \"replots\": %d, "
               "\"mean_ms\": %.3f, \"worst_ms\": %.3f}\n",
-              name, kTermCount, points, t.count, t.meanMs(), t.worstMs());
+              name, kBaseTermCount, points, t.count, t.meanMs(), t.worstMs());
 }
 
 void benchCube() {
@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
   showForTiming(adapterFull.plot);
   showForTiming(copying.plot);
   const PointBudget everyPoint{std::numeric_limits<std::size_t>::max()};
-  for (int term = 0; term < kTermCount; ++term)
+  for (int term = 0; term < kBaseTermCount; ++term)
     adapterFull.curves[term]->setData(
         new TermCurveSeries(buffer, term, TermCurveSeries::Quantity::Observability, everyPoint));
 
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
     if (++tick % kComparisonEvery != 0) continue;
     shippedCompared.add(shippedSeconds);
     copyCompared.add(timed([&] {
-      for (int term = 0; term < kTermCount; ++term) {
+      for (int term = 0; term < kBaseTermCount; ++term) {
         QVector<QPointF> points(static_cast<int>(buffer.size()));
         for (std::size_t i = 0; i < buffer.size(); ++i)
           points[static_cast<int>(i)] = QPointF(buffer.time(i), buffer.observability(term, i));

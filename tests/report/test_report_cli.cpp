@@ -119,7 +119,7 @@ class TestReportCli : public QObject {
     QCOMPARE(text.exitCode, 0);
     const io::TermsFile result = io::readTermsFile(result_.toStdString());
     const QJsonObject observability = result.extra.value(QStringLiteral("observability")).toObject();
-    for (int i = 0; i < kTermCount; ++i) {
+    for (int i = 0; i < kBaseTermCount; ++i) {
       const QString name = io::termKey(i);
       // The first row of the term is the result table's: term, unit, estimate, sigma, observability.
       const QRegularExpression row(QStringLiteral("^\\s*%1\\s+\\S+\\s+(\\S+)\\s+(\\S+)\\s+(\\S+)").arg(name),

@@ -30,7 +30,7 @@ namespace {
 CalibrationSnapshot syntheticSnapshot(int k) {
   CalibrationSnapshot s;
   s.t = 0.1 * k;
-  for (int term = 0; term < kTermCount; ++term) {
+  for (int term = 0; term < kBaseTermCount; ++term) {
     const double scale = termDisplayUnit(term).toSi;
     s.estimate(term) = (term + 1) * scale * (1.0 - std::exp(-0.05 * k));
     s.sigma(term) = 5.0 * scale / std::sqrt(1.0 + k);
@@ -157,6 +157,10 @@ class TestConvergencePlot : public QObject {
     QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotMarker), 1);
     QCOMPARE(plot.targetMarker()->yValue(), 10.0);
     QCOMPARE(plot.terms().size(), std::size_t(kTermCount));
+    // The G curves show only for a model with g-sensitivity.
+    QVERIFY(plot.curve(kBaseTermCount - 1)->isVisible() && !plot.curve(kGSensitivityOffset)->isVisible());
+    plot.setTermCount(kTermCount);
+    QVERIFY(plot.curve(kTermCount - 1)->isVisible());
     QVERIFY(dynamic_cast<const QwtLogScaleEngine*>(plot.axisScaleEngine(QwtPlot::yLeft)) != nullptr);
   }
 
@@ -236,7 +240,7 @@ class TestConvergencePlot : public QObject {
     QVERIFY(!legendLabel(plot, plot.estimateCurve(2))->isChecked());
   }
 
-  void termsOfAGroupHaveTheirOwnDash() {
+  void termsOfAGroupHaveTheirOwnPen() {
     SnapshotBuffer buffer;
     for (const TermGroup group : kTermGroups) {
       EstimatePlot plot(buffer, group);
@@ -247,7 +251,11 @@ class TestConvergencePlot : public QObject {
         QVERIFY(plot.sigmaBand(i)->pen().style() != Qt::NoPen);
         QVERIFY(!dashOf(plot.truthMarker(i)->linePen()).isEmpty());  // the truth: thin and dashed
         QVERIFY(plot.truthMarker(i)->linePen().widthF() < plot.estimateCurve(i)->pen().widthF());
-        for (int j = 0; j < i; ++j) QVERIFY2(dashOf(plot.estimateCurve(j)->pen()) != dash, qPrintable(plot.title().text()));
+        // Five dashes and six colours: the nine G terms differ in one or the other.
+        for (int j = 0; j < i; ++j)
+          QVERIFY2(dashOf(plot.estimateCurve(j)->pen()) != dash ||
+                       plot.estimateCurve(j)->pen().color() != plot.estimateCurve(i)->pen().color(),
+                   qPrintable(plot.title().text()));
       }
     }
   }

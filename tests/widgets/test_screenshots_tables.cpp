@@ -47,11 +47,11 @@ std::vector<ComparisonRow> simulatedComparison(const SensorSpec& spec) {
   std::normal_distribution<double> normal;
   const TermVector prior = spec.termPriorSigma();
   TermVector truth;
-  for (int i = 0; i < kTermCount; ++i) truth(i) = prior(i) * normal(random);
+  for (int i = 0; i < kBaseTermCount; ++i) truth(i) = prior(i) * normal(random);
   TermEstimates system, discrete;
   system.sigma = prior * 0.03;
   discrete.sigma = prior * 0.05;
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < kBaseTermCount; ++i) {
     system.value(i) = truth(i) + (*system.sigma)(i) * normal(random);
     discrete.value(i) = truth(i) + (*discrete.sigma)(i) * normal(random);
   }

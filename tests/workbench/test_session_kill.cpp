@@ -65,7 +65,7 @@ class TestSessionKill : public QObject {
                                  [&](const CalibrationSnapshot& s) { return std::abs(s.t - t) < 1e-9; });
     QVERIFY2(at != history.end(), "the replay has no snapshot at the killed process's last one");
     double worst = 0.0;
-    for (int i = 0; i < kTermCount; ++i) worst = std::max(worst, std::abs(at->estimate(i) - last.value(i)) / at->sigma(i));
+    for (int i = 0; i < kBaseTermCount; ++i) worst = std::max(worst, std::abs(at->estimate(i) - last.value(i)) / at->sigma(i));
     qInfo("largest difference from the killed process's snapshot: %.3g sigma", worst);
     QVERIFY(worst < 1e-9);
     QVERIFY(last.sigma.has_value());

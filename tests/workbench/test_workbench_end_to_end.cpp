@@ -54,7 +54,7 @@ class TestWorkbenchEndToEnd : public QObject {
     QVERIFY(result && truth);
     QVERIFY(!result->run.failed);
     double worst = 0.0;
-    for (int i = 0; i < kTermCount; ++i) {
+    for (int i = 0; i < kBaseTermCount; ++i) {
       const double errorInSigma = (result->run.final.estimate(i) - (*truth)(i)) / result->run.final.sigma(i);
       worst = std::max(worst, std::abs(errorInSigma));
       QVERIFY2(std::abs(errorInSigma) < 3.0,

@@ -50,8 +50,20 @@ NoiseCheck checkNoise(const std::vector<ImuSample>& samples, std::size_t first, 
   return check;
 }
 
+/// d(compensated rate) / d(terms) at a pose's rate w and specific force f, to first
+/// order: -(d Bg + d dKg w + d G f).
+Eigen::Matrix<double, 3, kTermCount> rateJacobian(const Eigen::Vector3d& w, const Eigen::Vector3d& f) {
+  Eigen::Matrix<double, 3, kTermCount> J = Eigen::Matrix<double, 3, kTermCount>::Zero();
+  J.leftCols<3>() = -Eigen::Matrix3d::Identity();
+  for (int col = 0; col < 3; ++col) {
+    J.block<3, 3>(0, 6 + 3 * col) = -w(col) * Eigen::Matrix3d::Identity();
+    J.block<3, 3>(0, kGSensitivityOffset + 3 * col) = -f(col) * Eigen::Matrix3d::Identity();
+  }
+  return J;
+}
+
 StillResidualCheck checkStills(const std::vector<ImuSample>& samples, const ErrorTerms& terms,
-                               const SensorSpec& spec) {
+                               const TermMatrix& covariance, const SensorSpec& spec) {
   const MultiPositionOptions options;
   const std::vector<HeldPose> poses = findHeldPoses(samples, spec, options.minPoseDuration, options.poseMargin);
   const double g = earth::normalGravity(spec.site.latitude, spec.site.height);
@@ -60,16 +72,18 @@ StillResidualCheck checkStills(const std::vector<ImuSample>& samples, const Erro
   double chi2 = 0.0, norm2 = 0.0, rate2 = 0.0;
   for (const HeldPose& p : poses) {
     const double n = static_cast<double>(p.samples.size());
-    const Eigen::Vector3d f = terms.compensateAccel(p.meanAccel), w = terms.compensateGyro(p.meanGyro);
+    const Eigen::Vector3d f = terms.compensateAccel(p.meanAccel), w = terms.compensateGyro(p.meanGyro, f);
     const Eigen::Vector3d up = f.normalized();
     const double normSigma = std::max(up.cwiseAbs().dot(p.accelNoise) / std::sqrt(n), 1e-9);
     const double normResidual = f.norm() - g;
     chi2 += std::pow(normResidual / normSigma, 2);
     norm2 += normResidual * normResidual;
     const Eigen::Vector3d rate = w - w_ie.z() * up;
+    const Eigen::Matrix<double, 3, kTermCount> J = rateJacobian(w, f);
+    const Eigen::Vector3d estimateVariance = (J * covariance * J.transpose()).diagonal();
     for (int i = 0; i < 3; ++i) {
-      const double var =
-          p.gyroNoise(i) * p.gyroNoise(i) / n + w_ie.y() * w_ie.y() * (1.0 - up(i) * up(i)) / 2.0 + 1e-18;
+      const double var = p.gyroNoise(i) * p.gyroNoise(i) / n + w_ie.y() * w_ie.y() * (1.0 - up(i) * up(i)) / 2.0 +
+                         estimateVariance(i) + 1e-18;
       chi2 += rate(i) * rate(i) / var;
     }
     rate2 += rate.squaredNorm() / 3.0;
@@ -98,10 +112,10 @@ double ChiSquareCheck::factor() const { return exceeded() ? std::sqrt(chiSquare 
 
 
 ModelCheck checkModel(const std::vector<ImuSample>& samples, std::size_t first, const ErrorTerms& terms,
-                      const NisStatistics& nis, const SensorSpec& spec) {
+                      const TermMatrix& covariance, const NisStatistics& nis, const SensorSpec& spec) {
   ModelCheck check;
   check.noise = checkNoise(samples, first, spec);
-  check.stills = checkStills(samples, terms, spec);
+  check.stills = checkStills(samples, terms, covariance, spec);
   check.innovations.nis = nis;
   check.innovations.test = chiSquareCheck(nis.sum, 6.0 * nis.count);
 
@@ -119,13 +133,20 @@ ModelCheck checkModel(const std::vector<ImuSample>& samples, std::size_t first, 
                              " poses the residuals are " + numberText(stills.test.factor(), "%.2f") +
                              " times what their scatter allows (|f| - g RMS " + numberText(stills.normRms, "%.4f") +
                              " m/s^2, rate less the vertical Earth rate RMS " +
-                             numberText(stills.rateRms / units::kDegPerHour, "%.1f") + " deg/h)");
+                             numberText(stills.rateRms / units::kDegPerHour, "%.1f") + " deg/h)" +
+                             (spec.hasGSensitivity() ? std::string()
+                                                     : "; rates that change with the face down are what a g-sensitive "
+                                                       "gyro gives, which the model has only with "
+                                                       "gyro.g_sensitivity_deg_s_g"));
   const NisCheck& innovations = check.innovations;
   if (innovations.test.exceeded())
     check.findings.push_back("the filter's innovations are larger than its model allows: mean NIS " +
                              numberText(innovations.nis.mean(), "%.2f") + " over " +
                              std::to_string(innovations.nis.count) + " still updates, 99 % bound " +
-                             numberText(innovations.test.bound / std::max(1, innovations.nis.count), "%.2f"));
+                             numberText(innovations.test.bound / std::max(1, innovations.nis.count), "%.2f") +
+                             (spec.carried() ? std::string()
+                                             : "; a unit carried between poses moves where the filter holds its "
+                                               "position, which it allows for only with hand_motion.carry_m"));
   check.inflation = std::max({noise.factor(), stills.test.factor(), innovations.test.factor()});
   return check;
 }

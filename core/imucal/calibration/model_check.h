@@ -71,8 +71,10 @@ struct ModelCheck {
   std::vector<std::string> findings;
 };
 
-/// Checks a calibration `terms` of the raw `samples`; the filter started at `first`.
+/// Checks a calibration `terms` (with `covariance`) of the raw `samples`; the filter
+/// started at `first`. The still poses' rate residuals are weighed with what the noise,
+/// the unknown horizontal Earth rate and the terms' own covariance allow.
 ModelCheck checkModel(const std::vector<ImuSample>& samples, std::size_t first, const ErrorTerms& terms,
-                      const NisStatistics& nis, const SensorSpec& spec);
+                      const TermMatrix& covariance, const NisStatistics& nis, const SensorSpec& spec);
 
 }  // namespace imucal

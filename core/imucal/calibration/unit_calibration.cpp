@@ -146,7 +146,8 @@ void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTe
   for (int pass = 1; pass <= spec.filter.maxPasses; ++pass) {
     CalibrationRun run = runPass(samples, first, point, spec, prior);
     CalibrationPass p;
-    p.change = run.final.estimate.cwiseQuotient(run.final.sigma);
+    const int n = spec.termCount();  // beyond it estimate and sigma are 0
+    p.change.head(n) = run.final.estimate.head(n).cwiseQuotient(run.final.sigma.head(n));
     result.passes.push_back(p);
     const ErrorTerms linearization = point;
     point = compose(point, ErrorTerms::fromVector(run.final.estimate));
@@ -181,7 +182,8 @@ void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTe
 void checkAndInflate(const std::vector<ImuSample>& samples, std::size_t first, const SensorSpec& spec,
                      UnitCalibration& result, StageEvents& events) {
   CalibrationRun& run = result.run;
-  result.check = checkModel(samples, first, ErrorTerms::fromVector(run.final.estimate), run.stillNis, spec);
+  result.check =
+      checkModel(samples, first, ErrorTerms::fromVector(run.final.estimate), run.covariance, run.stillNis, spec);
   const ModelCheck& check = result.check;
   for (const std::string& finding : check.findings) events.warning(finding);
   if (!check.mismatch()) return;

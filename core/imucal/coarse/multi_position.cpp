@@ -45,7 +45,7 @@ std::vector<PoseMotion> measurableMotions(const std::vector<ImuSample>& samples,
 
 std::vector<std::string> MultiPositionResult::undeterminedTerms(double determinedFactor) const {
   std::vector<std::string> names;
-  for (int i = 0; i < kTermCount; ++i)
+  for (int i = 0; i < kBaseTermCount; ++i)
     if (determination(i) < determinedFactor) names.emplace_back(kTermNames[i]);
   return names;
 }
@@ -104,12 +104,14 @@ MultiPositionResult multiPositionCalibration(const std::vector<ImuSample>& sampl
   terms.accelBias = accel.bias;
   terms.accelMatrix = accel.matrix;
   result.terms.value = terms.toVector();
-  TermVector sigma;
+  // G, where the spec has it, is left to the filter: its prior stays (determination 1).
+  const TermVector prior = spec.termPriorSigma();
+  TermVector sigma = prior;
   const GyroTermVector gyroSigma = gyro.covariance.diagonal().cwiseSqrt();
   const AccelTermVector accelSigma = accel.covariance.diagonal().cwiseSqrt();
-  sigma << gyroSigma.head<3>(), accelSigma.head<3>(), gyroSigma.tail<9>(), accelSigma.tail<6>();
+  sigma.head<kBaseTermCount>() << gyroSigma.head<3>(), accelSigma.head<3>(), gyroSigma.tail<9>(), accelSigma.tail<6>();
   result.terms.sigma = sigma;
-  result.determination = spec.termPriorSigma().cwiseQuotient(sigma);
+  result.determination.head<kBaseTermCount>() = prior.head<kBaseTermCount>().cwiseQuotient(sigma.head<kBaseTermCount>());
 
   const std::vector<std::string> undetermined = result.undeterminedTerms(options.determinedFactor);
   if (!undetermined.empty())

@@ -45,7 +45,8 @@ struct MultiPositionResult {
   /// The 21 terms (SI) with their 1-sigma; a term the log does not determine keeps
   /// about 0 and its prior sigma.
   TermEstimates terms;
-  TermVector determination = TermVector::Ones();  ///< prior sigma / sigma per term
+  /// Prior sigma / sigma per term; 1 for G, which the coarse stage leaves to the filter.
+  TermVector determination = TermVector::Ones();
   AccelCoarseMethod accelMethod = AccelCoarseMethod::GravityNorm;
   std::vector<HeldPose> poses;
   std::vector<PoseMotion> motions;  ///< the ones the gyro fit used

@@ -13,8 +13,8 @@ std::vector<ComparisonRow> compareCalibrations(const TermEstimates& system,
                                                const TermEstimates& discrete,
                                                const std::optional<TermVector>& truth) {
   constexpr double unknown = std::numeric_limits<double>::quiet_NaN();
-  std::vector<ComparisonRow> rows(kTermCount);
-  for (int i = 0; i < kTermCount; ++i) {
+  std::vector<ComparisonRow> rows(kBaseTermCount);  // the discrete methods have no G
+  for (int i = 0; i < kBaseTermCount; ++i) {
     ComparisonRow& row = rows[static_cast<std::size_t>(i)];
     row.term = i;
     row.discrete = discrete.value(i);

@@ -69,6 +69,7 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode, co
       stillDetector_(StillDetectorConfig::forSpec(spec), spec.sampleRate),
       stillWarmUp_(StillDetectorConfig::forSpec(spec).window + StillDetectorConfig::forSpec(spec).holdTime),
       updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)),
+      termCount_(spec.termCount()),
       turns_(turningRateThreshold(spec)) {
   priorVariance_ = spec.termPriorSigma().cwiseAbs2();
   prior_ = prior.value_or(TermPrior{TermVector::Zero(), spec.termPriorSigma()});
@@ -174,8 +175,9 @@ void CalibrationFilter::process(const ImuSample& raw) {
   const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
   const bool turningNow = turns_.push(s.t, omega_nb.norm());
   sumC_ += C_nb;
-  sumOmega_ += gyroInverse_ * (raw.gyro - linearization_.gyroBias);
-  sumF_ += accelInverse_ * (raw.accel - linearization_.accelBias);
+  const Eigen::Vector3d f = accelInverse_ * (raw.accel - linearization_.accelBias);
+  sumOmega_ += gyroInverse_ * (raw.gyro - linearization_.gyroBias - linearization_.gSensitivity * f);
+  sumF_ += f;
   intervalTurning_ = intervalTurning_ || turningNow;
   if (spec_.gyro.range > 0.0 && raw.gyro.cwiseAbs().maxCoeff() >= kSaturated * spec_.gyro.range) {
     ++intervalSaturated_;
@@ -216,22 +218,25 @@ void CalibrationFilter::propagateAndUpdate() {
 
   // Propagate: the navigation errors grow from themselves and the residual sensor terms.
   x_.head<kNavStateCount>() = Phi.A * x_.head<kNavStateCount>() + Phi.B * x_.tail<kSensorStateCount>();
-  const ZeroMotionNoise noise = zeroMotionNoise(spec_, intervalTurning_);
-  Vector6 z;
-  z << nav_->state().velocity_n, nav_->state().displacement_n;
-  const Vector6 innovation = z - x_.segment<6>(states::kVelocity);
-  ZeroMotionGain gain;
-  if (mode_ == Covariance::Structured) {
-    propagateCovariance(P_, Phi, Qk);
-    gain = updateCovariance(P_, noise);
-  } else {
-    propagateCovarianceDense(P_, Phi, Qk);
-    gain = updateCovarianceDense(P_, noise);
+  if (mode_ == Covariance::Structured) propagateCovariance(P_, Phi, Qk, termCount_);
+  else propagateCovarianceDense(P_, Phi, Qk, termCount_);
+
+  // A carried unit moves while it turns: no zero-motion update then, and its position
+  // is let go as the turn starts (releasePosition), held again from the next still.
+  const bool carriedNow = spec_.carried() && intervalTurning_;
+  if (carriedNow && !previousIntervalTurning_) releasePosition(P_, spec_.handMotion.carry);
+  previousIntervalTurning_ = intervalTurning_;
+  double nis = 0.0;
+  if (!carriedNow) {
+    const ZeroMotionNoise noise = zeroMotionNoise(spec_, intervalTurning_);
+    Vector6 z;
+    z << nav_->state().velocity_n, nav_->state().displacement_n;
+    const Vector6 innovation = z - x_.segment<6>(states::kVelocity);
+    const ZeroMotionGain gain = mode_ == Covariance::Structured ? updateCovariance(P_, noise, termCount_)
+                                                                : updateCovarianceDense(P_, noise, termCount_);
+    x_ += gain.K * innovation;
+    nis = innovation.dot(gain.S.llt().solve(innovation));
   }
-  const Eigen::Matrix<double, kStateCount, 6>& K = gain.K;
-  const Matrix6& S = gain.S;
-  x_ += K * innovation;
-  const double nis = innovation.dot(S.llt().solve(innovation));
 
   // Closed loop: the navigation errors go back into the strapdown and are reset.
   nav_->correct(x_.segment<3>(states::kAttitude), x_.segment<3>(states::kVelocity),
@@ -239,7 +244,7 @@ void CalibrationFilter::propagateAndUpdate() {
   x_.head<kNavStateCount>().setZero();
   refreshLinearization();
 
-  if (!P_.allFinite() || (P_.diagonal().array() <= 0.0).any())
+  if (!P_.allFinite() || (P_.diagonal().head(kNavStateCount + termCount_).array() <= 0.0).any())
     fail(format(previous_->t, "the filter diverged: its covariance is no longer positive"));
   else
     checkInnovation(nis, intervalTurning_);
@@ -293,7 +298,8 @@ CalibrationSnapshot CalibrationFilter::snapshot() const {
   s.estimate = estimate();
   const TermVector variance = P_.diagonal().tail<kSensorStateCount>();
   s.sigma = variance.cwiseSqrt();
-  s.observability = priorVariance_.cwiseQuotient(variance).cwiseSqrt();
+  s.observability.head(termCount_) =
+      priorVariance_.head(termCount_).cwiseQuotient(variance.head(termCount_)).cwiseSqrt();
   return s;
 }
 

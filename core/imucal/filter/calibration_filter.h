@@ -1,8 +1,9 @@
 #pragma once
-// The 30-state system-level calibration filter (DESIGN.md section 5): strapdown
-// navigation of the raw samples, zero-velocity and zero-position-change updates,
-// closed-loop correction of the navigation states, and the 21 sensor terms with honest
-// 1-sigma. Incremental: push samples as they arrive (a worker thread in the workbench,
+// The system-level calibration filter (DESIGN.md section 5; 30 states, 39 with the
+// gyro's g-sensitivity): strapdown navigation of the raw samples, zero-velocity and
+// zero-position-change updates (for a unit carried between poses, at the still periods
+// only, the position held from each still's start), closed-loop correction of the
+// navigation states, and the 21 (30) sensor terms with honest 1-sigma. Incremental: push samples as they arrive (a worker thread in the workbench,
 // a loop over a log in batch), read snapshots at any time.
 //
 // Start-up: the first still period (filter.start_still_s, 10 s by default) levels the unit from its mean
@@ -25,7 +26,8 @@
 
 namespace imucal {
 
-/// The filter's estimates at one moment, in SI.
+/// The filter's estimates at one moment, in SI. Terms beyond the model's (G without
+/// g-sensitivity) are 0 with sigma 0 and observability 1.
 struct CalibrationSnapshot {
   double t = 0.0;
   TermVector estimate = TermVector::Zero();
@@ -83,7 +85,7 @@ class CalibrationFilter {
 
   /// Estimates now; meaningful once running.
   CalibrationSnapshot snapshot() const;
-  /// The covariance of the 21 estimates now.
+  /// The covariance of the estimates now (zero beyond the model's terms).
   TermMatrix termCovariance() const { return P_.bottomRightCorner<kSensorStateCount, kSensorStateCount>(); }
   /// NIS of the still (not turning) updates so far.
   const NisStatistics& stillNis() const { return stillNis_; }
@@ -129,7 +131,7 @@ class CalibrationFilter {
   TermPrior prior_;                                 ///< what P0 and the initial estimate hold
   std::optional<ImuSample> previous_;  ///< last sample, compensated with the coarse gyro bias
   /// The model is linearised at the rate and specific force compensated with the
-  /// current estimate of all 21 terms (the true input, as well as it is known): the
+  /// current estimate of all terms (the true input, as well as it is known): the
   /// Jacobians multiply the terms by the true w and f (paper eqs. 4-5).
   ErrorTerms linearization_;
   Eigen::Matrix3d gyroInverse_ = Eigen::Matrix3d::Identity();   ///< (I + dKg)^-1
@@ -144,6 +146,8 @@ class CalibrationFilter {
   int intervalSaturated_ = 0;  ///< gyro samples at full scale in the interval
   bool saturationReported_ = false;  ///< the present turn's clipped samples have their event
   double updateInterval_;
+  int termCount_;  ///< 21, or 30 with g-sensitivity
+  bool previousIntervalTurning_ = false;  ///< for the start of a carried turn
 
   TurnDetector turns_;  ///< at turningRateThreshold()
   std::vector<double> recentNis_;  ///< NIS of the last second of still updates

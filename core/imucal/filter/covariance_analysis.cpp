@@ -12,6 +12,7 @@ CovarianceAnalysis::CovarianceAnalysis(const SensorSpec& spec, double step, bool
       dense_(dense),
       updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)),
       turningThreshold_(turningRateThreshold(spec)),
+      termCount_(spec.termCount()),
       priorVariance_(spec.termPriorSigma().cwiseAbs2()) {
   step_ = step > 0.0 ? std::max(step, updateInterval_) : updateInterval_;
 }
@@ -48,12 +49,14 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     p.height = spec_.site.height;
     const Transition Phi = discretize(errorDynamics(p), T);
     const NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
-    if (dense_) propagateCovarianceDense(state.P, Phi, Qk);
-    else propagateCovariance(state.P, Phi, Qk);
+    if (dense_) propagateCovarianceDense(state.P, Phi, Qk, termCount_);
+    else propagateCovariance(state.P, Phi, Qk, termCount_);
 
     // The step's updates merged into one: information adds, so R_step = R / sum of
     // 1 / f^2 over the updates, f the noise factor of each (the filter's turn detector
-    // with its hysteresis, at each update).
+    // with its hysteresis, at each update). A carried unit has no update while turning
+    // and lets its position go as a turn starts (as the filter does): the updates before
+    // that are merged first.
     double information = 0.0;
     const double factor = spec_.filter.turningSigmaFactor;
     if (segment.angle == 0.0) {  // still: no rate, no inflation
@@ -62,20 +65,38 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     }
     for (int k = 1; segment.angle != 0.0 && k <= int(updates); ++k) {
       const double rate = trajectory.rotationRate(t + k * updateInterval_);
+      const bool wasTurning = state.turning;
       state.turning = isTurning(rate, state.turning, turningThreshold_);
-      information += state.turning ? 1.0 / (factor * factor) : 1.0;
+      if (!spec_.carried()) {
+        information += state.turning ? 1.0 / (factor * factor) : 1.0;
+      } else if (!state.turning) {
+        information += 1.0;
+      } else if (!wasTurning) {
+        update(state, information);
+        information = 0.0;
+        releasePosition(state.P, spec_.handMotion.carry);
+      }
     }
-    ZeroMotionNoise noise = zeroMotionNoise(spec_, false);
-    noise.velocity /= std::sqrt(information);
-    noise.position /= std::sqrt(information);
-    if (dense_) updateCovarianceDense(state.P, noise);
-    else updateCovariance(state.P, noise);
+    update(state, information);
     t += T;
   }
 }
 
+void CovarianceAnalysis::update(CovarianceState& state, double information) const {
+  if (information <= 0.0) return;
+  ZeroMotionNoise noise = zeroMotionNoise(spec_, false);
+  noise.velocity /= std::sqrt(information);
+  noise.position /= std::sqrt(information);
+  if (dense_) updateCovarianceDense(state.P, noise, termCount_);
+  else updateCovariance(state.P, noise, termCount_);
+}
+
 TermVector CovarianceAnalysis::observability(const CovarianceState& state) const {
-  return priorVariance_.cwiseQuotient(state.P.diagonal().tail<kSensorStateCount>()).cwiseSqrt();
+  TermVector degree = TermVector::Ones();
+  degree.head(termCount_) = priorVariance_.head(termCount_)
+                                .cwiseQuotient(state.P.diagonal().tail<kSensorStateCount>().head(termCount_))
+                                .cwiseSqrt();
+  return degree;
 }
 
 TermVector CovarianceAnalysis::sigma(const CovarianceState& state) {
@@ -84,12 +105,12 @@ TermVector CovarianceAnalysis::sigma(const CovarianceState& state) {
 
 PathAnalysis analyzePath(const RotationSequence& sequence, const SensorSpec& spec, double step) {
   SensorSpec ideal = spec;
-  ideal.handMotion = {};  // the planned motion, not a hand's
+  ideal.handMotion = {};  // the planned motion, not a hand's; the filter's carry model stays
   const Trajectory trajectory = buildTrajectory(sequence, ideal, 0);
-  const CovarianceAnalysis analysis(ideal, step);
+  const CovarianceAnalysis analysis(spec, step);
   CovarianceState state = analysis.start(trajectory, sequence.initialStill);
   analysis.propagate(state, trajectory, 0.0, trajectory.duration());
-  return {trajectory.duration(), analysis.observability(state), CovarianceAnalysis::sigma(state)};
+  return {trajectory.duration(), analysis.observability(state), CovarianceAnalysis::sigma(state), spec.termCount()};
 }
 
 }  // namespace imucal

@@ -36,7 +36,7 @@ class CovarianceAnalysis {
   /// Propagates and updates over [t0, t1] of the trajectory.
   void propagate(CovarianceState& state, const Trajectory& trajectory, double t0, double t1) const;
 
-  /// sqrt(P0 / P) of the 21 terms (paper eq. 3) and their sigma.
+  /// sqrt(P0 / P) of the model's terms (paper eq. 3; 1 beyond them) and their sigma.
   TermVector observability(const CovarianceState& state) const;
   static TermVector sigma(const CovarianceState& state);
 
@@ -48,7 +48,11 @@ class CovarianceAnalysis {
   bool dense_;
   double updateInterval_;
   double turningThreshold_;
+  int termCount_;
   TermVector priorVariance_;
+
+  /// The zero-motion update of `information` merged updates (none for 0).
+  void update(CovarianceState& state, double information) const;
 };
 
 /// The predicted result of a whole path.
@@ -56,6 +60,7 @@ struct PathAnalysis {
   double totalTime = 0.0;
   TermVector observability = TermVector::Ones();
   TermVector sigma = TermVector::Zero();
+  int termCount = kBaseTermCount;  ///< the model's terms (21 or 30)
 };
 PathAnalysis analyzePath(const RotationSequence& sequence, const SensorSpec& spec,
                          double step = CovarianceAnalysis::kDefaultStep);

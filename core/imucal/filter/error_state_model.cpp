@@ -1,6 +1,7 @@
 #include "imucal/filter/error_state_model.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Cholesky>
 
@@ -24,6 +25,12 @@ Eigen::Matrix<double, 3, 6> accelMatrixJacobian(const Vector3d& f) {
   return M;
 }
 
+Eigen::Matrix<double, 3, 9> gSensitivityJacobian(const Vector3d& f) {
+  Eigen::Matrix<double, 3, 9> M;
+  for (int col = 0; col < 3; ++col) M.block<3, 3>(0, 3 * col) = f(col) * Matrix3d::Identity();
+  return M;
+}
+
 ErrorDynamics errorDynamics(const LinearizationPoint& p) {
   using namespace states;
   const double L = p.latitude, h = p.height;
@@ -33,7 +40,7 @@ ErrorDynamics errorDynamics(const LinearizationPoint& p) {
   const Vector3d f_n = p.C_nb * p.f_b;
 
   ErrorDynamics F;
-  // phi' = -[w_ie x] phi + F_phiv dv + F_phip dp - C (Bg + dKg w)
+  // phi' = -[w_ie x] phi + F_phiv dv + F_phip dp - C (Bg + dKg w + G f)
   F.Fnn.block<3, 3>(kAttitude, kAttitude) = -skew(omega_ie);
   F.Fnn(0, kVelocity + 1) = -1.0 / rm;
   F.Fnn(1, kVelocity + 0) = 1.0 / rn;
@@ -51,10 +58,11 @@ ErrorDynamics errorDynamics(const LinearizationPoint& p) {
   // dp' = dv
   F.Fnn.block<3, 3>(kPosition, kVelocity) = Matrix3d::Identity();
 
-  // Sensor columns (relative to state 9): Bg 0-2, Ba 3-5, dKg 6-14, dKa 15-20.
+  // Sensor columns (relative to state 9): Bg 0-2, Ba 3-5, dKg 6-14, dKa 15-20, G 21-29.
   F.Fns.block<3, 3>(kAttitude, 0) = -p.C_nb;
   for (int col = 0; col < 3; ++col)  // d(dKg w)/d(dKg column col) = w_col I3
     F.Fns.block<3, 3>(kAttitude, 6 + 3 * col) = -p.C_nb * p.omega_b(col);
+  F.Fns.block<3, 9>(kAttitude, kGSensitivityOffset) = -p.C_nb * gSensitivityJacobian(p.f_b);
   F.Fns.block<3, 3>(kVelocity, 3) = p.C_nb;
   F.Fns.block<3, 6>(kVelocity, 15) = p.C_nb * accelMatrixJacobian(p.f_b);
   return F;
@@ -92,25 +100,72 @@ NavMatrix discreteProcessNoise(const Transition& Phi, const Matrix3d& C_nb, doub
   return 0.5 * T * (Phi.A * GQG * Phi.A.transpose() + GQG);
 }
 
-void propagateCovariance(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk) {
+namespace {
+
+/// Runs `f` with the number of terms as a compile-time constant, so that the
+/// covariance kernels below are fixed-size for each model.
+template <typename Function>
+auto withTermCount(int termCount, Function&& f) {
+  if (termCount == kBaseTermCount) return f(std::integral_constant<int, kBaseTermCount>{});
+  return f(std::integral_constant<int, kTermCount>{});
+}
+
+template <int N>
+void propagateCovarianceOf(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk) {
   // With P = [[Pnn, Pns], [Psn, Pss]] and Phi = [[A, B], [0, I]]:
   //   Pnn' = A Pnn A' + A Pns B' + B Psn A' + B Pss B' + Qk
   //   Pns' = A Pns + B Pss,   Pss' = Pss.
+  using Coupling = Eigen::Matrix<double, kNavStateCount, N>;
   const auto Pnn = P.topLeftCorner<kNavStateCount, kNavStateCount>();
-  const auto Pns = P.topRightCorner<kNavStateCount, kSensorStateCount>();
-  const auto Pss = P.bottomRightCorner<kSensorStateCount, kSensorStateCount>();
+  const auto Pns = P.block<kNavStateCount, N>(0, states::kSensor);
+  const auto Pss = P.block<N, N>(states::kSensor, states::kSensor);
+  const auto B = Phi.B.leftCols<N>();
   // Coefficient-based products: at these sizes faster than the blocked GEMM kernels.
-  const CouplingMatrix BPss = Phi.B.lazyProduct(Pss);
-  const CouplingMatrix APns = Phi.A.lazyProduct(Pns);
-  const CouplingMatrix PnsNew = APns + BPss;
-  const NavMatrix APnsBt = APns.lazyProduct(Phi.B.transpose());
+  const Coupling BPss = B.lazyProduct(Pss);
+  const Coupling APns = Phi.A.lazyProduct(Pns);
+  const Coupling PnsNew = APns + BPss;
+  const NavMatrix APnsBt = APns.lazyProduct(B.transpose());
   const NavMatrix APnn = Phi.A.lazyProduct(Pnn);
   NavMatrix PnnNew = APnn.lazyProduct(Phi.A.transpose()) + APnsBt + APnsBt.transpose() +
-                     BPss.lazyProduct(Phi.B.transpose()) + Qk;
+                     BPss.lazyProduct(B.transpose()) + Qk;
   PnnNew = 0.5 * (PnnNew + PnnNew.transpose()).eval();
   P.topLeftCorner<kNavStateCount, kNavStateCount>() = PnnNew;
-  P.topRightCorner<kNavStateCount, kSensorStateCount>() = PnsNew;
-  P.bottomLeftCorner<kSensorStateCount, kNavStateCount>() = PnsNew.transpose();
+  P.block<kNavStateCount, N>(0, states::kSensor) = PnsNew;
+  P.block<N, kNavStateCount>(states::kSensor, 0) = PnsNew.transpose();
+}
+
+template <int N>
+ZeroMotionGain updateCovarianceOf(StateMatrix& P, const ZeroMotionNoise& noise) {
+  constexpr int n = kNavStateCount + N;
+  // H selects states 3-8, so H P is six rows of P and H P H' a 6x6 block.
+  const Eigen::Matrix<double, 6, n> HP = P.block<6, n>(states::kVelocity, 0);
+  Vector6 r;
+  r << Eigen::Vector3d::Constant(noise.velocity * noise.velocity),
+      Eigen::Vector3d::Constant(noise.position * noise.position);
+  ZeroMotionGain g;
+  g.S = HP.template middleCols<6>(states::kVelocity);
+  g.S.diagonal() += r;
+  const Eigen::LLT<Matrix6> llt(g.S);
+  // With S = L L' and M = L^-1 H P: K = M' L^-1 and the Joseph form
+  // P - K H P - (K H P)' + K S K' equals P - M' M for this (optimal) gain. The
+  // downdate is computed as one symmetric rank-6 product, so P stays symmetric to the
+  // last bit; the filter checks that it stays positive.
+  const Eigen::Matrix<double, 6, n> M = llt.matrixL().solve(HP);
+  g.K.topRows<n>() = llt.matrixU().solve(M).transpose();  // (L'^-1 M)' = P H' S^-1
+  Eigen::Matrix<double, n, n> MtM = M.transpose().lazyProduct(M);
+  MtM.template triangularView<Eigen::StrictlyUpper>() = MtM.transpose();
+  P.topLeftCorner<n, n>() -= MtM;
+  return g;
+}
+
+}  // namespace
+
+void propagateCovariance(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk, int termCount) {
+  withTermCount(termCount, [&](auto N) { propagateCovarianceOf<N()>(P, Phi, Qk); });
+}
+
+void releasePosition(StateMatrix& P, double carry) {
+  P.block<3, 3>(states::kPosition, states::kPosition).diagonal().array() += carry * carry;
 }
 
 ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning) {
@@ -120,47 +175,33 @@ ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning) {
 
 double turningRateThreshold(const SensorSpec& spec) { return StillDetectorConfig::forSpec(spec).rotationRate; }
 
-ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise) {
-  // H selects states 3-8, so H P is six rows of P and H P H' a 6x6 block.
-  const Eigen::Matrix<double, 6, kStateCount> HP = P.middleRows<6>(states::kVelocity);
-  Vector6 r;
-  r << Eigen::Vector3d::Constant(noise.velocity * noise.velocity),
-      Eigen::Vector3d::Constant(noise.position * noise.position);
-  ZeroMotionGain g;
-  g.S = HP.middleCols<6>(states::kVelocity);
-  g.S.diagonal() += r;
-  const Eigen::LLT<Matrix6> llt(g.S);
-  // With S = L L' and M = L^-1 H P: K = M' L^-1 and the Joseph form
-  // P - K H P - (K H P)' + K S K' equals P - M' M for this (optimal) gain. The
-  // downdate is computed as one symmetric rank-6 product, so P stays symmetric to the
-  // last bit; the filter checks that it stays positive.
-  const Eigen::Matrix<double, 6, kStateCount> M = llt.matrixL().solve(HP);
-  g.K = llt.matrixU().solve(M).transpose();  // (L'^-1 M)' = P H' S^-1
-  StateMatrix MtM = M.transpose().lazyProduct(M);
-  MtM.triangularView<Eigen::StrictlyUpper>() = MtM.transpose();
-  P -= MtM;
-  return g;
+ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise, int termCount) {
+  return withTermCount(termCount, [&](auto N) { return updateCovarianceOf<N()>(P, noise); });
 }
 
-void propagateCovarianceDense(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk) {
-  const StateMatrix PhiD = Phi.dense();
-  StateMatrix Qd = StateMatrix::Zero();
+void propagateCovarianceDense(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk, int termCount) {
+  const int n = kNavStateCount + termCount;
+  const Eigen::MatrixXd PhiD = Phi.dense().topLeftCorner(n, n);
+  Eigen::MatrixXd Qd = Eigen::MatrixXd::Zero(n, n);
   Qd.topLeftCorner<kNavStateCount, kNavStateCount>() = Qk;
-  P = PhiD * P * PhiD.transpose() + Qd;
+  P.topLeftCorner(n, n) = PhiD * P.topLeftCorner(n, n) * PhiD.transpose() + Qd;
 }
 
-ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& noise) {
-  Eigen::Matrix<double, 6, kStateCount> H = Eigen::Matrix<double, 6, kStateCount>::Zero();
+ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& noise, int termCount) {
+  const int n = kNavStateCount + termCount;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(6, n);
   H.middleCols<6>(states::kVelocity).setIdentity();
   Matrix6 R = Matrix6::Zero();
   R.diagonal() << Eigen::Vector3d::Constant(noise.velocity * noise.velocity),
       Eigen::Vector3d::Constant(noise.position * noise.position);
+  const Eigen::MatrixXd Pn = P.topLeftCorner(n, n);
   ZeroMotionGain g;
-  g.S = H * P * H.transpose() + R;
-  g.K = P * H.transpose() * g.S.inverse();
-  const StateMatrix IKH = StateMatrix::Identity() - g.K * H;
-  P = IKH * P * IKH.transpose() + g.K * R * g.K.transpose();
-  P = 0.5 * (P + P.transpose()).eval();
+  g.S = H * Pn * H.transpose() + R;
+  const Eigen::MatrixXd K = Pn * H.transpose() * g.S.inverse();
+  g.K.topRows(n) = K;
+  const Eigen::MatrixXd IKH = Eigen::MatrixXd::Identity(n, n) - K * H;
+  const Eigen::MatrixXd updated = IKH * Pn * IKH.transpose() + K * R * K.transpose();
+  P.topLeftCorner(n, n) = 0.5 * (updated + updated.transpose());
   return g;
 }
 
@@ -189,6 +230,7 @@ StateMatrix initialCovariance(const SensorSpec& spec, const Matrix3d& C_nb, cons
     Eigen::Matrix<double, 3, kSensorStateCount> dwJ = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();
     dwJ.block<3, 3>(0, 0) = Matrix3d::Identity();
     for (int col = 0; col < 3; ++col) dwJ.block<3, 3>(0, 6 + 3 * col) = omega_ie_b(col) * Matrix3d::Identity();
+    dwJ.block<3, 9>(0, kGSensitivityOffset) = gSensitivityJacobian(f_b);
     L.row(2) = -(C_nb * dwJ).row(0) / (earth::kEarthRate * std::cos(spec.site.latitude));
   }
   const auto Pss = P.bottomRightCorner<kSensorStateCount, kSensorStateCount>();

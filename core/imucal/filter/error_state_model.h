@@ -1,12 +1,17 @@
 #pragma once
-// The 30-state error model of the system-level calibration (DESIGN.md sections 4-5,
-// paper eqs. 6-7): one implementation for the filter and the planner.
+// The error model of the system-level calibration (DESIGN.md sections 4-5, paper
+// eqs. 6-7): one implementation for the filter and the planner.
 //
-// States (DESIGN.md section 4): phi (0-2), dv (3-5), dp (6-8, ENU metres), then the 21
-// sensor terms in the order of kTermNames (9-29). The sensor terms are random
-// constants, so F = [[Fnn, Fns], [0, 0]]: nine navigation states driven by themselves
-// and by the 21 sensor terms. Every function here keeps that block form; dense()
-// builds the plain 30x30 matrix for tests and for the reference implementations.
+// States (DESIGN.md section 4): phi (0-2), dv (3-5), dp (6-8, ENU metres), then the
+// sensor terms in the order of kTermNames (9-29; with the gyro's g-sensitivity also G,
+// 30-38). The sensor terms are random constants, so F = [[Fnn, Fns], [0, 0]]: nine
+// navigation states driven by themselves and by the sensor terms. Every function here
+// keeps that block form; dense() builds the plain matrix for tests and for the
+// reference implementations.
+//
+// The matrices always hold 39 states. A model without g-sensitivity (30 states) keeps
+// the G rows and columns of P at zero, and the covariance functions take the number of
+// terms (21 or 30) so that they work on the 30x30 corner alone, as fast as before.
 
 #include <Eigen/Core>
 
@@ -14,7 +19,7 @@
 
 namespace imucal {
 
-inline constexpr int kStateCount = 30;
+inline constexpr int kStateCount = 39;
 inline constexpr int kNavStateCount = 9;
 inline constexpr int kSensorStateCount = kTermCount;
 
@@ -55,6 +60,9 @@ ErrorDynamics errorDynamics(const LinearizationPoint& point);
 /// [[fx,0,0,0,0,0],[0,fx,0,fy,0,0],[0,0,fx,0,fy,fz]].
 Eigen::Matrix<double, 3, 6> accelMatrixJacobian(const Eigen::Vector3d& f_b);
 
+/// The nine columns of d(G f)/dG, G column by column: [fx I3, fy I3, fz I3].
+Eigen::Matrix<double, 3, 9> gSensitivityJacobian(const Eigen::Vector3d& f_b);
+
 /// Phi = I + F T + (F T)^2 / 2 = [[A, B], [0, I]].
 struct Transition {
   NavMatrix A = NavMatrix::Identity();
@@ -68,8 +76,14 @@ Transition discretize(const ErrorDynamics& F, double T);
 NavMatrix discreteProcessNoise(const Transition& Phi, const Eigen::Matrix3d& C_nb, double arw,
                                double vrw, double T);
 
-/// P <- Phi P Phi' + Qk, using the block form (the sensor block does not change).
-void propagateCovariance(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk);
+/// P <- Phi P Phi' + Qk, using the block form (the sensor block does not change), on
+/// the states of a model of `termCount` terms (21 or 30).
+void propagateCovariance(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk, int termCount);
+
+/// A unit carried between poses (hand_motion.carry_m): when a turn starts, its position
+/// is let go by `carry` on each axis (P_pp += carry^2 I), so that the still period
+/// after it holds the position where the unit was put down, not where it was picked up.
+void releasePosition(StateMatrix& P, double carry);
 
 /// Measurement sigmas of the zero-velocity / zero-position-change update
 /// (DESIGN.md section 5), multiplied by filter.turning_sigma_factor while turning.
@@ -92,12 +106,13 @@ inline bool isTurning(double rate, bool wasTurning, double threshold) {
 
 /// The Kalman update for z = [v; dp] = H x + noise, H = [0 I 0 0; 0 0 I 0], in the
 /// Joseph form written out for this H (P - K H P - (K H P)' + K S K', then symmetric).
-/// Returns the gain K (30x6); S is the innovation covariance.
+/// Returns the gain K (39x6, zero beyond the model's states); S is the innovation
+/// covariance.
 struct ZeroMotionGain {
-  Eigen::Matrix<double, kStateCount, 6> K;
+  Eigen::Matrix<double, kStateCount, 6> K = Eigen::Matrix<double, kStateCount, 6>::Zero();
   Matrix6 S;
 };
-ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise);
+ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise, int termCount);
 
 /// Where the start heading comes from (DESIGN.md section 5): gyrocompassing from the
 /// mean rate where the gyro bias spec is well below (a tenth of) the horizontal Earth
@@ -105,11 +120,11 @@ ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise);
 enum class HeadingSource { Spec, Gyrocompass };
 HeadingSource headingSource(const SensorSpec& spec);
 
-/// The same propagation and update written the straightforward way, with full 30x30
-/// matrices (P = Phi P Phi' + Q; P = (I - K H) P (I - K H)' + K R K'): the reference the
-/// benchmarks compare with and the tests check the block forms against.
-void propagateCovarianceDense(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk);
-ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& noise);
+/// The same propagation and update written the straightforward way, with full matrices
+/// of the model's states (P = Phi P Phi' + Q; P = (I - K H) P (I - K H)' + K R K'): the
+/// reference the benchmarks compare with and the tests check the block forms against.
+void propagateCovarianceDense(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk, int termCount);
+ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& noise, int termCount);
 
 /// Initial covariance (DESIGN.md section 5). The filter levels from the mean specific
 /// force of the first still period, so its tilt error is what the sensor errors made of
@@ -117,9 +132,10 @@ ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& nois
 /// holds that correlation exactly, plus the spec's attitude sigma (E, N) for what
 /// levelling leaves unexplained; phi_U has the spec's heading sigma or, when
 /// gyrocompassing over `stillDuration`, what the gyro errors make of it:
-/// phi_U = -(C dw)_E / (W cos L), dw = Bg + dKg w_ie, plus the ARW averaged over the
+/// phi_U = -(C dw)_E / (W cos L), dw = Bg + dKg w_ie + G f, plus the ARW averaged over the
 /// still period; dv and dp start with the measurement sigmas; the sensor terms have the
-/// prior `termSigma` (the spec's, termPriorSigma(), unless a coarse stage narrowed it).
+/// prior `termSigma` (the spec's, termPriorSigma(), unless a coarse stage narrowed it;
+/// 0 for G without g-sensitivity, which keeps those states at zero).
 StateMatrix initialCovariance(const SensorSpec& spec, const Eigen::Matrix3d& C_nb,
                               const Eigen::Vector3d& f_b, double stillDuration, const TermVector& termSigma);
 

@@ -85,6 +85,7 @@ CalibrationFile readCalibrationFile(const std::string& path) {
   check.matrix("gyro_correction", (I + cal.terms.gyroMatrix).inverse());
   check.vector("accel_bias_m_s2", cal.terms.accelBias);
   check.matrix("accel_correction", (I + cal.terms.accelMatrix).inverse());
+  if (!cal.terms.gSensitivity.isZero(0.0)) check.matrix("g_sensitivity_rad_s_per_m_s2", cal.terms.gSensitivity);
   return cal;
 }
 

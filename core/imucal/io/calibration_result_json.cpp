@@ -13,15 +13,15 @@ namespace imucal::io {
 
 namespace {
 
-QJsonObject perTerm(const TermVector& v) {
+QJsonObject perTerm(const TermVector& v, int count) {
   QJsonObject o;
-  for (int i = 0; i < kTermCount; ++i) o.insert(termKey(i), v(i));
+  for (int i = 0; i < count; ++i) o.insert(termKey(i), v(i));
   return o;
 }
 
-QJsonObject status(const TermVector& observability, double target) {
+QJsonObject status(const TermVector& observability, double target, int count) {
   QJsonArray atTarget, belowTarget, notObservable;
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < count; ++i) {
     switch (termStatus(observability(i), target)) {
       case TermStatus::AtTarget: atTarget.append(termKey(i)); break;
       case TermStatus::BelowTarget: belowTarget.append(termKey(i)); break;
@@ -36,19 +36,19 @@ QJsonObject status(const TermVector& observability, double target) {
 /// Seven significant digits: plenty for plots and reports, and a third of the text.
 double forHistory(double value) { return std::stod(QByteArray::number(value, 'g', 7).toStdString()); }
 
-QJsonObject history(const std::vector<CalibrationSnapshot>& snapshots) {
+QJsonObject history(const std::vector<CalibrationSnapshot>& snapshots, int count) {
   QJsonArray t;
   QJsonArray estimate[kTermCount], sigma[kTermCount], observability[kTermCount];
   for (const CalibrationSnapshot& s : snapshots) {
     t.append(forHistory(s.t));
-    for (int i = 0; i < kTermCount; ++i) {
+    for (int i = 0; i < count; ++i) {
       estimate[i].append(forHistory(s.estimate(i)));
       sigma[i].append(forHistory(s.sigma(i)));
       observability[i].append(forHistory(s.observability(i)));
     }
   }
   QJsonObject e, sg, o;
-  for (int i = 0; i < kTermCount; ++i) {
+  for (int i = 0; i < count; ++i) {
     e.insert(termKey(i), estimate[i]);
     sg.insert(termKey(i), sigma[i]);
     o.insert(termKey(i), observability[i]);
@@ -131,19 +131,19 @@ void writeCalibrationResult(const std::string& path, const UnitCalibration& cali
   file.extra = QJsonObject{{QStringLiteral("generator"), QStringLiteral("imucal calibrate")},
                            {QStringLiteral("spec"), QString::fromStdString(spec.name)},
                            {QStringLiteral("log"), QString::fromStdString(logPath)},
-                           {QStringLiteral("observability"), perTerm(run.final.observability)},
-                           {QStringLiteral("status"), status(run.final.observability, spec.plan.targetObservability)},
+                           {QStringLiteral("observability"), perTerm(run.final.observability, spec.termCount())},
+                           {QStringLiteral("status"), status(run.final.observability, spec.plan.targetObservability, spec.termCount())},
                            {QStringLiteral("compensation"), compensationJson(ErrorTerms::fromVector(run.final.estimate))},
                            {QStringLiteral("events"), events},
                            {QStringLiteral("turns"), turns},
-                           {QStringLiteral("history"), history(run.history)},
+                           {QStringLiteral("history"), history(run.history, spec.termCount())},
                            {QStringLiteral("sigma_inflation"), calibration.check.inflation},
                            {QStringLiteral("stages"), stagesJson(stagesOf(calibration))},
                            {QStringLiteral("model_check"), modelCheckJson(calibration.check)}};
   if (calibration.coarse) {
     QJsonObject coarse = multiPositionJson(*calibration.coarse, spec);
     QJsonObject terms;
-    for (int i = 0; i < kTermCount; ++i)
+    for (int i = 0; i < spec.termCount(); ++i)
       terms.insert(termKey(i), QJsonObject{{QStringLiteral("value"), calibration.coarse->terms.value(i)},
                                            {QStringLiteral("sigma"), (*calibration.coarse->terms.sigma)(i)}});
     coarse.insert(QStringLiteral("terms"), terms);

@@ -26,6 +26,7 @@ class ResultReader {
     CalibrationRun& run = file.run;
     run.final.estimate = terms.value;
     run.final.sigma = *terms.sigma;
+    count_ = terms.termCount;
     run.final.observability = perTerm(object(root, {"observability"}), {"observability"});
     file.specName = optionalString(root, {"spec"});
     file.logPath = optionalString(root, {"log"});
@@ -63,8 +64,8 @@ class ResultReader {
   }
 
   TermVector perTerm(const QJsonObject& terms, const KeyPath& path) const {
-    TermVector v;
-    for (int i = 0; i < kTermCount; ++i) {
+    TermVector v = TermVector::Ones();  // observability 1 beyond the file's terms
+    for (int i = 0; i < count_; ++i) {
       KeyPath at = path;
       at.emplace_back(kTermNames[i]);
       v(i) = number(terms.value(termKey(i)), at);
@@ -158,7 +159,7 @@ class ResultReader {
   void readColumns(const QJsonObject& history, const std::string& key, TermVector CalibrationSnapshot::*member,
                    std::vector<CalibrationSnapshot>& snapshots) const {
     const QJsonObject columns = object(history, {"history", key});
-    for (int i = 0; i < kTermCount; ++i) {
+    for (int i = 0; i < count_; ++i) {
       const std::string name(kTermNames[i]);
       const QJsonArray column = array(columns, {"history", key, name});
       if (column.size() != int(snapshots.size()))
@@ -170,6 +171,7 @@ class ResultReader {
   }
 
   const JsonSource& source_;
+  mutable int count_ = kBaseTermCount;  ///< the terms the file gives (21 or 30)
 };
 
 }  // namespace

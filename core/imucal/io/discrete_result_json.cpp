@@ -49,7 +49,7 @@ void writeDiscreteResult(const std::string& path, const SixPositionResult& resul
   file.value = result.terms.value;
   file.sigma = result.terms.sigma;
   QJsonObject bound;
-  for (int i = 0; i < kTermCount; ++i) bound.insert(termKey(i), result.earthRateBound(i));
+  for (int i = 0; i < kBaseTermCount; ++i) bound.insert(termKey(i), result.earthRateBound(i));
   QJsonArray notes;
   for (const std::string& note : result.notes) notes.append(qs(note));
   file.extra = QJsonObject{{QStringLiteral("generator"), QStringLiteral("imucal sixpos")},

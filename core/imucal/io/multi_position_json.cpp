@@ -27,7 +27,7 @@ QJsonArray posesJson(const MultiPositionResult& result) {
 
 QJsonObject multiPositionJson(const MultiPositionResult& result, const SensorSpec& spec) {
   QJsonObject determination;
-  for (int i = 0; i < kTermCount; ++i) determination.insert(termKey(i), result.determination(i));
+  for (int i = 0; i < spec.termCount(); ++i) determination.insert(termKey(i), result.determination(i));
   QJsonArray notes;
   for (const std::string& note : result.notes) notes.append(qs(note));
   const bool norm = result.accelMethod == AccelCoarseMethod::GravityNorm;

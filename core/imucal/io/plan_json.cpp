@@ -138,9 +138,9 @@ RotationSequence readPlanFile(const JsonSource& source, const SensorSpec& spec) 
 
 namespace {
 
-QJsonObject perTermObservability(const TermVector& observability) {
+QJsonObject perTermObservability(const TermVector& observability, int termCount) {
   QJsonObject o;
-  for (int i = 0; i < kTermCount; ++i)
+  for (int i = 0; i < termCount; ++i)
     o.insert(termKey(i), observability(i));
   return o;
 }
@@ -158,20 +158,20 @@ void writePlanFile(const std::string& path, const Plan& plan, const std::string&
                              {QStringLiteral("start_s"), s.start},
                              {QStringLiteral("duration_s"), s.turn.duration()},
                              {QStringLiteral("down"), QString::fromStdString(s.downAfter.name())},
-                             {QStringLiteral("observability"), perTermObservability(s.observability)}});
+                             {QStringLiteral("observability"), perTermObservability(s.observability, plan.termCount)}});
   const QJsonObject root{{QStringLiteral("steps"), steps},
                          {QStringLiteral("initial_still_s"), plan.sequence.initialStill},
                          {QStringLiteral("final_still_s"), plan.sequence.finalStill},
                          {QStringLiteral("total_time_s"), plan.totalTime},
                          {QStringLiteral("termination"), QString::fromStdString(plan.termination)},
                          {QStringLiteral("method"), QString::fromStdString(method)},
-                         {QStringLiteral("final_observability"), perTermObservability(plan.finalObservability)}};
+                         {QStringLiteral("final_observability"), perTermObservability(plan.finalObservability, plan.termCount)}};
   writeFileAtomically(path, QJsonDocument(root).toJson().toStdString());
 }
 
 void writeAnalysisFile(const std::string& path, const PathAnalysis& analysis, const std::string& pathName) {
   QJsonObject terms;
-  for (int i = 0; i < kTermCount; ++i)
+  for (int i = 0; i < analysis.termCount; ++i)
     terms.insert(termKey(i),
                  QJsonObject{{QStringLiteral("observability"), analysis.observability(i)},
                              {QStringLiteral("sigma"), analysis.sigma(i)}});

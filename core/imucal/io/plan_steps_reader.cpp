@@ -15,7 +15,7 @@ using KeyPath = std::vector<std::string>;
 
 class PlanStepsReader {
  public:
-  explicit PlanStepsReader(const JsonSource& source) : source_(source) {}
+  PlanStepsReader(const JsonSource& source, int termCount) : source_(source), termCount_(termCount) {}
 
   /// Fills `file.plan` from the turns already read into `sequence`.
   void read(const RotationSequence& sequence, double heading, PlanFile& file) const {
@@ -24,6 +24,7 @@ class PlanStepsReader {
     const std::vector<Quaternion> attitudes = nominalAttitudes(sequence, heading);
     Plan& plan = file.plan;
     plan.sequence = sequence;
+    plan.termCount = termCount_;
     int predictedSteps = 0;
     double start = sequence.initialStill;
     for (std::size_t i = 0; i < sequence.turns.size(); ++i) {
@@ -87,8 +88,8 @@ class PlanStepsReader {
   TermVector perTerm(const QJsonObject& object, const KeyPath& path) const {
     const QJsonValue value = valueAt(object, path);
     if (!value.isObject()) source_.fail(path, "must be an object {\"Bgx\": o, ...}");
-    TermVector v;
-    for (int i = 0; i < kTermCount; ++i) {
+    TermVector v = TermVector::Ones();  // 1 beyond the spec's terms
+    for (int i = 0; i < termCount_; ++i) {
       KeyPath at = path;
       at.emplace_back(kTermNames[i]);
       v(i) = number(value.toObject().value(termKey(i)), at);
@@ -97,6 +98,7 @@ class PlanStepsReader {
   }
 
   const JsonSource& source_;
+  int termCount_;  ///< the spec's: 21, or 30 with g-sensitivity
 };
 
 }  // namespace
@@ -105,7 +107,7 @@ PlanFile readPlanSteps(const std::string& path, const SensorSpec& spec) {
   const JsonSource source = JsonSource::fromFile(path);
   const RotationSequence sequence = readPlanFile(source, spec);  // the turns, with their errors
   PlanFile file;
-  PlanStepsReader(source).read(sequence, spec.site.heading, file);
+  PlanStepsReader(source, spec.termCount()).read(sequence, spec.site.heading, file);
   return file;
 }
 

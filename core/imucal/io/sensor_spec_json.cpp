@@ -56,6 +56,8 @@ const std::vector<NumberKey>& numberKeys() {
        [](SensorSpec& s) { return &s.gyro.quantization; }},
       {"gyro", "range_deg_s", kDegPerSecond, Shape::One,
        [](SensorSpec& s) { return &s.gyro.range; }},
+      {"gyro", "g_sensitivity_deg_s_g", kDegPerSecond / kG, Shape::One,
+       [](SensorSpec& s) { return &s.gyro.gSensitivity; }},
       {"accel", "bias_mg", kMilliG, Shape::One, [](SensorSpec& s) { return &s.accel.bias; }},
       {"accel", "scale_ppm", kPpm, Shape::One, [](SensorSpec& s) { return &s.accel.scale; }},
       {"accel", "nonorth_arcsec", kArcsec, Shape::One,
@@ -109,6 +111,7 @@ const std::vector<NumberKey>& numberKeys() {
        [](SensorSpec& s) { return &s.handMotion.rateUnevenness; }},
       {"hand_motion", "lever_arm_m", 1.0, Shape::Three,
        [](SensorSpec& s) { return s.handMotion.leverArm.data(); }},
+      {"hand_motion", "carry_m", 1.0, Shape::One, [](SensorSpec& s) { return &s.handMotion.carry; }},
   };
   return keys;
 }

@@ -25,6 +25,7 @@ constexpr std::array kLimits = {
     KeyLimit{"gyro.bias_correlation_s", {1e-3, 1e7}},
     KeyLimit{"gyro.quantization_deg_s", {0.0, 100.0}},
     KeyLimit{"gyro.range_deg_s", {0.0, 1e5}},
+    KeyLimit{"gyro.g_sensitivity_deg_s_g", {0.0, 100.0}},
     KeyLimit{"accel.bias_mg", {0.0, 1e4}},
     KeyLimit{"accel.scale_ppm", {0.0, 1e5}},
     KeyLimit{"accel.nonorth_arcsec", {0.0, 1e5}},
@@ -59,6 +60,7 @@ constexpr std::array kLimits = {
     KeyLimit{"hand_motion.axis_error_deg", {0.0, 90.0}},
     KeyLimit{"hand_motion.rate_unevenness", {0.0, 0.9}},
     KeyLimit{"hand_motion.lever_arm_m", {-1.0, 1.0}},
+    KeyLimit{"hand_motion.carry_m", {0.0, 10.0}},
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QString>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -43,11 +44,13 @@ class TermsReader {
     const QJsonValue terms = source_.root().value(kTermsKey);
     if (!terms.isObject()) source_.fail({"terms"}, "must be an object {\"Bgx\": {...}, ...}");
     requireKnownTerms(terms.toObject());
+    const int count = termsGiven(terms.toObject());
     TermsFile file;
+    file.termCount = count;
     TermVector sigma = TermVector::Zero();
     int sigmaCount = 0;
     std::string firstWithoutSigma;
-    for (int i = 0; i < kTermCount; ++i) {
+    for (int i = 0; i < count; ++i) {
       const std::string name(kTermNames[i]);
       if (const auto s = readTerm(terms.toObject(), name, file.value(i))) {
         sigma(i) = *s;
@@ -56,8 +59,8 @@ class TermsReader {
         firstWithoutSigma = name;
       }
     }
-    if (sigmaCount == kTermCount) file.sigma = sigma;
-    if (sigmaCount > 0 && sigmaCount < kTermCount)
+    if (sigmaCount == count) file.sigma = sigma;
+    if (sigmaCount > 0 && sigmaCount < count)
       source_.fail({"terms", firstWithoutSigma, "sigma"},
                    "missing, while other terms have one: give a sigma for all terms or none");
     for (auto it = source_.root().begin(); it != source_.root().end(); ++it)
@@ -86,6 +89,18 @@ class TermsReader {
     if (!value.isDouble())
       source_.fail(path, value.isUndefined() ? "missing" : "must be a finite number");
     return value.toDouble();
+  }
+
+  /// 21, or 30 where the file has the g-sensitivity terms: all nine of them or none.
+  int termsGiven(const QJsonObject& terms) const {
+    std::string present, missing;
+    for (int i = kGSensitivityOffset; i < kTermCount; ++i)
+      (terms.contains(termKey(i)) ? present : missing) = std::string(kTermNames[i]);
+    if (present.empty()) return kBaseTermCount;
+    if (!missing.empty())
+      source_.fail({"terms", missing}, "missing, while " + present +
+                                           " is given: give all nine g-sensitivity terms (Gxx ... Gzz) or none");
+    return kTermCount;
   }
 
   void requireKnownTerms(const QJsonObject& terms) const {
@@ -120,14 +135,15 @@ std::string finiteNumberJson(const std::string& path, double value, const std::s
 /// The file's text with the terms in state order (QJsonObject would sort them).
 std::string termsFileText(const std::string& path, const TermsFile& terms) {
   std::string text = "{\n    \"units\": \"SI\",\n    \"terms\": {\n";
-  for (int i = 0; i < kTermCount; ++i) {
+  const int count = std::max(termCountOf(terms.value), terms.sigma ? termCountOf(*terms.sigma) : 0);
+  for (int i = 0; i < count; ++i) {
     const std::string name(kTermNames[i]);
     text += "        \"" + name +
             "\": {\"value\": " + finiteNumberJson(path, terms.value(i), "terms." + name + ".value");
     if (terms.sigma)
       text +=
           ", \"sigma\": " + finiteNumberJson(path, (*terms.sigma)(i), "terms." + name + ".sigma");
-    text += i + 1 < kTermCount ? "},\n" : "}\n";
+    text += i + 1 < count ? "},\n" : "}\n";
   }
   text += "    }";
   for (auto it = terms.extra.begin(); it != terms.extra.end(); ++it)

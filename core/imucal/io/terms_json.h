@@ -1,7 +1,8 @@
 #pragma once
 // Result, truth and discrete-calibration files (DESIGN.md section 9):
 //   {"units": "SI", "terms": {"Bgx": {"value": v, "sigma": s}, ...}, ...more keys}
-// sigma is absent in truth files.
+// sigma is absent in truth files. The nine g-sensitivity terms (Gxx ... Gzz) are
+// written where any of them is not 0 and read where the file has them (all or none).
 
 #include <QJsonObject>
 #include <optional>
@@ -20,6 +21,7 @@ struct TermsFile {
   TermVector value = TermVector::Zero();
   std::optional<TermVector> sigma;  ///< present when every term has one
   QJsonObject extra;                ///< the keys other than "units" and "terms"
+  int termCount = kBaseTermCount;   ///< read: 21, or 30 where the file has G
 };
 
 /// Reads a terms file. Throws InputError for a missing term, a units other than "SI",

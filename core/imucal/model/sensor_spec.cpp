@@ -29,13 +29,14 @@ SensorSpec SensorSpec::defaults() {
 }
 
 TermVector SensorSpec::termPriorSigma() const {
-  TermVector sigma;
+  TermVector sigma = TermVector::Zero();
   for (int i = 0; i < kTermCount; ++i) {
     switch (termKind(i)) {
       case TermKind::GyroBias: sigma(i) = gyro.bias; break;
       case TermKind::AccelBias: sigma(i) = accel.bias; break;
       case TermKind::ScaleFactor: sigma(i) = i < 15 ? gyro.scale : accel.scale; break;
       case TermKind::NonOrthogonality: sigma(i) = i < 15 ? gyro.nonorth : accel.nonorth; break;
+      case TermKind::GSensitivity: sigma(i) = gyro.gSensitivity; break;
     }
   }
   return sigma;
@@ -69,6 +70,7 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
   requirePositive(p, "gyro.bias_correlation_s", s.gyro.biasCorrelationTime);
   requireAtLeast(p, "gyro.quantization_deg_s", s.gyro.quantization, 0.0, nonNegative);
   requireAtLeast(p, "gyro.range_deg_s", s.gyro.range, 0.0, nonNegative);
+  requireAtLeast(p, "gyro.g_sensitivity_deg_s_g", s.gyro.gSensitivity, 0.0, nonNegative);
   requireAtLeast(p, "accel.bias_mg", s.accel.bias, 0.0, nonNegative);
   requireAtLeast(p, "accel.scale_ppm", s.accel.scale, 0.0, nonNegative);
   requireAtLeast(p, "accel.nonorth_arcsec", s.accel.nonorth, 0.0, nonNegative);
@@ -107,6 +109,7 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
     p.push_back({"hand_motion.rate_unevenness", "must lie between 0 and 0.9"});
   if (!s.handMotion.leverArm.allFinite() || s.handMotion.leverArm.norm() > 1.0)
     p.push_back({"hand_motion.lever_arm_m", "must be finite and shorter than 1 m"});
+  requireAtLeast(p, "hand_motion.carry_m", s.handMotion.carry, 0.0, nonNegative);
   return p;
 }
 

@@ -22,6 +22,9 @@ struct GyroSpec {
   double biasCorrelationTime = 100.0;  ///< its correlation time (s)
   double quantization = 0.0;     ///< output resolution (rad/s); 0: none
   double range = 0.0;            ///< full scale (rad/s); 0: not known
+  /// g-sensitivity 1-sigma, each of the nine entries of G (rad/s per m/s^2); 0: the
+  /// model has no G (21 terms, README "Gyro g-sensitivity").
+  double gSensitivity = 0.0;
 };
 
 struct AccelSpec {
@@ -75,6 +78,10 @@ struct HandMotionSpec {
   double axisError = 0.0;       ///< 1-sigma tilt of the rotation axis (rad)
   double rateUnevenness = 0.0;  ///< relative rate modulation amplitude, in [0, 0.9]
   Eigen::Vector3d leverArm = Eigen::Vector3d::Zero();  ///< sensor from the rotation centre, body (m)
+  /// The unit is carried while it turns: each turn moves it by up to this far (m),
+  /// horizontally; the filter then holds position only within a still period
+  /// (README "A unit carried between poses"). 0: it turns in place.
+  double carry = 0.0;
 };
 
 /// The log's own column names mapped to the canonical ones (`gx_deg_s`, `sample`, ...),
@@ -103,7 +110,15 @@ struct SensorSpec {
   /// The spec of DESIGN.md section 9 (paper, Table 1), also the defaults of missing keys.
   static SensorSpec defaults();
 
-  /// Prior 1-sigma of the 21 terms in state order: the spec values.
+  /// Whether the model has the gyro's g-sensitivity (gyro.g_sensitivity_deg_s_g > 0).
+  bool hasGSensitivity() const { return gyro.gSensitivity > 0.0; }
+  /// The number of terms of the model: 21, or 30 with g-sensitivity.
+  int termCount() const { return imucal::termCount(hasGSensitivity()); }
+  /// Whether the unit is carried between poses (hand_motion.carry_m > 0).
+  bool carried() const { return handMotion.carry > 0.0; }
+
+  /// Prior 1-sigma of the terms in state order: the spec values (0 for G without
+  /// g-sensitivity).
   TermVector termPriorSigma() const;
   /// All terms at their spec magnitude with a positive sign (the paper's Table 2 truth).
   ErrorTerms termsAtSpecMagnitude() const;

@@ -16,6 +16,8 @@ const std::vector<Unit>& allUnits() {
       {"mg", "mg", "specific force", kMilliG},
       {"ug", "ug", "specific force", kMicroG},
       {"ppm", "ppm", "ratio", kPpm},
+      {"deg_s_g", "deg/s/g", "g-sensitivity", kDegPerSecond / kG},
+      {"deg_h_g", "deg/h/g", "g-sensitivity", kDegPerHour / kG},
       {"rad", "rad", "angle", 1.0},
       {"deg", "deg", "angle", kDeg},
       {"arcmin", "arcmin", "angle", kArcmin},

@@ -99,7 +99,7 @@ class Planner {
   }
 
   bool reachedTarget(const Node& n) const {
-    return n.observability.minCoeff() >= spec_.plan.targetObservability;
+    return n.observability.head(spec_.termCount()).minCoeff() >= spec_.plan.targetObservability;
   }
 
   Plan finish(const Node& node, const std::string& termination) const {
@@ -111,6 +111,7 @@ class Planner {
     plan.steps = node.steps;
     plan.totalTime = node.time + still.duration();
     plan.termination = termination;
+    plan.termCount = spec_.termCount();
     plan.finalObservability = analysis_.observability(state);
     plan.sequence.name = "planned";
     plan.sequence.initialStill = spec_.plan.initialStill;
@@ -236,7 +237,8 @@ Plan planPath(const SensorSpec& spec, const PlanOptions& options) {
     throw PlanError(message);
   }
   SensorSpec ideal = spec;
-  ideal.handMotion = {};
+  ideal.handMotion = {};  // the planned turns; the filter's model of a carried unit stays
+  ideal.handMotion.carry = spec.handMotion.carry;
   return Planner(ideal, options).run();
 }
 

@@ -56,6 +56,7 @@ struct Plan {
   /// "stagnation" (no candidate gains observability any more).
   std::string termination;
   TermVector finalObservability = TermVector::Ones();  ///< after the final still
+  int termCount = kBaseTermCount;  ///< the model's terms (21, or 30 with g-sensitivity)
 };
 
 /// A spec that cannot be planned (target <= 1, no rotations allowed, zero rate, ...).

@@ -82,7 +82,7 @@ bool ImuSimulator::next(ImuSample& sample) {
   if (index_ >= count_) return false;
   const ImuSample ideal = idealImuSample(trajectory_, static_cast<double>(index_) / rate_);
   sample.t = ideal.t;
-  sample.gyro = quantize(truth_.applyGyro(ideal.gyro) + gyroDrift_.value + gyroNoise_.draw3(gyroSigma_),
+  sample.gyro = quantize(truth_.applyGyro(ideal.gyro, ideal.accel) + gyroDrift_.value + gyroNoise_.draw3(gyroSigma_),
                          gyroLsb_, gyroRange_);
   sample.accel = quantize(
       truth_.applyAccel(ideal.accel) + accelDrift_.value + accelNoise_.draw3(accelSigma_), accelLsb_,

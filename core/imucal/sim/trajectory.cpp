@@ -70,16 +70,19 @@ void Trajectory::addStill(double duration) {
   seg.t0 = this->duration();
   seg.duration = duration;
   seg.q0 = endAttitude();
+  seg.centre0_n = endCentre();
   segments_.push_back(seg);
 }
 
 void Trajectory::addTurn(const Eigen::Vector3d& axis_b, double angle, double duration,
-                         const TurnProfile& profile, int turnIndex) {
+                         const TurnProfile& profile, int turnIndex, const Eigen::Vector3d& carry_n) {
   if (duration <= 0.0) return;
   TrajectorySegment seg;
   seg.t0 = this->duration();
   seg.duration = duration;
   seg.q0 = endAttitude();
+  seg.centre0_n = endCentre();
+  seg.carry_n = carry_n;
   seg.axis_b = axis_b.normalized();
   seg.angle = angle;
   seg.profile = profile;
@@ -97,6 +100,11 @@ Quaternion Trajectory::endAttitude() const {
   return (last.q0 * rotationVectorToQuaternion(last.axis_b * last.angle)).normalized();
 }
 
+Eigen::Vector3d Trajectory::endCentre() const {
+  if (segments_.empty()) return Eigen::Vector3d::Zero();
+  return segments_.back().centre0_n + segments_.back().carry_n;
+}
+
 const TrajectorySegment& Trajectory::segmentAt(double t) const {
   auto it = std::upper_bound(segments_.begin(), segments_.end(), t,
                              [](double time, const TrajectorySegment& s) { return time < s.t0; });
@@ -106,6 +114,7 @@ const TrajectorySegment& Trajectory::segmentAt(double t) const {
 MotionState Trajectory::at(double t) const {
   MotionState m;
   m.q_nb = start_;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), centreVelocity = centre, centreAcceleration = centre;
   if (!segments_.empty()) {
     const TrajectorySegment& seg = segmentAt(t);
     const double s = std::clamp((t - seg.t0) / seg.duration, 0.0, 1.0);
@@ -117,13 +126,20 @@ MotionState Trajectory::at(double t) const {
       m.omega_nb_b = seg.axis_b * (seg.angle * rate / seg.duration);
       m.omegaDot_nb_b = seg.axis_b * (seg.angle * accel / (seg.duration * seg.duration));
     }
+    const double x = kTwoPi * s;
+    centre = seg.centre0_n + seg.carry_n * (s - std::sin(x) / kTwoPi);
+    if (inside) {
+      centreVelocity = seg.carry_n * ((1.0 - std::cos(x)) / seg.duration);
+      centreAcceleration = seg.carry_n * (kTwoPi * std::sin(x) / (seg.duration * seg.duration));
+    }
   }
-  // The sensor on the lever arm r: p = C r - C0 r, v = C (w x r), a = C (w' x r + w x (w x r)).
+  // The sensor on the lever arm r: p = C r - C0 r, v = C (w x r), a = C (w' x r + w x (w x r)),
+  // plus the centre's own motion.
   const Eigen::Vector3d& r = leverArm_b_;
   const Eigen::Vector3d& w = m.omega_nb_b;
-  m.position_n = m.q_nb * r - start_ * r;
-  m.velocity_n = m.q_nb * w.cross(r);
-  m.acceleration_n = m.q_nb * (m.omegaDot_nb_b.cross(r) + w.cross(w.cross(r)));
+  m.position_n = centre + m.q_nb * r - start_ * r;
+  m.velocity_n = centreVelocity + m.q_nb * w.cross(r);
+  m.acceleration_n = centreAcceleration + m.q_nb * (m.omegaDot_nb_b.cross(r) + w.cross(w.cross(r)));
   return m;
 }
 
@@ -164,6 +180,12 @@ Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& s
     profile.cycles = 1 + static_cast<int>(uniform(rng) * 3.0);
     profile.phase = 2.0 * units::kPi * uniform(rng);
 
+    Eigen::Vector3d carry = Eigen::Vector3d::Zero();
+    if (hand.carry > 0.0) {  // up to hand.carry, horizontal, any direction
+      const double azimuth = 2.0 * units::kPi * uniform(rng), distance = hand.carry * uniform(rng);
+      carry = distance * Eigen::Vector3d(std::sin(azimuth), std::cos(azimuth), 0.0);
+    }
+
     if (hand.axisError > 0.0) {
       // Tilt the axis by ~N(0, axisError) towards a random perpendicular direction,
       // then settle onto the nominal face in the last fifth of the turn (at most 0.5 s).
@@ -174,7 +196,7 @@ Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& s
       const Eigen::Vector3d tilted =
           rotationVectorToQuaternion(perpendicular * (hand.axisError * normal(rng))) * axis;
       const double settle = std::min(0.5, 0.2 * duration);
-      trajectory.addTurn(tilted, turn.angle, duration - settle, profile, index);
+      trajectory.addTurn(tilted, turn.angle, duration - settle, profile, index, carry);
       const Eigen::Vector3d residual =
           quaternionToRotationVector(trajectory.endAttitude().conjugate() * nominalEnd);
       TurnProfile settleProfile;
@@ -184,7 +206,7 @@ Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& s
       else
         trajectory.addStill(settle);
     } else {
-      trajectory.addTurn(axis, turn.angle, duration, profile, index);
+      trajectory.addTurn(axis, turn.angle, duration, profile, index, carry);
     }
     trajectory.addStill(turn.dwell);
     nominal = nominalEnd;

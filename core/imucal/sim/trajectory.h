@@ -1,6 +1,7 @@
 #pragma once
 // A time-resolved motion of the unit: still periods and turns about axes fixed in the
-// body, with the sensor on a lever arm from the centre of rotation. Gives the true
+// body, with the sensor on a lever arm from the centre of rotation, which a turn may
+// also carry to another place (a unit carried between poses). Gives the true
 // attitude, body rate and the sensor's position, velocity and acceleration at any time;
 // the IMU simulator samples it.
 
@@ -14,7 +15,7 @@
 namespace imucal {
 
 /// The true motion at one instant. Position is the sensor's displacement from where it
-/// started (ENU, m); the rotation centre stays where it is.
+/// started (ENU, m): the lever arm turned, plus where the turns carried the centre.
 struct MotionState {
   Quaternion q_nb = Quaternion::Identity();
   Eigen::Vector3d omega_nb_b = Eigen::Vector3d::Zero();     ///< body rate w.r.t. n (rad/s)
@@ -52,6 +53,10 @@ struct TrajectorySegment {
   double angle = 0.0;
   TurnProfile profile;
   int turnIndex = -1;  ///< the turn of the sequence it belongs to; -1 for still periods
+  Eigen::Vector3d centre0_n = Eigen::Vector3d::Zero();  ///< rotation centre at t0, from the start (m)
+  /// How far the segment carries the centre (ENU, m), along a smooth path that starts and
+  /// ends at rest: c(s) = carry (s - sin(2 pi s) / (2 pi)).
+  Eigen::Vector3d carry_n = Eigen::Vector3d::Zero();
 };
 
 class Trajectory {
@@ -63,8 +68,10 @@ class Trajectory {
   /// Appends a still period; one that follows a still period extends it.
   void addStill(double duration);
   /// Turns by `angle` about body axis `axis_b` (normalised here) in `duration`.
+  /// `carry_n`: the centre moves by that much meanwhile (ENU, m).
   void addTurn(const Eigen::Vector3d& axis_b, double angle, double duration,
-               const TurnProfile& profile = {}, int turnIndex = -1);
+               const TurnProfile& profile = {}, int turnIndex = -1,
+               const Eigen::Vector3d& carry_n = Eigen::Vector3d::Zero());
 
   MotionState at(double t) const;
   /// |omega_nb^b| at t, without the rest of the motion state (cheap).
@@ -74,6 +81,8 @@ class Trajectory {
   const std::vector<TrajectorySegment>& segments() const { return segments_; }
   /// The attitude at the end (of the last segment).
   Quaternion endAttitude() const;
+  /// Where the rotation centre is at the end, from where it started (ENU, m).
+  Eigen::Vector3d endCentre() const;
   /// The segment that holds time t (the first or last one outside the trajectory).
   const TrajectorySegment& segmentAt(double t) const;
 
@@ -89,7 +98,8 @@ class Trajectory {
 /// rotation is not a rigid in-place rotation), each turn's axis is tilted at random by
 /// about hand_motion.axis_error, its rate made uneven, and the unit then settles onto
 /// the nominal face (a cube lands flat on the table) in the last part of the turn; the
-/// sensor sits on the lever arm. `seed` drives the hand motion only.
+/// sensor sits on the lever arm; with hand_motion.carry_m each turn carries the unit up
+/// to that far in a random horizontal direction. `seed` drives the hand motion only.
 Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& spec,
                            std::uint64_t seed);
 

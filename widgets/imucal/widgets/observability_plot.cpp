@@ -35,6 +35,8 @@ ObservabilityPlot::ObservabilityPlot(const SnapshotBuffer& buffer, QWidget* pare
     addTermItems(term, {curve});
   }
 
+  setTermCount(kBaseTermCount);
+
   targetMarker_->setLineStyle(QwtPlotMarker::HLine);
   targetMarker_->setLinePen(QColor(200, 0, 0), 1.5, Qt::DashLine);
   targetMarker_->setLabelAlignment(Qt::AlignLeft | Qt::AlignTop);
@@ -48,6 +50,14 @@ void ObservabilityPlot::setTarget(double degree) {
   QwtText label(tr("target %1").arg(degree));
   label.setColor(QColor(200, 0, 0));
   targetMarker_->setLabel(label);
+  requestReplot();
+}
+
+void ObservabilityPlot::setTermCount(int count) {
+  for (int term = kGSensitivityOffset; term < kTermCount; ++term) {
+    curves_[term]->setVisible(term < count);
+    curves_[term]->setItemAttribute(QwtPlotItem::Legend, term < count);
+  }
   requestReplot();
 }
 

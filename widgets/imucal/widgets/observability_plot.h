@@ -20,6 +20,8 @@ class ObservabilityPlot : public ConvergencePlot {
 
   /// The degree every term should reach (default 10).
   void setTarget(double degree);
+  /// The model's terms (21, or 30 with g-sensitivity): the G curves show only with 30.
+  void setTermCount(int count);
   double target() const;
 
   const QwtPlotCurve* curve(int term) const { return curves_[term]; }

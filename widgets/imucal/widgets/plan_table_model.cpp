@@ -80,7 +80,7 @@ QVariant PlanTableModel::data(const QModelIndex& index, int role) const {
     return {};
   const Row row = rowAt(index.row());
   int weakest = 0;
-  const double smallest = row.observability.minCoeff(&weakest);
+  const double smallest = row.observability.head(plan_ ? plan_->termCount : kBaseTermCount).minCoeff(&weakest);
   const int column = index.column();
 
   if (role == ValueRole) {

@@ -61,6 +61,10 @@ const std::vector<SpecField>& specFields() {
              10, [](SensorSpec& s) { return &s.gyro.quantization; }, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "0: none")),
       number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Full scale"), "gyro.range_deg_s", unit("deg_s"), 1e5,
              [](SensorSpec& s) { return &s.gyro.range; }, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "0: not known")),
+      number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "g-sensitivity (1σ)"), "gyro.g_sensitivity_deg_s_g",
+             unit("deg_s_g"), 100, [](SensorSpec& s) { return &s.gyro.gSensitivity; },
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Rate error per g of specific force, each of the nine terms G: "
+                               "0 leaves them out (21 terms, 30 filter states)")),
 
       number(G::Accel, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Bias (1σ)"), "accel.bias_mg", unit("mg"), 1e3,
              [](SensorSpec& s) { return &s.accel.bias; }),
@@ -113,6 +117,10 @@ const std::vector<SpecField>& specFields() {
              kPlainNumber, 1e3, [](SensorSpec& s) { return &s.filter.turningSigmaFactor; },
              QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Measurement 1σ multiplier while the unit turns: 1 for a turntable, "
                                "more for hand rotation")),
+      number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Carried while turning"), "hand_motion.carry_m", unit("m"),
+             10, [](SensorSpec& s) { return &s.handMotion.carry; },
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "How far the unit may be moved during a turn: the position is held "
+                               "only within each still period. 0: it turns in place")),
       number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Still time to start"), "filter.start_still_s", unit("s"),
              3600, [](SensorSpec& s) { return &s.filter.startStill; }),
       {G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Filter passes at most"), "filter.max_passes", -1,

@@ -19,9 +19,16 @@ TermGroup termGroup(int term) {
     case TermKind::GyroBias: return TermGroup::GyroBias;
     case TermKind::AccelBias: return TermGroup::AccelBias;
     case TermKind::ScaleFactor: return gyro ? TermGroup::GyroScaleFactor : TermGroup::AccelScaleFactor;
+    case TermKind::GSensitivity: return TermGroup::GSensitivity;
     case TermKind::NonOrthogonality: break;
   }
   return gyro ? TermGroup::GyroNonOrthogonality : TermGroup::AccelNonOrthogonality;
+}
+
+std::vector<TermGroup> termGroupsOf(int termCount) {
+  std::vector<TermGroup> groups(kTermGroups.begin(), kTermGroups.end());
+  if (termCount < kTermCount) groups.pop_back();
+  return groups;
 }
 
 std::vector<int> termsOf(TermGroup group) {
@@ -49,6 +56,8 @@ QString termGroupTitle(TermGroup group) {
       return QCoreApplication::translate("imucal::widgets::TermGroup", "Accelerometer bias");
     case TermGroup::AccelScaleFactor:
       return QCoreApplication::translate("imucal::widgets::TermGroup", "Accelerometer scale factor");
+    case TermGroup::GSensitivity:
+      return QCoreApplication::translate("imucal::widgets::TermGroup", "Gyro g-sensitivity");
     case TermGroup::AccelNonOrthogonality: break;
   }
   return QCoreApplication::translate("imucal::widgets::TermGroup", "Accelerometer non-orthogonality");

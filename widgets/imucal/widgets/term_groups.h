@@ -1,6 +1,7 @@
 #pragma once
-// The six groups the estimate plots show, as the paper's Figs. 5-8: gyro bias, scale
-// factor and non-orthogonality, then the same for the accelerometers.
+// The groups the estimate plots show, as the paper's Figs. 5-8: gyro bias, scale
+// factor and non-orthogonality, then the same for the accelerometers; a seventh, the
+// gyro's g-sensitivity, where the model has it.
 
 #include <array>
 #include <vector>
@@ -15,12 +16,17 @@ enum class TermGroup {
   GyroNonOrthogonality,
   AccelBias,
   AccelScaleFactor,
-  AccelNonOrthogonality
+  AccelNonOrthogonality,
+  GSensitivity
 };
 
-inline constexpr std::array<TermGroup, 6> kTermGroups = {
+inline constexpr std::array<TermGroup, 7> kTermGroups = {
     TermGroup::GyroBias,  TermGroup::GyroScaleFactor,  TermGroup::GyroNonOrthogonality,
-    TermGroup::AccelBias, TermGroup::AccelScaleFactor, TermGroup::AccelNonOrthogonality};
+    TermGroup::AccelBias, TermGroup::AccelScaleFactor, TermGroup::AccelNonOrthogonality,
+    TermGroup::GSensitivity};
+
+/// The groups of a model of `termCount` terms: the first six, or all seven with G.
+std::vector<TermGroup> termGroupsOf(int termCount);
 
 /// The group of a term (index in state order, error_model.h).
 TermGroup termGroup(int term);

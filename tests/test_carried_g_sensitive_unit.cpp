@@ -1,0 +1,163 @@
+// The model real MEMS units need (README "Gyro g-sensitivity and a unit carried between
+// poses"): Table 1 with g-sensitivity 0.1 deg/s/g (true G drawn from that prior), and
+// Table 1 carried up to 0.3 m at each turn, each along its own plan: the filter's sigma
+// against the covariance analysis, Monte Carlo consistency of the carried unit, and the
+// model check on the G session calibrated without g-sensitivity. The filter with G is
+// not consistent yet on noisy data (README): its sigma is checked against the
+// prediction on noise-free data, where both linearise at the same inputs. A carried
+// unit calibrated without the option stays consistent on Table 1 (its turning sigma
+// factor covers the carry), so there is no mismatch to find there.
+//
+// IMUCAL_MONTE_CARLO_SEEDS (default 20) sets the seeds. Label "heavy": the sanitized CI
+// run leaves it out (1.5 min here, some 15 under ASan).
+#include <QtTest>
+
+#include "imucal/calibration/unit_calibration.h"
+#include "imucal/filter/covariance_analysis.h"
+#include "imucal/model/chi_square.h"
+#include "imucal/model/units.h"
+#include "imucal/plan/path_planner.h"
+#include "simulation_support.h"
+
+using namespace imucal;
+
+namespace {
+
+enum class Option { GSensitivity, Carry };
+
+SensorSpec specWith(Option option) {
+  SensorSpec spec = SensorSpec::defaults();
+  if (option == Option::GSensitivity) spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+  if (option == Option::Carry) spec.handMotion.carry = 0.3;
+  return spec;
+}
+
+RotationSequence ownPlan(const SensorSpec& spec) {
+  const Plan plan = planPath(spec);
+  if (plan.termination != "target") qWarning("the plan ends on %s", plan.termination.c_str());
+  return plan.sequence;
+}
+
+int monteCarloSeeds() {
+  bool ok = false;
+  const int seeds = qEnvironmentVariableIntValue("IMUCAL_MONTE_CARLO_SEEDS", &ok);
+  return ok && seeds > 0 ? seeds : 20;
+}
+
+}  // namespace
+
+class TestCarriedGSensitiveUnit : public QObject {
+  Q_OBJECT
+ private slots:
+  void planMakesGObservable();
+  void predictionMatchesTheFilter_data();
+  void predictionMatchesTheFilter();
+  void monteCarloNees_data();
+  void monteCarloNees();
+  void withoutTheOptionTheModelCheckFires_data();
+  void withoutTheOptionTheModelCheckFires();
+};
+
+void TestCarriedGSensitiveUnit::planMakesGObservable() {
+  const SensorSpec spec = specWith(Option::GSensitivity);
+  QCOMPARE(spec.termCount(), 30);
+  const PathAnalysis a = analyzePath(ownPlan(spec), spec);
+  QCOMPARE(a.termCount, 30);
+  for (int i = 0; i < kTermCount; ++i)
+    QVERIFY2(a.observability(i) >= spec.plan.targetObservability, kTermNames[i].data());
+}
+
+void TestCarriedGSensitiveUnit::predictionMatchesTheFilter_data() {
+  QTest::addColumn<int>("option");
+  QTest::addColumn<bool>("trueErrors");
+  QTest::addColumn<bool>("noise");
+  QTest::newRow("g-sensitivity, noise-free") << int(Option::GSensitivity) << true << false;
+  QTest::newRow("carried") << int(Option::Carry) << true << true;
+}
+
+void TestCarriedGSensitiveUnit::predictionMatchesTheFilter() {
+  // The filter on simulated data (hand carry and all) against the analysis of the ideal
+  // path: the same model on both sides, every sigma within 1 %. (With both options the
+  // filter linearises at the carried unit's measured f and the analysis at the ideal
+  // path's: 4 % apart, README.)
+  QFETCH(int, option);
+  QFETCH(bool, trueErrors);
+  QFETCH(bool, noise);
+  const SensorSpec spec = specWith(Option(option));
+  const RotationSequence path = ownPlan(spec);
+  const PathAnalysis predicted = analyzePath(path, spec, 0.0);
+  const ErrorTerms truth = trueErrors ? drawTrueErrors(spec, 7) : ErrorTerms{};
+  const CalibrationRun run = calibrateLog(testing::simulateSession(spec, path, truth, 7, noise), spec);
+  QVERIFY(!run.failed);
+  double worst = 0.0;
+  for (int i = 0; i < spec.termCount(); ++i)
+    worst = std::max(worst, std::abs(run.final.sigma(i) / predicted.sigma(i) - 1.0));
+  qInfo("worst relative sigma difference %.4f", worst);
+  QVERIFY(worst < 0.01);
+}
+
+void TestCarriedGSensitiveUnit::monteCarloNees_data() {
+  QTest::addColumn<int>("option");
+  QTest::newRow("carried 0.3 m") << int(Option::Carry);
+}
+
+void TestCarriedGSensitiveUnit::monteCarloNees() {
+  // A consistent estimator's mean NEES of its n terms over 20 seeds lies in its 95 %
+  // band (chi-square of 20 n, over 20); |z| > 3 has p = 0.0027, so 600 term-seeds
+  // show 1.6 on average and 6 or more with probability 0.6 %: at most 5 are allowed,
+  // and at most one per term (the issue's "within 3 sigma on 19 of 20 seeds").
+  QFETCH(int, option);
+  const SensorSpec spec = specWith(Option(option));
+  const RotationSequence path = ownPlan(spec);
+  const int runs = monteCarloSeeds(), n = spec.termCount();
+  double sum = 0.0;
+  int beyond = 0;
+  Eigen::Matrix<int, kTermCount, 1> beyondPerTerm = Eigen::Matrix<int, kTermCount, 1>::Zero();
+  for (int seed = 1; seed <= runs; ++seed) {
+    const ErrorTerms truth = drawTrueErrors(spec, std::uint64_t(seed));
+    const UnitCalibration c = calibrateUnit(testing::simulateSession(spec, path, truth, std::uint64_t(seed)), spec);
+    QVERIFY(!c.run.failed);
+    QVERIFY2(c.converged, qPrintable(QStringLiteral("seed %1").arg(seed)));
+    const TermVector z = inSigmas(c.run.final.estimate - truth.toVector(), c.run.final.sigma);
+    sum += z.squaredNorm();
+    for (int i = 0; i < n; ++i)
+      if (std::abs(z(i)) > 3.0) {
+        ++beyond;
+        ++beyondPerTerm(i);
+        qInfo("seed %d: %s %.2f sigma", seed, kTermNames[i].data(), z(i));
+      }
+  }
+  const double mean = sum / runs, dof = double(n) * runs;
+  const double low = chiSquareQuantile(dof, -kNormal975) / runs, high = chiSquareQuantile(dof, kNormal975) / runs;
+  qInfo("mean NEES %.2f, 95 %% band [%.2f, %.2f]; %d of %d term-seeds beyond 3 sigma", mean, low, high, beyond,
+        n * runs);
+  QVERIFY(mean > low && mean < high);
+  QVERIFY(beyond <= 5);
+  QVERIFY(beyondPerTerm.maxCoeff() <= 1);
+}
+
+void TestCarriedGSensitiveUnit::withoutTheOptionTheModelCheckFires_data() {
+  QTest::addColumn<int>("option");
+  QTest::addColumn<QString>("named");
+  QTest::newRow("g-sensitivity") << int(Option::GSensitivity) << QStringLiteral("gyro.g_sensitivity_deg_s_g");
+}
+
+void TestCarriedGSensitiveUnit::withoutTheOptionTheModelCheckFires() {
+  // The same session calibrated with the spec of Table 1 as it was (no G, turning in
+  // place): the model check must say that the model does not fit, and which option
+  // would have held what it saw.
+  QFETCH(int, option);
+  QFETCH(QString, named);
+  const SensorSpec spec = specWith(Option(option));
+  const ErrorTerms truth = drawTrueErrors(spec, 3);
+  const std::vector<ImuSample> samples = testing::simulateSession(spec, ownPlan(spec), truth, 3);
+  const UnitCalibration c = calibrateUnit(samples, SensorSpec::defaults());
+  std::string findings;
+  for (const std::string& f : c.check.findings) findings += f + "\n";
+  qInfo("inflation %.2f; findings:\n%s", c.check.inflation, findings.c_str());
+  QVERIFY(c.check.inflation > 1.0);
+  QVERIFY2(findings.find(named.toStdString()) != std::string::npos, findings.c_str());
+}
+
+QTEST_GUILESS_MAIN(TestCarriedGSensitiveUnit)
+#include "test_carried_g_sensitive_unit.moc"
