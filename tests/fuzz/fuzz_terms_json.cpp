@@ -40,6 +40,7 @@ void checkResultFile(const std::string& in, const std::string& out) {
   spec.name = result.specName;
   UnitCalibration calibration;  // the file's stages beyond the run are not read back here
   calibration.run = run;
+  calibration.passes.resize(static_cast<std::size_t>(result.stages.passes));  // at least one, as the reader asks
   calibration.converged = result.stages.converged;
   io::writeCalibrationResult(out, calibration, spec, result.logPath);
   io::CalibrationResultFile back;

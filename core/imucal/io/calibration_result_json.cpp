@@ -122,6 +122,7 @@ void writeCalibrationResult(const std::string& path, const UnitCalibration& cali
   TermsFile file;
   file.value = run.final.estimate;
   file.sigma = run.final.sigma;
+  const int count = writtenTermCount(file);  // every per-term block as long as "terms"
   QJsonArray events, turns;
   for (const FilterEvent& e : run.events)
     events.append(QJsonObject{{QStringLiteral("t_s"), e.t},
@@ -131,19 +132,19 @@ void writeCalibrationResult(const std::string& path, const UnitCalibration& cali
   file.extra = QJsonObject{{QStringLiteral("generator"), QStringLiteral("imucal calibrate")},
                            {QStringLiteral("spec"), QString::fromStdString(spec.name)},
                            {QStringLiteral("log"), QString::fromStdString(logPath)},
-                           {QStringLiteral("observability"), perTerm(run.final.observability, spec.termCount())},
-                           {QStringLiteral("status"), status(run.final.observability, spec.plan.targetObservability, spec.termCount())},
+                           {QStringLiteral("observability"), perTerm(run.final.observability, count)},
+                           {QStringLiteral("status"), status(run.final.observability, spec.plan.targetObservability, count)},
                            {QStringLiteral("compensation"), compensationJson(ErrorTerms::fromVector(run.final.estimate))},
                            {QStringLiteral("events"), events},
                            {QStringLiteral("turns"), turns},
-                           {QStringLiteral("history"), history(run.history, spec.termCount())},
+                           {QStringLiteral("history"), history(run.history, count)},
                            {QStringLiteral("sigma_inflation"), calibration.check.inflation},
                            {QStringLiteral("stages"), stagesJson(stagesOf(calibration))},
                            {QStringLiteral("model_check"), modelCheckJson(calibration.check)}};
   if (calibration.coarse) {
     QJsonObject coarse = multiPositionJson(*calibration.coarse, spec);
     QJsonObject terms;
-    for (int i = 0; i < spec.termCount(); ++i)
+    for (int i = 0; i < count; ++i)
       terms.insert(termKey(i), QJsonObject{{QStringLiteral("value"), calibration.coarse->terms.value(i)},
                                            {QStringLiteral("sigma"), (*calibration.coarse->terms.sigma)(i)}});
     coarse.insert(QStringLiteral("terms"), terms);

@@ -135,7 +135,7 @@ std::string finiteNumberJson(const std::string& path, double value, const std::s
 /// The file's text with the terms in state order (QJsonObject would sort them).
 std::string termsFileText(const std::string& path, const TermsFile& terms) {
   std::string text = "{\n    \"units\": \"SI\",\n    \"terms\": {\n";
-  const int count = std::max(termCountOf(terms.value), terms.sigma ? termCountOf(*terms.sigma) : 0);
+  const int count = writtenTermCount(terms);
   for (int i = 0; i < count; ++i) {
     const std::string name(kTermNames[i]);
     text += "        \"" + name +
@@ -153,6 +153,10 @@ std::string termsFileText(const std::string& path, const TermsFile& terms) {
 }
 
 }  // namespace
+
+int writtenTermCount(const TermsFile& terms) {
+  return std::max(termCountOf(terms.value), terms.sigma ? termCountOf(*terms.sigma) : 0);
+}
 
 TermsFile readTermsFile(const std::string& path) { return readTermsFile(JsonSource::fromFile(path)); }
 

@@ -30,6 +30,9 @@ TermsFile readTermsFile(const std::string& path);
 /// The same from a file already parsed, for readers that need more of it.
 TermsFile readTermsFile(const JsonSource& source);
 
+/// The terms a file of `terms` holds: 30 where any G value or sigma is not 0, else 21.
+int writtenTermCount(const TermsFile& terms);
+
 /// Writes one atomically: units, terms (with sigma where given), then `extra`'s keys.
 void writeTermsFile(const std::string& path, const TermsFile& terms);
 
