@@ -11,6 +11,8 @@
 #include "test_support.h"
 
 using imucal::kBaseTermCount;
+using imucal::kGSensitivityOffset;
+using imucal::kTermCount;
 using imucal::kTermNames;
 using imucal::TermVector;
 using namespace imucal::io;
@@ -24,9 +26,9 @@ QByteArray termName(int i) {
 /// A terms file with one member per line: line 2 is "units", line 3 "terms", term i on
 /// line 4 + i. `entry` replaces the line of term `index` (empty: leave the term out).
 QByteArray termsFileText(int index = -1, const QByteArray& entry = {},
-                         const QByteArray& units = "\"units\": \"SI\",") {
+                         const QByteArray& units = "\"units\": \"SI\",", int count = kBaseTermCount) {
   QByteArrayList entries;
-  for (int i = 0; i < kBaseTermCount; ++i) {
+  for (int i = 0; i < count; ++i) {
     const QByteArray line =
         i == index ? entry
                    : "\"" + termName(i) + "\": {\"value\": " + QByteArray::number(i + 1) +
@@ -116,6 +118,9 @@ class TestTermsJson : public QObject {
     QTest::newRow("unknown term") << termsFileText(2, "\"Bgq\": {\"value\": 1e-5, \"sigma\": 1e-6}")
                                   << 6 << "terms.Bgq"
                                   << "unknown term 'Bgq'; the terms are Bgx Bgy Bgz";
+    QTest::newRow("some g-sensitivity terms only")
+        << termsFileText(26, {}, "\"units\": \"SI\",", kTermCount) << 3 << "terms.Gzy"
+        << "missing, while Gzz is given: give all nine g-sensitivity terms (Gxx ... Gzz) or none";
     QTest::newRow("terms not an object")
         << QByteArray("{\n\"units\": \"SI\",\n\"terms\": [1, 2]\n}") << 3 << "terms"
         << "must be an object";
@@ -143,6 +148,27 @@ class TestTermsJson : public QObject {
     QVERIFY(read.sigma.has_value());
     QCOMPARE(*read.sigma, *terms.sigma);
     QCOMPARE(read.extra, terms.extra);
+  }
+
+  void roundTripsGSensitivity() {
+    // 30 terms where G is not zero; the file then has all nine and reads back as 30.
+    TermsFile terms = randomTerms(true);
+    for (int i = kGSensitivityOffset; i < kTermCount; ++i) {
+      terms.value(i) = 1e-4 * (i - 25);
+      (*terms.sigma)(i) = 3e-5;
+    }
+    const std::string path = dir_.path(QStringLiteral("g.json"));
+    writeTermsFile(path, terms);
+    const TermsFile read = readTermsFile(path);
+    QCOMPARE(read.termCount, kTermCount);
+    QCOMPARE(read.value, terms.value);
+    QCOMPARE(*read.sigma, *terms.sigma);
+    // Without G the file is as it was: 21 terms, no G key.
+    writeTermsFile(path, randomTerms(true));
+    QCOMPARE(readTermsFile(path).termCount, kBaseTermCount);
+    QFile file(QString::fromStdString(path));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QVERIFY(!file.readAll().contains("Gxx"));
   }
 
   void roundTripsATruthWithoutSigma() {
