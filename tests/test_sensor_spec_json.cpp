@@ -61,6 +61,12 @@ std::vector<std::pair<QString, double>> numbersOf(const SensorSpec& s) {
       {QStringLiteral("plan.maxRotations"), s.plan.maxRotations},
       {QStringLiteral("handMotion.axisError"), s.handMotion.axisError},
       {QStringLiteral("handMotion.rateUnevenness"), s.handMotion.rateUnevenness},
+      {QStringLiteral("plan.targetSigma.gyroBias"), s.plan.targetSigma.gyroBias},
+      {QStringLiteral("plan.targetSigma.gyroScale"), s.plan.targetSigma.gyroScale},
+      {QStringLiteral("plan.targetSigma.gyroNonorth"), s.plan.targetSigma.gyroNonorth},
+      {QStringLiteral("plan.targetSigma.accelBias"), s.plan.targetSigma.accelBias},
+      {QStringLiteral("plan.targetSigma.accelScale"), s.plan.targetSigma.accelScale},
+      {QStringLiteral("plan.targetSigma.accelNonorth"), s.plan.targetSigma.accelNonorth},
   };
   const std::vector<std::pair<QString, Eigen::Vector3d>> vectors = {
       {QStringLiteral("filter.attitudeSigma"), s.filter.attitudeSigma},
@@ -346,6 +352,14 @@ class TestSensorSpecJson : public QObject {
     QTest::newRow("too many rotations") << QByteArray("{\"plan\": {\"max_rotations\": 10001}}") << 1
                                         << "plan.max_rotations"
                                         << "out of range: must lie between 0 and 10000";
+    QTest::newRow("target sigma not an object")
+        << QByteArray("{\"plan\": {\n\"target_sigma\": 3}}") << 2 << "plan.target_sigma" << "must be an object";
+    QTest::newRow("unknown target sigma key")
+        << QByteArray("{\"plan\": {\"target_sigma\": {\n\"gyro_bias_mg\": 3}}}") << 2
+        << "plan.target_sigma.gyro_bias_mg" << "unknown key 'gyro_bias_mg'; allowed: gyro_bias_deg_h";
+    QTest::newRow("negative target sigma")
+        << QByteArray("{\"plan\": {\"target_sigma\": {\n\"accel_bias_ug\": -1}}}") << 2
+        << "plan.target_sigma.accel_bias_ug" << "must not be negative";
     QTest::newRow("long lever arm") << QByteArray("{\"hand_motion\": {\"lever_arm_m\": [2, 0, 0]}}")
                                     << 1 << "hand_motion.lever_arm_m"
                                     << "shorter than 1 m";
@@ -357,6 +371,21 @@ class TestSensorSpecJson : public QObject {
     QFETCH(QString, field);
     QFETCH(QString, reason);
     IMUCAL_VERIFY_INPUT_ERROR(parse(json), line, field, reason);
+  }
+
+  void readsTargetSigmaInDisplayUnits() {
+    const SensorSpec spec = parse(
+        "{\"plan\": {\"target_observability\": 0, \"target_sigma\": {\"gyro_bias_deg_h\": 2, "
+        "\"gyro_scale_ppm\": 300, \"gyro_nonorth_arcsec\": 40, \"accel_bias_ug\": 1000, \"accel_scale_ppm\": 500, "
+        "\"accel_nonorth_arcsec\": 60}}}");
+    QCOMPARE(spec.plan.targetObservability, 0.0);
+    QCOMPARE(spec.plan.targetSigma.gyroBias, 2.0 * units::kDegPerHour);
+    QCOMPARE(spec.plan.targetSigma.gyroScale, 300.0 * units::kPpm);
+    QCOMPARE(spec.plan.targetSigma.gyroNonorth, 40.0 * units::kArcsec);
+    QCOMPARE(spec.plan.targetSigma.accelBias, 1000.0 * units::kMicroG);
+    QCOMPARE(spec.plan.targetSigma.accelScale, 500.0 * units::kPpm);
+    QCOMPARE(spec.plan.targetSigma.accelNonorth, 60.0 * units::kArcsec);
+    QCOMPARE(parse("{}").plan.targetSigma.gyroBias, 0.0);  // absent: no target
   }
 
   void acceptsTheLimits() {
@@ -379,9 +408,15 @@ class TestSensorSpecJson : public QObject {
       if (it.value().isDouble()) QTest::newRow(qPrintable(it.key())) << QString() << it.key();
       if (!it.value().isObject()) continue;
       const QJsonObject section = it.value().toObject();
-      for (auto key = section.begin(); key != section.end(); ++key)
+      for (auto key = section.begin(); key != section.end(); ++key) {
         if (key.value().isDouble() || key.value().isArray())
           QTest::newRow(qPrintable(it.key() + QLatin1Char('.') + key.key())) << it.key() << key.key();
+        const QJsonObject inner = key.value().toObject();  // plan.target_sigma
+        for (auto k = inner.begin(); k != inner.end(); ++k) {
+          const QString path = it.key() + QLatin1Char('.') + key.key();
+          QTest::newRow(qPrintable(path + QLatin1Char('.') + k.key())) << path << k.key();
+        }
+      }
     }
   }
 
@@ -390,12 +425,19 @@ class TestSensorSpecJson : public QObject {
     QFETCH(QString, key);
     QJsonObject root = QJsonDocument::fromJson(sensorSpecToJson(SensorSpec::defaults())).object();
     const QJsonValue huge = 1e300;
-    if (section.isEmpty()) {
+    const QStringList path = section.isEmpty() ? QStringList() : section.split(QLatin1Char('.'));
+    if (path.isEmpty()) {
       root.insert(key, huge);
-    } else {
+    } else if (path.size() == 1) {
       QJsonObject object = root.value(section).toObject();
       object.insert(key, object.value(key).isArray() ? QJsonValue(QJsonArray{huge, huge, huge}) : huge);
       root.insert(section, object);
+    } else {  // a section inside a section
+      QJsonObject outer = root.value(path[0]).toObject();
+      QJsonObject inner = outer.value(path[1]).toObject();
+      inner.insert(key, huge);
+      outer.insert(path[1], inner);
+      root.insert(path[0], outer);
     }
     const auto error = imucal::io::testing::inputErrorOf([&] { parse(QJsonDocument(root).toJson()); });
     QVERIFY2(error.has_value(), "accepted");
@@ -433,6 +475,7 @@ class TestSensorSpecJson : public QObject {
     spec.log.preambleLines = 4;
     spec.log.timeFromRows = true;
     spec.filter.maxPasses = 7;
+    spec.plan.targetSigma = {2.0 * units::kDegPerHour, 300e-6, 0.0, 1000.0 * units::kMicroG, 0.0, 50.0 * units::kArcsec};
 
     const SensorSpec read = parse(sensorSpecToJson(spec));
     QCOMPARE(firstDifference(read, spec), QString());

@@ -33,12 +33,15 @@ enum class Shape {
 /// A numeric key of the file: where it stands, its display unit as a factor to SI, and
 /// the SI field(s) of SensorSpec it fills.
 struct NumberKey {
-  std::string_view section;  ///< "" at the top level
+  std::string_view section;  ///< "" at the top level, "plan.target_sigma" for one inside another
   std::string_view name;
   double toSi;
   Shape shape;
   double* (*field)(SensorSpec&);  ///< the first of the 1 or 3 doubles
 };
+
+/// The section inside "plan" (DESIGN.md section 12).
+constexpr std::string_view kTargetSigma = "plan.target_sigma";
 
 const std::vector<NumberKey>& numberKeys() {
   static const std::vector<NumberKey> keys = {
@@ -95,6 +98,18 @@ const std::vector<NumberKey>& numberKeys() {
       {"plan", "final_still_s", 1.0, Shape::One, [](SensorSpec& s) { return &s.plan.finalStill; }},
       {"plan", "target_observability", 1.0, Shape::One,
        [](SensorSpec& s) { return &s.plan.targetObservability; }},
+      {kTargetSigma, "gyro_bias_deg_h", kDegPerHour, Shape::One,
+       [](SensorSpec& s) { return &s.plan.targetSigma.gyroBias; }},
+      {kTargetSigma, "gyro_scale_ppm", kPpm, Shape::One,
+       [](SensorSpec& s) { return &s.plan.targetSigma.gyroScale; }},
+      {kTargetSigma, "gyro_nonorth_arcsec", kArcsec, Shape::One,
+       [](SensorSpec& s) { return &s.plan.targetSigma.gyroNonorth; }},
+      {kTargetSigma, "accel_bias_ug", kMicroG, Shape::One,
+       [](SensorSpec& s) { return &s.plan.targetSigma.accelBias; }},
+      {kTargetSigma, "accel_scale_ppm", kPpm, Shape::One,
+       [](SensorSpec& s) { return &s.plan.targetSigma.accelScale; }},
+      {kTargetSigma, "accel_nonorth_arcsec", kArcsec, Shape::One,
+       [](SensorSpec& s) { return &s.plan.targetSigma.accelNonorth; }},
       {"raw", "gyro_deg_s_per_count", kDegPerSecond, Shape::OneOrThree,
        [](SensorSpec& s) { return s.raw.gyroScale.data(); }},
       {"raw", "gyro_offset_counts", 1.0, Shape::OneOrThree,
@@ -166,19 +181,33 @@ std::vector<std::string_view> sectionNames() {
   return sections;
 }
 
-/// The names allowed directly in `section` ("" for the top level: its keys and sections).
+/// The section that holds `section` ("" for the top level) and its own name in it.
+std::pair<std::string_view, std::string_view> parentAndName(std::string_view section) {
+  const std::size_t dot = section.rfind('.');
+  if (dot == std::string_view::npos) return {"", section};
+  return {section.substr(0, dot), section.substr(dot + 1)};
+}
+
+/// The names allowed directly in `section` ("" for the top level): its keys and sections.
 std::vector<std::string_view> allowedNames(std::string_view section) {
   std::vector<std::string_view> names;
   for (const KeyName& key : allKeys())
     if (key.section == section) names.push_back(key.name);
-  if (section.empty())
-    for (std::string_view s : sectionNames()) names.push_back(s);
+  for (std::string_view s : sectionNames())
+    if (parentAndName(s).first == section) names.push_back(parentAndName(s).second);
   return names;
 }
 
+/// "a.b" and "c" as {"a", "b", "c"}: the key path of JsonSource.
 std::vector<std::string> keyPath(std::string_view section, std::string_view name) {
-  if (section.empty()) return {std::string(name)};
-  return {std::string(section), std::string(name)};
+  std::vector<std::string> path;
+  for (std::size_t start = 0; !section.empty() && start <= section.size();) {
+    const std::size_t dot = std::min(section.find('.', start), section.size());
+    path.emplace_back(section.substr(start, dot - start));
+    start = dot + 1;
+  }
+  path.emplace_back(name);
+  return path;
 }
 
 QString qs(std::string_view text) {
@@ -192,10 +221,11 @@ class SpecReader {
 
   SensorSpec read() {
     requireKnownKeys(source_.root(), "");
-    for (std::string_view section : sectionNames()) {
-      const QJsonValue value = source_.root().value(qs(section));
+    for (std::string_view section : sectionNames()) {  // outer sections first
+      const auto [parent, name] = parentAndName(section);
+      const QJsonValue value = valueAt(parent, name);
       if (value.isUndefined()) continue;
-      if (!value.isObject()) source_.fail({std::string(section)}, "must be an object {...}");
+      if (!value.isObject()) source_.fail(keyPath(parent, name), "must be an object {...}");
       requireKnownKeys(value.toObject(), section);
     }
     SensorSpec spec = SensorSpec::defaults();
@@ -212,8 +242,9 @@ class SpecReader {
  private:
   /// The value at section.name; undefined when absent.
   QJsonValue valueAt(std::string_view section, std::string_view name) const {
-    const QJsonObject object =
-        section.empty() ? source_.root() : source_.root().value(qs(section)).toObject();
+    QJsonObject object = source_.root();
+    const std::vector<std::string> path = keyPath(section, name);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) object = object.value(QString::fromStdString(path[i])).toObject();
     return object.value(qs(name));
   }
 
@@ -315,13 +346,8 @@ class SpecReader {
   void requireValid(const SensorSpec& spec) const {
     const std::vector<SpecProblem> problems = validateSpec(spec);
     if (problems.empty()) return;
-    const std::string& key = problems.front().key;
-    const std::size_t dot = key.find('.');
-    const std::vector<std::string> path =
-        dot == std::string::npos
-            ? std::vector<std::string>{key}
-            : std::vector<std::string>{key.substr(0, dot), key.substr(dot + 1)};
-    source_.fail(path, problems.front().reason);
+    const auto [section, name] = parentAndName(problems.front().key);
+    source_.fail(keyPath(section, name), problems.front().reason);
   }
 
   const JsonSource& source_;
@@ -373,7 +399,15 @@ QByteArray sensorSpecToJson(const SensorSpec& spec) {
     columns.insert(QString::fromStdString(theirs), QString::fromStdString(canonical));
   sections[kLogSection].insert(qs(kColumnsKey), columns);
   sections[kLogSection].insert(qs(kTimeKey), qs(spec.log.timeFromRows ? kTimeFromRows : kTimeFromColumn));
-  for (const auto& [name, object] : sections) root.insert(qs(name), object);
+  // Inner sections ("plan.target_sigma") sort after their parent: in reverse order
+  // each is complete when it goes into its parent.
+  for (auto it = sections.rbegin(); it != sections.rend(); ++it) {
+    const auto [parent, name] = parentAndName(it->first);
+    if (parent.empty())
+      root.insert(qs(name), it->second);
+    else
+      sections[parent].insert(qs(name), it->second);
+  }
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

@@ -10,6 +10,10 @@
 //   accel: bias_instability_ug, bias_correlation_s, quantization_mg, range_g
 //   raw:   gyro_deg_s_per_count, gyro_offset_counts, accel_mg_per_count,
 //          accel_offset_counts (a number, or [x, y, z])
+//   plan.target_sigma (DESIGN.md section 12): gyro_bias_deg_h, gyro_scale_ppm,
+//          gyro_nonorth_arcsec, accel_bias_ug, accel_scale_ppm, accel_nonorth_arcsec
+//          (the 1-sigma each group should reach; 0 or absent: none); with it
+//          plan.target_observability may be 0 (no target degree)
 //   hand_motion: axis_error_deg, rate_unevenness, lever_arm_m [x, y, z]
 //   log:   columns {"their_name": "gx_deg_s", ...},
 //          preamble_lines (lines before the header that are not # comments: a logger's

@@ -28,17 +28,21 @@ SensorSpec SensorSpec::defaults() {
   return s;
 }
 
-TermVector SensorSpec::termPriorSigma() const {
-  TermVector sigma;
+TermVector TermGroupValues::perTerm() const {
+  TermVector values;
   for (int i = 0; i < kTermCount; ++i) {
     switch (termKind(i)) {
-      case TermKind::GyroBias: sigma(i) = gyro.bias; break;
-      case TermKind::AccelBias: sigma(i) = accel.bias; break;
-      case TermKind::ScaleFactor: sigma(i) = i < 15 ? gyro.scale : accel.scale; break;
-      case TermKind::NonOrthogonality: sigma(i) = i < 15 ? gyro.nonorth : accel.nonorth; break;
+      case TermKind::GyroBias: values(i) = gyroBias; break;
+      case TermKind::AccelBias: values(i) = accelBias; break;
+      case TermKind::ScaleFactor: values(i) = i < 15 ? gyroScale : accelScale; break;
+      case TermKind::NonOrthogonality: values(i) = i < 15 ? gyroNonorth : accelNonorth; break;
     }
   }
-  return sigma;
+  return values;
+}
+
+TermVector SensorSpec::termPriorSigma() const {
+  return TermGroupValues{gyro.bias, gyro.scale, gyro.nonorth, accel.bias, accel.scale, accel.nonorth}.perTerm();
 }
 
 ErrorTerms SensorSpec::termsAtSpecMagnitude() const {
@@ -101,6 +105,13 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
   requireAtLeast(p, "plan.initial_still_s", s.plan.initialStill, 0.0, nonNegative);
   requireAtLeast(p, "plan.final_still_s", s.plan.finalStill, 0.0, nonNegative);
   requireAtLeast(p, "plan.target_observability", s.plan.targetObservability, 0.0, nonNegative);
+  const TermGroupValues& target = s.plan.targetSigma;
+  requireAtLeast(p, "plan.target_sigma.gyro_bias_deg_h", target.gyroBias, 0.0, nonNegative);
+  requireAtLeast(p, "plan.target_sigma.gyro_scale_ppm", target.gyroScale, 0.0, nonNegative);
+  requireAtLeast(p, "plan.target_sigma.gyro_nonorth_arcsec", target.gyroNonorth, 0.0, nonNegative);
+  requireAtLeast(p, "plan.target_sigma.accel_bias_ug", target.accelBias, 0.0, nonNegative);
+  requireAtLeast(p, "plan.target_sigma.accel_scale_ppm", target.accelScale, 0.0, nonNegative);
+  requireAtLeast(p, "plan.target_sigma.accel_nonorth_arcsec", target.accelNonorth, 0.0, nonNegative);
   if (s.plan.maxRotations < 0) p.push_back({"plan.max_rotations", nonNegative});
   requireAtLeast(p, "hand_motion.axis_error_deg", s.handMotion.axisError, 0.0, nonNegative);
   if (!(s.handMotion.rateUnevenness >= 0.0 && s.handMotion.rateUnevenness <= 0.9))

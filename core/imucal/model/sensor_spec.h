@@ -52,13 +52,28 @@ struct FilterSpec {
   int maxPasses = 5;
 };
 
+/// One value per group of terms (the six groups of the prior and of plan.target_sigma).
+struct TermGroupValues {
+  double gyroBias = 0.0;     ///< rad/s
+  double gyroScale = 0.0;    ///< ratio
+  double gyroNonorth = 0.0;  ///< rad
+  double accelBias = 0.0;    ///< m/s^2
+  double accelScale = 0.0;   ///< ratio
+  double accelNonorth = 0.0; ///< rad
+
+  /// The group's value for each of the terms, in state order.
+  TermVector perTerm() const;
+};
+
 struct PlanSpec {
   double rotationRate = 0.0;      ///< rad/s
   double rotationAngle = 0.0;     ///< rad
   double dwell = 0.0;             ///< still time after each turn (s)
   double initialStill = 60.0;     ///< s
   double finalStill = 60.0;       ///< s
-  double targetObservability = 10.0;
+  double targetObservability = 10.0;  ///< 0: none (then targetSigma sets the targets)
+  /// The 1-sigma each group should reach (SI); 0: no target for that group.
+  TermGroupValues targetSigma;
   int maxRotations = 50;
 };
 
