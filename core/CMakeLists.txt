@@ -22,6 +22,12 @@ add_library(imucal_core STATIC
   imucal/filter/covariance_analysis.cpp
   # plan: the path planner and what the coarse stage needs of a path
   imucal/plan/path_planner.cpp
+  imucal/plan/plan_target.cpp
+  imucal/plan/plan_tree.cpp
+  imucal/plan/greedy_search.cpp
+  imucal/plan/beam_search.cpp
+  imucal/plan/shortest_search.cpp
+  imucal/plan/gain_bound.cpp
   imucal/plan/coarse_coverage.cpp
   # coarse: the multi-position stage
   imucal/coarse/least_squares.cpp

@@ -6,11 +6,15 @@
 // increase of the capped observability (DESIGN.md section 6: the printed eq. 2 has
 // max[.] and before-minus-after, which makes every useful turn weigh <= 0; we use
 //     w(e) = sum_p min(sigma_p(after), sigma_max) - sum_p min(sigma_p(before), sigma_max)),
-// optionally per second of calibration time. Greedy (the paper's "improved Dijkstra"
-// on the multi-fork tree) takes the best candidate each step; beam search keeps the k
-// best partial plans and scores each move by its best continuation d turns deep
-// (k = d = 1 is exactly greedy). Ties go to the first candidate in the fixed order
-// +x, -x, +y, -y, +z, -z, so plans are reproducible.
+// optionally per second of calibration time, each term capped at its target
+// (plan_target.h: the target degree, or the degree a target sigma needs). Greedy (the
+// paper's "improved Dijkstra" on the multi-fork tree) takes the best candidate each
+// step. Beam search (plan_search.h) keeps the k best partial plans by their best
+// continuation d turns deep, and takes the greedy continuation of each as a finished
+// plan too, so it never ends later than greedy. The shortest search finds the fewest
+// turns by iterative deepening with a bound on what the remaining turns can gain
+// (gain_bound.h). Ties go to the first candidate in the fixed order +x, -x, +y, -y,
+// +z, -z, so plans are reproducible.
 //
 // For a spec whose prior needs the coarse stage (coarse_coverage.h), the plan then gets
 // the fewest turns that put every face down, each with the spec's dwell.
@@ -25,12 +29,15 @@
 namespace imucal {
 
 struct PlanOptions {
-  enum class Method { Greedy, Beam };
+  enum class Method { Greedy, Beam, Shortest };
   Method method = Method::Greedy;
   int beamWidth = 1;       ///< k
   int lookahead = 1;       ///< d
   bool perSecond = false;  ///< weigh candidates by observability gained per second
   bool halfTurns = false;  ///< also +/-180 deg turns
+  /// Shortest search: the wall time it may take (s); it then returns the shortest plan
+  /// found and the fewest turns it proved necessary.
+  double timeLimit = 60.0;
   /// Covariance propagation step (s): coarser than the analysis default, still within
   /// 0.5 % of the full-rate sigma (test_path_planner).
   double step = 0.2;
@@ -56,9 +63,14 @@ struct Plan {
   /// "stagnation" (no candidate gains observability any more).
   std::string termination;
   TermVector finalObservability = TermVector::Ones();  ///< after the final still
+  TermVector finalSigma = TermVector::Zero();          ///< after the final still (SI)
+  TermVector targetSigma = TermVector::Zero();         ///< each term's target (SI), 0: none
+  /// Shortest search: no plan of fewer turns (before any face-cover turns) reaches the
+  /// target; equal to the plan's turns when it is proved shortest. 0: not searched.
+  int fewestTurnsProved = 0;
 };
 
-/// A spec that cannot be planned (target <= 1, no rotations allowed, zero rate, ...).
+/// A spec that cannot be planned (no target, no rotations allowed, zero rate, ...).
 class PlanError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -1,0 +1,29 @@
+// The greedy search and its continuation (plan_search.h).
+#include "imucal/plan/plan_search.h"
+
+#include <limits>
+
+namespace imucal {
+
+Continuation greedyContinuation(const PlanTree& tree, NodePtr from, bool serial, double cutoff) {
+  const int maxTurns = tree.spec().plan.maxRotations;
+  for (;;) {
+    if (tree.reachedTarget(*from)) return {from, "target"};
+    if (int(from->steps.size()) >= maxTurns) return {from, "max_rotations"};
+    if (from->time + tree.shortestTurn() + tree.spec().plan.finalStill > cutoff) return {from, "cutoff"};
+    const std::vector<NodePtr> kids = tree.children(from, serial);
+    NodePtr best = kids.front();
+    for (const NodePtr& k : kids)  // the first of equal weights
+      if (k->score > best->score) best = k;
+    if (best->score - from->score <= kStagnation) return {from, "stagnation"};
+    from = best;
+  }
+}
+
+Plan greedyPlan(const PlanTree& tree) {
+  const Continuation c =
+      greedyContinuation(tree, tree.root(), false, std::numeric_limits<double>::infinity());
+  return tree.conclude(c.node, c.termination);
+}
+
+}  // namespace imucal

@@ -1,0 +1,29 @@
+#pragma once
+// The planner's one way to use all cores: independent jobs by index.
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+namespace imucal {
+
+/// Calls f(0) .. f(n - 1), each index exactly once, on all cores (on this thread alone
+/// when `serial`). Jobs write their results by index, so the outcome does not depend on
+/// the number of threads or their scheduling.
+template <typename F>
+void parallelFor(std::size_t n, bool serial, F&& f) {
+  const std::size_t cores = serial ? 1 : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers = std::max<std::size_t>(1, std::min(cores, n));
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < n; i = next++) f(i);
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+}
+
+}  // namespace imucal

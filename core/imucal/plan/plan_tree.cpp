@@ -1,0 +1,159 @@
+#include "imucal/plan/plan_tree.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+#include "imucal/coarse/multi_position.h"
+#include "imucal/discrete/six_position.h"
+#include "imucal/model/units.h"
+#include "imucal/plan/parallel_for.h"
+
+namespace imucal {
+
+namespace {
+
+std::vector<Turn> candidateTurns(const SensorSpec& spec, const PlanOptions& options) {
+  std::vector<Turn> turns;
+  std::vector<double> angles{spec.plan.rotationAngle};
+  if (options.halfTurns) angles.push_back(units::kPi);
+  for (double angle : angles)
+    for (int axis = 0; axis < 3; ++axis)
+      for (int sign : {1, -1}) turns.push_back({SignedAxis{axis, sign}, angle, spec.plan.rotationRate, spec.plan.dwell});
+  return turns;
+}
+
+bool startsWith(const std::vector<std::uint8_t>& path, const std::vector<std::uint8_t>& prefix) {
+  return path.size() >= prefix.size() && std::equal(prefix.begin(), prefix.end(), path.begin());
+}
+
+}  // namespace
+
+PlanTree::PlanTree(const SensorSpec& spec, const PlanOptions& options)
+    : spec_(spec),
+      options_(options),
+      target_(spec),
+      analysis_(spec, options.reference ? 0.0 : options.step, options.reference),
+      candidates_(candidateTurns(spec, options)) {
+  shortestTurn_ = std::numeric_limits<double>::infinity();
+  for (const Turn& t : candidates_) shortestTurn_ = std::min(shortestTurn_, t.duration() + t.dwell);
+}
+
+Quaternion PlanTree::after(const Quaternion& attitude, std::size_t candidate) const {
+  const Turn& t = candidates_[candidate];
+  return Quaternion(attitude * rotationVectorToQuaternion(t.axis.vector() * t.angle)).normalized();
+}
+
+Trajectory PlanTree::turnTrajectory(const Quaternion& attitude, const Turn& turn) const {
+  Trajectory t(siteOf(spec_), attitude);
+  t.addTurn(turn.axis.vector(), turn.angle, turn.duration(), nominalTurnProfile(turn.duration()));
+  t.addStill(turn.dwell);
+  return t;
+}
+
+NodePtr PlanTree::root() const {
+  Trajectory still(siteOf(spec_), levelAttitude(spec_.site.heading));
+  still.addStill(spec_.plan.initialStill);
+  auto n = std::make_shared<PlanNode>();
+  n->state = analysis_.start(still, spec_.plan.initialStill);
+  analysis_.propagate(n->state, still, 0.0, still.duration());
+  n->attitude = still.endAttitude();
+  n->time = still.duration();
+  n->observability = analysis_.observability(n->state);
+  return n;
+}
+
+NodePtr PlanTree::child(const NodePtr& from, std::size_t candidate, bool cache) const {
+  std::vector<std::uint8_t> path = from->path;
+  path.push_back(static_cast<std::uint8_t>(candidate));
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto found = cache_.find(path);
+    if (found != cache_.end()) return found->second;
+  }
+  // Computed outside the lock; two threads that meet here compute the same node.
+  const Turn& turn = candidates_[candidate];
+  const Trajectory t = turnTrajectory(from->attitude, turn);
+  auto n = std::make_shared<PlanNode>(*from);
+  n->path = std::move(path);
+  analysis_.propagate(n->state, t, 0.0, t.duration());
+  n->attitude = t.endAttitude();
+  n->observability = analysis_.observability(n->state);
+  double weight = target_.progress(n->observability) - target_.progress(from->observability);
+  if (options_.perSecond) weight /= t.duration();
+  n->score = from->score + weight;
+  n->steps.push_back({turn, from->time, downAxis(n->attitude), n->observability});
+  n->time = from->time + t.duration();
+  if (!cache) return n;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return cache_.emplace(n->path, n).first->second;
+}
+
+std::vector<NodePtr> PlanTree::children(const NodePtr& from, bool serial) const {
+  std::vector<NodePtr> kids(candidates_.size());
+  parallelFor(kids.size(), serial || options_.reference, [&](std::size_t i) { kids[i] = child(from, i); });
+  return kids;
+}
+
+void PlanTree::keepOnly(const std::vector<NodePtr>& kept) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (auto it = cache_.begin(); it != cache_.end();) {
+    const bool needed = std::any_of(kept.begin(), kept.end(),
+                                    [&](const NodePtr& k) { return startsWith(it->first, k->path); });
+    it = needed ? std::next(it) : cache_.erase(it);
+  }
+}
+
+std::vector<std::size_t> PlanTree::faceCover(const PlanNode& node) const {
+  std::vector<std::size_t> cover;
+  if (!coarseStageNeeded(spec_)) return cover;
+  std::array<bool, kPoseCount> seen{};
+  const auto mark = [&](const SignedAxis& down) { seen[static_cast<std::size_t>(poseIndex(down))] = true; };
+  mark(downAxis(levelAttitude(spec_.site.heading)));
+  for (const PlannedStep& s : node.steps) mark(s.downAfter);
+  const auto missing = [&](const Quaternion& q) { return !seen[static_cast<std::size_t>(poseIndex(downAxis(q)))]; };
+  Quaternion q = node.attitude;
+  for (;;) {
+    std::vector<std::size_t> route;
+    for (std::size_t a = 0; a < candidates_.size() && route.empty(); ++a)  // one turn, in the fixed order
+      if (missing(after(q, a))) route = {a};
+    for (std::size_t a = 0; a < candidates_.size() && route.empty(); ++a)  // else two (any face is two 90 deg turns away)
+      for (std::size_t b = 0; b < candidates_.size() && route.empty(); ++b)
+        if (missing(after(after(q, a), b))) route = {a, b};
+    if (route.empty()) return cover;
+    for (std::size_t c : route) {
+      q = after(q, c);
+      mark(downAxis(q));
+      cover.push_back(c);
+    }
+  }
+}
+
+double PlanTree::finishTime(const PlanNode& node) const {
+  double t = node.time + spec_.plan.finalStill;
+  for (std::size_t c : faceCover(node)) t += candidates_[c].duration() + candidates_[c].dwell;
+  return t;
+}
+
+Plan PlanTree::conclude(const NodePtr& node, const std::string& termination) const {
+  NodePtr last = node;
+  for (std::size_t c : faceCover(*node)) last = child(last, c, false);
+  Trajectory still(siteOf(spec_), last->attitude);
+  still.addStill(spec_.plan.finalStill);
+  CovarianceState state = last->state;
+  analysis_.propagate(state, still, 0.0, still.duration());
+  Plan plan;
+  plan.steps = last->steps;
+  plan.totalTime = last->time + still.duration();
+  plan.termination = termination;
+  plan.finalObservability = analysis_.observability(state);
+  plan.finalSigma = CovarianceAnalysis::sigma(state);
+  plan.targetSigma = target_.sigma();
+  plan.sequence.name = "planned";
+  plan.sequence.initialStill = spec_.plan.initialStill;
+  plan.sequence.finalStill = spec_.plan.finalStill;
+  for (const PlannedStep& s : plan.steps) plan.sequence.turns.push_back(s.turn);
+  return plan;
+}
+
+}  // namespace imucal
