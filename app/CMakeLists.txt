@@ -7,6 +7,7 @@ add_executable(imucal
   cli/calibrate_command.cpp
   cli/plan_command.cpp
   cli/analyze_command.cpp
+  cli/term_table.cpp
   cli/sixpos_command.cpp
   cli/multipos_command.cpp
   cli/compare_command.cpp

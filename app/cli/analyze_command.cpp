@@ -4,12 +4,12 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
+#include "cli/term_table.h"
 #include "imucal/plan/coarse_coverage.h"
 #include "imucal/filter/covariance_analysis.h"
 #include "imucal/coarse/multi_position.h"
 #include "imucal/io/plan_json.h"
 #include "imucal/io/sensor_spec_json.h"
-#include "imucal/model/units.h"
 
 namespace imucal::cli {
 
@@ -32,17 +32,7 @@ int runAnalyze(const QStringList& arguments) {
 
     std::printf("imucal analyze: %s along %s: %zu turns, %.1f s -> %s\n\n", spec.name.c_str(), path.name.c_str(),
                 path.turns.size(), analysis.totalTime, outPath.c_str());
-    std::printf("  term   observability  %12s  unit\n", "1-sigma");
-    int below = 0;
-    for (int i = 0; i < kTermCount; ++i) {
-      const units::Unit& unit = termDisplayUnit(i);
-      const bool short_ = analysis.observability(i) < spec.plan.targetObservability;
-      below += short_;
-      std::printf("  %-5s  %13.2f  %12.3f  %-7s%s\n", std::string(kTermNames[i]).c_str(), analysis.observability(i),
-                  units::fromSi(analysis.sigma(i), unit), std::string(unit.symbol).c_str(),
-                  short_ ? "  below target" : "");
-    }
-    std::printf("\n  %d of 21 terms below the target %.1f\n", below, spec.plan.targetObservability);
+    printTermTable(spec, analysis.observability, analysis.sigma);
     // What the prediction assumes: a filter in its linear range, which a wide prior
     // reaches only through the coarse stage.
     const std::vector<std::string> coarse = coarseCoverageProblems(path, spec);
