@@ -1,5 +1,6 @@
 // The path planner and the covariance-only analysis: the paper's scenarios, greedy
-// against beam search, the coarse propagation step against full rate, the prediction
+// against beam search of width 1 (the searches' guarantees are in test_plan_search), the
+// coarse propagation step against full rate, the prediction
 // against the filter on simulated data, and specs that cannot be planned.
 #include <QtTest>
 
@@ -46,8 +47,6 @@ class TestPathPlanner : public QObject {
   void greedyReachesTheTargetOnTableOne();
   void beamOfOneIsExactlyGreedy_data();
   void beamOfOneIsExactlyGreedy();
-  void beamNeverNeedsMoreTimeThanGreedy_data();
-  void beamNeverNeedsMoreTimeThanGreedy();
   void referencePlannerGivesTheSamePlan();
   void coarseStepKeepsSigmaWithinHalfAPercent_data();
   void coarseStepKeepsSigmaWithinHalfAPercent();
@@ -94,23 +93,6 @@ void TestPathPlanner::beamOfOneIsExactlyGreedy() {
   QCOMPARE(axes(b), axes(a));
   QCOMPARE(b.totalTime, a.totalTime);
   QCOMPARE(b.finalObservability, a.finalObservability);
-}
-
-void TestPathPlanner::beamNeverNeedsMoreTimeThanGreedy_data() {
-  QTest::addColumn<bool>("tableThree");
-  QTest::newRow("Table 1") << false;
-  QTest::newRow("Table 3") << true;
-}
-
-void TestPathPlanner::beamNeverNeedsMoreTimeThanGreedy() {
-  QFETCH(bool, tableThree);
-  const SensorSpec spec = preset(tableThree);
-  const Plan greedy = planPath(spec);
-  const Plan wide = planPath(spec, beam(6, 2));
-  qInfo("greedy %d turns %.0f s; beam k=6 d=2 %d turns %.0f s (%s)", int(greedy.steps.size()), greedy.totalTime,
-        int(wide.steps.size()), wide.totalTime, qPrintable(axes(wide)));
-  QCOMPARE(QString::fromStdString(wide.termination), QStringLiteral("target"));
-  QVERIFY(wide.totalTime <= greedy.totalTime);
 }
 
 void TestPathPlanner::referencePlannerGivesTheSamePlan() {

@@ -68,7 +68,8 @@ int runPlan(const QStringList& arguments) {
     parser.addOption({QStringLiteral("lookahead"), QStringLiteral("Turns beam search looks ahead (d)."),
                       QStringLiteral("D"), QStringLiteral("2")});
     parser.addOption({QStringLiteral("time-limit"),
-                      QStringLiteral("Seconds the shortest search may take; it then says what it proved."),
+                      QStringLiteral("Seconds beam or shortest search may take; beam search then gives its best plan so far, "
+                                     "the shortest search what it proved."),
                       QStringLiteral("S"), QStringLiteral("60")});
     parser.addOption({QStringLiteral("per-second"),
                       QStringLiteral("Weigh turns by observability gained per second of calibration time.")});

@@ -46,7 +46,7 @@ double lookahead(const PlanTree& tree, const NodePtr& node, int depth) {
 
 }  // namespace
 
-Continuation beamSearch(const PlanTree& tree) {
+Continuation beamSearch(const PlanTree& tree, Deadline deadline) {
   const PlanOptions& options = tree.options();
   const std::size_t width = std::size_t(std::max(1, options.beamWidth));
   const int depth = std::max(1, options.lookahead);
@@ -57,19 +57,21 @@ Continuation beamSearch(const PlanTree& tree) {
   std::vector<NodePtr> beam{tree.root()};
   std::string termination = "max_rotations";
 
-  // The greedy continuations of the kept plans, offered in beam order.
-  const auto offerContinuations = [&] {
+  const auto late = [&] { return std::chrono::steady_clock::now() > deadline; };
+  // The greedy continuations of the kept plans, offered in beam order; the root's (the
+  // greedy plan) whatever the time.
+  const auto offerContinuations = [&](Deadline until) {
     std::vector<NodePtr> ends(beam.size());
     const double cutoff = best.time();  // the same for every continuation of the round
     parallelFor(beam.size(), serial, [&](std::size_t i) {
-      ends[i] = greedyContinuation(tree, beam[i], serial || beam.size() > 1, cutoff).node;
+      ends[i] = greedyContinuation(tree, beam[i], serial || beam.size() > 1, cutoff, until).node;
     });
     for (const NodePtr& e : ends) best.offer(e);
   };
   best.offer(beam.front());
-  if (!best.node()) offerContinuations();
+  if (!best.node()) offerContinuations(Deadline::max());
 
-  for (int r = 0; r < tree.spec().plan.maxRotations && !beam.empty(); ++r) {
+  for (int r = 0; r < tree.spec().plan.maxRotations && !beam.empty() && !late(); ++r) {
     // Every child of every kept plan, ranked by its best continuation d - 1 deeper.
     struct Ranked {
       double rank;
@@ -78,7 +80,7 @@ Continuation beamSearch(const PlanTree& tree) {
     std::vector<Ranked> kids(beam.size() * n);
     parallelFor(kids.size(), serial, [&](std::size_t i) {
       const NodePtr kid = tree.child(beam[i / n], i % n);
-      kids[i] = {lookahead(tree, kid, depth - 1), kid};
+      kids[i] = {late() ? kid->score : lookahead(tree, kid, depth - 1), kid};
     });
     // Stable: equal ranks keep the fixed candidate order, so plans are reproducible.
     std::stable_sort(kids.begin(), kids.end(), [](const Ranked& a, const Ranked& b) { return a.rank > b.rank; });
@@ -96,7 +98,7 @@ Continuation beamSearch(const PlanTree& tree) {
       else if (k->time + tree.shortestTurn() + finalStill <= best.time())
         beam.push_back(k);
     }
-    offerContinuations();
+    offerContinuations(deadline);
     tree.keepOnly(beam);
   }
   if (best.node()) return {best.node(), "target"};
@@ -104,7 +106,7 @@ Continuation beamSearch(const PlanTree& tree) {
 }
 
 Plan beamPlan(const PlanTree& tree) {
-  const Continuation c = beamSearch(tree);
+  const Continuation c = beamSearch(tree, deadlineOf(tree));
   return tree.conclude(c.node, c.termination);
 }
 

@@ -5,12 +5,19 @@
 
 namespace imucal {
 
-Continuation greedyContinuation(const PlanTree& tree, NodePtr from, bool serial, double cutoff) {
+Deadline deadlineOf(const PlanTree& tree) {
+  const std::chrono::duration<double> limit(tree.options().timeLimit);
+  return std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(limit);
+}
+
+Continuation greedyContinuation(const PlanTree& tree, NodePtr from, bool serial, double cutoff, Deadline deadline) {
   const int maxTurns = tree.spec().plan.maxRotations;
   for (;;) {
     if (tree.reachedTarget(*from)) return {from, "target"};
     if (int(from->steps.size()) >= maxTurns) return {from, "max_rotations"};
-    if (from->time + tree.shortestTurn() + tree.spec().plan.finalStill > cutoff) return {from, "cutoff"};
+    if (from->time + tree.shortestTurn() + tree.spec().plan.finalStill > cutoff ||
+        std::chrono::steady_clock::now() > deadline)
+      return {from, "cutoff"};
     const std::vector<NodePtr> kids = tree.children(from, serial);
     NodePtr best = kids.front();
     for (const NodePtr& k : kids)  // the first of equal weights

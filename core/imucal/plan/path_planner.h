@@ -35,8 +35,9 @@ struct PlanOptions {
   int lookahead = 1;       ///< d
   bool perSecond = false;  ///< weigh candidates by observability gained per second
   bool halfTurns = false;  ///< also +/-180 deg turns
-  /// Shortest search: the wall time it may take (s); it then returns the shortest plan
-  /// found and the fewest turns it proved necessary.
+  /// Beam and shortest search: the wall time they may take (s). Beam search then
+  /// returns its best plan so far (never longer than greedy's), the shortest search the
+  /// shortest plan found and the fewest turns it proved necessary.
   double timeLimit = 60.0;
   /// Covariance propagation step (s): coarser than the analysis default, still within
   /// 0.5 % of the full-rate sigma (test_path_planner).

@@ -5,6 +5,7 @@
 // final still included), then by the weakest term's share of its target (the larger,
 // the better).
 
+#include <chrono>
 #include <string>
 
 #include "imucal/plan/plan_tree.h"
@@ -21,11 +22,17 @@ struct Continuation {
   std::string termination;
 };
 
+using Deadline = std::chrono::steady_clock::time_point;
+
+/// The end of the tree's time limit (PlanOptions::timeLimit) from now.
+Deadline deadlineOf(const PlanTree& tree);
+
 /// The paper's greedy search from `from`: the candidate of the largest weight, turn
 /// after turn. Stops early (termination "cutoff") once a plan through the next turn
-/// would end after `cutoff` s. `serial`: this thread only (for callers that already
-/// run on all cores).
-Continuation greedyContinuation(const PlanTree& tree, NodePtr from, bool serial, double cutoff);
+/// would end after `cutoff` s, or at `deadline`. `serial`: this thread only (for
+/// callers that already run on all cores).
+Continuation greedyContinuation(const PlanTree& tree, NodePtr from, bool serial, double cutoff,
+                                Deadline deadline = Deadline::max());
 
 /// The greedy plan.
 Plan greedyPlan(const PlanTree& tree);
@@ -34,10 +41,12 @@ Plan greedyPlan(const PlanTree& tree);
 /// of the kept partial plans are ranked by the best score d - 1 turns further, the k
 /// best are kept, and the greedy continuation of each kept plan is a finished plan
 /// among the others. The root's continuation is the greedy plan, so the result is
-/// never longer; k = d = 1 gives exactly the greedy plan.
+/// never longer; k = d = 1 gives exactly the greedy plan. At `deadline` the search
+/// stops with the best plan so far (the greedy plan at least); a plan found that way
+/// depends on the machine's speed.
 Plan beamPlan(const PlanTree& tree);
 /// The same, before the face-cover turns and the final still.
-Continuation beamSearch(const PlanTree& tree);
+Continuation beamSearch(const PlanTree& tree, Deadline deadline);
 
 /// The fewest turns (shortest_search.cpp): iterative deepening up to the beam plan
 /// (the tree's k and d), each depth searched whole except where the bound

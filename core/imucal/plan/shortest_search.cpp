@@ -26,7 +26,7 @@ constexpr std::size_t kCachedDepth = 4;
 /// One depth of the iterative deepening.
 class DepthSearch {
  public:
-  DepthSearch(const PlanTree& tree, const GainBound& bound, Clock::time_point deadline)
+  DepthSearch(const PlanTree& tree, const GainBound& bound, Deadline deadline)
       : tree_(tree), bound_(bound), deadline_(deadline) {}
 
   bool timedOut() const { return timedOut_; }
@@ -77,16 +77,15 @@ class DepthSearch {
 
   const PlanTree& tree_;
   const GainBound& bound_;
-  Clock::time_point deadline_;
+  Deadline deadline_;
   std::atomic<bool> timedOut_{false};
 };
 
 }  // namespace
 
 Plan shortestPlan(const PlanTree& tree) {
-  const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(tree.options().timeLimit));
-  const Continuation beam = beamSearch(tree);
+  const Deadline deadline = deadlineOf(tree);
+  const Continuation beam = beamSearch(tree, deadline);
   const NodePtr root = tree.root();
   const bool beamReached = beam.termination == "target";
   const int ceiling = beamReached ? int(beam.node->steps.size()) : tree.spec().plan.maxRotations;
