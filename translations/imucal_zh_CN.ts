@@ -322,12 +322,12 @@
         <translation>结论：滤波器发散，估计值不可信。</translation>
     </message>
     <message>
-        <source>Verdict: every term reached its target (observability degree at least %1).</source>
-        <translation>结论：所有误差项均达到目标（可观度至少为 %1）。</translation>
+        <source>Verdict: every term reached its target.</source>
+        <translation>结论：所有误差项均达到目标。</translation>
     </message>
     <message>
-        <source>Verdict: target not reached; %1 of %2 terms reached observability degree %3.</source>
-        <translation>结论：未达到目标；%2 项中有 %1 项的可观度达到 %3。</translation>
+        <source>Verdict: target not reached; %1 of %2 terms reached their target.</source>
+        <translation>结论：未达到目标；%2 项中有 %1 项达到目标。</translation>
     </message>
     <message>
         <source>Below target: %1.</source>

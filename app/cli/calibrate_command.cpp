@@ -12,6 +12,7 @@
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
 #include "imucal/model/units.h"
+#include "imucal/plan/plan_target.h"
 
 namespace imucal::cli {
 
@@ -24,10 +25,11 @@ void printResult(const CalibrationRun& run, const SensorSpec& spec, const std::o
   std::printf("\n  term   %12s %10s  %-7s %6s", "estimate", "1-sigma", "unit", "obs");
   if (truth) std::printf(" %12s %9s %8s", "truth", "rel. err", "err/sig");
   std::printf("\n");
+  const PlanTarget target(spec);
   for (int i = 0; i < kTermCount; ++i) {
     const units::Unit& unit = termDisplayUnit(i);
     const double o = run.final.observability(i);
-    const io::TermStatus status = io::termStatus(o, spec.plan.targetObservability);
+    const io::TermStatus status = io::termStatus(o, target.degree()(i));
     const char* verdict = status == io::TermStatus::AtTarget      ? ""
                           : status == io::TermStatus::BelowTarget ? "  below target"
                                                                   : "  NOT OBSERVABLE in this log: sigma stays near the prior";

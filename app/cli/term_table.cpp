@@ -13,7 +13,9 @@ int printTermTable(const SensorSpec& spec, const TermVector& observability, cons
   const TermVector targetSigma = target.sigma();
   std::printf("  term   observability  (target)       1-sigma    (target)  unit\n");
   int below = 0, required = 0;
+  const TermVector prior = spec.termPriorSigma();
   for (int i = 0; i < kTermCount; ++i) {
+    if (!(prior(i) > 0.0)) continue;  // a term the spec leaves out
     const units::Unit& unit = termDisplayUnit(i);
     const bool hasTarget = target.degree()(i) > 0.0;
     const bool short_ = !target.met(observability, i);

@@ -6,7 +6,8 @@
 
 namespace imucal::cli {
 
-/// Prints the table and the verdict line; returns the number of terms below target.
+/// Prints the table (the terms with a prior) and the verdict line; returns the number
+/// of terms below target.
 int printTermTable(const SensorSpec& spec, const TermVector& observability, const TermVector& sigma);
 
 }  // namespace imucal::cli

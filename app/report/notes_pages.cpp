@@ -77,7 +77,7 @@ void paintEvents(ReportCanvas& canvas, const ReportInput& input) {
   if (planned != seen)
     canvas.paragraph(Report::tr("WARNING: the filter saw %1 turns where the plan has %2.").arg(seen).arg(planned),
                      TextStyle::Body, 3.0);
-  const Verdict verdict = verdictOf(input.run.final.observability, input.spec.plan.targetObservability);
+  const Verdict verdict = verdictOf(input.run.final.observability, PlanTarget(input.spec));
   if (!verdict.notObservable.empty()) {
     QStringList names;
     for (const int i : verdict.notObservable) names << termName(i);

@@ -30,7 +30,7 @@ QString summaryText(const ReportInput& input) {
   if (!plan.termination.empty())
     text += QLatin1Char(' ') + Report::tr("The planner stopped at: %1.").arg(QString::fromStdString(plan.termination));
   if (input.planPredicted) {
-    const Verdict verdict = verdictOf(plan.finalObservability, input.spec.plan.targetObservability);
+    const Verdict verdict = verdictOf(plan.finalObservability, PlanTarget(input.spec));
     text += QLatin1Char(' ') + Report::tr("Predicted at the end: %1 of %2 terms at target.")
                                    .arg(verdict.atTarget.size())
                                    .arg(kTermCount);
@@ -48,7 +48,7 @@ QStringList captionLines(const ReportInput& input, const PlannedStep& step) {
   if (input.planPredicted) {
     int lowest = 0;
     step.observability.minCoeff(&lowest);
-    const Verdict verdict = verdictOf(step.observability, input.spec.plan.targetObservability);
+    const Verdict verdict = verdictOf(step.observability, PlanTarget(input.spec));
     lines << Report::tr("predicted: %1 of %2 at target").arg(verdict.atTarget.size()).arg(kTermCount);
     lines << Report::tr("lowest: %1 %2").arg(termName(lowest), observabilityText(step.observability(lowest), locale));
   }

@@ -4,10 +4,10 @@
 
 namespace imucal::report {
 
-Verdict verdictOf(const TermVector& observability, double target) {
+Verdict verdictOf(const TermVector& observability, const PlanTarget& target) {
   Verdict verdict;
   for (int i = 0; i < kTermCount; ++i) {
-    switch (io::termStatus(observability(i), target)) {
+    switch (io::termStatus(observability(i), target.degree()(i))) {
       case TermStatus::AtTarget: verdict.atTarget.push_back(i); break;
       case TermStatus::BelowTarget: verdict.belowTarget.push_back(i); break;
       case TermStatus::NotObservable: verdict.notObservable.push_back(i); break;

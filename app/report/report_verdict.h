@@ -1,12 +1,13 @@
 #pragma once
-// The overall verdict of a run: which terms reached the spec's target observability
-// degree (plan.target_observability), which stayed below it, and which the log does
-// not determine at all (below io::kNotObservableBelow), as the result file's "status".
+// The overall verdict of a run: which terms reached their target (plan_target.h: the
+// spec's target observability degree and target sigma), which stayed below it, and which
+// the log does not determine at all (below io::kNotObservableBelow).
 
 #include <vector>
 
 #include "imucal/model/error_model.h"
 #include "imucal/io/calibration_result_json.h"
+#include "imucal/plan/plan_target.h"
 
 namespace imucal::report {
 
@@ -17,6 +18,6 @@ struct Verdict {
   bool reached() const { return belowTarget.empty() && notObservable.empty(); }
 };
 
-Verdict verdictOf(const TermVector& observability, double target);
+Verdict verdictOf(const TermVector& observability, const PlanTarget& target);
 
 }  // namespace imucal::report

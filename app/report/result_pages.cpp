@@ -41,10 +41,10 @@ std::vector<TableColumn> resultColumns(bool truth) {
 std::vector<TableRow> resultRows(const ReportInput& input) {
   const CalibrationSnapshot& final = input.run.final;
   const QLocale& locale = input.locale;
-  const double target = input.spec.plan.targetObservability;
+  const PlanTarget target(input.spec);
   std::vector<TableRow> rows;
   for (int i = 0; i < kTermCount; ++i) {
-    const TermStatus status = io::termStatus(final.observability(i), target);
+    const TermStatus status = io::termStatus(final.observability(i), target.degree()(i));
     TableRow row;
     row.cells = {termName(i),
                  termUnitText(i),

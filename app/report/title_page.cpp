@@ -25,9 +25,7 @@ QString termList(const std::vector<int>& terms, const TermVector& observability,
 /// The verdict's headline and its details.
 QStringList verdictLines(const ReportInput& input) {
   const TermVector& o = input.run.final.observability;
-  const double target = input.spec.plan.targetObservability;
-  const Verdict verdict = verdictOf(o, target);
-  const QString targetText = specNumberText(target, input.locale);
+  const Verdict verdict = verdictOf(o, PlanTarget(input.spec));
   QStringList lines;
   if (input.stages.mismatch())
     lines << Report::tr("Model mismatch: the data do not fit the error model; every sigma is inflated by %1.")
@@ -35,12 +33,11 @@ QStringList verdictLines(const ReportInput& input) {
   if (input.run.failed)
     lines << Report::tr("Verdict: the filter diverged; the estimates are not trustworthy.");
   else if (verdict.reached())
-    lines << Report::tr("Verdict: every term reached its target (observability degree at least %1).").arg(targetText);
+    lines << Report::tr("Verdict: every term reached its target.");
   else
-    lines << Report::tr("Verdict: target not reached; %1 of %2 terms reached observability degree %3.")
+    lines << Report::tr("Verdict: target not reached; %1 of %2 terms reached their target.")
                  .arg(verdict.atTarget.size())
-                 .arg(kTermCount)
-                 .arg(targetText);
+                 .arg(kTermCount);
   if (!verdict.belowTarget.empty())
     lines << Report::tr("Below target: %1.").arg(termList(verdict.belowTarget, o, input.locale));
   if (!verdict.notObservable.empty())
