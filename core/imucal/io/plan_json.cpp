@@ -138,10 +138,11 @@ RotationSequence readPlanFile(const JsonSource& source, const SensorSpec& spec) 
 
 namespace {
 
-QJsonObject perTermObservability(const TermVector& observability) {
+/// {"Bgx": v, ...}: observability degrees, or sigmas in SI.
+QJsonObject perTermValues(const TermVector& values) {
   QJsonObject o;
   for (int i = 0; i < kTermCount; ++i)
-    o.insert(termKey(i), observability(i));
+    o.insert(termKey(i), values(i));
   return o;
 }
 
@@ -158,14 +159,20 @@ void writePlanFile(const std::string& path, const Plan& plan, const std::string&
                              {QStringLiteral("start_s"), s.start},
                              {QStringLiteral("duration_s"), s.turn.duration()},
                              {QStringLiteral("down"), QString::fromStdString(s.downAfter.name())},
-                             {QStringLiteral("observability"), perTermObservability(s.observability)}});
-  const QJsonObject root{{QStringLiteral("steps"), steps},
+                             {QStringLiteral("observability"), perTermValues(s.observability)}});
+  QJsonObject root{{QStringLiteral("steps"), steps},
                          {QStringLiteral("initial_still_s"), plan.sequence.initialStill},
                          {QStringLiteral("final_still_s"), plan.sequence.finalStill},
                          {QStringLiteral("total_time_s"), plan.totalTime},
                          {QStringLiteral("termination"), QString::fromStdString(plan.termination)},
                          {QStringLiteral("method"), QString::fromStdString(method)},
-                         {QStringLiteral("final_observability"), perTermObservability(plan.finalObservability)}};
+                         {QStringLiteral("final_observability"), perTermValues(plan.finalObservability)}};
+  if (plan.finalSigma.maxCoeff() > 0.0) {  // a plan the planner made: its prediction and targets
+    root.insert(QStringLiteral("units"), QStringLiteral("SI"));
+    root.insert(QStringLiteral("final_sigma"), perTermValues(plan.finalSigma));
+    root.insert(QStringLiteral("target_sigma"), perTermValues(plan.targetSigma));
+  }
+  if (plan.fewestTurnsProved > 0) root.insert(QStringLiteral("fewest_turns_proved"), plan.fewestTurnsProved);
   writeFileAtomically(path, QJsonDocument(root).toJson().toStdString());
 }
 

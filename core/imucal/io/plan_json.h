@@ -25,7 +25,9 @@ RotationSequence readPlanFile(const JsonSource& source, const SensorSpec& spec);
 /// Writes a plan atomically: the steps with axis, sign, angle_deg, rate_deg_s, dwell_s,
 /// start_s, duration_s, down and the predicted observability of every term, then
 /// initial_still_s, final_still_s, total_time_s, termination, method and the final
-/// observability (after the final still).
+/// observability (after the final still); where the plan holds its predicted sigma (one
+/// the planner made, not one read from a file) also final_sigma and each term's
+/// target_sigma (SI, 0: no target), and for the shortest search fewest_turns_proved.
 void writePlanFile(const std::string& path, const Plan& plan, const std::string& method);
 
 /// Writes an analysis atomically (DESIGN.md section 9):
