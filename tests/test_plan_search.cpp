@@ -1,5 +1,6 @@
 // The planner's searches (plan_search.h) and targets (plan_target.h): beam search never
-// ends later than greedy over a grid of k and d, the shortest search on Table 1 and a
+// ends later than greedy over a grid of k and d, the same plans on one thread as on all
+// cores, the shortest search on Table 1 and a
 // proof it gives checked by trying every shorter plan, and targets in sigma met by the
 // prediction and by the filter on simulated data (Table 1 and the consumer preset).
 #include <QtTest>
@@ -52,6 +53,8 @@ class TestPlanSearch : public QObject {
  private slots:
   void beamIsNeverLongerThanGreedy_data();
   void beamIsNeverLongerThanGreedy();
+  void oneThreadGivesTheSamePlans_data();
+  void oneThreadGivesTheSamePlans();
   void shortestSearchOnTableOne();
   void shortestSearchProvesWhatItSays();
   void targetSigmaIsMetInTheAnalysis();
@@ -94,6 +97,30 @@ void TestPlanSearch::beamIsNeverLongerThanGreedy() {
         int(beam.steps.size()), beam.totalTime, qPrintable(axes(beam)));
   QCOMPARE(QString::fromStdString(beam.termination), QStringLiteral("target"));
   QVERIFY(beam.totalTime <= greedy.totalTime);
+}
+
+void TestPlanSearch::oneThreadGivesTheSamePlans_data() {
+  QTest::addColumn<int>("method");
+  QTest::newRow("beam k=3 d=2, Table 3") << int(PlanOptions::Method::Beam);
+  QTest::newRow("shortest, Table 1 with target 2") << int(PlanOptions::Method::Shortest);
+}
+
+void TestPlanSearch::oneThreadGivesTheSamePlans() {
+  // The candidates of a step run on all cores; the plan must not depend on it.
+  QFETCH(int, method);
+  PlanOptions options;
+  options.method = PlanOptions::Method(method);
+  options.beamWidth = 3;
+  options.lookahead = 2;
+  const bool shortest = options.method == PlanOptions::Method::Shortest;
+  SensorSpec spec = preset(!shortest);
+  if (shortest) spec.plan.targetObservability = 2.0;
+  const Plan all = planPath(spec, options);
+  options.serial = true;
+  const Plan one = planPath(spec, options);
+  QCOMPARE(axes(one), axes(all));
+  QCOMPARE(one.finalObservability, all.finalObservability);
+  QCOMPARE(one.fewestTurnsProved, all.fewestTurnsProved);
 }
 
 void TestPlanSearch::shortestSearchOnTableOne() {

@@ -50,7 +50,7 @@ Continuation beamSearch(const PlanTree& tree, Deadline deadline) {
   const PlanOptions& options = tree.options();
   const std::size_t width = std::size_t(std::max(1, options.beamWidth));
   const int depth = std::max(1, options.lookahead);
-  const bool serial = options.reference;
+  const bool serial = tree.serial();
   const std::size_t n = tree.candidates().size();
   const double finalStill = tree.spec().plan.finalStill;
   BestPlan best(tree);

@@ -45,6 +45,8 @@ struct PlanOptions {
   /// The plain reference planner: dense 30x30 matrices at every filter update, the
   /// candidates one after another. Same plan, for benchmarks and tests.
   bool reference = false;
+  /// On this thread only: the same plans as on all cores (the tests compare them).
+  bool serial = false;
 };
 
 /// One step of a plan: the turn and its dwell, when it starts (s from the start of the

@@ -91,7 +91,7 @@ NodePtr PlanTree::child(const NodePtr& from, std::size_t candidate, bool cache) 
 
 std::vector<NodePtr> PlanTree::children(const NodePtr& from, bool serial) const {
   std::vector<NodePtr> kids(candidates_.size());
-  parallelFor(kids.size(), serial || options_.reference, [&](std::size_t i) { kids[i] = child(from, i); });
+  parallelFor(kids.size(), serial || this->serial(), [&](std::size_t i) { kids[i] = child(from, i); });
   return kids;
 }
 

@@ -38,6 +38,8 @@ class PlanTree {
 
   const SensorSpec& spec() const { return spec_; }
   const PlanOptions& options() const { return options_; }
+  /// Whether the searches keep to one thread (PlanOptions::serial, or the reference).
+  bool serial() const { return options_.serial || options_.reference; }
   const PlanTarget& target() const { return target_; }
   const CovarianceAnalysis& analysis() const { return analysis_; }
   const std::vector<Turn>& candidates() const { return candidates_; }

@@ -46,7 +46,7 @@ class DepthSearch {
     }
     std::vector<NodePtr> found(tops.size());
     std::atomic<std::size_t> firstFound{SIZE_MAX};
-    parallelFor(tops.size(), tree_.options().reference, [&](std::size_t i) {
+    parallelFor(tops.size(), tree_.serial(), [&](std::size_t i) {
       if (i > firstFound) return;
       found[i] = search(tops[i], turns - split, [&] { return i > firstFound; });
       if (found[i]) {
