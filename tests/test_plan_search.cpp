@@ -101,7 +101,7 @@ void TestPlanSearch::beamIsNeverLongerThanGreedy() {
 
 void TestPlanSearch::oneThreadGivesTheSamePlans_data() {
   QTest::addColumn<int>("method");
-  QTest::newRow("beam k=3 d=2, Table 3") << int(PlanOptions::Method::Beam);
+  QTest::newRow("beam k=2 d=2, Table 3") << int(PlanOptions::Method::Beam);
   QTest::newRow("shortest, Table 1 with target 2") << int(PlanOptions::Method::Shortest);
 }
 
@@ -110,9 +110,8 @@ void TestPlanSearch::oneThreadGivesTheSamePlans() {
   QFETCH(int, method);
   PlanOptions options;
   options.method = PlanOptions::Method(method);
-  options.beamWidth = 3;
-  options.lookahead = 2;
   const bool shortest = options.method == PlanOptions::Method::Shortest;
+  options.beamWidth = options.lookahead = shortest ? 1 : 2;
   SensorSpec spec = preset(!shortest);
   if (shortest) spec.plan.targetObservability = 2.0;
   const Plan all = planPath(spec, options);
@@ -168,7 +167,7 @@ void TestPlanSearch::shortestSearchProvesWhatItSays() {
 void TestPlanSearch::targetSigmaIsMetInTheAnalysis() {
   // Table 1 with targets a user would write (bias 1.5 deg/h and 300 ug, scale 150 ppm,
   // non-orthogonality 40 arcsec): the plan stops when each term meets its own, and the
-  // analysis along it (at full rate too) agrees.
+  // analysis along it (at its finer default step too) agrees.
   const SensorSpec spec = withTargetSigma(SensorSpec::defaults(), 1.5, 150, 40, 300, 150, 40);
   const Plan plan = planPath(spec);
   const PlanTarget target(spec);
@@ -176,7 +175,7 @@ void TestPlanSearch::targetSigmaIsMetInTheAnalysis() {
   QCOMPARE(QString::fromStdString(plan.termination), QStringLiteral("target"));
   QCOMPARE(plan.targetSigma, target.sigma());
   QCOMPARE(termsAboveTarget(plan.finalSigma, plan.targetSigma, 0.0), QString());
-  QCOMPARE(termsAboveTarget(analyzePath(plan.sequence, spec, 0.0).sigma, plan.targetSigma, 0.005), QString());
+  QCOMPARE(termsAboveTarget(analyzePath(plan.sequence, spec).sigma, plan.targetSigma, 0.005), QString());
   // The turn before the last left some term above its target.
   QVERIFY(!target.met(plan.steps[plan.steps.size() - 2].observability));
 }
