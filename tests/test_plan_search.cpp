@@ -125,7 +125,7 @@ void TestPlanSearch::oneThreadGivesTheSamePlans() {
 void TestPlanSearch::shortestSearchOnTableOne() {
   // Seeded with the greedy plan (k = d = 1), 3 s prove a lower bound (7 turns here,
   // less under a sanitizer) and keep the greedy plan; docs/planner.md has the whole
-  // search: 9 turns, 390 s (the paper's time) proved the fewest in about 70 s.
+  // search: 9 turns, 390 s (the paper's time) proved the fewest in 75 s.
   const SensorSpec spec = SensorSpec::defaults();
   PlanOptions options;
   options.method = PlanOptions::Method::Shortest;
