@@ -2,10 +2,13 @@
 // Shared by the tests that simulate a session: a preset, and the simulated IMU along a
 // path with given true errors.
 
+#include <QtGlobal>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "imucal/model/chi_square.h"
 #include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/sim/trajectory.h"
@@ -26,6 +29,39 @@ inline std::vector<ImuSample> simulateSession(const SensorSpec& spec, const Rota
   options.whiteNoise = options.biasDrift = options.quantization = noise;
   return ImuSimulator(buildTrajectory(path, spec, seed), spec, truth, options).remaining();
 }
+
+/// Errors in sigmas over Monte Carlo runs of a model of `terms` terms: the NEES sum, its
+/// 95 % band, and the count of |z| > 3 in all and per term.
+class NeesTally {
+ public:
+  explicit NeesTally(int terms) : terms_(terms) {}
+  void add(const TermVector& z, int seed) {
+    ++runs_;
+    sum_ += z.head(terms_).squaredNorm();
+    for (int i = 0; i < terms_; ++i)
+      if (std::abs(z(i)) > 3.0) {
+        ++beyond_;
+        ++beyondPerTerm_(i);
+        qInfo("seed %d: %s %.2f sigma", seed, kTermNames[i].data(), z(i));
+      }
+  }
+  double mean() const { return sum_ / runs_; }
+  double low() const { return chiSquareQuantile(double(terms_) * runs_, -kNormal975) / runs_; }
+  double high() const { return chiSquareQuantile(double(terms_) * runs_, kNormal975) / runs_; }
+  int beyond() const { return beyond_; }
+  int mostBeyondForOneTerm() const { return beyondPerTerm_.maxCoeff(); }
+  void print() const {
+    qInfo("mean NEES %.2f, 95 %% band [%.2f, %.2f]; %d of %d term-seeds beyond 3 sigma", mean(), low(), high(),
+          beyond_, terms_ * runs_);
+  }
+
+ private:
+  int terms_;
+  int runs_ = 0;
+  double sum_ = 0.0;
+  int beyond_ = 0;
+  Eigen::Matrix<int, kTermCount, 1> beyondPerTerm_ = Eigen::Matrix<int, kTermCount, 1>::Zero();
+};
 
 /// The samples compensated with `terms`: what `imucal apply` writes.
 inline std::vector<ImuSample> compensated(std::vector<ImuSample> samples, const ErrorTerms& terms) {

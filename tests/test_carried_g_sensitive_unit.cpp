@@ -14,7 +14,6 @@
 
 #include "imucal/calibration/unit_calibration.h"
 #include "imucal/filter/covariance_analysis.h"
-#include "imucal/model/chi_square.h"
 #include "imucal/model/units.h"
 #include "imucal/plan/path_planner.h"
 #include "simulation_support.h"
@@ -109,31 +108,19 @@ void TestCarriedGSensitiveUnit::monteCarloNees() {
   QFETCH(int, option);
   const SensorSpec spec = specWith(Option(option));
   const RotationSequence path = ownPlan(spec);
-  const int runs = monteCarloSeeds(), n = spec.termCount();
-  double sum = 0.0;
-  int beyond = 0;
-  Eigen::Matrix<int, kTermCount, 1> beyondPerTerm = Eigen::Matrix<int, kTermCount, 1>::Zero();
+  const int runs = monteCarloSeeds();
+  testing::NeesTally tally(spec.termCount());
   for (int seed = 1; seed <= runs; ++seed) {
     const ErrorTerms truth = drawTrueErrors(spec, std::uint64_t(seed));
     const UnitCalibration c = calibrateUnit(testing::simulateSession(spec, path, truth, std::uint64_t(seed)), spec);
     QVERIFY(!c.run.failed);
     QVERIFY2(c.converged, qPrintable(QStringLiteral("seed %1").arg(seed)));
-    const TermVector z = inSigmas(c.run.final.estimate - truth.toVector(), c.run.final.sigma);
-    sum += z.squaredNorm();
-    for (int i = 0; i < n; ++i)
-      if (std::abs(z(i)) > 3.0) {
-        ++beyond;
-        ++beyondPerTerm(i);
-        qInfo("seed %d: %s %.2f sigma", seed, kTermNames[i].data(), z(i));
-      }
+    tally.add(inSigmas(c.run.final.estimate - truth.toVector(), c.run.final.sigma), seed);
   }
-  const double mean = sum / runs, dof = double(n) * runs;
-  const double low = chiSquareQuantile(dof, -kNormal975) / runs, high = chiSquareQuantile(dof, kNormal975) / runs;
-  qInfo("mean NEES %.2f, 95 %% band [%.2f, %.2f]; %d of %d term-seeds beyond 3 sigma", mean, low, high, beyond,
-        n * runs);
-  QVERIFY(mean > low && mean < high);
-  QVERIFY(beyond <= 5);
-  QVERIFY(beyondPerTerm.maxCoeff() <= 1);
+  tally.print();
+  QVERIFY(tally.mean() > tally.low() && tally.mean() < tally.high());
+  QVERIFY(tally.beyond() <= 5);
+  QVERIFY(tally.mostBeyondForOneTerm() <= 1);
 }
 
 void TestCarriedGSensitiveUnit::withoutTheOptionTheModelCheckFires_data() {

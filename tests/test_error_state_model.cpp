@@ -72,6 +72,19 @@ NavState perturbed(NavState s, int i, double delta) {
   return s;
 }
 
+/// The zero-motion update of `P` (velocity sigma 0.01 m/s, position 0.02 m) in the
+/// Joseph form with plain matrices; its gain in `K`.
+StateMatrix josephUpdate(const StateMatrix& P, Eigen::Matrix<double, kStateCount, 6>& K) {
+  Eigen::Matrix<double, 6, kStateCount> H = Eigen::Matrix<double, 6, kStateCount>::Zero();
+  H.middleCols<6>(3).setIdentity();
+  Matrix6 R = Matrix6::Zero();
+  R.diagonal() << 1e-4, 1e-4, 1e-4, 4e-4, 4e-4, 4e-4;
+  const Matrix6 S = H * P * H.transpose() + R;
+  K = P * H.transpose() * S.inverse();
+  const StateMatrix IKH = StateMatrix::Identity() - K * H;
+  return IKH * P * IKH.transpose() + K * R * K.transpose();
+}
+
 }  // namespace
 
 class TestErrorStateModel : public QObject {
@@ -221,15 +234,9 @@ void TestErrorStateModel::jointUpdateMatchesJosephForm() {
   StateMatrix P = 1e-4 * (A * A.transpose()) + 1e-6 * StateMatrix::Identity();
   P = 0.5 * (P + P.transpose()).eval();  // a product's two triangles can differ in the last bit
   const ZeroMotionNoise noise{0.01, 0.02};
-  Eigen::Matrix<double, 6, kStateCount> H = Eigen::Matrix<double, 6, kStateCount>::Zero();
-  H.middleCols<6>(3).setIdentity();
-  Matrix6 R = Matrix6::Zero();
-  R.diagonal() << 1e-4, 1e-4, 1e-4, 4e-4, 4e-4, 4e-4;
-  const Matrix6 S = H * P * H.transpose() + R;
-  const Eigen::Matrix<double, kStateCount, 6> K = P * H.transpose() * S.inverse();
-  const StateMatrix IKH = StateMatrix::Identity() - K * H;
-  const StateMatrix expected = IKH * P * IKH.transpose() + K * R * K.transpose();
   StateMatrix P30 = P;
+  Eigen::Matrix<double, kStateCount, 6> K;
+  const StateMatrix expected = josephUpdate(P, K);
   const ZeroMotionGain gain = updateCovariance(P, noise, kTermCount);
   QVERIFY((gain.K - K).cwiseAbs().maxCoeff() < 1e-9 * K.cwiseAbs().maxCoeff());
   QVERIFY((P - expected).cwiseAbs().maxCoeff() < 1e-9 * expected.cwiseAbs().maxCoeff());
@@ -239,10 +246,8 @@ void TestErrorStateModel::jointUpdateMatchesJosephForm() {
   // update of that P, G untouched, and the same as the dense reference function.
   P30.bottomRows<9>().setZero();
   P30.rightCols<9>().setZero();
-  const Matrix6 S30 = H * P30 * H.transpose() + R;
-  const Eigen::Matrix<double, kStateCount, 6> K30 = P30 * H.transpose() * S30.inverse();
-  const StateMatrix IKH30 = StateMatrix::Identity() - K30 * H;
-  const StateMatrix expected30 = IKH30 * P30 * IKH30.transpose() + K30 * R * K30.transpose();
+  Eigen::Matrix<double, kStateCount, 6> K30;
+  const StateMatrix expected30 = josephUpdate(P30, K30);
   StateMatrix dense30 = P30;
   const ZeroMotionGain gain30 = updateCovariance(P30, noise, kBaseTermCount);
   updateCovarianceDense(dense30, noise, kBaseTermCount);

@@ -45,30 +45,19 @@ void TestUnitCalibration::consumerPresetMonteCarlo() {
   const SensorSpec spec = consumerSpec();
   const RotationSequence path = planPath(spec).sequence;
   const int runs = 20;
-  double sum = 0.0;
-  int beyond = 0;
-  Eigen::Matrix<int, kBaseTermCount, 1> beyondPerTerm = Eigen::Matrix<int, kBaseTermCount, 1>::Zero();
+  testing::NeesTally tally(kBaseTermCount);
   for (int seed = 1; seed <= runs; ++seed) {
     const ErrorTerms truth = drawTrueErrors(spec, std::uint64_t(seed));
     const UnitCalibration c = calibrateUnit(testing::simulateSession(spec, path, truth, std::uint64_t(seed)), spec);
     QVERIFY(!c.run.failed);
     QVERIFY(c.coarse.has_value());
     QVERIFY2(c.converged, qPrintable(QStringLiteral("seed %1").arg(seed)));
-    const TermVector z = errorInSigmas(c, truth);
-    sum += z.squaredNorm();
-    for (int i = 0; i < kBaseTermCount; ++i)
-      if (std::abs(z(i)) > 3.0) {
-        ++beyond;
-        ++beyondPerTerm(i);
-      }
+    tally.add(errorInSigmas(c, truth), seed);
   }
-  const double mean = sum / runs, dof = 21.0 * runs;
-  const double low = chiSquareQuantile(dof, -kNormal975) / runs, high = chiSquareQuantile(dof, kNormal975) / runs;
-  qInfo("mean NEES %.2f, 95 %% band [%.2f, %.2f]; %d of %d term-seeds beyond 3 sigma", mean, low, high, beyond,
-        kBaseTermCount * runs);
-  QVERIFY(mean > low && mean < high);
-  QVERIFY(beyond <= 4);
-  QVERIFY(beyondPerTerm.maxCoeff() <= 1);
+  tally.print();
+  QVERIFY(tally.mean() > tally.low() && tally.mean() < tally.high());
+  QVERIFY(tally.beyond() <= 4);
+  QVERIFY(tally.mostBeyondForOneTerm() <= 1);
 }
 
 void TestUnitCalibration::aCalibratedLogCalibratesToZero() {
