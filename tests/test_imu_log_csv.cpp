@@ -344,6 +344,20 @@ class TestImuLogCsv : public QObject {
              Eigen::Vector3d(0.0, -500 * units::kMilliG, 1000 * units::kMilliG));
   }
 
+  void refusesCountsScaledToMetresPerSecondSquared() {
+    // A raw scale ten times too large (m/s^2 per count taken for mg per count): the
+    // norm is 10 g, which the log would be written back as and then refused.
+    SensorSpec spec = SensorSpec::defaults();
+    spec.raw.gyroScale = Eigen::Vector3d::Constant(0.01 * units::kDegPerSecond);
+    spec.raw.accelScale = Eigen::Vector3d::Constant(10.0 * units::kMilliG);
+    const std::string path = dir_.write(QStringLiteral("counts10.csv"),
+                                        "t_s,gx_counts,gy_counts,gz_counts,ax_counts,ay_counts,az_counts\n"
+                                        "0,0,0,0,0,0,981\n0.01,0,0,0,0,0,981\n");
+    IMUCAL_VERIFY_INPUT_ERROR(readImuLog(path, spec), 1, "ax_counts",
+                              "accelerometer norm is about 9.8 g with raw.accel_mg_per_count: the scale gives m/s^2 "
+                              "where it should give g");
+  }
+
   void mapsTheSpecsColumnNames() {
     SensorSpec spec = SensorSpec::defaults();
     spec.log.columns = {{"Time", "t_s"},       {"GyroX", "gx_deg_s"}, {"GyroY", "gy_deg_s"},

@@ -452,17 +452,27 @@ class LogReader {
   }
 
   /// Rejects a gravity norm that contradicts the declared unit (a log in g whose header
-  /// says m_s2, or the converse), from the median norm of the first second.
+  /// says m_s2, or the converse), from the median norm of the first second. Counts are
+  /// held to g, the unit they are written back in: a norm of about 10 g means a raw
+  /// scale that gives m/s^2 where it should give g.
   void checkAccelerometerUnit() const {
     const Column& x = column(layout_.accel[0]);
     for (const int index : layout_.accel)
-      if (column(index).unit != x.unit || x.unit == kCounts) return;
+      if (column(index).unit != x.unit) return;
+    const bool counts = x.unit == kCounts;
     std::vector<double> norms;
     for (const ImuSample& s : log_.samples) {
       if (s.t - log_.samples.front().t >= kUnitCheckSeconds && !norms.empty()) break;
-      norms.push_back(s.accel.norm() / x.scale);
+      norms.push_back(s.accel.norm() / (counts ? units::kG : x.scale));
     }
     const double norm = median(norms);
+    if (counts) {
+      if (norm >= 5.0 && norm <= 20.0)
+        throw InputError(path_, layout_.headerLine, x.name,
+                         "accelerometer norm is about " + formatted(norm, 1, true) +
+                             " g with raw.accel_mg_per_count: the scale gives m/s^2 where it should give g");
+      return;
+    }
     const bool looksLikeG = x.unit == "m_s2" && norm >= 0.5 && norm <= 2.0;
     const bool looksLikeMs2 = x.unit == "g" && norm >= 5.0 && norm <= 20.0;
     if (!looksLikeG && !looksLikeMs2) return;
