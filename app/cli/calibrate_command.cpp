@@ -45,7 +45,7 @@ void printResult(const CalibrationRun& run, const SensorSpec& spec, const std::o
   }
   if (truth) {
     const int n = spec.termCount();
-    const double nees = (run.final.estimate - *truth).head(n).cwiseQuotient(run.final.sigma.head(n)).squaredNorm();
+    const double nees = inSigmas(run.final.estimate - *truth, run.final.sigma).squaredNorm();
     std::printf("\n  sum of squared errors in sigmas: %.1f (%d expected for honest sigmas)\n", nees, n);
   }
 }

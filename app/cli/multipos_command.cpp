@@ -40,7 +40,7 @@ void printTerms(const MultiPositionResult& r, const std::optional<TermVector>& t
   }
   if (truth) {
     const int n = termCountOf(*r.terms.sigma);
-    const double sum = (r.terms.value - *truth).head(n).cwiseQuotient(r.terms.sigma->head(n)).squaredNorm();
+    const double sum = inSigmas(r.terms.value - *truth, *r.terms.sigma).squaredNorm();
     std::printf("\n  sum of squared errors in sigmas: %.1f (%d expected for honest sigmas)\n", sum, n);
   }
 }

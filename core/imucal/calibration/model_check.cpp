@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "imucal/filter/error_state_model.h"
 #include "imucal/signal/allan.h"
 #include "imucal/model/chi_square.h"
 #include "imucal/model/earth.h"
@@ -55,10 +56,8 @@ NoiseCheck checkNoise(const std::vector<ImuSample>& samples, std::size_t first, 
 Eigen::Matrix<double, 3, kTermCount> rateJacobian(const Eigen::Vector3d& w, const Eigen::Vector3d& f) {
   Eigen::Matrix<double, 3, kTermCount> J = Eigen::Matrix<double, 3, kTermCount>::Zero();
   J.leftCols<3>() = -Eigen::Matrix3d::Identity();
-  for (int col = 0; col < 3; ++col) {
-    J.block<3, 3>(0, 6 + 3 * col) = -w(col) * Eigen::Matrix3d::Identity();
-    J.block<3, 3>(0, kGSensitivityOffset + 3 * col) = -f(col) * Eigen::Matrix3d::Identity();
-  }
+  J.block<3, 9>(0, 6) = -fullMatrixJacobian(w);
+  J.block<3, 9>(0, kGSensitivityOffset) = -fullMatrixJacobian(f);
   return J;
 }
 

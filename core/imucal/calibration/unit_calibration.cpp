@@ -146,8 +146,7 @@ void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTe
   for (int pass = 1; pass <= spec.filter.maxPasses; ++pass) {
     CalibrationRun run = runPass(samples, first, point, spec, prior);
     CalibrationPass p;
-    const int n = spec.termCount();  // beyond it estimate and sigma are 0
-    p.change.head(n) = run.final.estimate.head(n).cwiseQuotient(run.final.sigma.head(n));
+    p.change = inSigmas(run.final.estimate, run.final.sigma);
     result.passes.push_back(p);
     const ErrorTerms linearization = point;
     point = compose(point, ErrorTerms::fromVector(run.final.estimate));

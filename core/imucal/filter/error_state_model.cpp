@@ -25,9 +25,9 @@ Eigen::Matrix<double, 3, 6> accelMatrixJacobian(const Vector3d& f) {
   return M;
 }
 
-Eigen::Matrix<double, 3, 9> gSensitivityJacobian(const Vector3d& f) {
+Eigen::Matrix<double, 3, 9> fullMatrixJacobian(const Vector3d& v) {
   Eigen::Matrix<double, 3, 9> M;
-  for (int col = 0; col < 3; ++col) M.block<3, 3>(0, 3 * col) = f(col) * Matrix3d::Identity();
+  for (int col = 0; col < 3; ++col) M.block<3, 3>(0, 3 * col) = v(col) * Matrix3d::Identity();
   return M;
 }
 
@@ -60,9 +60,8 @@ ErrorDynamics errorDynamics(const LinearizationPoint& p) {
 
   // Sensor columns (relative to state 9): Bg 0-2, Ba 3-5, dKg 6-14, dKa 15-20, G 21-29.
   F.Fns.block<3, 3>(kAttitude, 0) = -p.C_nb;
-  for (int col = 0; col < 3; ++col)  // d(dKg w)/d(dKg column col) = w_col I3
-    F.Fns.block<3, 3>(kAttitude, 6 + 3 * col) = -p.C_nb * p.omega_b(col);
-  F.Fns.block<3, 9>(kAttitude, kGSensitivityOffset) = -p.C_nb * gSensitivityJacobian(p.f_b);
+  F.Fns.block<3, 9>(kAttitude, 6) = -p.C_nb * fullMatrixJacobian(p.omega_b);
+  F.Fns.block<3, 9>(kAttitude, kGSensitivityOffset) = -p.C_nb * fullMatrixJacobian(p.f_b);
   F.Fns.block<3, 3>(kVelocity, 3) = p.C_nb;
   F.Fns.block<3, 6>(kVelocity, 15) = p.C_nb * accelMatrixJacobian(p.f_b);
   return F;
@@ -229,8 +228,8 @@ StateMatrix initialCovariance(const SensorSpec& spec, const Matrix3d& C_nb, cons
     const Vector3d omega_ie_b = C_nb.transpose() * earth::earthRateNav(spec.site.latitude);
     Eigen::Matrix<double, 3, kSensorStateCount> dwJ = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();
     dwJ.block<3, 3>(0, 0) = Matrix3d::Identity();
-    for (int col = 0; col < 3; ++col) dwJ.block<3, 3>(0, 6 + 3 * col) = omega_ie_b(col) * Matrix3d::Identity();
-    dwJ.block<3, 9>(0, kGSensitivityOffset) = gSensitivityJacobian(f_b);
+    dwJ.block<3, 9>(0, 6) = fullMatrixJacobian(omega_ie_b);
+    dwJ.block<3, 9>(0, kGSensitivityOffset) = fullMatrixJacobian(f_b);
     L.row(2) = -(C_nb * dwJ).row(0) / (earth::kEarthRate * std::cos(spec.site.latitude));
   }
   const auto Pss = P.bottomRightCorner<kSensorStateCount, kSensorStateCount>();

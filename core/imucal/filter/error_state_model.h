@@ -60,8 +60,8 @@ ErrorDynamics errorDynamics(const LinearizationPoint& point);
 /// [[fx,0,0,0,0,0],[0,fx,0,fy,0,0],[0,0,fx,0,fy,fz]].
 Eigen::Matrix<double, 3, 6> accelMatrixJacobian(const Eigen::Vector3d& f_b);
 
-/// The nine columns of d(G f)/dG, G column by column: [fx I3, fy I3, fz I3].
-Eigen::Matrix<double, 3, 9> gSensitivityJacobian(const Eigen::Vector3d& f_b);
+/// d(M v)/dM for a full 3x3 M taken column by column (dKg w, G f): [vx I3, vy I3, vz I3].
+Eigen::Matrix<double, 3, 9> fullMatrixJacobian(const Eigen::Vector3d& v);
 
 /// Phi = I + F T + (F T)^2 / 2 = [[A, B], [0, I]].
 struct Transition {
