@@ -35,7 +35,7 @@ imucal_add_test(test_plan_search LIBS imucal::io)
 imucal_add_test(test_six_position LIBS imucal::io)
 imucal_add_test(test_multi_position LIBS imucal::io)
 imucal_add_test(test_unit_calibration LIBS imucal::io)
-imucal_add_test(test_carried_g_sensitive_unit LIBS imucal::io LABELS heavy)
+imucal_add_test(test_carried_g_sensitive_unit LIBS imucal::io)
 imucal_add_test(test_comparison LIBS imucal::core)
 
 # files

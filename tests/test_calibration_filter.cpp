@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include "imucal/model/chi_square.h"
+#include "heavy_test.h"
 #include "simulation_support.h"
 #include <cmath>
 
@@ -106,6 +107,7 @@ void TestCalibrationFilter::monteCarloNeesIsInsideItsBand_data() {
 }
 
 void TestCalibrationFilter::monteCarloNeesIsInsideItsBand() {
+  IMUCAL_HEAVY_TEST();
   QFETCH(double, updateRate);
   QFETCH(double, zuptSigma);
   QFETCH(bool, consistent);

@@ -28,7 +28,13 @@ struct Run {
 Run runImucal(const QStringList& arguments) {
   QProcess p;
   p.start(QStringLiteral(IMUCAL_CLI_PATH), arguments);
-  if (!p.waitForFinished(120000)) return {};
+  // A hang guard only: a calibration of 87,000 samples takes 3 s in Release and over
+  // two minutes sanitized with the slow unwinder on a busy machine.
+  if (!p.waitForFinished(15 * 60 * 1000)) {
+    p.kill();
+    p.waitForFinished();
+    return {-1, {}, QStringLiteral("imucal %1 did not finish in 15 minutes").arg(arguments.join(QLatin1Char(' ')))};
+  }
   return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
 }
 

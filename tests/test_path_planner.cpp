@@ -4,6 +4,8 @@
 // against the filter on simulated data, and specs that cannot be planned.
 #include <QtTest>
 
+#include "heavy_test.h"
+
 #include "imucal/filter/calibration_filter.h"
 #include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
@@ -98,6 +100,7 @@ void TestPathPlanner::beamOfOneIsExactlyGreedy() {
 }
 
 void TestPathPlanner::referencePlannerGivesTheSamePlan() {
+  IMUCAL_HEAVY_TEST();
   // Dense 30x30 at every filter update, candidates in turn: the plan of the fast one.
   const SensorSpec spec = SensorSpec::defaults();
   PlanOptions reference;

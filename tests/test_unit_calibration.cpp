@@ -9,6 +9,7 @@
 #include "imucal/model/chi_square.h"
 #include "imucal/plan/path_planner.h"
 #include "imucal/calibration/unit_calibration.h"
+#include "heavy_test.h"
 #include "simulation_support.h"
 
 using namespace imucal;
@@ -37,6 +38,7 @@ class TestUnitCalibration : public QObject {
 };
 
 void TestUnitCalibration::consumerPresetMonteCarlo() {
+  IMUCAL_HEAVY_TEST();
   // 20 seeds, truths drawn from the prior (errors of 10,000 deg/h, 100 mg, 2 %, 1 deg),
   // along the preset's own plan. A consistent estimator's mean NEES of the 21 terms lies
   // in its 95 % band (chi-square of 420 over 20); |z| > 3 happens with p = 0.0027, so 420
@@ -73,6 +75,7 @@ void TestUnitCalibration::aCalibratedLogCalibratesToZero() {
 }
 
 void TestUnitCalibration::tableOneIsAsOnePassGaveIt() {
+  IMUCAL_HEAVY_TEST();
   // Errors of the paper's size are inside the filter's linear range: no coarse stage;
   // re-linearizing moves the estimates by a fraction of a sigma (what one pass's
   // linearization at its running estimate left), keeps the sigmas, and the squared
