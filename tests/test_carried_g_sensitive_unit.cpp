@@ -2,20 +2,20 @@
 // poses"): Table 1 with g-sensitivity 0.1 deg/s/g (true G drawn from that prior), and
 // Table 1 carried up to 0.3 m at each turn, each along its own plan: the filter's sigma
 // against the covariance analysis, Monte Carlo consistency of the carried unit, and the
-// model check on the G session calibrated without g-sensitivity. The filter with G is
-// not consistent yet on noisy data (README): its sigma is checked against the
-// prediction on noise-free data, where both linearise at the same inputs. A carried
-// unit calibrated without the option stays consistent on Table 1 (its turning sigma
-// factor covers the carry), so there is no mismatch to find there.
+// model check on the G session calibrated without g-sensitivity. Both options at once
+// are not consistent yet (README). A carried unit calibrated without the option stays
+// consistent on Table 1 (its turning sigma factor covers the carry), so there is no
+// mismatch to find there.
 //
-// IMUCAL_MONTE_CARLO_SEEDS (default 20) sets the seeds. Label "heavy": the sanitized CI
-// run leaves it out (1.5 min here, some 15 under ASan).
+// IMUCAL_MONTE_CARLO_SEEDS (default 20) sets the seeds; the Monte Carlo is a heavy test
+// (heavy_test.h).
 #include <QtTest>
 
 #include "imucal/calibration/unit_calibration.h"
 #include "imucal/filter/covariance_analysis.h"
 #include "imucal/model/units.h"
 #include "imucal/plan/path_planner.h"
+#include "heavy_test.h"
 #include "simulation_support.h"
 
 using namespace imucal;
@@ -68,39 +68,43 @@ void TestCarriedGSensitiveUnit::planMakesGObservable() {
 
 void TestCarriedGSensitiveUnit::predictionMatchesTheFilter_data() {
   QTest::addColumn<int>("option");
-  QTest::addColumn<bool>("trueErrors");
   QTest::addColumn<bool>("noise");
-  QTest::newRow("g-sensitivity, noise-free") << int(Option::GSensitivity) << true << false;
-  QTest::newRow("carried") << int(Option::Carry) << true << true;
+  QTest::addColumn<double>("tolerance");
+  // With noise, G's sigma is 1.6 % off the prediction (README): what is left of the
+  // measured f's noise in F after the heading column is out.
+  QTest::newRow("g-sensitivity, noise-free") << int(Option::GSensitivity) << false << 0.01;
+  QTest::newRow("g-sensitivity") << int(Option::GSensitivity) << true << 0.02;
+  QTest::newRow("carried") << int(Option::Carry) << true << 0.01;
 }
 
 void TestCarriedGSensitiveUnit::predictionMatchesTheFilter() {
   // The filter on simulated data (hand carry and all) against the analysis of the ideal
-  // path: the same model on both sides, every sigma within 1 %. (With both options the
-  // filter linearises at the carried unit's measured f and the analysis at the ideal
-  // path's: 4 % apart, README.)
+  // path: the same model on both sides, every sigma within the row's tolerance. (With
+  // both options they are 9 % apart: the unaided carried turns with G unknown leave
+  // the filter's attitude outside the linear range, README.)
   QFETCH(int, option);
-  QFETCH(bool, trueErrors);
   QFETCH(bool, noise);
+  QFETCH(double, tolerance);
   const SensorSpec spec = specWith(Option(option));
   const RotationSequence path = ownPlan(spec);
   const PathAnalysis predicted = analyzePath(path, spec, 0.0);
-  const ErrorTerms truth = trueErrors ? drawTrueErrors(spec, 7) : ErrorTerms{};
-  const CalibrationRun run = calibrateLog(testing::simulateSession(spec, path, truth, 7, noise), spec);
+  const CalibrationRun run = calibrateLog(testing::simulateSession(spec, path, drawTrueErrors(spec, 7), 7, noise), spec);
   QVERIFY(!run.failed);
   double worst = 0.0;
   for (int i = 0; i < spec.termCount(); ++i)
     worst = std::max(worst, std::abs(run.final.sigma(i) / predicted.sigma(i) - 1.0));
   qInfo("worst relative sigma difference %.4f", worst);
-  QVERIFY(worst < 0.01);
+  QVERIFY(worst < tolerance);
 }
 
 void TestCarriedGSensitiveUnit::monteCarloNees_data() {
   QTest::addColumn<int>("option");
+  QTest::newRow("g-sensitivity 0.1 deg/s/g") << int(Option::GSensitivity);
   QTest::newRow("carried 0.3 m") << int(Option::Carry);
 }
 
 void TestCarriedGSensitiveUnit::monteCarloNees() {
+  IMUCAL_HEAVY_TEST();
   // A consistent estimator's mean NEES of its n terms over 20 seeds lies in its 95 %
   // band (chi-square of 20 n, over 20); |z| > 3 has p = 0.0027, so 600 term-seeds
   // show 1.6 on average and 6 or more with probability 0.6 %: at most 5 are allowed,
