@@ -207,6 +207,7 @@ void CalibrationFilter::propagateAndUpdate() {
   point.f_b = sumF_ / n;
   point.latitude = nav_->state().position.latitude;
   point.height = nav_->state().position.height;
+  point.carriedTurn = spec_.carried() && intervalTurning_;
   const Transition Phi = discretize(errorDynamics(point), T);
   NavMatrix Qk = discreteProcessNoise(Phi, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
   // A clipped rate is beyond the range by an unknown amount: the attitude may turn by up

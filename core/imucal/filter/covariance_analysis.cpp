@@ -47,6 +47,7 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     p.f_b = ideal.accel;
     p.latitude = lat;
     p.height = spec_.site.height;
+    p.carriedTurn = spec_.carried() && segment.angle != 0.0;
     const Transition Phi = discretize(errorDynamics(p), T);
     const NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
     if (dense_) propagateCovarianceDense(state.P, Phi, Qk, termCount_);

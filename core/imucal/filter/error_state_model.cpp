@@ -47,15 +47,16 @@ ErrorDynamics errorDynamics(const LinearizationPoint& p) {
   F.Fnn(2, kVelocity + 0) = std::tan(L) / rn;
   F.Fnn(1, kPosition + 1) = -W * std::sin(L) / rm;  // the Earth rate moves with latitude
   F.Fnn(2, kPosition + 1) = W * std::cos(L) / rm;
-  // dv' = [f^n x] phi - [2 w_ie x] dv + F_vp dp + C (Ba + dKa f), less the heading
-  // column of [f^n x], (f_N, -f_E, 0): a hand-held unit's horizontal specific force is
-  // its accelerometers' noise and g times its tilt error, and what it moves by while
-  // turning comes back to rest by the next still. Kept, the noise reads as heading
-  // information, which is worth much where the heading is poorly known (the trace of G
-  // only turns the heading): with G, the sigma of Gxx, Gyy, Gzz was half the
-  // noise-free filter's and their errors 5-9 sigma (README, departures).
+  // dv' = [f^n x] phi - [2 w_ie x] dv + F_vp dp + C (Ba + dKa f). The heading column
+  // of [f^n x], (f_N, -f_E, 0), is kept only while a carried unit turns: otherwise a
+  // hand-held unit's horizontal specific force is its accelerometers' noise and g
+  // times its tilt error, and the noise reads as heading information, which is worth
+  // much where the heading is poorly known (the trace of G only turns the heading):
+  // with G the sigma of Gxx, Gyy, Gzz was half the noise-free filter's and their
+  // errors 5-9 sigma. While carried, the hand's acceleration is real and dropping it
+  // gives both options eight times their NEES (README, departures).
   F.Fnn.block<3, 3>(kVelocity, kAttitude) = skew(f_n);
-  F.Fnn.block<3, 1>(kVelocity, kAttitude + 2).setZero();
+  if (!p.carriedTurn) F.Fnn.block<3, 1>(kVelocity, kAttitude + 2).setZero();
   F.Fnn.block<3, 3>(kVelocity, kVelocity) = -2.0 * skew(omega_ie);
   // Gravity with height and latitude: the exact gradients of the gravity model the
   // strapdown uses. DESIGN.md section 5 writes 2g/R for the first (0.3 % smaller) and

@@ -46,6 +46,9 @@ struct LinearizationPoint {
   Eigen::Vector3d f_b = Eigen::Vector3d::Zero();      ///< m/s^2
   double latitude = 0.0;                              ///< rad
   double height = 0.0;                                ///< m
+  /// A carried unit while it turns: its horizontal specific force is the hand's
+  /// acceleration, which F keeps (errorDynamics); otherwise it is noise and tilt.
+  bool carriedTurn = false;
 };
 
 /// Continuous-time F in block form (DESIGN.md section 5, unit at rest).
