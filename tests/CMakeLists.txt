@@ -15,7 +15,10 @@ function(imucal_add_test name)
     IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     IMUCAL_CLI_PATH="$<TARGET_FILE:imucal>")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS "${ARG_LABELS}")
+  # QtTest's 5-minute limit per test function is a hang guard only; a Monte Carlo row
+  # takes a minute here, five on a busy machine and up to 20 times as long sanitized.
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=1800000"
+                                          LABELS "${ARG_LABELS}")
 endfunction()
 
 # core maths

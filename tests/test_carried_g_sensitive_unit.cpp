@@ -1,9 +1,8 @@
 // The model real MEMS units need (README "Gyro g-sensitivity and a unit carried between
-// poses"): Table 1 with g-sensitivity 0.1 deg/s/g (true G drawn from that prior), and
-// Table 1 carried up to 0.3 m at each turn, each along its own plan: the filter's sigma
-// against the covariance analysis, Monte Carlo consistency of the carried unit, and the
-// model check on the G session calibrated without g-sensitivity. Both options at once
-// are not consistent yet (README). A carried unit calibrated without the option stays
+// poses"): Table 1 with g-sensitivity 0.1 deg/s/g (true G drawn from that prior), Table
+// 1 carried up to 0.3 m at each turn, and both, each along its own plan: the filter's
+// sigma against the covariance analysis, Monte Carlo consistency of all three, and the
+// model check on the G session calibrated without g-sensitivity. A carried unit calibrated without the option stays
 // consistent on Table 1 (its turning sigma factor covers the carry), so there is no
 // mismatch to find there.
 //
@@ -22,12 +21,16 @@ using namespace imucal;
 
 namespace {
 
-enum class Option { GSensitivity, Carry };
+enum class Option { GSensitivity, Carry, Both };
 
+/// Table 1 with 4 s dwells: a G of 0.1 deg/s/g turns the attitude by about 1 deg over a
+/// turn, outside the filter's linear range, so the coarse stage fits it first from the
+/// still poses, which it needs to be 3.3 s at least.
 SensorSpec specWith(Option option) {
   SensorSpec spec = SensorSpec::defaults();
-  if (option == Option::GSensitivity) spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
-  if (option == Option::Carry) spec.handMotion.carry = 0.3;
+  spec.plan.dwell = 4.0;
+  if (option != Option::Carry) spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+  if (option != Option::GSensitivity) spec.handMotion.carry = 0.3;
   return spec;
 }
 
@@ -70,25 +73,32 @@ void TestCarriedGSensitiveUnit::predictionMatchesTheFilter_data() {
   QTest::addColumn<int>("option");
   QTest::addColumn<bool>("noise");
   QTest::addColumn<double>("tolerance");
-  // With noise, G's sigma is 1.6 % off the prediction (README): what is left of the
-  // measured f's noise in F after the heading column is out.
+  // With noise, G's sigma is 1.1 % off the prediction (README): what is left of the
+  // measured f's noise in F after the heading column is out. Both options on noisy data
+  // with the spec's G prior are 27 % apart (README): the unaided carried turns leave the
+  // attitude sigma at degrees, and the filter linearises at its own estimate, which the
+  // noise moves by as much; calibrateUnit's passes start from the coarse stage's G
+  // instead (the Monte Carlo below).
   QTest::newRow("g-sensitivity, noise-free") << int(Option::GSensitivity) << false << 0.01;
   QTest::newRow("g-sensitivity") << int(Option::GSensitivity) << true << 0.02;
   QTest::newRow("carried") << int(Option::Carry) << true << 0.01;
+  QTest::newRow("both, noise-free") << int(Option::Both) << false << 0.01;
 }
 
 void TestCarriedGSensitiveUnit::predictionMatchesTheFilter() {
   // The filter on simulated data (hand carry and all) against the analysis of the ideal
-  // path: the same model on both sides, every sigma within the row's tolerance. (With
-  // both options they are 9 % apart: the unaided carried turns with G unknown leave
-  // the filter's attitude outside the linear range, README.)
+  // path: the same model on both sides, every sigma within the row's tolerance.
   QFETCH(int, option);
   QFETCH(bool, noise);
   QFETCH(double, tolerance);
   const SensorSpec spec = specWith(Option(option));
   const RotationSequence path = ownPlan(spec);
   const PathAnalysis predicted = analyzePath(path, spec, 0.0);
-  const CalibrationRun run = calibrateLog(testing::simulateSession(spec, path, drawTrueErrors(spec, 7), 7, noise), spec);
+  // The log compensated with its truth: one pass is then inside its linear range, as
+  // the last of calibrateUnit's passes is, with the spec's prior as the analysis has.
+  const ErrorTerms truth = drawTrueErrors(spec, 7);
+  const CalibrationRun run =
+      calibrateLog(testing::compensated(testing::simulateSession(spec, path, truth, 7, noise), truth), spec);
   QVERIFY(!run.failed);
   double worst = 0.0;
   for (int i = 0; i < spec.termCount(); ++i)
@@ -101,6 +111,7 @@ void TestCarriedGSensitiveUnit::monteCarloNees_data() {
   QTest::addColumn<int>("option");
   QTest::newRow("g-sensitivity 0.1 deg/s/g") << int(Option::GSensitivity);
   QTest::newRow("carried 0.3 m") << int(Option::Carry);
+  QTest::newRow("both") << int(Option::Both);
 }
 
 void TestCarriedGSensitiveUnit::monteCarloNees() {

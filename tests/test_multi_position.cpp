@@ -62,6 +62,7 @@ class TestMultiPosition : public QObject {
  private slots:
   void facePosesWithoutNoise();
   void freePosesWithoutNoise();
+  void gSensitivityFromThePoses();
   void gyroJacobianMatchesCentralDifferences();
   void gravityNormJacobianMatchesCentralDifferences();
   void sigmasMatchTheScatterOfAMonteCarlo();
@@ -109,6 +110,29 @@ void TestMultiPosition::freePosesWithoutNoise() {
   QVERIFY(r.undeterminedTerms(3.0).empty());
 }
 
+void TestMultiPosition::gSensitivityFromThePoses() {
+  // A g-sensitive gyro (0.1 deg/s/g) on free poses: each pose's mean rate holds G f,
+  // different on every face, beside the bias. Without noise the fit leaves what the
+  // horizontal Earth rate (unknown without the heading) can hide, about 11 deg/h over g
+  // per entry; every G term is determined.
+  SensorSpec spec = consumerSpec();
+  spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+  const ErrorTerms truth = drawTrueErrors(spec, 9);
+  const MultiPositionResult r = multiPositionCalibration(freePoseSession(spec, truth, 9, false), spec);
+  QCOMPARE(r.termCount, 30);
+  const TermVector error = r.terms.value - truth.toVector();
+  const double worst = error.segment<9>(kGSensitivityOffset).cwiseAbs().maxCoeff();
+  qInfo("G: largest error %.4f deg/s/g of a prior of 0.1; smallest determination %.1f",
+        worst / (units::kDegPerSecond / units::kG), r.determination.segment<9>(kGSensitivityOffset).minCoeff());
+  QVERIFY(worst < horizontalEarthRate(spec) / units::kG);
+  QVERIFY(r.undeterminedTerms(3.0).empty());
+  // Without the option G stays at 0 and is not counted.
+  const MultiPositionResult without = multiPositionCalibration(freePoseSession(consumerSpec(), truth, 9, false),
+                                                               consumerSpec());
+  QCOMPARE(without.termCount, 21);
+  QVERIFY(without.terms.value.segment<9>(kGSensitivityOffset).isZero(0.0));
+}
+
 void TestMultiPosition::gyroJacobianMatchesCentralDifferences() {
   const SensorSpec spec = consumerSpec();
   const ErrorTerms truth = drawTrueErrors(spec, 6);
@@ -116,17 +140,25 @@ void TestMultiPosition::gyroJacobianMatchesCentralDifferences() {
   const std::vector<HeldPose> poses = findHeldPoses(samples, spec, 1.0, 0.25);
   QVERIFY(poses.size() > 3);
   const SampleRange motion{poses[1].samples.last, poses[2].samples.first};
-  GyroTermVector x = gyroPrior(spec);
-  x(3) *= -1.0;  // a point away from the origin, signs mixed
+  // All 21 gyro terms, G (0.1 deg/s/g) included, at a point away from the origin with
+  // mixed signs, with the true accelerometer terms compensating the f that G multiplies.
+  SensorSpec withG = spec;
+  withG.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+  PoseCompensation x;
+  x.gyro = gyroPrior(withG);
+  x.gyro(3) *= -1.0;
+  x.gyro(14) *= -1.0;
+  x.accelBias = truth.accelBias;
+  x.accelMatrix = truth.accelMatrix;
   const Eigen::Vector3d u = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
   Eigen::Matrix<double, 3, kGyroTermCount> J;
   turnThroughMotion(samples, motion, x, u, &J);
   double worst = 0.0;
   for (int i = 0; i < kGyroTermCount; ++i) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x(i)) * 1e3) * (i < 3 ? 1e-3 : 1.0);
-    GyroTermVector up = x, down = x;
-    up(i) += h;
-    down(i) -= h;
+    const double h = 1e-6 * std::max(1.0, std::abs(x.gyro(i)) * 1e3) * (i < 3 ? 1e-3 : 1.0);
+    PoseCompensation up = x, down = x;
+    up.gyro(i) += h;
+    down.gyro(i) -= h;
     const Eigen::Vector3d numeric =
         (turnThroughMotion(samples, motion, up, u) - turnThroughMotion(samples, motion, down, u)) / (2.0 * h);
     worst = std::max(worst, (numeric - J.col(i)).norm() / std::max(1e-3, J.col(i).norm()));

@@ -61,10 +61,16 @@ Eigen::Matrix<double, 3, kTermCount> rateJacobian(const Eigen::Vector3d& w, cons
   return J;
 }
 
+/// s trimmed from each end of a still period for the still check: a hand's turn ends
+/// with a slow creep below the still detector's threshold, which the coarse stage's
+/// quarter second leaves in the pose. A simulated turn's tail turns an 8 s pose's mean
+/// rate by 30 to 60 deg/h; a second off each end leaves the noise and the Earth rate.
+constexpr double kStillCheckMargin = 1.0;
+
 StillResidualCheck checkStills(const std::vector<ImuSample>& samples, const ErrorTerms& terms,
                                const TermMatrix& covariance, const SensorSpec& spec) {
   const MultiPositionOptions options;
-  const std::vector<HeldPose> poses = findHeldPoses(samples, spec, options.minPoseDuration, options.poseMargin);
+  const std::vector<HeldPose> poses = findHeldPoses(samples, spec, options.minPoseDuration, kStillCheckMargin);
   const double g = earth::normalGravity(spec.site.latitude, spec.site.height);
   const Eigen::Vector3d w_ie = earth::earthRateNav(spec.site.latitude);
   StillResidualCheck check;

@@ -13,11 +13,30 @@ namespace imucal {
 
 namespace {
 
-Eigen::Matrix3d gyroMatrixOf(const GyroTermVector& x) {
+/// The full 3x3 matrix stored column by column from x(first).
+Eigen::Matrix3d matrixAt(const GyroTermVector& x, int first) {
   Eigen::Matrix3d K;
-  for (int col = 0; col < 3; ++col) K.col(col) = x.segment<3>(3 + 3 * col);
+  for (int col = 0; col < 3; ++col) K.col(col) = x.segment<3>(first + 3 * col);
   return K;
 }
+constexpr int kMatrixTerms = 3;  ///< dKg from x(3)
+constexpr int kGTerms = 12;      ///< G from x(12)
+
+/// A sample's compensated rate, (I + dKg)^-1 (w~ - Bg - G f), f its compensated
+/// specific force.
+struct RateCompensation {
+  explicit RateCompensation(const PoseCompensation& terms)
+      : b(terms.gyro.head<3>()),
+        M((Eigen::Matrix3d::Identity() + matrixAt(terms.gyro, kMatrixTerms)).inverse()),
+        G(matrixAt(terms.gyro, kGTerms)),
+        A((Eigen::Matrix3d::Identity() + terms.accelMatrix).inverse()),
+        ba(terms.accelBias) {}
+  Eigen::Vector3d force(const Eigen::Vector3d& accel) const { return A * (accel - ba); }
+  Eigen::Vector3d rate(const Eigen::Vector3d& gyro, const Eigen::Vector3d& f) const { return M * (gyro - b - G * f); }
+  Eigen::Vector3d b;
+  Eigen::Matrix3d M, G, A;
+  Eigen::Vector3d ba;
+};
 
 /// exp([phi x]) (Rodrigues) and the right Jacobian Jr(phi), with exp(phi + d) =
 /// exp(phi) exp(Jr(phi) d) to first order.
@@ -62,39 +81,51 @@ double directionSigma(const HeldPose& p, double gravity) {
 GyroTermVector GyroRotationFit::vector() const {
   GyroTermVector v;
   v.head<3>() = bias;
-  for (int col = 0; col < 3; ++col) v.segment<3>(3 + 3 * col) = matrix.col(col);
+  for (int col = 0; col < 3; ++col) {
+    v.segment<3>(kMatrixTerms + 3 * col) = matrix.col(col);
+    v.segment<3>(kGTerms + 3 * col) = gSensitivity.col(col);
+  }
   return v;
 }
+
+int fittedGyroTermCount(const SensorSpec& spec) { return spec.hasGSensitivity() ? kGyroTermCount : kGTerms; }
 
 GyroTermVector gyroPrior(const SensorSpec& spec) {
   const TermVector prior = spec.termPriorSigma();
   GyroTermVector v;
-  v << prior.segment<3>(0), prior.segment<9>(6);
+  v << prior.segment<3>(0), prior.segment<9>(6), prior.segment<9>(kGSensitivityOffset);
+  if (!spec.hasGSensitivity()) v.tail<9>().setZero();
   return v;
 }
 
 GyroTermVector GyroRotationFit::determination(const SensorSpec& spec) const {
-  return gyroPrior(spec).cwiseQuotient(covariance.diagonal().cwiseSqrt());
+  GyroTermVector d = gyroPrior(spec).cwiseQuotient(covariance.diagonal().cwiseSqrt());
+  if (!spec.hasGSensitivity()) d.tail<9>().setOnes();  // not in the model: nothing to determine
+  return d;
 }
 
 Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const SampleRange& range,
-                                  const GyroTermVector& gyro, const Eigen::Vector3d& u,
+                                  const PoseCompensation& terms, const Eigen::Vector3d& u,
                                   Eigen::Matrix<double, 3, kGyroTermCount>* jacobian) {
-  const Eigen::Vector3d b = gyro.head<3>();
-  const Eigen::Matrix3d M = (Eigen::Matrix3d::Identity() + gyroMatrixOf(gyro)).inverse();
+  const RateCompensation c(terms);
   Eigen::Matrix3d C = Eigen::Matrix3d::Identity(), R, Jr;
   Eigen::Matrix<double, 3, kGyroTermCount> sum = Eigen::Matrix<double, 3, kGyroTermCount>::Zero();
   Eigen::Matrix<double, 3, kGyroTermCount> dPhi;
   for (std::size_t k = range.first; k < range.last; ++k) {
     const double dt = samples[k + 1].t - samples[k].t;
-    const Eigen::Vector3d omega = M * (0.5 * (samples[k].gyro + samples[k + 1].gyro) - b);
+    const Eigen::Vector3d f = c.force(0.5 * (samples[k].accel + samples[k + 1].accel));
+    const Eigen::Vector3d omega = c.rate(0.5 * (samples[k].gyro + samples[k + 1].gyro), f);
     const Eigen::Vector3d phi = dt * omega;
     expAndRightJacobian(phi, R, jacobian ? &Jr : nullptr);
     C = C * R;
     if (!jacobian) continue;
-    // phi = dt M (w - b): d/db = -dt M; d/d dKg(:, j) = -dt M omega_j (dM = -M dK M).
-    dPhi.leftCols<3>() = -dt * M;
-    for (int j = 0; j < 3; ++j) dPhi.block<3, 3>(0, 3 + 3 * j) = -dt * omega(j) * M;
+    // phi = dt M (w - b - G f): d/db = -dt M; d/d dKg(:, j) = -dt M omega_j (dM = -M dK M);
+    // d/dG(:, j) = -dt M f_j.
+    dPhi.leftCols<3>() = -dt * c.M;
+    for (int j = 0; j < 3; ++j) {
+      dPhi.block<3, 3>(0, kMatrixTerms + 3 * j) = -dt * omega(j) * c.M;
+      dPhi.block<3, 3>(0, kGTerms + 3 * j) = -dt * f(j) * c.M;
+    }
     sum += C * Jr * dPhi;
   }
   const Eigen::Vector3d v = C.transpose() * u;
@@ -108,18 +139,17 @@ namespace {
 /// sample's compensated specific force turned to `at` with the compensated gyro.
 Eigen::Vector3d gravityAt(const std::vector<ImuSample>& samples, std::size_t from, std::size_t to, std::size_t at,
                           const PoseCompensation& terms) {
-  const Eigen::Vector3d b = terms.gyro.head<3>();
-  const Eigen::Matrix3d M = (Eigen::Matrix3d::Identity() + gyroMatrixOf(terms.gyro)).inverse();
-  const Eigen::Matrix3d A = (Eigen::Matrix3d::Identity() + terms.accelMatrix).inverse();
+  const RateCompensation c(terms);
   // C: body at sample k relative to body at `from` (v_from = C v_k).
   Eigen::Matrix3d C = Eigen::Matrix3d::Identity(), R, atC = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d sum = A * (samples[from].accel - terms.accelBias);
+  Eigen::Vector3d sum = c.force(samples[from].accel);
   for (std::size_t k = from; k < to; ++k) {
     const double dt = samples[k + 1].t - samples[k].t;
-    expAndRightJacobian(dt * (M * (0.5 * (samples[k].gyro + samples[k + 1].gyro) - b)), R, nullptr);
+    const Eigen::Vector3d f = c.force(0.5 * (samples[k].accel + samples[k + 1].accel));
+    expAndRightJacobian(dt * c.rate(0.5 * (samples[k].gyro + samples[k + 1].gyro), f), R, nullptr);
     C = C * R;
     if (k + 1 == at) atC = C;
-    sum += C * (A * (samples[k + 1].accel - terms.accelBias));
+    sum += C * c.force(samples[k + 1].accel);
   }
   return (atC.transpose() * sum).normalized();
 }
@@ -149,23 +179,33 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
   const int motionRows = 3 * static_cast<int>(motions.size());
   const int biasRows = 3 * static_cast<int>(poses.size());
 
+  const int fitted = fittedGyroTermCount(spec);
+  const auto padded = [&](const Eigen::VectorXd& x) {
+    PoseCompensation terms = accel;
+    terms.gyro.setZero();
+    terms.gyro.head(fitted) = x;
+    return terms;
+  };
+
   std::vector<PoseGravity> directions(poses.size());
+  std::vector<Eigen::Vector3d> poseForce(poses.size());
   LeastSquaresProblem problem;
-  problem.parameterCount = kGyroTermCount;
+  problem.parameterCount = fitted;
   problem.residualCount = motionRows + biasRows;
-  problem.priorSigma = gyroPrior(spec);
+  problem.priorSigma = gyroPrior(spec).head(fitted);
   problem.dataDegreesOfFreedom = 2.0 * static_cast<double>(motions.size()) + biasRows;
   problem.evaluate = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
     r.resize(problem.residualCount);
-    if (J) J->setZero(problem.residualCount, kGyroTermCount);
-    const GyroTermVector g = x;
+    if (J) J->setZero(problem.residualCount, fitted);
+    const PoseCompensation terms = padded(x);
+    const GyroTermVector& g = terms.gyro;
     Eigen::Matrix<double, 3, kGyroTermCount> dv;
     for (std::size_t m = 0; m < motions.size(); ++m) {
       const PoseMotion& motion = motions[m];
       const HeldPose& a = poses[motion.from];
       const HeldPose& b = poses[motion.from + 1];
       const Eigen::Vector3d uA = directions[motion.from].last, uB = directions[motion.from + 1].first;
-      const Eigen::Vector3d v = turnThroughMotion(samples, motion.samples, g, uA, J ? &dv : nullptr);
+      const Eigen::Vector3d v = turnThroughMotion(samples, motion.samples, terms, uA, J ? &dv : nullptr);
       const double T = samples[motion.samples.last].t - samples[motion.samples.first].t;
       const double sigma = std::sqrt(std::pow(directionSigma(a, gravity), 2) + std::pow(directionSigma(b, gravity), 2) +
                                      spec.gyro.arw * spec.gyro.arw * T + std::pow(horizontal * T, 2) +
@@ -174,9 +214,10 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
       // the two across u_B would vanish again; along u_B it is second order.
       const auto row = static_cast<Eigen::Index>(3 * m);
       r.segment<3>(row) = (uB - v) / sigma;
-      if (J) J->block<3, kGyroTermCount>(row, 0) = -dv / sigma;
+      if (J) J->block(row, 0, 3, fitted) = -dv.leftCols(fitted) / sigma;
     }
-    const Eigen::Matrix3d I_K = Eigen::Matrix3d::Identity() + gyroMatrixOf(g);
+    const Eigen::Matrix3d I_K = Eigen::Matrix3d::Identity() + matrixAt(g, kMatrixTerms);
+    const Eigen::Matrix3d G = matrixAt(g, kGTerms);
     for (std::size_t p = 0; p < poses.size(); ++p) {
       const HeldPose& pose = poses[p];
       const Eigen::Vector3d up = directions[p].first;
@@ -188,18 +229,22 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
       const double floor = kEarthRateShare * horizontal;
       for (int i = 0; i < 3; ++i) sigma(i) = std::sqrt(pose.gyroNoise(i) * pose.gyroNoise(i) / n + floor * floor);
       const auto row = static_cast<Eigen::Index>(motionRows + 3 * p);
-      r.segment<3>(row) = (pose.meanGyro - g.head<3>() - I_K * known).cwiseQuotient(sigma);
+      const Eigen::Vector3d& f = poseForce[p];
+      r.segment<3>(row) = (pose.meanGyro - g.head<3>() - I_K * known - G * f).cwiseQuotient(sigma);
       if (!J) continue;
       const Eigen::Matrix3d inv = sigma.cwiseInverse().asDiagonal();
       J->block<3, 3>(row, 0) = -inv;
-      for (int j = 0; j < 3; ++j) J->block<3, 3>(row, 3 + 3 * j) = -known(j) * inv;
+      for (int j = 0; j < 3; ++j) J->block<3, 3>(row, kMatrixTerms + 3 * j) = -known(j) * inv;
+      if (fitted > kGTerms)
+        for (int j = 0; j < 3; ++j) J->block<3, 3>(row, kGTerms + 3 * j) = -f(j) * inv;
     }
   };
 
   // Start from the bias of the longest pose: the directions of the first round turn
   // each pose's samples with it, and an uncompensated MEMS bias turns them by degrees.
-  PoseCompensation terms = accel;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(kGyroTermCount);
+  const RateCompensation forces(accel);
+  for (std::size_t p = 0; p < poses.size(); ++p) poseForce[p] = forces.force(poses[p].meanAccel);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(fitted);
   const auto longest = std::max_element(poses.begin(), poses.end(), [](const HeldPose& a, const HeldPose& b) {
     return a.samples.size() < b.samples.size();
   });
@@ -207,18 +252,20 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
   const GyroTermVector prior = gyroPrior(spec);
   LeastSquaresFit fit;
   for (int round = 0; round < kDirectionRounds; ++round) {
-    terms.gyro = x;
+    const PoseCompensation terms = padded(x);
     for (std::size_t p = 0; p < poses.size(); ++p) directions[p] = poseGravity(samples, poses[p], terms);
     fit = solveLeastSquares(problem, x);
-    const double change = (fit.x - x).cwiseQuotient(prior).cwiseAbs().maxCoeff();
+    const double change = (fit.x - x).cwiseQuotient(prior.head(fitted)).cwiseAbs().maxCoeff();
     x = fit.x;
     if (change < 1e-4) break;  // the directions no longer move the fit
   }
 
+  const PoseCompensation solved = padded(x);
   GyroRotationFit out;
-  out.bias = x.head<3>();
-  out.matrix = gyroMatrixOf(x);
-  out.covariance = fit.covariance * std::max(1.0, fit.varianceFactor());
+  out.bias = solved.gyro.head<3>();
+  out.matrix = matrixAt(solved.gyro, kMatrixTerms);
+  out.gSensitivity = matrixAt(solved.gyro, kGTerms);
+  out.covariance.topLeftCorner(fitted, fitted) = fit.covariance * std::max(1.0, fit.varianceFactor());
   // The horizontal Earth rate is one vector for the whole session, seen in every pose's
   // mean rate: without the heading its part in each bias is unknown, up to
   // Omega cos(L); taken as the spread over a heading at random, half its square.
@@ -227,7 +274,7 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
   out.motions = static_cast<int>(motions.size());
   double sum = 0.0;
   for (const PoseMotion& motion : motions) {
-    const Eigen::Vector3d v = turnThroughMotion(samples, motion.samples, x, directions[motion.from].last);
+    const Eigen::Vector3d v = turnThroughMotion(samples, motion.samples, solved, directions[motion.from].last);
     sum += std::pow(std::atan2(v.cross(directions[motion.from + 1].first).norm(), v.dot(directions[motion.from + 1].first)), 2);
   }
   out.directionRms = motions.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(motions.size()));

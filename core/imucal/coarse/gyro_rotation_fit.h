@@ -1,19 +1,22 @@
 #pragma once
-// The gyro part of the coarse stage (multi_position.h): bias Bg and the full dKg from
-// the still poses and the motions between them (Tedaldi, Pretto and Menegatti, ICRA
-// 2014, as in imu_tk), needing no heading:
+// The gyro part of the coarse stage (multi_position.h): bias Bg, the full dKg and,
+// where the spec has it, the g-sensitivity G from the still poses and the motions
+// between them (Tedaldi, Pretto and Menegatti, ICRA 2014, as in imu_tk), needing no
+// heading:
 //
-//  * each pose's mean rate is Bg + (I + dKg) w_ie^b, of which only the vertical part
-//    Omega sin(L) u (u up, from the calibrated accelerometers) is known; the horizontal
-//    part needs the heading: the fit leaves it in the residuals (the variance factor
-//    sees it) and the bias sigmas hold its spread over an unknown heading;
+//  * each pose's mean rate is Bg + (I + dKg) w_ie^b + G f, of which only the vertical
+//    part of the Earth rate, Omega sin(L) u (u up, from the calibrated accelerometers),
+//    is known; the horizontal part needs the heading: the fit leaves it in the
+//    residuals (the variance factor sees it) and the bias sigmas hold its spread over an
+//    unknown heading. G f differs from face to face where Bg does not: that is what
+//    separates them;
 //  * the gyro, compensated with the terms, integrated from the last sample of one pose
 //    to the first of the next, must turn the gravity direction of the first into that of
-//    the second: u_B = R' u_A, R = prod_k exp([phi_k x]), phi_k = dt (I + dKg)^-1 (w~ - Bg)
-//    (rates at mid-interval). Residual u_B - R' u_A: three numbers, two of them
+//    the second: u_B = R' u_A, R = prod_k exp([phi_k x]), phi_k = dt (I + dKg)^-1 (w~ - Bg
+//    - G f) (rates and f at mid-interval). Residual u_B - R' u_A: three numbers, two of them
 //    independent (the one along u_B is second order), with no false zero at 180 deg.
 //
-// Levenberg-Marquardt on the 12 terms with the analytic Jacobian
+// Levenberg-Marquardt on the 12 terms (21 with G) with the analytic Jacobian
 // d(R' u_A) = [v x] R' sum_k C_k Jr(phi_k) d phi_k (C_k = R_1 ... R_k, Jr the right
 // Jacobian of exp), the spec's prior on each term, sigma from the normal matrix scaled
 // by the variance factor. Each pose's gravity direction at an end is the mean of the
@@ -29,7 +32,9 @@
 
 namespace imucal {
 
-inline constexpr int kGyroTermCount = 12;  ///< Bg (3), dKg column-major (9)
+inline constexpr int kGyroTermCount = 21;  ///< Bg (3), dKg (9), G (9), both column-major
+/// The terms the fit solves for: without G in the spec its nine stay at 0.
+int fittedGyroTermCount(const SensorSpec& spec);
 using GyroTermVector = Eigen::Matrix<double, kGyroTermCount, 1>;
 using GyroTermMatrix = Eigen::Matrix<double, kGyroTermCount, kGyroTermCount>;
 
@@ -43,6 +48,7 @@ struct PoseMotion {
 struct GyroRotationFit {
   Eigen::Vector3d bias = Eigen::Vector3d::Zero();
   Eigen::Matrix3d matrix = Eigen::Matrix3d::Zero();  ///< dKg
+  Eigen::Matrix3d gSensitivity = Eigen::Matrix3d::Zero();  ///< G (rad/s per m/s^2)
   GyroTermMatrix covariance = GyroTermMatrix::Zero();
   double directionRms = 0.0;    ///< RMS angle between measured and turned gravity (rad)
   double varianceFactor = 1.0;  ///< chi^2 per degree of freedom (the sigmas hold max(1, it))
@@ -53,6 +59,7 @@ struct GyroRotationFit {
   GyroTermVector determination(const SensorSpec& spec) const;
 };
 
+/// The prior 1-sigma of the gyro terms; G's is 0 where the spec has none.
 GyroTermVector gyroPrior(const SensorSpec& spec);
 
 /// The gyro and accelerometer terms the coarse stage works with, as it compensates.
@@ -64,9 +71,9 @@ struct PoseCompensation {
 
 /// v = R' u, R the rotation the compensated gyro integrates over `range` (body at its
 /// last sample relative to body at its first), and dv / d(gyro terms) when `jacobian`
-/// is not null.
+/// is not null. The accelerometer terms compensate the f that G multiplies.
 Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const SampleRange& range,
-                                  const GyroTermVector& gyro, const Eigen::Vector3d& u,
+                                  const PoseCompensation& terms, const Eigen::Vector3d& u,
                                   Eigen::Matrix<double, 3, kGyroTermCount>* jacobian = nullptr);
 
 /// A pose's gravity direction (unit, up) at its first and at its last sample.

@@ -45,7 +45,7 @@ std::vector<PoseMotion> measurableMotions(const std::vector<ImuSample>& samples,
 
 std::vector<std::string> MultiPositionResult::undeterminedTerms(double determinedFactor) const {
   std::vector<std::string> names;
-  for (int i = 0; i < kBaseTermCount; ++i)
+  for (int i = 0; i < termCount; ++i)
     if (determination(i) < determinedFactor) names.emplace_back(kTermNames[i]);
   return names;
 }
@@ -103,15 +103,19 @@ MultiPositionResult multiPositionCalibration(const std::vector<ImuSample>& sampl
   terms.gyroMatrix = gyro.matrix;
   terms.accelBias = accel.bias;
   terms.accelMatrix = accel.matrix;
+  terms.gSensitivity = gyro.gSensitivity;
   result.terms.value = terms.toVector();
-  // G, where the spec has it, is left to the filter: its prior stays (determination 1).
+  result.termCount = spec.termCount();
   const TermVector prior = spec.termPriorSigma();
   TermVector sigma = prior;
   const GyroTermVector gyroSigma = gyro.covariance.diagonal().cwiseSqrt();
   const AccelTermVector accelSigma = accel.covariance.diagonal().cwiseSqrt();
-  sigma.head<kBaseTermCount>() << gyroSigma.head<3>(), accelSigma.head<3>(), gyroSigma.tail<9>(), accelSigma.tail<6>();
+  sigma.head<kBaseTermCount>() << gyroSigma.head<3>(), accelSigma.head<3>(), gyroSigma.segment<9>(3),
+      accelSigma.tail<6>();
+  if (spec.hasGSensitivity()) sigma.segment<9>(kGSensitivityOffset) = gyroSigma.tail<9>();
   result.terms.sigma = sigma;
-  result.determination.head<kBaseTermCount>() = prior.head<kBaseTermCount>().cwiseQuotient(sigma.head<kBaseTermCount>());
+  const int count = result.termCount;
+  result.determination.head(count) = prior.head(count).cwiseQuotient(sigma.head(count));
 
   const std::vector<std::string> undetermined = result.undeterminedTerms(options.determinedFactor);
   if (!undetermined.empty())
@@ -125,7 +129,8 @@ bool coarseStageNeeded(const SensorSpec& spec) {
   const double turnTime = spec.plan.rotationRate > 0.0 ? turn / spec.plan.rotationRate : 0.0;
   const double g = units::kG;
   const double angle = std::max({spec.gyro.scale * turn, spec.gyro.nonorth * turn, spec.gyro.bias * turnTime,
-                                 spec.accel.bias / g, spec.accel.scale, spec.accel.nonorth});
+                                 spec.gyro.gSensitivity * g * turnTime, spec.accel.bias / g, spec.accel.scale,
+                                 spec.accel.nonorth});
   return angle > kLinearRangeAngle;
 }
 

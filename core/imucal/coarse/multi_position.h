@@ -42,10 +42,11 @@ struct MultiPositionOptions {
 };
 
 struct MultiPositionResult {
-  /// The 21 terms (SI) with their 1-sigma; a term the log does not determine keeps
-  /// about 0 and its prior sigma.
+  /// The spec's 21 or 30 terms (SI) with their 1-sigma; a term the log does not
+  /// determine keeps about 0 and its prior sigma.
   TermEstimates terms;
-  /// Prior sigma / sigma per term; 1 for G, which the coarse stage leaves to the filter.
+  int termCount = kBaseTermCount;
+  /// Prior sigma / sigma per term (1 beyond termCount).
   TermVector determination = TermVector::Ones();
   AccelCoarseMethod accelMethod = AccelCoarseMethod::GravityNorm;
   std::vector<HeldPose> poses;
