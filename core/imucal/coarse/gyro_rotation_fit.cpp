@@ -78,16 +78,6 @@ double directionSigma(const HeldPose& p, double gravity) {
 
 }  // namespace
 
-GyroTermVector GyroRotationFit::vector() const {
-  GyroTermVector v;
-  v.head<3>() = bias;
-  for (int col = 0; col < 3; ++col) {
-    v.segment<3>(kMatrixTerms + 3 * col) = matrix.col(col);
-    v.segment<3>(kGTerms + 3 * col) = gSensitivity.col(col);
-  }
-  return v;
-}
-
 int fittedGyroTermCount(const SensorSpec& spec) { return spec.hasGSensitivity() ? kGyroTermCount : kGTerms; }
 
 GyroTermVector gyroPrior(const SensorSpec& spec) {

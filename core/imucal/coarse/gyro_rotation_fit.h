@@ -54,7 +54,6 @@ struct GyroRotationFit {
   double varianceFactor = 1.0;  ///< chi^2 per degree of freedom (the sigmas hold max(1, it))
   int motions = 0;
 
-  GyroTermVector vector() const;
   /// Prior sigma over fit sigma per term.
   GyroTermVector determination(const SensorSpec& spec) const;
 };
