@@ -19,6 +19,7 @@ add_library(imucal_core STATIC
   # filter: the 30-state model, the calibration filter, the covariance analysis
   imucal/filter/error_state_model.cpp
   imucal/filter/calibration_filter.cpp
+  imucal/filter/still_rate_window.cpp
   imucal/filter/covariance_analysis.cpp
   # plan: the path planner and what the coarse stage needs of a path
   imucal/plan/path_planner.cpp

@@ -49,6 +49,7 @@ class TestCalibrationFilter : public QObject {
   void clippedGyroLetsTheAttitudeGo();
   void bumpDuringStillIsReported();
   void tacticalGradeGyrocompasses();
+  void gSensitiveModelMeasuresTheStillRate();
 };
 
 void TestCalibrationFilter::paperTableOneScenario_data() {
@@ -237,6 +238,44 @@ void TestCalibrationFilter::tacticalGradeGyrocompasses() {
   QVERIFY2(std::abs(heading - 30.0 * units::kDeg) < 3.0 * sigma, qPrintable(QString::number(heading / units::kDeg)));
   // The paper's MEMS (20 deg/h) cannot: it takes the spec's heading.
   QVERIFY(headingSource(SensorSpec::defaults()) == HeadingSource::Spec);
+}
+
+void TestCalibrationFilter::gSensitiveModelMeasuresTheStillRate() {
+  // With G the filter has the zero-rotation update (README): on a level unit still for
+  // 60 s, the vertical gyro error Bgz + (G f)_z is measured by the mean rate alone, so its
+  // variance is the closed form of one scalar measurement of variance ARW^2 / T with
+  // the prior sigma_b^2 + sigma_G^2 g^2; without G nothing observes Bgz. The filter runs
+  // kStillCoreMargin behind the samples it is given, and finish() catches up.
+  SensorSpec spec = SensorSpec::defaults();
+  spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+  RotationSequence still;
+  still.initialStill = 60.0;
+  const auto samples = simulate(spec, still, drawTrueErrors(spec, 4), 4);
+  CalibrationFilter filter(spec);
+  for (const ImuSample& s : samples) filter.push(s);
+  QVERIFY(std::abs(filter.snapshot().t - (samples.back().t - kStillCoreMargin)) < 1.5 / spec.sampleRate);
+  filter.finish();
+  QCOMPARE(filter.snapshot().t, samples.back().t);
+
+  // The measured combination is Bgz + (G f)_z with f the specific force the unit reads:
+  // (0, 0, g) plus the accelerometer errors, whose horizontal milli-g times the prior of
+  // Gzx and Gzy is not negligible here.
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  for (const ImuSample& s : samples) f += s.accel / double(samples.size());
+  TermVector a = TermVector::Zero();
+  a(2) = 1.0;  // Bgz
+  for (int j = 0; j < 3; ++j) a(kGSensitivityOffset + 3 * j + 2) = f(j);  // Gzx fx + Gzy fy + Gzz fz
+  const double measured = spec.gyro.arw * spec.gyro.arw / (samples.back().t - samples.front().t);
+  const double prior = std::pow(spec.gyro.bias, 2) + std::pow(spec.gyro.gSensitivity, 2) * f.squaredNorm();
+  const double expected = prior * measured / (prior + measured);
+  const double variance = a.dot(filter.termCovariance() * a);
+  qInfo("sigma of Bgz + (G f)_z %.4f deg/h, closed form %.4f deg/h", std::sqrt(variance) / units::kDegPerHour,
+        std::sqrt(expected) / units::kDegPerHour);
+  QVERIFY(std::abs(std::sqrt(variance / expected) - 1.0) < 0.01);
+
+  SensorSpec withoutG = SensorSpec::defaults();
+  const CalibrationRun run = calibrateLog(simulate(withoutG, still, drawTrueErrors(withoutG, 4), 4), withoutG);
+  QVERIFY(run.final.sigma(2) > 0.99 * withoutG.gyro.bias);
 }
 
 QTEST_GUILESS_MAIN(TestCalibrationFilter)

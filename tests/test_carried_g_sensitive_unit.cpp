@@ -73,16 +73,14 @@ void TestCarriedGSensitiveUnit::predictionMatchesTheFilter_data() {
   QTest::addColumn<int>("option");
   QTest::addColumn<bool>("noise");
   QTest::addColumn<double>("tolerance");
-  // With noise, G's sigma is 1.1 % off the prediction (README): what is left of the
-  // measured f's noise in F after the heading column is out. Both options on noisy data
-  // with the spec's G prior are 27 % apart (README): the unaided carried turns leave the
-  // attitude sigma at degrees, and the filter linearises at its own estimate, which the
-  // noise moves by as much; calibrateUnit's passes start from the coarse stage's G
-  // instead (the Monte Carlo below).
+  // Every row within 1 % (the bound). Both options on noisy data were 27 % apart
+  // before the zero-rotation update (README): the trace of G only turns the heading,
+  // which nothing held while the unit was still.
   QTest::newRow("g-sensitivity, noise-free") << int(Option::GSensitivity) << false << 0.01;
-  QTest::newRow("g-sensitivity") << int(Option::GSensitivity) << true << 0.02;
+  QTest::newRow("g-sensitivity") << int(Option::GSensitivity) << true << 0.01;
   QTest::newRow("carried") << int(Option::Carry) << true << 0.01;
   QTest::newRow("both, noise-free") << int(Option::Both) << false << 0.01;
+  QTest::newRow("both") << int(Option::Both) << true << 0.01;
 }
 
 void TestCarriedGSensitiveUnit::predictionMatchesTheFilter() {
@@ -101,9 +99,15 @@ void TestCarriedGSensitiveUnit::predictionMatchesTheFilter() {
       calibrateLog(testing::compensated(testing::simulateSession(spec, path, truth, 7, noise), truth), spec);
   QVERIFY(!run.failed);
   double worst = 0.0;
-  for (int i = 0; i < spec.termCount(); ++i)
-    worst = std::max(worst, std::abs(run.final.sigma(i) / predicted.sigma(i) - 1.0));
-  qInfo("worst relative sigma difference %.4f", worst);
+  int worstTerm = 0;
+  for (int i = 0; i < spec.termCount(); ++i) {
+    const double difference = std::abs(run.final.sigma(i) / predicted.sigma(i) - 1.0);
+    if (difference > worst) {
+      worst = difference;
+      worstTerm = i;
+    }
+  }
+  qInfo("worst relative sigma difference %.4f (%s)", worst, kTermNames[std::size_t(worstTerm)].data());
   QVERIFY(worst < tolerance);
 }
 

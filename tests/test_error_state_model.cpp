@@ -7,6 +7,7 @@
 #include "imucal/filter/error_state_model.h"
 #include "imucal/sim/imu_simulator.h"
 #include "imucal/signal/strapdown.h"
+#include "imucal/model/earth.h"
 #include "imucal/model/units.h"
 
 using namespace imucal;
@@ -95,6 +96,8 @@ class TestErrorStateModel : public QObject {
   void blockFormsMatchDenseAlgebra();
   void jointUpdateMatchesJosephForm();
   void initialCovarianceIsPositiveDefinite();
+  void stillRateJacobianMatchesFiniteDifferences();
+  void stillRateUpdateIsTheConditionalGaussian();
 };
 
 void TestErrorStateModel::transitionMatchesFiniteDifferences_data() {
@@ -281,3 +284,116 @@ void TestErrorStateModel::initialCovarianceIsPositiveDefinite() {
 
 QTEST_GUILESS_MAIN(TestErrorStateModel)
 #include "test_error_state_model.moc"
+
+namespace {
+
+/// A still, tilted unit at 45 deg latitude: its attitude, the true rate (the Earth
+/// rate) and specific force.
+LinearizationPoint tiltedStill() {
+  LinearizationPoint p;
+  p.C_nb = (levelAttitude(0.3) * rotationVectorToQuaternion(Eigen::Vector3d(0.4, -0.9, 0.2))).toRotationMatrix();
+  p.latitude = 45.0 * units::kDeg;
+  p.omega_b = p.C_nb.transpose() * earth::earthRateNav(p.latitude);
+  p.f_b = p.C_nb.transpose() * Eigen::Vector3d(0.0, 0.0, earth::normalGravity(p.latitude, 0.0));
+  return p;
+}
+
+}  // namespace
+
+void TestErrorStateModel::stillRateJacobianMatchesFiniteDifferences() {
+  // z = what the gyro reads less the Earth rate the computed attitude expects there, for
+  // a unit with sensor terms x_s and the computed attitude C_c = (I - [phi x]) C; each of
+  // the 3 + 30 columns of H against central differences of that nonlinear z.
+  const LinearizationPoint p = tiltedStill();
+  const Eigen::Vector3d w_ie = earth::earthRateNav(p.latitude);
+  const auto z = [&](const Eigen::Vector3d& phi, const TermVector& terms) {
+    const Eigen::Matrix3d C_c = rotationVectorToQuaternion(-phi).toRotationMatrix() * p.C_nb;
+    return Eigen::Vector3d(ErrorTerms::fromVector(terms).applyGyro(p.omega_b, p.f_b) - C_c.transpose() * w_ie);
+  };
+  const StillRateObservation o = stillRateObservation(p, Transition{}, 1e-4, 0.01);
+  double worst = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double h = 1e-3;
+    const Eigen::Vector3d d = h * Eigen::Vector3d::Unit(i);
+    const Eigen::Vector3d column = (z(d, TermVector::Zero()) - z(-d, TermVector::Zero())) / (2.0 * h);
+    worst = std::max(worst, (column - o.H.col(states::kAttitude + i)).norm() / w_ie.norm());
+  }
+  QVERIFY2(worst < 1e-6, qPrintable(QString::number(worst)));
+  for (int i = 0; i < kTermCount; ++i) {
+    const double h = 1e-4;
+    const TermVector d = h * TermVector::Unit(i);
+    const Eigen::Vector3d column = (z(Eigen::Vector3d::Zero(), d) - z(Eigen::Vector3d::Zero(), -d)) / (2.0 * h);
+    const Eigen::Vector3d expected = o.H.col(states::kSensor + i);
+    QVERIFY2((column - expected).norm() <= 1e-9 * std::max(1.0, expected.norm()), kTermNames[std::size_t(i)].data());
+  }
+}
+
+void TestErrorStateModel::stillRateUpdateIsTheConditionalGaussian() {
+  // Over one 0.01 s interval of a still unit, x_k = Phi x_{k-1} + the gyro noise turned
+  // into attitude, and z = H x_k + the mean of the same noise. Written out over 200
+  // sub-steps as a linear map of independent Gaussians, the exact posterior covariance
+  // of x_k given z against the filter's propagation (Qk) and correlated update (M).
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  constexpr int n = kNavStateCount + kTermCount;
+  Eigen::MatrixXd A(n, n);
+  for (int i = 0; i < n * n; ++i) A.data()[i] = normal(rng);
+  // Attitude to a microradian (the interval's noise turns it by about as much), velocity
+  // cm/s, position cm, terms at Table 1 size.
+  Eigen::VectorXd scale(n);
+  scale << Eigen::Vector3d::Constant(1e-6), Eigen::Vector3d::Constant(1e-2), Eigen::Vector3d::Constant(1e-2),
+      SensorSpec::defaults().termsAtSpecMagnitude().toVector().head(kBaseTermCount),
+      Eigen::VectorXd::Constant(9, 1e-5);
+  const Eigen::MatrixXd previous =
+      scale.asDiagonal() * (A * A.transpose() / n + 0.1 * Eigen::MatrixXd::Identity(n, n)) * scale.asDiagonal();
+
+  const LinearizationPoint p = tiltedStill();
+  const double T = 0.01, arw = 0.05 * units::kDegPerSqrtHour;
+  const int m = 200;
+  const double dt = T / m;
+  const ErrorDynamics F = errorDynamics(p);
+  const Transition Phi = discretize(F, T);
+  const StillRateObservation o = stillRateObservation(p, Phi, arw, T);
+  const Eigen::MatrixXd H = o.H.leftCols(n);
+
+  // u = [x_{k-1}; n_1 .. n_m], n_j the mean gyro noise over sub-step j (variance ARW^2 / dt).
+  Eigen::MatrixXd Lx = Eigen::MatrixXd::Zero(n, n + 3 * m), Lz = Eigen::MatrixXd::Zero(3, n + 3 * m);
+  Lx.leftCols(n) = Phi.dense().topLeftCorner(n, n);
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n, 3);
+  G.topRows(3) = -p.C_nb;
+  for (int j = 0; j < m; ++j) {
+    const double remaining = T - (j + 0.5) * dt;  // from the sub-step's middle to the end
+    Lx.middleCols(n + 3 * j, 3) = discretize(F, remaining).dense().topLeftCorner(n, n) * G * dt;
+    Lz.middleCols(n + 3 * j, 3) = Eigen::Matrix3d::Identity() / m;
+  }
+  Lz += H * Lx;
+  Eigen::VectorXd variance(n + 3 * m);
+  variance << previous.diagonal(), Eigen::VectorXd::Constant(3 * m, arw * arw / dt);
+  Eigen::MatrixXd U = Eigen::MatrixXd::Zero(n + 3 * m, n + 3 * m);
+  U.topLeftCorner(n, n) = previous;
+  U.diagonal().tail(3 * m) = variance.tail(3 * m);
+  const Eigen::MatrixXd Sxx = Lx * U * Lx.transpose(), Sxz = Lx * U * Lz.transpose(), Szz = Lz * U * Lz.transpose();
+  const Eigen::MatrixXd exact = Sxx - Sxz * Szz.ldlt().solve(Sxz.transpose());
+
+  StateMatrix P = StateMatrix::Zero();
+  P.topLeftCorner(n, n) = previous;
+  propagateCovariance(P, Phi, discreteProcessNoise(Phi, p.C_nb, arw, 0.0, T), kTermCount);
+  updateStillRate(P, o, kTermCount);
+  // Entry by entry against the exact correlation scale sqrt(P_ii P_jj).
+  const Eigen::VectorXd sd = exact.diagonal().cwiseSqrt();
+  const Eigen::MatrixXd difference = (P.topLeftCorner(n, n) - exact).cwiseQuotient(sd * sd.transpose());
+  qInfo("largest difference %.2e of sqrt(P_ii P_jj); attitude sigma %.3e rad", difference.cwiseAbs().maxCoeff(),
+        sd(0));
+  QVERIFY(difference.cwiseAbs().maxCoeff() < 1e-4);
+  // Without M (the noise taken as independent) the attitude comes out measurably wrong.
+  StateMatrix independent = StateMatrix::Zero();
+  independent.topLeftCorner(n, n) = previous;
+  propagateCovariance(independent, Phi, discreteProcessNoise(Phi, p.C_nb, arw, 0.0, T), kTermCount);
+  StillRateObservation withoutM = o;
+  withoutM.M.setZero();
+  updateStillRate(independent, withoutM, kTermCount);
+  const double withoutMDifference =
+      ((independent.topLeftCorner(n, n) - exact).cwiseQuotient(sd * sd.transpose())).cwiseAbs().maxCoeff();
+  qInfo("without M: %.2e", withoutMDifference);
+  QVERIFY(withoutMDifference > 1e-2);
+}

@@ -14,6 +14,7 @@
 #include "imucal/io/section_list_json.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/model/earth.h"
+#include "imucal/model/units.h"
 #include "imucal/discrete/six_position.h"
 #include "imucal/calibration/unit_calibration.h"
 
@@ -197,6 +198,36 @@ class TestFerrarisLog : public QObject {
     z.cwiseAbs().maxCoeff(&worst);
     qInfo("the compensated log's largest term: %s at %.3f of its sigma", kTermNames[std::size_t(worst)].data(), z(worst));
     QVERIFY(z.cwiseAbs().maxCoeff() < 1.0);
+  }
+
+  void gSensitiveCarriedModelAgreesWithThePoses() {
+    // The spec with both options of the real-unit model (README "Gyro g-sensitivity and a
+    // unit carried between poses"): G 0.1 deg/s/g, carried 0.3 m. The filter's G agrees
+    // with the coarse stage's, which regresses the poses' mean rates on their specific
+    // force, within 3 of the coarse sigmas; the still poses fit no worse than without
+    // G; gravity as in systemCalibrationFitsGravity. Before the zero-rotation update the
+    // passes put Gxx, Gyy and Gzz at +2360, +720 and -2060 deg/h/g, and the still rates
+    // 1057 deg/h off.
+    SensorSpec spec = readSensorSpec(kSpecPath);
+    const UnitCalibration without = calibrateUnit(log_.samples, spec);
+    spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+    spec.handMotion.carry = 0.3;
+    const UnitCalibration c = calibrateUnit(log_.samples, spec);
+    QVERIFY(!c.run.failed && c.converged);
+    QVERIFY(c.coarse.has_value());
+    const ErrorTerms terms = ErrorTerms::fromVector(c.run.final.estimate);
+    double worst = 0.0;
+    for (int i = kGSensitivityOffset; i < kTermCount; ++i)
+      worst = std::max(worst, std::abs(c.run.final.estimate(i) - c.coarse->terms.value(i)) / (*c.coarse->terms.sigma)(i));
+    const double perG = units::kDegPerHour / units::kG;
+    qInfo("largest G %.1f deg/h/g; largest difference from the coarse G %.2f coarse sigma; still rate residual "
+          "%.1f deg/h (without G %.1f); inflation %.2f",
+          terms.gSensitivity.cwiseAbs().maxCoeff() / perG, worst, c.check.stills.rateRms / units::kDegPerHour,
+          without.check.stills.rateRms / units::kDegPerHour, c.check.inflation);
+    QVERIFY(worst < 3.0);
+    QVERIFY(c.check.stills.rateRms <= without.check.stills.rateRms);
+    const GravityFit fit = gravityFit(log_.samples, terms, earth::normalGravity(spec.site.latitude, spec.site.height));
+    QVERIFY(fit.corrected <= 0.01);
   }
 };
 

@@ -20,8 +20,8 @@ int runAnalyze(const QStringList& arguments) {
     addPathOptions(parser);
     parser.addOption({QStringLiteral("out"), QStringLiteral("The analysis to write (JSON)."), QStringLiteral("A.json")});
     if (!parseCommandLine(parser, arguments, QStringLiteral("imucal analyze"),
-                          QStringLiteral("Predicts the observability degree and sigma of the 21 terms along a "
-                                         "path, from the filter's covariance alone.")))
+                          QStringLiteral("Predicts the observability degree and sigma of the 21 terms (30 with "
+                                         "gyro.g_sensitivity_deg_s_g) along a path, from the filter's covariance alone.")))
       return int(kDone);
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
     const std::string outPath = outputPath(parser, QStringLiteral("out"));

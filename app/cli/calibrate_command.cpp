@@ -66,8 +66,9 @@ int runCalibrate(const QStringList& arguments) {
                                      "start at a still period."),
                       QStringLiteral("S"), QStringLiteral("0")});
     if (!parseCommandLine(parser, arguments, QStringLiteral("imucal calibrate"),
-                          QStringLiteral("Estimates the 21 error terms with their 1-sigma from a hand "
-                                         "calibration log (30-state system-level filter).")))
+                          QStringLiteral("Estimates the 21 error terms (30 with gyro.g_sensitivity_deg_s_g) with "
+                                         "their 1-sigma from a hand calibration log (30-state system-level filter, "
+                                         "39 with G).")))
       return int(kDone);
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
     const std::string logPath = requiredValue(parser, QStringLiteral("log"));

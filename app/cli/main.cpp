@@ -12,12 +12,12 @@ namespace {
 
 const std::vector<imucal::cli::Command>& commands() {
   static const std::vector<imucal::cli::Command> list = {
-      {"plan", "plan the rotation sequence that makes all 21 terms observable fastest",
+      {"plan", "plan the rotation sequence that makes all 21 terms (30 with G) observable fastest",
        imucal::cli::runPlan},
-      {"analyze", "predict the observability of the 21 terms along any path", imucal::cli::runAnalyze},
+      {"analyze", "predict the observability of the 21 terms (30 with G) along any path", imucal::cli::runAnalyze},
       {"simulate", "simulate an IMU along a path: a log and the true error terms",
        imucal::cli::runSimulate},
-      {"calibrate", "estimate the 21 error terms with 1-sigma from a calibration log",
+      {"calibrate", "estimate the 21 error terms (30 with G) with 1-sigma from a calibration log",
        imucal::cli::runCalibrate},
       {"sixpos", "six-position discrete calibration from still poses and known turns",
        imucal::cli::runSixPosition},

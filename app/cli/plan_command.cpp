@@ -76,8 +76,8 @@ int runPlan(const QStringList& arguments) {
     parser.addOption({QStringLiteral("half-turns"), QStringLiteral("Also consider +/-180 deg turns.")});
     parser.addOption({QStringLiteral("out"), QStringLiteral("The plan to write (JSON)."), QStringLiteral("P.json")});
     if (!parseCommandLine(parser, arguments, QStringLiteral("imucal plan"),
-                          QStringLiteral("Plans the hand-rotation sequence that makes the 21 error terms "
-                                         "observable fastest (DESIGN.md section 6).")))
+                          QStringLiteral("Plans the hand-rotation sequence that makes the 21 error terms (30 with "
+                                         "gyro.g_sensitivity_deg_s_g) observable fastest (DESIGN.md section 6).")))
       return int(kDone);
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
     const std::string outPath = outputPath(parser, QStringLiteral("out"));

@@ -70,6 +70,7 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode, co
       stillWarmUp_(StillDetectorConfig::forSpec(spec).window + StillDetectorConfig::forSpec(spec).holdTime),
       updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)),
       termCount_(spec.termCount()),
+      zeroRotation_(spec.hasGSensitivity()),
       turns_(turningRateThreshold(spec)) {
   priorVariance_ = spec.termPriorSigma().cwiseAbs2();
   prior_ = prior.value_or(TermPrior{TermVector::Zero(), spec.termPriorSigma()});
@@ -80,7 +81,7 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode, co
 void CalibrationFilter::push(const ImuSample& sample) {
   if (phase_ == Phase::Failed) return;
   if (phase_ == Phase::Running) {
-    process(sample);
+    admit(sample);
     return;
   }
   startBuffer_.push_back(sample);
@@ -150,7 +151,27 @@ void CalibrationFilter::start() {
                                            " arcmin")});
   const std::vector<ImuSample> buffered = std::move(startBuffer_);
   startBuffer_.clear();
-  for (const ImuSample& s : buffered) process(s);
+  for (const ImuSample& s : buffered) admit(s);
+}
+
+void CalibrationFilter::admit(const ImuSample& sample) {
+  if (!zeroRotation_) {
+    process(sample, false);
+    return;
+  }
+  if ((sample.gyro - coarseGyroBias_).norm() > kStillCoreRate) rotatingTimes_.push_back(sample.t);
+  pending_.push_back(sample);
+  while (phase_ == Phase::Running && !pending_.empty() && pending_.front().t <= sample.t - kStillCoreMargin)
+    processPending(sample.t);
+}
+
+void CalibrationFilter::processPending(double lastKnown) {
+  const ImuSample sample = pending_.front();
+  pending_.pop_front();
+  // In a still core: no rotating sample within the margin on either side, of those known.
+  while (!rotatingTimes_.empty() && rotatingTimes_.front() < sample.t - kStillCoreMargin) rotatingTimes_.pop_front();
+  const bool core = (rotatingTimes_.empty() || rotatingTimes_.front() > std::min(sample.t + kStillCoreMargin, lastKnown));
+  process(sample, core);
 }
 
 TermVector CalibrationFilter::estimate() const {
@@ -165,9 +186,11 @@ void CalibrationFilter::refreshLinearization() {
   accelInverse_ = (Eigen::Matrix3d::Identity() + linearization_.accelMatrix).inverse();
 }
 
-void CalibrationFilter::process(const ImuSample& raw) {
+void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
   ImuSample s = raw;
   s.gyro -= coarseGyroBias_;
+  sumGyro_ += previous_ ? Eigen::Vector3d(0.5 * (previous_->gyro + s.gyro)) : s.gyro;
+  intervalStillCore_ = intervalStillCore_ && stillCore;
   if (previous_) nav_->update(*previous_, s);
   previous_ = s;
 
@@ -208,6 +231,8 @@ void CalibrationFilter::propagateAndUpdate() {
   point.latitude = nav_->state().position.latitude;
   point.height = nav_->state().position.height;
   point.carriedTurn = spec_.carried() && intervalTurning_;
+  // The core ended with the last interval: its window's update, at the window's end.
+  if (!intervalStillCore_ && stillRate_.open()) applyStillRate();
   const Transition Phi = discretize(errorDynamics(point), T);
   NavMatrix Qk = discreteProcessNoise(Phi, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
   // A clipped rate is beyond the range by an unknown amount: the attitude may turn by up
@@ -221,6 +246,12 @@ void CalibrationFilter::propagateAndUpdate() {
   x_.head<kNavStateCount>() = Phi.A * x_.head<kNavStateCount>() + Phi.B * x_.tail<kSensorStateCount>();
   if (mode_ == Covariance::Structured) propagateCovariance(P_, Phi, Qk, termCount_);
   else propagateCovarianceDense(P_, Phi, Qk, termCount_);
+
+  if (zeroRotation_ && intervalStillCore_) {
+    const Eigen::Vector3d angle = (sumGyro_ / n - point.C_nb.transpose() * earth::earthRateNav(point.latitude)) * T;
+    stillRate_.add(Phi, point, angle, spec_.gyro.arw, T);
+    if (stillRate_.full()) applyStillRate();
+  }
 
   // A carried unit moves while it turns: no zero-motion update then, and its position
   // is let go as the turn starts (releasePosition), held again from the next still.
@@ -237,6 +268,7 @@ void CalibrationFilter::propagateAndUpdate() {
                                                                 : updateCovarianceDense(P_, noise, termCount_);
     x_ += gain.K * innovation;
     nis = innovation.dot(gain.S.llt().solve(innovation));
+    stillRate_.afterZeroMotionUpdate(gain.K);
   }
 
   // Closed loop: the navigation errors go back into the strapdown and are reset.
@@ -255,8 +287,16 @@ void CalibrationFilter::propagateAndUpdate() {
   sumC_.setZero();
   sumOmega_.setZero();
   sumF_.setZero();
+  sumGyro_.setZero();
+  intervalStillCore_ = true;
   intervalTurning_ = false;
   intervalSaturated_ = 0;
+}
+
+void CalibrationFilter::applyStillRate() {
+  const StillRateObservation o = stillRate_.observation(spec_.gyro.arw);
+  x_ += updateStillRate(P_, o, termCount_) * (stillRate_.z() - o.H * x_);
+  stillRate_.reset();
 }
 
 void CalibrationFilter::checkInnovation(double nis, bool turning) {
@@ -314,6 +354,11 @@ void CalibrationFilter::finish() {
     for (const FilterEvent& e : events_)
       if (e.severity == FilterEvent::Severity::Error) throw CalibrationInputError(e.message);
   }
+  if (phase_ == Phase::Running && !pending_.empty()) {
+    const double lastKnown = pending_.back().t;  // the log ends: no turn after it
+    while (phase_ == Phase::Running && !pending_.empty()) processPending(lastKnown);
+  }
+  if (phase_ == Phase::Running && stillRate_.open()) applyStillRate();
   if (previous_) turns_.finish(previous_->t);
   if (phase_ == Phase::Running && (history_.empty() || history_.back().t < previous_->t)) record(previous_->t);
 }

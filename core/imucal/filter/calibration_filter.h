@@ -13,12 +13,19 @@
 // The coarse bias is only the linearization point: each term's estimate starts at its
 // prior mean (0 with the spec's sigma unless given), so the start-up data is not counted
 // twice.
+//
+// With G the filter also has the zero-rotation update (error_state_model.h) in the core
+// of each still period, which needs to know whether a turn starts within
+// kStillCoreMargin: the filter then runs that far behind the samples it is given (its
+// snapshots are that much older), and finish() runs it to the end.
 
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "imucal/filter/error_state_model.h"
+#include "imucal/filter/still_rate_window.h"
 #include "imucal/model/imu_sample.h"
 #include "imucal/signal/still_detector.h"
 #include "imucal/signal/strapdown.h"
@@ -106,10 +113,17 @@ class CalibrationFilter {
 
  private:
   void start();
-  void process(const ImuSample& sample);
+  /// Processes `sample` now, or (zero-rotation update) once kStillCoreMargin of samples
+  /// after it are known.
+  void admit(const ImuSample& sample);
+  /// Processes the oldest waiting sample; `lastKnown`: the newest sample's time.
+  void processPending(double lastKnown);
+  void process(const ImuSample& sample, bool stillCore);
   void propagateAndUpdate();
   void record(double t);
   void checkInnovation(double nis, bool turning);
+  /// The zero-rotation update of the window so far; closes it.
+  void applyStillRate();
   void fail(const std::string& message);
   TermVector estimate() const;
   void refreshLinearization();
@@ -148,6 +162,12 @@ class CalibrationFilter {
   double updateInterval_;
   int termCount_;  ///< 21, or 30 with g-sensitivity
   bool previousIntervalTurning_ = false;  ///< for the start of a carried turn
+  bool zeroRotation_;                     ///< the zero-rotation update (models with G)
+  std::deque<ImuSample> pending_;         ///< samples admitted, not yet processed
+  std::deque<double> rotatingTimes_;      ///< times of admitted samples above kStillCoreRate
+  bool intervalStillCore_ = true;         ///< every sample of the interval in a still core
+  StillRateWindow stillRate_;
+  Eigen::Vector3d sumGyro_ = Eigen::Vector3d::Zero();  ///< the rate the strapdown integrates
 
   TurnDetector turns_;  ///< at turningRateThreshold()
   std::vector<double> recentNis_;  ///< NIS of the last second of still updates

@@ -13,6 +13,7 @@ CovarianceAnalysis::CovarianceAnalysis(const SensorSpec& spec, double step, bool
       updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)),
       turningThreshold_(turningRateThreshold(spec)),
       termCount_(spec.termCount()),
+      zeroRotation_(spec.hasGSensitivity()),
       priorVariance_(spec.termPriorSigma().cwiseAbs2()) {
   step_ = step > 0.0 ? std::max(step, updateInterval_) : updateInterval_;
 }
@@ -25,17 +26,73 @@ CovarianceState CovarianceAnalysis::start(const Trajectory& trajectory, double i
   return state;
 }
 
-void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& trajectory, double t0,
-                                   double t1) const {
+namespace {
+
+/// The part of a turn segment where its rate exceeds kStillCoreRate, found at `dt`
+/// resolution from each end (the rate rises and falls once); empty (first > last) for a
+/// turn that never does.
+std::pair<double, double> rotatingPart(const Trajectory& trajectory, const TrajectorySegment& turn, double dt) {
+  const double end = turn.t0 + turn.duration;
+  double first = turn.t0, last = end;
+  while (first < end && trajectory.rotationRate(first) <= kStillCoreRate) first += dt;
+  while (last > first && trajectory.rotationRate(last) <= kStillCoreRate) last -= dt;
+  return {first, last};
+}
+
+}  // namespace
+
+std::pair<double, double> CovarianceAnalysis::stillCore(const Trajectory& trajectory, const TrajectorySegment& still,
+                                                        bool turnFollows) const {
+  // The filter's rule (calibration_filter.h): no sample within kStillCoreMargin of one
+  // that rotates faster than kStillCoreRate. The trajectory's start bounds nothing, nor
+  // does its end unless a turn follows.
+  const std::vector<TrajectorySegment>& segments = trajectory.segments();
+  const auto index = static_cast<std::size_t>(&still - segments.data());
+  double start = -1e300, end = turnFollows ? trajectory.duration() : 1e300;
+  for (std::size_t i = index; i-- > 0;) {
+    if (segments[i].angle == 0.0) continue;
+    const auto part = rotatingPart(trajectory, segments[i], updateInterval_);
+    if (part.first <= part.second) {
+      start = part.second;
+      break;
+    }
+  }
+  for (std::size_t i = index + 1; i < segments.size(); ++i) {
+    if (segments[i].angle == 0.0) continue;
+    const auto part = rotatingPart(trajectory, segments[i], updateInterval_);
+    if (part.first <= part.second) {
+      end = part.first;
+      break;
+    }
+  }
+  return {start + kStillCoreMargin, end - kStillCoreMargin};
+}
+
+void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& trajectory, double t0, double t1,
+                                   bool turnFollows) const {
   const double lat = spec_.site.latitude;
+  const TrajectorySegment* coreOf = nullptr;  // the still segment `core` belongs to
+  std::pair<double, double> core;
   double t = t0;
   while (t < t1 - 1e-9) {
     // A whole number of filter updates per step, the last step shortened to fit; within
     // a turn at least 60 steps per turn, so that short fast turns keep their shape.
-    // Steps end at segment boundaries, so that a still step never holds part of a turn.
+    // Steps end at segment boundaries, so that a still step never holds part of a turn,
+    // and with the zero-rotation update at the ends of each still's core.
     const TrajectorySegment& segment = trajectory.segmentAt(t + 0.5 * updateInterval_);
     const double step = segment.angle != 0.0 ? std::min(step_, segment.duration / 60.0) : step_;
-    const double end = std::min(t1, segment.t0 + segment.duration);
+    double end = std::min(t1, segment.t0 + segment.duration);
+    bool inCore = false;
+    if (zeroRotation_ && segment.angle == 0.0) {
+      if (coreOf != &segment) {
+        core = stillCore(trajectory, segment, turnFollows);
+        coreOf = &segment;
+      }
+      const double mid = t + 0.5 * updateInterval_;
+      inCore = mid >= core.first && mid < core.second;
+      if (inCore) end = std::min(end, core.second);
+      else if (mid < core.first) end = std::min(end, core.first);
+    }
     const double updates = std::max(1.0, std::round(std::min(step, end - t) / updateInterval_));
     const double T = updates * updateInterval_;
     const double mid = t + 0.5 * T;
@@ -52,6 +109,7 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     const NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
     if (dense_) propagateCovarianceDense(state.P, Phi, Qk, termCount_);
     else propagateCovariance(state.P, Phi, Qk, termCount_);
+    if (inCore) updateStillRate(state.P, stillRateObservation(p, Phi, spec_.gyro.arw, T), termCount_);
 
     // The step's updates merged into one: information adds, so R_step = R / sum of
     // 1 / f^2 over the updates, f the noise factor of each (the filter's turn detector

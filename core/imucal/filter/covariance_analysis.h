@@ -9,8 +9,10 @@
 // Speed: the covariance is stepped at `step` seconds instead of at every update; the
 // n updates of a step are merged into one with R / n, which is exact when the state
 // changes little within the step. The default step keeps every sigma within 0.5 % of
-// the full-rate result (test_covariance_analysis).
+// the full-rate result (test_covariance_analysis). With G, the zero-rotation update of
+// the filter's still cores, one per step as well.
 
+#include <utility>
 #include <vector>
 
 #include "imucal/filter/error_state_model.h"
@@ -33,8 +35,11 @@ class CovarianceAnalysis {
 
   /// P0 of the filter for a trajectory's start (levelled from the initial still).
   CovarianceState start(const Trajectory& trajectory, double initialStill) const;
-  /// Propagates and updates over [t0, t1] of the trajectory.
-  void propagate(CovarianceState& state, const Trajectory& trajectory, double t0, double t1) const;
+  /// Propagates and updates over [t0, t1] of the trajectory. `turnFollows`: a turn
+  /// starts where the trajectory ends (a plan's step), which ends the core of a still
+  /// there (the zero-rotation update, models with G).
+  void propagate(CovarianceState& state, const Trajectory& trajectory, double t0, double t1,
+                 bool turnFollows = false) const;
 
   /// sqrt(P0 / P) of the model's terms (paper eq. 3; 1 beyond them) and their sigma.
   TermVector observability(const CovarianceState& state) const;
@@ -49,7 +54,12 @@ class CovarianceAnalysis {
   double updateInterval_;
   double turningThreshold_;
   int termCount_;
+  bool zeroRotation_;  ///< the filter's zero-rotation update at stills (models with G)
   TermVector priorVariance_;
+
+  /// The core of a still segment where the filter makes its zero-rotation update.
+  std::pair<double, double> stillCore(const Trajectory& trajectory, const TrajectorySegment& still,
+                                      bool turnFollows) const;
 
   /// The zero-motion update of `information` merged updates (none for 0).
   void update(CovarianceState& state, double information) const;

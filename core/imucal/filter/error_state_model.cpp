@@ -182,6 +182,49 @@ ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning) {
 
 double turningRateThreshold(const SensorSpec& spec) { return StillDetectorConfig::forSpec(spec).rotationRate; }
 
+StillRateObservation stillRateObservation(const LinearizationPoint& p, const Transition& Phi, double arw,
+                                          double T) {
+  using namespace states;
+  StillRateObservation o;
+  const Matrix3d C_bn = p.C_nb.transpose();
+  o.H.block<3, 3>(0, kAttitude) = C_bn * skew(earth::earthRateNav(p.latitude));
+  o.H.block<3, 3>(0, kSensor) = Matrix3d::Identity();
+  o.H.block<3, 9>(0, kSensor + 6) = fullMatrixJacobian(p.omega_b);
+  o.H.block<3, 9>(0, kSensor + kGSensitivityOffset) = fullMatrixJacobian(p.f_b);
+  Eigen::Matrix<double, kNavStateCount, 3> G = Eigen::Matrix<double, kNavStateCount, 3>::Zero();
+  G.topRows<3>() = -p.C_nb;
+  o.M.topRows<kNavStateCount>() = 0.5 * arw * arw * (Phi.A * G + G);
+  o.R = Matrix3d::Identity() * (arw * arw / T);
+  return o;
+}
+
+namespace {
+
+template <int N>
+Eigen::Matrix<double, kStateCount, 3> updateStillRateOf(StateMatrix& P, const StillRateObservation& o) {
+  constexpr int n = kNavStateCount + N;
+  const auto Pn = P.topLeftCorner<n, n>();
+  const Eigen::Matrix<double, 3, n> H = o.H.leftCols<n>();
+  const Eigen::Matrix<double, n, 3> PHtM = Pn.lazyProduct(H.transpose()) + o.M.topRows<n>();  // cov(x, z)
+  const Eigen::Matrix3d S = H.lazyProduct(PHtM) + o.M.topRows<n>().transpose().lazyProduct(H.transpose()) + o.R;
+  const Eigen::LLT<Eigen::Matrix3d> llt(S);
+  // With S = L L' and W = (P H' + M) L'^-1: K = W L^-1 and K S K' = W W'.
+  const Eigen::Matrix<double, n, 3> W = llt.matrixU().template solve<Eigen::OnTheRight>(PHtM);
+  Eigen::Matrix<double, kStateCount, 3> K = Eigen::Matrix<double, kStateCount, 3>::Zero();
+  K.topRows<n>() = llt.matrixL().template solve<Eigen::OnTheRight>(W);
+  Eigen::Matrix<double, n, n> WWt = W.lazyProduct(W.transpose());
+  WWt.template triangularView<Eigen::StrictlyUpper>() = WWt.transpose();
+  P.topLeftCorner<n, n>() -= WWt;
+  return K;
+}
+
+}  // namespace
+
+Eigen::Matrix<double, kStateCount, 3> updateStillRate(StateMatrix& P, const StillRateObservation& o,
+                                                      int termCount) {
+  return withTermCount(termCount, [&](auto N) { return updateStillRateOf<N()>(P, o); });
+}
+
 ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise, int termCount) {
   return withTermCount(termCount, [&](auto N) { return updateCovarianceOf<N()>(P, noise); });
 }

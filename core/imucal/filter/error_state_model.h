@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "imucal/model/sensor_spec.h"
+#include "imucal/model/units.h"
 
 namespace imucal {
 
@@ -116,6 +117,35 @@ struct ZeroMotionGain {
   Matrix6 S;
 };
 ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise, int termCount);
+
+/// The zero-rotation update at a still (README "The zero-rotation update"; models with
+/// G only): while the unit does not turn, the rate the strapdown integrates, less the
+/// Earth rate it expects there, is the gyro's error, z = H x + n with
+/// H = [C_bn [w_ie^n x], 0, 0 | I, 0, dKg w, 0, G f] (psi-angle phi, strapdown.h) and n
+/// the interval's mean gyro noise, ARW^2 / T. That noise also turned the attitude over
+/// the interval: its covariance with the process noise is
+/// M = (1/T) int Phi(T, s) [-C_nb; 0; 0] ARW^2 ds = 0.5 (A + I) [-C_nb; 0; 0] ARW^2, and
+/// the update is the one for correlated process and measurement noise,
+/// K = (P H' + M) S^-1 with S = H P H' + H M + M' H' + R, P <- P - K S K'.
+/// Without it, the trace of G only turns the heading, which nothing holds while the unit
+/// is still, and a real session put it far from what its still poses show.
+struct StillRateObservation {
+  Eigen::Matrix<double, 3, kStateCount> H = Eigen::Matrix<double, 3, kStateCount>::Zero();
+  Eigen::Matrix<double, kStateCount, 3> M = Eigen::Matrix<double, kStateCount, 3>::Zero();
+  Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+};
+StillRateObservation stillRateObservation(const LinearizationPoint& point, const Transition& Phi, double arw,
+                                          double T);
+/// The update above on the states of a model of `termCount` terms; returns the gain
+/// (39x3, zero beyond the model's states).
+Eigen::Matrix<double, kStateCount, 3> updateStillRate(StateMatrix& P, const StillRateObservation& o,
+                                                      int termCount);
+
+/// The zero-rotation update uses only the core of each still period: samples no nearer
+/// than this to one whose rate (Earth rate included) exceeds kStillCoreRate. A turn
+/// starts and ends on slow tails that the turn detector does not see (README).
+inline constexpr double kStillCoreMargin = 1.0;                          ///< s
+inline constexpr double kStillCoreRate = units::kDeg;  ///< rad/s
 
 /// Where the start heading comes from (DESIGN.md section 5): gyrocompassing from the
 /// mean rate where the gyro bias spec is well below (a tenth of) the horizontal Earth

@@ -56,7 +56,7 @@ NodePtr PlanTree::root() const {
   still.addStill(spec_.plan.initialStill);
   auto n = std::make_shared<PlanNode>();
   n->state = analysis_.start(still, spec_.plan.initialStill);
-  analysis_.propagate(n->state, still, 0.0, still.duration());
+  analysis_.propagate(n->state, still, 0.0, still.duration(), true);  // the first turn follows
   n->attitude = still.endAttitude();
   n->time = still.duration();
   n->observability = analysis_.observability(n->state);
@@ -76,7 +76,7 @@ NodePtr PlanTree::child(const NodePtr& from, std::size_t candidate, bool cache) 
   const Trajectory t = turnTrajectory(from->attitude, turn);
   auto n = std::make_shared<PlanNode>(*from);
   n->path = std::move(path);
-  analysis_.propagate(n->state, t, 0.0, t.duration());
+  analysis_.propagate(n->state, t, 0.0, t.duration(), true);  // another turn follows, or the final still (README)
   n->attitude = t.endAttitude();
   n->observability = analysis_.observability(n->state);
   double weight = target_.progress(n->observability) - target_.progress(from->observability);
