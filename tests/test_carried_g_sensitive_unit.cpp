@@ -1,6 +1,7 @@
 // The model real MEMS units need (README "Gyro g-sensitivity and a unit carried between
 // poses"): Table 1 with g-sensitivity 0.1 deg/s/g (true G drawn from that prior), Table
-// 1 carried up to 0.3 m at each turn, and both, each along its own plan: the filter's
+// 1 carried up to 0.3 m at each turn, and both, also on the consumer preset's errors,
+// each along its own plan: the filter's
 // sigma against the covariance analysis, Monte Carlo consistency of all three, and the
 // model check on the G session calibrated without g-sensitivity. A carried unit calibrated without the option stays
 // consistent on Table 1 (its turning sigma factor covers the carry), so there is no
@@ -21,12 +22,18 @@ using namespace imucal;
 
 namespace {
 
-enum class Option { GSensitivity, Carry, Both };
+enum class Option { GSensitivity, Carry, Both, ConsumerBoth };
 
 /// Table 1 with 4 s dwells: a G of 0.1 deg/s/g turns the attitude by about 1 deg over a
 /// turn, outside the filter's linear range, so the coarse stage fits it first from the
 /// still poses, which it needs to be 3.3 s at least.
 SensorSpec specWith(Option option) {
+  if (option == Option::ConsumerBoth) {  // the consumer preset's errors, 5 s dwells, both options
+    SensorSpec spec = testing::presetSpec("consumer-mems-raw.json");
+    spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+    spec.handMotion.carry = 0.3;
+    return spec;
+  }
   SensorSpec spec = SensorSpec::defaults();
   spec.plan.dwell = 4.0;
   if (option != Option::Carry) spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
@@ -116,6 +123,7 @@ void TestCarriedGSensitiveUnit::monteCarloNees_data() {
   QTest::newRow("g-sensitivity 0.1 deg/s/g") << int(Option::GSensitivity);
   QTest::newRow("carried 0.3 m") << int(Option::Carry);
   QTest::newRow("both") << int(Option::Both);
+  QTest::newRow("consumer unit, both") << int(Option::ConsumerBoth);
 }
 
 void TestCarriedGSensitiveUnit::monteCarloNees() {
