@@ -1,11 +1,11 @@
 // The model real MEMS units need (README "Gyro g-sensitivity and a unit carried between
 // poses"): Table 1 with g-sensitivity 0.1 deg/s/g (true G drawn from that prior), Table
-// 1 carried up to 0.3 m at each turn, and both, also on the consumer preset's errors,
-// each along its own plan: the filter's
-// sigma against the covariance analysis, Monte Carlo consistency of all three, and the
-// model check on the G session calibrated without g-sensitivity. A carried unit calibrated without the option stays
-// consistent on Table 1 (its turning sigma factor covers the carry), so there is no
-// mismatch to find there.
+// 1 carried up to 0.3 m at each turn, both, and both on the consumer preset's errors,
+// each along its own plan: the filter's sigma against the covariance analysis, Monte
+// Carlo consistency, and the model check on the G session calibrated without
+// g-sensitivity. A carried unit calibrated without the option stays consistent on
+// Table 1 (its turning sigma factor covers the carry), so there is no mismatch to find
+// there.
 //
 // IMUCAL_MONTE_CARLO_SEEDS (default 20) sets the seeds; the Monte Carlo is a heavy test
 // (heavy_test.h).
