@@ -154,6 +154,7 @@ void TestCarriedGSensitiveUnit::withoutTheOptionTheModelCheckFires_data() {
   QTest::addColumn<int>("option");
   QTest::addColumn<QString>("named");
   QTest::newRow("g-sensitivity") << int(Option::GSensitivity) << QStringLiteral("gyro.g_sensitivity_deg_s_g");
+  QTest::newRow("both, the G") << int(Option::Both) << QStringLiteral("gyro.g_sensitivity_deg_s_g");
 }
 
 void TestCarriedGSensitiveUnit::withoutTheOptionTheModelCheckFires() {

@@ -115,6 +115,24 @@ double NoiseCheck::factor() const {
 
 double ChiSquareCheck::factor() const { return exceeded() ? std::sqrt(chiSquare / degreesOfFreedom) : 1.0; }
 
+namespace {
+
+/// What the spec leaves out that makes the still updates' innovations too large.
+std::string innovationCauses(const SensorSpec& spec) {
+  std::vector<std::string> causes;
+  if (!spec.carried())
+    causes.push_back("a unit carried between poses (it moves where the filter holds its position; "
+                     "hand_motion.carry_m)");
+  if (!spec.hasGSensitivity())
+    causes.push_back("a gyro whose rate error changes with the face down (it turns the computed attitude "
+                     "while the unit is still; gyro.g_sensitivity_deg_s_g)");
+  if (causes.empty()) return {};
+  std::string text = "; " + causes.front();
+  for (std::size_t i = 1; i < causes.size(); ++i) text += " or " + causes[i];
+  return text + " gives such innovations, and the model has each only with its option";
+}
+
+}  // namespace
 
 ModelCheck checkModel(const std::vector<ImuSample>& samples, std::size_t first, const ErrorTerms& terms,
                       const TermMatrix& covariance, const NisStatistics& nis, const SensorSpec& spec) {
@@ -149,9 +167,7 @@ ModelCheck checkModel(const std::vector<ImuSample>& samples, std::size_t first, 
                              numberText(innovations.nis.mean(), "%.2f") + " over " +
                              std::to_string(innovations.nis.count) + " still updates, 99 % bound " +
                              numberText(innovations.test.bound / std::max(1, innovations.nis.count), "%.2f") +
-                             (spec.carried() ? std::string()
-                                             : "; a unit carried between poses moves where the filter holds its "
-                                               "position, which it allows for only with hand_motion.carry_m"));
+                             innovationCauses(spec));
   check.inflation = std::max({noise.factor(), stills.test.factor(), innovations.test.factor()});
   return check;
 }
