@@ -22,21 +22,17 @@ Eigen::Matrix3d matrixAt(const GyroTermVector& x, int first) {
 constexpr int kMatrixTerms = 3;  ///< dKg from x(3)
 constexpr int kGTerms = 12;      ///< G from x(12)
 
-/// A sample's compensated rate, (I + dKg)^-1 (w~ - Bg - G f), f its compensated
-/// specific force.
-struct RateCompensation {
-  explicit RateCompensation(const PoseCompensation& terms)
-      : b(terms.gyro.head<3>()),
-        M((Eigen::Matrix3d::Identity() + matrixAt(terms.gyro, kMatrixTerms)).inverse()),
-        G(matrixAt(terms.gyro, kGTerms)),
-        A((Eigen::Matrix3d::Identity() + terms.accelMatrix).inverse()),
-        ba(terms.accelBias) {}
-  Eigen::Vector3d force(const Eigen::Vector3d& accel) const { return A * (accel - ba); }
-  Eigen::Vector3d rate(const Eigen::Vector3d& gyro, const Eigen::Vector3d& f) const { return M * (gyro - b - G * f); }
-  Eigen::Vector3d b;
-  Eigen::Matrix3d M, G, A;
-  Eigen::Vector3d ba;
-};
+/// The compensation of a sample by the coarse stage's terms, the filter's own
+/// (error_model.h).
+SampleCompensation compensationOf(const PoseCompensation& terms) {
+  ErrorTerms e;
+  e.gyroBias = terms.gyro.head<3>();
+  e.gyroMatrix = matrixAt(terms.gyro, kMatrixTerms);
+  e.gSensitivity = matrixAt(terms.gyro, kGTerms);
+  e.accelBias = terms.accelBias;
+  e.accelMatrix = terms.accelMatrix;
+  return SampleCompensation(e);
+}
 
 /// exp([phi x]) (Rodrigues) and the right Jacobian Jr(phi), with exp(phi + d) =
 /// exp(phi) exp(Jr(phi) d) to first order.
@@ -97,7 +93,7 @@ GyroTermVector GyroRotationFit::determination(const SensorSpec& spec) const {
 Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const SampleRange& range,
                                   const PoseCompensation& terms, const Eigen::Vector3d& u,
                                   Eigen::Matrix<double, 3, kGyroTermCount>* jacobian) {
-  const RateCompensation c(terms);
+  const SampleCompensation c = compensationOf(terms);
   Eigen::Matrix3d C = Eigen::Matrix3d::Identity(), R, Jr;
   Eigen::Matrix<double, 3, kGyroTermCount> sum = Eigen::Matrix<double, 3, kGyroTermCount>::Zero();
   Eigen::Matrix<double, 3, kGyroTermCount> dPhi;
@@ -111,10 +107,10 @@ Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const S
     if (!jacobian) continue;
     // phi = dt M (w - b - G f): d/db = -dt M; d/d dKg(:, j) = -dt M omega_j (dM = -M dK M);
     // d/dG(:, j) = -dt M f_j.
-    dPhi.leftCols<3>() = -dt * c.M;
+    dPhi.leftCols<3>() = -dt * c.gyroInverse();
     for (int j = 0; j < 3; ++j) {
-      dPhi.block<3, 3>(0, kMatrixTerms + 3 * j) = -dt * omega(j) * c.M;
-      dPhi.block<3, 3>(0, kGTerms + 3 * j) = -dt * f(j) * c.M;
+      dPhi.block<3, 3>(0, kMatrixTerms + 3 * j) = -dt * omega(j) * c.gyroInverse();
+      dPhi.block<3, 3>(0, kGTerms + 3 * j) = -dt * f(j) * c.gyroInverse();
     }
     sum += C * Jr * dPhi;
   }
@@ -129,7 +125,7 @@ namespace {
 /// sample's compensated specific force turned to `at` with the compensated gyro.
 Eigen::Vector3d gravityAt(const std::vector<ImuSample>& samples, std::size_t from, std::size_t to, std::size_t at,
                           const PoseCompensation& terms) {
-  const RateCompensation c(terms);
+  const SampleCompensation c = compensationOf(terms);
   // C: body at sample k relative to body at `from` (v_from = C v_k).
   Eigen::Matrix3d C = Eigen::Matrix3d::Identity(), R, atC = Eigen::Matrix3d::Identity();
   Eigen::Vector3d sum = c.force(samples[from].accel);
@@ -232,7 +228,7 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
 
   // Start from the bias of the longest pose: the directions of the first round turn
   // each pose's samples with it, and an uncompensated MEMS bias turns them by degrees.
-  const RateCompensation forces(accel);
+  const SampleCompensation forces = compensationOf(accel);
   for (std::size_t p = 0; p < poses.size(); ++p) poseForce[p] = forces.force(poses[p].meanAccel);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(fitted);
   const auto longest = std::max_element(poses.begin(), poses.end(), [](const HeldPose& a, const HeldPose& b) {

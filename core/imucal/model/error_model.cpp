@@ -87,8 +87,8 @@ SampleCompensation::SampleCompensation(const ErrorTerms& terms)
       accelInverse_((Eigen::Matrix3d::Identity() + terms.accelMatrix).inverse()) {}
 
 ImuSample SampleCompensation::operator()(ImuSample sample) const {
-  sample.accel = accelInverse_ * (sample.accel - terms_.accelBias);
-  sample.gyro = gyroInverse_ * (sample.gyro - terms_.gyroBias - terms_.gSensitivity * sample.accel);
+  sample.accel = force(sample.accel);
+  sample.gyro = rate(sample.gyro, sample.accel);
   return sample;
 }
 

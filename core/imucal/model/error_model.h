@@ -90,6 +90,13 @@ class SampleCompensation {
  public:
   explicit SampleCompensation(const ErrorTerms& terms);
   ImuSample operator()(ImuSample sample) const;
+  /// The specific force (I + dKa)^-1 (f~ - Ba).
+  Eigen::Vector3d force(const Eigen::Vector3d& accel) const { return accelInverse_ * (accel - terms_.accelBias); }
+  /// The rate (I + dKg)^-1 (w~ - Bg - G f), f the compensated specific force.
+  Eigen::Vector3d rate(const Eigen::Vector3d& gyro, const Eigen::Vector3d& f) const {
+    return gyroInverse_ * (gyro - terms_.gyroBias - terms_.gSensitivity * f);
+  }
+  const Eigen::Matrix3d& gyroInverse() const { return gyroInverse_; }  ///< (I + dKg)^-1
 
  private:
   ErrorTerms terms_;
