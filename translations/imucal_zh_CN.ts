@@ -4,10 +4,6 @@
 <context>
     <name>headless</name>
     <message>
-        <source>Runs the simulated calibration session without a window and writes the session folder with its PDF report.</source>
-        <translation>在无窗口模式下运行仿真标定会话，写出会话文件夹及其 PDF 报告。</translation>
-    </message>
-    <message>
         <source>Run without a window.</source>
         <translation>无窗口运行。</translation>
     </message>
@@ -42,6 +38,10 @@
     <message>
         <source>session folder: %1</source>
         <translation>会话文件夹：%1</translation>
+    </message>
+    <message>
+        <source>The guided IMU calibration workbench. Without options it opens its window; with --headless it runs the simulated calibration session without a window and writes the session folder with its PDF report.</source>
+        <translation>IMU 标定引导工作台。不带选项时打开窗口；使用 --headless 时不开窗口运行仿真标定会话，并写出会话文件夹及其 PDF 报告。</translation>
     </message>
 </context>
 <context>

@@ -44,8 +44,9 @@ void printResult(const CalibrationRun& run, const std::optional<TermVector>& tru
 int runHeadless(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription(QCoreApplication::translate(
-      "headless", "Runs the simulated calibration session without a window and writes the session folder "
-                  "with its PDF report."));
+      "headless", "The guided IMU calibration workbench. Without options it opens its window; with "
+                  "--headless it runs the simulated calibration session without a window and writes the "
+                  "session folder with its PDF report."));
   parser.addHelpOption();
   parser.addOption({QStringLiteral("headless"), QCoreApplication::translate("headless", "Run without a window.")});
   parser.addOption({QStringLiteral("out"), QCoreApplication::translate("headless", "The session folder to write."),

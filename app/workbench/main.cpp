@@ -12,8 +12,12 @@
 #include "workbench/main_window.h"
 
 int main(int argc, char** argv) {
+  // --help needs no window either: it is answered by the same parser, off screen, so
+  // that it works without a display.
   bool headless = false;
-  for (int i = 1; i < argc; ++i) headless = headless || std::strcmp(argv[i], "--headless") == 0;
+  for (int i = 1; i < argc; ++i)
+    for (const char* offScreen : {"--headless", "--help", "-h", "-?", "--help-all"})
+      headless = headless || std::strcmp(argv[i], offScreen) == 0;
   QCoreApplication::setOrganizationName(QStringLiteral("imucal"));
   QCoreApplication::setApplicationName(QStringLiteral("imucal-workbench"));
   if (headless) {

@@ -1,6 +1,7 @@
 // A session killed mid-way (SIGKILL, nothing flushed on the way out) leaves a folder that
 // opens and replays to the same estimates as the killed process last wrote
-// (snapshot.json, whose samples were all in imu.csv when it was written).
+// (snapshot.json, whose samples were all in imu.csv when it was written); and --help
+// works without a display.
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -29,6 +30,23 @@ class TestSessionKill : public QObject {
   Q_OBJECT
 
  private slots:
+  void helpNeedsNoDisplay() {
+    // No DISPLAY and no QT_QPA_PLATFORM, as on a server: --help prints the options and
+    // exits 0 instead of opening a window or aborting.
+    QProcess process;
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    environment.remove(QStringLiteral("DISPLAY"));
+    environment.remove(QStringLiteral("WAYLAND_DISPLAY"));
+    environment.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    process.setProcessEnvironment(environment);
+    process.start(QStringLiteral(IMUCAL_WORKBENCH_PATH), {QStringLiteral("--help")});
+    QVERIFY(process.waitForFinished(60000));
+    QCOMPARE(process.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(process.exitCode(), 0);
+    const QString out = QString::fromUtf8(process.readAllStandardOutput());
+    QVERIFY2(out.contains(QStringLiteral("--headless")) && out.contains(QStringLiteral("--out")), qPrintable(out));
+  }
+
   void killedSessionReplaysToItsLastSnapshot() {
     QTemporaryDir dir;
     const QString folder = dir.filePath(QStringLiteral("session"));
