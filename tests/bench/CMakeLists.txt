@@ -14,4 +14,8 @@ if(IMUCAL_BUILD_GUI)
   # 21 live curves at 400 Hz with 10 Hz replots, and the cube's paint time (offscreen).
   add_executable(bench_widgets bench_widgets.cpp)
   target_link_libraries(bench_widgets PRIVATE imucal::widgets imucal::common)
+
+  # The default session's PDF report: size and write time beside a filter pass.
+  add_executable(bench_report bench_report.cpp)
+  target_link_libraries(bench_report PRIVATE imucal::report imucal::common)
 endif()

@@ -247,8 +247,11 @@ class TestConvergencePlot : public QObject {
       const int count = static_cast<int>(plot.terms().size());
       for (int i = 0; i < count; ++i) {
         const QVector<qreal> dash = dashOf(plot.estimateCurve(i)->pen());
-        QCOMPARE(dashOf(plot.sigmaBand(i)->pen()), dash);  // the band's edges match
-        QVERIFY(plot.sigmaBand(i)->pen().style() != Qt::NoPen);
+        // The band: a translucent fill in the estimate's colour, without edges (dashed
+        // edges made the report heavy, bench_report).
+        QCOMPARE(plot.sigmaBand(i)->pen().style(), Qt::NoPen);
+        QCOMPARE(plot.sigmaBand(i)->brush().color().rgb(), plot.estimateCurve(i)->pen().color().rgb());
+        QVERIFY(plot.sigmaBand(i)->brush().color().alpha() < 255);
         QVERIFY(!dashOf(plot.truthMarker(i)->linePen()).isEmpty());  // the truth: thin and dashed
         QVERIFY(plot.truthMarker(i)->linePen().widthF() < plot.estimateCurve(i)->pen().widthF());
         // Five dashes and six colours: the nine G terms differ in one or the other.

@@ -20,8 +20,9 @@ namespace imucal::widgets {
 namespace {
 
 constexpr int kReplotIntervalMs = 100;  // 10 Hz
-/// Points per curve in vector output: 2000 across a printed page is finer than print.
-constexpr std::size_t kVectorPointBudget = 2000;
+/// Points per curve in vector output: 800 across a 17 cm plot, about five per mm, keeps
+/// a convergence curve's look and the report small (bench_report).
+constexpr std::size_t kVectorPointBudget = 800;
 /// Points per curve on screen at least, however narrow (or not yet laid out) the canvas.
 constexpr double kMinimumScreenBudget = 1000.0;
 

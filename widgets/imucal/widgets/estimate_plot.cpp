@@ -23,11 +23,11 @@ EstimatePlot::EstimatePlot(const SnapshotBuffer& buffer, TermGroup group, QWidge
     auto* band = new QwtPlotIntervalCurve;
     QColor fill = seriesColour(style);
     fill.setAlpha(45);
-    QPen edge = seriesPen(style, style, 1.0);  // the band's edges, lighter than the estimate
-    QColor edgeColour = edge.color();
-    edgeColour.setAlpha(130);
-    edge.setColor(edgeColour);
-    band->setPen(edge);
+    // The band is a fill without edges: the estimate's dash tells the terms apart, and
+    // the dashed, translucent edges were two thirds of the PDF report's vertices (each
+    // dash a path of its own; bench_report: 2.49 MB and 0.96 s before, 0.50 MB and
+    // 0.21 s after, with the vector point budget of convergence_plot.cpp).
+    band->setPen(QPen(Qt::NoPen));
     band->setBrush(fill);
     band->setItemAttribute(QwtPlotItem::Legend, false);
     band->setData(new TermBandSeries(buffer, term, pointBudget()));
