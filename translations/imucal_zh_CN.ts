@@ -338,10 +338,6 @@
         <translation>不可观（可观度低于 %1）：%2。</translation>
     </message>
     <message>
-        <source>Run: %1 of log from t = %2; %3 turns seen, %4 planned; %5 warnings and %6 errors from the filter (last page).</source>
-        <translation>运行：从 t = %2 起共 %1 的记录；检测到 %3 次转动，计划 %4 次；滤波器给出 %5 条警告和 %6 条错误（见最后一页）。</translation>
-    </message>
-    <message>
         <source>Spec</source>
         <translation>规格</translation>
     </message>
@@ -440,6 +436,14 @@
     <message>
         <source>Multi-position result</source>
         <translation>多位置标定结果</translation>
+    </message>
+    <message>
+        <source>Run: %1 of log from t = %2; %3 turns seen, %4 planned; %5 warnings and %6 errors (last page).</source>
+        <translation>运行：从 t = %2 起共 %1 的记录；检测到 %3 次转动，计划 %4 次；%5 条警告和 %6 条错误（见最后一页）。</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
     </message>
 </context>
 <context>
@@ -818,6 +822,18 @@
     <message>
         <source>How far the unit may be moved during a turn: the position is held only within each still period. 0: it turns in place</source>
         <translation>转动过程中器件可能被移动的距离：位置只在每个静止段内保持不变。0：原地转动</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>not given</source>
+        <translation>未给出</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>关闭</translation>
     </message>
 </context>
 <context>

@@ -23,14 +23,14 @@ QString severityText(FilterEvent::Severity severity) {
   return Report::tr("ERROR");
 }
 
-/// The heading: where the start-up took it from (its first info event says so), and
+/// The heading: where the start-up took it from (the filter's levelling event says so), and
 /// what an error in it does to the gyro biases (DESIGN.md section 5: a heading error
 /// delta misplaces the horizontal Earth rate W cos L by W cos L * delta).
 void paintHeading(ReportCanvas& canvas, const ReportInput& input) {
   const QLocale& locale = input.locale;
   canvas.paragraph(Report::tr("Heading and levelling"), TextStyle::TableHeader);
   for (const FilterEvent& e : input.run.events)
-    if (e.severity == FilterEvent::Severity::Info) {
+    if (e.severity == FilterEvent::Severity::Info && e.message.find("levelled from") != std::string::npos) {
       canvas.paragraph(Report::tr("Start-up: %1").arg(QString::fromStdString(e.message)), TextStyle::Body, 3.0);
       break;
     }
@@ -55,16 +55,12 @@ void paintMeasurementModel(ReportCanvas& canvas, const ReportInput& input) {
                             specNumberText(filter.updateRate, locale),
                             secondsText(filter.startStill, locale)),
                    TextStyle::Body, 3.0);
-  const QString factor = specNumberText(filter.turningSigmaFactor, locale);
-  canvas.paragraph(filter.turningSigmaFactor > 1.0
-                       ? Report::tr("While the unit turned, these sigmas were multiplied by %1 "
-                                    "(filter.turning_sigma_factor): a hand turn moves the sensor a few cm and it "
-                                    "sees centripetal acceleration.")
-                             .arg(factor)
-                       : Report::tr("WARNING: no noise inflation while turning (filter.turning_sigma_factor = %1): "
-                                    "the model treats every turn as a rigid rotation in place, as on a "
-                                    "turntable; a hand turn is not one.")
-                             .arg(factor),
+  const QString warning = reportWarnings(input).turning;
+  canvas.paragraph(warning.isEmpty() ? Report::tr("While the unit turned, these sigmas were multiplied by %1 "
+                                                  "(filter.turning_sigma_factor): a hand turn moves the sensor a few "
+                                                  "cm and it sees centripetal acceleration.")
+                                           .arg(specNumberText(filter.turningSigmaFactor, locale))
+                                     : warning,
                    TextStyle::Body, 3.0);
 }
 
@@ -73,18 +69,9 @@ void paintEvents(ReportCanvas& canvas, const ReportInput& input) {
   for (const FilterEvent& e : input.run.events)
     canvas.paragraph(Report::tr("%1: %2").arg(severityText(e.severity), QString::fromStdString(e.message)),
                      TextStyle::Body, 3.0);
-  const std::size_t planned = input.plan.steps.size(), seen = input.run.turns.size();
-  if (planned != seen)
-    canvas.paragraph(Report::tr("WARNING: the filter saw %1 turns where the plan has %2.").arg(seen).arg(planned),
-                     TextStyle::Body, 3.0);
-  const Verdict verdict = verdictOf(input.run.final.observability, PlanTarget(input.spec));
-  if (!verdict.notObservable.empty()) {
-    QStringList names;
-    for (const int i : verdict.notObservable) names << termName(i);
-    canvas.paragraph(Report::tr("WARNING: not observable in this log, their estimates stay near the prior: %1.")
-                         .arg(names.join(QStringLiteral(", "))),
-                     TextStyle::Body, 3.0);
-  }
+  const ReportWarnings warnings = reportWarnings(input);
+  for (const QString& warning : {warnings.turns, warnings.notObservable})
+    if (!warning.isEmpty()) canvas.paragraph(warning, TextStyle::Body, 3.0);
 }
 
 void paintDiscreteNotes(ReportCanvas& canvas, const ReportInput& input) {
@@ -95,6 +82,25 @@ void paintDiscreteNotes(ReportCanvas& canvas, const ReportInput& input) {
 }
 
 }  // namespace
+
+ReportWarnings reportWarnings(const ReportInput& input) {
+  ReportWarnings w;
+  if (input.spec.filter.turningSigmaFactor <= 1.0)
+    w.turning = Report::tr("WARNING: no noise inflation while turning (filter.turning_sigma_factor = %1): the model "
+                           "treats every turn as a rigid rotation in place, as on a turntable; a hand turn is not "
+                           "one.")
+                    .arg(specNumberText(input.spec.filter.turningSigmaFactor, input.locale));
+  const std::size_t planned = input.plan.steps.size(), seen = input.run.turns.size();
+  if (planned != seen) w.turns = Report::tr("WARNING: the filter saw %1 turns where the plan has %2.").arg(seen).arg(planned);
+  const Verdict verdict = verdictOf(input.run.final.observability, PlanTarget(input.spec));
+  if (!verdict.notObservable.empty()) {
+    QStringList names;
+    for (const int i : verdict.notObservable) names << termName(i);
+    w.notObservable = Report::tr("WARNING: not observable in this log, their estimates stay near the prior: %1.")
+                          .arg(names.join(QStringLiteral(", ")));
+  }
+  return w;
+}
 
 void paintNotesPages(ReportCanvas& canvas, const ReportInput& input) {
   canvas.newPage();

@@ -16,7 +16,7 @@ namespace imucal::report {
 namespace {
 
 constexpr double kGridTopMm = 24.0;   // below the page's heading and summary
-constexpr double kCaptionMm = 15.0;   // four lines of caption text under each cube
+constexpr double kCaptionMm = 18.0;   // five lines of caption text under each cube
 
 QString axisText(const SignedAxis& axis) { return QString::fromStdString(axis.name()); }
 
@@ -38,9 +38,15 @@ QString summaryText(const ReportInput& input) {
   return text;
 }
 
-QStringList captionLines(const ReportInput& input, const PlannedStep& step) {
+QStringList captionLines(const ReportInput& input, int index) {
+  const PlannedStep& step = input.plan.steps[std::size_t(index)];
   const QLocale& locale = input.locale;
   QStringList lines;
+  // The instruction here and not in the picture, where it scaled down to 6 pt.
+  lines << Report::tr("Step %1: rotate %2° about %3")
+               .arg(index + 1)
+               .arg(std::lround(step.turn.angle / units::kDeg))
+               .arg(axisText(step.turn.axis));
   lines << Report::tr("at %1: turn %2, still %3")
                .arg(secondsText(step.start, locale), secondsText(step.turn.duration(), locale),
                     secondsText(step.turn.dwell, locale));
@@ -66,10 +72,6 @@ void paintStep(ReportCanvas& canvas, const ReportInput& input, int index, const 
   widgets::CubeScene scene;
   scene.attitude = before;
   scene.nextTurn = widgets::TurnArrow{step.turn.axis, step.turn.angle};
-  scene.instruction = Report::tr("Step %1: rotate %2° about %3")
-                          .arg(index + 1)
-                          .arg(std::lround(step.turn.angle / units::kDeg))
-                          .arg(axisText(step.turn.axis));
   const QRectF cube(cell.left(), cell.top(), cell.width(), cell.height() - canvas.mm(kCaptionMm));
   widgets::paintCube(painter, cube, scene);
   painter.setFont(canvas.font(TextStyle::Caption));
@@ -77,7 +79,7 @@ void paintStep(ReportCanvas& canvas, const ReportInput& input, int index, const 
   const QRectF caption(cell.left() + canvas.mm(2.0), cube.bottom(), cell.width() - canvas.mm(4.0),
                        canvas.mm(kCaptionMm - 1.0));
   painter.drawText(caption, Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
-                   captionLines(input, step).join(QLatin1Char('\n')));
+                   captionLines(input, index).join(QLatin1Char('\n')));
   painter.restore();
 }
 

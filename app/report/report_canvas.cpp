@@ -42,7 +42,7 @@ QFont ReportCanvas::font(TextStyle style) const {
     case TextStyle::Heading: font.setPointSizeF(13.0); font.setBold(true); break;
     case TextStyle::Body: font.setPointSizeF(9.5); break;
     case TextStyle::Small: font.setPointSizeF(8.0); break;
-    case TextStyle::Caption: font.setPointSizeF(7.5); break;
+    case TextStyle::Caption: font.setPointSizeF(8.0); break;  // the smallest text that reads in print
     case TextStyle::TableHeader: font.setPointSizeF(8.5); font.setBold(true); break;
     case TextStyle::TableCell: font.setPointSizeF(8.5); break;
   }

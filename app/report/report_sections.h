@@ -23,6 +23,16 @@ void paintComparisonPage(ReportCanvas& canvas, const ReportInput& input);
 /// The assumptions of the run and everything it flagged.
 void paintNotesPages(ReportCanvas& canvas, const ReportInput& input);
 
+/// The warnings the report adds to the filter's, each where the notes pages print it
+/// (empty where there is none); page 1 counts them with the filter's.
+struct ReportWarnings {
+  QString turning;        ///< no noise inflation while turning
+  QString turns;          ///< turns seen against planned
+  QString notObservable;  ///< terms the log leaves at their prior
+  int count() const { return int(!turning.isEmpty()) + int(!turns.isEmpty()) + int(!notObservable.isEmpty()); }
+};
+ReportWarnings reportWarnings(const ReportInput& input);
+
 /// Cube pictures per plan page: kPlanColumns across, kPlanRows down.
 inline constexpr int kPlanColumns = 3;
 inline constexpr int kPlanRows = 4;

@@ -68,14 +68,14 @@ void paintVerdict(ReportCanvas& canvas, const ReportInput& input) {
 /// How long the log ran, the turns seen against those planned, and what the filter said.
 void paintRun(ReportCanvas& canvas, const ReportInput& input) {
   const CalibrationRun& run = input.run;
-  int warnings = 0, errors = 0;
+  int warnings = reportWarnings(input).count(), errors = 0;
   for (const FilterEvent& e : run.events) {
     if (e.severity == FilterEvent::Severity::Warning) ++warnings;
     if (e.severity == FilterEvent::Severity::Error) ++errors;
   }
   const double start = run.history.empty() ? 0.0 : run.history.front().t;
-  canvas.paragraph(Report::tr("Run: %1 of log from t = %2; %3 turns seen, %4 planned; %5 warnings and %6 errors from "
-                              "the filter (last page).")
+  canvas.paragraph(Report::tr("Run: %1 of log from t = %2; %3 turns seen, %4 planned; %5 warnings and %6 errors "
+                              "(last page).")
                        .arg(secondsText(run.final.t - start, input.locale), secondsText(start, input.locale))
                        .arg(run.turns.size())
                        .arg(input.plan.steps.size())
@@ -120,10 +120,14 @@ void paintSpec(ReportCanvas& canvas, const ReportInput& input) {
     QStringList entries;
     for (; k < fields.size() && fields[k].group == group; ++k) {
       const widgets::SpecField& field = fields[k];
-      entries << Report::tr("%1 %2 %3")
-                     .arg(QCoreApplication::translate("imucal::widgets::SpecPanel", field.label),
-                          specNumberText(field.displayValue(input.spec), input.locale), widgets::unitText(field.unit))
-                     .trimmed();
+      const QString label = QCoreApplication::translate("imucal::widgets::SpecPanel", field.label);
+      const double value = field.displayValue(input.spec);
+      if (field.zeroMeans && value == 0.0)
+        entries << Report::tr("%1 %2").arg(label, QCoreApplication::translate("imucal::widgets::SpecPanel", field.zeroMeans));
+      else
+        entries << Report::tr("%1 %2 %3")
+                       .arg(label, specNumberText(value, input.locale), widgets::unitText(field.unit))
+                       .trimmed();
     }
     canvas.paragraph(QCoreApplication::translate("imucal::widgets::SpecPanel", widgets::specGroupTitle(group)),
                      TextStyle::TableHeader);

@@ -135,6 +135,21 @@ class TestReportCli : public QObject {
     QVERIFY(text.out.contains(QStringLiteral("page 1 of %1").arg(expectedPages(true))));
   }
 
+  void warningsAreCountedAlikeOnEveryPage() {
+    // Page 1's count of warnings is the number of WARNING lines the last page prints
+    // (it counted the filter's alone, and said 0 beside the report's own warning), and
+    // a spec value whose 0 means "none" is written so.
+    const Output text = run(QStringLiteral("pdftotext"), {report_, QStringLiteral("-")});
+    QCOMPARE(text.exitCode, 0);
+    const QRegularExpressionMatch count =
+        QRegularExpression(QStringLiteral("(\\d+) warnings and (\\d+) errors")).match(text.out);
+    QVERIFY2(count.hasMatch(), qPrintable(text.out.left(2000)));
+    QCOMPARE(count.captured(1).toInt(), int(text.out.count(QStringLiteral("WARNING:"))));
+    QVERIFY(count.captured(1).toInt() > 0);  // the spec has no noise inflation while turning
+    QVERIFY(text.out.contains(QStringLiteral("Bias instability none")));
+    QVERIFY(!text.out.contains(QStringLiteral("Bias instability 0")));
+  }
+
   void pageCountIsTheLayouts() {
     const Output info = run(QStringLiteral("pdfinfo"), {report_});
     QCOMPARE(info.exitCode, 0);

@@ -2,6 +2,7 @@
 
 #include <QtGlobal>
 #include <limits>
+#include <utility>
 
 // Labels are marked for translation in the panel's context (QT_TRANSLATE_NOOP, written
 // out so that lupdate sees it); SpecPanel translates them.
@@ -20,10 +21,26 @@ const units::Unit kHertz{"hz", "Hz", "frequency", 1.0};
 const units::Unit kMetrePerSecond{"m_s", "m/s", "speed", 1.0};
 const units::Unit kPlainNumber{"", "", "number", 1.0};
 
+/// What 0 means for the keys where it is no value (SpecField::zeroMeans).
+const char* zeroMeaningOf(std::string_view key) {
+  static const std::pair<std::string_view, const char*> meanings[] = {
+      {"gyro.bias_instability_deg_h", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "none")},
+      {"gyro.quantization_deg_s", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "none")},
+      {"gyro.range_deg_s", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "not given")},
+      {"gyro.g_sensitivity_deg_s_g", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "off")},
+      {"accel.bias_instability_ug", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "none")},
+      {"accel.quantization_mg", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "none")},
+      {"accel.range_g", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "not given")},
+  };
+  for (const auto& [k, meaning] : meanings)
+    if (k == key) return meaning;
+  return nullptr;
+}
+
 SpecField number(SpecGroup group, const char* label, std::string_view key, const units::Unit& u,
                  double plausibleMaximum, double* (*field)(SensorSpec&),
                  const char* note = nullptr, int component = -1) {
-  return {group, label, key, component, u, plausibleMaximum, false, note, field, nullptr};
+  return {group, label, key, component, u, plausibleMaximum, false, note, field, nullptr, zeroMeaningOf(key)};
 }
 
 }  // namespace

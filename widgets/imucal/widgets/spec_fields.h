@@ -30,6 +30,9 @@ struct SpecField {
   const char* note;      ///< tooltip beyond the key and unit, translated like `label`; may be null
   double* (*number)(SensorSpec&);  ///< the SI double, unless `whole`
   int* (*count)(SensorSpec&);      ///< the whole number, if `whole`
+  /// What 0 means where it is no value ("none", "not given", "off"), translated like
+  /// `label`; null where 0 is a value. The report writes it instead of the 0.
+  const char* zeroMeans = nullptr;
 
   /// The value in the display unit, exactly as it was typed if it was (units::fromSi).
   double displayValue(const SensorSpec& spec) const;
