@@ -1032,6 +1032,21 @@
         <source>Plots: %1</source>
         <translation>曲线：%1</translation>
     </message>
+    <message>
+        <source>cannot plan while the spec has a problem: %1</source>
+        <translation>规格存在问题，无法规划：%1</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::ProblemBar</name>
+    <message>
+        <source>Dismiss</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>Hide this message</source>
+        <translation>隐藏此消息</translation>
+    </message>
 </context>
 <context>
     <name>imucal::workbench::ReplaySource</name>
@@ -1246,6 +1261,10 @@
     <message>
         <source>live, on the spec&apos;s prior</source>
         <translation>实时，基于规格的先验</translation>
+    </message>
+    <message>
+        <source>Plan failed: %1.</source>
+        <translation>规划失败：%1。</translation>
     </message>
 </context>
 <context>

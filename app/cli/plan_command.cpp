@@ -121,6 +121,8 @@ int runPlan(const QStringList& arguments) {
     std::printf("\n  %zu turns, %.1f s in all; ended on %s; planned in %.3f s\n", plan.steps.size(), plan.totalTime,
                 plan.termination.c_str(), seconds);
     if (options.method == PlanOptions::Method::Shortest) std::printf("  %s\n", proofText(plan, plan.steps.size()).c_str());
+    const std::string shortfall = planShortfall(plan, spec);
+    if (!shortfall.empty()) std::fprintf(stderr, "imucal plan: %s\n", shortfall.c_str());
     std::printf("\n");
     printTermTable(spec, plan.finalObservability, plan.finalSigma);
     return int(kDone);

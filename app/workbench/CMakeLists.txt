@@ -26,6 +26,7 @@ add_library(imucal_workbench_lib STATIC
   result_table_model.h result_table_model.cpp
   source_panel.h source_panel.cpp
   guidance_panel.h guidance_panel.cpp
+  problem_bar.h problem_bar.cpp
   main_window.h main_window.cpp
 )
 set_target_properties(imucal_workbench_lib PROPERTIES AUTOMOC ON)

@@ -33,6 +33,7 @@
 #include "imucal/widgets/term_groups.h"
 #include "workbench/guidance_panel.h"
 #include "workbench/language.h"
+#include "workbench/problem_bar.h"
 #include "workbench/replay_source.h"
 #include "report/discrete_input.h"
 #include "workbench/result_table_model.h"
@@ -57,7 +58,7 @@ QScrollArea* scrolled(QWidget* content) {
 /// four-digit values in its fields.
 constexpr int kSpecPanelRoom = 80;
 
-constexpr int kMessageMs = 15000;  ///< how long a problem stays in the status bar
+constexpr int kSuccessMessageMs = 15000;  ///< how long a success stays in the status bar
 
 }  // namespace
 
@@ -77,7 +78,14 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   splitter_->setStretchFactor(1, 1);
   splitter_->setStretchFactor(2, 2);
   splitter_->setSizes({560, 400, 640});  // until the last run's layout is restored
-  setCentralWidget(splitter_);
+  problemBar_ = new ProblemBar;
+  auto* central = new QWidget;
+  auto* centralLayout = new QVBoxLayout(central);
+  centralLayout->setContentsMargins(0, 0, 0, 0);
+  centralLayout->setSpacing(2);
+  centralLayout->addWidget(problemBar_);
+  centralLayout->addWidget(splitter_, 1);
+  setCentralWidget(central);
   makeActions();
 
   rateLabel_ = new QLabel;
@@ -258,15 +266,26 @@ void MainWindow::newSession() {
   planModel_->clear();
 }
 
-void MainWindow::planSession() {
-  if (controller_.session().isRunning()) return;
+bool MainWindow::specIsValid() {
+  const QStringList problems = specPanel_->problems();
+  if (problems.isEmpty()) return true;
+  showProblem(tr("cannot plan while the spec has a problem: %1").arg(problems.join(QStringLiteral("; "))));
+  return false;
+}
+
+void MainWindow::planSession() { planFromPanel(); }
+
+bool MainWindow::planFromPanel() {
+  if (controller_.session().isRunning() || !specIsValid()) return false;
+  problemBar_->clear();  // a later success: the plan's own problem, if any, follows
   controller_.newSession(specPanel_->spec());
-  controller_.plan();
+  return controller_.plan();
 }
 
 void MainWindow::startSession() {
   if (controller_.session().isRunning()) return;
-  if (!controller_.session().plan() && !controller_.plan()) return;
+  if (!controller_.session().plan() && !planFromPanel()) return;
+  problemBar_->clear();
   const SourceChoice choice = sourcePanel_->choice();
   const SensorSpec& spec = controller_.session().spec();
   switch (choice.kind) {
@@ -325,7 +344,8 @@ bool MainWindow::exportTo(const QString& path) {
                                  sessionFile(controller_.folder(), session_files::kLog).toStdString());
     else
       writeSessionReport(controller_, discrete_, path);
-    statusBar()->showMessage(tr("written to %1").arg(path), kMessageMs);
+    problemBar_->clear();
+    statusBar()->showMessage(tr("written to %1").arg(path), kSuccessMessageMs);
     return true;
   } catch (const io::InputError& error) {
     showProblem(tr("cannot export: %1").arg(QString::fromStdString(error.what())));
@@ -406,7 +426,9 @@ void MainWindow::setRotationTimes(const std::vector<double>& times) {
   for (widgets::EstimatePlot* plot : estimatePlots_) plot->setRotationTimes(times);
 }
 
-void MainWindow::showProblem(const QString& message) { statusBar()->showMessage(message, kMessageMs); }
+void MainWindow::showProblem(const QString& message) { problemBar_->showProblem(message); }
+
+QString MainWindow::problem() const { return problemBar_->message(); }
 
 void MainWindow::saveSettings() {
   settings_.setValue(QStringLiteral("window/geometry"), saveGeometry());

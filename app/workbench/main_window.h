@@ -3,8 +3,8 @@
 // left, the cube and what to do now in the middle, the live plots and the results on
 // the right; a toolbar and menus for the workflow (new session, plan, start, stop, open
 // a saved session, export the result) with keyboard shortcuts; the sample rate, the
-// samples lost and the filter's health in the status bar; problems in the status bar's
-// message area. Layout, source and spec are kept between runs in QSettings.
+// samples lost and the filter's health in the status bar; problems in a bar above the
+// panels until dismissed or a later success. Layout, source and spec are kept between runs in QSettings.
 
 #include <QMainWindow>
 #include <memory>
@@ -32,6 +32,7 @@ class SpecPanel;
 namespace imucal::workbench {
 
 class GuidancePanel;
+class ProblemBar;
 class ResultTableModel;
 class SourcePanel;
 
@@ -60,6 +61,8 @@ class MainWindow : public QMainWindow {
   bool exportTo(const QString& path);
   /// Reads a discrete result (`imucal sixpos`) and compares it with the session's.
   bool compareWith(const QString& discretePath);
+  /// The problem message shown above the panels; empty when there is none.
+  QString problem() const;
   /// Writes the layout, source and spec to the settings (also done on close).
   void saveSettings();
 
@@ -77,6 +80,9 @@ class MainWindow : public QMainWindow {
   void makeActions();
   void newSession();
   void planSession();
+  /// Plans from the panel's spec; not while one of its fields is invalid (says which).
+  bool planFromPanel();
+  bool specIsValid();
   void startSession();
   void openWithDialog();
   void exportResult();
@@ -99,6 +105,7 @@ class MainWindow : public QMainWindow {
   widgets::SpecPanel* specPanel_ = nullptr;
   SourcePanel* sourcePanel_ = nullptr;
   GuidancePanel* guidance_ = nullptr;
+  ProblemBar* problemBar_ = nullptr;
   widgets::ObservabilityPlot* observabilityPlot_ = nullptr;
   std::vector<widgets::EstimatePlot*> estimatePlots_;
   QTabWidget* rightTabs_ = nullptr;

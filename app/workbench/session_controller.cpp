@@ -87,7 +87,10 @@ void SessionController::newSession(const SensorSpec& spec) {
 
 bool SessionController::plan() {
   try {
-    session_.setPlan(planPath(session_.spec()));
+    const Plan plan = planPath(session_.spec());
+    session_.setPlan(plan);
+    const std::string shortfall = planShortfall(plan, session_.spec());
+    if (!shortfall.empty()) emit problem(tr("Plan failed: %1.").arg(QString::fromStdString(shortfall)));
     return true;
   } catch (const PlanError& error) {
     emit problem(tr("cannot plan: %1").arg(QString::fromStdString(error.what())));

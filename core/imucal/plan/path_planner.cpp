@@ -1,8 +1,10 @@
 #include "imucal/plan/path_planner.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "imucal/plan/coarse_coverage.h"
+#include "imucal/plan/plan_target.h"
 #include "imucal/coarse/multi_position.h"
 #include "imucal/model/units.h"
 #include "imucal/plan/plan_search.h"
@@ -79,6 +81,29 @@ Plan planOfPath(const RotationSequence& sequence, double heading) {
   }
   plan.totalTime = sequence.totalTime();
   return plan;
+}
+
+std::string planShortfall(const Plan& plan, const SensorSpec& spec) {
+  if (plan.termination == "target") return {};
+  const PlanTarget target(spec);
+  std::vector<int> below;
+  for (int i = 0; i < spec.termCount(); ++i)
+    if (!target.met(plan.finalObservability, i)) below.push_back(i);
+  const auto share = [&](int i) { return plan.finalObservability(i) / target.degree()(i); };
+  std::sort(below.begin(), below.end(), [&](int a, int b) { return share(a) < share(b); });
+  char line[160];
+  std::snprintf(line, sizeof line, "the plan does not reach its target: it ends on %s after %zu turns (%.0f s) with %zu "
+                "terms below it",
+                plan.termination.c_str(), plan.steps.size(), plan.totalTime, below.size());
+  std::string text = line;
+  for (std::size_t k = 0; k < below.size() && k < 3; ++k) {
+    const int i = below[k];
+    std::snprintf(line, sizeof line, "%s %s at degree %.2f of %.3g", k == 0 ? ":" : ",",
+                  std::string(kTermNames[std::size_t(i)]).c_str(), plan.finalObservability(i), target.degree()(i));
+    text += line;
+  }
+  return text + ". Check the spec's sigmas of those terms for a unit slip (a prior far below the sensor's makes "
+                "the target out of reach), or allow more turns (plan.max_rotations) or a lower target";
 }
 
 }  // namespace imucal

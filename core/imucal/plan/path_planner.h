@@ -91,4 +91,9 @@ std::vector<std::string> planningProblems(const SensorSpec& spec);
 /// Plans a path for the spec; throws PlanError with the reasons when it cannot.
 Plan planPath(const SensorSpec& spec, const PlanOptions& options = {});
 
+/// Why `plan` ends short of its target, in a sentence for the user: how it ended, the
+/// terms furthest below their target (degree of target), and what to check; empty when
+/// it reaches the target.
+std::string planShortfall(const Plan& plan, const SensorSpec& spec);
+
 }  // namespace imucal

@@ -1,0 +1,96 @@
+// What the window says when something is wrong, offscreen: no plan while a spec field
+// is invalid (and the message names it), a plan that cannot reach its target shown as
+// failed with its weakest terms, and a problem message that stays until dismissed or a
+// later success.
+#include <QAction>
+#include <QLineEdit>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QtTest>
+
+#include "workbench/main_window.h"
+#include "workbench/problem_bar.h"
+
+using namespace imucal;
+using namespace imucal::workbench;
+
+namespace {
+
+/// Types `text` into the spec panel's field of `key` as a user would (editing finished).
+void typeInto(MainWindow& window, const QString& key, const QString& text) {
+  auto* edit = window.findChild<QLineEdit*>(key);
+  QVERIFY2(edit, qPrintable(key));
+  edit->setText(text);
+  emit edit->editingFinished();
+}
+
+}  // namespace
+
+class TestWorkbenchProblems : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void init() {
+    settingsDir_ = std::make_unique<QTemporaryDir>();
+    settings_ = std::make_unique<QSettings>(settingsDir_->filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+    window_ = std::make_unique<MainWindow>(*settings_);
+    window_->show();
+  }
+  void cleanup() {
+    window_.reset();
+    settings_.reset();
+    settingsDir_.reset();
+  }
+
+  void anInvalidFieldGivesNoPlan() {
+    MainWindow& window = *window_;
+    typeInto(window, QStringLiteral("plan.rotation_rate_deg_s"), QStringLiteral("20 deg/s"));
+    window.action(MainWindow::Action::Plan)->trigger();
+    QVERIFY(!window.controller().session().plan());
+    const QString problem = window.problem();
+    QVERIFY2(problem.contains(QStringLiteral("cannot plan")) && problem.contains(QStringLiteral("Rotation rate")),
+             qPrintable(problem));
+    // Corrected, the plan comes and the message goes.
+    typeInto(window, QStringLiteral("plan.rotation_rate_deg_s"), QStringLiteral("20"));
+    window.action(MainWindow::Action::Plan)->trigger();
+    QVERIFY(window.controller().session().plan());
+    QVERIFY2(window.problem().isEmpty(), qPrintable(window.problem()));
+  }
+
+  void aPlanShortOfItsTargetIsShownAsFailed() {
+    // The g-for-mg slip: an accelerometer bias of 0.002 mg, a prior the plan
+    // cannot improve on ten times.
+    MainWindow& window = *window_;
+    typeInto(window, QStringLiteral("accel.bias_mg"), QStringLiteral("0.002"));
+    window.action(MainWindow::Action::Plan)->trigger();
+    QVERIFY(window.controller().session().plan());
+    const QString problem = window.problem();
+    QVERIFY2(problem.startsWith(QStringLiteral("Plan failed")) && problem.contains(QStringLiteral("Ba")),
+             qPrintable(problem));
+  }
+
+  void aProblemStaysUntilDismissed() {
+    MainWindow& window = *window_;
+    typeInto(window, QStringLiteral("plan.rotation_rate_deg_s"), QStringLiteral("fast"));
+    window.action(MainWindow::Action::Plan)->trigger();
+    QVERIFY(!window.problem().isEmpty());
+    QTest::qWait(50);
+    QVERIFY(!window.problem().isEmpty());  // no timer takes it away
+    auto* bar = window.findChild<ProblemBar*>();
+    QVERIFY(bar);
+    auto* dismiss = bar->findChild<QToolButton*>();
+    QVERIFY(dismiss);
+    dismiss->click();
+    QVERIFY(window.problem().isEmpty());
+    QVERIFY(bar->isHidden());
+  }
+
+ private:
+  std::unique_ptr<QTemporaryDir> settingsDir_;
+  std::unique_ptr<QSettings> settings_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+QTEST_MAIN(TestWorkbenchProblems)
+#include "test_workbench_problems.moc"
