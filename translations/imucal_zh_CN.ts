@@ -1036,6 +1036,14 @@
         <source>cannot plan while the spec has a problem: %1</source>
         <translation>规格存在问题，无法规划：%1</translation>
     </message>
+    <message>
+        <source>Stop the running session? What it recorded stays in its session folder, but it gives no result.</source>
+        <translation>停止正在运行的会话？已记录的数据保留在会话文件夹中，但不会得出结果。</translation>
+    </message>
+    <message>
+        <source>A session is running. Quit, and end it without a result?</source>
+        <translation>会话正在运行。是否退出并在没有结果的情况下结束它？</translation>
+    </message>
 </context>
 <context>
     <name>imucal::workbench::ProblemBar</name>

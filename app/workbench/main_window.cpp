@@ -9,6 +9,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -69,6 +70,9 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
       resultModel_(std::make_unique<ResultTableModel>()),
       comparisonModel_(std::make_unique<widgets::ComparisonTableModel>()) {
   setWindowTitle(tr("imucal workbench"));
+  confirm_ = [this](const QString& question) {
+    return QMessageBox::question(this, windowTitle(), question) == QMessageBox::Yes;
+  };
   splitter_ = new QSplitter(Qt::Horizontal);
   splitter_->addWidget(makeLeft());
   guidance_ = new GuidancePanel;
@@ -230,7 +234,7 @@ void MainWindow::makeActions() {
     menu->addAction(action);
     if (s.which != Action::Quit) toolbar->addAction(action);
   }
-  connect(action(Action::Stop), &QAction::triggered, &controller_, &SessionController::stop);
+  connect(action(Action::Stop), &QAction::triggered, this, &MainWindow::stopSession);
   connect(action(Action::Quit), &QAction::triggered, this, &QWidget::close);
   makeLanguageMenu();
 }
@@ -438,7 +442,20 @@ void MainWindow::saveSettings() {
   sourcePanel_->save(settings_);
 }
 
+void MainWindow::stopSession() {
+  if (controller_.session().isRunning() &&
+      !confirm_(tr("Stop the running session? What it recorded stays in its session folder, but it gives no "
+                   "result.")))
+    return;
+  controller_.stop();
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (controller_.session().isRunning() &&
+      !confirm_(tr("A session is running. Quit, and end it without a result?"))) {
+    event->ignore();
+    return;
+  }
   saveSettings();
   controller_.stop();
   event->accept();

@@ -7,6 +7,7 @@
 // panels until dismissed or a later success. Layout, source and spec are kept between runs in QSettings.
 
 #include <QMainWindow>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -61,6 +62,11 @@ class MainWindow : public QMainWindow {
   bool exportTo(const QString& path);
   /// Reads a discrete result (`imucal sixpos`) and compares it with the session's.
   bool compareWith(const QString& discretePath);
+  /// Asks the user a yes/no question before a running session is ended (quit, stop);
+  /// a message box unless replaced (tests).
+  using Confirmation = std::function<bool(const QString& question)>;
+  void setConfirmation(Confirmation confirm) { confirm_ = std::move(confirm); }
+
   /// The problem message shown above the panels; empty when there is none.
   QString problem() const;
   /// Writes the layout, source and spec to the settings (also done on close).
@@ -84,6 +90,8 @@ class MainWindow : public QMainWindow {
   bool planFromPanel();
   bool specIsValid();
   void startSession();
+  /// Stops the running session once the user confirms.
+  void stopSession();
   void openWithDialog();
   void exportResult();
   void compareWithDiscrete();
@@ -106,6 +114,7 @@ class MainWindow : public QMainWindow {
   SourcePanel* sourcePanel_ = nullptr;
   GuidancePanel* guidance_ = nullptr;
   ProblemBar* problemBar_ = nullptr;
+  Confirmation confirm_;
   widgets::ObservabilityPlot* observabilityPlot_ = nullptr;
   std::vector<widgets::EstimatePlot*> estimatePlots_;
   QTabWidget* rightTabs_ = nullptr;

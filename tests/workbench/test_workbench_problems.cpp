@@ -1,7 +1,7 @@
 // What the window says when something is wrong, offscreen: no plan while a spec field
 // is invalid (and the message names it), a plan that cannot reach its target shown as
-// failed with its weakest terms, and a problem message that stays until dismissed or a
-// later success.
+// failed with its weakest terms, a problem message that stays until dismissed or a
+// later success, and a question before a running session is quit or stopped.
 #include <QAction>
 #include <QLineEdit>
 #include <QSettings>
@@ -11,6 +11,7 @@
 
 #include "workbench/main_window.h"
 #include "workbench/problem_bar.h"
+#include "workbench/source_panel.h"
 
 using namespace imucal;
 using namespace imucal::workbench;
@@ -68,6 +69,37 @@ class TestWorkbenchProblems : public QObject {
     const QString problem = window.problem();
     QVERIFY2(problem.startsWith(QStringLiteral("Plan failed")) && problem.contains(QStringLiteral("Ba")),
              qPrintable(problem));
+  }
+
+  void quitAndStopAskWhileRunning() {
+    MainWindow& window = *window_;
+    window.controller().setSessionRoot(settingsDir_->filePath(QStringLiteral("sessions")));
+    SourceChoice choice;
+    choice.kind = SourceChoice::Kind::Simulated;
+    choice.seed = 1;
+    choice.speed = 1.0;  // real time: still running when asked
+    window.sourcePanel().setChoice(choice);
+    QStringList asked;
+    bool answer = false;
+    window.setConfirmation([&](const QString& question) {
+      asked << question;
+      return answer;
+    });
+    window.close();  // not running: no question
+    QVERIFY(asked.isEmpty());
+    window.show();
+    window.action(MainWindow::Action::Start)->trigger();
+    QVERIFY(window.controller().session().isRunning());
+    window.close();
+    QCOMPARE(asked.size(), 1);
+    QVERIFY(window.isVisible() && window.controller().session().isRunning());  // "no" keeps it
+    window.action(MainWindow::Action::Stop)->trigger();
+    QCOMPARE(asked.size(), 2);
+    QVERIFY(window.controller().session().isRunning());
+    answer = true;
+    window.action(MainWindow::Action::Stop)->trigger();
+    QCOMPARE(asked.size(), 3);
+    QVERIFY(!window.controller().session().isRunning());
   }
 
   void aProblemStaysUntilDismissed() {
