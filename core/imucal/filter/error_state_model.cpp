@@ -191,11 +191,16 @@ StillRateObservation stillRateObservation(const LinearizationPoint& p, const Tra
   o.H.block<3, 3>(0, kSensor) = Matrix3d::Identity();
   o.H.block<3, 9>(0, kSensor + 6) = fullMatrixJacobian(p.omega_b);
   o.H.block<3, 9>(0, kSensor + kGSensitivityOffset) = fullMatrixJacobian(p.f_b);
-  Eigen::Matrix<double, kNavStateCount, 3> G = Eigen::Matrix<double, kNavStateCount, 3>::Zero();
-  G.topRows<3>() = -p.C_nb;
-  o.M.topRows<kNavStateCount>() = 0.5 * arw * arw * (Phi.A * G + G);
+  o.M.topRows<kNavStateCount>() = stillRateCrossCovariance(Phi, p.C_nb, arw);
   o.R = Matrix3d::Identity() * (arw * arw / T);
   return o;
+}
+
+Eigen::Matrix<double, kNavStateCount, 3> stillRateCrossCovariance(const Transition& Phi, const Matrix3d& C_nb,
+                                                                   double arw) {
+  Eigen::Matrix<double, kNavStateCount, 3> G = Eigen::Matrix<double, kNavStateCount, 3>::Zero();
+  G.topRows<3>() = -C_nb;
+  return 0.5 * arw * arw * (Phi.A * G + G);
 }
 
 namespace {

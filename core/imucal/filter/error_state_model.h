@@ -136,6 +136,10 @@ struct StillRateObservation {
 };
 StillRateObservation stillRateObservation(const LinearizationPoint& point, const Transition& Phi, double arw,
                                           double T);
+/// M's navigation rows alone, 0.5 (A + I) [-C_nb; 0; 0] ARW^2 (what a window of
+/// intervals adds up, still_rate_window.h).
+Eigen::Matrix<double, kNavStateCount, 3> stillRateCrossCovariance(const Transition& Phi,
+                                                                   const Eigen::Matrix3d& C_nb, double arw);
 /// The update above on the states of a model of `termCount` terms; returns the gain
 /// (39x3, zero beyond the model's states).
 Eigen::Matrix<double, kStateCount, 3> updateStillRate(StateMatrix& P, const StillRateObservation& o,

@@ -15,7 +15,7 @@ void StillRateWindow::add(const Transition& Phi, const LinearizationPoint& point
       Phi.A * cross_.topRows<kNavStateCount>() + Phi.B * cross_.bottomRows<kSensorStateCount>();
   cross_.topRows<kNavStateCount>() = nav;
   // This interval's noise: M T of error_state_model.h (M is the covariance with the mean).
-  cross_ += T * stillRateObservation(point, Phi, arw, T).M;
+  cross_.topRows<kNavStateCount>() += T * stillRateCrossCovariance(Phi, point.C_nb, arw);
   time_ += T;
   angle_ += angle;
   sum_.C_nb += T * point.C_nb;
