@@ -21,6 +21,8 @@ add_library(imucal_widgets STATIC
   imucal/widgets/snapshot_series.h imucal/widgets/snapshot_series.cpp
   imucal/widgets/term_groups.h imucal/widgets/term_groups.cpp
   imucal/widgets/plot_style.h imucal/widgets/plot_style.cpp
+  imucal/widgets/plot_interaction.h imucal/widgets/plot_interaction.cpp
+  imucal/widgets/end_labels.h imucal/widgets/end_labels.cpp
   imucal/widgets/convergence_plot.h imucal/widgets/convergence_plot.cpp
   imucal/widgets/observability_plot.h imucal/widgets/observability_plot.cpp
   imucal/widgets/estimate_plot.h imucal/widgets/estimate_plot.cpp

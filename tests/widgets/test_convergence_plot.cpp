@@ -1,7 +1,11 @@
 // The convergence plots and their data: buffer ranges, series adapters read by index
 // (no copies), thinning, display units, curve counts, axis ranges after appends, the
 // log axis, legend toggles, dash patterns within a group, rotation markers and their
-// numbers, and coalesced replots.
+// numbers, and coalesced replots; the observability plot's weakest five, end labels,
+// count and prediction; the readout under the cursor, zoom and pan.
+#include <QApplication>
+#include <QMouseEvent>
+#include <QSet>
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -16,6 +20,8 @@
 #include <qwt_text.h>
 
 #include "imucal/model/units.h"
+#include "imucal/widgets/display_text.h"
+#include "imucal/widgets/end_labels.h"
 #include "imucal/widgets/estimate_plot.h"
 #include "imucal/widgets/observability_plot.h"
 #include "imucal/widgets/snapshot_series.h"
@@ -40,10 +46,53 @@ CalibrationSnapshot syntheticSnapshot(int k) {
   return s;
 }
 
+/// Snapshot k of a run whose degrees stay at `degrees` (t = k / 10 s).
+CalibrationSnapshot flatSnapshot(int k, const TermVector& degrees) {
+  CalibrationSnapshot s = syntheticSnapshot(k);
+  s.observability = degrees;
+  return s;
+}
+
+/// Degrees 20 + term, except the five weakest: Kgzy 2, Kazz 3, Bay 4, Kgxx 5, Kaxx 6.
+TermVector fiveWeakDegrees() {
+  TermVector degrees;
+  for (int term = 0; term < kTermCount; ++term) degrees(term) = 20.0 + term;
+  degrees(11) = 2.0;
+  degrees(20) = 3.0;
+  degrees(4) = 4.0;
+  degrees(6) = 5.0;
+  degrees(15) = 6.0;
+  return degrees;
+}
+
 std::vector<CalibrationSnapshot> syntheticRun(int count) {
   std::vector<CalibrationSnapshot> run;
   for (int k = 0; k < count; ++k) run.push_back(syntheticSnapshot(k));
   return run;
+}
+
+/// A mouse event on the plot's canvas, as a user's hand makes it.
+void sendMouse(ConvergencePlot& plot, QEvent::Type type, const QPoint& position, Qt::MouseButton button,
+               Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+  QMouseEvent event(type, position, plot.canvas()->mapToGlobal(position), button, buttons, modifiers);
+  QApplication::sendEvent(plot.canvas(), &event);
+}
+
+void drag(ConvergencePlot& plot, const QPoint& from, const QPoint& to, Qt::KeyboardModifiers modifiers) {
+  sendMouse(plot, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, modifiers);
+  sendMouse(plot, QEvent::MouseMove, (from + to) / 2, Qt::NoButton, Qt::LeftButton, modifiers);
+  sendMouse(plot, QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, modifiers);
+  sendMouse(plot, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, modifiers);
+}
+
+/// The canvas pixel of a point in plot coordinates.
+QPoint canvasPixel(const QwtPlot& plot, const QPointF& point) {
+  return QPoint(qRound(plot.canvasMap(QwtPlot::xBottom).transform(point.x())),
+                qRound(plot.canvasMap(QwtPlot::yLeft).transform(point.y())));
+}
+
+bool sameInterval(const QwtScaleDiv& axis, double lower, double upper) {
+  return std::abs(axis.lowerBound() - lower) < 1e-9 && std::abs(axis.upperBound() - upper) < 1e-9;
 }
 
 int attachedItems(const QwtPlot& plot, int rtti) {
@@ -153,8 +202,9 @@ class TestConvergencePlot : public QObject {
   void observabilityPlotHasAllTermsAndTheTarget() {
     SnapshotBuffer buffer;
     ObservabilityPlot plot(buffer);
-    QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotCurve), kTermCount);
-    QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotMarker), 1);
+    QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotCurve), 2 * kTermCount);  // achieved and predicted
+    QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotMarker), 2);  // the target, the ring on the weakest
+    QVERIFY(plot.legend() == nullptr);  // the end labels name the curves
     QCOMPARE(plot.targetMarker()->yValue(), 10.0);
     QCOMPARE(plot.terms().size(), std::size_t(kTermCount));
     // The G curves show only for a model with g-sensitivity.
@@ -192,6 +242,226 @@ class TestConvergencePlot : public QObject {
     plot.setTarget(30.0);
     plot.replot();
     QVERIFY(plot.axisScaleDiv(QwtPlot::yLeft).upperBound() >= 30.0);
+  }
+
+  void weakestFiveInColourTheRestFaded() {
+    SnapshotBuffer buffer;
+    ObservabilityPlot plot(buffer);
+    plot.replot();
+    QCOMPARE(plot.weakestTerm(), -1);  // no data, nothing to rank
+    QVERIFY(plot.emphasisedTerms().empty() && plot.summaryText().isEmpty());
+    for (int k = 0; k < 50; ++k) buffer.append(flatSnapshot(k, fiveWeakDegrees()));
+    plot.setTarget(3.5);  // all but Kgzy (2) and Kazz (3) reach it
+    plot.replot();
+    QCOMPARE(plot.termsAtTarget(), 19);
+    QCOMPARE(plot.weakestTerm(), 11);
+    QCOMPARE(plot.summaryText(), QStringLiteral("19 of 21 at target, weakest Kgzy ") + significantText(2.0, 3));
+    QCOMPARE(plot.title().text(), QStringLiteral("Observability degree: ") + plot.summaryText());  // shown there
+    QCOMPARE(plot.emphasisedTerms(), (std::vector<int>{4, 6, 11, 15, 20}));
+    int thick = 0;
+    QSet<QRgb> colours;
+    for (int term = 0; term < kBaseTermCount; ++term) {
+      const QPen pen = plot.curve(term)->pen();
+      const bool emphasised = pen.widthF() > 2.0;
+      thick += emphasised ? 1 : 0;
+      if (emphasised) colours.insert(pen.color().rgb());
+      else QCOMPARE(pen.color(), QColor(190, 190, 190));
+      QVERIFY(pen.style() == Qt::SolidLine);
+    }
+    QCOMPARE(thick, 5);
+    QCOMPARE(colours.size(), 5);  // five colours for the five
+
+    // The G terms count only in a model that has them.
+    plot.setTermCount(kTermCount);
+    plot.replot();
+    QCOMPARE(plot.summaryText(), QStringLiteral("28 of 30 at target, weakest Kgzy ") + significantText(2.0, 3));
+  }
+
+  void weakestFollowsTheLatestSnapshot() {
+    SnapshotBuffer buffer;
+    ObservabilityPlot plot(buffer);
+    buffer.append(flatSnapshot(0, fiveWeakDegrees()));
+    TermVector later = fiveWeakDegrees();
+    later(11) = 50.0;  // Kgzy catches up: Kazz is the weakest now, Bgx among the five
+    later(0) = 7.0;
+    buffer.append(flatSnapshot(1, later));
+    plot.replot();
+    QCOMPARE(plot.weakestTerm(), 20);
+    QCOMPARE(plot.emphasisedTerms(), (std::vector<int>{0, 4, 6, 15, 20}));
+    QCOMPARE(plot.termsAtTarget(), 16);  // target 10: Bgx, Bay, Kgxx, Kaxx, Kazz below it
+    QCOMPARE(plot.weakestMarker()->value(), QPointF(0.1, 3.0));
+    QVERIFY(plot.weakestMarker()->isVisible());
+  }
+
+  void endLabelsSitAtTheCurveEnds() {
+    SnapshotBuffer buffer;
+    ObservabilityPlot plot(buffer);
+    plot.resize(800, 500);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    TermVector crowded = fiveWeakDegrees();  // the five ending within 2 % of each other
+    for (const int term : {4, 6, 11, 15, 20}) crowded(term) = 2.0 + 0.01 * term;
+    for (int k = 0; k < 100; ++k) buffer.append(flatSnapshot(k, crowded));
+    plot.replot();
+    const std::vector<EndLabel>& labels = plot.endLabels()->labels();
+    QCOMPARE(labels.size(), std::size_t(5));
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      const int term = plot.emphasisedTerms()[i];
+      QCOMPARE(labels[i].text, termName(term));
+      QCOMPARE(labels[i].point, plot.curve(term)->data()->sample(plot.curve(term)->dataSize() - 1));
+      QCOMPARE(labels[i].point, QPointF(9.9, crowded(term)));
+      QCOMPARE(labels[i].colour, plot.curve(term)->pen().color());
+    }
+    // There is room right of the ends, and the labels stand apart, inside the canvas.
+    QVERIFY(plot.axisScaleDiv(QwtPlot::xBottom).upperBound() >= 9.9 * 1.07);
+    const QRectF canvasRect = plot.canvas()->contentsRect();
+    const std::vector<QRectF> rects = plot.endLabels()->placements(
+        plot.canvasMap(QwtPlot::xBottom), plot.canvasMap(QwtPlot::yLeft), canvasRect, plot.canvas()->font());
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+      QVERIFY(rects[i].left() > canvasPixel(plot, labels[i].point).x());
+      QVERIFY(rects[i].top() >= canvasRect.top() && rects[i].bottom() <= canvasRect.bottom());
+      for (std::size_t j = 0; j < i; ++j) QVERIFY2(!rects[i].intersects(rects[j]), qPrintable(labels[i].text));
+    }
+    // At the right edge of the canvas, left of the point.
+    plot.zoomTo(QRectF(QPointF(0.0, 1.5), QPointF(9.9, 60.0)));
+    const std::vector<QRectF> edge = plot.endLabels()->placements(
+        plot.canvasMap(QwtPlot::xBottom), plot.canvasMap(QwtPlot::yLeft), canvasRect, plot.canvas()->font());
+    for (std::size_t i = 0; i < edge.size(); ++i) QVERIFY(edge[i].right() < canvasPixel(plot, labels[i].point).x());
+  }
+
+  void predictionIsDashedBesideTheAchieved() {
+    SnapshotBuffer buffer;
+    ObservabilityPlot plot(buffer);
+    TermVector start = TermVector::Ones(), end = fiveWeakDegrees();
+    end(11) = 80.0;  // the plan expects Kgzy to come good; Bgx to stay weak
+    end(0) = 1.5;
+    plot.setPrediction({0.0, 60.0, 200.0}, {start, 0.5 * (start + end), end});
+    plot.replot();
+    QCOMPARE(plot.predictedCurve(11)->dataSize(), size_t(3));
+    QCOMPARE(plot.predictedCurve(11)->data()->sample(1), QPointF(60.0, 40.5));
+    QCOMPARE(plot.predictedCurve(11)->data()->sample(2), QPointF(200.0, 80.0));
+    // Before the run: the weakest of the prediction's end, labelled there.
+    QCOMPARE(plot.weakestTerm(), 0);
+    QCOMPARE(plot.emphasisedTerms(), (std::vector<int>{0, 4, 6, 15, 20}));
+    QVERIFY(plot.summaryText().isEmpty());  // nothing achieved yet
+    QCOMPARE(plot.endLabels()->labels().front().point, QPointF(200.0, 1.5));
+    QVERIFY(plot.axisScaleDiv(QwtPlot::xBottom).upperBound() >= 200.0);
+
+    for (int k = 0; k < 50; ++k) buffer.append(flatSnapshot(k, fiveWeakDegrees()));
+    plot.replot();
+    for (const int term : plot.emphasisedTerms()) {
+      const QPen achieved = plot.curve(term)->pen(), predicted = plot.predictedCurve(term)->pen();
+      QVERIFY(plot.predictedCurve(term)->isVisible());
+      QCOMPARE(predicted.color(), achieved.color());
+      QCOMPARE(predicted.style(), Qt::CustomDashLine);
+      QVERIFY(predicted.widthF() < achieved.widthF());
+    }
+    QVERIFY(!plot.predictedCurve(1)->isVisible());  // a faded term's prediction is left out
+    // Hiding a term hides its prediction too.
+    plot.setTermVisible(11, false);
+    plot.replot();
+    QVERIFY(!plot.predictedCurve(11)->isVisible() && !plot.curve(11)->isVisible());
+    plot.clearPrediction();
+    plot.replot();
+    QCOMPARE(plot.predictedCurve(4)->dataSize(), size_t(0));
+    QVERIFY(!plot.predictedCurve(4)->isVisible());
+  }
+
+  void readoutNamesTheNearestTerm() {
+    SnapshotBuffer buffer;
+    ObservabilityPlot plot(buffer);
+    plot.resize(800, 500);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    for (int k = 0; k < 100; ++k) buffer.append(flatSnapshot(k, fiveWeakDegrees()));
+    plot.replot();
+    const QString onKgzy = plot.readoutAt(canvasPixel(plot, QPointF(5.0, 2.0)));
+    // the value where the cursor is: 2 within a pixel
+    QVERIFY2(onKgzy.startsWith(QStringLiteral("Kgzy: 5.0 s, 2.0")) ||
+                 onKgzy.startsWith(QStringLiteral("Kgzy: 5.0 s, 1.9")),
+             qPrintable(onKgzy));
+    const QString onKazz = plot.readoutAt(canvasPixel(plot, QPointF(2.0, 3.0)) + QPoint(0, 4));  // a little below
+    QVERIFY2(onKazz.startsWith(QStringLiteral("Kazz: 2.0 s, ")), qPrintable(onKazz));
+    // Far from every curve: time and value only.
+    const QPoint empty = canvasPixel(plot, QPointF(5.0, 10.0));
+    QCOMPARE(plot.readoutAt(empty),
+             QStringLiteral("%1 s, %2")
+                 .arg(fixedText(plot.invTransform(QwtPlot::xBottom, empty.x()), 1),
+                      significantText(plot.invTransform(QwtPlot::yLeft, empty.y()), 3)));
+
+    // An estimate plot says its unit.
+    EstimatePlot biases(buffer, TermGroup::GyroBias);
+    biases.resize(800, 500);
+    biases.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&biases));
+    biases.replot();
+    const QString onBgx = biases.readoutAt(canvasPixel(biases, QPointF(5.0, 20.0)));
+    QVERIFY2(onBgx.startsWith(QStringLiteral("Bgx: 5.0 s, ")) && onBgx.endsWith(QStringLiteral(" \u00B0/h")),
+             qPrintable(onBgx));
+  }
+
+  void zoomStaysWhileSnapshotsArrive() {
+    SnapshotBuffer buffer;
+    CountingPlot plot(buffer);
+    plot.resize(800, 500);
+    buffer.append(syntheticRun(100));
+    plot.replot();
+    QVERIFY(!plot.isZoomed());
+    plot.zoomTo(QRectF(QPointF(2.0, 1.5), QPointF(6.0, 3.0)));
+    QVERIFY(plot.isZoomed());
+    QVERIFY(sameInterval(plot.axisScaleDiv(QwtPlot::xBottom), 2.0, 6.0));
+    QVERIFY(sameInterval(plot.axisScaleDiv(QwtPlot::yLeft), 1.5, 3.0));
+    for (int k = 100; k < 400; ++k) buffer.append(syntheticSnapshot(k));
+    QTRY_VERIFY_WITH_TIMEOUT(!plot.isReplotPending(), 1000);  // the live replot
+    QVERIFY(sameInterval(plot.axisScaleDiv(QwtPlot::xBottom), 2.0, 6.0));
+    QVERIFY(sameInterval(plot.axisScaleDiv(QwtPlot::yLeft), 1.5, 3.0));
+    QCOMPARE(plot.curve(20)->dataSize(), size_t(400));  // the data went in all the same
+    plot.resetZoom();
+    QVERIFY(!plot.isZoomed());
+    QVERIFY(plot.axisScaleDiv(QwtPlot::xBottom).upperBound() >= 39.9);
+    QVERIFY(plot.axisScaleDiv(QwtPlot::yLeft).upperBound() >= 1.0 + 0.21 * 399);
+    // and follows the data again
+    for (int k = 400; k < 600; ++k) buffer.append(syntheticSnapshot(k));
+    plot.replot();
+    QVERIFY(plot.axisScaleDiv(QwtPlot::xBottom).upperBound() >= 59.9);
+    // A new session forgets the zoom.
+    plot.zoomTo(QRectF(QPointF(2.0, 1.5), QPointF(6.0, 3.0)));
+    buffer.clear();
+    plot.replot();
+    QVERIFY(!plot.isZoomed());
+  }
+
+  void mouseZoomsPansAndResets() {
+    SnapshotBuffer buffer;
+    ObservabilityPlot plot(buffer);
+    plot.resize(800, 500);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    buffer.append(syntheticRun(200));
+    plot.replot();
+    // A drag zooms into its rectangle.
+    const QPoint from(200, 100), to(500, 300);
+    const double t0 = plot.invTransform(QwtPlot::xBottom, from.x()), t1 = plot.invTransform(QwtPlot::xBottom, to.x());
+    drag(plot, from, to, Qt::NoModifier);
+    QVERIFY(plot.isZoomed());
+    const QwtScaleDiv zoomed = plot.axisScaleDiv(QwtPlot::xBottom);
+    QVERIFY2(std::abs(zoomed.lowerBound() - t0) < 0.1 && std::abs(zoomed.upperBound() - t1) < 0.1,
+             qPrintable(QStringLiteral("%1 %2").arg(zoomed.lowerBound()).arg(zoomed.upperBound())));
+    // A right click: the whole run again.
+    sendMouse(plot, QEvent::MouseButtonPress, to, Qt::RightButton, Qt::RightButton);
+    sendMouse(plot, QEvent::MouseButtonRelease, to, Qt::RightButton, Qt::NoButton);
+    QVERIFY(!plot.isZoomed());
+    QVERIFY(plot.axisScaleDiv(QwtPlot::xBottom).upperBound() >= 19.9);
+    // Shift + drag pans: the interval moves, its width stays.
+    const QwtScaleDiv before = plot.axisScaleDiv(QwtPlot::xBottom);
+    drag(plot, QPoint(400, 200), QPoint(300, 200), Qt::ShiftModifier);
+    const QwtScaleDiv panned = plot.axisScaleDiv(QwtPlot::xBottom);
+    QVERIFY(plot.isZoomed());
+    QVERIFY(panned.lowerBound() > before.lowerBound());
+    QVERIFY(std::abs(panned.range() - before.range()) < 1e-6 * before.range());
+    // A double-click: the whole run again, from a pan too.
+    QTest::mouseDClick(plot.canvas(), Qt::LeftButton, Qt::NoModifier, QPoint(400, 200));
+    QVERIFY(!plot.isZoomed());
   }
 
   void groupPlotHasEstimatesBandsAndTruth() {
@@ -276,7 +546,7 @@ class TestConvergencePlot : public QObject {
     plot.replot();
     const std::vector<int> narrow = plot.numberedRotations();
     QCOMPARE(plot.rotationMarkerCount(), std::size_t(30));  // every marker stays
-    QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotMarker), 31);
+    QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotMarker), 32);
     QVERIFY2(!narrow.empty() && narrow.size() < 30, qPrintable(QString::number(narrow.size())));
     const int step = narrow.front();
     for (std::size_t k = 0; k < narrow.size(); ++k) QCOMPARE(narrow[k], step * static_cast<int>(k + 1));
@@ -296,9 +566,9 @@ class TestConvergencePlot : public QObject {
     ObservabilityPlot plot(buffer);
     plot.setRotationTimes({60.0, 120.0, 180.0});
     QCOMPARE(plot.rotationMarkerCount(), std::size_t(3));
-    QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotMarker), 4);
+    QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotMarker), 5);
     plot.setRotationTimes({90.0});
-    QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotMarker), 2);
+    QCOMPARE(attachedItems(plot, QwtPlotItem::Rtti_PlotMarker), 3);
   }
 
   void appendsCoalesceIntoOneReplot() {

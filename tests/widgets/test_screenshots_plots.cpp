@@ -12,6 +12,7 @@
 #include <QtTest>
 
 #include "imucal/filter/calibration_filter.h"
+#include "imucal/filter/covariance_analysis.h"
 #include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/model/units.h"
@@ -51,6 +52,23 @@ void saveCube(const QString& name, const CubeScene& scene) {
   }
   QVERIFY(image.save(screenshotPath(name)));
   verifyNotBlank(screenshotPath(name));
+}
+
+/// The covariance analysis's degree along the ideal path, every `interval` s: the
+/// planner's prediction, to draw beside the achieved degree.
+void predictDegrees(const RotationSequence& path, const SensorSpec& spec, double interval, std::vector<double>& times,
+                    std::vector<TermVector>& degrees) {
+  SensorSpec ideal = spec;
+  ideal.handMotion = {};  // the planned motion, as analyzePath
+  const Trajectory trajectory = buildTrajectory(path, ideal, 0);
+  const CovarianceAnalysis analysis(spec);
+  CovarianceState state = analysis.start(trajectory, path.initialStill);
+  for (double t = 0.0;; t += interval) {
+    times.push_back(t);
+    degrees.push_back(analysis.observability(state));
+    if (t >= trajectory.duration()) break;
+    analysis.propagate(state, trajectory, t, std::min(t + interval, trajectory.duration()));
+  }
 }
 
 void savePlot(const QString& name, ConvergencePlot& plot, const QSize& size) {
@@ -113,10 +131,26 @@ class TestScreenshotsPlots : public QObject {
     for (const auto& turn : run.turns) rotations.push_back(turn.first);
     QCOMPARE(rotations.size(), path.turns.size());
 
+    std::vector<double> predictedTimes;
+    std::vector<TermVector> predictedDegrees;
+    predictDegrees(path, spec, 5.0, predictedTimes, predictedDegrees);
     ObservabilityPlot observability(buffer);
     observability.setTarget(spec.plan.targetObservability);
     observability.setRotationTimes(rotations);
+    observability.setPrediction(predictedTimes, predictedDegrees);
     savePlot(QStringLiteral("observability.png"), observability, QSize(1100, 700));
+    QCOMPARE(observability.emphasisedTerms().size(), std::size_t(ObservabilityPlot::kEmphasised));
+    QVERIFY(observability.summaryText().contains(QStringLiteral(" of 21 at target, weakest ")));
+    // Half-way through the run, as the live plot shows it, and zoomed into it.
+    SnapshotBuffer half;
+    half.append(std::vector<CalibrationSnapshot>(run.history.begin(), run.history.begin() + run.history.size() / 2));
+    ObservabilityPlot live(half);
+    live.setTarget(spec.plan.targetObservability);
+    live.setRotationTimes(rotations);
+    live.setPrediction(predictedTimes, predictedDegrees);
+    savePlot(QStringLiteral("observability-half-way.png"), live, QSize(1100, 700));
+    live.zoomTo(QRectF(QPointF(300.0, 1.0), QPointF(700.0, 30.0)));
+    savePlot(QStringLiteral("observability-half-way-zoomed.png"), live, QSize(1100, 700));
 
     for (const TermGroup group : kTermGroups) {
       EstimatePlot plot(buffer, group);

@@ -10,10 +10,14 @@
 #include <qwt_legend_label.h>
 #include <qwt_painter.h>
 #include <qwt_plot_canvas.h>
+#include <qwt_plot_curve.h>
 #include <qwt_plot_marker.h>
 #include <qwt_plot_renderer.h>
 #include <qwt_scale_div.h>
 #include <qwt_text.h>
+
+#include "imucal/widgets/display_text.h"
+#include "imucal/widgets/plot_interaction.h"
 
 namespace imucal::widgets {
 
@@ -25,6 +29,8 @@ constexpr int kReplotIntervalMs = 100;  // 10 Hz
 constexpr std::size_t kVectorPointBudget = 800;
 /// Points per curve on screen at least, however narrow (or not yet laid out) the canvas.
 constexpr double kMinimumScreenBudget = 1000.0;
+/// How near (canvas pixels) a curve must be for the readout to name its term.
+constexpr double kNearCurvePixels = 24.0;
 
 QwtText rotationLabel(int number) {
   QwtText label(QString::number(number));
@@ -56,7 +62,9 @@ int nextNumberStep(int step) {
 }  // namespace
 
 ConvergencePlot::ConvergencePlot(const SnapshotBuffer& buffer, QWidget* parent)
-    : QwtPlot(parent), buffer_(buffer), legend_(new QwtLegend) {
+    : QwtPlot(parent),
+      buffer_(buffer),
+      interaction_(new PlotInteraction(this, [this](const QPoint& position) { return readoutAt(position); })) {
   setAutoReplot(false);
   setCanvasBackground(Qt::white);
   replotTimer_.setSingleShot(true);
@@ -64,11 +72,14 @@ ConvergencePlot::ConvergencePlot(const SnapshotBuffer& buffer, QWidget* parent)
   connect(&replotTimer_, &QTimer::timeout, this, &ConvergencePlot::replot);
   connect(&buffer_, &SnapshotBuffer::appended, this, &ConvergencePlot::requestReplot);
 
-  legend_->setDefaultItemMode(QwtLegendData::Checkable);
-  insertLegend(legend_, QwtPlot::BottomLegend);
-  connect(legend_, &QwtLegend::checked, this,
+  auto* legend = new QwtLegend;
+  legend->setDefaultItemMode(QwtLegendData::Checkable);
+  insertLegend(legend, QwtPlot::BottomLegend);
+  connect(legend, &QwtLegend::checked, this,
           [this](const QVariant& itemInfo, bool on, int) { onLegendChecked(itemInfo, on); });
   setAxisTitle(QwtPlot::xBottom, QwtText(tr("Time (s)")));
+  canvas()->setToolTip(
+      tr("Drag to zoom in, Shift+drag to pan, Ctrl+wheel to zoom; double-click or right click for the whole run"));
 }
 
 void ConvergencePlot::setRotationTimes(const std::vector<double>& times) {
@@ -134,13 +145,14 @@ void ConvergencePlot::setTermVisible(int term, bool visible) {
   const auto found = termItems_.find(term);
   if (found == termItems_.end()) return;
   for (QwtPlotItem* item : found->second) item->setVisible(visible);
-  if (auto* label = qobject_cast<QwtLegendLabel*>(legend_->legendWidget(itemToInfo(found->second.front()))))
-    label->setChecked(visible);
+  if (QwtLegendLabel* label = legendLabel(found->second.front())) label->setChecked(visible);
   termVisibilityChanged(term, visible);
   requestReplot();
 }
 
 void ConvergencePlot::termVisibilityChanged(int, bool) {}
+
+void ConvergencePlot::updateItems() {}
 
 bool ConvergencePlot::isTermVisible(int term) const {
   const auto found = termItems_.find(term);
@@ -151,11 +163,42 @@ void ConvergencePlot::requestReplot() {
   if (!replotTimer_.isActive()) replotTimer_.start();
 }
 
+void ConvergencePlot::zoomTo(const QRectF& rect) { interaction_->zoomTo(rect); }
+
+void ConvergencePlot::resetZoom() { interaction_->reset(); }
+
+bool ConvergencePlot::isZoomed() const { return interaction_->isZoomed(); }
+
+QString ConvergencePlot::readoutAt(const QPoint& position) const {
+  const double time = invTransform(QwtPlot::xBottom, position.x());
+  QString value = significantText(invTransform(QwtPlot::yLeft, position.y()), 3);
+  if (!readoutUnit_.isEmpty()) value = tr("%1 %2").arg(value, readoutUnit_);
+  const QString text = tr("%1 s, %2").arg(fixedText(time, 1), value);
+  int nearest = -1;
+  double nearestDistance = kNearCurvePixels;
+  for (const auto& entry : termItems_)
+    for (const QwtPlotItem* item : entry.second) {
+      const auto* curve = dynamic_cast<const QwtPlotCurve*>(item);
+      double distance = 0.0;
+      if (curve && curve->isVisible() && curve->closestPoint(position, &distance) >= 0 && distance < nearestDistance) {
+        nearest = entry.first;
+        nearestDistance = distance;
+      }
+    }
+  return nearest < 0 ? text : tr("%1: %2").arg(termName(nearest), text);
+}
+
 void ConvergencePlot::replot() {
   replotTimer_.stop();  // a direct replot serves a pending request too
+  // A new session (the buffer emptied): the last one's zoom means nothing any more.
+  if (buffer_.size() == 0 && isZoomed()) {
+    resetZoom();  // replots
+    return;
+  }
   // Two points per device pixel of the canvas keep a thinned curve's look.
   const double pixels = canvas()->width() * canvas()->devicePixelRatioF();
   pointBudget_.points = static_cast<std::size_t>(std::lround(std::max(2.0 * pixels, kMinimumScreenBudget)));
+  updateItems();
   updateAxes();  // the rotation numbers need the x axis as the new data makes it
   numberRotations(canvas()->contentsRect().width());
   QwtPlot::replot();
@@ -174,7 +217,8 @@ void ConvergencePlot::drawCanvas(QPainter* painter) {
 void ConvergencePlot::renderTo(QPainter* painter, const QRectF& rect) {
   const std::size_t screenBudget = pointBudget_.points;
   pointBudget_.points = kVectorPointBudget;
-  updateAxes();  // the data may have grown since the last replot
+  updateItems();  // the data may have grown since the last replot
+  updateAxes();
   // The renderer lays the plot out in the plot's own pixels, scaled to the device, with
   // the axes as wide as on screen: the canvas is what they leave of the rect.
   updateLayout();  // a plot never shown (the report's) has no layout yet
@@ -193,8 +237,12 @@ void ConvergencePlot::renderTo(QPainter* painter, const QRectF& rect) {
 
 void ConvergencePlot::addTermItems(int term, const std::vector<QwtPlotItem*>& items) {
   termItems_[term] = items;
-  if (auto* label = qobject_cast<QwtLegendLabel*>(legend_->legendWidget(itemToInfo(items.front()))))
-    label->setChecked(true);
+  if (QwtLegendLabel* label = legendLabel(items.front())) label->setChecked(true);
+}
+
+QwtLegendLabel* ConvergencePlot::legendLabel(QwtPlotItem* item) const {
+  const auto* legend = qobject_cast<const QwtLegend*>(this->legend());
+  return legend ? qobject_cast<QwtLegendLabel*>(legend->legendWidget(itemToInfo(item))) : nullptr;
 }
 
 void ConvergencePlot::onLegendChecked(const QVariant& itemInfo, bool on) {

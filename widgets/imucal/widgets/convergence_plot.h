@@ -1,23 +1,29 @@
 #pragma once
 // What the convergence plots share (DESIGN.md section 10): a QwtPlot over a
 // SnapshotBuffer, curves per term that the legend shows and hides, vertical markers at
-// the rotations, replots coalesced to at most one per tick of a 10 Hz timer, and
-// vector output for the report. ObservabilityPlot and EstimatePlot add the curves.
+// the rotations, replots coalesced to at most one per tick of a 10 Hz timer, zoom, pan
+// and a readout under the cursor (plot_interaction.h), and vector output for the
+// report. ObservabilityPlot and EstimatePlot add the curves.
 
 #include <map>
 #include <vector>
 
+#include <QPoint>
+#include <QRectF>
+#include <QString>
 #include <QTimer>
 #include <qwt_plot.h>
 
 #include "imucal/widgets/snapshot_buffer.h"
 #include "imucal/widgets/snapshot_series.h"
 
-class QwtLegend;
+class QwtLegendLabel;
 class QwtPlotItem;
 class QwtPlotMarker;
 
 namespace imucal::widgets {
+
+class PlotInteraction;
 
 class ConvergencePlot : public QwtPlot {
   Q_OBJECT
@@ -46,10 +52,21 @@ class ConvergencePlot : public QwtPlot {
   void requestReplot();
   bool isReplotPending() const { return replotTimer_.isActive(); }
 
+  /// Zooms to `rect` (time in s, value in the plot's units), as a drag on the canvas
+  /// does; while zoomed the axes stay, however the data grows.
+  void zoomTo(const QRectF& rect);
+  /// Back to the whole run (a double-click, a right click): the axes follow the data.
+  void resetZoom();
+  bool isZoomed() const;
+  /// What the readout under the cursor says at `position` (canvas pixels): time, value
+  /// and the name of the nearest curve's term, if one is near.
+  QString readoutAt(const QPoint& position) const;
+
   /// Paints the plot (title, axes, legend, curves) as vector graphics into `rect`.
   void renderTo(QPainter* painter, const QRectF& rect);
 
-  /// Sets the point budget and the rotation numbers from the canvas width, then replots.
+  /// Sets the point budget, the items that follow the data and the rotation numbers
+  /// from the canvas width, then replots.
   void replot() override;
 
  protected:
@@ -63,9 +80,16 @@ class ConvergencePlot : public QwtPlot {
   void addTermItems(int term, const std::vector<QwtPlotItem*>& items);
   /// Called when a term is shown or hidden, for items drawn only sometimes.
   virtual void termVisibilityChanged(int term, bool visible);
+  /// Called before the axes are worked out for a replot or vector output, for items
+  /// that follow the data.
+  virtual void updateItems();
+  /// The unit of the values in the readout ("°/h"); none by default.
+  void setReadoutUnit(const QString& unit) { readoutUnit_ = unit; }
 
  private:
   void onLegendChecked(const QVariant& itemInfo, bool on);
+  /// The legend entry of a term's first item; null without a legend.
+  QwtLegendLabel* legendLabel(QwtPlotItem* item) const;
   /// Numbers the rotation markers that fit side by side on a canvas `canvasWidth` wide
   /// (in the plot's own pixels), at the x axis as it stands.
   void numberRotations(double canvasWidth);
@@ -73,9 +97,10 @@ class ConvergencePlot : public QwtPlot {
   const SnapshotBuffer& buffer_;
   PointBudget pointBudget_;
   QTimer replotTimer_;
-  QwtLegend* legend_;
   std::map<int, std::vector<QwtPlotItem*>> termItems_;
   std::vector<QwtPlotMarker*> rotationMarkers_;
+  PlotInteraction* interaction_;
+  QString readoutUnit_;
 };
 
 }  // namespace imucal::widgets

@@ -13,7 +13,9 @@ namespace imucal::widgets {
 EstimatePlot::EstimatePlot(const SnapshotBuffer& buffer, TermGroup group, QWidget* parent)
     : ConvergencePlot(buffer, parent), group_(group), terms_(termsOf(group)) {
   setTitle(QwtText(termGroupTitle(group)));
-  setAxisTitle(QwtPlot::yLeft, QwtText(tr("Estimate (%1)").arg(unitText(termDisplayUnit(terms_.front())))));
+  const QString unit = unitText(termDisplayUnit(terms_.front()));
+  setAxisTitle(QwtPlot::yLeft, QwtText(tr("Estimate (%1)").arg(unit)));
+  setReadoutUnit(unit);
 
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const int term = terms_[i];

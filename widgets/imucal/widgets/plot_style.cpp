@@ -22,4 +22,14 @@ QPen seriesPen(int colour, int dash, double width) {
   return pen;
 }
 
+QPen emphasisedPen(int slot) { return seriesPen(slot, 0, 2.2); }
+
+QPen fadedPen() { return QPen(QColor(190, 190, 190), 1.0); }
+
+QPen predictedPen(const QPen& achieved) {
+  QPen pen(achieved.color(), 0.6 * achieved.widthF());
+  pen.setDashPattern({5, 3});
+  return pen;
+}
+
 }  // namespace imucal::widgets

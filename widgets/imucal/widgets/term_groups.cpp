@@ -38,13 +38,6 @@ std::vector<int> termsOf(TermGroup group) {
   return terms;
 }
 
-int positionInGroup(int term) {
-  int position = 0;
-  for (int other = 0; other < term; ++other)
-    if (termGroup(other) == termGroup(term)) ++position;
-  return position;
-}
-
 QString termGroupTitle(TermGroup group) {
   switch (group) {
     case TermGroup::GyroBias: return QCoreApplication::translate("imucal::widgets::TermGroup", "Gyro bias");

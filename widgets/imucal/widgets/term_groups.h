@@ -32,8 +32,6 @@ std::vector<TermGroup> termGroupsOf(int termCount);
 TermGroup termGroup(int term);
 /// The terms of a group, in state order.
 std::vector<int> termsOf(TermGroup group);
-/// The position of a term among the terms of its group.
-int positionInGroup(int term);
 /// "Gyro bias", ..., translated.
 QString termGroupTitle(TermGroup group);
 
