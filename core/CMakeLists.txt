@@ -10,8 +10,9 @@ add_library(imucal_core STATIC
   imucal/sim/rotation_sequence.cpp
   imucal/sim/trajectory.cpp
   imucal/sim/imu_simulator.cpp
-  # signal: strapdown, still, turn and pose detection, Allan deviation
+  # signal: strapdown, live attitude, still, turn and pose detection, Allan deviation
   imucal/signal/strapdown.cpp
+  imucal/signal/attitude_tracker.cpp
   imucal/signal/allan.cpp
   imucal/signal/still_detector.cpp
   imucal/signal/turn_detector.cpp

@@ -11,11 +11,12 @@ add_library(imucal_widgets STATIC
   imucal/widgets/plan_table_model.h imucal/widgets/plan_table_model.cpp
   imucal/widgets/comparison_table_model.h imucal/widgets/comparison_table_model.cpp
   imucal/widgets/table_view.h imucal/widgets/table_view.cpp
-  # cube view
+  # cube view and the step list beside it
   imucal/widgets/cube_projection.h imucal/widgets/cube_projection.cpp
   imucal/widgets/cube_painter.h imucal/widgets/cube_painter.cpp
   imucal/widgets/turn_animation.h imucal/widgets/turn_animation.cpp
   imucal/widgets/cube_view.h imucal/widgets/cube_view.cpp
+  imucal/widgets/step_list.h imucal/widgets/step_list.cpp
   # convergence plots
   imucal/widgets/snapshot_buffer.h imucal/widgets/snapshot_buffer.cpp
   imucal/widgets/snapshot_series.h imucal/widgets/snapshot_series.cpp

@@ -1,23 +1,60 @@
 #include "workbench/guidance_panel.h"
 
+#include <cmath>
+
+#include <QGridLayout>
 #include <QLabel>
 #include <QProgressBar>
 #include <QTimer>
-#include <QVBoxLayout>
+
+#include "imucal/model/units.h"
+#include "imucal/widgets/turn_animation.h"
 
 namespace imucal::workbench {
 
 namespace {
+
 constexpr int kReplayPauseMs = 1000;  ///< pause before the turn's animation repeats
+
+/// "+x", "-z", the sign held to its letter where a narrow list wraps the line.
+QString axisText(const SignedAxis& axis) {
+  return QString::fromStdString(axis.name()).replace(QLatin1Char('-'), QChar(0x2011));  // non-breaking hyphen
 }
+
+/// A row of the step list per planned step: "3  +90° about +x  → -z down".
+QStringList stepTexts(const Plan& plan) {
+  QStringList texts;
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const PlannedStep& step = plan.steps[i];
+    texts << GuidancePanel::tr("%1  +%2° about %3  → %4 down")
+                 .arg(i + 1)
+                 .arg(std::lround(step.turn.angle / units::kDeg))
+                 .arg(axisText(step.turn.axis), axisText(step.downAfter));
+  }
+  return texts;
+}
+
+/// The step list's current row: the step under way (its turn, then its dwell), all done
+/// from the final still period on.
+int currentStepRow(const Guidance& g) {
+  switch (g.state) {
+    case SessionState::FinalStill:
+    case SessionState::Finishing:
+    case SessionState::Results: return g.stepCount;
+    default: return g.step - 1;
+  }
+}
+
+}  // namespace
 
 GuidancePanel::GuidancePanel(QWidget* parent)
     : QWidget(parent),
       cube_(new widgets::CubeView),
+      steps_(new widgets::StepList),
       instruction_(new QLabel),
       step_(new QLabel),
       progress_(new QProgressBar) {
-  auto* layout = new QVBoxLayout(this);
+  auto* layout = new QGridLayout(this);
   QFont big = instruction_->font();
   big.setPointSizeF(big.pointSizeF() * 1.6);
   big.setBold(true);
@@ -28,12 +65,16 @@ GuidancePanel::GuidancePanel(QWidget* parent)
   progress_->setRange(0, 1000);
   progress_->setFormat(tr("%p % of the plan"));
   setMinimumWidth(360);
-  layout->addWidget(cube_, 1);
-  layout->addWidget(instruction_);
-  layout->addWidget(step_);
-  layout->addWidget(progress_);
+  layout->addWidget(cube_, 0, 0);
+  layout->addWidget(steps_, 0, 1);
+  layout->addWidget(instruction_, 1, 0, 1, 2);
+  layout->addWidget(step_, 2, 0, 1, 2);
+  layout->addWidget(progress_, 3, 0, 1, 2);
+  layout->setRowStretch(0, 1);
+  layout->setColumnStretch(0, 3);
+  layout->setColumnStretch(1, 2);
   connect(cube_, &widgets::CubeView::animationFinished, this, [this]() {
-    if (shownTurn_) QTimer::singleShot(kReplayPauseMs, this, &GuidancePanel::replayTurn);
+    if (shownTurn_ && !live_) QTimer::singleShot(kReplayPauseMs, this, &GuidancePanel::replayTurn);
   });
 }
 
@@ -47,26 +88,45 @@ void GuidancePanel::show(const Session& session) {
   if (g.stillRestarts > 0) stepText += QStringLiteral(" · ") + tr("still periods restarted: %1").arg(g.stillRestarts);
   step_->setText(stepText);
   progress_->setValue(static_cast<int>(g.progress * 1000.0 + 0.5));
+  steps_->setSteps(session.plan() ? stepTexts(*session.plan()) : QStringList());
+  steps_->setCurrentStep(currentStepRow(g));
 
-  // The cube: the face the unit is on, and the turn due (animated while it waits).
+  running_ = session.isRunning();
+  if (!running_) live_ = false;
+  // The turn under way, also while the face is checked: its end is the outline.
+  targetTurn_ = session.currentTurn();
+
+  // The cube: the face the unit is on, and the turn due (previewed while it waits).
   const std::optional<Turn> turn = g.cue == Guidance::Cue::Rotate ? session.currentTurn() : std::nullopt;
   const bool attitudeChanged = !session.attitude().isApprox(shownAttitude_, 1e-12);
   if (attitudeChanged || g.step != shownStep_ || turn.has_value() != shownTurn_.has_value()) {
     shownAttitude_ = session.attitude();
     shownStep_ = g.step;
     shownTurn_ = turn;
-    cube_->setAttitude(shownAttitude_);
+    if (!live_) cube_->setAttitude(shownAttitude_);  // live: the next showLive() draws the unit
     if (turn) {
       cube_->showNextTurn(*turn);
-      cube_->startAnimation();
+      if (!live_) cube_->startAnimation();
     } else {
       cube_->clearNextTurn();
     }
   }
 }
 
+void GuidancePanel::showLive(const Quaternion& measured_nb, double turned, double rate) {
+  if (!running_) return;
+  live_ = true;
+  Quaternion target = shownAttitude_;
+  std::optional<widgets::TurnProgress> progress;
+  if (targetTurn_) {
+    target = widgets::afterTurn(shownAttitude_, targetTurn_->axis, targetTurn_->angle);
+    progress = widgets::TurnProgress{turned, targetTurn_->angle, rate, targetTurn_->rate};
+  }
+  cube_->showLive(measured_nb, target, progress);
+}
+
 void GuidancePanel::replayTurn() {
-  if (!shownTurn_) return;
+  if (!shownTurn_ || live_) return;
   cube_->setAttitude(shownAttitude_);
   cube_->showNextTurn(*shownTurn_);
   cube_->startAnimation();

@@ -1,5 +1,9 @@
 // The cube view: which face colour shows where at known attitudes (pixel checks through
-// the projection the painter uses), the turn arrow and instruction, and the animation.
+// the projection the painter uses), the turn arrow and instruction, the animation, and
+// live data: the target's outline, the turn's progress and the rate cue.
+#include <algorithm>
+#include <cmath>
+
 #include <QImage>
 #include <QPainter>
 #include <QSignalSpy>
@@ -9,6 +13,7 @@
 #include "imucal/widgets/cube_painter.h"
 #include "imucal/widgets/cube_projection.h"
 #include "imucal/widgets/cube_view.h"
+#include "imucal/widgets/turn_animation.h"
 
 using namespace imucal;
 using namespace imucal::widgets;
@@ -50,6 +55,44 @@ bool sameColour(const QColor& a, const QColor& b, int tolerance = 2) {
 SignedAxis upAxis(const Quaternion& q_nb) {
   SignedAxis down = downAxis(q_nb);
   return {down.axis, -down.sign};
+}
+
+bool isBackground(const QColor& c) { return sameColour(c, Qt::white, 0); }
+
+/// The twelve edges of the cube at q_nb on the screen, and whether a face the camera
+/// sees has each.
+std::vector<std::pair<QLineF, bool>> edgesOnScreen(const QImage& image, const Quaternion& q_nb) {
+  const CubeProjection projection(QRectF(image.rect()));
+  std::vector<std::pair<QLineF, bool>> edges;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double sa : {-1.0, 1.0})
+      for (const double sb : {-1.0, 1.0}) {
+        const Eigen::Vector3d along = Eigen::Vector3d::Unit(axis);
+        const Eigen::Vector3d a = sa * Eigen::Vector3d::Unit((axis + 1) % 3);
+        const Eigen::Vector3d b = sb * Eigen::Vector3d::Unit((axis + 2) % 3);
+        const bool front =
+            (q_nb * a).dot(projection.towardsCamera()) > 0.0 || (q_nb * b).dot(projection.towardsCamera()) > 0.0;
+        edges.emplace_back(QLineF(projection.toScreen(q_nb * (a + b - along)), projection.toScreen(q_nb * (a + b + along))),
+                           front);
+      }
+  return edges;
+}
+
+double distanceToSegment(const QPointF& p, const QLineF& line) {
+  const QPointF d = line.p2() - line.p1();
+  const double length2 = QPointF::dotProduct(d, d);
+  const double s = std::clamp(QPointF::dotProduct(p - line.p1(), d) / length2, 0.0, 1.0);
+  const QPointF foot = line.p1() + s * d;
+  return std::hypot(p.x() - foot.x(), p.y() - foot.y());
+}
+
+/// Pixels of `rect` exactly of colour c (the inside of glyph strokes).
+int pixelsOfColour(const QImage& image, const QRect& rect, const QColor& c) {
+  int n = 0;
+  for (int y = rect.top(); y <= rect.bottom(); ++y)
+    for (int x = rect.left(); x <= rect.right(); ++x)
+      if (sameColour(image.pixelColor(x, y), c, 0)) ++n;
+  return n;
 }
 
 QByteArray describe(const QColor& actual, const QColor& expected) {
@@ -132,6 +175,135 @@ class TestCubeView : public QObject {
         if (plain.pixel(x, y) != withTurn.pixel(x, y)) ++(band.contains(x, y) ? changedInBand : changedAbove);
     QVERIFY2(changedInBand > 200, "the instruction was not written below the cube");
     QVERIFY2(changedAbove > 1000, "no turn arrow over the cube");
+  }
+
+  void outlineShowsTheTargetsEdgesWithoutFill() {
+    // Half-way through +90 deg about +y: the cube at 45 deg, the target's edges apart.
+    const Quaternion start = levelAttitude(0.3);
+    const Quaternion measured = afterTurn(start, {1, 1}, 45.0 * units::kDeg);
+    const Quaternion target = afterTurn(start, {1, 1}, 90.0 * units::kDeg);
+    CubeScene scene = bareScene(measured);
+    const QImage plain = render(scene);
+    scene.outline = target;
+    const QImage outlined = render(scene);
+
+    const auto edges = edgesOnScreen(outlined, target);
+    int front = 0;
+    for (const auto& [edge, seen] : edges) {
+      if (!seen) continue;
+      ++front;
+      const QColor c = outlined.pixelColor(edge.center().toPoint());
+      QVERIFY2(c.lightness() < 60, describe(c, Qt::black).constData());
+    }
+    QCOMPARE(front, 9);  // three faces seen, nine edges
+    // No fill: inside the target's faces, off all its edges (those behind show through),
+    // the background stays where the solid cube does not cover it.
+    const CubeProjection projection(QRectF(outlined.rect()));
+    int backgroundInside = 0;
+    for (int axis = 0; axis < 3; ++axis)
+      for (const int sign : {1, -1}) {
+        const SignedAxis face{axis, sign};
+        if ((target * face.vector()).dot(projection.towardsCamera()) <= 0.0) continue;
+        for (double u = -0.8; u <= 0.81; u += 0.1)
+          for (double v = -0.8; v <= 0.81; v += 0.1) {
+            const Eigen::Vector3d p_b = face.vector() + u * Eigen::Vector3d::Unit((axis + 1) % 3) +
+                                        v * Eigen::Vector3d::Unit((axis + 2) % 3);
+            const QPoint p = projection.toScreen(target * p_b).toPoint();
+            const bool nearEdge = std::any_of(edges.begin(), edges.end(), [&](const auto& e) {
+              return distanceToSegment(QPointF(p), e.first) < 8.0;
+            });
+            if (nearEdge || !isBackground(plain.pixelColor(p))) continue;
+            ++backgroundInside;
+            QVERIFY2(isBackground(outlined.pixelColor(p)), describe(outlined.pixelColor(p), Qt::white).constData());
+          }
+      }
+    QVERIFY2(backgroundInside > 20, "no point of the target's faces outside the solid cube to check");
+  }
+
+  void progressAndRateTexts() {
+    const TurnProgress progress{45.3 * units::kDeg, 90.0 * units::kDeg, 3.1 * units::kDeg, 3.0 * units::kDeg};
+    QCOMPARE(progressText(progress), QStringLiteral("45 of 90\u00B0"));
+    QCOMPARE(rateText(progress), QStringLiteral("3.1\u00B0/s \u2014 plan 3\u00B0/s \u00B7 about right"));
+    TurnProgress slow = progress;
+    slow.rate = 1.2 * units::kDeg;
+    QCOMPARE(rateText(slow), QStringLiteral("1.2\u00B0/s \u2014 plan 3\u00B0/s \u00B7 too slow"));
+  }
+
+  void rateCueClassification_data() {
+    QTest::addColumn<double>("rate");  // deg/s, against a plan of 3 deg/s
+    QTest::addColumn<int>("cue");
+    QTest::newRow("still") << 0.0 << int(RateCue::NotTurning);
+    QTest::newRow("backwards") << -3.0 << int(RateCue::WrongWay);
+    QTest::newRow("drifting back") << -0.59 << int(RateCue::NotTurning);
+    QTest::newRow("creeping") << 0.59 << int(RateCue::NotTurning);
+    QTest::newRow("slow") << 0.61 << int(RateCue::TooSlow);
+    QTest::newRow("just slow") << 1.99 << int(RateCue::TooSlow);
+    QTest::newRow("slow end of right") << 2.01 << int(RateCue::AboutRight);
+    QTest::newRow("plan") << 3.0 << int(RateCue::AboutRight);
+    QTest::newRow("plateau") << 3.1 << int(RateCue::AboutRight);
+    QTest::newRow("fast end of right") << 4.49 << int(RateCue::AboutRight);
+    QTest::newRow("fast") << 4.51 << int(RateCue::TooFast);
+    QTest::newRow("flung") << 30.0 << int(RateCue::TooFast);
+  }
+  void rateCueClassification() {
+    QFETCH(double, rate);
+    QFETCH(int, cue);
+    QCOMPARE(int(rateCue(rate * units::kDeg, 3.0 * units::kDeg)), cue);
+  }
+
+  void rateCueColoursAreDistinctAndPainted() {
+    const std::array<RateCue, 5> cues = {RateCue::WrongWay, RateCue::NotTurning, RateCue::TooSlow,
+                                         RateCue::AboutRight, RateCue::TooFast};
+    for (std::size_t i = 0; i < cues.size(); ++i)
+      for (std::size_t j = i + 1; j < cues.size(); ++j)
+        QVERIFY(!sameColour(rateCueColour(cues[i]), rateCueColour(cues[j]), 40));
+
+    // The progress is written below the cube, the rate line in its cue's colour.
+    CubeScene scene = bareScene(levelAttitude(0.0));
+    const QImage plain = render(scene);
+    scene.progress = TurnProgress{45.0 * units::kDeg, 90.0 * units::kDeg, 3.0 * units::kDeg, 3.0 * units::kDeg};
+    const QImage right = render(scene);
+    scene.progress->rate = 6.0 * units::kDeg;
+    const QImage fast = render(scene);
+    const QRect band = CubeProjection(QRectF(plain.rect())).instructionRect().toAlignedRect() & plain.rect();
+    const QColor green = rateCueColour(RateCue::AboutRight), red = rateCueColour(RateCue::TooFast);
+    QCOMPARE(pixelsOfColour(plain, band, green), 0);
+    QVERIFY(pixelsOfColour(right, band, green) > 10);
+    QCOMPARE(pixelsOfColour(right, band, red), 0);
+    QVERIFY(pixelsOfColour(fast, band, red) > 10);
+    QCOMPARE(pixelsOfColour(fast, band, green), 0);
+  }
+
+  void liveDataReplacesTheAnimation() {
+    CubeView view;
+    view.resize(300, 330);
+    view.setAnimationDuration(5000);
+    const Quaternion start = levelAttitude(0.0);
+    view.setAttitude(start);
+    view.showNextTurn({0, 1}, 90.0 * units::kDeg);
+    view.startAnimation();
+    QVERIFY(view.isAnimating());
+    QVERIFY(!view.isLive());
+
+    const Quaternion measured = afterTurn(start, {0, 1}, 30.0 * units::kDeg);
+    const Quaternion target = afterTurn(start, {0, 1}, 90.0 * units::kDeg);
+    const TurnProgress progress{30.0 * units::kDeg, 90.0 * units::kDeg, 3.0 * units::kDeg, 3.0 * units::kDeg};
+    view.showLive(measured, target, progress);
+    QVERIFY(!view.isAnimating());
+    QVERIFY(view.isLive());
+    QVERIFY(angleBetween(view.attitude(), measured) < 1e-12);
+    QVERIFY(angleBetween(*view.scene().outline, target) < 1e-12);
+    QVERIFY(view.scene().progress.has_value());
+    QVERIFY(view.scene().nextTurn.has_value());  // the arrow stays, about the measured axis
+    QTest::qWait(50);
+    QVERIFY(angleBetween(view.attitude(), measured) < 1e-12);  // no frame moved it
+
+    view.startAnimation();  // a preview again: live data ends
+    QVERIFY(!view.isLive());
+    QVERIFY(!view.scene().progress.has_value());
+    view.showLive(measured, target, std::nullopt);
+    view.setAttitude(start);
+    QVERIFY(!view.isLive());
   }
 
   void animationMathsHoldsTheAxisAndEndsExactly() {

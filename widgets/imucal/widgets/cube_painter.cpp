@@ -7,7 +7,10 @@
 #include <vector>
 
 #include <Eigen/LU>
+#include <QCoreApplication>
 #include <QFont>
+#include <QFontMetricsF>
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 #include <QPolygonF>
@@ -213,6 +216,60 @@ void paintTurnArrow(QPainter& painter, const CubeProjection& projection, const E
                    QStringLiteral("%1\u00B0").arg(std::lround(turn.angle / units::kDeg)));
 }
 
+/// The twelve edges of the cube at C_nb, no fill: those of a face the camera sees solid
+/// with a white halo, the ones behind dashed and pale.
+void paintOutline(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb) {
+  const auto facesCamera = [&](const Eigen::Vector3d& normal_b) {
+    return (C_nb * normal_b).dot(projection.towardsCamera()) > 0.0;
+  };
+  const double width = 0.035 * projection.scale();
+  painter.setBrush(Qt::NoBrush);
+  for (const bool front : {false, true})
+    for (int axis = 0; axis < 3; ++axis) {
+      const Eigen::Vector3d along = Eigen::Vector3d::Unit(axis);
+      const Eigen::Vector3d a = Eigen::Vector3d::Unit((axis + 1) % 3), b = Eigen::Vector3d::Unit((axis + 2) % 3);
+      for (const double sa : {-1.0, 1.0})
+        for (const double sb : {-1.0, 1.0}) {
+          // The edge along `axis` where the faces sa * a and sb * b meet.
+          if ((facesCamera(sa * a) || facesCamera(sb * b)) != front) continue;
+          const Eigen::Vector3d middle = sa * a + sb * b;
+          const QLineF edge(projection.toScreen(C_nb * (middle - along)), projection.toScreen(C_nb * (middle + along)));
+          if (front) {
+            painter.setPen(QPen(QColor(255, 255, 255, 200), 2.6 * width, Qt::SolidLine, Qt::RoundCap));
+            painter.drawLine(edge);
+            painter.setPen(QPen(QColor(20, 20, 20), width, Qt::SolidLine, Qt::RoundCap));
+          } else {
+            painter.setPen(QPen(QColor(20, 20, 20, 120), 0.6 * width, Qt::DashLine, Qt::FlatCap));
+          }
+          painter.drawLine(edge);
+        }
+    }
+}
+
+/// `font` at `pixels`, or smaller so that `text` fits `width`.
+void fitFont(QFont& font, int pixels, const QString& text, double width) {
+  font.setPixelSize(pixels);
+  const double advance = QFontMetricsF(font).horizontalAdvance(text);
+  if (advance > width) font.setPixelSize(fontPixels(pixels * width / advance));
+}
+
+/// A turn's progress and its rate cue, two lines centred in `rect`.
+void paintProgress(QPainter& painter, const QRectF& rect, const TurnProgress& progress) {
+  const QRectF first(rect.left(), rect.top(), rect.width(), 0.55 * rect.height());
+  const QRectF second(rect.left(), first.bottom(), rect.width(), rect.height() - first.height());
+  QFont font = painter.font();
+  font.setBold(true);
+  const QString done = progressText(progress), rate = rateText(progress);
+  fitFont(font, fontPixels(0.8 * first.height()), done, rect.width());
+  painter.setFont(font);
+  painter.setPen(QColor(25, 25, 25));
+  painter.drawText(first, Qt::AlignCenter, done);
+  fitFont(font, fontPixels(0.75 * second.height()), rate, 0.96 * rect.width());
+  painter.setFont(font);
+  painter.setPen(rateCueColour(rateCue(progress.rate, progress.planRate)));
+  painter.drawText(second, Qt::AlignCenter, rate);
+}
+
 void paintInstruction(QPainter& painter, const QRectF& band, const QString& text) {
   if (text.isEmpty()) return;
   QFont font = painter.font();
@@ -224,6 +281,50 @@ void paintInstruction(QPainter& painter, const QRectF& band, const QString& text
 }
 
 }  // namespace
+
+RateCue rateCue(double rate, double planRate) {
+  if (rate < -kNotTurningShare * planRate) return RateCue::WrongWay;
+  if (rate < kNotTurningShare * planRate) return RateCue::NotTurning;
+  if (rate * kRateCueFactor < planRate) return RateCue::TooSlow;
+  if (rate > kRateCueFactor * planRate) return RateCue::TooFast;
+  return RateCue::AboutRight;
+}
+
+QColor rateCueColour(RateCue cue) {
+  switch (cue) {
+    case RateCue::WrongWay: return {150, 40, 170};
+    case RateCue::NotTurning: return {110, 110, 110};
+    case RateCue::TooSlow: return {200, 120, 0};
+    case RateCue::AboutRight: return {0, 140, 50};
+    case RateCue::TooFast: return {205, 30, 30};
+  }
+  return {};
+}
+
+QString rateCueText(RateCue cue) {
+  switch (cue) {
+    case RateCue::WrongWay: return QCoreApplication::translate("imucal::widgets::CubeView", "wrong way");
+    case RateCue::NotTurning: return QCoreApplication::translate("imucal::widgets::CubeView", "not turning");
+    case RateCue::TooSlow: return QCoreApplication::translate("imucal::widgets::CubeView", "too slow");
+    case RateCue::AboutRight: return QCoreApplication::translate("imucal::widgets::CubeView", "about right");
+    case RateCue::TooFast: return QCoreApplication::translate("imucal::widgets::CubeView", "too fast");
+  }
+  return {};
+}
+
+QString progressText(const TurnProgress& progress) {
+  return QCoreApplication::translate("imucal::widgets::CubeView", "%1 of %2°")
+      .arg(std::lround(progress.turned / units::kDeg))
+      .arg(std::lround(progress.angle / units::kDeg));
+}
+
+QString rateText(const TurnProgress& progress) {
+  const QLocale locale;
+  return QCoreApplication::translate("imucal::widgets::CubeView", "%1°/s — plan %2°/s · %3")
+      .arg(locale.toString(progress.rate / units::kDeg, 'f', 1),
+           locale.toString(progress.planRate / units::kDeg, 'g', 3),
+           rateCueText(rateCue(progress.rate, progress.planRate)));
+}
 
 QColor faceBaseColour(const SignedAxis& face) {
   static const std::array<QColor, 6> colours = {
@@ -260,11 +361,22 @@ void paintCube(QPainter& painter, const QRectF& rect, const CubeScene& scene) {
   for (const SignedAxis& face : visible)
     paintFace(painter, projection, C_nb, face, scene.faceLabels, scene.bodyAxes && face.sign > 0);
 
+  if (scene.outline) paintOutline(painter, projection, scene.outline->normalized().toRotationMatrix());
   if (scene.bodyAxes)
     for (int axis = 0; axis < 3; ++axis)
       if (facesCamera(C_nb.col(axis))) paintBodyAxis(painter, projection, C_nb, axis);
   if (scene.nextTurn) paintTurnArrow(painter, projection, C_nb, *scene.nextTurn);
-  paintInstruction(painter, projection.instructionRect(), scene.instruction);
+  // The band below the cube: the instruction, the progress, or both one above the other.
+  QRectF band = projection.instructionRect();
+  if (scene.progress) {
+    QRectF progressBand = band;
+    if (!scene.instruction.isEmpty()) {
+      band.setHeight(0.4 * band.height());
+      progressBand.setTop(band.bottom());
+    }
+    paintProgress(painter, progressBand, *scene.progress);
+  }
+  paintInstruction(painter, band, scene.instruction);
   painter.restore();
 }
 

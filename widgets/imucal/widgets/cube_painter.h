@@ -2,7 +2,10 @@
 // Paints the cube view into any QPainter and rectangle: the widget, a QImage in a test,
 // a page of the report. A shaded cube with labelled faces and the body axes at an
 // attitude q_nb (attitude.h), seen by the fixed camera of cube_projection.h; optionally
-// the next turn as a curved arrow about its body axis, and an instruction line.
+// the next turn as a curved arrow about its body axis, and an instruction line. With
+// live data: the attitude the unit should reach as a wireframe outline over the solid
+// cube, and in the band below it a turn's progress ("45 of 90°") and its rate against
+// the plan's, coloured by rateCue() (under the instruction when there is one).
 //
 // Painter's algorithm on a convex cube: faces turned away from the camera are culled,
 // the visible ones never overlap. An arrow outside the cube beyond a visible face's
@@ -29,10 +32,38 @@ struct TurnArrow {
   double angle = 0.0;
 };
 
+/// How far a turn has gone, as measured, against the plan (SI: rad, rad/s).
+struct TurnProgress {
+  double turned = 0.0;    ///< the angle turned so far about the turn's axis
+  double angle = 0.0;     ///< the planned angle
+  double rate = 0.0;      ///< the rate about the axis now
+  double planRate = 0.0;  ///< the plan's rate
+};
+
+/// The rate against the plan's: "about right" within a factor of kRateCueFactor of it
+/// either way (a hand's rate varies by a good part of that within one turn, and the
+/// planned 1 s ramps alone put the plateau a few % above the mean), "too slow" or "too
+/// fast" beyond, "not turning" within kNotTurningShare of the plan's rate of 0 (before
+/// the turn starts, after it ends), "wrong way" below that.
+enum class RateCue { WrongWay, NotTurning, TooSlow, AboutRight, TooFast };
+inline constexpr double kRateCueFactor = 1.5;
+inline constexpr double kNotTurningShare = 0.2;
+RateCue rateCue(double rate, double planRate);
+/// Purple, grey, amber, green, red.
+QColor rateCueColour(RateCue cue);
+/// "wrong way", "not turning", "too slow", "about right", "too fast" (translated).
+QString rateCueText(RateCue cue);
+/// "45 of 90°" (whole degrees).
+QString progressText(const TurnProgress& progress);
+/// "3.1°/s — plan 3°/s · about right".
+QString rateText(const TurnProgress& progress);
+
 /// Everything one picture of the cube shows.
 struct CubeScene {
   Quaternion attitude = Quaternion::Identity();  ///< q_nb
   std::optional<TurnArrow> nextTurn;
+  std::optional<Quaternion> outline;   ///< q_nb the unit should reach, drawn as edges only
+  std::optional<TurnProgress> progress;
   QString instruction;
   bool faceLabels = true;
   bool bodyAxes = true;

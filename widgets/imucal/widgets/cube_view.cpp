@@ -19,6 +19,7 @@ CubeView::CubeView(QWidget* parent) : QWidget(parent) {
 
 void CubeView::setAttitude(const Quaternion& q_nb) {
   frameTimer_.stop();
+  endLive();
   scene_.attitude = q_nb.normalized();
   turnStart_ = scene_.attitude;
   scene_.nextTurn = turn_;
@@ -51,12 +52,29 @@ void CubeView::setAnimationDuration(int milliseconds) { durationMs_ = std::max(1
 
 void CubeView::startAnimation() {
   if (!turn_) return;
+  endLive();
   animation_ = TurnAnimation(turnStart_, turn_->axis, turn_->angle, 1e-3 * durationMs_);
   scene_.attitude = animation_.start();
   scene_.nextTurn = turn_;
   clock_.start();
   frameTimer_.start();
   update();
+}
+
+void CubeView::showLive(const Quaternion& measured_nb, const Quaternion& target_nb,
+                        const std::optional<TurnProgress>& progress) {
+  frameTimer_.stop();
+  scene_.attitude = measured_nb.normalized();
+  turnStart_ = scene_.attitude;
+  scene_.nextTurn = turn_;
+  scene_.outline = target_nb.normalized();
+  scene_.progress = progress;
+  update();
+}
+
+void CubeView::endLive() {
+  scene_.outline.reset();
+  scene_.progress.reset();
 }
 
 void CubeView::advanceFrame() {

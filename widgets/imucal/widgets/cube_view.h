@@ -1,7 +1,9 @@
 #pragma once
 // The cube view: the unit's current attitude, the next turn as a curved arrow, animated
-// on request from the current attitude to the one after the turn, and the instruction
-// of the moment. Knows nothing of the session: the caller sets what it shows.
+// on request from the current attitude to the one after the turn (a preview), and the
+// instruction of the moment. With live data the cube is the unit as measured, the
+// attitude it should reach an outline, and a turn's progress and rate cue are written
+// over it. Knows nothing of the session: the caller sets what it shows.
 
 #include <QElapsedTimer>
 #include <QTimer>
@@ -18,7 +20,8 @@ class CubeView : public QWidget {
  public:
   explicit CubeView(QWidget* parent = nullptr);
 
-  /// Shows the unit at q_nb; stops an animation. A turn set before now starts here.
+  /// Shows the unit at q_nb; stops an animation and ends live data. A turn set before
+  /// now starts here.
   void setAttitude(const Quaternion& q_nb);
   /// The attitude shown now (during an animation, the frame's).
   const Quaternion& attitude() const { return scene_.attitude; }
@@ -40,6 +43,14 @@ class CubeView : public QWidget {
   void startAnimation();
   bool isAnimating() const { return frameTimer_.isActive(); }
 
+  /// Live data: the unit at its measured attitude, the attitude it should reach (after
+  /// the turn under way, or the face it should rest on) as an outline, and the turn's
+  /// progress when one is under way. Stops an animation; a turn shown stays as an arrow
+  /// about the measured body axis. setAttitude() and startAnimation() end it.
+  void showLive(const Quaternion& measured_nb, const Quaternion& target_nb,
+                const std::optional<TurnProgress>& progress);
+  bool isLive() const { return scene_.outline.has_value(); }
+
   /// What paintEvent() paints; paintCube(painter, rect, scene()) draws it elsewhere.
   const CubeScene& scene() const { return scene_; }
 
@@ -54,6 +65,7 @@ class CubeView : public QWidget {
 
  private:
   void advanceFrame();
+  void endLive();
 
   CubeScene scene_;
   std::optional<TurnArrow> turn_;              ///< the turn shown, kept for a restart

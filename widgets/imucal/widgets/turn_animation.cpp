@@ -4,10 +4,16 @@
 
 namespace imucal::widgets {
 
-TurnAnimation::TurnAnimation(const Quaternion& start, const SignedAxis& axis, double angle, double duration)
-    : start_(start.normalized()), axis_b_(axis.vector()), angle_(angle), duration_(duration) {
-  target_ = (start_ * Quaternion(Eigen::AngleAxisd(angle_, axis_b_))).normalized();
+Quaternion afterTurn(const Quaternion& start, const SignedAxis& axis, double angle) {
+  return (start.normalized() * Quaternion(Eigen::AngleAxisd(angle, axis.vector()))).normalized();
 }
+
+TurnAnimation::TurnAnimation(const Quaternion& start, const SignedAxis& axis, double angle, double duration)
+    : start_(start.normalized()),
+      target_(afterTurn(start, axis, angle)),
+      axis_b_(axis.vector()),
+      angle_(angle),
+      duration_(duration) {}
 
 Quaternion TurnAnimation::attitudeAt(double elapsed) const {
   if (finishedAt(elapsed)) return target_;
