@@ -2,7 +2,11 @@
 // says so, and spec files loaded, edited and saved.
 #include <QComboBox>
 #include <QFile>
+#include <QGroupBox>
+#include <QLabel>
 #include <QLineEdit>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QtTest>
 #include <algorithm>
@@ -42,6 +46,11 @@ void typeInto(QLineEdit* edit, const QString& text) {
 
 bool marked(const QLineEdit* edit) { return edit->property("specProblem").toBool(); }
 
+/// `widget`'s rectangle in the coordinates of `panel`.
+QRect rectIn(const QWidget* panel, const QWidget* widget) {
+  return QRect(widget->mapTo(panel, QPoint(0, 0)), widget->size());
+}
+
 }  // namespace
 
 class TestSpecPanel : public QObject {
@@ -54,6 +63,20 @@ class TestSpecPanel : public QObject {
     auto* edit = panel_->findChild<QLineEdit*>(name);
     if (!edit) qFatal("no editor %s", qPrintable(name));
     return edit;
+  }
+  /// The label under an editor that says what is wrong with it.
+  QLabel* problemLabel(const QLineEdit* edit) const {
+    auto* label = panel_->findChild<QLabel*>(edit->objectName() + QStringLiteral(":problem"));
+    if (!label) qFatal("no problem label of %s", qPrintable(edit->objectName()));
+    return label;
+  }
+  QLabel* summary() const { return panel_->findChild<QLabel*>(QStringLiteral("problemSummary")); }
+  /// The problem labels shown now, by their editor's name.
+  QStringList shownProblemLabels() const {
+    QStringList shown;
+    for (const QLineEdit* edit : panel_->findChildren<QLineEdit*>())
+      if (edit->objectName() != QStringLiteral("name") && problemLabel(edit)->isVisible()) shown << edit->objectName();
+    return shown;
   }
 
  private slots:
@@ -129,12 +152,72 @@ class TestSpecPanel : public QObject {
     QVERIFY(marked(edit));
     for (const QLineEdit* other : panel_->findChildren<QLineEdit*>())
       if (other != edit) QVERIFY2(!marked(other), qPrintable(other->objectName()));
+    QCOMPARE(shownProblemLabels(), QStringList{editorName});
+    QVERIFY2(problemLabel(edit)->text().contains(reason), qPrintable(problemLabel(edit)->text()));
+    QVERIFY2(summary()->text().contains(label), qPrintable(summary()->text()));
 
     // Putting it right takes the edit, clears the message and the mark.
     typeInto(edit, correction);
     QCOMPARE(changed.count(), 1);
     QVERIFY(panel_->problems().isEmpty());
     QVERIFY(!marked(edit));
+    QVERIFY(shownProblemLabels().isEmpty());
+  }
+
+  void showsAProblemUnderItsFieldAndSumsItUpAtTheTop() {
+    QLineEdit* bias = editor(QStringLiteral("gyro.bias_deg_h"));
+    QCOMPARE(summary()->text(), QStringLiteral("The spec is valid."));
+    QVERIFY(!problemLabel(bias)->isVisible());
+
+    typeInto(bias, QStringLiteral("20 deg/s"));
+    QLabel* reason = problemLabel(bias);
+    QVERIFY(reason->isVisible());
+    QCOMPARE(reason->text(), QStringLiteral("“20 deg/s” is not a number"));
+    // Right under its editor, from its left edge.
+    const QRect editRect = rectIn(panel_.get(), bias), reasonRect = rectIn(panel_.get(), reason);
+    QVERIFY2(reasonRect.top() >= editRect.bottom() && reasonRect.top() - editRect.bottom() <= 4,
+             qPrintable(QStringLiteral("editor ends at %1, its problem starts at %2").arg(editRect.bottom()).arg(reasonRect.top())));
+    QCOMPARE(reasonRect.left(), editRect.left());
+    QCOMPARE(shownProblemLabels(), QStringList{bias->objectName()});
+    // The summary above every field names it.
+    QCOMPARE(summary()->text(), QStringLiteral("1 field needs attention: Gyroscope › Bias (1σ)"));
+    for (const QGroupBox* group : panel_->findChildren<QGroupBox*>())
+      QVERIFY(rectIn(panel_.get(), summary()).bottom() < rectIn(panel_.get(), group).top());
+
+    typeInto(editor(QStringLiteral("sample_rate_hz")), QStringLiteral("0"));
+    QCOMPARE(summary()->text(),
+             QStringLiteral("2 fields need attention: Gyroscope › Bias (1σ), Sampling › Sample rate"));
+    QCOMPARE(problemLabel(editor(QStringLiteral("sample_rate_hz")))->text(), QStringLiteral("must be greater than 0"));
+
+    // Fixing both clears the labels and the summary.
+    typeInto(bias, QStringLiteral("30"));
+    typeInto(editor(QStringLiteral("sample_rate_hz")), QStringLiteral("200"));
+    QVERIFY(panel_->problems().isEmpty());
+    QVERIFY(shownProblemLabels().isEmpty());
+    QCOMPARE(summary()->text(), QStringLiteral("The spec is valid."));
+    QCOMPARE(panel_->spec().gyro.bias, 30.0 * units::kDegPerHour);
+  }
+
+  void theSummaryStaysInSightWhileTheFieldsScroll() {
+    panel_->resize(panel_->width(), 320);
+    auto* fields = panel_->findChild<QScrollArea*>();
+    QVERIFY(fields);
+    QLineEdit* last = editor(QStringLiteral("plan.max_rotations"));
+    typeInto(last, QStringLiteral("2.5"));
+    fields->ensureWidgetVisible(problemLabel(last));
+    QVERIFY(fields->verticalScrollBar()->value() > 0);  // the fields did scroll
+    QVERIFY(problemLabel(last)->visibleRegion().boundingRect().height() > 0);
+    const QRect summaryRect = rectIn(panel_.get(), summary());
+    QVERIFY(panel_->rect().contains(summaryRect));
+    QCOMPARE(summary()->visibleRegion().boundingRect().size(), summary()->size());
+    QVERIFY(summary()->text().contains(QStringLiteral("Plan › Maximum rotations")));
+  }
+
+  void aProblemWithoutAFieldShowsInTheSummary() {
+    panel_->setSpec(table1());
+    QVERIFY(!panel_->loadFile(QStringLiteral("/nonexistent/spec.json")));
+    QVERIFY(shownProblemLabels().isEmpty());
+    QVERIFY2(summary()->text().startsWith(QStringLiteral("Not loaded: ")), qPrintable(summary()->text()));
   }
 
   void aValidEditEmitsTheNewSpecOnce() {

@@ -11,6 +11,8 @@
 #include <QLineEdit>
 #include <QLocale>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStyle>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -27,6 +29,10 @@ namespace {
 
 /// Dynamic property of an editor whose value is wrong; the style sheet colours it.
 const char* const kProblemProperty = "specProblem";
+/// Dynamic property of the label under an editor that says what is wrong.
+const char* const kReasonProperty = "specProblemReason";
+/// The size of a field's problem text against the panel's.
+constexpr double kReasonFontScale = 0.9;
 
 QString qs(std::string_view text) {
   return QString::fromUtf8(text.data(), static_cast<int>(text.size()));
@@ -65,8 +71,9 @@ void markProblem(QLineEdit* edit, bool problem) {
 
 SpecPanel::SpecPanel(QWidget* parent) : QWidget(parent), presets_(builtInPresets()) {
   qRegisterMetaType<SensorSpec>();
-  setStyleSheet(QStringLiteral("QLineEdit[%1=\"true\"] { background-color: #ffd5d5; border: 1px solid #b00000; }")
-                    .arg(QLatin1String(kProblemProperty)));
+  setStyleSheet(QStringLiteral("QLineEdit[%1=\"true\"] { background-color: #ffd5d5; border: 1px solid #b00000; }"
+                               "QLabel[%2=\"true\"] { color: #b00000; }")
+                    .arg(QLatin1String(kProblemProperty), QLatin1String(kReasonProperty)));
 
   auto* columns = new QHBoxLayout;
   const std::vector<std::vector<SpecGroup>> groupsByColumn = {
@@ -84,14 +91,26 @@ SpecPanel::SpecPanel(QWidget* parent) : QWidget(parent), presets_(builtInPresets
     for (QLabel* label : labels) label->setMinimumWidth(width);
   }
 
-  messageLabel_ = new QLabel;
-  messageLabel_->setWordWrap(true);
-  messageLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  summaryLabel_ = new QLabel;
+  summaryLabel_->setObjectName(QStringLiteral("problemSummary"));
+  summaryLabel_->setWordWrap(true);
+  summaryLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  // The fields scroll under the header and the summary, never sideways.
+  auto* fields = new QWidget;
+  fields->setLayout(columns);
+  fieldsArea_ = new QScrollArea;
+  fieldsArea_->setWidget(fields);
+  fieldsArea_->setWidgetResizable(true);
+  fieldsArea_->setFrameShape(QFrame::NoFrame);
+  fieldsArea_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  fieldsArea_->setMinimumWidth(fields->minimumSizeHint().width() +
+                               fieldsArea_->verticalScrollBar()->sizeHint().width());
 
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(makeHeader());
-  layout->addLayout(columns);
-  layout->addWidget(messageLabel_);
+  layout->addWidget(summaryLabel_);
+  layout->addWidget(fieldsArea_, 1);
 
   setSpec(presets_.empty() ? SensorSpec::defaults() : presets_.front().spec);
 }
@@ -131,12 +150,15 @@ QWidget* SpecPanel::makeHeader() {
 QWidget* SpecPanel::makeGroup(SpecGroup group, std::vector<QLabel*>& labels) {
   auto* box = new QGroupBox(tr(specGroupTitle(group)));
   auto* form = new QFormLayout(box);
+  // Each label level with its editor, also when a problem shows under the editor.
+  form->setLabelAlignment((form->labelAlignment() & Qt::AlignHorizontal_Mask) | Qt::AlignTop);
   for (const SpecField& field : specFields()) {
     if (field.group != group) continue;
     auto* label = new QLabel(tr(field.label));
     labels.push_back(label);
     QWidget* editor = makeFieldEditor(field);
     label->setToolTip(editor->toolTip());
+    label->setFixedHeight(editors_.back().edit->sizeHint().height());
     form->addRow(label, editor);
   }
   return box;
@@ -153,17 +175,30 @@ QWidget* SpecPanel::makeFieldEditor(const SpecField& field) {
   if (field.note) tip += QStringLiteral("\n") % tr(field.note);
   edit->setToolTip(tip);
   connect(edit, &QLineEdit::editingFinished, this, [this] { applyEdits(); });
-  editors_.push_back({&field, edit, QString()});
+
+  auto* problem = new QLabel;
+  problem->setObjectName(edit->objectName() % QStringLiteral(":problem"));
+  problem->setProperty(kReasonProperty, true);
+  problem->setWordWrap(true);
+  QFont small = problem->font();
+  if (small.pointSizeF() > 0.0) small.setPointSizeF(small.pointSizeF() * kReasonFontScale);
+  problem->setFont(small);
+  problem->hide();
+  editors_.push_back({&field, edit, problem, QString()});
 
   auto* unit = new QLabel(unitText(field.unit));
   unit->setMinimumWidth(unitColumnWidth(unit->fontMetrics()));
 
   auto* row = new QWidget;
   row->setToolTip(tip);
-  auto* layout = new QHBoxLayout(row);
+  auto* line = new QHBoxLayout;
+  line->addWidget(edit, 1);
+  line->addWidget(unit);
+  auto* layout = new QVBoxLayout(row);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(edit, 1);
-  layout->addWidget(unit);
+  layout->setSpacing(1);
+  layout->addLayout(line);
+  layout->addWidget(problem);
   return row;
 }
 
@@ -199,7 +234,7 @@ bool SpecPanel::applyEdits() {
       reason = tr("%1 %2 is more than is plausible (%3 %2); is it in the right unit?")
                    .arg(text, unitText(field.unit), numberText(field.plausibleMaximum, locale));
     if (!reason.isEmpty()) {
-      problems.push_back({messageFor(&field, field.key, reason), {&e}});
+      problems.push_back({messageFor(&field, field.key, reason), reason, {&e}});
       continue;
     }
     changed = changed || *value != field.displayValue(candidate);
@@ -232,49 +267,75 @@ std::vector<SpecPanel::Problem> SpecPanel::problemsOf(const std::vector<SpecProb
         if (e.field->key == problem.key) editors.push_back(&e);
     const QString reason = QCoreApplication::translate("imucal::SpecProblem", problem.reason.c_str());
     if (editors.empty()) {
-      problems.push_back({messageFor(nullptr, problem.key, reason), {}});
+      problems.push_back({messageFor(nullptr, problem.key, reason), reason, {}});
       continue;
     }
     for (Editor* e : editors)
-      problems.push_back({messageFor(e->field, problem.key, reason), {e}});
+      problems.push_back({messageFor(e->field, problem.key, reason), reason, {e}});
   }
   return problems;
+}
+
+QString SpecPanel::fieldName(const SpecField& field) const {
+  return tr("%1 › %2").arg(tr(specGroupTitle(field.group)), tr(field.label));
 }
 
 QString SpecPanel::messageFor(const SpecField* field, std::string_view key,
                               const QString& reason) const {
   if (!field) return tr("%1: %2").arg(qs(key), reason);
-  return tr("%1 › %2 (%3): %4")
-      .arg(tr(specGroupTitle(field->group)), tr(field->label), qs(key), reason);
+  return tr("%1 (%2): %3").arg(fieldName(*field), qs(key), reason);
+}
+
+QStringList SpecPanel::problems() const {
+  QStringList messages;
+  for (const Problem& p : problems_) messages << p.message;
+  return messages;
+}
+
+QSize SpecPanel::sizeHint() const {
+  // The scroll area's own hint is capped; the fields say what they need.
+  const QSize area = fieldsArea_->sizeHint();
+  const QSize fields =
+      fieldsArea_->widget()->sizeHint() + QSize(fieldsArea_->verticalScrollBar()->sizeHint().width(), 0);
+  const QMargins margins = layout()->contentsMargins();
+  const QSize hint = QWidget::sizeHint();
+  return {std::max(hint.width(), fields.width() + margins.left() + margins.right()),
+          hint.height() - area.height() + fields.height()};
 }
 
 void SpecPanel::showProblems(const std::vector<Problem>& problems) {
-  problems_.clear();
-  std::vector<const Editor*> marked;
-  for (const Problem& p : problems) {
-    problems_.push_back(p.message);
-    marked.insert(marked.end(), p.editors.begin(), p.editors.end());
+  problems_ = problems;
+  for (Editor& e : editors_) {
+    QStringList reasons;
+    for (const Problem& p : problems_)
+      if (std::find(p.editors.begin(), p.editors.end(), &e) != p.editors.end()) reasons << p.reason;
+    markProblem(e.edit, !reasons.isEmpty());
+    e.problem->setText(reasons.join(QLatin1Char('\n')));
+    e.problem->setVisible(!reasons.isEmpty());
   }
-  for (const Editor& e : editors_)
-    markProblem(e.edit, std::find(marked.begin(), marked.end(), &e) != marked.end());
-  showMessage();
+  showSummary();
 }
 
-void SpecPanel::showMessage() {
-  if (problems_.isEmpty()) {
-    messageLabel_->setStyleSheet(QString());
-    messageLabel_->setText(tr("The spec is valid."));
-  } else {
-    messageLabel_->setStyleSheet(QStringLiteral("color: #b00000;"));
-    messageLabel_->setText(problems_.join(QLatin1Char('\n')));
-  }
+void SpecPanel::showSummary() {
+  QStringList fields;
+  for (const Editor& e : editors_)
+    if (!e.problem->text().isEmpty()) fields << fieldName(*e.field);
+  QStringList lines;
+  if (fields.size() == 1)
+    lines << tr("1 field needs attention: %1").arg(fields.front());
+  else if (fields.size() > 1)
+    lines << tr("%1 fields need attention: %2").arg(fields.size()).arg(fields.join(tr(", ")));
+  for (const Problem& p : problems_)
+    if (p.editors.empty()) lines << p.message;  // nothing to show it beside
+  summaryLabel_->setStyleSheet(lines.isEmpty() ? QString() : QStringLiteral("color: #b00000;"));
+  summaryLabel_->setText(lines.isEmpty() ? tr("The spec is valid.") : lines.join(QLatin1Char('\n')));
 }
 
 bool SpecPanel::loadFile(const QString& path) {
   try {
     setSpec(io::readSensorSpec(path.toStdString()));
   } catch (const io::InputError& error) {
-    showProblems({{tr("Not loaded: %1").arg(QString::fromStdString(error.what())), {}}});
+    showProblems({{tr("Not loaded: %1").arg(QString::fromStdString(error.what())), {}, {}}});
     return false;
   }
   emit specChanged(spec_);
@@ -283,14 +344,15 @@ bool SpecPanel::loadFile(const QString& path) {
 
 bool SpecPanel::saveFile(const QString& path) {
   if (!applyEdits()) {
-    problems_.push_back(tr("Not saved: correct the fields above first."));
-    showMessage();
+    std::vector<Problem> problems = problems_;
+    problems.push_back({tr("Not saved: correct the marked fields first."), {}, {}});
+    showProblems(problems);
     return false;
   }
   try {
     io::writeSensorSpec(path.toStdString(), spec_);
   } catch (const io::InputError& error) {
-    showProblems({{tr("Not saved: %1").arg(QString::fromStdString(error.what())), {}}});
+    showProblems({{tr("Not saved: %1").arg(QString::fromStdString(error.what())), {}, {}}});
     return false;
   }
   return true;

@@ -1,7 +1,9 @@
 #pragma once
 // The sensor spec panel (DESIGN.md sections 9, 10): the numbers of a spec, grouped
 // (gyroscope, accelerometer, sampling, site, filter, plan), each with its display unit;
-// presets; loading and saving spec files; a message that says what is wrong and where.
+// presets; loading and saving spec files. What is wrong shows under its field, and a
+// summary above the fields names them; the fields scroll under the header and the
+// summary, which stay in sight.
 //
 // The panel knows nothing of the app. It emits specChanged for every edit that leaves
 // a valid spec, and for a preset chosen or a file loaded; setSpec() does not emit.
@@ -22,6 +24,7 @@
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QScrollArea;
 
 namespace imucal::widgets {
 
@@ -46,23 +49,28 @@ class SpecPanel : public QWidget {
 
   /// The messages shown now, one per problem ("Gyroscope › Angle random walk
   /// (gyro.arw_deg_sqrt_h): must not be negative"); empty when the spec is valid.
-  QStringList problems() const { return problems_; }
+  QStringList problems() const;
+
+  /// As tall as every field needs, though the fields scroll when the panel is shorter.
+  QSize sizeHint() const override;
 
  signals:
   void specChanged(const imucal::SensorSpec& spec);
 
  private:
-  /// The line edit of one field and the text it was last given (by setSpec or a
-  /// valid edit): only fields whose text differs are read back, so the others keep
-  /// their SI value bit for bit.
+  /// The line edit of one field, the label of its problem under it, and the text it
+  /// was last given (by setSpec or a valid edit): only fields whose text differs are
+  /// read back, so the others keep their SI value bit for bit.
   struct Editor {
     const SpecField* field;
     QLineEdit* edit;
+    QLabel* problem;
     QString shownText;
   };
-  /// A message, and the editors it is about (marked), if any.
+  /// A message, the reason it gives, and the editors it is about (marked), if any.
   struct Problem {
     QString message;
+    QString reason;
     std::vector<Editor*> editors;
   };
 
@@ -76,11 +84,13 @@ class SpecPanel : public QWidget {
   bool applyEdits();
   std::vector<Problem> problemsOf(const std::vector<SpecProblem>& found,
                                   const std::vector<Editor*>& edited);
+  /// "Gyroscope › Bias (1σ)"
+  QString fieldName(const SpecField& field) const;
   QString messageFor(const SpecField* field, std::string_view key, const QString& reason) const;
-  /// Shows the problems and marks their editors (unmarks the others).
+  /// Shows the problems: marks their editors with the reason under each (unmarks the
+  /// others) and sums them up above the fields.
   void showProblems(const std::vector<Problem>& problems);
-  /// Shows problems_ in the message label.
-  void showMessage();
+  void showSummary();
   void choosePreset(int index);
   void loadWithDialog();
   void saveWithDialog();
@@ -88,10 +98,11 @@ class SpecPanel : public QWidget {
   SensorSpec spec_;
   std::vector<Preset> presets_;
   std::vector<Editor> editors_;
-  QStringList problems_;
+  std::vector<Problem> problems_;
   QLineEdit* nameEdit_ = nullptr;
   QComboBox* presetBox_ = nullptr;
-  QLabel* messageLabel_ = nullptr;
+  QLabel* summaryLabel_ = nullptr;
+  QScrollArea* fieldsArea_ = nullptr;
 };
 
 }  // namespace imucal::widgets
