@@ -1,6 +1,7 @@
 #include "report/report_verdict.h"
 
 #include "imucal/io/calibration_result_json.h"
+#include "report/report_text.h"
 
 namespace imucal::report {
 
@@ -14,6 +15,15 @@ Verdict verdictOf(const TermVector& observability, const PlanTarget& target) {
     }
   }
   return verdict;
+}
+
+QString termStatusText(TermStatus status) {
+  switch (status) {
+    case TermStatus::AtTarget: return Report::tr("at target");
+    case TermStatus::BelowTarget: return Report::tr("below target");
+    case TermStatus::NotObservable: break;
+  }
+  return Report::tr("not observable");
 }
 
 }  // namespace imucal::report

@@ -1,8 +1,10 @@
 #pragma once
 // The overall verdict of a run: which terms reached their target (plan_target.h: the
 // spec's target observability degree and target sigma), which stayed below it, and which
-// the log does not determine at all (below io::kNotObservableBelow).
+// the log does not determine at all (below io::kNotObservableBelow). Shared by the
+// report and the workbench's results pane.
 
+#include <QString>
 #include <vector>
 
 #include "imucal/model/error_model.h"
@@ -19,5 +21,8 @@ struct Verdict {
 };
 
 Verdict verdictOf(const TermVector& observability, const PlanTarget& target);
+
+/// A term's status as the result tables read: "at target", "below target", "not observable".
+QString termStatusText(TermStatus status);
 
 }  // namespace imucal::report

@@ -16,15 +16,6 @@ namespace {
 
 constexpr double kPlotGapMm = 4.0;
 
-QString statusText(TermStatus status) {
-  switch (status) {
-    case TermStatus::AtTarget: return Report::tr("at target");
-    case TermStatus::BelowTarget: return Report::tr("below target");
-    case TermStatus::NotObservable: break;
-  }
-  return Report::tr("not observable");
-}
-
 std::vector<TableColumn> resultColumns(bool truth) {
   const Qt::Alignment right = Qt::AlignRight, left = Qt::AlignLeft;
   std::vector<TableColumn> columns = {{Report::tr("Term"), 12, left},         {Report::tr("Unit"), 12, left},
@@ -53,7 +44,7 @@ std::vector<TableRow> resultRows(const ReportInput& input) {
                  observabilityText(final.observability(i), locale),
                  input.planPredicted ? observabilityText(input.plan.finalObservability(i), locale)
                                      : Report::tr("n/a"),
-                 statusText(status)};
+                 termStatusText(status)};
     if (input.truth) {
       row.cells.push_back(termValueText(i, (*input.truth)(i), locale));
       row.cells.push_back(widgets::fixedText((final.estimate(i) - (*input.truth)(i)) / final.sigma(i), 2, locale));

@@ -24,6 +24,8 @@ add_library(imucal_workbench_lib STATIC
   # window
   language.h language.cpp
   result_table_model.h result_table_model.cpp
+  verdict_banner.h verdict_banner.cpp
+  results_pane.h results_pane.cpp
   source_panel.h source_panel.cpp
   guidance_panel.h guidance_panel.cpp
   problem_bar.h problem_bar.cpp

@@ -1,30 +1,91 @@
 #include "workbench/result_table_model.h"
 
+#include <QBrush>
+#include <QColor>
 #include <cmath>
+#include <limits>
 
 #include "imucal/io/terms_json.h"
 #include "imucal/widgets/display_text.h"
 
 namespace imucal::workbench {
 
+namespace {
+
+const QColor kShortfallColour(0xb0, 0x00, 0x00);  ///< the status of a term not at target
+
+}  // namespace
+
 ResultTableModel::ResultTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
-void ResultTableModel::setResult(const CalibrationSnapshot& result, const std::optional<TermVector>& truth) {
+void ResultTableModel::setPlan(const Plan& plan, const SensorSpec& spec) {
   beginResetModel();
-  result_ = result;
-  truth_ = truth;
+  target_.emplace(spec);
+  predicted_ = plan.finalSigma;
   endResetModel();
+}
+
+void ResultTableModel::setLive(const CalibrationSnapshot& snapshot, const std::optional<TermVector>& truth) {
+  show(snapshot, truth, true);
+}
+
+void ResultTableModel::setResult(const CalibrationSnapshot& result, const std::optional<TermVector>& truth) {
+  show(result, truth, false);
+}
+
+void ResultTableModel::show(const CalibrationSnapshot& snapshot, const std::optional<TermVector>& truth,
+                            bool live) {
+  // Live updates of the same shape change the cells only: the view keeps its selection.
+  const bool sameShape = snapshot_ && termCountOf(snapshot_->sigma) == termCountOf(snapshot.sigma) &&
+                         truth_.has_value() == truth.has_value();
+  if (!sameShape) beginResetModel();
+  snapshot_ = snapshot;
+  truth_ = truth;
+  errorInSigmas_ = truth ? inSigmas(snapshot.estimate - *truth, snapshot.sigma) : TermVector::Zero();
+  live_ = live;
+  if (!sameShape)
+    endResetModel();
+  else
+    emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
 }
 
 void ResultTableModel::clear() {
   beginResetModel();
-  result_.reset();
+  snapshot_.reset();
   truth_.reset();
+  live_ = false;
   endResetModel();
 }
 
+report::Verdict ResultTableModel::verdict() const {
+  if (!snapshot_) return {};
+  if (target_) return report::verdictOf(snapshot_->observability, *target_);
+  report::Verdict none;  // no plan: nothing is required, every term is at its target
+  for (int i = 0; i < rowCount(); ++i) none.atTarget.push_back(i);
+  return none;
+}
+
+double ResultTableModel::targetShare(int term) const {
+  const double required = target_ ? target_->degree()(term) : 0.0;
+  if (!snapshot_ || !(required > 0.0)) return std::numeric_limits<double>::infinity();
+  return snapshot_->observability(term) / required;
+}
+
+std::vector<int> ResultTableModel::beyondTruth() const {
+  std::vector<int> terms;
+  for (int i = 0; i < rowCount(); ++i)
+    if (isBeyondTruth(i)) terms.push_back(i);
+  return terms;
+}
+
+bool ResultTableModel::isBeyondTruth(int term) const { return std::abs(errorInSigmas_(term)) > kTruthSigmaLimit; }
+
+report::TermStatus ResultTableModel::targetStatus(int term) const {
+  return io::termStatus(snapshot_->observability(term), target_ ? target_->degree()(term) : 0.0);
+}
+
 int ResultTableModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() || !result_ ? 0 : termCountOf(result_->sigma);
+  return parent.isValid() || !snapshot_ ? 0 : termCountOf(snapshot_->sigma);
 }
 
 int ResultTableModel::columnCount(const QModelIndex& parent) const {
@@ -33,24 +94,30 @@ int ResultTableModel::columnCount(const QModelIndex& parent) const {
 }
 
 QVariant ResultTableModel::data(const QModelIndex& index, int role) const {
-  if (!result_ || !index.isValid()) return {};
+  if (!snapshot_ || !index.isValid()) return {};
   const int term = index.row();
   if (role == Qt::TextAlignmentRole)
-    return index.column() <= UnitColumn ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
-                                        : QVariant(Qt::AlignRight | Qt::AlignVCenter);
+    return index.column() <= UnitColumn || index.column() == StatusColumn
+               ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
+               : QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  if (role == Qt::ForegroundRole && index.column() == StatusColumn) {
+    const bool shortfall = isBeyondTruth(term) || targetStatus(term) != report::TermStatus::AtTarget;
+    return shortfall ? QVariant(QBrush(kShortfallColour)) : QVariant();
+  }
   if (role != Qt::DisplayRole) return {};
   const units::Unit& unit = termDisplayUnit(term);
   const auto shown = [&](double si) { return widgets::significantText(units::fromSi(si, unit), 4); };
   switch (index.column()) {
     case TermColumn: return io::termKey(term);
     case UnitColumn: return widgets::unitText(unit);
-    case EstimateColumn: return shown(result_->estimate(term));
-    case SigmaColumn: return shown(result_->sigma(term));
-    case ObservabilityColumn: return widgets::significantText(result_->observability(term), 3);
+    case EstimateColumn: return shown(snapshot_->estimate(term));
+    case SigmaColumn: return shown(snapshot_->sigma(term));
+    case PredictedColumn: return predicted_(term) > 0.0 ? shown(predicted_(term)) : tr("n/a");
+    case ObservabilityColumn: return widgets::significantText(snapshot_->observability(term), 3);
+    case StatusColumn:
+      return isBeyondTruth(term) ? tr("beyond 3σ of truth") : report::termStatusText(targetStatus(term));
     case TruthColumn: return truth_ ? shown((*truth_)(term)) : QVariant();
-    case ErrorColumn:
-      if (!truth_) return {};
-      return widgets::fixedText((result_->estimate(term) - (*truth_)(term)) / result_->sigma(term), 2);
+    case ErrorColumn: return truth_ ? widgets::fixedText(errorInSigmas_(term), 2) : QVariant();
     default: return {};
   }
 }
@@ -62,7 +129,9 @@ QVariant ResultTableModel::headerData(int section, Qt::Orientation orientation, 
     case UnitColumn: return tr("Unit");
     case EstimateColumn: return tr("Estimate");
     case SigmaColumn: return tr("1σ");
+    case PredictedColumn: return tr("Predicted 1σ");
     case ObservabilityColumn: return tr("Observability");
+    case StatusColumn: return tr("Status");
     case TruthColumn: return tr("Truth");
     case ErrorColumn: return tr("Error / σ");
     default: return {};

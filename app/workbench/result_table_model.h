@@ -1,26 +1,50 @@
 #pragma once
-// The calibration result as a table: per term its display unit, the estimate, its
-// 1-sigma and observability degree, and, when the truth is known (simulation), the
-// truth and the error in sigmas.
+// The calibration as a table, live while the filter runs and final at the end: per term
+// its display unit, the estimate, its 1-sigma, the plan's predicted 1-sigma, the
+// observability degree and the status against the spec's target (report_verdict.h),
+// and, when the truth is known (simulation), the truth and the error in sigmas. A term
+// whose error exceeds kTruthSigmaLimit sigmas reads "beyond 3σ of truth" instead.
 
 #include <QAbstractTableModel>
 #include <optional>
 
 #include "imucal/filter/calibration_filter.h"
+#include "imucal/plan/path_planner.h"
+#include "report/report_verdict.h"
 
 namespace imucal::workbench {
+
+/// An error beyond this many sigmas of the truth says the sigma is not honest.
+inline constexpr double kTruthSigmaLimit = 3.0;
 
 class ResultTableModel : public QAbstractTableModel {
   Q_OBJECT
 
  public:
-  enum Column { TermColumn, UnitColumn, EstimateColumn, SigmaColumn, ObservabilityColumn, TruthColumn,
-                ErrorColumn, ColumnCount };
+  enum Column { TermColumn, UnitColumn, EstimateColumn, SigmaColumn, PredictedColumn, ObservabilityColumn,
+                StatusColumn, TruthColumn, ErrorColumn, ColumnCount };
 
   explicit ResultTableModel(QObject* parent = nullptr);
 
+  /// The plan made for `spec`: its predicted sigmas and the spec's target. Kept until
+  /// the next plan; without one nothing is predicted and no term has a target.
+  void setPlan(const Plan& plan, const SensorSpec& spec);
+  /// The filter's estimates now, while it runs.
+  void setLive(const CalibrationSnapshot& snapshot, const std::optional<TermVector>& truth);
+  /// The final result.
   void setResult(const CalibrationSnapshot& result, const std::optional<TermVector>& truth);
+  /// No estimates (the plan stays).
   void clear();
+
+  /// The estimates shown, if any.
+  const std::optional<CalibrationSnapshot>& snapshot() const { return snapshot_; }
+  bool isLive() const { return live_; }
+  /// The report's verdict on the estimates shown (empty without estimates).
+  report::Verdict verdict() const;
+  /// Term i's share of its target degree, o / required; infinite without a target.
+  double targetShare(int term) const;
+  /// The terms further than kTruthSigmaLimit sigmas from the truth (none without truth).
+  std::vector<int> beyondTruth() const;
 
   int rowCount(const QModelIndex& parent = QModelIndex()) const override;
   int columnCount(const QModelIndex& parent = QModelIndex()) const override;
@@ -28,8 +52,17 @@ class ResultTableModel : public QAbstractTableModel {
   QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
 
  private:
-  std::optional<CalibrationSnapshot> result_;
+  void show(const CalibrationSnapshot& snapshot, const std::optional<TermVector>& truth, bool live);
+  bool isBeyondTruth(int term) const;
+  /// Term i against its target (nothing required without a plan).
+  report::TermStatus targetStatus(int term) const;
+
+  std::optional<PlanTarget> target_;
+  TermVector predicted_ = TermVector::Zero();  ///< the plan's final sigma (SI), 0: none
+  std::optional<CalibrationSnapshot> snapshot_;
   std::optional<TermVector> truth_;
+  TermVector errorInSigmas_ = TermVector::Zero();
+  bool live_ = false;
 };
 
 }  // namespace imucal::workbench
