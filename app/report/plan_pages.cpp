@@ -1,6 +1,7 @@
 // The plan as the operator follows it: a summary, then per step the cube at the
 // attitude before the turn with the turn drawn on it, and when it starts, how long it
-// takes, the face down after it and what the planner predicted.
+// takes (planned, and as the log has it), the face down after it and what the planner
+// predicted.
 #include <QPainter>
 
 #include "imucal/io/plan_steps_reader.h"
@@ -16,7 +17,7 @@ namespace imucal::report {
 namespace {
 
 constexpr double kGridTopMm = 24.0;   // below the page's heading and summary
-constexpr double kCaptionMm = 18.0;   // five lines of caption text under each cube
+constexpr double kCaptionMm = 21.0;   // six lines of caption text under each cube
 
 QString axisText(const SignedAxis& axis) { return QString::fromStdString(axis.name()); }
 
@@ -50,6 +51,11 @@ QStringList captionLines(const ReportInput& input, int index) {
   lines << Report::tr("at %1: turn %2, still %3")
                .arg(secondsText(step.start, locale), secondsText(step.turn.duration(), locale),
                     secondsText(step.turn.dwell, locale));
+  // Beside the plan, what the operator did: the turns the filter found in the log.
+  if (std::size_t(index) < input.run.turns.size()) {
+    const auto& [start, end] = input.run.turns[std::size_t(index)];
+    lines << Report::tr("actual: at %1, turn %2").arg(secondsText(start, locale), secondsText(end - start, locale));
+  }
   lines << Report::tr("then %1 down").arg(axisText(step.downAfter));
   if (input.planPredicted) {
     int lowest = 0;

@@ -2,7 +2,7 @@
 
 namespace imucal::workbench {
 
-void DataSource::requestTurn(const Turn&) {}
+void DataSource::requestTurn(const Turn&, double) {}
 
 void DataSource::deliver(const SampleBatch& samples) {
   if (samples.empty()) return;

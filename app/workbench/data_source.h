@@ -20,8 +20,11 @@ class DataSource : public QObject {
   /// Starts delivering samples; failed() when it cannot.
   virtual void start() = 0;
   virtual void stop() = 0;
-  /// The session asks the operator for a turn. Real units ignore it.
-  virtual void requestTurn(const Turn& turn);
+  /// The session asks the operator for a turn after its sample at `afterTime`. Real
+  /// units ignore it; a source that makes the turn (makesRequestedTurns) starts it at
+  /// the next sample and voids the samples it delivered after `afterTime`.
+  virtual void requestTurn(const Turn& turn, double afterTime);
+  virtual bool makesRequestedTurns() const { return false; }
   /// What the source is, for the status bar ("simulated IMU, 50x", "/dev/ttyUSB0").
   virtual QString description() const = 0;
 

@@ -112,7 +112,7 @@ int runHeadless(const QStringList& arguments) {
     if (!run.failed) {
       const QString report = sessionFile(controller.folder(), session_files::kReport);
       try {
-        const int pages = writeSessionReport(controller, std::nullopt, report);
+        const int pages = writeFolderReport(controller);
         printLine(QCoreApplication::translate("headless", "report: %1 (%2 pages)").arg(report).arg(pages));
       } catch (const io::InputError& error) {
         printLine(QString::fromStdString(error.what()));

@@ -3,6 +3,10 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
@@ -15,6 +19,8 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QStyle>
+#include <QUrl>
 #include <QTabWidget>
 #include <QTableView>
 #include <QToolBar>
@@ -60,6 +66,7 @@ QScrollArea* scrolled(QWidget* content) {
 constexpr int kSpecPanelRoom = 80;
 
 constexpr int kSuccessMessageMs = 15000;  ///< how long a success stays in the status bar
+constexpr double kScreenShare = 0.92;     ///< of the screen's width and height, on the first run
 
 }  // namespace
 
@@ -92,9 +99,13 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   setCentralWidget(central);
   makeActions();
 
+  folderLabel_ = new QLabel;
+  folderLabel_->setTextFormat(Qt::RichText);
+  folderLabel_->setOpenExternalLinks(true);  // the file manager, on the folder
   rateLabel_ = new QLabel;
   lostLabel_ = new QLabel;
   healthLabel_ = new QLabel;
+  statusBar()->addWidget(folderLabel_);
   statusBar()->addPermanentWidget(rateLabel_);
   statusBar()->addPermanentWidget(lostLabel_);
   statusBar()->addPermanentWidget(healthLabel_);
@@ -110,6 +121,8 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
     comparisonModel_->clear();
     discrete_.reset();
     setRotationTimes({});
+    for (widgets::EstimatePlot* plot : estimatePlots_) plot->clearTruth();  // the last unit's
+    showFolder();
   });
   connect(&controller_, &SessionController::snapshotsArrived, this,
           [this](const SnapshotBatch& batch) { buffer_.append(batch); });
@@ -127,7 +140,7 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   });
 
   // What the last run left: layout, source, spec.
-  restoreGeometry(settings_.value(QStringLiteral("window/geometry")).toByteArray());
+  if (!restoreGeometry(settings_.value(QStringLiteral("window/geometry")).toByteArray())) fitScreen();
   restoreState(settings_.value(QStringLiteral("window/state")).toByteArray());
   splitter_->restoreState(settings_.value(QStringLiteral("window/splitter")).toByteArray());
   sourcePanel_->load(settings_);
@@ -150,6 +163,15 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
 }
 
 MainWindow::~MainWindow() { controller_.stop(); }
+
+void MainWindow::fitScreen() {
+  const QScreen* screen = QGuiApplication::primaryScreen();
+  if (!screen) return;
+  // Most of the screen, centred: the plots are what needs the room.
+  const QRect available = screen->availableGeometry();
+  const QSize size = available.size() * kScreenShare;
+  setGeometry(QStyle::alignedRect(Qt::LeftToRight, Qt::AlignCenter, size, available));
+}
 
 QWidget* MainWindow::makeLeft() {
   auto* tabs = new QTabWidget;
@@ -260,6 +282,8 @@ QAction* MainWindow::action(Action which) const { return actions_[static_cast<st
 
 void MainWindow::showResultTab(int index) { rightTabs_->setCurrentIndex(index); }
 
+QString MainWindow::shownFolder() const { return folderLabel_->toolTip(); }
+
 QString MainWindow::statusFields() const {
   return rateLabel_->text() + QStringLiteral(" | ") + lostLabel_->text() + QStringLiteral(" | ") +
          healthLabel_->text();
@@ -332,8 +356,15 @@ void MainWindow::exportResult() {
     showProblem(tr("no result to export yet"));
     return;
   }
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export the session"), QString(),
+  // The session's folder and a name that says what and when; else where the last went.
+  const QString folder = !controller_.folder().isEmpty()
+                             ? controller_.folder()
+                             : settings_.value(QStringLiteral("export/lastFolder")).toString();
+  const QString name = QStringLiteral("imucal-report-%1.pdf")
+                           .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmm")));
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export the session"), QDir(folder).filePath(name),
                                                     tr("PDF report (*.pdf);;Result file (*.json)"));
+  if (!path.isEmpty()) settings_.setValue(QStringLiteral("export/lastFolder"), QFileInfo(path).absolutePath());
   if (!path.isEmpty()) exportTo(path);
 }
 
@@ -380,8 +411,18 @@ bool MainWindow::compareWith(const QString& discretePath) {
   }
 }
 
+void MainWindow::showFolder() {
+  const QString folder = controller_.folder();
+  folderLabel_->setText(folder.isEmpty() ? QString()
+                                         : tr("folder: <a href=\"%1\">%2</a>")
+                                               .arg(QUrl::fromLocalFile(folder).toString(),
+                                                    QDir(folder).dirName().toHtmlEscaped()));
+  folderLabel_->setToolTip(QDir::toNativeSeparators(folder));
+}
+
 void MainWindow::onStateChanged(SessionState state) {
   const Session& session = controller_.session();
+  if (state == SessionState::InitialStill) showFolder();
   if (state == SessionState::Planned && session.plan()) planModel_->setPlan(*session.plan());
   if (state == SessionState::SetUp) planModel_->clear();
   if (state == SessionState::InitialStill) {
@@ -422,6 +463,13 @@ void MainWindow::onResult(const UnitCalibration& calibration) {
   resultModel_->setResult(run.final, controller_.truth());
   rightTabs_->setCurrentIndex(2);
   if (run.failed) showProblem(tr("the filter diverged: the estimates are those before it did"));
+  if (!run.failed) {
+    try {
+      writeFolderReport(controller_);
+    } catch (const io::InputError& error) {
+      showProblem(tr("cannot write the report: %1").arg(QString::fromStdString(error.what())));
+    }
+  }
   updateActions();
 }
 
@@ -443,11 +491,14 @@ void MainWindow::saveSettings() {
 }
 
 void MainWindow::stopSession() {
-  if (controller_.session().isRunning() &&
-      !confirm_(tr("Stop the running session? What it recorded stays in its session folder, but it gives no "
-                   "result.")))
+  if (!controller_.session().isRunning()) {
+    controller_.stop();  // finishing: the full result is not waited for
     return;
-  controller_.stop();
+  }
+  if (!confirm_(tr("Stop the running session? The filter finishes on the samples so far, and its result is "
+                   "kept in the session folder, marked partial.")))
+    return;
+  controller_.stopWithPartialResult();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

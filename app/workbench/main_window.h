@@ -53,6 +53,8 @@ class MainWindow : public QMainWindow {
   QAction* action(Action which) const;
   /// Shows one of the right-hand tabs: 0 observability, 1 estimates, 2 results.
   void showResultTab(int index);
+  /// The session folder the status bar links to (native separators); empty when none.
+  QString shownFolder() const;
   /// The texts of the status bar's permanent fields: rate, lost, filter.
   QString statusFields() const;
 
@@ -90,8 +92,12 @@ class MainWindow : public QMainWindow {
   bool planFromPanel();
   bool specIsValid();
   void startSession();
-  /// Stops the running session once the user confirms.
+  /// Stops the running session, once the user confirms, keeping a partial result.
   void stopSession();
+  /// The session folder in the status bar, a link that opens it.
+  void showFolder();
+  /// On the first run (nothing saved): most of the screen.
+  void fitScreen();
   void openWithDialog();
   void exportResult();
   void compareWithDiscrete();
@@ -121,6 +127,7 @@ class MainWindow : public QMainWindow {
   QTableView* comparisonView_ = nullptr;
   QSplitter* splitter_ = nullptr;
   QLabel* stageLabel_ = nullptr;  ///< what the plots show: the live filter's stage, the final pass
+  QLabel* folderLabel_ = nullptr;
   QLabel* rateLabel_ = nullptr;
   QLabel* lostLabel_ = nullptr;
   QLabel* healthLabel_ = nullptr;

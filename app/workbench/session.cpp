@@ -115,12 +115,15 @@ std::optional<Turn> Session::currentTurn() const {
   return plan_->steps[step_].turn;
 }
 
-void Session::process(const std::vector<ImuSample>& samples) {
-  for (const ImuSample& s : samples) {
-    if (!isRunning()) break;
-    processSample(s);
+std::size_t Session::process(const std::vector<ImuSample>& samples) {
+  std::size_t used = 0;
+  while (used < samples.size() && isRunning()) {
+    turnRequestedNow_ = false;
+    processSample(samples[used++]);
+    if (turnRequestedNow_ && sourceMakesTurns_) break;
   }
   publishGuidance();
+  return used;
 }
 
 void Session::processSample(const ImuSample& s) {
@@ -202,6 +205,7 @@ void Session::enterRotate() {
   turnSeen_ = false;
   wrongFace_ = false;
   enterState(SessionState::Rotate);
+  turnRequestedNow_ = true;
   emit turnRequested(plan_->steps[step_].turn);
 }
 

@@ -76,8 +76,16 @@ class Session : public QObject {
   /// Finishing -> Results.
   void markResults();
 
-  /// Feeds samples (times increasing); ignored unless running.
-  void process(const std::vector<ImuSample>& samples);
+  /// Feeds samples (times increasing); ignored unless running. Returns how many it
+  /// used: it stops after the sample that ends the session's data, and, when the
+  /// source makes the requested turns (setSourceMakesTurns), after the sample at which
+  /// it asks for a turn, since the source's samples after that are void.
+  std::size_t process(const std::vector<ImuSample>& samples);
+  /// The simulated unit makes each turn from the sample after the request: a batch
+  /// stops there, so that a session is the same at every speed and batch size.
+  void setSourceMakesTurns(bool makesTurns) { sourceMakesTurns_ = makesTurns; }
+  /// The time of the last sample processed (s).
+  double time() const { return lastTime_; }
 
   SessionState state() const { return state_; }
   bool isRunning() const;
@@ -130,6 +138,8 @@ class Session : public QObject {
   double stillOffset_ = 0.0;
   double turnStart_ = 0.0;
   double lastTime_ = 0.0;
+  bool sourceMakesTurns_ = false;
+  bool turnRequestedNow_ = false;  ///< a turn was asked for at the sample just processed
   Eigen::Vector3d meanAccel_ = Eigen::Vector3d::Zero();  ///< short moving average of f^b
   bool haveAccel_ = false;
   int stillRestarts_ = 0;

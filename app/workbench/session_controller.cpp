@@ -62,7 +62,6 @@ SessionController::SessionController(QObject* parent) : QObject(parent) {
                      .filePath(QStringLiteral("sessions"));
   flushTimer_.setInterval(kFlushIntervalMs);
   connect(&flushTimer_, &QTimer::timeout, this, &SessionController::flushFolder);
-  connect(&session_, &Session::dataComplete, this, &SessionController::onDataComplete);
 }
 
 SessionController::~SessionController() { stop(); }
@@ -75,6 +74,7 @@ void SessionController::newSession(const SensorSpec& spec) {
   folderPath_.clear();
   snapshots_.clear();
   result_.reset();
+  partial_ = false;
   truth_.reset();
   snapshotWritten_ = -1.0;
   recentTimes_.clear();
@@ -157,7 +157,9 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
     emit problem(tr("the data ended before the session was complete: results up to the last sample"));
     onDataComplete();
   });
-  connect(&session_, &Session::turnRequested, source_.get(), &DataSource::requestTurn);
+  connect(&session_, &Session::turnRequested, source_.get(),
+          [this](const Turn& turn) { source_->requestTurn(turn, session_.time()); });
+  session_.setSourceMakesTurns(source_->makesRequestedTurns());
   status_.source = source_->description();
   status_.filterRunning = true;
   session_.start();
@@ -186,12 +188,16 @@ bool SessionController::openSaved(const QString& folder, double speed) {
   return true;
 }
 
-void SessionController::onSamples(const SampleBatch& samples) {
+void SessionController::onSamples(const SampleBatch& batch) {
   if (!session_.isRunning()) return;
+  // The session first: the samples after the end of its data, or after a turn the
+  // source then makes, are not part of the session.
+  const std::size_t used = session_.process(batch);
+  const SampleBatch samples = used == batch.size() ? batch : SampleBatch(batch.begin(), batch.begin() + long(used));
   if (writer_) writer_->append(samples);
-  filter_->push(samples);
+  if (filter_) filter_->push(samples);
   measureRate(samples);
-  session_.process(samples);
+  if (session_.state() == SessionState::Finishing) onDataComplete();
   emit statusChanged(status_);
 }
 
@@ -226,12 +232,12 @@ void SessionController::onFilterFinished(const UnitCalibration& calibration) {
   if (writer_) {
     try {
       writer_->flush();
-      writer_->writeResult(calibration, session_.spec());
+      writer_->writeResult(calibration, session_.spec(), partial_);
     } catch (const io::InputError& error) {
       emit problem(tr("cannot write the result: %1").arg(QString::fromStdString(error.what())));
     }
   }
-  session_.markResults();
+  if (!partial_) session_.markResults();
   emit statusChanged(status_);
   emit stageChanged(finalStageText(stagesOf(calibration)));
   emit resultReady(calibration);
@@ -240,7 +246,10 @@ void SessionController::onFilterFinished(const UnitCalibration& calibration) {
 void SessionController::onFilterFailed(const QString& reason) {
   status_.filterRunning = false;
   flushTimer_.stop();
-  emit problem(tr("the filter did not run: %1").arg(reason));
+  if (partial_)
+    emit problem(tr("stopped early, without a partial result: %1").arg(reason));
+  else
+    emit problem(tr("the filter did not run: %1").arg(reason));
   session_.stop();
   emit statusChanged(status_);
 }
@@ -263,6 +272,18 @@ void SessionController::stop() {
     status_.filterRunning = false;
     emit statusChanged(status_);
   }
+}
+
+void SessionController::stopWithPartialResult() {
+  if (!session_.isRunning() || !filter_) {
+    stop();
+    return;
+  }
+  endSource();
+  session_.stop();
+  flushFolder();
+  partial_ = true;
+  filter_->finish();  // onFilterFinished or onFilterFailed follows
 }
 
 void SessionController::flushFolder() {

@@ -60,7 +60,14 @@ class SessionController : public QObject {
   bool startSimulated(std::uint64_t seed, double speed);
   /// Opens a saved session folder and replays it at `speed` (nothing is written).
   bool openSaved(const QString& folder, double speed);
+  /// Ends the session at once; the filter's work is dropped (a new session, quitting).
   void stop();
+  /// Ends a running session early (the operator's Stop): the filter finishes on the
+  /// samples so far, and its result, marked partial (resultIsPartial), goes to
+  /// result-partial.json in the folder; the session stays Stopped.
+  void stopWithPartialResult();
+  /// The result is that of a session stopped early.
+  bool resultIsPartial() const { return partial_; }
 
   const SessionStatus& status() const { return status_; }
   /// Every snapshot of this session so far.
@@ -107,6 +114,7 @@ class SessionController : public QObject {
   SnapshotBatch snapshots_;
   double snapshotWritten_ = -1.0;  ///< t of the snapshot last written to the folder
   std::optional<UnitCalibration> result_;
+  bool partial_ = false;  ///< the filter finishes, or finished, a session stopped early
   std::optional<TermVector> truth_;
 };
 

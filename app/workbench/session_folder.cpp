@@ -80,8 +80,9 @@ void SessionFolderWriter::writeSnapshot(const CalibrationSnapshot& snapshot) {
   io::writeTermsFile(sessionFile(folder_, session_files::kSnapshot).toStdString(), file);
 }
 
-void SessionFolderWriter::writeResult(const UnitCalibration& calibration, const SensorSpec& spec) {
-  io::writeCalibrationResult(sessionFile(folder_, session_files::kResult).toStdString(), calibration, spec,
+void SessionFolderWriter::writeResult(const UnitCalibration& calibration, const SensorSpec& spec, bool partial) {
+  const char* name = partial ? session_files::kPartialResult : session_files::kResult;
+  io::writeCalibrationResult(sessionFile(folder_, name).toStdString(), calibration, spec,
                              sessionFile(folder_, session_files::kLog).toStdString());
 }
 

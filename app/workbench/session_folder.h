@@ -6,6 +6,8 @@
 //   imu.csv        the raw samples, appended as they arrive, flushed at least every second
 //   snapshot.json  the latest estimates whose samples are all in imu.csv (rewritten atomically)
 //   result.json    the calibration result, on finish
+//   result-partial.json  instead, for a session stopped early: the result on its samples
+//   report.pdf     the PDF report of the result (partial or not)
 // A folder opens again and replays through the same session and filter code; after a
 // crash, a last line cut short is left out.
 
@@ -28,6 +30,7 @@ inline const char* const kTruth = "truth.json";
 inline const char* const kLog = "imu.csv";
 inline const char* const kSnapshot = "snapshot.json";
 inline const char* const kResult = "result.json";
+inline const char* const kPartialResult = "result-partial.json";
 inline const char* const kReport = "report.pdf";
 }  // namespace session_files
 
@@ -60,7 +63,8 @@ class SessionFolderWriter {
   double flushedUntil() const { return log_->flushedUntil(); }
   /// Rewrites snapshot.json with `snapshot` (its t_s beside the terms).
   void writeSnapshot(const CalibrationSnapshot& snapshot);
-  void writeResult(const UnitCalibration& calibration, const SensorSpec& spec);
+  /// Writes result.json, or result-partial.json when `partial`.
+  void writeResult(const UnitCalibration& calibration, const SensorSpec& spec, bool partial);
 
  private:
   QString folder_;

@@ -15,11 +15,15 @@ report::ReportInput sessionReport(const SessionController& controller,
   input.discrete = discrete;
   input.truth = controller.truth();
   input.date = QDateTime::currentDateTime();
+  const bool partial = controller.resultIsPartial();
+  if (partial)
+    input.title = SessionController::tr("IMU calibration report, partial: the session was stopped at %1 s")
+                      .arg(session.time(), 0, 'f', 0);
   const QString folder = controller.folder();
   if (!folder.isEmpty()) {
     input.specSource = sessionFile(folder, session_files::kSpec);
     input.planSource = sessionFile(folder, session_files::kPlan);
-    input.resultSource = sessionFile(folder, session_files::kResult);
+    input.resultSource = sessionFile(folder, partial ? session_files::kPartialResult : session_files::kResult);
     input.logSource = sessionFile(folder, session_files::kLog);
   }
   return input;
@@ -28,6 +32,11 @@ report::ReportInput sessionReport(const SessionController& controller,
 int writeSessionReport(const SessionController& controller, const std::optional<report::DiscreteInput>& discrete,
                        const QString& path) {
   return report::writeReportPdf(sessionReport(controller, discrete), path);
+}
+
+int writeFolderReport(const SessionController& controller) {
+  if (controller.folder().isEmpty()) return 0;
+  return writeSessionReport(controller, std::nullopt, sessionFile(controller.folder(), session_files::kReport));
 }
 
 }  // namespace imucal::workbench

@@ -1,7 +1,7 @@
 #pragma once
 // The PDF report of the session a controller holds (DESIGN.md section 10): its spec,
-// plan, result and truth, and a discrete calibration when one was loaded for the
-// comparison. The workbench's export and the headless run both write it.
+// plan, result (marked partial when the session was stopped early) and truth, and a
+// discrete calibration when one was loaded for the comparison. The workbench's export and the headless run both write it.
 
 #include <QString>
 #include <optional>
@@ -18,5 +18,10 @@ report::ReportInput sessionReport(const SessionController& controller,
 /// Writes it to `path`; returns the page count. Throws io::InputError.
 int writeSessionReport(const SessionController& controller, const std::optional<report::DiscreteInput>& discrete,
                        const QString& path);
+
+/// Writes report.pdf into the session's folder, as every finished session does (the
+/// window's and the headless run's); returns the page count, 0 when the session has no
+/// folder (a replay). Throws io::InputError.
+int writeFolderReport(const SessionController& controller);
 
 }  // namespace imucal::workbench

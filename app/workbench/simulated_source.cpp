@@ -25,22 +25,32 @@ SimulatedSource::SimulatedSource(const SensorSpec& spec, std::uint64_t seed, dou
 SimulatedSource::~SimulatedSource() = default;
 
 void SimulatedSource::start() {
-  if (!trajectory_) startPiece(std::nullopt);
+  if (!trajectory_) startPiece(attitude_, std::nullopt);
   pacer_.start();
   timer_.start();
 }
 
 void SimulatedSource::stop() { timer_.stop(); }
 
-void SimulatedSource::requestTurn(const Turn& turn) { pendingTurn_ = turn; }
+void SimulatedSource::requestTurn(const Turn& turn, double afterTime) {
+  const long long next = std::llround(afterTime * spec_.sampleRate) + 1;
+  if (next > index_) return;  // not a sample this source made
+  // The unit is still at the request: it lies where the piece holding that sample put it.
+  const Quaternion at = next > pieceStart_
+                            ? trajectory_->at(static_cast<double>(next - 1 - pieceStart_) / spec_.sampleRate).q_nb
+                            : attitude_;
+  counters_.samples -= index_ - next;
+  index_ = next;
+  startPiece(at, turn);
+}
 
 QString SimulatedSource::description() const {
   if (speed_ <= 0.0) return tr("simulated IMU, as fast as possible");
   return tr("simulated IMU, %1× real time").arg(speed_);
 }
 
-void SimulatedSource::startPiece(const std::optional<Turn>& turn) {
-  if (trajectory_) attitude_ = trajectory_->endAttitude();
+void SimulatedSource::startPiece(const Quaternion& from, const std::optional<Turn>& turn) {
+  attitude_ = from;
   trajectory_ = std::make_unique<Trajectory>(siteOf(spec_), attitude_, spec_.handMotion.leverArm);
   double length = kStillPiece;
   if (turn) {
@@ -50,23 +60,14 @@ void SimulatedSource::startPiece(const std::optional<Turn>& turn) {
     trajectory_->addStill(length);
   }
   SimulationOptions options;
-  options.seed = seed_ * 1000003u + static_cast<std::uint64_t>(++pieces_);
+  options.seed = seed_ * 1000003u + static_cast<std::uint64_t>(index_);
   simulator_ = std::make_unique<ImuSimulator>(*trajectory_, spec_, truth_, options);
   pieceStart_ = index_;
   pieceLength_ = static_cast<long long>(std::ceil(length * spec_.sampleRate - 1e-9));
 }
 
 ImuSample SimulatedSource::nextSample() {
-  if (pendingTurn_) {
-    // The turn starts from wherever the unit lies now (it is still).
-    const Turn turn = *pendingTurn_;
-    pendingTurn_.reset();
-    if (trajectory_) attitude_ = trajectory_->at(static_cast<double>(index_ - pieceStart_) / spec_.sampleRate).q_nb;
-    trajectory_.reset();
-    startPiece(turn);
-  } else if (index_ - pieceStart_ >= pieceLength_) {
-    startPiece(std::nullopt);
-  }
+  if (index_ - pieceStart_ >= pieceLength_) startPiece(trajectory_->endAttitude(), std::nullopt);
   ImuSample sample;
   simulator_->next(sample);
   sample.t = static_cast<double>(index_) / spec_.sampleRate;

@@ -7,7 +7,10 @@
 //
 // The motion is built piece by piece, each piece a Trajectory from the attitude where
 // the last one ended, sampled by its own ImuSimulator (seeded from the source's seed
-// and the piece's number) at the source's running sample times.
+// and the index of the piece's first sample) at the source's running sample times. A
+// turn starts at the sample after the one the session asked at; the samples already
+// made past it are void and made again, as the turn. So the log depends on the seed
+// and the plan only, not on the speed or where the batches end.
 
 #include <QTimer>
 #include <memory>
@@ -30,7 +33,8 @@ class SimulatedSource : public DataSource {
 
   void start() override;
   void stop() override;
-  void requestTurn(const Turn& turn) override;
+  void requestTurn(const Turn& turn, double afterTime) override;
+  bool makesRequestedTurns() const override { return true; }
   QString description() const override;
 
   /// The true error terms of the simulated unit.
@@ -38,8 +42,9 @@ class SimulatedSource : public DataSource {
 
  private:
   void tick();
-  /// Starts a new piece from the current attitude: the turn, or (none) a still period.
-  void startPiece(const std::optional<Turn>& turn);
+  /// Starts a new piece at sample index_ from attitude `from`: the turn, or (none) a
+  /// still period.
+  void startPiece(const Quaternion& from, const std::optional<Turn>& turn);
   ImuSample nextSample();
 
   SensorSpec spec_;
@@ -48,12 +53,10 @@ class SimulatedSource : public DataSource {
   ErrorTerms truth_;
   SamplePacer pacer_;
   QTimer timer_;
-  long long index_ = 0;         ///< samples produced
+  long long index_ = 0;         ///< index of the next sample
   Quaternion attitude_;         ///< where the current piece started
   long long pieceStart_ = 0;    ///< index of its first sample
   long long pieceLength_ = 0;   ///< its samples
-  int pieces_ = 0;
-  std::optional<Turn> pendingTurn_;
   std::unique_ptr<Trajectory> trajectory_;
   std::unique_ptr<ImuSimulator> simulator_;
 };

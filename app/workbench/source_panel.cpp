@@ -8,6 +8,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
@@ -61,13 +62,21 @@ SourcePanel::SourcePanel(QWidget* parent) : QWidget(parent), kinds_(new QButtonG
   form->addRow(tr("Seed"), seed_);
   form->addRow(replay);
   form->addRow(logRow);
-  form->addRow(tr("Speed"), speed_);
   form->addRow(serial);
   form->addRow(tr("Port"), portRow);
   form->addRow(tr("Baud"), baud_);
   auto* box = new QGroupBox(tr("Data source"));
   box->setLayout(form);
   layout->addWidget(box);
+  // The speed is the simulated unit's and the replay's alike, so it sits under neither.
+  auto* paceForm = new QFormLayout;
+  paceForm->addRow(tr("Speed"), speed_);
+  auto* paceNote = new QLabel(tr("for the simulated IMU and a replay; a serial unit runs in real time"));
+  paceNote->setWordWrap(true);
+  paceForm->addRow(paceNote);
+  auto* pace = new QGroupBox(tr("Pace"));
+  pace->setLayout(paceForm);
+  layout->addWidget(pace);
   layout->addStretch(1);
 
   connect(kinds_, &QButtonGroup::idClicked, this, &SourcePanel::updateEnabled);

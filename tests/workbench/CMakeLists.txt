@@ -1,5 +1,6 @@
 # Tests of the workbench: session state machine, data sources, session folder, main window.
 imucal_add_test(test_session LIBS imucal::workbench)
+imucal_add_test(test_simulated_session LIBS imucal::workbench)
 imucal_add_test(test_workbench_end_to_end LIBS imucal::workbench)
 imucal_add_test(test_workbench_problems LIBS imucal::workbench)
 imucal_add_test(test_serial_source LIBS imucal::workbench)

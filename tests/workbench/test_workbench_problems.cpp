@@ -1,8 +1,11 @@
 // What the window says when something is wrong, offscreen: no plan while a spec field
 // is invalid (and the message names it), a plan that cannot reach its target shown as
 // failed with its weakest terms, a problem message that stays until dismissed or a
-// later success, and a question before a running session is quit or stopped.
+// later success, a question before a running session is quit or stopped, and a stopped
+// session's partial result.
 #include <QAction>
+#include <QDir>
+#include <QFile>
 #include <QLineEdit>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -11,6 +14,7 @@
 
 #include "workbench/main_window.h"
 #include "workbench/problem_bar.h"
+#include "workbench/session_folder.h"
 #include "workbench/source_panel.h"
 
 using namespace imucal;
@@ -100,6 +104,31 @@ class TestWorkbenchProblems : public QObject {
     window.action(MainWindow::Action::Stop)->trigger();
     QCOMPARE(asked.size(), 3);
     QVERIFY(!window.controller().session().isRunning());
+  }
+
+  void stopKeepsAPartialResult() {
+    MainWindow& window = *window_;
+    window.controller().setSessionRoot(settingsDir_->filePath(QStringLiteral("sessions")));
+    SourceChoice choice;
+    choice.kind = SourceChoice::Kind::Simulated;
+    choice.speed = 0.0;
+    window.sourcePanel().setChoice(choice);
+    window.setConfirmation([](const QString&) { return true; });
+    window.action(MainWindow::Action::Start)->trigger();
+    const Session& session = window.controller().session();
+    QTRY_VERIFY_WITH_TIMEOUT(session.guidance().step >= 3 || !session.isRunning(), 60000);
+    QVERIFY(session.isRunning());
+    const QString folder = window.controller().folder();
+    QCOMPARE(window.shownFolder(), QDir::toNativeSeparators(folder));
+    window.action(MainWindow::Action::Stop)->trigger();
+    QCOMPARE(session.state(), SessionState::Stopped);
+    QTRY_VERIFY_WITH_TIMEOUT(window.controller().result().has_value(), 60000);
+    QVERIFY(window.controller().resultIsPartial());
+    QCOMPARE(session.state(), SessionState::Stopped);  // not Results: the plan was not done
+    QVERIFY(QFile::exists(sessionFile(folder, session_files::kPartialResult)));
+    QVERIFY(!QFile::exists(sessionFile(folder, session_files::kResult)));
+    QVERIFY(QFile::exists(sessionFile(folder, session_files::kReport)));
+    QVERIFY(window.action(MainWindow::Action::Export)->isEnabled());
   }
 
   void aProblemStaysUntilDismissed() {
