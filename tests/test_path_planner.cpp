@@ -143,6 +143,23 @@ void TestPathPlanner::predictionMatchesTheFilterOnSimulatedData() {
   const double worst = worstRelativeDifference(run.final.sigma, predicted.sigma);
   QVERIFY2(worst < 0.01, qPrintable(QString::number(worst)));
   QVERIFY(worstRelativeDifference(run.final.observability, predicted.observability) < 0.01);
+  // And all along the path: the predicted curve the live plot shows is the filter's,
+  // within 3 % at every point (the history holds a snapshot every 0.1 s from the end of
+  // the initial still; in a turn the degree moves fast, and the nearest snapshot may be
+  // 0.05 s off; 2.4 % here).
+  const ObservabilityCurve curve = predictedObservability(plan.sequence, spec);
+  QCOMPARE(curve.times.back(), predicted.totalTime);
+  QVERIFY(worstRelativeDifference(curve.degrees.back(), analyzePath(plan.sequence, spec).observability) < 1e-9);
+  double worstAlong = 0.0;
+  for (std::size_t k = 0; k < curve.times.size(); ++k) {
+    if (curve.times[k] < plan.sequence.initialStill) continue;
+    const auto at = std::min_element(run.history.begin(), run.history.end(), [&](const auto& a, const auto& b) {
+      return std::abs(a.t - curve.times[k]) < std::abs(b.t - curve.times[k]);
+    });
+    QVERIFY(std::abs(at->t - curve.times[k]) < 0.06);
+    worstAlong = std::max(worstAlong, worstRelativeDifference(at->observability, curve.degrees[k]));
+  }
+  QVERIFY2(worstAlong < 0.03, qPrintable(QString::number(worstAlong)));
 }
 
 void TestPathPlanner::classicPathLeavesTermsBelowTarget() {

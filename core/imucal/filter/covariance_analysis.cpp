@@ -162,14 +162,39 @@ TermVector CovarianceAnalysis::sigma(const CovarianceState& state) {
   return state.P.diagonal().tail<kSensorStateCount>().cwiseSqrt();
 }
 
-PathAnalysis analyzePath(const RotationSequence& sequence, const SensorSpec& spec, double step) {
+namespace {
+
+/// The path as planned: the planned motion, not a hand's (the filter's carry model stays).
+Trajectory idealTrajectory(const RotationSequence& sequence, const SensorSpec& spec) {
   SensorSpec ideal = spec;
-  ideal.handMotion = {};  // the planned motion, not a hand's; the filter's carry model stays
-  const Trajectory trajectory = buildTrajectory(sequence, ideal, 0);
+  ideal.handMotion = {};
+  return buildTrajectory(sequence, ideal, 0);
+}
+
+}  // namespace
+
+PathAnalysis analyzePath(const RotationSequence& sequence, const SensorSpec& spec, double step) {
+  const Trajectory trajectory = idealTrajectory(sequence, spec);
   const CovarianceAnalysis analysis(spec, step);
   CovarianceState state = analysis.start(trajectory, sequence.initialStill);
   analysis.propagate(state, trajectory, 0.0, trajectory.duration());
   return {trajectory.duration(), analysis.observability(state), CovarianceAnalysis::sigma(state), spec.termCount()};
+}
+
+ObservabilityCurve predictedObservability(const RotationSequence& sequence, const SensorSpec& spec,
+                                          double interval) {
+  const Trajectory trajectory = idealTrajectory(sequence, spec);
+  const CovarianceAnalysis analysis(spec);
+  CovarianceState state = analysis.start(trajectory, sequence.initialStill);
+  ObservabilityCurve curve;
+  const double end = trajectory.duration();
+  for (double t = 0.0;; t = std::min(t + interval, end)) {
+    curve.times.push_back(t);
+    curve.degrees.push_back(analysis.observability(state));
+    if (t >= end) break;
+    analysis.propagate(state, trajectory, t, std::min(t + interval, end));
+  }
+  return curve;
 }
 
 }  // namespace imucal

@@ -75,4 +75,13 @@ struct PathAnalysis {
 PathAnalysis analyzePath(const RotationSequence& sequence, const SensorSpec& spec,
                          double step = CovarianceAnalysis::kDefaultStep);
 
+/// The predicted observability along a path, every `interval` s from its start and at
+/// its end: the curve the live plot shows beside the filter's.
+struct ObservabilityCurve {
+  std::vector<double> times;
+  std::vector<TermVector> degrees;
+};
+ObservabilityCurve predictedObservability(const RotationSequence& sequence, const SensorSpec& spec,
+                                          double interval = 5.0);
+
 }  // namespace imucal
