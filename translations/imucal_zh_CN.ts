@@ -445,6 +445,10 @@
         <source>%1 %2</source>
         <translation>%1 %2</translation>
     </message>
+    <message>
+        <source>actual: at %1, turn %2</source>
+        <translation>实际：于 %1，转动 %2</translation>
+    </message>
 </context>
 <context>
     <name>imucal::widgets::ComparisonTableModel</name>
@@ -495,6 +499,53 @@
         <source>Time (s)</source>
         <translation>时间 (s)</translation>
     </message>
+    <message>
+        <source>Drag to zoom in, Shift+drag to pan, Ctrl+wheel to zoom; double-click or right click for the whole run</source>
+        <translation>拖动以放大，Shift+拖动以平移，Ctrl+滚轮缩放；双击或右键显示整个运行过程</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>%1 s, %2</source>
+        <translation>%1 s，%2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::widgets::CubeView</name>
+    <message>
+        <source>wrong way</source>
+        <translation>方向反了</translation>
+    </message>
+    <message>
+        <source>not turning</source>
+        <translation>未在转动</translation>
+    </message>
+    <message>
+        <source>too slow</source>
+        <translation>太慢</translation>
+    </message>
+    <message>
+        <source>about right</source>
+        <translation>合适</translation>
+    </message>
+    <message>
+        <source>too fast</source>
+        <translation>太快</translation>
+    </message>
+    <message>
+        <source>%1 of %2°</source>
+        <translation>已转 %1°，共 %2°</translation>
+    </message>
+    <message>
+        <source>%1°/s — plan %2°/s · %3</source>
+        <translation>%1°/s — 计划 %2°/s · %3</translation>
+    </message>
 </context>
 <context>
     <name>imucal::widgets::EstimatePlot</name>
@@ -516,6 +567,14 @@
     <message>
         <source>target %1</source>
         <translation>目标 %1</translation>
+    </message>
+    <message>
+        <source>%1 of %2 at target, weakest %3 %4</source>
+        <translation>%2 项中 %1 项达到目标，最弱 %3 %4</translation>
+    </message>
+    <message>
+        <source>Observability degree: %1</source>
+        <translation>可观度：%1</translation>
     </message>
 </context>
 <context>
@@ -768,20 +827,12 @@
         <translation>%1：%2</translation>
     </message>
     <message>
-        <source>%1 › %2 (%3): %4</source>
-        <translation>%1 › %2（%3）：%4</translation>
-    </message>
-    <message>
         <source>The spec is valid.</source>
         <translation>规格有效。</translation>
     </message>
     <message>
         <source>Not loaded: %1</source>
         <translation>未加载：%1</translation>
-    </message>
-    <message>
-        <source>Not saved: correct the fields above first.</source>
-        <translation>未保存：请先更正上面的字段。</translation>
     </message>
     <message>
         <source>Not saved: %1</source>
@@ -834,6 +885,30 @@
     <message>
         <source>off</source>
         <translation>关闭</translation>
+    </message>
+    <message>
+        <source>%1 › %2</source>
+        <translation>%1 › %2</translation>
+    </message>
+    <message>
+        <source>%1 (%2): %3</source>
+        <translation>%1（%2）：%3</translation>
+    </message>
+    <message>
+        <source>1 field needs attention: %1</source>
+        <translation>1 个字段需要处理：%1</translation>
+    </message>
+    <message>
+        <source>%1 fields need attention: %2</source>
+        <translation>%1 个字段需要处理：%2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>、</translation>
+    </message>
+    <message>
+        <source>Not saved: correct the marked fields first.</source>
+        <translation>未保存：请先更正标出的字段。</translation>
     </message>
 </context>
 <context>
@@ -889,6 +964,10 @@
     <message>
         <source>still periods restarted: %1</source>
         <translation>静止段重新开始次数：%1</translation>
+    </message>
+    <message>
+        <source>%1  +%2° about %3  → %4 down</source>
+        <translation>%1  绕 %3 转 +%2°  → %4 朝下</translation>
     </message>
 </context>
 <context>
@@ -1037,12 +1116,20 @@
         <translation>规格存在问题，无法规划：%1</translation>
     </message>
     <message>
-        <source>Stop the running session? What it recorded stays in its session folder, but it gives no result.</source>
-        <translation>停止正在运行的会话？已记录的数据保留在会话文件夹中，但不会得出结果。</translation>
-    </message>
-    <message>
         <source>A session is running. Quit, and end it without a result?</source>
         <translation>会话正在运行。是否退出并在没有结果的情况下结束它？</translation>
+    </message>
+    <message>
+        <source>folder: &lt;a href=&quot;%1&quot;&gt;%2&lt;/a&gt;</source>
+        <translation>文件夹：&lt;a href=&quot;%1&quot;&gt;%2&lt;/a&gt;</translation>
+    </message>
+    <message>
+        <source>cannot write the report: %1</source>
+        <translation>无法写入报告：%1</translation>
+    </message>
+    <message>
+        <source>Stop the running session? The filter finishes on the samples so far, and its result is kept in the session folder, marked partial.</source>
+        <translation>是否停止正在运行的会话？滤波器将基于目前的采样完成计算，其结果标记为部分结果，保存在会话文件夹中。</translation>
     </message>
 </context>
 <context>
@@ -1092,6 +1179,22 @@
     <message>
         <source>Error / σ</source>
         <translation>误差 / σ</translation>
+    </message>
+    <message>
+        <source>n/a</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>beyond 3σ of truth</source>
+        <translation>超出真值 3σ</translation>
+    </message>
+    <message>
+        <source>Predicted 1σ</source>
+        <translation>预测 1σ</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>状态</translation>
     </message>
 </context>
 <context>
@@ -1274,6 +1377,14 @@
         <source>Plan failed: %1.</source>
         <translation>规划失败：%1。</translation>
     </message>
+    <message>
+        <source>stopped early, without a partial result: %1</source>
+        <translation>提前停止，没有部分结果：%1</translation>
+    </message>
+    <message>
+        <source>IMU calibration report, partial: the session was stopped at %1 s</source>
+        <translation>IMU 标定报告（部分结果：会话在 %1 s 时停止）</translation>
+    </message>
 </context>
 <context>
     <name>imucal::workbench::SimulatedSource</name>
@@ -1347,6 +1458,65 @@
     <message>
         <source>IMU logs (*.csv);;All files (*)</source>
         <translation>IMU 记录 (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>for the simulated IMU and a replay; a serial unit runs in real time</source>
+        <translation>用于仿真 IMU 和回放；串口器件按实时运行</translation>
+    </message>
+    <message>
+        <source>Pace</source>
+        <translation>节奏</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::VerdictBanner</name>
+    <message>
+        <source>No results yet</source>
+        <translation>尚无结果</translation>
+    </message>
+    <message>
+        <source>Running: %1 of %2 terms at target</source>
+        <translation>运行中：%2 项中 %1 项达到目标</translation>
+    </message>
+    <message>
+        <source>%1, weakest %2</source>
+        <translation>%1，最弱 %2</translation>
+    </message>
+    <message>
+        <source>beyond 3σ of truth: %1</source>
+        <translation>超出真值 3σ：%1</translation>
+    </message>
+    <message>
+        <source>Below target: %1</source>
+        <translation>未达目标：%1</translation>
+    </message>
+    <message>
+        <source>partial: the session was stopped before the plan&apos;s end</source>
+        <translation>部分结果：会话在计划结束前停止</translation>
+    </message>
+    <message>
+        <source>Not calibrated: the filter diverged</source>
+        <translation>未标定：滤波器发散</translation>
+    </message>
+    <message>
+        <source>the model does not fit</source>
+        <translation>模型不符</translation>
+    </message>
+    <message>
+        <source>Not calibrated: %1 of %2 terms below target, weakest %3</source>
+        <translation>未标定：%2 项中 %1 项未达目标，最弱 %3</translation>
+    </message>
+    <message>
+        <source>Model does not fit: every σ inflated by %1; %2 of %3 terms at target</source>
+        <translation>模型不符：所有 σ 放大 %1 倍；%3 项中 %2 项达到目标</translation>
+    </message>
+    <message>
+        <source>Calibrated: %1 of %2 terms at target</source>
+        <translation>已标定：%2 项中 %1 项达到目标</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1；%2</translation>
     </message>
 </context>
 </TS>

@@ -27,6 +27,7 @@
 #include <QVBoxLayout>
 
 #include "imucal/discrete/comparison.h"
+#include "imucal/filter/covariance_analysis.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/input_error.h"
@@ -43,7 +44,7 @@
 #include "workbench/problem_bar.h"
 #include "workbench/replay_source.h"
 #include "report/discrete_input.h"
-#include "workbench/result_table_model.h"
+#include "workbench/results_pane.h"
 #include "workbench/serial_source.h"
 #include "workbench/session_report.h"
 #include "workbench/source_panel.h"
@@ -74,7 +75,6 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
     : QMainWindow(parent),
       settings_(settings),
       planModel_(std::make_unique<widgets::PlanTableModel>()),
-      resultModel_(std::make_unique<ResultTableModel>()),
       comparisonModel_(std::make_unique<widgets::ComparisonTableModel>()) {
   setWindowTitle(tr("imucal workbench"));
   confirm_ = [this](const QString& question) {
@@ -117,15 +117,22 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
           [this]() { setRotationTimes(controller_.session().rotationTimes()); });
   connect(&controller_, &SessionController::sessionReset, this, [this]() {
     buffer_.clear();
-    resultModel_->clear();
+    resultsPane_->clear();
+    observabilityPlot_->clearPrediction();
     comparisonModel_->clear();
     discrete_.reset();
     setRotationTimes({});
     for (widgets::EstimatePlot* plot : estimatePlots_) plot->clearTruth();  // the last unit's
     showFolder();
   });
-  connect(&controller_, &SessionController::snapshotsArrived, this,
-          [this](const SnapshotBatch& batch) { buffer_.append(batch); });
+  connect(&controller_, &SessionController::snapshotsArrived, this, [this](const SnapshotBatch& batch) {
+    buffer_.append(batch);
+    if (!batch.empty() && !controller_.result()) resultsPane_->showLive(batch.back(), controller_.truth());
+  });
+  connect(&session, &Session::attitudeMeasured, this, [this]() {
+    const AttitudeTracker& measured = controller_.session().measured();
+    guidance_->showLive(measured.attitude(), measured.turnedAngle(), measured.turnRate());
+  });
   connect(&controller_, &SessionController::stageChanged, this, [this](const QString& stage) {
     buffer_.clear();
     stageLabel_->setText(tr("Plots: %1").arg(stage));
@@ -213,10 +220,8 @@ QWidget* MainWindow::makeRight() {
 
   auto* results = new QWidget;
   auto* layout = new QVBoxLayout(results);
-  auto* resultView = new QTableView;
-  resultView->setModel(resultModel_.get());
-  widgets::setUpReadOnlyTable(*resultView);
-  layout->addWidget(resultView, 2);
+  resultsPane_ = new ResultsPane;
+  layout->addWidget(resultsPane_, 2);
   auto* compare = new QPushButton(tr("Compare with a discrete calibration…"));
   connect(compare, &QPushButton::clicked, this, &MainWindow::compareWithDiscrete);
   layout->addWidget(compare, 0, Qt::AlignLeft);
@@ -423,8 +428,16 @@ void MainWindow::showFolder() {
 void MainWindow::onStateChanged(SessionState state) {
   const Session& session = controller_.session();
   if (state == SessionState::InitialStill) showFolder();
-  if (state == SessionState::Planned && session.plan()) planModel_->setPlan(*session.plan());
-  if (state == SessionState::SetUp) planModel_->clear();
+  if (state == SessionState::Planned && session.plan()) {
+    planModel_->setPlan(*session.plan());
+    resultsPane_->setPlan(*session.plan(), session.spec());
+    const ObservabilityCurve predicted = predictedObservability(session.plan()->sequence, session.spec());
+    observabilityPlot_->setPrediction(predicted.times, predicted.degrees);
+  }
+  if (state == SessionState::SetUp) {
+    planModel_->clear();
+    observabilityPlot_->clearPrediction();
+  }
   if (state == SessionState::InitialStill) {
     observabilityPlot_->setTarget(session.spec().plan.targetObservability);
     for (widgets::EstimatePlot* plot : estimatePlots_) {
@@ -460,7 +473,7 @@ void MainWindow::onResult(const UnitCalibration& calibration) {
   const CalibrationRun& run = calibration.run;
   buffer_.clear();  // the plots show the final pass
   buffer_.append(run.history);
-  resultModel_->setResult(run.final, controller_.truth());
+  resultsPane_->showResult(calibration, controller_.truth(), controller_.resultIsPartial());
   rightTabs_->setCurrentIndex(2);
   if (run.failed) showProblem(tr("the filter diverged: the estimates are those before it did"));
   if (!run.failed) {

@@ -34,7 +34,7 @@ namespace imucal::workbench {
 
 class GuidancePanel;
 class ProblemBar;
-class ResultTableModel;
+class ResultsPane;
 class SourcePanel;
 
 class MainWindow : public QMainWindow {
@@ -114,7 +114,6 @@ class MainWindow : public QMainWindow {
   SessionController controller_;
   widgets::SnapshotBuffer buffer_;
   std::unique_ptr<widgets::PlanTableModel> planModel_;
-  std::unique_ptr<ResultTableModel> resultModel_;
   std::unique_ptr<widgets::ComparisonTableModel> comparisonModel_;
   widgets::SpecPanel* specPanel_ = nullptr;
   SourcePanel* sourcePanel_ = nullptr;
@@ -122,6 +121,7 @@ class MainWindow : public QMainWindow {
   ProblemBar* problemBar_ = nullptr;
   Confirmation confirm_;
   widgets::ObservabilityPlot* observabilityPlot_ = nullptr;
+  ResultsPane* resultsPane_ = nullptr;
   std::vector<widgets::EstimatePlot*> estimatePlots_;
   QTabWidget* rightTabs_ = nullptr;
   QTableView* comparisonView_ = nullptr;

@@ -40,9 +40,10 @@ void ResultsPane::showLive(const CalibrationSnapshot& snapshot, const std::optio
   banner_->showLive(*model_);
 }
 
-void ResultsPane::showResult(const UnitCalibration& calibration, const std::optional<TermVector>& truth) {
+void ResultsPane::showResult(const UnitCalibration& calibration, const std::optional<TermVector>& truth,
+                             bool partial) {
   model_->setResult(calibration.run.final, truth);
-  banner_->showResult(*model_, calibration);
+  banner_->showResult(*model_, calibration, partial);
 }
 
 void ResultsPane::clear() {

@@ -27,8 +27,8 @@ class ResultsPane : public QWidget {
   void setPlan(const Plan& plan, const SensorSpec& spec);
   /// The filter's latest estimates while it runs; `truth` when known.
   void showLive(const CalibrationSnapshot& snapshot, const std::optional<TermVector>& truth);
-  /// The final result.
-  void showResult(const UnitCalibration& calibration, const std::optional<TermVector>& truth);
+  /// The final result; `partial`: of a session stopped early.
+  void showResult(const UnitCalibration& calibration, const std::optional<TermVector>& truth, bool partial = false);
   /// No estimates (the plan stays).
   void clear();
 

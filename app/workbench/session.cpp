@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "imucal/model/units.h"
+#include "imucal/sim/trajectory.h"
 
 namespace imucal::workbench {
 
@@ -88,6 +89,7 @@ void Session::start() {
   stillRestarts_ = 0;
   rotationTimes_.clear();
   attitude_ = stepAttitudes_.front();
+  tracker_ = AttitudeTracker(siteOf(spec_), attitude_);
   enterState(SessionState::InitialStill);
   publishGuidance();
 }
@@ -116,6 +118,7 @@ std::optional<Turn> Session::currentTurn() const {
 }
 
 std::size_t Session::process(const std::vector<ImuSample>& samples) {
+  if (!isRunning()) return 0;
   std::size_t used = 0;
   while (used < samples.size() && isRunning()) {
     turnRequestedNow_ = false;
@@ -123,11 +126,13 @@ std::size_t Session::process(const std::vector<ImuSample>& samples) {
     if (turnRequestedNow_ && sourceMakesTurns_) break;
   }
   publishGuidance();
+  emit attitudeMeasured();
   return used;
 }
 
 void Session::processSample(const ImuSample& s) {
   still_ = detector_->push(s);
+  tracker_.push(s, still_);
   lastTime_ = s.t;
   const double alpha = std::min(1.0, 1.0 / (kFaceAverageTime * spec_.sampleRate));
   meanAccel_ = haveAccel_ ? Eigen::Vector3d(meanAccel_ + alpha * (s.accel - meanAccel_)) : s.accel;
@@ -205,6 +210,7 @@ void Session::enterRotate() {
   turnSeen_ = false;
   wrongFace_ = false;
   enterState(SessionState::Rotate);
+  tracker_.beginTurn(plan_->steps[step_].turn);
   turnRequestedNow_ = true;
   emit turnRequested(plan_->steps[step_].turn);
 }
@@ -217,6 +223,7 @@ void Session::checkFace() {
     return;
   }
   wrongFace_ = false;
+  tracker_.endTurn();
   ++step_;
   attitude_ = stepAttitudes_[step_];
   // The still period after the turn began when the unit stopped.

@@ -7,8 +7,10 @@
 // It sees every sample, runs the one still detector (still_detector.h, with its
 // hysteresis) and decides what the operator must do now: hold still with a countdown,
 // rotate, put the unit on the expected face, or hold still again after moving during a
-// still period (that period starts again). It knows no widget, no thread and no filter:
-// the controller feeds it samples and acts on its signals.
+// still period (that period starts again). It also follows the unit's attitude as
+// measured (attitude_tracker.h, levelled whenever the detector says still) and how far
+// the turn due has gone. It knows no widget, no thread and no filter: the controller
+// feeds it samples and the filter's latest estimate, and acts on its signals.
 
 #include <QObject>
 #include <QString>
@@ -19,6 +21,7 @@
 #include "imucal/model/attitude.h"
 #include "imucal/plan/path_planner.h"
 #include "imucal/model/sensor_spec.h"
+#include "imucal/signal/attitude_tracker.h"
 #include "imucal/signal/still_detector.h"
 
 namespace imucal::workbench {
@@ -96,6 +99,11 @@ class Session : public QObject {
   std::optional<Turn> currentTurn() const;
   /// When the unit started each turn so far (s, sample time).
   const std::vector<double>& rotationTimes() const { return rotationTimes_; }
+  /// The attitude as measured, and the angle and rate of the turn due (attitudeMeasured).
+  const AttitudeTracker& measured() const { return tracker_; }
+  /// The filter's latest estimate of the unit's error terms, which the measured attitude
+  /// is compensated with from the next sample on.
+  void setEstimate(const ErrorTerms& terms) { tracker_.setCompensation(terms); }
 
  signals:
   void stateChanged(imucal::workbench::SessionState state);
@@ -107,6 +115,8 @@ class Session : public QObject {
   void rotationStarted(double t);
   /// The final still period is complete: the data of the session is all there.
   void dataComplete();
+  /// Once per batch of samples while running: measured() moved on.
+  void attitudeMeasured();
 
  private:
   void processSample(const ImuSample& sample);
@@ -146,6 +156,7 @@ class Session : public QObject {
   Quaternion attitude_ = Quaternion::Identity();
   std::vector<double> rotationTimes_;
   Guidance guidance_;
+  AttitudeTracker tracker_{earth::Site{}, Quaternion::Identity()};
 };
 
 }  // namespace imucal::workbench

@@ -133,6 +133,8 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
   filter_ = std::make_unique<FilterThread>(spec);
   connect(filter_.get(), &FilterThread::snapshotsReady, this, [this](const SnapshotBatch& batch) {
     snapshots_.insert(snapshots_.end(), batch.begin(), batch.end());
+    // The live attitude is compensated with the latest estimate, of the raw unit.
+    if (!batch.empty()) session_.setEstimate(ErrorTerms::fromVector(batch.back().estimate));
     emit snapshotsArrived(batch);
   });
   connect(filter_.get(), &FilterThread::stageChanged, this, [this](const QString& stage) {

@@ -62,7 +62,7 @@ void VerdictBanner::showLive(const ResultTableModel& table) {
   display(Tone::Neutral, text, clauses);
 }
 
-void VerdictBanner::showResult(const ResultTableModel& table, const UnitCalibration& calibration) {
+void VerdictBanner::showResult(const ResultTableModel& table, const UnitCalibration& calibration, bool partial) {
   const report::Verdict verdict = table.verdict();
   const std::vector<int> shortfall = shortOfTarget(table, verdict);
   const int terms = table.rowCount();
@@ -71,6 +71,7 @@ void VerdictBanner::showResult(const ResultTableModel& table, const UnitCalibrat
   if (!shortfall.empty()) details << tr("Below target: %1").arg(namesOf(shortfall));
   for (const std::string& finding : calibration.check.findings) details << QString::fromStdString(finding);
   QStringList clauses;
+  if (partial) clauses << tr("partial: the session was stopped before the plan's end");
   if (!table.beyondTruth().empty()) clauses << tr("beyond 3σ of truth: %1").arg(namesOf(table.beyondTruth()));
   const QString detailText = details.join(QLatin1Char('\n'));
 

@@ -24,8 +24,8 @@ class VerdictBanner : public QLabel {
   void showEmpty();
   /// The live estimates `table` shows.
   void showLive(const ResultTableModel& table);
-  /// The final `calibration`, as `table` shows it.
-  void showResult(const ResultTableModel& table, const UnitCalibration& calibration);
+  /// The final `calibration`, as `table` shows it; `partial`: of a session stopped early.
+  void showResult(const ResultTableModel& table, const UnitCalibration& calibration, bool partial = false);
 
   Tone tone() const { return tone_; }
 

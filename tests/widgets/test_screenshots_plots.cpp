@@ -54,23 +54,6 @@ void saveCube(const QString& name, const CubeScene& scene) {
   verifyNotBlank(screenshotPath(name));
 }
 
-/// The covariance analysis's degree along the ideal path, every `interval` s: the
-/// planner's prediction, to draw beside the achieved degree.
-void predictDegrees(const RotationSequence& path, const SensorSpec& spec, double interval, std::vector<double>& times,
-                    std::vector<TermVector>& degrees) {
-  SensorSpec ideal = spec;
-  ideal.handMotion = {};  // the planned motion, as analyzePath
-  const Trajectory trajectory = buildTrajectory(path, ideal, 0);
-  const CovarianceAnalysis analysis(spec);
-  CovarianceState state = analysis.start(trajectory, path.initialStill);
-  for (double t = 0.0;; t += interval) {
-    times.push_back(t);
-    degrees.push_back(analysis.observability(state));
-    if (t >= trajectory.duration()) break;
-    analysis.propagate(state, trajectory, t, std::min(t + interval, trajectory.duration()));
-  }
-}
-
 void savePlot(const QString& name, ConvergencePlot& plot, const QSize& size) {
   QImage image(size, QImage::Format_ARGB32);
   image.fill(Qt::white);
@@ -131,13 +114,11 @@ class TestScreenshotsPlots : public QObject {
     for (const auto& turn : run.turns) rotations.push_back(turn.first);
     QCOMPARE(rotations.size(), path.turns.size());
 
-    std::vector<double> predictedTimes;
-    std::vector<TermVector> predictedDegrees;
-    predictDegrees(path, spec, 5.0, predictedTimes, predictedDegrees);
+    const ObservabilityCurve predicted = predictedObservability(path, spec);
     ObservabilityPlot observability(buffer);
     observability.setTarget(spec.plan.targetObservability);
     observability.setRotationTimes(rotations);
-    observability.setPrediction(predictedTimes, predictedDegrees);
+    observability.setPrediction(predicted.times, predicted.degrees);
     savePlot(QStringLiteral("observability.png"), observability, QSize(1100, 700));
     QCOMPARE(observability.emphasisedTerms().size(), std::size_t(ObservabilityPlot::kEmphasised));
     QVERIFY(observability.summaryText().contains(QStringLiteral(" of 21 at target, weakest ")));
@@ -147,7 +128,7 @@ class TestScreenshotsPlots : public QObject {
     ObservabilityPlot live(half);
     live.setTarget(spec.plan.targetObservability);
     live.setRotationTimes(rotations);
-    live.setPrediction(predictedTimes, predictedDegrees);
+    live.setPrediction(predicted.times, predicted.degrees);
     savePlot(QStringLiteral("observability-half-way.png"), live, QSize(1100, 700));
     live.zoomTo(QRectF(QPointF(300.0, 1.0), QPointF(700.0, 30.0)));
     savePlot(QStringLiteral("observability-half-way-zoomed.png"), live, QSize(1100, 700));
