@@ -15,6 +15,8 @@ namespace imucal::workbench {
 namespace {
 
 constexpr int kReplayPauseMs = 1000;  ///< pause before the turn's animation repeats
+/// px: the cube, the step list and the instruction in large type beside each other.
+constexpr int kMinimumWidth = 320;
 
 /// "+x", "-z", the sign held to its letter where a narrow list wraps the line.
 QString axisText(const SignedAxis& axis) {
@@ -64,7 +66,7 @@ GuidancePanel::GuidancePanel(QWidget* parent)
   step_->setAlignment(Qt::AlignCenter);
   progress_->setRange(0, 1000);
   progress_->setFormat(tr("%p % of the plan"));
-  setMinimumWidth(360);
+  setMinimumWidth(kMinimumWidth);
   layout->addWidget(cube_, 0, 0);
   layout->addWidget(steps_, 0, 1);
   layout->addWidget(instruction_, 1, 0, 1, 2);

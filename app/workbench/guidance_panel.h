@@ -31,6 +31,8 @@ class GuidancePanel : public QWidget {
   /// rate about it (rad/s), as AttitudeTracker measures them.
   void showLive(const Quaternion& measured_nb, double turned, double rate);
   QString instruction() const;
+  /// What the cube shows now (live or the preview).
+  const widgets::CubeView& cube() const { return *cube_; }
 
  private:
   void replayTurn();

@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QCloseEvent>
+#include <QShowEvent>
 #include <QDateTime>
 #include <QDir>
 #include <QGuiApplication>
@@ -62,12 +63,13 @@ QScrollArea* scrolled(QWidget* content) {
   return area;
 }
 
-/// px beside the spec panel's narrowest layout: its vertical scroll bar, and room for
-/// four-digit values in its fields.
-constexpr int kSpecPanelRoom = 80;
+/// px beside the spec panel's narrowest layout (which has its own scroll bar): room
+/// for four-digit values in its fields.
+constexpr int kSpecPanelRoom = 32;
 
 constexpr int kSuccessMessageMs = 15000;  ///< how long a success stays in the status bar
 constexpr double kScreenShare = 0.92;     ///< of the screen's width and height, on the first run
+constexpr QSize kEstimatePlotMinimum(260, 200);  ///< px; below it the estimates tab scrolls
 
 }  // namespace
 
@@ -88,7 +90,7 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   splitter_->setStretchFactor(0, 0);
   splitter_->setStretchFactor(1, 1);
   splitter_->setStretchFactor(2, 2);
-  splitter_->setSizes({560, 400, 640});  // until the last run's layout is restored
+
   problemBar_ = new ProblemBar;
   auto* central = new QWidget;
   auto* centralLayout = new QVBoxLayout(central);
@@ -149,7 +151,7 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   // What the last run left: layout, source, spec.
   if (!restoreGeometry(settings_.value(QStringLiteral("window/geometry")).toByteArray())) fitScreen();
   restoreState(settings_.value(QStringLiteral("window/state")).toByteArray());
-  splitter_->restoreState(settings_.value(QStringLiteral("window/splitter")).toByteArray());
+  splitterRestored_ = splitter_->restoreState(settings_.value(QStringLiteral("window/splitter")).toByteArray());
   sourcePanel_->load(settings_);
   SensorSpec spec = widgets::defaultPresetSpec();
   const QByteArray savedSpec = settings_.value(QStringLiteral("spec")).toByteArray();
@@ -170,6 +172,15 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
 }
 
 MainWindow::~MainWindow() { controller_.stop(); }
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (splitterRestored_) return;
+  // Nothing saved: spec and source, cube and steps, plots, the plots getting the most,
+  // at the width the window first shows with.
+  splitter_->setSizes({int(0.28 * width()), int(0.27 * width()), int(0.45 * width())});
+  splitterRestored_ = true;
+}
 
 void MainWindow::fitScreen() {
   const QScreen* screen = QGuiApplication::primaryScreen();
@@ -213,6 +224,7 @@ QWidget* MainWindow::makeRight() {
   auto* grid = new QGridLayout(estimates);
   for (std::size_t i = 0; i < widgets::kTermGroups.size(); ++i) {
     auto* plot = new widgets::EstimatePlot(buffer_, widgets::kTermGroups[i]);
+    plot->setMinimumSize(kEstimatePlotMinimum);  // six fit the pane at 1920 x 1080
     estimatePlots_.push_back(plot);
     grid->addWidget(plot, static_cast<int>(i % 3), static_cast<int>(i / 3));
   }

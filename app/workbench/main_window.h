@@ -81,6 +81,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   QWidget* makeLeft();
@@ -98,6 +99,7 @@ class MainWindow : public QMainWindow {
   void showFolder();
   /// On the first run (nothing saved): most of the screen.
   void fitScreen();
+
   void openWithDialog();
   void exportResult();
   void compareWithDiscrete();
@@ -126,6 +128,7 @@ class MainWindow : public QMainWindow {
   QTabWidget* rightTabs_ = nullptr;
   QTableView* comparisonView_ = nullptr;
   QSplitter* splitter_ = nullptr;
+  bool splitterRestored_ = false;  ///< the panels' widths came from the settings, or were shared out
   QLabel* stageLabel_ = nullptr;  ///< what the plots show: the live filter's stage, the final pass
   QLabel* folderLabel_ = nullptr;
   QLabel* rateLabel_ = nullptr;

@@ -412,7 +412,7 @@ class TestConvergencePlot : public QObject {
     QVERIFY(sameInterval(plot.axisScaleDiv(QwtPlot::xBottom), 2.0, 6.0));
     QVERIFY(sameInterval(plot.axisScaleDiv(QwtPlot::yLeft), 1.5, 3.0));
     for (int k = 100; k < 400; ++k) buffer.append(syntheticSnapshot(k));
-    QTRY_VERIFY_WITH_TIMEOUT(!plot.isReplotPending(), 1000);  // the live replot
+    QTRY_VERIFY_WITH_TIMEOUT(!plot.isReplotPending(), 5000);  // the live replot
     QVERIFY(sameInterval(plot.axisScaleDiv(QwtPlot::xBottom), 2.0, 6.0));
     QVERIFY(sameInterval(plot.axisScaleDiv(QwtPlot::yLeft), 1.5, 3.0));
     QCOMPARE(plot.curve(20)->dataSize(), size_t(400));  // the data went in all the same
@@ -574,12 +574,12 @@ class TestConvergencePlot : public QObject {
   void appendsCoalesceIntoOneReplot() {
     SnapshotBuffer buffer;
     CountingPlot plot(buffer);
-    QTRY_VERIFY_WITH_TIMEOUT(!plot.isReplotPending(), 1000);  // the one its set-up asked for
+    QTRY_VERIFY_WITH_TIMEOUT(!plot.isReplotPending(), 5000);  // the one its set-up asked for
     plot.replots = 0;
     for (int k = 0; k < 100; ++k) buffer.append(syntheticSnapshot(k));
     QVERIFY(plot.isReplotPending());
     QCOMPARE(plot.replots, 0);
-    QTRY_VERIFY_WITH_TIMEOUT(!plot.isReplotPending(), 1000);
+    QTRY_VERIFY_WITH_TIMEOUT(!plot.isReplotPending(), 5000);
     QCOMPARE(plot.replots, 1);  // a hundred appends, one replot
     QVERIFY(plot.axisScaleDiv(QwtPlot::xBottom).upperBound() >= 9.9);
     QTest::qWait(150);

@@ -1,15 +1,25 @@
-// Pictures of the main window at each stage of a simulated session (set-up, planned,
-// initial still, each kind of guidance, final still, results), grabbed offscreen and
-// written to screenshots/ in the build folder for people to look at. Checks that each
-// picture was written and shows the stage's instruction.
+// Pictures of the main window at each stage of a simulated session, at the two screen
+// sizes operators have (1920 x 1080 and 1366 x 768), grabbed offscreen and written to
+// screenshots/ in the build folder for people to look at: set-up, a plan that fails
+// its target, the plan, each kind of guidance, a turn half way (the cube on the
+// measured attitude, the target as an outline, "45 of 90°"), the results and the
+// estimates. Checks what each stage must show, and that at 1920 x 1080 the six
+// estimate plots fit without scrolling.
 #include <QAction>
 #include <QDir>
 #include <QImage>
+#include <QLineEdit>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
 #include <set>
 
+#include "imucal/model/units.h"
+#include "imucal/widgets/estimate_plot.h"
 #include "workbench/guidance_panel.h"
 #include "workbench/main_window.h"
 #include "workbench/source_panel.h"
@@ -27,6 +37,23 @@ void save(QWidget& window, const QString& name) {
   QVERIFY(image.save(screenshotPath(name)));
 }
 
+/// Types `text` into the spec panel's field of `key` as a user would (editing finished).
+void typeInto(MainWindow& window, const QString& key, const QString& text) {
+  auto* edit = window.findChild<QLineEdit*>(key);
+  QVERIFY2(edit, qPrintable(key));
+  edit->setText(text);
+  emit edit->editingFinished();
+}
+
+/// The scroll area that holds the estimate plots.
+const QScrollArea* estimatesArea(const MainWindow& window) {
+  const auto plots = window.findChildren<widgets::EstimatePlot*>();
+  if (plots.isEmpty()) return nullptr;
+  for (QWidget* w = plots.front(); w; w = w->parentWidget())
+    if (auto* area = qobject_cast<QScrollArea*>(w)) return area;
+  return nullptr;
+}
+
 }  // namespace
 
 class TestWorkbenchScreenshots : public QObject {
@@ -35,42 +62,80 @@ class TestWorkbenchScreenshots : public QObject {
  private slots:
   void initTestCase() { QVERIFY(QDir().mkpath(QStringLiteral(IMUCAL_SCREENSHOT_DIR))); }
 
+  void eachStage_data() {
+    QTest::addColumn<QSize>("size");
+    QTest::newRow("1920x1080") << QSize(1920, 1080);
+    QTest::newRow("1366x768") << QSize(1366, 768);
+  }
+
   void eachStage() {
+    QFETCH(QSize, size);
+    const QString prefix = QStringLiteral("workbench-%1x%2-").arg(size.width()).arg(size.height());
     QTemporaryDir dir;
     QSettings settings(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
     MainWindow window(settings);
     window.controller().setSessionRoot(dir.path());
-    window.resize(1600, 900);
+    window.resize(size);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     SourceChoice choice;
     choice.speed = 50.0;
     window.sourcePanel().setChoice(choice);
+    save(window, prefix + QStringLiteral("01-setup.png"));
+    // The panels' minimum widths let the window fit the screen.
+    QCOMPARE(window.size(), size);
 
-    save(window, QStringLiteral("workbench-1-setup.png"));
+    // The g-for-mg slip: the plan cannot reach its target and says so.
+    typeInto(window, QStringLiteral("accel.bias_mg"), QStringLiteral("0.002"));
     window.action(MainWindow::Action::Plan)->trigger();
-    save(window, QStringLiteral("workbench-2-planned.png"));
+    QVERIFY2(window.problem().startsWith(QStringLiteral("Plan failed")), qPrintable(window.problem()));
+    save(window, prefix + QStringLiteral("02-failed-plan.png"));
+    typeInto(window, QStringLiteral("accel.bias_mg"), QStringLiteral("2"));
+    window.action(MainWindow::Action::Plan)->trigger();
+    QVERIFY2(window.problem().isEmpty(), qPrintable(window.problem()));
+    save(window, prefix + QStringLiteral("03-planned.png"));
 
-    // One picture the first time each state shows, a moment after (so that the cube's
-    // animation and the plots have drawn).
+    // One picture the first time each state shows, a moment after (so that the cube and
+    // the plots have drawn).
     std::set<SessionState> seen;
-    int n = 3;
+    int n = 4;
     const Session& session = window.controller().session();
     connect(&session, &Session::guidanceChanged, this, [&](const Guidance& g) {
       if (g.state == SessionState::SetUp || g.state == SessionState::Planned) return;  // taken above
       if (!seen.insert(g.state).second) return;
-      const QString name = QStringLiteral("workbench-%1-%2.png").arg(n++).arg(stateName(g.state).replace(QLatin1Char(' '), QLatin1Char('-')));
+      const QString name = prefix + QStringLiteral("%1-%2.png").arg(n++, 2, 10, QLatin1Char('0')).arg(stateName(g.state).replace(QLatin1Char(' '), QLatin1Char('-')));
       QTimer::singleShot(200, &window, [&window, name, &session]() {
         window.showResultTab(session.state() == SessionState::Results ? 2 : 0);
         save(window, name);
       });
     });
+    // The first turn half way: the cube shows the unit as measured and how far it went.
+    bool halfWay = false;
+    QString progress;
+    connect(&session, &Session::attitudeMeasured, this, [&]() {
+      const AttitudeTracker& measured = session.measured();
+      if (halfWay || !measured.turn() || measured.turnedAngle() < 0.5 * measured.turn()->angle) return;
+      halfWay = true;
+      const widgets::CubeView& cube = window.guidancePanel().cube();
+      QVERIFY(cube.isLive() && cube.scene().progress);
+      progress = widgets::progressText(*cube.scene().progress);
+      save(window, prefix + QStringLiteral("turn-half-way.png"));
+    });
     window.action(MainWindow::Action::Start)->trigger();
     QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Results, 120000);
+    QVERIFY(halfWay);
+    // 50x real time: a batch is 1 s of data, 3° of a 3°/s turn, so half way reads 45 to 48.
+    QVERIFY2(progress.startsWith(QStringLiteral("4")) && progress.endsWith(QStringLiteral("of 90°")), qPrintable(progress));
+    QVERIFY(seen.count(SessionState::Rotate) && seen.count(SessionState::FinalStill));
     QTest::qWait(800);
     window.showResultTab(1);
-    save(window, QStringLiteral("workbench-estimates.png"));
-    QVERIFY(seen.count(SessionState::Rotate) && seen.count(SessionState::FinalStill));
+    save(window, prefix + QStringLiteral("estimates.png"));
+    if (size == QSize(1920, 1080)) {
+      const QScrollArea* area = estimatesArea(window);
+      QVERIFY(area);
+      QCOMPARE(area->verticalScrollBar()->maximum(), 0);
+      QCOMPARE(area->horizontalScrollBar()->maximum(), 0);
+    }
   }
 };
 

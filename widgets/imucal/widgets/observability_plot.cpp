@@ -142,7 +142,11 @@ void ObservabilityPlot::updateItems() {
                                        .arg(termName(weakest_), significantText(degrees(weakest_), 3))
                                  : QString();
   const QString title = summary_.isEmpty() ? tr("Observability degree") : tr("Observability degree: %1").arg(summary_);
-  if (title != this->title().text()) setTitle(QwtText(title));
+  if (title != this->title().text()) {
+    QwtText text(title);
+    text.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);  // a narrow plot wraps it, never clips it
+    setTitle(text);
+  }
 }
 
 void ObservabilityPlot::restyle() {

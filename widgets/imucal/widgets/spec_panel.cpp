@@ -60,6 +60,8 @@ int unitColumnWidth(const QFontMetrics& metrics) {
   return width + metrics.averageCharWidth();
 }
 
+constexpr int kPresetNameChars = 16;  ///< the preset box's width, in characters
+
 void markProblem(QLineEdit* edit, bool problem) {
   if (edit->property(kProblemProperty).toBool() == problem) return;
   edit->setProperty(kProblemProperty, problem);
@@ -75,7 +77,8 @@ SpecPanel::SpecPanel(QWidget* parent) : QWidget(parent), presets_(builtInPresets
                                "QLabel[%2=\"true\"] { color: #b00000; }")
                     .arg(QLatin1String(kProblemProperty), QLatin1String(kReasonProperty)));
 
-  auto* columns = new QHBoxLayout;
+  columns_ = new QBoxLayout(QBoxLayout::LeftToRight);
+  auto* columns = columns_;
   const std::vector<std::vector<SpecGroup>> groupsByColumn = {
       {SpecGroup::Gyro, SpecGroup::Accel},
       {SpecGroup::Sampling, SpecGroup::Site, SpecGroup::Filter, SpecGroup::Plan}};
@@ -104,6 +107,10 @@ SpecPanel::SpecPanel(QWidget* parent) : QWidget(parent), presets_(builtInPresets
   fieldsArea_->setWidgetResizable(true);
   fieldsArea_->setFrameShape(QFrame::NoFrame);
   fieldsArea_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // Two columns of groups where they fit, else one (resizeEvent): the panel is no wider
+  // than one column needs, so that the window fits a 1366 px screen.
+  twoColumnWidth_ = fields->minimumSizeHint().width();
+  columns_->setDirection(QBoxLayout::TopToBottom);
   fieldsArea_->setMinimumWidth(fields->minimumSizeHint().width() +
                                fieldsArea_->verticalScrollBar()->sizeHint().width());
 
@@ -134,6 +141,9 @@ QWidget* SpecPanel::makeHeader() {
 
   auto* presetRow = new QHBoxLayout;
   presetBox_ = new QComboBox;
+  // A long preset name must not set the panel's width (the popup still shows it whole).
+  presetBox_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  presetBox_->setMinimumContentsLength(kPresetNameChars);
   for (const Preset& preset : presets_) presetBox_->addItem(QString::fromStdString(preset.spec.name));
   connect(presetBox_, QOverload<int>::of(&QComboBox::activated), this, &SpecPanel::choosePreset);
   auto* loadButton = new QPushButton(tr("Load…"));
@@ -290,6 +300,12 @@ QStringList SpecPanel::problems() const {
   QStringList messages;
   for (const Problem& p : problems_) messages << p.message;
   return messages;
+}
+
+void SpecPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  const int room = fieldsArea_->width() - fieldsArea_->verticalScrollBar()->sizeHint().width();
+  columns_->setDirection(room >= twoColumnWidth_ ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
 }
 
 QSize SpecPanel::sizeHint() const {

@@ -21,6 +21,7 @@
 #include "imucal/widgets/presets.h"
 #include "imucal/widgets/spec_fields.h"
 
+class QBoxLayout;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -53,6 +54,9 @@ class SpecPanel : public QWidget {
 
   /// As tall as every field needs, though the fields scroll when the panel is shorter.
   QSize sizeHint() const override;
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
 
  signals:
   void specChanged(const imucal::SensorSpec& spec);
@@ -103,6 +107,8 @@ class SpecPanel : public QWidget {
   QComboBox* presetBox_ = nullptr;
   QLabel* summaryLabel_ = nullptr;
   QScrollArea* fieldsArea_ = nullptr;
+  QBoxLayout* columns_ = nullptr;  ///< the groups in two columns, or one when narrow
+  int twoColumnWidth_ = 0;         ///< px the fields need in two columns
 };
 
 }  // namespace imucal::widgets
