@@ -13,6 +13,7 @@
 #include <QtTest>
 
 #include "workbench/main_window.h"
+#include "window_support.h"
 #include "workbench/problem_bar.h"
 #include "workbench/session_folder.h"
 #include "workbench/source_panel.h"
@@ -20,17 +21,6 @@
 using namespace imucal;
 using namespace imucal::workbench;
 
-namespace {
-
-/// Types `text` into the spec panel's field of `key` as a user would (editing finished).
-void typeInto(MainWindow& window, const QString& key, const QString& text) {
-  auto* edit = window.findChild<QLineEdit*>(key);
-  QVERIFY2(edit, qPrintable(key));
-  edit->setText(text);
-  emit edit->editingFinished();
-}
-
-}  // namespace
 
 class TestWorkbenchProblems : public QObject {
   Q_OBJECT

@@ -22,6 +22,7 @@
 #include "imucal/widgets/estimate_plot.h"
 #include "workbench/guidance_panel.h"
 #include "workbench/main_window.h"
+#include "window_support.h"
 #include "workbench/source_panel.h"
 
 using namespace imucal;
@@ -37,13 +38,6 @@ void save(QWidget& window, const QString& name) {
   QVERIFY(image.save(screenshotPath(name)));
 }
 
-/// Types `text` into the spec panel's field of `key` as a user would (editing finished).
-void typeInto(MainWindow& window, const QString& key, const QString& text) {
-  auto* edit = window.findChild<QLineEdit*>(key);
-  QVERIFY2(edit, qPrintable(key));
-  edit->setText(text);
-  emit edit->editingFinished();
-}
 
 /// The scroll area that holds the estimate plots.
 const QScrollArea* estimatesArea(const MainWindow& window) {
