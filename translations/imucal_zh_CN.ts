@@ -1169,10 +1169,6 @@
         <translation>1σ</translation>
     </message>
     <message>
-        <source>Observability</source>
-        <translation>可观度</translation>
-    </message>
-    <message>
         <source>Truth</source>
         <translation>真值</translation>
     </message>
@@ -1189,12 +1185,36 @@
         <translation>超出真值 3σ</translation>
     </message>
     <message>
-        <source>Predicted 1σ</source>
-        <translation>预测 1σ</translation>
-    </message>
-    <message>
         <source>Status</source>
         <translation>状态</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>The 1σ the plan predicts at its end</source>
+        <translation>计划预测的结束时 1σ</translation>
+    </message>
+    <message>
+        <source>The 1σ the spec&apos;s targets require</source>
+        <translation>规格目标所要求的 1σ</translation>
+    </message>
+    <message>
+        <source>The observability degree √(P₀/P) reached</source>
+        <translation>达到的可观度 √(P₀/P)</translation>
+    </message>
+    <message>
+        <source>Predicted</source>
+        <translation>预测</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <source>Degree</source>
+        <translation>可观度</translation>
     </message>
 </context>
 <context>

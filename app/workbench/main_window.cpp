@@ -29,6 +29,7 @@
 
 #include "imucal/discrete/comparison.h"
 #include "imucal/filter/covariance_analysis.h"
+#include "imucal/plan/plan_target.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/input_error.h"
@@ -452,6 +453,7 @@ void MainWindow::onStateChanged(SessionState state) {
   }
   if (state == SessionState::InitialStill) {
     observabilityPlot_->setTarget(session.spec().plan.targetObservability);
+    observabilityPlot_->setTermTargets(PlanTarget(session.spec()).degree());
     for (widgets::EstimatePlot* plot : estimatePlots_) {
       if (controller_.truth())
         plot->setTruth(*controller_.truth());

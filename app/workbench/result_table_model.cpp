@@ -113,6 +113,10 @@ QVariant ResultTableModel::data(const QModelIndex& index, int role) const {
     case EstimateColumn: return shown(snapshot_->estimate(term));
     case SigmaColumn: return shown(snapshot_->sigma(term));
     case PredictedColumn: return predicted_(term) > 0.0 ? shown(predicted_(term)) : tr("n/a");
+    case TargetColumn: {
+      const double target = target_ ? target_->sigma()(term) : 0.0;
+      return target > 0.0 ? shown(target) : tr("none");
+    }
     case ObservabilityColumn: return widgets::significantText(snapshot_->observability(term), 3);
     case StatusColumn:
       return isBeyondTruth(term) ? tr("beyond 3σ of truth") : report::termStatusText(targetStatus(term));
@@ -123,14 +127,22 @@ QVariant ResultTableModel::data(const QModelIndex& index, int role) const {
 }
 
 QVariant ResultTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
-  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+  if (orientation != Qt::Horizontal) return {};
+  if (role == Qt::ToolTipRole) {
+    if (section == PredictedColumn) return tr("The 1σ the plan predicts at its end");
+    if (section == TargetColumn) return tr("The 1σ the spec's targets require");
+    if (section == ObservabilityColumn) return tr("The observability degree √(P₀/P) reached");
+    return {};
+  }
+  if (role != Qt::DisplayRole) return {};
   switch (section) {
     case TermColumn: return tr("Term");
     case UnitColumn: return tr("Unit");
     case EstimateColumn: return tr("Estimate");
     case SigmaColumn: return tr("1σ");
-    case PredictedColumn: return tr("Predicted 1σ");
-    case ObservabilityColumn: return tr("Observability");
+    case PredictedColumn: return tr("Predicted");
+    case TargetColumn: return tr("Target");
+    case ObservabilityColumn: return tr("Degree");
     case StatusColumn: return tr("Status");
     case TruthColumn: return tr("Truth");
     case ErrorColumn: return tr("Error / σ");

@@ -1,6 +1,7 @@
 #pragma once
 // The calibration as a table, live while the filter runs and final at the end: per term
-// its display unit, the estimate, its 1-sigma, the plan's predicted 1-sigma, the
+// its display unit, the estimate, its 1-sigma, the plan's predicted 1-sigma, the target
+// 1-sigma (plan_target.h: from either kind of target; "none" where nothing is required), the
 // observability degree and the status against the spec's target (report_verdict.h),
 // and, when the truth is known (simulation), the truth and the error in sigmas. A term
 // whose error exceeds kTruthSigmaLimit sigmas reads "beyond 3σ of truth" instead.
@@ -21,7 +22,7 @@ class ResultTableModel : public QAbstractTableModel {
   Q_OBJECT
 
  public:
-  enum Column { TermColumn, UnitColumn, EstimateColumn, SigmaColumn, PredictedColumn, ObservabilityColumn,
+  enum Column { TermColumn, UnitColumn, EstimateColumn, SigmaColumn, PredictedColumn, TargetColumn, ObservabilityColumn,
                 StatusColumn, TruthColumn, ErrorColumn, ColumnCount };
 
   explicit ResultTableModel(QObject* parent = nullptr);

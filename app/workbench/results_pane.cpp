@@ -24,7 +24,7 @@ ResultsPane::ResultsPane(QWidget* parent)
   rows.setSectionResizeMode(QHeaderView::Fixed);
   table_->setShowGrid(false);
   table_->setAlternatingRowColors(true);
-  table_->setStyleSheet(QStringLiteral("QTableView::item { padding: 0px 4px; }"));  // numbers apart
+  table_->setStyleSheet(QStringLiteral("QTableView::item { padding: 0px 3px; }"));  // numbers apart
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);

@@ -271,6 +271,17 @@ class TestConvergencePlot : public QObject {
     QCOMPARE(thick, 5);
     QCOMPARE(colours.size(), 5);  // five colours for the five
 
+    // Targets of their own (a sigma target): Kgzy needs only 1.5 and Bay (4) exactly its
+    // 4, so both count; Kazz (3) still falls short of its 4.
+    TermVector own = TermVector::Constant(4.0);
+    own(11) = 1.5;
+    plot.setTermTargets(own);
+    plot.replot();
+    QCOMPARE(plot.termsAtTarget(), 20);
+    plot.setTermTargets(TermVector::Constant(3.5));
+    plot.replot();
+    QCOMPARE(plot.termsAtTarget(), 19);
+
     // The G terms count only in a model that has them.
     plot.setTermCount(kTermCount);
     plot.replot();

@@ -132,7 +132,15 @@ class TestResultsPane : public QObject {
     pane_->setPlan(plan, spec);
     pane_->showLive(snapshotAt(spec, 5.0), std::nullopt);
     QCOMPARE(model().headerData(ResultTableModel::PredictedColumn, Qt::Horizontal).toString(),
-             QStringLiteral("Predicted 1σ"));
+             QStringLiteral("Predicted"));
+    // Beside it the target the spec sets: with a target degree only (eq. 3), each term's
+    // prior 1σ over that degree.
+    QVERIFY(spec.plan.targetObservability > 1.0);
+    for (int i = 0; i < 21; ++i) {
+      const double wanted = units::fromSi(spec.termPriorSigma()(i) / spec.plan.targetObservability, termDisplayUnit(i));
+      QVERIFY2(std::abs(number(i, ResultTableModel::TargetColumn) - wanted) <= 1e-3 * wanted,
+               qPrintable(cell(i, ResultTableModel::TargetColumn)));
+    }
     for (int i = 0; i < 21; ++i) {
       const double expected = units::fromSi(plan.finalSigma(i), termDisplayUnit(i));
       const double shown = number(i, ResultTableModel::PredictedColumn);
@@ -254,7 +262,7 @@ class TestResultsPane : public QObject {
     QVERIFY2(view.verticalHeader()->length() <= viewport.height(),
              qPrintable(QStringLiteral("rows %1 px, viewport %2 px").arg(view.verticalHeader()->length()).arg(viewport.height())));
     QCOMPARE(view.verticalScrollBar()->maximum(), 0);
-    QCOMPARE(view.horizontalScrollBar()->maximum(), 0);
+    QVERIFY2(view.horizontalScrollBar()->maximum() == 0, qPrintable(QStringLiteral("%1 px too wide").arg(view.horizontalScrollBar()->maximum())));
     // Every column at least as wide as its contents, the last one inside the viewport.
     const QHeaderView& columns = *view.horizontalHeader();
     const QAbstractItemView& cells = view;  // sizeHintForColumn is public here

@@ -92,6 +92,11 @@ void ObservabilityPlot::setTermCount(int count) {
 
 double ObservabilityPlot::target() const { return targetMarker_->yValue(); }
 
+void ObservabilityPlot::setTermTargets(const TermVector& degrees) {
+  termTargets_ = degrees;
+  requestReplot();
+}
+
 void ObservabilityPlot::setPrediction(const std::vector<double>& times, const std::vector<TermVector>& degrees) {
   const std::size_t count = std::min(times.size(), degrees.size());
   for (int term = 0; term < kTermCount; ++term) {
@@ -131,7 +136,7 @@ void ObservabilityPlot::updateItems() {
     std::sort(ranked.begin(), ranked.end());  // colours in state order: they change only as the five do
     emphasised_ = ranked;
     for (int term = 0; term < termCount_; ++term)
-      if (degrees(term) >= target()) ++atTarget_;
+      if (degrees(term) >= (termTargets_ ? (*termTargets_)(term) : target())) ++atTarget_;
   }
   restyle();
 

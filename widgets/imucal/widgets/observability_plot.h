@@ -6,6 +6,7 @@
 // title; a plan's predicted degree dashed beside the achieved one. No legend: the
 // end labels and the readout under the cursor name the curves.
 
+#include <optional>
 #include <vector>
 
 #include <QString>
@@ -29,8 +30,12 @@ class ObservabilityPlot : public ConvergencePlot {
 
   explicit ObservabilityPlot(const SnapshotBuffer& buffer, QWidget* parent = nullptr);
 
-  /// The degree every term should reach (default 10).
+  /// The degree every term should reach (default 10): the line drawn.
   void setTarget(double degree);
+  /// Each term's own required degree (plan_target.h; 0: nothing required), which a
+  /// target in sigma makes differ between terms: what "at target" counts. Until set,
+  /// every term's is the line's.
+  void setTermTargets(const TermVector& degrees);
   /// The model's terms (21, or 30 with g-sensitivity): the G curves show only with 30.
   void setTermCount(int count);
   double target() const;
@@ -73,6 +78,7 @@ class ObservabilityPlot : public ConvergencePlot {
   QwtPlotMarker* weakestMarker_;
   EndLabels* endLabels_;
   int termCount_ = kBaseTermCount;
+  std::optional<TermVector> termTargets_;
   std::vector<int> emphasised_;
   int weakest_ = -1;
   int atTarget_ = 0;
