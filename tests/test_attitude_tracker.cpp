@@ -142,19 +142,6 @@ class TestAttitudeTracker : public QObject {
              qPrintable(QStringLiteral("heading error %1 deg").arg(yawError / units::kDeg)));
   }
 
-  void resetForgetsTheTurn() {
-    const SensorSpec spec = unitSpec();
-    AttitudeTracker tracker(siteOf(spec), Quaternion::Identity());
-    tracker.beginTurn(kTurn);
-    tracker.push(ImuSample{0.0, Eigen::Vector3d(0, 0.1, 0), Eigen::Vector3d(0, 0, 9.8)}, false);
-    tracker.push(ImuSample{0.1, Eigen::Vector3d(0, 0.1, 0), Eigen::Vector3d(0, 0, 9.8)}, false);
-    QVERIFY(tracker.turnedAngle() > 0.009);
-    const Quaternion q = levelAttitude(1.0);
-    tracker.reset(q);
-    QVERIFY(!tracker.turn().has_value());
-    QCOMPARE(tracker.turnedAngle(), 0.0);
-    QVERIFY(angleBetween(tracker.attitude(), q) < 1e-12);
-  }
 };
 
 QTEST_GUILESS_MAIN(TestAttitudeTracker)

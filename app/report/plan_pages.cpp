@@ -19,8 +19,6 @@ namespace {
 constexpr double kGridTopMm = 24.0;   // below the page's heading and summary
 constexpr double kCaptionMm = 21.0;   // six lines of caption text under each cube
 
-QString axisText(const SignedAxis& axis) { return QString::fromStdString(axis.name()); }
-
 QString summaryText(const ReportInput& input) {
   const Plan& plan = input.plan;
   const QLocale& locale = input.locale;
@@ -47,16 +45,17 @@ QStringList captionLines(const ReportInput& input, int index) {
   lines << Report::tr("Step %1: rotate %2° about %3")
                .arg(index + 1)
                .arg(std::lround(step.turn.angle / units::kDeg))
-               .arg(axisText(step.turn.axis));
+               .arg(widgets::axisText(step.turn.axis));
   lines << Report::tr("at %1: turn %2, still %3")
                .arg(secondsText(step.start, locale), secondsText(step.turn.duration(), locale),
                     secondsText(step.turn.dwell, locale));
-  // Beside the plan, what the operator did: the turns the filter found in the log.
-  if (std::size_t(index) < input.run.turns.size()) {
+  // Beside the plan, what the operator did: the turns the filter found in the log, when
+  // they match the plan's one to one (else the notes page warns of the count).
+  if (input.run.turns.size() == input.plan.steps.size()) {
     const auto& [start, end] = input.run.turns[std::size_t(index)];
     lines << Report::tr("actual: at %1, turn %2").arg(secondsText(start, locale), secondsText(end - start, locale));
   }
-  lines << Report::tr("then %1 down").arg(axisText(step.downAfter));
+  lines << Report::tr("then %1 down").arg(widgets::axisText(step.downAfter));
   if (input.planPredicted) {
     int lowest = 0;
     step.observability.head(input.spec.termCount()).minCoeff(&lowest);

@@ -8,6 +8,7 @@
 #include <QTimer>
 
 #include "imucal/model/units.h"
+#include "imucal/widgets/display_text.h"
 #include "imucal/widgets/turn_animation.h"
 
 namespace imucal::workbench {
@@ -18,11 +19,6 @@ constexpr int kReplayPauseMs = 1000;  ///< pause before the turn's animation rep
 /// px: the cube, the step list and the instruction in large type beside each other.
 constexpr int kMinimumWidth = 320;
 
-/// "+x", "-z", the sign held to its letter where a narrow list wraps the line.
-QString axisText(const SignedAxis& axis) {
-  return QString::fromStdString(axis.name()).replace(QLatin1Char('-'), QChar(0x2011));  // non-breaking hyphen
-}
-
 /// A row of the step list per planned step: "3  +90° about +x  → -z down".
 QStringList stepTexts(const Plan& plan) {
   QStringList texts;
@@ -31,7 +27,7 @@ QStringList stepTexts(const Plan& plan) {
     texts << GuidancePanel::tr("%1  +%2° about %3  → %4 down")
                  .arg(i + 1)
                  .arg(std::lround(step.turn.angle / units::kDeg))
-                 .arg(axisText(step.turn.axis), axisText(step.downAfter));
+                 .arg(widgets::axisText(step.turn.axis, true), widgets::axisText(step.downAfter, true));
   }
   return texts;
 }
@@ -94,7 +90,10 @@ void GuidancePanel::show(const Session& session) {
   steps_->setCurrentStep(currentStepRow(g));
 
   running_ = session.isRunning();
-  if (!running_) live_ = false;
+  if (!running_ && live_) {
+    live_ = false;
+    cube_->setAttitude(session.attitude());  // the face it is on, no longer the measurement
+  }
   // The turn under way, also while the face is checked: its end is the outline.
   targetTurn_ = session.currentTurn();
 

@@ -133,6 +133,13 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
     if (!batch.empty() && !controller_.result()) resultsPane_->showLive(batch.back(), controller_.truth());
   });
   connect(&session, &Session::attitudeMeasured, this, [this]() {
+    if (!predictionAligned_) {
+      // The plan's time 0 is the session's first sample (a log's clock need not start at 0).
+      std::vector<double> times = predicted_.times;
+      for (double& t : times) t += controller_.session().startTime();
+      observabilityPlot_->setPrediction(times, predicted_.degrees);
+      predictionAligned_ = true;
+    }
     const AttitudeTracker& measured = controller_.session().measured();
     guidance_->showLive(measured.attitude(), measured.turnedAngle(), measured.turnRate());
   });
@@ -444,8 +451,9 @@ void MainWindow::onStateChanged(SessionState state) {
   if (state == SessionState::Planned && session.plan()) {
     planModel_->setPlan(*session.plan());
     resultsPane_->setPlan(*session.plan(), session.spec());
-    const ObservabilityCurve predicted = predictedObservability(session.plan()->sequence, session.spec());
-    observabilityPlot_->setPrediction(predicted.times, predicted.degrees);
+    predicted_ = predictedObservability(session.plan()->sequence, session.spec());
+    predictionAligned_ = false;
+    observabilityPlot_->setPrediction(predicted_.times, predicted_.degrees);
   }
   if (state == SessionState::SetUp) {
     planModel_->clear();
@@ -465,7 +473,8 @@ void MainWindow::onStateChanged(SessionState state) {
 }
 
 void MainWindow::updateActions() {
-  const bool running = controller_.session().isRunning();
+  // Busy also while the filter finishes a stopped session's partial result.
+  const bool running = controller_.session().isRunning() || controller_.status().filterRunning;
   action(Action::NewSession)->setEnabled(!running);
   action(Action::Plan)->setEnabled(!running);
   action(Action::Start)->setEnabled(!running);
@@ -478,6 +487,7 @@ void MainWindow::updateActions() {
 }
 
 void MainWindow::onStatus(const SessionStatus& status) {
+  updateActions();
   rateLabel_->setText(tr("rate %1").arg(sampleRateText(status)));
   lostLabel_->setText(lostText(status));
   healthLabel_->setText(healthText(status));
@@ -529,7 +539,7 @@ void MainWindow::stopSession() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (controller_.session().isRunning() &&
+  if ((controller_.session().isRunning() || controller_.status().filterRunning) &&
       !confirm_(tr("A session is running. Quit, and end it without a result?"))) {
     event->ignore();
     return;

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 
+#include "imucal/filter/covariance_analysis.h"
 #include "imucal/widgets/snapshot_buffer.h"
 #include "report/report_input.h"
 #include "workbench/session_controller.h"
@@ -93,7 +94,8 @@ class MainWindow : public QMainWindow {
   bool planFromPanel();
   bool specIsValid();
   void startSession();
-  /// Stops the running session, once the user confirms, keeping a partial result.
+  /// Stops the running session, once the user confirms, keeping a partial result; a
+  /// finishing one at once, without its result.
   void stopSession();
   /// The session folder in the status bar, a link that opens it.
   void showFolder();
@@ -128,7 +130,9 @@ class MainWindow : public QMainWindow {
   QTabWidget* rightTabs_ = nullptr;
   QTableView* comparisonView_ = nullptr;
   QSplitter* splitter_ = nullptr;
-  bool splitterRestored_ = false;  ///< the panels' widths came from the settings, or were shared out
+  bool splitterRestored_ = false;
+  ObservabilityCurve predicted_;    ///< the plan's, from its time 0
+  bool predictionAligned_ = false;  ///< shifted to the session's first sample  ///< the panels' widths came from the settings, or were shared out
   QLabel* stageLabel_ = nullptr;  ///< what the plots show: the live filter's stage, the final pass
   QLabel* folderLabel_ = nullptr;
   QLabel* rateLabel_ = nullptr;

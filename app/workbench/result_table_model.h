@@ -36,9 +36,7 @@ class ResultTableModel : public QAbstractTableModel {
   void setResult(const CalibrationSnapshot& result, const std::optional<TermVector>& truth);
   /// No estimates (the plan stays).
   void clear();
-
-  /// The estimates shown, if any.
-  const std::optional<CalibrationSnapshot>& snapshot() const { return snapshot_; }
+  /// What is shown is the live filter's (setLive), not the final result.
   bool isLive() const { return live_; }
   /// The report's verdict on the estimates shown (empty without estimates).
   report::Verdict verdict() const;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "imucal/model/units.h"
+#include "imucal/widgets/display_text.h"
 #include "imucal/sim/trajectory.h"
 
 namespace imucal::workbench {
@@ -17,8 +18,6 @@ constexpr double kFaceAverageTime = 0.25;
 QString signedDegrees(double angle) {
   return QStringLiteral("+") + QString::number(angle / units::kDeg, 'f', 0);
 }
-
-QString axisText(const SignedAxis& axis) { return QString::fromStdString(axis.name()); }
 
 }  // namespace
 
@@ -90,6 +89,7 @@ void Session::start() {
   rotationTimes_.clear();
   attitude_ = stepAttitudes_.front();
   tracker_ = AttitudeTracker(siteOf(spec_), attitude_);
+  started_ = false;
   enterState(SessionState::InitialStill);
   publishGuidance();
 }
@@ -131,6 +131,8 @@ std::size_t Session::process(const std::vector<ImuSample>& samples) {
 }
 
 void Session::processSample(const ImuSample& s) {
+  if (!started_) startTime_ = s.t;
+  started_ = true;
   still_ = detector_->push(s);
   tracker_.push(s, still_);
   lastTime_ = s.t;
@@ -193,8 +195,7 @@ void Session::completeStill() {
   wasStill_ = false;
   stillElapsed_ = 0.0;
   if (state_ == SessionState::FinalStill) {
-    enterState(SessionState::Finishing);
-    emit dataComplete();
+    enterState(SessionState::Finishing);  // the data is all there: the controller finishes
     return;
   }
   if (step_ < plan_->steps.size()) {
@@ -277,17 +278,17 @@ QString Session::instructionText() const {
     case SessionState::SetUp: return tr("set up the sensor spec, then plan the session");
     case SessionState::Planned:
       return tr("place the unit with %1 down, then start")
-          .arg(axisText(downAxis(stepAttitudes_.front())));
+          .arg(widgets::axisText(downAxis(stepAttitudes_.front())));
     case SessionState::InitialStill:
     case SessionState::Dwell:
     case SessionState::FinalStill: return holdStill();
     case SessionState::Rotate: {
       const Turn& turn = plan_->steps[step_].turn;
-      return tr("rotate %1° about %2").arg(signedDegrees(turn.angle), axisText(turn.axis));
+      return tr("rotate %1° about %2").arg(signedDegrees(turn.angle), widgets::axisText(turn.axis));
     }
     case SessionState::CheckFace:
       if (wrongFace_)
-        return tr("wrong face: expected %1 down").arg(axisText(plan_->steps[step_].downAfter));
+        return tr("wrong face: expected %1 down").arg(widgets::axisText(plan_->steps[step_].downAfter));
       return tr("hold still: checking the face");
     case SessionState::Finishing: return tr("done turning: the filter is finishing");
     case SessionState::Results: return tr("results ready");

@@ -89,6 +89,8 @@ class Session : public QObject {
   void setSourceMakesTurns(bool makesTurns) { sourceMakesTurns_ = makesTurns; }
   /// The time of the last sample processed (s).
   double time() const { return lastTime_; }
+  /// The time of the session's first sample (s): where the plan's time 0 falls.
+  double startTime() const { return startTime_; }
 
   SessionState state() const { return state_; }
   bool isRunning() const;
@@ -113,8 +115,6 @@ class Session : public QObject {
   void turnRequested(const imucal::Turn& turn);
   /// The unit started a turn at sample time t.
   void rotationStarted(double t);
-  /// The final still period is complete: the data of the session is all there.
-  void dataComplete();
   /// Once per batch of samples while running: measured() moved on.
   void attitudeMeasured();
 
@@ -148,6 +148,8 @@ class Session : public QObject {
   double stillOffset_ = 0.0;
   double turnStart_ = 0.0;
   double lastTime_ = 0.0;
+  double startTime_ = 0.0;
+  bool started_ = false;  ///< a sample came since start()
   bool sourceMakesTurns_ = false;
   bool turnRequestedNow_ = false;  ///< a turn was asked for at the sample just processed
   Eigen::Vector3d meanAccel_ = Eigen::Vector3d::Zero();  ///< short moving average of f^b

@@ -77,8 +77,10 @@ class SessionController : public QObject {
   const std::optional<UnitCalibration>& result() const { return result_; }
   /// The true terms when known (simulated unit, or a saved folder with truth.json).
   const std::optional<TermVector>& truth() const { return truth_; }
-  /// The folder of the running or last session; empty when none was written.
+  /// The folder of the running or last session (a replayed one's too); empty when none.
   QString folder() const { return folderPath_; }
+  /// This session is being written to its folder (not a replay of a saved one).
+  bool recording() const { return writer_ != nullptr; }
 
  signals:
   void sessionReset();

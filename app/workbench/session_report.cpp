@@ -35,7 +35,7 @@ int writeSessionReport(const SessionController& controller, const std::optional<
 }
 
 int writeFolderReport(const SessionController& controller) {
-  if (controller.folder().isEmpty()) return 0;
+  if (!controller.recording()) return 0;
   return writeSessionReport(controller, std::nullopt, sessionFile(controller.folder(), session_files::kReport));
 }
 

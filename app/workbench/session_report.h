@@ -19,9 +19,10 @@ report::ReportInput sessionReport(const SessionController& controller,
 int writeSessionReport(const SessionController& controller, const std::optional<report::DiscreteInput>& discrete,
                        const QString& path);
 
-/// Writes report.pdf into the session's folder, as every finished session does (the
-/// window's and the headless run's); returns the page count, 0 when the session has no
-/// folder (a replay). Throws io::InputError.
+/// Writes report.pdf into the session's folder, as every recorded session does when it
+/// ends (the window's and the headless run's); returns the page count, 0 when the
+/// session writes no folder (a replay leaves the saved folder as it was). Throws
+/// io::InputError.
 int writeFolderReport(const SessionController& controller);
 
 }  // namespace imucal::workbench

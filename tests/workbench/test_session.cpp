@@ -51,7 +51,6 @@ class TestSession : public QObject {
     QCOMPARE(session.state(), SessionState::Planned);
     QCOMPARE(session.guidance().instruction, QStringLiteral("place the unit with -z down, then start"));
     QSignalSpy turns(&session, &Session::turnRequested);
-    QSignalSpy complete(&session, &Session::dataComplete);
     session.start();
 
     // The operator's script: still 30 s, a bump of 5 deg about x and back (2 s), still
@@ -112,11 +111,9 @@ class TestSession : public QObject {
     session.process(samplesOf(script, rate, 150.01, 156.0));  // the final still from ~151 s
     QCOMPARE(session.state(), SessionState::FinalStill);
     QCOMPARE(session.guidance().instruction, QStringLiteral("hold still 15 s"));
-    QCOMPARE(complete.count(), 0);
 
     session.process(samplesOf(script, rate, 156.01, 176.0));
     QCOMPARE(session.state(), SessionState::Finishing);
-    QCOMPARE(complete.count(), 1);
     QCOMPARE(session.guidance().progress, 1.0);
     // One per step: the turn onto the right face after the wrong one belongs to step 1.
     QCOMPARE(session.rotationTimes().size(), std::size_t(2));

@@ -19,11 +19,6 @@ NavState atRest(const earth::Site& site, const Quaternion& q_nb) {
 AttitudeTracker::AttitudeTracker(const earth::Site& site, const Quaternion& q_nb, Options options)
     : site_(site), options_(options), nav_(atRest(site, q_nb)) {}
 
-void AttitudeTracker::reset(const Quaternion& q_nb) {
-  nav_ = Strapdown(atRest(site_, q_nb));
-  previous_.reset();
-  endTurn();
-}
 
 void AttitudeTracker::setCompensation(const ErrorTerms& terms) { compensation_ = SampleCompensation(terms); }
 

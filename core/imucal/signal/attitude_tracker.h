@@ -38,8 +38,6 @@ class AttitudeTracker {
   AttitudeTracker(const earth::Site& site, const Quaternion& q_nb) : AttitudeTracker(site, q_nb, Options{}) {}
   AttitudeTracker(const earth::Site& site, const Quaternion& q_nb, Options options);
 
-  /// Starts again at q_nb: the previous sample and the turn are forgotten.
-  void reset(const Quaternion& q_nb);
   /// The error terms the samples are compensated with from the next sample on
   /// (error_model.h, SampleCompensation); none at first.
   void setCompensation(const ErrorTerms& terms);

@@ -11,6 +11,12 @@ namespace imucal::widgets {
 
 QString termName(int term) { return io::termKey(term); }
 
+QString axisText(const SignedAxis& axis, bool unbreakable) {
+  QString text = QString::fromStdString(axis.name());
+  if (unbreakable) text.replace(QLatin1Char('-'), QChar(0x2011));
+  return text;
+}
+
 QString unitText(const units::Unit& unit) {
   struct Typeset {
     std::string_view key;

@@ -6,11 +6,16 @@
 #include <QString>
 
 #include "imucal/model/units.h"
+#include "imucal/sim/rotation_sequence.h"
 
 namespace imucal::widgets {
 
 /// Term i's name ("Bgx", ...), as the tables and legends show it.
 QString termName(int term);
+
+/// A body axis with its sign, "+x", "-z"; `unbreakable`: the sign held to its letter
+/// (a non-breaking hyphen) where a narrow list wraps the line.
+QString axisText(const SignedAxis& axis, bool unbreakable = false);
 
 /// The symbol of a display unit as shown in the UI: "deg/h" -> "°/h", "ug" -> "µg",
 /// "deg/sqrt(h)" -> "°/√h"; units without a nicer form keep their symbol.

@@ -1,6 +1,7 @@
 #include "imucal/widgets/observability_plot.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 #include <QVector>
@@ -130,13 +131,22 @@ void ObservabilityPlot::updateItems() {
   if (latestDegrees(degrees)) {
     std::vector<int> ranked(static_cast<std::size_t>(termCount_));
     std::iota(ranked.begin(), ranked.end(), 0);
-    std::stable_sort(ranked.begin(), ranked.end(), [&](int a, int b) { return degrees(a) < degrees(b); });
+    // Weakest: the lowest share of its required degree (with one target for all, the
+    // lowest degree), as the results' banner ranks; a term that requires nothing last.
+    const auto share = [&](int term) {
+      const double required = termTargets_ ? (*termTargets_)(term) : target();
+      return required > 0.0 ? degrees(term) / required : std::numeric_limits<double>::infinity();
+    };
+    std::stable_sort(ranked.begin(), ranked.end(), [&](int a, int b) {
+      const double sa = share(a), sb = share(b);
+      return sa != sb ? sa < sb : degrees(a) < degrees(b);
+    });
     weakest_ = ranked.front();
     ranked.resize(std::min<std::size_t>(kEmphasised, ranked.size()));
     std::sort(ranked.begin(), ranked.end());  // colours in state order: they change only as the five do
     emphasised_ = ranked;
     for (int term = 0; term < termCount_; ++term)
-      if (degrees(term) >= (termTargets_ ? (*termTargets_)(term) : target())) ++atTarget_;
+      if (share(term) >= 1.0) ++atTarget_;
   }
   restyle();
 
