@@ -106,20 +106,25 @@ class TestWorkbenchScreenshots : public QObject {
     // The first turn half way: the cube shows the unit as measured and how far it went.
     bool halfWay = false;
     QString progress;
+    double turnedDegrees = 0.0;
     connect(&session, &Session::attitudeMeasured, this, [&]() {
       const AttitudeTracker& measured = session.measured();
       if (halfWay || !measured.turn() || measured.turnedAngle() < 0.5 * measured.turn()->angle) return;
       halfWay = true;
       const widgets::CubeView& cube = window.guidancePanel().cube();
       QVERIFY(cube.isLive() && cube.scene().progress);
+      QCOMPARE(cube.scene().progress->turned, measured.turnedAngle());  // the cube shows the measurement
+      turnedDegrees = measured.turnedAngle() / units::kDeg;
       progress = widgets::progressText(*cube.scene().progress);
       save(window, prefix + QStringLiteral("turn-half-way.png"));
     });
     window.action(MainWindow::Action::Start)->trigger();
     QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Results, 120000);
     QVERIFY(halfWay);
-    // 50x real time: a batch is 1 s of data, 3° of a 3°/s turn, so half way reads 45 to 48.
-    QVERIFY2(progress.startsWith(QStringLiteral("4")) && progress.endsWith(QStringLiteral("of 90°")), qPrintable(progress));
+    // The first batch past half way: at 50x a batch is about 1 s of data, 3° of the turn,
+    // but a slow machine (a sanitized build) owes more samples per tick.
+    QVERIFY2(turnedDegrees >= 45.0 && turnedDegrees < 90.0, qPrintable(progress));
+    QCOMPARE(progress, QStringLiteral("%1 of 90°").arg(std::lround(turnedDegrees)));
     QVERIFY(seen.count(SessionState::Rotate) && seen.count(SessionState::FinalStill));
     QTest::qWait(800);
     window.showResultTab(1);
