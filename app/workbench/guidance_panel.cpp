@@ -120,7 +120,7 @@ void GuidancePanel::showLive(const Quaternion& measured_nb, double turned, doubl
   Quaternion target = shownAttitude_;
   std::optional<widgets::TurnProgress> progress;
   if (targetTurn_) {
-    target = widgets::afterTurn(shownAttitude_, targetTurn_->axis, targetTurn_->angle);
+    target = attitudeAfterTurn(shownAttitude_, targetTurn_->axis, targetTurn_->angle);
     progress = widgets::TurnProgress{turned, targetTurn_->angle, rate, targetTurn_->rate};
   }
   cube_->showLive(measured_nb, target, progress);

@@ -180,8 +180,8 @@ class TestCubeView : public QObject {
   void outlineShowsTheTargetsEdgesWithoutFill() {
     // Half-way through +90 deg about +y: the cube at 45 deg, the target's edges apart.
     const Quaternion start = levelAttitude(0.3);
-    const Quaternion measured = afterTurn(start, {1, 1}, 45.0 * units::kDeg);
-    const Quaternion target = afterTurn(start, {1, 1}, 90.0 * units::kDeg);
+    const Quaternion measured = attitudeAfterTurn(start, {1, 1}, 45.0 * units::kDeg);
+    const Quaternion target = attitudeAfterTurn(start, {1, 1}, 90.0 * units::kDeg);
     CubeScene scene = bareScene(measured);
     const QImage plain = render(scene);
     scene.outline = target;
@@ -285,8 +285,8 @@ class TestCubeView : public QObject {
     QVERIFY(view.isAnimating());
     QVERIFY(!view.isLive());
 
-    const Quaternion measured = afterTurn(start, {0, 1}, 30.0 * units::kDeg);
-    const Quaternion target = afterTurn(start, {0, 1}, 90.0 * units::kDeg);
+    const Quaternion measured = attitudeAfterTurn(start, {0, 1}, 30.0 * units::kDeg);
+    const Quaternion target = attitudeAfterTurn(start, {0, 1}, 90.0 * units::kDeg);
     const TurnProgress progress{30.0 * units::kDeg, 90.0 * units::kDeg, 3.0 * units::kDeg, 3.0 * units::kDeg};
     view.showLive(measured, target, progress);
     QVERIFY(!view.isAnimating());

@@ -41,7 +41,7 @@ PlanTree::PlanTree(const SensorSpec& spec, const PlanOptions& options)
 
 Quaternion PlanTree::after(const Quaternion& attitude, std::size_t candidate) const {
   const Turn& t = candidates_[candidate];
-  return Quaternion(attitude * rotationVectorToQuaternion(t.axis.vector() * t.angle)).normalized();
+  return attitudeAfterTurn(attitude, t.axis, t.angle);
 }
 
 Trajectory PlanTree::turnTrajectory(const Quaternion& attitude, const Turn& turn) const {

@@ -63,9 +63,12 @@ std::array<Quaternion, 24> faceAttitudes(double heading) {
 
 std::vector<Quaternion> nominalAttitudes(const RotationSequence& sequence, double heading) {
   std::vector<Quaternion> attitudes{levelAttitude(heading)};
-  for (const Turn& turn : sequence.turns)
-    attitudes.push_back((attitudes.back() * rotationVectorToQuaternion(turn.axis.vector() * turn.angle)).normalized());
+  for (const Turn& turn : sequence.turns) attitudes.push_back(attitudeAfterTurn(attitudes.back(), turn.axis, turn.angle));
   return attitudes;
+}
+
+Quaternion attitudeAfterTurn(const Quaternion& q_nb, const SignedAxis& axis, double angle) {
+  return (q_nb * rotationVectorToQuaternion(axis.vector() * angle)).normalized();
 }
 
 double RotationSequence::totalTime() const {

@@ -67,6 +67,9 @@ struct RotationSequence {
 /// q_nb(after) = q_nb(before) * q(turn). One more than the turns.
 std::vector<Quaternion> nominalAttitudes(const RotationSequence& sequence, double heading);
 
+/// The attitude q_nb after turning `angle` (rad) about the signed body axis `axis`.
+Quaternion attitudeAfterTurn(const Quaternion& q_nb, const SignedAxis& axis, double angle);
+
 /// Thrown for a path that cannot be built (unknown name, bad rotation list, zero rate).
 class PathError : public std::runtime_error {
  public:

@@ -4,13 +4,9 @@
 
 namespace imucal::widgets {
 
-Quaternion afterTurn(const Quaternion& start, const SignedAxis& axis, double angle) {
-  return (start.normalized() * Quaternion(Eigen::AngleAxisd(angle, axis.vector()))).normalized();
-}
-
 TurnAnimation::TurnAnimation(const Quaternion& start, const SignedAxis& axis, double angle, double duration)
     : start_(start.normalized()),
-      target_(afterTurn(start, axis, angle)),
+      target_(attitudeAfterTurn(start_, axis, angle)),
       axis_b_(axis.vector()),
       angle_(angle),
       duration_(duration) {}

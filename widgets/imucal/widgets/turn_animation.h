@@ -9,10 +9,6 @@
 
 namespace imucal::widgets {
 
-/// The attitude after turning by `angle` (rad) about the signed body axis from q_start:
-/// q_start * q(axis, angle), as the trajectory composes turns.
-Quaternion afterTurn(const Quaternion& start, const SignedAxis& axis, double angle);
-
 class TurnAnimation {
  public:
   TurnAnimation() = default;
