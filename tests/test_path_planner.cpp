@@ -109,17 +109,33 @@ void TestPathPlanner::referencePlannerGivesTheSamePlan() {
 }
 
 void TestPathPlanner::coarseStepKeepsSigmaWithinHalfAPercent_data() {
-  QTest::addColumn<bool>("tableThree");
+  QTest::addColumn<QString>("presetFile");
+  QTest::addColumn<bool>("gSensitive");
+  QTest::addColumn<bool>("carried");
   QTest::addColumn<bool>("classic");
-  QTest::newRow("Table 1, greedy plan") << false << false;
-  QTest::newRow("Table 3, greedy plan") << true << false;
-  QTest::newRow("Table 1, classic-19-position") << false << true;
+  const QString one = QStringLiteral("mems-paper-table1.json"), three = QStringLiteral("mems-paper-table3.json"),
+                consumer = QStringLiteral("consumer-mems-raw.json");
+  QTest::newRow("Table 1, greedy plan") << one << false << false << false;
+  QTest::newRow("Table 3, greedy plan") << three << false << false << false;
+  QTest::newRow("Table 1, classic-19-position") << one << false << false << true;
+  QTest::newRow("Table 3, classic-19-position") << three << false << false << true;
+  QTest::newRow("consumer, greedy plan") << consumer << false << false << false;
+  QTest::newRow("Table 1 with G, greedy plan") << one << true << false << false;
+  QTest::newRow("Table 3 carried, greedy plan") << three << false << true << false;
+  QTest::newRow("consumer carried, greedy plan") << consumer << false << true << false;
 }
 
 void TestPathPlanner::coarseStepKeepsSigmaWithinHalfAPercent() {
-  QFETCH(bool, tableThree);
+  // The analysis default and the planner's step against full rate, worst term; with G
+  // and carried as well (the planner's step is then at most kCarriedStep).
+  QFETCH(QString, presetFile);
+  QFETCH(bool, gSensitive);
+  QFETCH(bool, carried);
   QFETCH(bool, classic);
-  const SensorSpec spec = preset(tableThree);
+  SensorSpec spec = io::readSensorSpec(IMUCAL_SOURCE_DIR "/resources/presets/" + presetFile.toStdString());
+  if (gSensitive) spec.gyro.gSensitivity = 0.1 * units::kDeg / units::kG;
+  if (carried) spec.handMotion.carry = 0.3;
+  if (gSensitive || carried) spec.plan.dwell = std::max(spec.plan.dwell, 5.0);  // the coarse stage's poses
   const RotationSequence path = classic ? namedPath("classic-19-position", spec) : planPath(spec).sequence;
   const PathAnalysis full = analyzePath(path, spec, 0.0);
   for (double step : {CovarianceAnalysis::kDefaultStep, PlanOptions{}.step}) {
@@ -149,7 +165,10 @@ void TestPathPlanner::predictionMatchesTheFilterOnSimulatedData() {
   // 0.05 s off; 2.4 % here).
   const ObservabilityCurve curve = predictedObservability(plan.sequence, spec);
   QCOMPARE(curve.times.back(), predicted.totalTime);
-  QVERIFY(worstRelativeDifference(curve.degrees.back(), analyzePath(plan.sequence, spec).observability) < 1e-9);
+  // Its steps end at its 5 s points as well, which moves each step's merged update a
+  // little: the end is analyzePath's within the step's own error (2e-7 here).
+  const double atEnd = worstRelativeDifference(curve.degrees.back(), analyzePath(plan.sequence, spec).observability);
+  QVERIFY2(atEnd < 1e-5, qPrintable(QString::number(atEnd)));
   double worstAlong = 0.0;
   for (std::size_t k = 0; k < curve.times.size(); ++k) {
     if (curve.times[k] < plan.sequence.initialStill) continue;

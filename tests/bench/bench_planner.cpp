@@ -1,7 +1,7 @@
 // Greedy plan of the paper's Table 1 scenario: the planner against the plain reference
 // planner (dense 30x30 at every filter update, candidates one after another), which
 // must give the same plan; and beam search k = 6, d = 2 beside greedy (issue 14's goals:
-// greedy 0.02 s, beam 0.5 s); then the coarse step: greedy at 0.5 s beside 0.2 s, and
+// greedy 0.02 s, beam 0.5 s); then the step: greedy at 0.2 s beside the default, and
 // what each step costs in accuracy along classic-19-position and along the greedy plan
 // (worst term's sigma against full rate). One JSON object per line.
 #include <chrono>
@@ -59,20 +59,20 @@ int main() {
   std::printf("{\"ratio\": \"beam k=6 d=2 / greedy\", \"value\": %.1f, \"beam_not_longer\": %s}\n", tBeam / tFast,
               beam.totalTime <= fast.totalTime ? "true" : "false");
 
-  PlanOptions coarse;
-  coarse.step = 0.5;
-  Plan coarsePlan;
-  const double tCoarse = bestOf(5, spec, coarse, coarsePlan);
-  std::printf("{\"ratio\": \"greedy step 0.2 s / step 0.5 s\", \"value\": %.2f, \"seconds_at_0_5\": %.4f, "
+  PlanOptions fine;  // the step the planner had before its updates moved to the middle of a step
+  fine.step = 0.2;
+  Plan finePlan;
+  const double tFine = bestOf(5, spec, fine, finePlan);
+  std::printf("{\"ratio\": \"greedy step 0.2 s / step %.1f s\", \"value\": %.2f, \"seconds_at_0_2\": %.4f, "
               "\"same_plan\": %s}\n",
-              tFast / tCoarse, tCoarse, axes(fast) == axes(coarsePlan) ? "true" : "false");
+              PlanOptions{}.step, tFine / tFast, tFine, axes(fast) == axes(finePlan) ? "true" : "false");
   const RotationSequence classic = namedPath("classic-19-position", spec);
   const TermVector classicFull = analyzePath(classic, spec, 0.0).sigma;
   const TermVector greedyFull = analyzePath(fast.sequence, spec, 0.0).sigma;
   const auto worst = [](const TermVector& a, const TermVector& b) {
     return (a.cwiseQuotient(b) - TermVector::Ones()).cwiseAbs().maxCoeff();
   };
-  for (double step : {0.1, 0.2, 0.3, 0.5})
+  for (double step : {0.1, 0.2, 0.5, 1.0})
     std::printf("{\"step_s\": %.1f, \"worst_sigma_error_classic_19\": %.4f, \"worst_sigma_error_greedy_plan\": %.4f, "
                 "\"allowed\": 0.005}\n",
                 step, worst(analyzePath(classic, spec, step).sigma, classicFull),

@@ -16,6 +16,7 @@ CovarianceAnalysis::CovarianceAnalysis(const SensorSpec& spec, double step, bool
       zeroRotation_(spec.hasGSensitivity()),
       priorVariance_(spec.termPriorSigma().cwiseAbs2()) {
   step_ = step > 0.0 ? std::max(step, updateInterval_) : updateInterval_;
+  if (spec.carried()) step_ = std::min(step_, std::max(kCarriedStep, updateInterval_));
 }
 
 CovarianceState CovarianceAnalysis::start(const Trajectory& trajectory, double initialStill) const {
@@ -76,11 +77,15 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
   double t = t0;
   while (t < t1 - 1e-9) {
     // A whole number of filter updates per step, the last step shortened to fit; within
-    // a turn at least 60 steps per turn, so that short fast turns keep their shape.
-    // Steps end at segment boundaries, so that a still step never holds part of a turn,
-    // and with the zero-rotation update at the ends of each still's core.
+    // a turn at least kStepsPerTurn steps, so that short fast turns keep their shape;
+    // within a still at most kStillStepGrowth of the time since it began, where P
+    // settles fast. Steps end at segment boundaries, so that a still step never holds
+    // part of a turn, and with the zero-rotation update at the ends of each still's
+    // core, whose steps are at most kCoreStep.
     const TrajectorySegment& segment = trajectory.segmentAt(t + 0.5 * updateInterval_);
-    const double step = segment.angle != 0.0 ? std::min(step_, segment.duration / 60.0) : step_;
+    double step = segment.angle != 0.0 ? std::min(step_, segment.duration / kStepsPerTurn) : step_;
+    if (segment.angle == 0.0)
+      step = std::min(step, std::max(updateInterval_, kStillStepGrowth * (t - segment.t0)));
     double end = std::min(t1, segment.t0 + segment.duration);
     bool inCore = false;
     if (zeroRotation_ && segment.angle == 0.0) {
@@ -90,7 +95,10 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
       }
       const double mid = t + 0.5 * updateInterval_;
       inCore = mid >= core.first && mid < core.second;
-      if (inCore) end = std::min(end, core.second);
+      if (inCore) {
+        end = std::min(end, core.second);
+        step = std::min(step, kCoreStep);
+      }
       else if (mid < core.first) end = std::min(end, core.first);
     }
     const double updates = std::max(1.0, std::round(std::min(step, end - t) / updateInterval_));
@@ -105,24 +113,32 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     p.latitude = lat;
     p.height = spec_.site.height;
     p.carriedTurn = spec_.carried() && segment.angle != 0.0;
-    const Transition Phi = discretize(errorDynamics(p), T);
-    const NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
+    // The step's zero-motion updates are merged into one in the middle of the step:
+    // half the propagation, the update, the other half. An update merged at the step's
+    // end would credit the whole step's drift to every one of its updates; in the middle
+    // the error is second order in the step (0.2 % of sigma at 1 s, against 11 % at
+    // 0.5 s at the end: README). One update, or the zero-rotation update of a core
+    // (which belongs to the whole interval it integrates), is made at the end, as the
+    // filter does.
+    const bool split = updates > 1.0 && !inCore && !dense_;
+    const double propagated = split ? 0.5 * T : T;
+    const Transition Phi = discretize(errorDynamics(p), propagated);
+    const NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, spec_.gyro.arw, spec_.accel.vrw, propagated);
     if (dense_) propagateCovarianceDense(state.P, Phi, Qk, termCount_);
     else propagateCovariance(state.P, Phi, Qk, termCount_);
     if (inCore) updateStillRate(state.P, stillRateObservation(p, Phi, spec_.gyro.arw, T), termCount_);
 
-    // The step's updates merged into one: information adds, so R_step = R / sum of
-    // 1 / f^2 over the updates, f the noise factor of each (the filter's turn detector
-    // with its hysteresis, at each update). A carried unit has no update while turning
-    // and lets its position go as a turn starts (as the filter does): the updates before
-    // that are merged first.
+    // The merged update: information adds, so R_step = R / sum of 1 / f^2 over the
+    // updates, f the noise factor of each (the filter's turn detector with its
+    // hysteresis, at each update). A carried unit has no update while turning and lets
+    // its position go as a turn starts (as the filter does): the updates before that are
+    // merged first.
     double information = 0.0;
     const double factor = spec_.filter.turningSigmaFactor;
-    if (segment.angle == 0.0) {  // still: no rate, no inflation
-      state.turning = false;
-      information = updates;
-    }
-    for (int k = 1; segment.angle != 0.0 && k <= int(updates); ++k) {
+    const bool detectTurns = segment.angle != 0.0 && (factor != 1.0 || spec_.carried());
+    if (segment.angle == 0.0) state.turning = false;  // still: no rate, no inflation
+    if (!detectTurns) information = updates;
+    for (int k = 1; detectTurns && k <= int(updates); ++k) {
       const double rate = trajectory.rotationRate(t + k * updateInterval_);
       const bool wasTurning = state.turning;
       state.turning = isTurning(rate, state.turning, turningThreshold_);
@@ -137,6 +153,7 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
       }
     }
     update(state, information);
+    if (split) propagateCovariance(state.P, Phi, Qk, termCount_);
     t += T;
   }
 }

@@ -7,10 +7,11 @@
 // turning.
 //
 // Speed: the covariance is stepped at `step` seconds instead of at every update; the
-// n updates of a step are merged into one with R / n, which is exact when the state
-// changes little within the step. The default step keeps every sigma within 0.5 % of
-// the full-rate result (test_covariance_analysis). With G, the zero-rotation update of
-// the filter's still cores, one per step as well.
+// n updates of a step are merged into one with R / n in the middle of the step (half
+// the propagation before it, half after), which is exact to second order in the step.
+// The default step, and the planner's, keep every sigma within 0.5 % of the full-rate
+// result (test_path_planner). With G, the zero-rotation update of the filter's still
+// cores, one per step of at most kCoreStep.
 
 #include <utility>
 #include <vector>
@@ -28,6 +29,16 @@ struct CovarianceState {
 class CovarianceAnalysis {
  public:
   static constexpr double kDefaultStep = 0.1;  ///< s
+  /// At least this many steps per turn.
+  static constexpr double kStepsPerTurn = 30.0;
+  /// A still's step is at most this share of the time since the still began.
+  static constexpr double kStillStepGrowth = 0.1;
+  /// At most this step for a carried unit: its position is let go at every turn and
+  /// settles again within a second or so after it.
+  static constexpr double kCarriedStep = 0.2;  ///< s
+  /// At most this step in the core of a still, where models with G make their
+  /// zero-rotation update (at the end of the step, unlike the zero-motion updates).
+  static constexpr double kCoreStep = 0.2;  ///< s
 
   /// step: the propagation step (s); 0 or less: one step per filter update. dense: the
   /// plain 30x30 propagation and update (the reference for benchmarks).

@@ -41,7 +41,7 @@ struct PlanOptions {
   double timeLimit = 60.0;
   /// Covariance propagation step (s): coarser than the analysis default, still within
   /// 0.5 % of the full-rate sigma (test_path_planner).
-  double step = 0.2;
+  double step = 1.0;
   /// The plain reference planner: dense 30x30 matrices at every filter update, the
   /// candidates one after another. Same plan, for benchmarks and tests.
   bool reference = false;
