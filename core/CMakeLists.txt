@@ -31,6 +31,7 @@ add_library(imucal_core STATIC
   imucal/plan/shortest_search.cpp
   imucal/plan/gain_bound.cpp
   imucal/plan/coarse_coverage.cpp
+  imucal/plan/turns_made.cpp
   # coarse: the multi-position stage
   imucal/coarse/least_squares.cpp
   imucal/coarse/accel_pose_fit.cpp

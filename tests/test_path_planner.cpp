@@ -1,7 +1,8 @@
 // The path planner and the covariance-only analysis: the paper's scenarios, greedy
 // against beam search of width 1 (the searches' guarantees are in test_plan_search), the
-// coarse propagation step against full rate, the prediction
-// against the filter on simulated data, and specs that cannot be planned.
+// coarse propagation step against full rate, the prediction against the filter on
+// simulated data, plans from a session's present state (re-planning) and the turns an
+// operator made, and specs that cannot be planned.
 #include <QtTest>
 
 #include "heavy_test.h"
@@ -10,6 +11,7 @@
 #include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/plan/path_planner.h"
+#include "imucal/plan/turns_made.h"
 #include "imucal/model/units.h"
 
 using namespace imucal;
@@ -56,6 +58,8 @@ class TestPathPlanner : public QObject {
   void coarseStepKeepsSigmaWithinHalfAPercent();
   void predictionMatchesTheFilterOnSimulatedData();
   void classicPathLeavesTermsBelowTarget();
+  void planFromAStartContinuesThePlan();
+  void turnsMadeAreFoundFromTheAttitude();
   void unplannableSpecIsRejected_data();
   void unplannableSpecIsRejected();
 };
@@ -187,6 +191,80 @@ void TestPathPlanner::classicPathLeavesTermsBelowTarget() {
   QVERIFY(std::abs(classic.totalTime - 1340.0) < 1e-9);
   QVERIFY(classic.observability(*termIndex("Kgzz")) < 2.0);  // turns about z only while z is vertical
   QVERIFY(classic.observability(*termIndex("Bax")) > 100.0);
+}
+
+void TestPathPlanner::planFromAStartContinuesThePlan() {
+  // Greedy depends on the covariance and the attitude only: from the state its first k
+  // steps leave (computed here as the tree does, turn after turn), the plan from there
+  // is the rest of the greedy plan, its new steps marked re-planned; from the start, it
+  // is the whole plan.
+  const SensorSpec spec = SensorSpec::defaults();
+  const Plan plan = planPath(spec);
+  const CovarianceAnalysis analysis(spec, PlanOptions{}.step);
+  Trajectory still(siteOf(spec), levelAttitude(spec.site.heading));
+  still.addStill(spec.plan.initialStill);
+  PlanStart start;
+  start.state = analysis.start(still, spec.plan.initialStill);
+  analysis.propagate(start.state, still, 0.0, still.duration(), true);
+  start.attitude = still.endAttitude();
+  start.time = still.duration();
+  for (std::size_t k = 0; k <= 3; ++k) {
+    if (k > 0) {
+      const Turn& turn = plan.steps[k - 1].turn;
+      Trajectory t(siteOf(spec), start.attitude);
+      t.addTurn(turn.axis.vector(), turn.angle, turn.duration(), nominalTurnProfile(turn.duration()));
+      t.addStill(turn.dwell);
+      analysis.propagate(start.state, t, 0.0, t.duration(), true);
+      start.attitude = t.endAttitude();
+      start.time += t.duration();
+      start.steps.push_back(plan.steps[k - 1]);
+    }
+    const Plan from = planPathFrom(spec, start);
+    QCOMPARE(axes(from), axes(plan));
+    QVERIFY(std::abs(from.totalTime - plan.totalTime) < 1e-6);
+    QVERIFY(worstRelativeDifference(from.finalSigma, plan.finalSigma) < 1e-9);
+    for (std::size_t i = 0; i < from.steps.size(); ++i) {
+      QCOMPARE(from.steps[i].replanned, i >= k);
+      QVERIFY(std::abs(from.steps[i].start - plan.steps[i].start) < 1e-6);
+    }
+  }
+  // Resting longer before the next turn (stillLeft) can only help.
+  start.stillLeft = 30.0;
+  const Plan later = planPathFrom(spec, start);
+  QVERIFY(later.totalTime > start.time + 30.0);
+  QCOMPARE(later.steps.front().start, plan.steps.front().start);
+  QVERIFY(later.steps[3].start >= plan.steps[3].start + 30.0 - 1e-6);
+}
+
+void TestPathPlanner::turnsMadeAreFoundFromTheAttitude() {
+  const Quaternion level = levelAttitude(0.3);
+  const Turn planned{SignedAxis{0, 1}, 0.5 * units::kPi, 3.0 * units::kDeg, 4.0};
+  // A quarter turn about -y, tracked with 20 degrees of heading error.
+  const Quaternion turned = attitudeAfterTurn(level, SignedAxis{1, -1}, 0.5 * units::kPi);
+  const Quaternion drifted = Quaternion(Eigen::AngleAxisd(20.0 * units::kDeg, Eigen::Vector3d::UnitZ())) * turned;
+  TurnsMade made = turnsMade(level, downAxis(turned), drifted, planned);
+  QCOMPARE(made.turns.size(), std::size_t(1));
+  QCOMPARE(made.turns[0].axis, (SignedAxis{1, -1}));
+  QCOMPARE(made.turns[0].rate, planned.rate);
+  QCOMPARE(made.turns[0].dwell, planned.dwell);
+  QVERIFY(angleBetween(made.attitude, turned) < 1e-9);
+  // Two quarter turns about one axis: one half turn.
+  const Quaternion over = attitudeAfterTurn(level, SignedAxis{0, 1}, units::kPi);
+  made = turnsMade(level, downAxis(over), over, planned);
+  QCOMPARE(made.turns.size(), std::size_t(1));
+  QVERIFY(std::abs(made.turns[0].angle - units::kPi) < 1e-12);
+  // +x then +z: two turns (no one turn reaches it), the first without a dwell.
+  const Quaternion twice = attitudeAfterTurn(attitudeAfterTurn(level, SignedAxis{0, 1}, 0.5 * units::kPi),
+                                             SignedAxis{2, 1}, 0.5 * units::kPi);
+  made = turnsMade(level, downAxis(twice), twice, planned);
+  QCOMPARE(made.turns.size(), std::size_t(2));
+  QCOMPARE(made.turns[0].dwell, 0.0);
+  QVERIFY(angleBetween(made.attitude, twice) < 1e-9);
+  Quaternion q = level;
+  for (const Turn& t : made.turns) q = attitudeAfterTurn(q, t.axis, t.angle);
+  QVERIFY(angleBetween(q, twice) < 1e-9);
+  // Back where it was: no turn.
+  QVERIFY(turnsMade(level, downAxis(level), level, planned).turns.empty());
 }
 
 void TestPathPlanner::unplannableSpecIsRejected_data() {

@@ -25,6 +25,9 @@ class DataSource : public QObject {
   /// the next sample and voids the samples it delivered after `afterTime`.
   virtual void requestTurn(const Turn& turn, double afterTime);
   virtual bool makesRequestedTurns() const { return false; }
+  /// The samples are made now (a unit, the simulated one), so they can follow a plan
+  /// made as the session goes; a replayed log cannot.
+  virtual bool isLive() const { return true; }
   /// What the source is, for the status bar ("simulated IMU, 50x", "/dev/ttyUSB0").
   virtual QString description() const = 0;
 

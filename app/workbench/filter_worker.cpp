@@ -30,12 +30,27 @@ void FilterWorker::push(const SampleBatch& samples) {
   for (const ImuSample& s : samples) {
     samples_.push_back(s);
     pushLive(s);
+    answerCovariance();
     if (!onCoarseTerms_ && coarseStageNeeded(spec_) && s.t - samples_.front().t >= nextCoarseTry_) tryCoarseStage();
   }
   if (sincePublish_.elapsed() >= kPublishIntervalMs) publish();
 }
 
 void FilterWorker::pushLive(const ImuSample& raw) { filter_->push(compensation_(raw)); }
+
+void FilterWorker::requestCovariance(double t) {
+  covarianceWanted_ = t;
+  answerCovariance();
+}
+
+void FilterWorker::answerCovariance() {
+  if (!covarianceWanted_) return;
+  const bool running = filter_->phase() == CalibrationFilter::Phase::Running;
+  if (running && filter_->covarianceTime() < *covarianceWanted_ - 1e-9) return;
+  // A failed or never started filter answers at once, not valid.
+  emit covarianceReady({filter_->covarianceTime(), filter_->covariance(), running});
+  covarianceWanted_.reset();
+}
 
 void FilterWorker::tryCoarseStage() {
   nextCoarseTry_ += kCoarseTryInterval;
@@ -104,6 +119,8 @@ FilterThread::FilterThread(const SensorSpec& spec, QObject* parent)
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
   connect(this, &FilterThread::pushRequested, worker_, &FilterWorker::push, Qt::QueuedConnection);
   connect(this, &FilterThread::finishRequested, worker_, &FilterWorker::finish, Qt::QueuedConnection);
+  connect(this, &FilterThread::covarianceRequested, worker_, &FilterWorker::requestCovariance, Qt::QueuedConnection);
+  connect(worker_, &FilterWorker::covarianceReady, this, &FilterThread::covarianceReady, Qt::QueuedConnection);
   connect(worker_, &FilterWorker::snapshotsReady, this, &FilterThread::snapshotsReady, Qt::QueuedConnection);
   connect(worker_, &FilterWorker::stageChanged, this, &FilterThread::stageChanged, Qt::QueuedConnection);
   connect(worker_, &FilterWorker::healthChanged, this, &FilterThread::healthChanged, Qt::QueuedConnection);

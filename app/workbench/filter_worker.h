@@ -16,6 +16,7 @@
 #include <QObject>
 #include <QThread>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "imucal/calibration/unit_calibration.h"
@@ -34,6 +35,10 @@ class FilterWorker : public QObject {
   explicit FilterWorker(const SensorSpec& spec);
 
   void push(const imucal::workbench::SampleBatch& samples);
+  /// Asks for the live filter's covariance at its first update at or after sample time
+  /// `t` (covarianceReady), which the samples pushed after this call reach: it depends
+  /// on the samples only, not on how they were batched.
+  void requestCovariance(double t);
   /// Ends the run and emits finished() (or failed() when the filter cannot start).
   void finish();
 
@@ -43,10 +48,14 @@ class FilterWorker : public QObject {
   /// says what the new ones are.
   void stageChanged(const QString& stage);
   void healthChanged(const imucal::workbench::FilterHealth& health);
+  void covarianceReady(const imucal::workbench::LiveCovariance& covariance);
   void finished(const imucal::UnitCalibration& calibration);
   void failed(const QString& reason);
 
  private:
+  /// Answers the covariance request once the live filter has reached it.
+  void answerCovariance();
+
   void pushLive(const ImuSample& raw);
   void tryCoarseStage();
   void publish();
@@ -61,6 +70,7 @@ class FilterWorker : public QObject {
   std::size_t published_ = 0;  ///< history entries sent so far
   std::size_t eventsSeen_ = 0;
   FilterHealth health_;
+  std::optional<double> covarianceWanted_;  ///< sample time of the covariance asked for
   QElapsedTimer sincePublish_;
   bool done_ = false;
 };
@@ -75,16 +85,19 @@ class FilterThread : public QObject {
   ~FilterThread() override;
 
   void push(const SampleBatch& samples) { emit pushRequested(samples); }
+  void requestCovariance(double t) { emit covarianceRequested(t); }
   void finish() { emit finishRequested(); }
 
  signals:
   void snapshotsReady(const imucal::workbench::SnapshotBatch& snapshots);
   void stageChanged(const QString& stage);
   void healthChanged(const imucal::workbench::FilterHealth& health);
+  void covarianceReady(const imucal::workbench::LiveCovariance& covariance);
   void finished(const imucal::UnitCalibration& calibration);
   void failed(const QString& reason);
   // To the worker (queued).
   void pushRequested(const imucal::workbench::SampleBatch& samples);
+  void covarianceRequested(double t);
   void finishRequested();
 
  private:

@@ -3,8 +3,10 @@
 #include <cmath>
 
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QTimer>
 
 #include "imucal/model/units.h"
@@ -24,10 +26,12 @@ QStringList stepTexts(const Plan& plan) {
   QStringList texts;
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
     const PlannedStep& step = plan.steps[i];
-    texts << GuidancePanel::tr("%1  +%2° about %3  → %4 down")
-                 .arg(i + 1)
-                 .arg(std::lround(step.turn.angle / units::kDeg))
-                 .arg(widgets::axisText(step.turn.axis, true), widgets::axisText(step.downAfter, true));
+    QString text = GuidancePanel::tr("%1  +%2° about %3  → %4 down")
+                       .arg(i + 1)
+                       .arg(std::lround(step.turn.angle / units::kDeg))
+                       .arg(widgets::axisText(step.turn.axis, true), widgets::axisText(step.downAfter, true));
+    if (step.replanned) text += QStringLiteral("  ") + GuidancePanel::tr("(re-planned)");
+    texts << text;
   }
   return texts;
 }
@@ -37,6 +41,7 @@ QStringList stepTexts(const Plan& plan) {
 int currentStepRow(const Guidance& g) {
   switch (g.state) {
     case SessionState::FinalStill:
+    case SessionState::ExtraTurnsOffered:
     case SessionState::Finishing:
     case SessionState::Results: return g.stepCount;
     default: return g.step - 1;
@@ -51,8 +56,21 @@ GuidancePanel::GuidancePanel(QWidget* parent)
       steps_(new widgets::StepList),
       instruction_(new QLabel),
       step_(new QLabel),
-      progress_(new QProgressBar) {
+      progress_(new QProgressBar),
+      offer_(new QWidget),
+      accept_(new QPushButton(tr("Make the extra turns"))),
+      decline_(new QPushButton(tr("Finish now"))) {
   auto* layout = new QGridLayout(this);
+  auto* offerLayout = new QHBoxLayout(offer_);
+  offerLayout->setContentsMargins(0, 0, 0, 0);
+  offerLayout->addStretch(1);
+  offerLayout->addWidget(accept_);
+  offerLayout->addWidget(decline_);
+  offerLayout->addStretch(1);
+  accept_->setDefault(true);
+  offer_->hide();
+  connect(accept_, &QPushButton::clicked, this, &GuidancePanel::extraTurnsAccepted);
+  connect(decline_, &QPushButton::clicked, this, &GuidancePanel::extraTurnsDeclined);
   QFont big = instruction_->font();
   big.setPointSizeF(big.pointSizeF() * 1.6);
   big.setBold(true);
@@ -66,8 +84,9 @@ GuidancePanel::GuidancePanel(QWidget* parent)
   layout->addWidget(cube_, 0, 0);
   layout->addWidget(steps_, 0, 1);
   layout->addWidget(instruction_, 1, 0, 1, 2);
-  layout->addWidget(step_, 2, 0, 1, 2);
-  layout->addWidget(progress_, 3, 0, 1, 2);
+  layout->addWidget(offer_, 2, 0, 1, 2);
+  layout->addWidget(step_, 3, 0, 1, 2);
+  layout->addWidget(progress_, 4, 0, 1, 2);
   layout->setRowStretch(0, 1);
   layout->setColumnStretch(0, 3);
   layout->setColumnStretch(1, 2);
@@ -81,6 +100,7 @@ QString GuidancePanel::instruction() const { return instruction_->text(); }
 void GuidancePanel::show(const Session& session) {
   const Guidance& g = session.guidance();
   instruction_->setText(g.instruction);
+  offer_->setVisible(g.cue == Guidance::Cue::ExtraTurns);
   QString stepText = g.stepCount > 0 ? tr("step %1 of %2 · %3").arg(g.step).arg(g.stepCount).arg(stateName(g.state))
                                      : stateName(g.state);
   if (g.stillRestarts > 0) stepText += QStringLiteral(" · ") + tr("still periods restarted: %1").arg(g.stillRestarts);

@@ -4,7 +4,8 @@
 // panel), the step, the progress over the whole plan, and the plan's steps beside it
 // (done, now, next). Before the session runs the cube previews the turn due with an
 // animation; once live data comes (showLive) it shows the unit as measured, the
-// attitude it should reach as an outline, and a turn's progress and rate.
+// attitude it should reach as an outline, and a turn's progress and rate. When the end
+// of the session offers extra turns, two buttons take the operator's answer.
 
 #include <QWidget>
 
@@ -14,6 +15,7 @@
 
 class QLabel;
 class QProgressBar;
+class QPushButton;
 
 namespace imucal::workbench {
 
@@ -33,6 +35,13 @@ class GuidancePanel : public QWidget {
   QString instruction() const;
   /// What the cube shows now (live or the preview).
   const widgets::CubeView& cube() const { return *cube_; }
+  /// The extra-turns buttons: make them, finish now (shown while they are offered).
+  QPushButton& acceptExtraTurnsButton() const { return *accept_; }
+  QPushButton& declineExtraTurnsButton() const { return *decline_; }
+
+ signals:
+  void extraTurnsAccepted();
+  void extraTurnsDeclined();
 
  private:
   void replayTurn();
@@ -42,6 +51,9 @@ class GuidancePanel : public QWidget {
   QLabel* instruction_;
   QLabel* step_;
   QProgressBar* progress_;
+  QWidget* offer_;
+  QPushButton* accept_;
+  QPushButton* decline_;
   std::optional<Turn> shownTurn_;   ///< the turn the cube shows as an arrow
   std::optional<Turn> targetTurn_;  ///< the turn under way, whose end the outline is
   Quaternion shownAttitude_ = Quaternion::Identity();

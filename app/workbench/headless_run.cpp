@@ -59,6 +59,8 @@ int runHeadless(const QStringList& arguments) {
   parser.addOption({QStringLiteral("speed"),
                     QCoreApplication::translate("headless", "Times real time; 0: as fast as possible."),
                     QStringLiteral("X"), QStringLiteral("0")});
+  parser.addOption({QStringLiteral("replan-each-step"),
+                    QCoreApplication::translate("headless", "Plan again from the filter's covariance after every step.")});
   if (!parser.parse(arguments)) {
     printLine(parser.errorText());
     return 2;
@@ -72,7 +74,7 @@ int runHeadless(const QStringList& arguments) {
   const double speed = parser.value(QStringLiteral("speed")).toDouble(&speedOk);
   if (!parser.isSet(QStringLiteral("out")) || !seedOk || !speedOk || speed < 0.0) {
     printLine(QCoreApplication::translate("headless", "usage: imucal-workbench --headless --out DIR "
-                                                      "[--spec S.json] [--seed N] [--speed X]"));
+                                                      "[--spec S.json] [--seed N] [--speed X] [--replan-each-step]"));
     return 2;
   }
   SensorSpec spec = widgets::defaultPresetSpec();
@@ -86,6 +88,13 @@ int runHeadless(const QStringList& arguments) {
   }
 
   SessionController controller;
+  // No operator to ask: the extra turns the end proposes are made.
+  ReplanPolicy replan;
+  replan.wrongFace = true;
+  replan.afterEachStep = parser.isSet(QStringLiteral("replan-each-step"));
+  replan.extraTurns = true;
+  replan.askBeforeExtraTurns = false;
+  controller.setReplanPolicy(replan);
   int status = 0;
   QObject::connect(&controller, &SessionController::problem, [](const QString& message) { printLine(message); });
   QString lastInstruction;

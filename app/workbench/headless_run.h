@@ -3,7 +3,9 @@
 // session planned, run and calibrated, writing the session folder with its PDF report
 // (report.pdf).
 //
-//   imucal-workbench --headless --out DIR [--spec S.json] [--seed N] [--speed X]
+//   imucal-workbench --headless --out DIR [--spec S.json] [--seed N] [--speed X] [--replan-each-step]
+//
+// It re-plans as the window does, and makes the extra turns the end proposes.
 
 #include <QStringList>
 

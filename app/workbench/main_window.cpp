@@ -116,6 +116,12 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   Session& session = controller_.session();
   connect(&session, &Session::guidanceChanged, this, [this]() { guidance_->show(controller_.session()); });
   connect(&session, &Session::stateChanged, this, &MainWindow::onStateChanged);
+  connect(&session, &Session::planChanged, this, [this]() {
+    showPlan();
+    guidance_->show(controller_.session());
+  });
+  connect(guidance_, &GuidancePanel::extraTurnsAccepted, &controller_, &SessionController::acceptExtraTurns);
+  connect(guidance_, &GuidancePanel::extraTurnsDeclined, &controller_, &SessionController::declineExtraTurns);
   connect(&session, &Session::rotationStarted, this,
           [this]() { setRotationTimes(controller_.session().rotationTimes()); });
   connect(&controller_, &SessionController::sessionReset, this, [this]() {
@@ -269,6 +275,15 @@ void MainWindow::makeActions() {
       {Action::Export, tr("&Export report…"), QKeySequence(Qt::CTRL | Qt::Key_E), &MainWindow::exportResult},
       {Action::Quit, tr("&Quit"), QKeySequence::Quit, nullptr},
   };
+  replanEachStep_ = new QAction(tr("&Re-plan after every step"), this);
+  replanEachStep_->setCheckable(true);
+  replanEachStep_->setChecked(settings_.value(QStringLiteral("session/replanEachStep"), false).toBool());
+  replanEachStep_->setStatusTip(tr("Plan the rest again from the filter's covariance after every step, not only "
+                                   "when the unit ends up on another face than planned"));
+  connect(replanEachStep_, &QAction::toggled, this, [this](bool on) {
+    settings_.setValue(QStringLiteral("session/replanEachStep"), on);
+    applyReplanPolicy();
+  });
   QMenu* menu = menuBar()->addMenu(tr("&Session"));
   QToolBar* toolbar = addToolBar(tr("Session"));
   toolbar->setObjectName(QStringLiteral("sessionToolbar"));
@@ -277,13 +292,27 @@ void MainWindow::makeActions() {
     action->setShortcut(s.keys);
     if (s.slot) connect(action, &QAction::triggered, this, s.slot);
     actions_.push_back(action);
-    if (s.which == Action::Quit) menu->addSeparator();
+    if (s.which == Action::Quit) {
+      menu->addSeparator();
+      menu->addAction(replanEachStep_);
+      menu->addSeparator();
+    }
     menu->addAction(action);
     if (s.which != Action::Quit) toolbar->addAction(action);
   }
   connect(action(Action::Stop), &QAction::triggered, this, &MainWindow::stopSession);
   connect(action(Action::Quit), &QAction::triggered, this, &QWidget::close);
   makeLanguageMenu();
+  applyReplanPolicy();
+}
+
+void MainWindow::applyReplanPolicy() {
+  ReplanPolicy policy;
+  policy.wrongFace = true;
+  policy.afterEachStep = replanEachStep_->isChecked();
+  policy.extraTurns = true;
+  policy.askBeforeExtraTurns = true;  // GuidancePanel's buttons
+  controller_.setReplanPolicy(policy);
 }
 
 void MainWindow::makeLanguageMenu() {
@@ -448,13 +477,7 @@ void MainWindow::showFolder() {
 void MainWindow::onStateChanged(SessionState state) {
   const Session& session = controller_.session();
   if (state == SessionState::InitialStill) showFolder();
-  if (state == SessionState::Planned && session.plan()) {
-    planModel_->setPlan(*session.plan());
-    resultsPane_->setPlan(*session.plan(), session.spec());
-    predicted_ = predictedObservability(session.plan()->sequence, session.spec());
-    predictionAligned_ = false;
-    observabilityPlot_->setPrediction(predicted_.times, predicted_.degrees);
-  }
+  if (state == SessionState::Planned && session.plan()) showPlan();
   if (state == SessionState::SetUp) {
     planModel_->clear();
     observabilityPlot_->clearPrediction();
@@ -470,6 +493,15 @@ void MainWindow::onStateChanged(SessionState state) {
     }
   }
   updateActions();
+}
+
+void MainWindow::showPlan() {
+  const Session& session = controller_.session();
+  planModel_->setPlan(*session.plan());
+  resultsPane_->setPlan(*session.plan(), session.spec());
+  predicted_ = predictedObservability(session.plan()->sequence, session.spec());
+  predictionAligned_ = false;
+  observabilityPlot_->setPrediction(predicted_.times, predicted_.degrees);
 }
 
 void MainWindow::updateActions() {

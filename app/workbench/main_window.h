@@ -106,6 +106,10 @@ class MainWindow : public QMainWindow {
   void exportResult();
   void compareWithDiscrete();
   void onStateChanged(SessionState state);
+  /// The session's plan in the plan table, the results and the predicted curve.
+  void showPlan();
+  /// The re-planning of the sessions started from now on (Session menu).
+  void applyReplanPolicy();
   void onStatus(const SessionStatus& status);
   void onResult(const UnitCalibration& calibration);
   void showProblem(const QString& message);
@@ -140,6 +144,7 @@ class MainWindow : public QMainWindow {
   QLabel* healthLabel_ = nullptr;
   std::vector<QAction*> actions_;
   QMenu* languageMenu_ = nullptr;
+  QAction* replanEachStep_ = nullptr;  ///< checkable: re-plan after every step
   std::optional<report::DiscreteInput> discrete_;  ///< loaded for the comparison
 };
 

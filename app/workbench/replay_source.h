@@ -18,6 +18,7 @@ class ReplaySource : public DataSource {
 
   void start() override;
   void stop() override;
+  bool isLive() const override { return false; }
   QString description() const override;
 
  private:

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "imucal/model/units.h"
+#include "imucal/plan/plan_target.h"
+#include "imucal/plan/turns_made.h"
 #include "imucal/widgets/display_text.h"
 #include "imucal/sim/trajectory.h"
 
@@ -13,6 +15,8 @@ namespace {
 
 /// Time constant of the moving average of the specific force that tells the face (s).
 constexpr double kFaceAverageTime = 0.25;
+/// A unit at rest is on a face when its specific force is this near a body axis.
+constexpr double kFaceTolerance = 20.0 * units::kDeg;
 
 /// "+90" for a turn's angle in degrees.
 QString signedDegrees(double angle) {
@@ -36,6 +40,7 @@ QString stateName(SessionState state) {
     case SessionState::CheckFace: return Session::tr("check the face");
     case SessionState::Dwell: return Session::tr("dwell");
     case SessionState::FinalStill: return Session::tr("final still period");
+    case SessionState::ExtraTurnsOffered: return Session::tr("extra turns offered");
     case SessionState::Finishing: return Session::tr("finishing");
     case SessionState::Results: return Session::tr("results");
     case SessionState::Stopped: return Session::tr("stopped");
@@ -72,7 +77,8 @@ bool Session::isRunning() const {
     case SessionState::Rotate:
     case SessionState::CheckFace:
     case SessionState::Dwell:
-    case SessionState::FinalStill: return true;
+    case SessionState::FinalStill:
+    case SessionState::ExtraTurnsOffered: return true;
     default: return false;
   }
 }
@@ -82,11 +88,16 @@ void Session::start() {
     return;
   if (!plan_) return;
   detector_ = std::make_unique<StillDetector>(StillDetectorConfig::forSpec(spec_), spec_.sampleRate);
-  still_ = wasStill_ = moved_ = turnSeen_ = wrongFace_ = haveAccel_ = false;
+  still_ = wasStill_ = moved_ = turnSeen_ = wrongFace_ = notOnAFace_ = haveAccel_ = false;
+  pending_.reset();
+  offer_.reset();
+  endChecked_ = false;
+  restUntil_ = 0.0;
   step_ = 0;
   stillElapsed_ = stillOffset_ = 0.0;
   stillRestarts_ = 0;
   rotationTimes_.clear();
+  stepExtras_.clear();
   attitude_ = stepAttitudes_.front();
   tracker_ = AttitudeTracker(siteOf(spec_), attitude_);
   started_ = false;
@@ -124,6 +135,7 @@ std::size_t Session::process(const std::vector<ImuSample>& samples) {
     turnRequestedNow_ = false;
     processSample(samples[used++]);
     if (turnRequestedNow_ && sourceMakesTurns_) break;
+    if (pending_ && lastTime_ >= pending_->stillUntil) break;  // the plan must come first
   }
   publishGuidance();
   emit attitudeMeasured();
@@ -148,6 +160,11 @@ void Session::processSample(const ImuSample& s) {
         wasStill_ = true;
         // The detector's time in state counts from where the quiet window began.
         stillElapsed_ = detector_->timeInState() - stillOffset_;
+        // At the end, the plan from here is asked for while the final still has
+        // kReplanSettle left, so that it is there when the still is done.
+        if (state_ == SessionState::FinalStill && policy_.extraTurns && !endChecked_ && !pending_ &&
+            stillElapsed_ >= stillTarget() - kReplanSettle)
+          requestReplan(ReplanRequest::Reason::End);
         if (stillElapsed_ >= stillTarget()) completeStill();
       } else if (wasStill_) {
         // Moved during a still period: it starts again.
@@ -163,6 +180,9 @@ void Session::processSample(const ImuSample& s) {
         if (!turnSeen_) {
           turnSeen_ = true;
           turnStart_ = s.t;
+          if (!rotationTimes_.empty())
+            stepExtras_.push_back(std::max(0.0, s.t - rotationTimes_.back() - plannedSinceRotation_));
+          plannedSinceRotation_ = plan_->steps[step_].turn.duration() + plan_->steps[step_].turn.dwell;
           rotationTimes_.push_back(s.t);
           emit rotationStarted(s.t);
         }
@@ -191,6 +211,14 @@ double Session::stillTarget() const {
 }
 
 void Session::completeStill() {
+  // After a request for a plan the unit rests until the plan came and until the
+  // request's stillUntil, whenever the plan came: the same session at any speed.
+  if (pending_ || lastTime_ < restUntil_ - 1e-9) return;
+  if (state_ == SessionState::FinalStill && offer_) {
+    enterState(SessionState::ExtraTurnsOffered);
+    if (!policy_.askBeforeExtraTurns) acceptExtraTurns();
+    return;
+  }
   moved_ = false;
   wasStill_ = false;
   stillElapsed_ = 0.0;
@@ -221,18 +249,130 @@ void Session::checkFace() {
   const PlannedStep& planned = plan_->steps[step_];
   if (down != planned.downAfter) {
     wrongFace_ = true;
-    return;
+    notOnAFace_ = !onAFace();
+    if (!policy_.wrongFace || notOnAFace_) return;
+    // Another face: the turns as made take the step's place, and a plan from here follows.
+    const TurnsMade made = turnsMade(stepAttitudes_[step_], down, tracker_.attitude(), planned.turn);
+    wrongFace_ = false;
+    if (made.turns.empty()) {  // back where it was: the same turn again
+      enterRotate();
+      return;
+    }
+    takeTurnsMade(made.turns, made.attitude);
+    requestReplan(ReplanRequest::Reason::WrongFace);
+  } else {
+    wrongFace_ = false;
+    ++step_;
+    attitude_ = stepAttitudes_[step_];
+    if (policy_.afterEachStep) requestReplan(ReplanRequest::Reason::AfterStep);
   }
-  wrongFace_ = false;
   tracker_.endTurn();
-  ++step_;
-  attitude_ = stepAttitudes_[step_];
   // The still period after the turn began when the unit stopped.
   enterState(SessionState::Dwell);
   wasStill_ = true;
   stillOffset_ = 0.0;
   stillElapsed_ = detector_->timeInState();
   if (stillElapsed_ >= stillTarget()) completeStill();
+}
+
+bool Session::onAFace() const {
+  const Eigen::Vector3d down = downAxisFromSpecificForce(meanAccel_).vector();
+  return std::acos(std::min(1.0, -down.dot(meanAccel_.normalized()))) < kFaceTolerance;
+}
+
+void Session::takeTurnsMade(const std::vector<Turn>& turns, const Quaternion& attitude) {
+  std::vector<PlannedStep> steps(plan_->steps.begin(), plan_->steps.begin() + long(step_));
+  double start = turnStart_ - startTime_;
+  Quaternion q = stepAttitudes_[step_];
+  for (const Turn& turn : turns) {
+    q = attitudeAfterTurn(q, turn.axis, turn.angle);
+    PlannedStep step;
+    step.turn = turn;
+    step.start = start;
+    step.downAfter = downAxis(q);
+    steps.push_back(step);
+    start += turn.duration() + turn.dwell;
+  }
+  plan_->steps = steps;
+  refreshSteps();
+  step_ = plan_->steps.size();
+  attitude_ = attitude;
+  emit planChanged();
+}
+
+void Session::refreshSteps() {
+  plan_->sequence.turns.clear();
+  for (const PlannedStep& step : plan_->steps) plan_->sequence.turns.push_back(step.turn);
+  stepAttitudes_ = nominalAttitudes(plan_->sequence, spec_.site.heading);
+}
+
+double Session::extraStepTime() const {
+  if (stepExtras_.empty()) return 0.0;
+  double sum = 0.0;
+  for (double e : stepExtras_) sum += e;
+  return sum / static_cast<double>(stepExtras_.size());
+}
+
+void Session::requestReplan(ReplanRequest::Reason reason) {
+  ReplanRequest request;
+  request.reason = reason;
+  request.made.assign(plan_->steps.begin(), plan_->steps.begin() + long(step_));
+  request.attitude = attitude_;
+  request.at = lastTime_;
+  // At rest for the dwell (the final still) still due, kReplanSettle at least.
+  const double due = state_ == SessionState::FinalStill ? stillTarget() - stillElapsed_
+                     : step_ > 0 ? plan_->steps[step_ - 1].turn.dwell - detector_->timeInState()
+                                 : 0.0;
+  request.stillUntil = lastTime_ + std::max(kReplanSettle, due);
+  restUntil_ = request.stillUntil;
+  pending_ = request;
+  emit replanNeeded(request);
+}
+
+void Session::replan(const Plan& plan) {
+  if (!pending_) return;
+  const ReplanRequest request = *pending_;
+  pending_.reset();
+  if (request.reason == ReplanRequest::Reason::End) {  // offered when the final still is done
+    endChecked_ = true;
+    if (plan.steps.size() > request.made.size()) offer_ = plan;
+    if (still_ && stillElapsed_ >= stillTarget()) completeStill();
+    publishGuidance();
+    return;
+  }
+  plan_ = plan;
+  refreshSteps();
+  emit planChanged();
+  if (state_ == SessionState::Dwell && still_ && stillElapsed_ >= stillTarget()) completeStill();
+  publishGuidance();
+}
+
+void Session::replanFailed() {
+  if (!pending_) return;
+  if (pending_->reason == ReplanRequest::Reason::End) endChecked_ = true;
+  pending_.reset();
+  const bool resting = state_ == SessionState::Dwell || state_ == SessionState::FinalStill;
+  if (resting && still_ && stillElapsed_ >= stillTarget()) completeStill();
+  publishGuidance();
+}
+
+void Session::acceptExtraTurns() {
+  if (state_ != SessionState::ExtraTurnsOffered || !offer_) return;
+  plan_ = *offer_;
+  offer_.reset();
+  endChecked_ = false;
+  plannedSinceRotation_ += plan_->sequence.finalStill;  // the final still came between
+  refreshSteps();
+  emit planChanged();
+  enterRotate();
+  publishGuidance();
+}
+
+void Session::declineExtraTurns() {
+  if (state_ != SessionState::ExtraTurnsOffered) return;
+  offer_.reset();
+  enterState(SessionState::Finishing);
+  publishGuidance();
 }
 
 void Session::enterState(SessionState state) {
@@ -252,6 +392,7 @@ double Session::timeDone() const {
     case SessionState::Planned:
     case SessionState::SetUp: return 0.0;
     case SessionState::Finishing:
+    case SessionState::ExtraTurnsOffered:
     case SessionState::Results: return plan_->totalTime;
     case SessionState::InitialStill: return std::min(stillElapsed_, seq.initialStill);
     default: break;
@@ -271,6 +412,7 @@ QString Session::instructionText() const {
   const auto holdStill = [&]() {
     if (!still_ && moved_) return tr("moved during the still period: hold still, it starts again");
     if (!still_) return tr("hold still");
+    if (pending_) return tr("hold still: planning the next turns from here");
     const int seconds = static_cast<int>(std::ceil(std::max(0.0, stillTarget() - stillElapsed_)));
     return tr("hold still %1 s").arg(seconds);
   };
@@ -287,9 +429,19 @@ QString Session::instructionText() const {
       return tr("rotate %1° about %2").arg(signedDegrees(turn.angle), widgets::axisText(turn.axis));
     }
     case SessionState::CheckFace:
+      if (wrongFace_ && notOnAFace_ && policy_.wrongFace) return tr("not on a face: set the unit down flat on a face");
       if (wrongFace_)
         return tr("wrong face: expected %1 down").arg(widgets::axisText(plan_->steps[step_].downAfter));
       return tr("hold still: checking the face");
+    case SessionState::ExtraTurnsOffered: {
+      const PlanTarget target(spec_);
+      int met = 0;
+      for (int i = 0; i < spec_.termCount(); ++i) met += target.met(offer_->finalObservability, i) ? 1 : 0;
+      const int more = static_cast<int>(offer_->steps.size() - step_);
+      return tr("%n more turn(s) would bring %1 of %2 terms to their target: make them, or finish now", nullptr, more)
+          .arg(met)
+          .arg(spec_.termCount());
+    }
     case SessionState::Finishing: return tr("done turning: the filter is finishing");
     case SessionState::Results: return tr("results ready");
     case SessionState::Stopped: return tr("stopped");
@@ -310,6 +462,7 @@ Guidance Session::makeGuidance() const {
       g.cue = !still_ && moved_ ? Guidance::Cue::MovedRestart : Guidance::Cue::HoldStill;
       break;
     case SessionState::Rotate: g.cue = Guidance::Cue::Rotate; break;
+    case SessionState::ExtraTurnsOffered: g.cue = Guidance::Cue::ExtraTurns; break;
     case SessionState::CheckFace: g.cue = wrongFace_ ? Guidance::Cue::WrongFace : Guidance::Cue::HoldStill; break;
     case SessionState::Finishing: g.cue = Guidance::Cue::Wait; break;
     case SessionState::Results: g.cue = Guidance::Cue::Done; break;
@@ -317,7 +470,8 @@ Guidance Session::makeGuidance() const {
   }
   const bool turning = state_ == SessionState::Rotate || state_ == SessionState::CheckFace;
   g.step = static_cast<int>(step_) + (turning ? 1 : 0);
-  if (state_ == SessionState::FinalStill || state_ == SessionState::Finishing || state_ == SessionState::Results)
+  if (state_ == SessionState::FinalStill || state_ == SessionState::ExtraTurnsOffered ||
+      state_ == SessionState::Finishing || state_ == SessionState::Results)
     g.step = g.stepCount;
   if (state_ == SessionState::SetUp || state_ == SessionState::Planned) g.step = 0;
   g.progress = plan_ && plan_->totalTime > 0.0 ? timeDone() / plan_->totalTime : 0.0;

@@ -2,7 +2,17 @@
 // The guided calibration session as an explicit state machine (DESIGN.md sections 1, 10):
 //
 //   SetUp -> Planned -> InitialStill -> { Rotate -> CheckFace -> Dwell } per step
-//         -> FinalStill -> Finishing -> Results          (Stopped from anywhere)
+//         -> FinalStill [-> ExtraTurnsOffered -> Rotate ...] -> Finishing -> Results
+//                                                        (Stopped from anywhere)
+//
+// Re-planning (ReplanPolicy): when the unit comes to rest on another face than planned,
+// the session takes the turns as made (turns_made.h) and asks for a plan from there
+// (replanNeeded); so it may after every step, and at the end of the final still, where
+// a plan with more turns is offered to the operator (the paper's iteration, Sec. V-B).
+// While a plan is asked for, the unit holds still, kReplanSettle s at least (the filter,
+// a second behind its input with G, then has the covariance the plan starts from). A
+// batch of samples stops there while the plan has not come, so the session goes the
+// same whatever the batches and the speed.
 //
 // It sees every sample, runs the one still detector (still_detector.h, with its
 // hysteresis) and decides what the operator must do now: hold still with a countdown,
@@ -19,8 +29,8 @@
 #include <vector>
 
 #include "imucal/model/attitude.h"
-#include "imucal/plan/path_planner.h"
 #include "imucal/model/sensor_spec.h"
+#include "imucal/plan/path_planner.h"
 #include "imucal/signal/attitude_tracker.h"
 #include "imucal/signal/still_detector.h"
 
@@ -34,6 +44,7 @@ enum class SessionState {
   CheckFace,     ///< the unit stopped: is the expected face down?
   Dwell,         ///< still after a step's turn
   FinalStill,
+  ExtraTurnsOffered,  ///< the final still is done, more turns would reach the target
   Finishing,     ///< data complete, the filter is finishing
   Results,
   Stopped
@@ -41,7 +52,7 @@ enum class SessionState {
 
 /// What to tell the operator now.
 struct Guidance {
-  enum class Cue { None, HoldStill, Rotate, WrongFace, MovedRestart, Wait, Done };
+  enum class Cue { None, HoldStill, Rotate, WrongFace, MovedRestart, ExtraTurns, Wait, Done };
   SessionState state = SessionState::SetUp;
   Cue cue = Cue::None;
   QString instruction;       ///< "hold still 23 s", "rotate +90° about +y", ...
@@ -53,6 +64,28 @@ struct Guidance {
   bool operator!=(const Guidance& o) const { return !(*this == o); }
 };
 
+/// When the session asks for a plan from where the unit lies. Off by default.
+struct ReplanPolicy {
+  bool wrongFace = false;      ///< the unit came to rest on another face than planned
+  bool afterEachStep = false;  ///< after every step
+  bool extraTurns = false;     ///< at the end, when a term is below its target
+  /// Extra turns wait for the operator (ExtraTurnsOffered); else they are made at once.
+  bool askBeforeExtraTurns = true;
+};
+
+/// What a plan from here starts from (path_planner.h, PlanStart), but the covariance.
+struct ReplanRequest {
+  enum class Reason { WrongFace, AfterStep, End };
+  Reason reason = Reason::WrongFace;
+  std::vector<PlannedStep> made;  ///< the steps made so far, their turns as made
+  Quaternion attitude = Quaternion::Identity();  ///< the face-aligned attitude now
+  /// Sample time of the request: the plan starts from the filter's covariance at its
+  /// first update at or after it.
+  double at = 0.0;
+  /// The unit rests until this sample time at least, from `at` on (s).
+  double stillUntil = 0.0;
+};
+
 /// The short name of a state ("initial still", "rotate", ...), translated.
 QString stateName(SessionState state);
 
@@ -60,6 +93,9 @@ class Session : public QObject {
   Q_OBJECT
 
  public:
+  /// s the unit rests after a request for a plan, at least.
+  static constexpr double kReplanSettle = 2.0;
+
   explicit Session(QObject* parent = nullptr);
   ~Session() override;
 
@@ -74,15 +110,32 @@ class Session : public QObject {
   void start();
   /// Any running state -> Stopped.
   void stop();
+
+  void setReplanPolicy(const ReplanPolicy& policy) { policy_ = policy; }
+  const ReplanPolicy& replanPolicy() const { return policy_; }
+  /// A plan was asked for (replanNeeded) and has not come yet.
+  bool replanPending() const { return pending_.has_value(); }
+  /// The plan asked for: its steps begin with the request's made steps. At the end, a
+  /// plan with more steps is offered (ExtraTurnsOffered), and none ends the data.
+  void replan(const Plan& plan);
+  /// No plan could be made: the session goes on without one (the plan so far).
+  void replanFailed();
+  /// The plan offered at the end (ExtraTurnsOffered).
+  const std::optional<Plan>& offeredPlan() const { return offer_; }
+  /// ExtraTurnsOffered -> Rotate, on the offered plan; or -> Finishing.
+  void acceptExtraTurns();
+  void declineExtraTurns();
   /// The data is complete (or ended): -> Finishing; results are then expected.
   void markFinishing();
   /// Finishing -> Results.
   void markResults();
 
   /// Feeds samples (times increasing); ignored unless running. Returns how many it
-  /// used: it stops after the sample that ends the session's data, and, when the
-  /// source makes the requested turns (setSourceMakesTurns), after the sample at which
-  /// it asks for a turn, since the source's samples after that are void.
+  /// used: it stops after the sample that ends the session's data, after the sample at
+  /// which it cannot go on without the plan it asked for (the caller gives the rest
+  /// again once replan() came), and, when the source makes the requested turns
+  /// (setSourceMakesTurns), after the sample at which it asks for a turn, since the
+  /// source's samples after that are void.
   std::size_t process(const std::vector<ImuSample>& samples);
   /// The simulated unit makes each turn from the sample after the request: a batch
   /// stops there, so that a session is the same at every speed and batch size.
@@ -101,6 +154,10 @@ class Session : public QObject {
   std::optional<Turn> currentTurn() const;
   /// When the unit started each turn so far (s, sample time).
   const std::vector<double>& rotationTimes() const { return rotationTimes_; }
+  /// The mean time the steps so far took beyond their turn and dwell as planned (s, 0
+  /// before the second turn): the still detector's lag and the operator's pace, which
+  /// the plans made as the session goes count on (PlanOptions::settle).
+  double extraStepTime() const;
   /// The attitude as measured, and the angle and rate of the turn due (attitudeMeasured).
   const AttitudeTracker& measured() const { return tracker_; }
   /// The filter's latest estimate of the unit's error terms, which the measured attitude
@@ -113,6 +170,10 @@ class Session : public QObject {
   void guidanceChanged(const imucal::workbench::Guidance& guidance);
   /// The operator should now make this turn (the simulated unit makes it).
   void turnRequested(const imucal::Turn& turn);
+  /// A plan from here is wanted (replan() or replanFailed() answers).
+  void replanNeeded(const imucal::workbench::ReplanRequest& request);
+  /// plan() changed while the session runs (a turn made another way, a new plan).
+  void planChanged();
   /// The unit started a turn at sample time t.
   void rotationStarted(double t);
   /// Once per batch of samples while running: measured() moved on.
@@ -123,6 +184,14 @@ class Session : public QObject {
   void enterState(SessionState state);
   void enterRotate();
   void checkFace();
+  /// The step due was made another way, by `turns` to `attitude`: they take its place
+  /// in the plan, whose later steps wait for a new one.
+  void takeTurnsMade(const std::vector<Turn>& turns, const Quaternion& attitude);
+  void requestReplan(ReplanRequest::Reason reason);
+  /// plan_'s sequence and the nominal attitudes from its steps.
+  void refreshSteps();
+  /// Whether the mean specific force is within kFaceTolerance of a body axis.
+  bool onAFace() const;
   void completeStill();
   double stillTarget() const;
   /// Planned time done so far (s), for the progress.
@@ -141,6 +210,12 @@ class Session : public QObject {
   bool moved_ = false;        ///< moved during the current still period
   bool turnSeen_ = false;     ///< the unit moved since the current Rotate began
   bool wrongFace_ = false;
+  bool notOnAFace_ = false;   ///< at rest, but not on a face (re-planning needs one)
+  ReplanPolicy policy_;
+  std::optional<ReplanRequest> pending_;
+  std::optional<Plan> offer_;
+  bool endChecked_ = false;  ///< the final still's plan from here came
+  double restUntil_ = 0.0;   ///< the last request's stillUntil: no turn before it
   std::size_t step_ = 0;      ///< index of the current step
   double stillElapsed_ = 0.0; ///< s of the current still period so far
   /// The detector's time in state when the current still period began (a final still
@@ -157,6 +232,8 @@ class Session : public QObject {
   int stillRestarts_ = 0;
   Quaternion attitude_ = Quaternion::Identity();
   std::vector<double> rotationTimes_;
+  std::vector<double> stepExtras_;  ///< per step: its time beyond the planned turn and dwell
+  double plannedSinceRotation_ = 0.0;  ///< planned time from the last turn's start to the next
   Guidance guidance_;
   AttitudeTracker tracker_{earth::Site{}, Quaternion::Identity()};
 };
@@ -164,3 +241,4 @@ class Session : public QObject {
 }  // namespace imucal::workbench
 
 Q_DECLARE_METATYPE(imucal::workbench::Guidance)
+Q_DECLARE_METATYPE(imucal::workbench::ReplanRequest)

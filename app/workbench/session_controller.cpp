@@ -62,6 +62,15 @@ SessionController::SessionController(QObject* parent) : QObject(parent) {
                      .filePath(QStringLiteral("sessions"));
   flushTimer_.setInterval(kFlushIntervalMs);
   connect(&flushTimer_, &QTimer::timeout, this, &SessionController::flushFolder);
+  connect(&session_, &Session::replanNeeded, this, &SessionController::onReplanNeeded);
+  connect(&session_, &Session::planChanged, this, [this]() {
+    if (!writer_) return;
+    try {
+      writer_->writePlan(*session_.plan());
+    } catch (const io::InputError& error) {
+      emit problem(tr("cannot write the session folder: %1").arg(QString::fromStdString(error.what())));
+    }
+  });
 }
 
 SessionController::~SessionController() { stop(); }
@@ -76,6 +85,8 @@ void SessionController::newSession(const SensorSpec& spec) {
   result_.reset();
   partial_ = false;
   truth_.reset();
+  replanRequest_.reset();
+  held_.clear();
   snapshotWritten_ = -1.0;
   recentTimes_.clear();
   status_ = SessionStatus{};
@@ -146,6 +157,7 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
     status_.health = health;
     emit statusChanged(status_);
   });
+  connect(filter_.get(), &FilterThread::covarianceReady, this, &SessionController::onCovariance);
   connect(filter_.get(), &FilterThread::finished, this, &SessionController::onFilterFinished);
   connect(filter_.get(), &FilterThread::failed, this, &SessionController::onFilterFailed);
   connect(source_.get(), &DataSource::samplesArrived, this, &SessionController::onSamples);
@@ -159,9 +171,12 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
     emit problem(tr("the data ended before the session was complete: results up to the last sample"));
     onDataComplete();
   });
-  connect(&session_, &Session::turnRequested, source_.get(),
-          [this](const Turn& turn) { source_->requestTurn(turn, session_.time()); });
+  connect(&session_, &Session::turnRequested, source_.get(), [this](const Turn& turn) {
+    source_->requestTurn(turn, session_.time());
+    if (source_->makesRequestedTurns()) held_.clear();  // void: the source makes the turn after session_.time()
+  });
   session_.setSourceMakesTurns(source_->makesRequestedTurns());
+  session_.setReplanPolicy(source_->isLive() ? replanPolicy_ : ReplanPolicy{});
   status_.source = source_->description();
   status_.filterRunning = true;
   session_.start();
@@ -192,15 +207,71 @@ bool SessionController::openSaved(const QString& folder, double speed) {
 
 void SessionController::onSamples(const SampleBatch& batch) {
   if (!session_.isRunning()) return;
+  if (session_.replanPending() && !held_.empty()) {  // the session waits for its plan
+    held_.insert(held_.end(), batch.begin(), batch.end());
+    return;
+  }
   // The session first: the samples after the end of its data, or after a turn the
   // source then makes, are not part of the session.
   const std::size_t used = session_.process(batch);
   const SampleBatch samples = used == batch.size() ? batch : SampleBatch(batch.begin(), batch.begin() + long(used));
+  if (session_.replanPending() && used < batch.size())
+    held_.assign(batch.begin() + long(used), batch.end());  // given to the session once its plan came
   if (writer_) writer_->append(samples);
   if (filter_) filter_->push(samples);
   measureRate(samples);
   if (session_.state() == SessionState::Finishing) onDataComplete();
   emit statusChanged(status_);
+}
+
+void SessionController::acceptExtraTurns() { session_.acceptExtraTurns(); }
+
+void SessionController::declineExtraTurns() {
+  session_.declineExtraTurns();
+  if (session_.state() == SessionState::Finishing) onDataComplete();
+}
+
+void SessionController::onReplanNeeded(const ReplanRequest& request) {
+  if (!filter_) {
+    session_.replanFailed();
+    return;
+  }
+  replanRequest_ = request;
+  filter_->requestCovariance(request.at);
+}
+
+void SessionController::onCovariance(const LiveCovariance& covariance) {
+  if (!replanRequest_ || !session_.isRunning()) return;
+  const ReplanRequest request = *replanRequest_;
+  replanRequest_.reset();
+  if (!covariance.valid) {
+    emit problem(tr("cannot plan from here: the filter does not run; the session goes on with the plan so far"));
+    session_.replanFailed();
+  } else {
+    PlanStart start;
+    start.state.P = covariance.P;
+    start.attitude = request.attitude;
+    start.time = covariance.t - session_.startTime();
+    start.stillLeft = std::max(0.0, request.stillUntil - covariance.t);
+    start.steps = request.made;
+    try {
+      PlanOptions options;
+      options.settle = session_.extraStepTime();  // the steps take as long as those so far
+      const Plan plan = planPathFrom(session_.spec(), start, options);
+      session_.replan(plan);
+    } catch (const PlanError& error) {
+      emit problem(tr("cannot plan from here: %1").arg(QString::fromStdString(error.what())));
+      session_.replanFailed();
+    }
+  }
+  if (session_.state() == SessionState::Finishing) {
+    held_.clear();
+    onDataComplete();
+    return;
+  }
+  SampleBatch held;
+  held.swap(held_);
+  if (!held.empty()) onSamples(held);
 }
 
 void SessionController::measureRate(const SampleBatch& samples) {

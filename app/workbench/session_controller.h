@@ -69,6 +69,15 @@ class SessionController : public QObject {
   /// The result is that of a session stopped early.
   bool resultIsPartial() const { return partial_; }
 
+  /// When the sessions started from now on re-plan (session.h); a replay never does
+  /// (DataSource::isLive). None by default. The plan starts from the live filter's
+  /// covariance where the session asked for it (planPathFrom), and a new plan is written
+  /// to the folder's plan.json.
+  void setReplanPolicy(const ReplanPolicy& policy) { replanPolicy_ = policy; }
+  /// The operator's answer to the extra turns offered (SessionState::ExtraTurnsOffered).
+  void acceptExtraTurns();
+  void declineExtraTurns();
+
   const SessionStatus& status() const { return status_; }
   /// Every snapshot of this session so far.
   const SnapshotBatch& snapshots() const { return snapshots_; }
@@ -95,6 +104,8 @@ class SessionController : public QObject {
 
  private:
   void onSamples(const SampleBatch& samples);
+  void onReplanNeeded(const ReplanRequest& request);
+  void onCovariance(const LiveCovariance& covariance);
   void onDataComplete();
   void onFilterFinished(const UnitCalibration& calibration);
   void onFilterFailed(const QString& reason);
@@ -118,6 +129,9 @@ class SessionController : public QObject {
   std::optional<UnitCalibration> result_;
   bool partial_ = false;  ///< the filter finishes, or finished, a session stopped early
   std::optional<TermVector> truth_;
+  ReplanPolicy replanPolicy_;
+  std::optional<ReplanRequest> replanRequest_;  ///< waiting for the filter's covariance
+  SampleBatch held_;  ///< samples the session could not take before its plan came
 };
 
 }  // namespace imucal::workbench

@@ -61,7 +61,7 @@ SessionFolderWriter::SessionFolderWriter(const QString& folder, const SensorSpec
   if (!QDir().mkpath(folder))
     throw io::InputError(folder.toStdString(), 0, "", "cannot create the session folder");
   io::writeSensorSpec(sessionFile(folder, session_files::kSpec).toStdString(), spec);
-  io::writePlanFile(sessionFile(folder, session_files::kPlan).toStdString(), plan, "workbench");
+  writePlan(plan);
   if (truth) {
     io::TermsFile file;
     file.value = truth->toVector();
@@ -70,6 +70,10 @@ SessionFolderWriter::SessionFolderWriter(const QString& folder, const SensorSpec
   }
   log_ = std::make_unique<LogStreamWriter>(sessionFile(folder, session_files::kLog),
                                            std::vector<std::string>{"imucal-workbench session: " + spec.name});
+}
+
+void SessionFolderWriter::writePlan(const Plan& plan) {
+  io::writePlanFile(sessionFile(folder_, session_files::kPlan).toStdString(), plan, "workbench");
 }
 
 void SessionFolderWriter::writeSnapshot(const CalibrationSnapshot& snapshot) {

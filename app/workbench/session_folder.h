@@ -61,6 +61,8 @@ class SessionFolderWriter {
   void append(const SampleBatch& samples) { log_->append(samples); }
   void flush() { log_->flush(); }
   double flushedUntil() const { return log_->flushedUntil(); }
+  /// Rewrites plan.json: the plan changed as the session ran (re-planning).
+  void writePlan(const Plan& plan);
   /// Rewrites snapshot.json with `snapshot` (its t_s beside the terms).
   void writeSnapshot(const CalibrationSnapshot& snapshot);
   /// Writes result.json, or result-partial.json when `partial`.

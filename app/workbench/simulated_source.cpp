@@ -41,7 +41,10 @@ void SimulatedSource::requestTurn(const Turn& turn, double afterTime) {
                             : attitude_;
   counters_.samples -= index_ - next;
   index_ = next;
-  startPiece(at, turn);
+  Turn made = turn;
+  if (wrongTurn_ && wrongTurn_->first == requests_) made.axis = wrongTurn_->second;
+  ++requests_;
+  startPiece(at, made);
 }
 
 QString SimulatedSource::description() const {

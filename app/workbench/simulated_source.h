@@ -14,6 +14,8 @@
 
 #include <QTimer>
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include "imucal/model/error_model.h"
 #include "imucal/sim/imu_simulator.h"
@@ -39,6 +41,9 @@ class SimulatedSource : public DataSource {
 
   /// The true error terms of the simulated unit.
   const ErrorTerms& truth() const { return truth_; }
+  /// An operator's slip, for tests and demonstrations: the turn asked for `request`-th
+  /// (0-based) is made about `axis` instead.
+  void makeWrongTurn(int request, const SignedAxis& axis) { wrongTurn_ = {request, axis}; }
 
  private:
   void tick();
@@ -59,6 +64,8 @@ class SimulatedSource : public DataSource {
   long long pieceLength_ = 0;   ///< its samples
   std::unique_ptr<Trajectory> trajectory_;
   std::unique_ptr<ImuSimulator> simulator_;
+  int requests_ = 0;  ///< turns asked for so far
+  std::optional<std::pair<int, SignedAxis>> wrongTurn_;
 };
 
 }  // namespace imucal::workbench

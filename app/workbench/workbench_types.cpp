@@ -9,6 +9,7 @@ void registerWorkbenchTypes() {
   qRegisterMetaType<FilterHealth>();
   qRegisterMetaType<UnitCalibration>();
   qRegisterMetaType<Turn>();
+  qRegisterMetaType<LiveCovariance>();
 }
 
 }  // namespace imucal::workbench

@@ -31,6 +31,14 @@ struct FilterHealth {
   QString lastMessage;  ///< the latest warning or error, empty when none
 };
 
+/// The live filter's covariance of every state at sample time t, for a plan from there
+/// (FilterWorker::requestCovariance); not valid when the filter does not run.
+struct LiveCovariance {
+  double t = 0.0;
+  StateMatrix P = StateMatrix::Zero();
+  bool valid = false;
+};
+
 /// Registers the types above for queued connections; call once before any thread starts.
 void registerWorkbenchTypes();
 
@@ -42,3 +50,4 @@ Q_DECLARE_METATYPE(imucal::workbench::SourceCounters)
 Q_DECLARE_METATYPE(imucal::workbench::FilterHealth)
 Q_DECLARE_METATYPE(imucal::UnitCalibration)
 Q_DECLARE_METATYPE(imucal::Turn)
+Q_DECLARE_METATYPE(imucal::workbench::LiveCovariance)

@@ -1,6 +1,7 @@
 # Tests of the workbench: session state machine, data sources, session folder, main window.
 imucal_add_test(test_session LIBS imucal::workbench)
 imucal_add_test(test_simulated_session LIBS imucal::workbench)
+imucal_add_test(test_replanning LIBS imucal::workbench)
 imucal_add_test(test_workbench_end_to_end LIBS imucal::workbench)
 imucal_add_test(test_workbench_problems LIBS imucal::workbench)
 imucal_add_test(test_results_pane LIBS imucal::workbench)

@@ -94,6 +94,10 @@ class CalibrationFilter {
   CalibrationSnapshot snapshot() const;
   /// The covariance of the estimates now (zero beyond the model's terms).
   TermMatrix termCovariance() const { return P_.bottomRightCorner<kSensorStateCount, kSensorStateCount>(); }
+  /// The covariance of every state (navigation errors and terms) as of covarianceTime(),
+  /// the sample time of the last update: where a plan made during a session starts.
+  const StateMatrix& covariance() const { return P_; }
+  double covarianceTime() const { return intervalStart_; }
   /// NIS of the still (not turning) updates so far.
   const NisStatistics& stillNis() const { return stillNis_; }
   /// Snapshots at about 10 Hz since the start, for plots and reports.

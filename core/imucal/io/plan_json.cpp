@@ -150,16 +150,19 @@ QJsonObject perTermValues(const TermVector& values, int termCount) {
 
 void writePlanFile(const std::string& path, const Plan& plan, const std::string& method) {
   QJsonArray steps;
-  for (const PlannedStep& s : plan.steps)
-    steps.append(QJsonObject{{QStringLiteral("axis"), QString(QLatin1Char(char('x' + s.turn.axis.axis)))},
-                             {QStringLiteral("sign"), s.turn.axis.sign},
-                             {QStringLiteral("angle_deg"), s.turn.angle / units::kDeg},
-                             {QStringLiteral("rate_deg_s"), s.turn.rate / units::kDeg},
-                             {QStringLiteral("dwell_s"), s.turn.dwell},
-                             {QStringLiteral("start_s"), s.start},
-                             {QStringLiteral("duration_s"), s.turn.duration()},
-                             {QStringLiteral("down"), QString::fromStdString(s.downAfter.name())},
-                             {QStringLiteral("observability"), perTermValues(s.observability, plan.termCount)}});
+  for (const PlannedStep& s : plan.steps) {
+    QJsonObject step{{QStringLiteral("axis"), QString(QLatin1Char(char('x' + s.turn.axis.axis)))},
+                      {QStringLiteral("sign"), s.turn.axis.sign},
+                      {QStringLiteral("angle_deg"), s.turn.angle / units::kDeg},
+                      {QStringLiteral("rate_deg_s"), s.turn.rate / units::kDeg},
+                      {QStringLiteral("dwell_s"), s.turn.dwell},
+                      {QStringLiteral("start_s"), s.start},
+                      {QStringLiteral("duration_s"), s.turn.duration()},
+                      {QStringLiteral("down"), QString::fromStdString(s.downAfter.name())},
+                      {QStringLiteral("observability"), perTermValues(s.observability, plan.termCount)}};
+    if (s.replanned) step.insert(QStringLiteral("replanned"), true);
+    steps.append(step);
+  }
   QJsonObject root{{QStringLiteral("steps"), steps},
                          {QStringLiteral("initial_still_s"), plan.sequence.initialStill},
                          {QStringLiteral("final_still_s"), plan.sequence.finalStill},

@@ -40,6 +40,9 @@ class PlanStepsReader {
       } else if (predictedSteps > 0) {
         source_.fail({at, "observability"}, "missing, while earlier steps have one: give it for all steps or none");
       }
+      const QJsonValue replanned = object.value(QStringLiteral("replanned"));
+      if (!replanned.isUndefined() && !replanned.isBool()) source_.fail({at, "replanned"}, "must be true or false");
+      step.replanned = replanned.toBool(false);
       plan.steps.push_back(step);
       start = step.start + step.turn.duration() + step.turn.dwell;
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include "imucal/plan/coarse_coverage.h"
 #include "imucal/plan/plan_target.h"
@@ -45,7 +46,9 @@ std::vector<std::string> planningProblems(const SensorSpec& spec) {
   return problems;
 }
 
-Plan planPath(const SensorSpec& spec, const PlanOptions& options) {
+namespace {
+
+Plan search(const SensorSpec& spec, const PlanOptions& options, const std::optional<PlanStart>& start) {
   const std::vector<std::string> problems = planningProblems(spec);
   if (!problems.empty()) {
     std::string message = "the spec cannot be planned:";
@@ -56,13 +59,21 @@ Plan planPath(const SensorSpec& spec, const PlanOptions& options) {
   SensorSpec ideal = spec;
   ideal.handMotion = {};  // the planned turns; the filter's model of a carried unit stays
   ideal.handMotion.carry = spec.handMotion.carry;
-  const PlanTree tree(ideal, options);
+  const PlanTree tree(ideal, options, start);
   switch (options.method) {
     case PlanOptions::Method::Greedy: return greedyPlan(tree);
     case PlanOptions::Method::Beam: return beamPlan(tree);
     case PlanOptions::Method::Shortest: break;
   }
   return shortestPlan(tree);
+}
+
+}  // namespace
+
+Plan planPath(const SensorSpec& spec, const PlanOptions& options) { return search(spec, options, std::nullopt); }
+
+Plan planPathFrom(const SensorSpec& spec, const PlanStart& start, const PlanOptions& options) {
+  return search(spec, options, start);
 }
 
 Plan planOfPath(const RotationSequence& sequence, double heading) {

@@ -47,6 +47,10 @@ struct PlanOptions {
   bool reference = false;
   /// On this thread only: the same plans as on all cores (the tests compare them).
   bool serial = false;
+  /// s of still a guided session adds after every turn beyond its dwell: the still
+  /// detector's lag and the operator's pace (Session::extraStepTime). Modelled in the
+  /// steps' times and the prediction, not asked for (a turn's dwell stays the spec's).
+  double settle = 0.0;
 };
 
 /// One step of a plan: the turn and its dwell, when it starts (s from the start of the
@@ -56,6 +60,7 @@ struct PlannedStep {
   double start = 0.0;
   SignedAxis downAfter;
   TermVector observability = TermVector::Ones();
+  bool replanned = false;  ///< planned during the session (planPathFrom), not before it
 };
 
 struct Plan {
@@ -90,6 +95,23 @@ std::vector<std::string> planningProblems(const SensorSpec& spec);
 
 /// Plans a path for the spec; throws PlanError with the reasons when it cannot.
 Plan planPath(const SensorSpec& spec, const PlanOptions& options = {});
+
+/// Where a plan made during a session starts (re-planning): the filter's covariance at
+/// `time` (s since the start of the session) with the unit still on `attitude` (face
+/// aligned), `stillLeft` more seconds of still before the next turn, and the steps made
+/// so far, their turns as made.
+struct PlanStart {
+  CovarianceState state;
+  Quaternion attitude = Quaternion::Identity();
+  double time = 0.0;
+  double stillLeft = 0.0;
+  std::vector<PlannedStep> steps;
+};
+
+/// The plan from `start` on: its steps are start.steps, then the new ones (replanned),
+/// the face-cover turns and the final still; none new when the target is met already.
+/// Throws PlanError as planPath does.
+Plan planPathFrom(const SensorSpec& spec, const PlanStart& start, const PlanOptions& options = {});
 
 /// Why `plan` ends short of its target, in a sentence for the user: how it ended, the
 /// terms furthest below their target (degree of target), and what to check; empty when

@@ -29,14 +29,15 @@ bool startsWith(const std::vector<std::uint8_t>& path, const std::vector<std::ui
 
 }  // namespace
 
-PlanTree::PlanTree(const SensorSpec& spec, const PlanOptions& options)
+PlanTree::PlanTree(const SensorSpec& spec, const PlanOptions& options, std::optional<PlanStart> start)
     : spec_(spec),
       options_(options),
+      start_(std::move(start)),
       target_(spec),
       analysis_(spec, options.reference ? 0.0 : options.step, options.reference),
       candidates_(candidateTurns(spec, options)) {
   shortestTurn_ = std::numeric_limits<double>::infinity();
-  for (const Turn& t : candidates_) shortestTurn_ = std::min(shortestTurn_, t.duration() + t.dwell);
+  for (const Turn& t : candidates_) shortestTurn_ = std::min(shortestTurn_, t.duration() + t.dwell + options.settle);
 }
 
 Quaternion PlanTree::after(const Quaternion& attitude, std::size_t candidate) const {
@@ -47,11 +48,26 @@ Quaternion PlanTree::after(const Quaternion& attitude, std::size_t candidate) co
 Trajectory PlanTree::turnTrajectory(const Quaternion& attitude, const Turn& turn) const {
   Trajectory t(siteOf(spec_), attitude);
   t.addTurn(turn.axis.vector(), turn.angle, turn.duration(), nominalTurnProfile(turn.duration()));
-  t.addStill(turn.dwell);
+  t.addStill(turn.dwell + options_.settle);
   return t;
 }
 
 NodePtr PlanTree::root() const {
+  if (start_) {
+    auto n = std::make_shared<PlanNode>();
+    n->state = start_->state;
+    n->attitude = start_->attitude;
+    n->time = start_->time;
+    n->steps = start_->steps;
+    if (start_->stillLeft > 0.0) {
+      Trajectory still(siteOf(spec_), start_->attitude);
+      still.addStill(start_->stillLeft);
+      analysis_.propagate(n->state, still, 0.0, still.duration(), true);
+      n->time += still.duration();
+    }
+    n->observability = analysis_.observability(n->state);
+    return n;
+  }
   Trajectory still(siteOf(spec_), levelAttitude(spec_.site.heading));
   still.addStill(spec_.plan.initialStill);
   auto n = std::make_shared<PlanNode>();
@@ -82,7 +98,7 @@ NodePtr PlanTree::child(const NodePtr& from, std::size_t candidate, bool cache) 
   double weight = target_.progress(n->observability) - target_.progress(from->observability);
   if (options_.perSecond) weight /= t.duration();
   n->score = from->score + weight;
-  n->steps.push_back({turn, from->time, downAxis(n->attitude), n->observability});
+  n->steps.push_back({turn, from->time, downAxis(n->attitude), n->observability, start_.has_value()});
   n->time = from->time + t.duration();
   if (!cache) return n;
   const std::lock_guard<std::mutex> lock(mutex_);
@@ -131,7 +147,7 @@ std::vector<std::size_t> PlanTree::faceCover(const PlanNode& node) const {
 
 double PlanTree::finishTime(const PlanNode& node) const {
   double t = node.time + spec_.plan.finalStill;
-  for (std::size_t c : faceCover(node)) t += candidates_[c].duration() + candidates_[c].dwell;
+  for (std::size_t c : faceCover(node)) t += candidates_[c].duration() + candidates_[c].dwell + options_.settle;
   return t;
 }
 

@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,8 @@ using NodePtr = std::shared_ptr<const PlanNode>;
 
 class PlanTree {
  public:
-  PlanTree(const SensorSpec& spec, const PlanOptions& options);
+  /// `start`: a plan made during a session (planPathFrom); the session's start if none.
+  PlanTree(const SensorSpec& spec, const PlanOptions& options, std::optional<PlanStart> start = std::nullopt);
 
   const SensorSpec& spec() const { return spec_; }
   const PlanOptions& options() const { return options_; }
@@ -43,15 +45,16 @@ class PlanTree {
   const PlanTarget& target() const { return target_; }
   const CovarianceAnalysis& analysis() const { return analysis_; }
   const std::vector<Turn>& candidates() const { return candidates_; }
-  /// The shortest candidate turn with its dwell (s).
+  /// The shortest candidate turn with its dwell and the options' settle (s).
   double shortestTurn() const { return shortestTurn_; }
 
   /// The attitude after candidate `candidate` from `attitude`.
   Quaternion after(const Quaternion& attitude, std::size_t candidate) const;
-  /// The motion of one candidate turn and its dwell from `attitude`, starting at t = 0.
+  /// The motion of one candidate turn and its dwell (and the options' settle) from
+  /// `attitude`, starting at t = 0.
   Trajectory turnTrajectory(const Quaternion& attitude, const Turn& turn) const;
 
-  /// The initial still period.
+  /// The initial still period, or the start given.
   NodePtr root() const;
   /// The node after candidate `candidate` from `from`, weighed by the increase of the
   /// capped progress (per second when asked); cached when `cache`.
@@ -74,6 +77,7 @@ class PlanTree {
  private:
   SensorSpec spec_;
   PlanOptions options_;
+  std::optional<PlanStart> start_;
   PlanTarget target_;
   CovarianceAnalysis analysis_;
   std::vector<Turn> candidates_;

@@ -69,7 +69,8 @@ PlanTableModel::Row PlanTableModel::rowAt(int row) const {
   const PlannedStep& step = plan_->steps[static_cast<std::size_t>(row)];
   static const units::Unit degree = *units::unitByKey("deg");
   const QString angle = QString::number(units::fromSi(step.turn.angle, degree), 'g', 6);
-  return {QString::number(row + 1),
+  // A step planned as the session ran (re-planning) says so.
+  return {step.replanned ? tr("%1 (re-planned)").arg(row + 1) : QString::number(row + 1),
           tr("+%1° about %2").arg(angle, QString::fromStdString(step.turn.axis.name())),
           QString::fromStdString(step.downAfter.name()), step.start,
           step.turn.duration() + step.turn.dwell, step.observability};
