@@ -24,10 +24,6 @@
         <translation>相对实时的倍数；0：尽可能快。</translation>
     </message>
     <message>
-        <source>usage: imucal-workbench --headless --out DIR [--spec S.json] [--seed N] [--speed X]</source>
-        <translation>用法：imucal-workbench --headless --out 目录 [--spec S.json] [--seed N] [--speed X]</translation>
-    </message>
-    <message>
         <source>step %1 of %2: %3 (%4 %)</source>
         <translation>第 %1 步，共 %2 步：%3（%4 %）</translation>
     </message>
@@ -42,6 +38,14 @@
     <message>
         <source>The guided IMU calibration workbench. Without options it opens its window; with --headless it runs the simulated calibration session without a window and writes the session folder with its PDF report.</source>
         <translation>IMU 标定引导工作台。不带选项时打开窗口；使用 --headless 时不开窗口运行仿真标定会话，并写出会话文件夹及其 PDF 报告。</translation>
+    </message>
+    <message>
+        <source>Plan again from the filter&apos;s covariance after every step.</source>
+        <translation>每一步之后都从滤波器的协方差重新规划。</translation>
+    </message>
+    <message>
+        <source>usage: imucal-workbench --headless --out DIR [--spec S.json] [--seed N] [--speed X] [--replan-each-step]</source>
+        <translation>用法：imucal-workbench --headless --out DIR [--spec S.json] [--seed N] [--speed X] [--replan-each-step]</translation>
     </message>
 </context>
 <context>
@@ -623,6 +627,10 @@
         <source>Weakest term</source>
         <translation>最弱误差项</translation>
     </message>
+    <message>
+        <source>%1 (re-planned)</source>
+        <translation>%1（重新规划）</translation>
+    </message>
 </context>
 <context>
     <name>imucal::widgets::SpecPanel</name>
@@ -969,6 +977,18 @@
         <source>%1  +%2° about %3  → %4 down</source>
         <translation>%1  绕 %3 转 +%2°  → %4 朝下</translation>
     </message>
+    <message>
+        <source>(re-planned)</source>
+        <translation>（重新规划）</translation>
+    </message>
+    <message>
+        <source>Make the extra turns</source>
+        <translation>进行追加转动</translation>
+    </message>
+    <message>
+        <source>Finish now</source>
+        <translation>现在结束</translation>
+    </message>
 </context>
 <context>
     <name>imucal::workbench::Language</name>
@@ -1130,6 +1150,14 @@
     <message>
         <source>Stop the running session? The filter finishes on the samples so far, and its result is kept in the session folder, marked partial.</source>
         <translation>是否停止正在运行的会话？滤波器将基于目前的采样完成计算，其结果标记为部分结果，保存在会话文件夹中。</translation>
+    </message>
+    <message>
+        <source>&amp;Re-plan after every step</source>
+        <translation>每步之后重新规划(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Plan the rest again from the filter&apos;s covariance after every step, not only when the unit ends up on another face than planned</source>
+        <translation>每一步之后都根据滤波器的协方差重新规划其余步骤，而不仅是在器件落到计划之外的面上时</translation>
     </message>
 </context>
 <context>
@@ -1314,6 +1342,24 @@
         <source>results ready</source>
         <translation>结果已就绪</translation>
     </message>
+    <message>
+        <source>extra turns offered</source>
+        <translation>建议追加转动</translation>
+    </message>
+    <message>
+        <source>hold still: planning the next turns from here</source>
+        <translation>保持静止：正在从当前位置规划后续转动</translation>
+    </message>
+    <message>
+        <source>not on a face: set the unit down flat on a face</source>
+        <translation>未放在某个面上：请将器件平放在一个面上</translation>
+    </message>
+    <message numerus="yes">
+        <source>extra turns: %n would bring %1 of %2 terms to their target; make them, or finish now</source>
+        <translation>
+            <numerusform>再转 %n 次可使 %2 项中的 %1 项达到目标：进行这些转动，或现在结束</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>imucal::workbench::SessionController</name>
@@ -1404,6 +1450,14 @@
     <message>
         <source>IMU calibration report, partial: the session was stopped at %1 s</source>
         <translation>IMU 标定报告（部分结果：会话在 %1 s 时停止）</translation>
+    </message>
+    <message>
+        <source>cannot plan from here: the filter does not run; the session goes on with the plan so far</source>
+        <translation>无法从当前位置规划：滤波器未运行；会话按现有计划继续</translation>
+    </message>
+    <message>
+        <source>cannot plan from here: %1</source>
+        <translation>无法从当前位置规划：%1</translation>
     </message>
 </context>
 <context>

@@ -56,6 +56,7 @@ QStringList captionLines(const ReportInput& input, int index) {
     lines << Report::tr("actual: at %1, turn %2").arg(secondsText(start, locale), secondsText(end - start, locale));
   }
   lines << Report::tr("then %1 down").arg(widgets::axisText(step.downAfter));
+  if (step.replanned) lines << Report::tr("re-planned during the session");
   if (input.planPredicted) {
     int lowest = 0;
     step.observability.head(input.spec.termCount()).minCoeff(&lowest);

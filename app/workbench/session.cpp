@@ -438,7 +438,7 @@ QString Session::instructionText() const {
       int met = 0;
       for (int i = 0; i < spec_.termCount(); ++i) met += target.met(offer_->finalObservability, i) ? 1 : 0;
       const int more = static_cast<int>(offer_->steps.size() - step_);
-      return tr("%n more turn(s) would bring %1 of %2 terms to their target: make them, or finish now", nullptr, more)
+      return tr("extra turns: %n would bring %1 of %2 terms to their target; make them, or finish now", nullptr, more)
           .arg(met)
           .arg(spec_.termCount());
     }

@@ -254,6 +254,10 @@ void SessionController::onCovariance(const LiveCovariance& covariance) {
     start.time = covariance.t - session_.startTime();
     start.stillLeft = std::max(0.0, request.stillUntil - covariance.t);
     start.steps = request.made;
+    // The turns made another way have no prediction: the filter's degree after them.
+    const TermVector reached = CovarianceAnalysis(session_.spec()).observability(start.state);
+    for (PlannedStep& step : start.steps)
+      if (step.observability == TermVector::Ones()) step.observability = reached;
     try {
       PlanOptions options;
       options.settle = session_.extraStepTime();  // the steps take as long as those so far

@@ -170,7 +170,7 @@ class TestReplanning : public QObject {
     if (ask) {
       QTRY_COMPARE_WITH_TIMEOUT(controller.session().state(), SessionState::ExtraTurnsOffered, kSessionTimeoutMs);
       QCOMPARE(controller.session().guidance().cue, Guidance::Cue::ExtraTurns);
-      QVERIFY(controller.session().guidance().instruction.contains(QStringLiteral("more turn")));
+      QVERIFY(controller.session().guidance().instruction.contains(QStringLiteral("extra turns: ")));
       if (accept)
         controller.acceptExtraTurns();
       else

@@ -3,23 +3,28 @@
 // screenshots/ in the build folder for people to look at: set-up, a plan that fails
 // its target, the plan, each kind of guidance, a turn half way (the cube on the
 // measured attitude, the target as an outline, "45 of 90°"), the results and the
-// estimates. Checks what each stage must show, and that at 1920 x 1080 the six
-// estimate plots fit without scrolling.
+// estimates; and the extra turns offered at the end of a plan that falls short. Checks
+// what each stage must show, and that at 1920 x 1080 the six estimate plots fit without
+// scrolling.
 #include <QAction>
 #include <QDir>
 #include <QImage>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
 #include <QTabWidget>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
 #include <set>
 
 #include "imucal/model/units.h"
+#include "imucal/plan/path_planner.h"
 #include "imucal/widgets/estimate_plot.h"
+#include "imucal/widgets/plan_table_model.h"
 #include "workbench/guidance_panel.h"
 #include "workbench/main_window.h"
 #include "window_support.h"
@@ -135,6 +140,48 @@ class TestWorkbenchScreenshots : public QObject {
       QCOMPARE(area->verticalScrollBar()->maximum(), 0);
       QCOMPARE(area->horizontalScrollBar()->maximum(), 0);
     }
+  }
+
+  void extraTurnsOffered() {
+    // Five turns of the greedy plan fall short of the target: at the end the window
+    // offers the turns that reach it, with two buttons; made, they are marked re-planned.
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+    MainWindow window(settings);
+    window.controller().setSessionRoot(dir.path());
+    window.resize(1366, 768);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    SourceChoice choice;
+    choice.speed = 0.0;
+    window.sourcePanel().setChoice(choice);
+    const SensorSpec spec = SensorSpec::defaults();
+    RotationSequence shortPath = planPath(spec).sequence;
+    shortPath.turns.resize(5);
+    window.controller().newSession(spec);
+    window.controller().session().setPlan(planOfPath(shortPath, spec.site.heading));
+    window.action(MainWindow::Action::Start)->trigger();
+    const Session& session = window.controller().session();
+    QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::ExtraTurnsOffered, 120000);
+    QPushButton& accept = window.guidancePanel().acceptExtraTurnsButton();
+    QTRY_VERIFY(accept.isVisible());
+    QVERIFY(window.guidancePanel().declineExtraTurnsButton().isVisible());
+    QVERIFY(window.guidancePanel().instruction().startsWith(QStringLiteral("extra turns: ")));
+    save(window, QStringLiteral("workbench-extra-turns-offered.png"));
+    QTest::mouseClick(&accept, Qt::LeftButton);
+    QCOMPARE(session.state(), SessionState::Rotate);
+    QVERIFY(!accept.isVisible());
+    QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Results, 120000);
+    // The plan table marks the steps planned as the session went.
+    const QAbstractItemModel* plan = nullptr;
+    for (const QTableView* table : window.findChildren<QTableView*>())
+      if (qobject_cast<const widgets::PlanTableModel*>(table->model())) plan = table->model();
+    QVERIFY(plan);
+    int replanned = 0;
+    for (int row = 0; row < plan->rowCount(); ++row)
+      replanned += plan->index(row, 0).data().toString().contains(QStringLiteral("re-planned")) ? 1 : 0;
+    QCOMPARE(replanned, int(session.plan()->steps.size() - shortPath.turns.size()));
+    save(window, QStringLiteral("workbench-extra-turns-made.png"));
   }
 };
 
