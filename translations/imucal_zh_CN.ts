@@ -453,6 +453,10 @@
         <source>actual: at %1, turn %2</source>
         <translation>实际：于 %1，转动 %2</translation>
     </message>
+    <message>
+        <source>re-planned during the session</source>
+        <translation>会话中重新规划</translation>
+    </message>
 </context>
 <context>
     <name>imucal::widgets::ComparisonTableModel</name>
