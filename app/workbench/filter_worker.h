@@ -37,7 +37,9 @@ class FilterWorker : public QObject {
   void push(const imucal::workbench::SampleBatch& samples);
   /// Asks for the live filter's covariance at its first update at or after sample time
   /// `t` (covarianceReady), which the samples pushed after this call reach: it depends
-  /// on the samples only, not on how they were batched.
+  /// on the samples only, not on how they were batched. When the live filter starts
+  /// over on the coarse terms meanwhile, the answer is its covariance after all the
+  /// samples so far.
   void requestCovariance(double t);
   /// Ends the run and emits finished() (or failed() when the filter cannot start).
   void finish();

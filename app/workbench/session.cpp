@@ -98,6 +98,7 @@ void Session::start() {
   stillRestarts_ = 0;
   rotationTimes_.clear();
   stepExtras_.clear();
+  waitedSinceRotation_ = false;
   attitude_ = stepAttitudes_.front();
   tracker_ = AttitudeTracker(siteOf(spec_), attitude_);
   started_ = false;
@@ -131,11 +132,12 @@ std::optional<Turn> Session::currentTurn() const {
 std::size_t Session::process(const std::vector<ImuSample>& samples) {
   if (!isRunning()) return 0;
   std::size_t used = 0;
-  while (used < samples.size() && isRunning()) {
+  // A source that makes the turns also waits for the operator's answer to an offer.
+  const auto waitsForAnswer = [this]() { return sourceMakesTurns_ && state_ == SessionState::ExtraTurnsOffered; };
+  while (used < samples.size() && isRunning() && !waitsForPlan() && !waitsForAnswer()) {
     turnRequestedNow_ = false;
     processSample(samples[used++]);
     if (turnRequestedNow_ && sourceMakesTurns_) break;
-    if (pending_ && lastTime_ >= pending_->stillUntil) break;  // the plan must come first
   }
   publishGuidance();
   emit attitudeMeasured();
@@ -180,8 +182,10 @@ void Session::processSample(const ImuSample& s) {
         if (!turnSeen_) {
           turnSeen_ = true;
           turnStart_ = s.t;
-          if (!rotationTimes_.empty())
+          // A step that waited for a plan or for the operator's answer tells nothing of the pace.
+          if (!rotationTimes_.empty() && !waitedSinceRotation_)
             stepExtras_.push_back(std::max(0.0, s.t - rotationTimes_.back() - plannedSinceRotation_));
+          waitedSinceRotation_ = false;
           plannedSinceRotation_ = plan_->steps[step_].turn.duration() + plan_->steps[step_].turn.dwell;
           rotationTimes_.push_back(s.t);
           emit rotationStarted(s.t);
@@ -264,7 +268,8 @@ void Session::checkFace() {
     wrongFace_ = false;
     ++step_;
     attitude_ = stepAttitudes_[step_];
-    if (policy_.afterEachStep) requestReplan(ReplanRequest::Reason::AfterStep);
+    // After the last step the end's request follows, which asks before more turns.
+    if (policy_.afterEachStep && step_ < plan_->steps.size()) requestReplan(ReplanRequest::Reason::AfterStep);
   }
   tracker_.endTurn();
   // The still period after the turn began when the unit stopped.
@@ -283,19 +288,20 @@ bool Session::onAFace() const {
 void Session::takeTurnsMade(const std::vector<Turn>& turns, const Quaternion& attitude) {
   std::vector<PlannedStep> steps(plan_->steps.begin(), plan_->steps.begin() + long(step_));
   double start = turnStart_ - startTime_;
-  Quaternion q = stepAttitudes_[step_];
   for (const Turn& turn : turns) {
-    q = attitudeAfterTurn(q, turn.axis, turn.angle);
     PlannedStep step;
     step.turn = turn;
     step.start = start;
-    step.downAfter = downAxis(q);
     steps.push_back(step);
     start += turn.duration() + turn.dwell;
   }
+  const std::size_t made = steps.size();
+  // The planned turns after it stay, from the face the unit is on, until a new plan comes
+  // (or none can be made).
+  steps.insert(steps.end(), plan_->steps.begin() + long(step_) + 1, plan_->steps.end());
   plan_->steps = steps;
   refreshSteps();
-  step_ = plan_->steps.size();
+  step_ = made;
   attitude_ = attitude;
   emit planChanged();
 }
@@ -304,13 +310,15 @@ void Session::refreshSteps() {
   plan_->sequence.turns.clear();
   for (const PlannedStep& step : plan_->steps) plan_->sequence.turns.push_back(step.turn);
   stepAttitudes_ = nominalAttitudes(plan_->sequence, spec_.site.heading);
+  for (std::size_t i = 0; i < plan_->steps.size(); ++i) plan_->steps[i].downAfter = downAxis(stepAttitudes_[i + 1]);
 }
 
 double Session::extraStepTime() const {
   if (stepExtras_.empty()) return 0.0;
-  double sum = 0.0;
-  for (double e : stepExtras_) sum += e;
-  return sum / static_cast<double>(stepExtras_.size());
+  std::vector<double> extras = stepExtras_;  // the median: one long hesitation is not the pace
+  const auto middle = extras.begin() + long(extras.size() / 2);
+  std::nth_element(extras.begin(), middle, extras.end());
+  return *middle;
 }
 
 void Session::requestReplan(ReplanRequest::Reason reason) {
@@ -326,6 +334,7 @@ void Session::requestReplan(ReplanRequest::Reason reason) {
   request.stillUntil = lastTime_ + std::max(kReplanSettle, due);
   restUntil_ = request.stillUntil;
   pending_ = request;
+  waitedSinceRotation_ = true;
   emit replanNeeded(request);
 }
 
@@ -336,23 +345,27 @@ void Session::replan(const Plan& plan) {
   if (request.reason == ReplanRequest::Reason::End) {  // offered when the final still is done
     endChecked_ = true;
     if (plan.steps.size() > request.made.size()) offer_ = plan;
-    if (still_ && stillElapsed_ >= stillTarget()) completeStill();
+    completeStillIfDone();
     publishGuidance();
     return;
   }
   plan_ = plan;
   refreshSteps();
   emit planChanged();
-  if (state_ == SessionState::Dwell && still_ && stillElapsed_ >= stillTarget()) completeStill();
+  completeStillIfDone();
   publishGuidance();
+}
+
+void Session::completeStillIfDone() {
+  const bool resting = state_ == SessionState::Dwell || state_ == SessionState::FinalStill;
+  if (resting && still_ && stillElapsed_ >= stillTarget()) completeStill();
 }
 
 void Session::replanFailed() {
   if (!pending_) return;
   if (pending_->reason == ReplanRequest::Reason::End) endChecked_ = true;
   pending_.reset();
-  const bool resting = state_ == SessionState::Dwell || state_ == SessionState::FinalStill;
-  if (resting && still_ && stillElapsed_ >= stillTarget()) completeStill();
+  completeStillIfDone();
   publishGuidance();
 }
 
@@ -361,7 +374,6 @@ void Session::acceptExtraTurns() {
   plan_ = *offer_;
   offer_.reset();
   endChecked_ = false;
-  plannedSinceRotation_ += plan_->sequence.finalStill;  // the final still came between
   refreshSteps();
   emit planChanged();
   enterRotate();
@@ -413,7 +425,8 @@ QString Session::instructionText() const {
     if (!still_ && moved_) return tr("moved during the still period: hold still, it starts again");
     if (!still_) return tr("hold still");
     if (pending_) return tr("hold still: planning the next turns from here");
-    const int seconds = static_cast<int>(std::ceil(std::max(0.0, stillTarget() - stillElapsed_)));
+    const double left = std::max(stillTarget() - stillElapsed_, restUntil_ - lastTime_);
+    const int seconds = static_cast<int>(std::ceil(std::max(0.0, left)));
     return tr("hold still %1 s").arg(seconds);
   };
   switch (state_) {

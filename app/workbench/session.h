@@ -68,7 +68,7 @@ struct Guidance {
 struct ReplanPolicy {
   bool wrongFace = false;      ///< the unit came to rest on another face than planned
   bool afterEachStep = false;  ///< after every step
-  bool extraTurns = false;     ///< at the end, when a term is below its target
+  bool extraTurns = false;     ///< at the end, when more turns would gain
   /// Extra turns wait for the operator (ExtraTurnsOffered); else they are made at once.
   bool askBeforeExtraTurns = true;
 };
@@ -113,10 +113,15 @@ class Session : public QObject {
 
   void setReplanPolicy(const ReplanPolicy& policy) { policy_ = policy; }
   const ReplanPolicy& replanPolicy() const { return policy_; }
-  /// A plan was asked for (replanNeeded) and has not come yet.
-  bool replanPending() const { return pending_.has_value(); }
+  /// The plan asked for (replanNeeded) that has not come yet.
+  const std::optional<ReplanRequest>& pendingReplan() const { return pending_; }
+  /// The session cannot take another sample before that plan comes: the unit rested
+  /// until the request's stillUntil.
+  bool waitsForPlan() const { return pending_ && lastTime_ >= pending_->stillUntil - 1e-9; }
   /// The plan asked for: its steps begin with the request's made steps. At the end, a
-  /// plan with more steps is offered (ExtraTurnsOffered), and none ends the data.
+  /// plan with more steps is offered (ExtraTurnsOffered), whether or not it reaches
+  /// every target (the instruction says how many it brings there), and none ends the
+  /// data.
   void replan(const Plan& plan);
   /// No plan could be made: the session goes on without one (the plan so far).
   void replanFailed();
@@ -134,8 +139,9 @@ class Session : public QObject {
   /// used: it stops after the sample that ends the session's data, after the sample at
   /// which it cannot go on without the plan it asked for (the caller gives the rest
   /// again once replan() came), and, when the source makes the requested turns
-  /// (setSourceMakesTurns), after the sample at which it asks for a turn, since the
-  /// source's samples after that are void.
+  /// (setSourceMakesTurns), after the sample at which it asks for a turn or offers extra
+  /// turns, since the source's samples after that are void (it takes none while the
+  /// offer waits for an answer).
   std::size_t process(const std::vector<ImuSample>& samples);
   /// The simulated unit makes each turn from the sample after the request: a batch
   /// stops there, so that a session is the same at every speed and batch size.
@@ -188,8 +194,10 @@ class Session : public QObject {
   /// in the plan, whose later steps wait for a new one.
   void takeTurnsMade(const std::vector<Turn>& turns, const Quaternion& attitude);
   void requestReplan(ReplanRequest::Reason reason);
-  /// plan_'s sequence and the nominal attitudes from its steps.
+  /// plan_'s sequence, the nominal attitudes and the faces down from its steps.
   void refreshSteps();
+  /// A still period that is done (a plan was waited for): what follows it.
+  void completeStillIfDone();
   /// Whether the mean specific force is within kFaceTolerance of a body axis.
   bool onAFace() const;
   void completeStill();
@@ -234,6 +242,7 @@ class Session : public QObject {
   std::vector<double> rotationTimes_;
   std::vector<double> stepExtras_;  ///< per step: its time beyond the planned turn and dwell
   double plannedSinceRotation_ = 0.0;  ///< planned time from the last turn's start to the next
+  bool waitedSinceRotation_ = false;   ///< for a plan or an answer, since the last turn began
   Guidance guidance_;
   AttitudeTracker tracker_{earth::Site{}, Quaternion::Identity()};
 };

@@ -63,6 +63,13 @@ SessionController::SessionController(QObject* parent) : QObject(parent) {
   flushTimer_.setInterval(kFlushIntervalMs);
   connect(&flushTimer_, &QTimer::timeout, this, &SessionController::flushFolder);
   connect(&session_, &Session::replanNeeded, this, &SessionController::onReplanNeeded);
+  // A simulated unit waits while the operator answers the offer (it would make data as
+  // fast as it goes meanwhile).
+  connect(&session_, &Session::stateChanged, this, [this](SessionState state) {
+    if (state == SessionState::ExtraTurnsOffered && session_.replanPolicy().askBeforeExtraTurns && source_ &&
+        source_->makesRequestedTurns())
+      source_->stop();
+  });
   connect(&session_, &Session::planChanged, this, [this]() {
     if (!writer_) return;
     try {
@@ -85,7 +92,6 @@ void SessionController::newSession(const SensorSpec& spec) {
   result_.reset();
   partial_ = false;
   truth_.reset();
-  replanRequest_.reset();
   held_.clear();
   snapshotWritten_ = -1.0;
   recentTimes_.clear();
@@ -176,7 +182,10 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
     if (source_->makesRequestedTurns()) held_.clear();  // void: the source makes the turn after session_.time()
   });
   session_.setSourceMakesTurns(source_->makesRequestedTurns());
-  session_.setReplanPolicy(source_->isLive() ? replanPolicy_ : ReplanPolicy{});
+  // A replay follows the log's turns where they leave the plan, and asks for no more.
+  ReplanPolicy replay;
+  replay.wrongFace = replanPolicy_.wrongFace;
+  session_.setReplanPolicy(source_->isLive() ? replanPolicy_ : replay);
   status_.source = source_->description();
   status_.filterRunning = true;
   session_.start();
@@ -207,7 +216,7 @@ bool SessionController::openSaved(const QString& folder, double speed) {
 
 void SessionController::onSamples(const SampleBatch& batch) {
   if (!session_.isRunning()) return;
-  if (session_.replanPending() && !held_.empty()) {  // the session waits for its plan
+  if (session_.waitsForPlan()) {  // given to the session once its plan came
     held_.insert(held_.end(), batch.begin(), batch.end());
     return;
   }
@@ -215,8 +224,7 @@ void SessionController::onSamples(const SampleBatch& batch) {
   // source then makes, are not part of the session.
   const std::size_t used = session_.process(batch);
   const SampleBatch samples = used == batch.size() ? batch : SampleBatch(batch.begin(), batch.begin() + long(used));
-  if (session_.replanPending() && used < batch.size())
-    held_.assign(batch.begin() + long(used), batch.end());  // given to the session once its plan came
+  if (session_.waitsForPlan()) held_.assign(batch.begin() + long(used), batch.end());
   if (writer_) writer_->append(samples);
   if (filter_) filter_->push(samples);
   measureRate(samples);
@@ -224,7 +232,11 @@ void SessionController::onSamples(const SampleBatch& batch) {
   emit statusChanged(status_);
 }
 
-void SessionController::acceptExtraTurns() { session_.acceptExtraTurns(); }
+void SessionController::acceptExtraTurns() {
+  if (session_.state() != SessionState::ExtraTurnsOffered) return;
+  session_.acceptExtraTurns();  // the turn asked for first, where the source stopped
+  if (source_ && source_->makesRequestedTurns()) source_->start();
+}
 
 void SessionController::declineExtraTurns() {
   session_.declineExtraTurns();
@@ -236,14 +248,12 @@ void SessionController::onReplanNeeded(const ReplanRequest& request) {
     session_.replanFailed();
     return;
   }
-  replanRequest_ = request;
   filter_->requestCovariance(request.at);
 }
 
 void SessionController::onCovariance(const LiveCovariance& covariance) {
-  if (!replanRequest_ || !session_.isRunning()) return;
-  const ReplanRequest request = *replanRequest_;
-  replanRequest_.reset();
+  if (!session_.pendingReplan() || !session_.isRunning()) return;
+  const ReplanRequest request = *session_.pendingReplan();
   if (!covariance.valid) {
     emit problem(tr("cannot plan from here: the filter does not run; the session goes on with the plan so far"));
     session_.replanFailed();
@@ -294,8 +304,16 @@ void SessionController::endSource() {
   }
 }
 
+void SessionController::releaseHeld() {
+  if (held_.empty()) return;
+  if (writer_) writer_->append(held_);
+  if (filter_) filter_->push(held_);
+  held_.clear();
+}
+
 void SessionController::onDataComplete() {
   endSource();
+  releaseHeld();
   session_.markFinishing();
   flushFolder();
   if (filter_) filter_->finish();
@@ -338,6 +356,7 @@ void SessionController::onSourceFailed(const QString& reason) {
 
 void SessionController::stop() {
   endSource();
+  releaseHeld();
   if (session_.isRunning() || session_.state() == SessionState::Finishing) session_.stop();
   flushFolder();
   flushTimer_.stop();
@@ -357,6 +376,7 @@ void SessionController::stopWithPartialResult() {
     return;
   }
   endSource();
+  releaseHeld();
   session_.stop();
   flushFolder();
   partial_ = true;

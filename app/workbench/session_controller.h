@@ -69,8 +69,8 @@ class SessionController : public QObject {
   /// The result is that of a session stopped early.
   bool resultIsPartial() const { return partial_; }
 
-  /// When the sessions started from now on re-plan (session.h); a replay never does
-  /// (DataSource::isLive). None by default. The plan starts from the live filter's
+  /// When the sessions started from now on re-plan (session.h); a replay only follows
+  /// its log's turns where they leave the plan (DataSource::isLive). None by default. The plan starts from the live filter's
   /// covariance where the session asked for it (planPathFrom), and a new plan is written
   /// to the folder's plan.json.
   void setReplanPolicy(const ReplanPolicy& policy) { replanPolicy_ = policy; }
@@ -106,6 +106,8 @@ class SessionController : public QObject {
   void onSamples(const SampleBatch& samples);
   void onReplanNeeded(const ReplanRequest& request);
   void onCovariance(const LiveCovariance& covariance);
+  /// The samples held for the session go to the folder and the filter (the session ends).
+  void releaseHeld();
   void onDataComplete();
   void onFilterFinished(const UnitCalibration& calibration);
   void onFilterFailed(const QString& reason);
@@ -130,7 +132,6 @@ class SessionController : public QObject {
   bool partial_ = false;  ///< the filter finishes, or finished, a session stopped early
   std::optional<TermVector> truth_;
   ReplanPolicy replanPolicy_;
-  std::optional<ReplanRequest> replanRequest_;  ///< waiting for the filter's covariance
   SampleBatch held_;  ///< samples the session could not take before its plan came
 };
 

@@ -191,13 +191,12 @@ class TestReplanning : public QObject {
     }
     QCOMPARE(controller.session().plan()->steps.size(), offer->steps.size());
     QCOMPARE(below, 0);
-    // Made at once, the offer predicts the filter; the operator's answer may come after
-    // more still data, which only helps.
+    // The offer predicts the filter (the simulated unit makes no data while the
+    // operator answers).
     const double worst = worstRelativeDifference(run.final.sigma, offer->finalSigma, spec.termCount());
     qInfo("%zu extra turns; worst sigma against the offer's prediction: %.2f %%",
           offer->steps.size() - shortPath.turns.size(), 100.0 * worst);
-    if (!ask) QVERIFY2(worst < 0.01, qPrintable(QString::number(worst)));
-    for (int i = 0; i < spec.termCount(); ++i) QVERIFY(run.final.sigma(i) <= 1.01 * offer->finalSigma(i));
+    QVERIFY2(worst < 0.01, qPrintable(QString::number(worst)));
   }
 };
 

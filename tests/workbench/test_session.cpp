@@ -1,6 +1,6 @@
 // The session state machine on scripted motion: the countdown of a still period, a still
 // period started again after a bump, the turn asked for, a wrong face and its recovery,
-// progress to the end.
+// progress to the end; and, re-planning, a wrong face taken as made.
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -117,6 +117,70 @@ class TestSession : public QObject {
     QCOMPARE(session.guidance().progress, 1.0);
     // One per step: the turn onto the right face after the wrong one belongs to step 1.
     QCOMPARE(session.rotationTimes().size(), std::size_t(2));
+  }
+
+  void aWrongFaceIsTakenAsMadeAndPlannedFrom_data() {
+    QTest::addColumn<bool>("planComes");
+    QTest::newRow("a plan comes") << true;
+    QTest::newRow("no plan can be made") << false;
+  }
+
+  void aWrongFaceIsTakenAsMadeAndPlannedFrom() {
+    // With re-planning on, a turn about -x where +x was planned is taken as made: no
+    // undo; the session asks for a plan from +y down and rests until it comes and 2 s
+    // (the dwell here) passed; without one it goes on with the planned +y turn.
+    QFETCH(bool, planComes);
+    Session session;
+    session.setSpec(spec_);
+    session.setPlan(twoTurnPlan(spec_));
+    ReplanPolicy policy;
+    policy.wrongFace = true;
+    session.setReplanPolicy(policy);
+    QSignalSpy requests(&session, &Session::replanNeeded);
+    QSignalSpy turns(&session, &Session::turnRequested);
+    session.start();
+    const double rate = spec_.sampleRate;
+    Trajectory script(siteOf(spec_), levelAttitude(spec_.site.heading));
+    script.addStill(61.0);
+    script.addTurn(-Eigen::Vector3d::UnitX(), 90.0 * units::kDeg, 10.0, nominalTurnProfile(10.0));
+    script.addStill(40.0);  // until 111 s
+    session.process(samplesOf(script, rate, 0.0, 75.0));
+    QCOMPARE(session.state(), SessionState::Dwell);
+    QCOMPARE(requests.count(), 1);
+    const auto request = qvariant_cast<ReplanRequest>(requests.front().front());
+    QCOMPARE(request.made.size(), std::size_t(1));
+    QCOMPARE(request.made[0].turn.axis, (SignedAxis{0, -1}));
+    QCOMPARE(QString::fromStdString(downAxis(request.attitude).name()), QStringLiteral("+y"));
+    QVERIFY(request.stillUntil >= request.at + Session::kReplanSettle);
+    // Until the plan comes: the made turn, then the planned +y turn from the new face.
+    QCOMPARE(session.plan()->steps.size(), std::size_t(2));
+    QCOMPARE(session.plan()->steps[1].turn.axis, (SignedAxis{1, 1}));
+    QCOMPARE(session.guidance().instruction, QStringLiteral("hold still: planning the next turns from here"));
+    // It takes no sample past stillUntil before the plan comes.
+    const std::vector<ImuSample> later = samplesOf(script, rate, 75.01, 90.0);
+    const std::size_t used = session.process(later);
+    QVERIFY(used < later.size());
+    QVERIFY(session.waitsForPlan());
+    QVERIFY(std::abs(session.time() - request.stillUntil) < 1.0 / rate + 1e-9);
+    QCOMPARE(session.process(later), std::size_t(0));
+    QCOMPARE(turns.count(), 1);
+    if (planComes) {
+      Plan plan = *session.plan();
+      plan.steps.resize(1);
+      PlannedStep next;
+      next.turn = Turn{SignedAxis{2, 1}, 90.0 * units::kDeg, 9.0 * units::kDeg, 5.0};
+      next.replanned = true;
+      plan.steps.push_back(next);
+      session.replan(plan);
+    } else {
+      session.replanFailed();
+    }
+    session.process(later);  // the turn is asked for at once (or at the next sample)
+    QCOMPARE(session.state(), SessionState::Rotate);
+    QCOMPARE(turns.count(), 2);
+    QCOMPARE(session.guidance().instruction,
+             planComes ? QStringLiteral("rotate +90° about +z") : QStringLiteral("rotate +90° about +y"));
+    QVERIFY(!session.pendingReplan());
   }
 
   void ignoresSamplesUnlessRunning() {

@@ -117,9 +117,8 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     // half the propagation, the update, the other half. An update merged at the step's
     // end would credit the whole step's drift to every one of its updates; in the middle
     // the error is second order in the step (0.2 % of sigma at 1 s, against 11 % at
-    // 0.5 s at the end: README). One update, or the zero-rotation update of a core
-    // (which belongs to the whole interval it integrates), is made at the end, as the
-    // filter does.
+    // 0.5 s at the end: README). One update is made at the end, as the filter does, and
+    // so are a core's (kCoreStep): its zero-rotation update belongs to the whole step.
     const bool split = updates > 1.0 && !inCore && !dense_;
     const double propagated = split ? 0.5 * T : T;
     const Transition Phi = discretize(errorDynamics(p), propagated);

@@ -37,7 +37,9 @@ class CovarianceAnalysis {
   /// settles again within a second or so after it.
   static constexpr double kCarriedStep = 0.2;  ///< s
   /// At most this step in the core of a still, where models with G make their
-  /// zero-rotation update (at the end of the step, unlike the zero-motion updates).
+  /// zero-rotation update: a core's steps are not split (the zero-rotation update
+  /// belongs to the whole step it integrates), so their zero-motion updates are merged
+  /// at the step's end too, a first-order error that this short step keeps small.
   static constexpr double kCoreStep = 0.2;  ///< s
 
   /// step: the propagation step (s); 0 or less: one step per filter update. dense: the
