@@ -454,8 +454,8 @@
         <translation>实际：于 %1，转动 %2</translation>
     </message>
     <message>
-        <source>re-planned during the session</source>
-        <translation>会话中重新规划</translation>
+        <source>then %1 down · re-planned</source>
+        <translation>之后 %1 朝下 · 重新规划</translation>
     </message>
 </context>
 <context>

@@ -55,8 +55,9 @@ QStringList captionLines(const ReportInput& input, int index) {
     const auto& [start, end] = input.run.turns[std::size_t(index)];
     lines << Report::tr("actual: at %1, turn %2").arg(secondsText(start, locale), secondsText(end - start, locale));
   }
-  lines << Report::tr("then %1 down").arg(widgets::axisText(step.downAfter));
-  if (step.replanned) lines << Report::tr("re-planned during the session");
+  // Six lines fit: a step planned as the session went says so on a short one.
+  lines << (step.replanned ? Report::tr("then %1 down · re-planned") : Report::tr("then %1 down"))
+               .arg(widgets::axisText(step.downAfter));
   if (input.planPredicted) {
     int lowest = 0;
     step.observability.head(input.spec.termCount()).minCoeff(&lowest);
