@@ -299,10 +299,16 @@ void Session::takeTurnsMade(const std::vector<Turn>& turns, const Quaternion& at
   // The planned turns after it stay, from the face the unit is on, until a new plan comes
   // (or none can be made).
   steps.insert(steps.end(), plan_->steps.begin() + long(step_) + 1, plan_->steps.end());
-  plan_->steps = steps;
-  refreshSteps();
+  Plan changed = *plan_;
+  changed.steps = steps;
   step_ = made;
   attitude_ = attitude;
+  replacePlan(changed);
+}
+
+void Session::replacePlan(const Plan& plan) {
+  plan_ = plan;
+  refreshSteps();
   emit planChanged();
 }
 
@@ -349,9 +355,7 @@ void Session::replan(const Plan& plan) {
     publishGuidance();
     return;
   }
-  plan_ = plan;
-  refreshSteps();
-  emit planChanged();
+  replacePlan(plan);
   completeStillIfDone();
   publishGuidance();
 }
@@ -371,11 +375,10 @@ void Session::replanFailed() {
 
 void Session::acceptExtraTurns() {
   if (state_ != SessionState::ExtraTurnsOffered || !offer_) return;
-  plan_ = *offer_;
+  const Plan offered = *offer_;
   offer_.reset();
   endChecked_ = false;
-  refreshSteps();
-  emit planChanged();
+  replacePlan(offered);
   enterRotate();
   publishGuidance();
 }

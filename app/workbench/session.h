@@ -196,6 +196,8 @@ class Session : public QObject {
   void requestReplan(ReplanRequest::Reason reason);
   /// plan_'s sequence, the nominal attitudes and the faces down from its steps.
   void refreshSteps();
+  /// `plan` is the plan from now on (planChanged).
+  void replacePlan(const Plan& plan);
   /// A still period that is done (a plan was waited for): what follows it.
   void completeStillIfDone();
   /// Whether the mean specific force is within kFaceTolerance of a body axis.

@@ -83,9 +83,9 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     // part of a turn, and with the zero-rotation update at the ends of each still's
     // core, whose steps are at most kCoreStep.
     const TrajectorySegment& segment = trajectory.segmentAt(t + 0.5 * updateInterval_);
-    double step = segment.angle != 0.0 ? std::min(step_, segment.duration / kStepsPerTurn) : step_;
-    if (segment.angle == 0.0)
-      step = std::min(step, std::max(updateInterval_, kStillStepGrowth * (t - segment.t0)));
+    double step = std::min(step_, segment.angle != 0.0
+                                      ? segment.duration / kStepsPerTurn
+                                      : std::max(updateInterval_, kStillStepGrowth * (t - segment.t0)));
     double end = std::min(t1, segment.t0 + segment.duration);
     bool inCore = false;
     if (zeroRotation_ && segment.angle == 0.0) {

@@ -37,7 +37,7 @@ PlanTree::PlanTree(const SensorSpec& spec, const PlanOptions& options, std::opti
       analysis_(spec, options.reference ? 0.0 : options.step, options.reference),
       candidates_(candidateTurns(spec, options)) {
   shortestTurn_ = std::numeric_limits<double>::infinity();
-  for (const Turn& t : candidates_) shortestTurn_ = std::min(shortestTurn_, t.duration() + t.dwell + options.settle);
+  for (const Turn& t : candidates_) shortestTurn_ = std::min(shortestTurn_, stepTime(t));
 }
 
 Quaternion PlanTree::after(const Quaternion& attitude, std::size_t candidate) const {
@@ -147,7 +147,7 @@ std::vector<std::size_t> PlanTree::faceCover(const PlanNode& node) const {
 
 double PlanTree::finishTime(const PlanNode& node) const {
   double t = node.time + spec_.plan.finalStill;
-  for (std::size_t c : faceCover(node)) t += candidates_[c].duration() + candidates_[c].dwell + options_.settle;
+  for (std::size_t c : faceCover(node)) t += stepTime(candidates_[c]);
   return t;
 }
 

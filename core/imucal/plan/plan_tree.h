@@ -47,6 +47,8 @@ class PlanTree {
   const std::vector<Turn>& candidates() const { return candidates_; }
   /// The shortest candidate turn with its dwell and the options' settle (s).
   double shortestTurn() const { return shortestTurn_; }
+  /// How long a step of `turn` takes: the turn, its dwell and the options' settle (s).
+  double stepTime(const Turn& turn) const { return turn.duration() + turn.dwell + options_.settle; }
 
   /// The attitude after candidate `candidate` from `attitude`.
   Quaternion after(const Quaternion& attitude, std::size_t candidate) const;
