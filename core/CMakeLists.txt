@@ -14,6 +14,7 @@ add_library(imucal_core STATIC
   imucal/signal/strapdown.cpp
   imucal/signal/attitude_tracker.cpp
   imucal/signal/allan.cpp
+  imucal/signal/still_noise.cpp
   imucal/signal/still_detector.cpp
   imucal/signal/turn_detector.cpp
   imucal/signal/held_poses.cpp
@@ -44,6 +45,7 @@ add_library(imucal_core STATIC
   # calibration: a unit's calibration in stages and its model checks
   imucal/calibration/unit_calibration.cpp
   imucal/calibration/model_check.cpp
+  imucal/calibration/model_options.cpp
 )
 target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the planner weighs its candidates on all cores

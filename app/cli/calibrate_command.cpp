@@ -100,9 +100,10 @@ int runCalibrate(const QStringList& arguments) {
       std::fprintf(stderr, "imucal calibrate: no result: the estimates are not trustworthy\n");
       return int(kJobFailed);
     }
-    io::writeCalibrationResult(outPath, calibration, spec, logPath);
+    // The spec in force: with the model options the log decided (a G decided on adds nine terms).
+    io::writeCalibrationResult(outPath, calibration, calibration.spec, logPath);
     std::printf("  result -> %s\n", outPath.c_str());
-    printResult(run, spec, truth);
+    printResult(run, calibration.spec, truth);
     return int(kDone);
   });
 }

@@ -36,7 +36,7 @@ int runInspect(const QStringList& arguments) {
     const SensorSpec spec = io::readSensorSpec(specPath);
     const io::ImuLog log = io::readImuLog(logPath, spec);
     const double duration = log.samples.back().t - log.samples.front().t;
-    const double g = earth::normalGravity(spec.site.latitude, spec.site.height);
+    const double g = spec.gravity();
 
     std::printf("imucal inspect: %s\n  %zu samples at %.6g Hz, %.2f s\n", logPath.c_str(),
                 log.samples.size(), log.sampleRate, duration);

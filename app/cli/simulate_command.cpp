@@ -41,7 +41,7 @@ void printStillPeriods(const Trajectory& trajectory, const std::vector<ImuSample
   std::printf("\n  still period  from (s)  to (s)  down  mean |f| (m/s^2)\n");
   int n = 0;
   for (const TrajectorySegment& seg : trajectory.segments()) {
-    if (seg.angle != 0.0) continue;
+    if (!seg.isStill()) continue;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int count = 0;
     for (const ImuSample& s : samples)

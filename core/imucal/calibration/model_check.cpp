@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "imucal/filter/error_state_model.h"
-#include "imucal/signal/allan.h"
+#include "imucal/signal/still_noise.h"
 #include "imucal/model/chi_square.h"
+#include "imucal/model/attitude.h"
 #include "imucal/model/earth.h"
 #include "imucal/signal/held_poses.h"
 #include "imucal/coarse/multi_position.h"
@@ -22,30 +24,15 @@ ChiSquareCheck chiSquareCheck(double chiSquare, double dof) {
   return {chiSquare, dof, dof > 0.0 ? chiSquareQuantile(dof, kNormal99) : 0.0};
 }
 
-/// RMS over the axes of the Allan deviation at 1 s of one sensor's samples [first, end).
-double allanAtOneSecond(const std::vector<ImuSample>& samples, std::size_t first, std::size_t end, bool gyro) {
-  const double dt = (samples[end - 1].t - samples[first].t) / static_cast<double>(end - 1 - first);
-  const int m = static_cast<int>(std::lround(1.0 / dt));
-  double sum = 0.0;
-  for (int axis = 0; axis < 3; ++axis) {
-    std::vector<double> x;
-    x.reserve(end - first);
-    for (std::size_t k = first; k < end; ++k) x.push_back(gyro ? samples[k].gyro(axis) : samples[k].accel(axis));
-    sum += std::pow(allanDeviation(x, dt, m), 2);
-  }
-  return std::sqrt(sum / 3.0);
-}
-
 NoiseCheck checkNoise(const std::vector<ImuSample>& samples, std::size_t first, const SensorSpec& spec) {
   NoiseCheck check;
   std::size_t end = first;
   while (end < samples.size() && samples[end].t - samples[first].t < spec.filter.startStill) ++end;
-  if (end - first < 3 || samples[end - 1].t - samples[first].t < 2.0) return check;
-  // White noise of density N has an Allan deviation of N / sqrt(tau): at tau = 1 s, N.
-  check.gyroDensity = allanAtOneSecond(samples, first, end, true);
-  check.accelDensity = allanAtOneSecond(samples, first, end, false);
-  if (!std::isfinite(check.gyroDensity) || !std::isfinite(check.accelDensity)) return check;
+  const StillNoise noise = measureStillNoise(samples, first, end);
+  if (!noise.measured) return check;
   check.measured = true;
+  check.gyroDensity = noise.gyroDensity;
+  check.accelDensity = noise.accelDensity;
   if (spec.gyro.arw > 0.0) check.gyroRatio = check.gyroDensity / spec.gyro.arw;
   if (spec.accel.vrw > 0.0) check.accelRatio = check.accelDensity / spec.accel.vrw;
   return check;
@@ -67,32 +54,63 @@ Eigen::Matrix<double, 3, kTermCount> rateJacobian(const Eigen::Vector3d& w, cons
 /// rate by 30 to 60 deg/h; a second off each end leaves the noise and the Earth rate.
 constexpr double kStillCheckMargin = 1.0;
 
+/// d|f| / d(terms) at a pose's compensated specific force f: -u' (d Ba + d dKa f).
+Eigen::Matrix<double, 1, kTermCount> normJacobian(const Eigen::Vector3d& f) {
+  Eigen::Matrix<double, 3, kTermCount> J = Eigen::Matrix<double, 3, kTermCount>::Zero();
+  J.block<3, 3>(0, 3) = -Eigen::Matrix3d::Identity();
+  J.block<3, 6>(0, 15) = -accelMatrixJacobian(f);
+  return f.normalized().transpose() * J;
+}
+
 StillResidualCheck checkStills(const std::vector<ImuSample>& samples, const ErrorTerms& terms,
                                const TermMatrix& covariance, const SensorSpec& spec) {
   const MultiPositionOptions options;
   const std::vector<HeldPose> poses = findHeldPoses(samples, spec, options.minPoseDuration, kStillCheckMargin);
-  const double g = earth::normalGravity(spec.site.latitude, spec.site.height);
+  const double g = spec.gravity();
   const Eigen::Vector3d w_ie = earth::earthRateNav(spec.site.latitude);
+  const double hold = spec.handMotion.holdRate;
   StillResidualCheck check;
   double chi2 = 0.0, norm2 = 0.0, rate2 = 0.0;
+  // The norm residuals with a common offset of variance s^2 where the site's gravity is
+  // the formula's: r' (D + s^2 1 1')^-1 r = sum r^2 / d - s^2 (sum r / d)^2 / (1 + s^2 sum 1 / d).
+  const double offset = spec.site.gravity > 0.0 ? 0.0 : kNormalGravityError * kNormalGravityError;
+  double normSum = 0.0, normWeight = 0.0;
   for (const HeldPose& p : poses) {
     const double n = static_cast<double>(p.samples.size());
     const Eigen::Vector3d f = terms.compensateAccel(p.meanAccel), w = terms.compensateGyro(p.meanGyro, f);
     const Eigen::Vector3d up = f.normalized();
-    const double normSigma = std::max(up.cwiseAbs().dot(p.accelNoise) / std::sqrt(n), 1e-9);
+    const Eigen::Matrix<double, 1, kTermCount> Jn = normJacobian(f);
+    const double normVariance = std::pow(up.cwiseAbs().dot(p.accelNoise), 2) / n +
+                                (Jn * covariance * Jn.transpose())(0, 0) + 1e-18;
     const double normResidual = f.norm() - g;
-    chi2 += std::pow(normResidual / normSigma, 2);
+    chi2 += normResidual * normResidual / normVariance;
+    normSum += normResidual / normVariance;
+    normWeight += 1.0 / normVariance;
     norm2 += normResidual * normResidual;
-    const Eigen::Vector3d rate = w - w_ie.z() * up;
+    Eigen::Vector3d rate = w - w_ie.z() * up;
     const Eigen::Matrix<double, 3, kTermCount> J = rateJacobian(w, f);
-    const Eigen::Vector3d estimateVariance = (J * covariance * J.transpose()).diagonal();
-    for (int i = 0; i < 3; ++i) {
-      const double var = p.gyroNoise(i) * p.gyroNoise(i) / n + w_ie.y() * w_ie.y() * (1.0 - up(i) * up(i)) / 2.0 +
-                         estimateVariance(i) + 1e-18;
-      chi2 += rate(i) * rate(i) / var;
+    Eigen::Vector3d variance = (J * covariance * J.transpose()).diagonal();
+    for (int i = 0; i < 3; ++i)
+      variance(i) += p.gyroNoise(i) * p.gyroNoise(i) / n + w_ie.y() * w_ie.y() * (1.0 - up(i) * up(i)) / 2.0 + 1e-18;
+    if (hold > 0.0) {
+      // A hand turns the unit while it holds it: the accelerometers see the turn about the
+      // horizontal axes (w = du/dt x u), which is taken off the rate with its noise; the
+      // turn about the vertical they cannot see, and it counts with the hold rate.
+      const PoseTilt tilt = measurePoseTilt(samples, p);
+      const Eigen::Matrix3d U = skew(up);  // w = -[u x] du/dt
+      rate += U * tilt.slope;
+      variance += (U * tilt.noiseVariance.asDiagonal() * U.transpose()).diagonal() + hold * hold * up.cwiseAbs2();
     }
+    chi2 += rate.cwiseAbs2().cwiseQuotient(variance).sum();
     rate2 += rate.squaredNorm() / 3.0;
+    if (std::getenv("IMUCAL_DEBUG_CHECK"))
+      std::fprintf(stderr, "pose %.1f-%.1f n=%.0f up=(%.2f %.2f %.2f) norm %.4f z=%.1f | rate %.1f %.1f %.1f sd %.1f %.1f %.1f (deg/h) z2=%.1f\n",
+                   p.startTime, p.endTime, n, up.x(), up.y(), up.z(), normResidual, normResidual / std::sqrt(normVariance),
+                   rate.x() / units::kDegPerHour, rate.y() / units::kDegPerHour, rate.z() / units::kDegPerHour,
+                   std::sqrt(variance.x()) / units::kDegPerHour, std::sqrt(variance.y()) / units::kDegPerHour,
+                   std::sqrt(variance.z()) / units::kDegPerHour, rate.cwiseAbs2().cwiseQuotient(variance).sum());
   }
+  chi2 -= offset * normSum * normSum / (1.0 + offset * normWeight);
   check.poses = static_cast<int>(poses.size());
   if (check.poses == 0) return check;
   check.normRms = std::sqrt(norm2 / check.poses);

@@ -11,8 +11,6 @@ namespace imucal {
 
 namespace {
 
-
-/// One filter pass over the samples from `first`, compensated with `terms`.
 /// One filter pass over the samples from `first`, compensated with `terms`, with the
 /// prior of the raw unit's terms `prior`.
 CalibrationRun runPass(const std::vector<ImuSample>& samples, std::size_t first, const ErrorTerms& terms,
@@ -76,10 +74,15 @@ CalibrationStages stagesOf(const UnitCalibration& calibration) {
   stages.converged = calibration.converged;
   stages.inflation = calibration.check.inflation;
   stages.findings = calibration.check.findings;
+  stages.decisions = calibration.decisions;
   return stages;
 }
 
 std::size_t filterStartIndex(const std::vector<ImuSample>& samples, const SensorSpec& spec) {
+  return filterStartPeriod(samples, spec).first;
+}
+
+StillPeriod filterStartPeriod(const std::vector<ImuSample>& samples, const SensorSpec& spec) {
   const std::string needed = "the filter needs a still period of at least " + numberText(spec.filter.startStill, "%.1f") +
                              " s (filter.start_still_s) to start from";
   if (samples.size() < 2) throw CalibrationInputError(needed + ", and the log holds fewer than two samples");
@@ -87,7 +90,7 @@ std::size_t filterStartIndex(const std::vector<ImuSample>& samples, const Sensor
   const std::vector<StillPeriod> periods = findStillPeriods(samples, StillDetectorConfig::forSpec(spec), rate, 0.0);
   const StillPeriod* longest = nullptr;
   for (const StillPeriod& p : periods) {
-    if (p.endTime - p.startTime >= spec.filter.startStill) return p.first;
+    if (p.endTime - p.startTime >= spec.filter.startStill) return p;
     if (!longest || p.endTime - p.startTime > longest->endTime - longest->startTime) longest = &p;
   }
   if (!longest) throw CalibrationInputError(needed + ", and the unit is never still in the log");
@@ -111,20 +114,63 @@ class StageEvents {
   std::vector<FilterEvent> events_;
 };
 
+/// The coarse stage fitted with the turn closure sized from its own motions (the spec's
+/// where not auto), the fit with the closure in force.
+MultiPositionResult coarseWithClosure(const std::vector<ImuSample>& samples, SensorSpec& spec,
+                                      std::vector<ModelDecision>& decisions) {
+  MultiPositionResult coarse;
+  decisions.push_back(sizeTurnClosure(spec, [&](const SensorSpec& s) {
+    coarse = multiPositionCalibration(samples, s);
+    return coarse.motionMisfits;
+  }));
+  return coarse;
+}
+
+/// After the first pass, the turn closure (auto) sized again on the pass's accelerometer
+/// terms, which turn the poses' gravity directions far less than the coarse stage's (a
+/// closure below what those hide still biases the filter's gyro terms); the decision
+/// when the size changed, else null.
+const ModelDecision* refineTurnClosure(const std::vector<ImuSample>& samples, const CalibrationRun& run,
+                                       SensorSpec& spec, std::vector<ModelDecision>& decisions) {
+  if (spec.filter.turnClosureSetting != OptionSetting::Auto) return nullptr;
+  const double before = spec.filter.turnClosure;
+  const ErrorTerms terms = ErrorTerms::fromVector(run.final.estimate);
+  const ModelDecision closure = sizeTurnClosure(
+      spec, [&](const SensorSpec& s) { return motionMisfitsAt(samples, s, terms, run.covariance); });
+  const double after = spec.filter.turnClosure;
+  if (std::abs(after - before) <= 0.05 * before && (before == 0.0) == (after == 0.0)) return nullptr;
+  for (ModelDecision& d : decisions)
+    if (d.key == closure.key) {
+      d = closure;
+      return &d;
+    }
+  return nullptr;
+}
+
 /// Step 1: the coarse stage where the spec needs it; its terms are the first point.
-ErrorTerms runCoarseStage(const std::vector<ImuSample>& samples, const SensorSpec& spec, UnitCalibration& result,
+ErrorTerms runCoarseStage(const std::vector<ImuSample>& samples, SensorSpec& spec, UnitCalibration& result,
                           StageEvents& events) {
-  if (!coarseStageNeeded(spec)) {
+  const bool needed = coarseStageNeeded(spec);
+  if (!needed && spec.filter.turnClosureSetting != OptionSetting::Auto) {
+    result.decisions.push_back(decideTurnClosure({}, spec));
     result.coarseNotes.push_back("coarse stage not needed: the spec's prior is within the filter's linear range");
     return {};
   }
   try {
-    result.coarse = multiPositionCalibration(samples, spec);
+    result.coarse = coarseWithClosure(samples, spec, result.decisions);
   } catch (const MultiPositionError& e) {
+    result.decisions.push_back(
+        turnClosureUndecided(std::string("no coarse fit of the motions to tell from: ") + e.what(), spec));
+    if (!needed) return {};
     result.coarseStage = UnitCalibration::Coarse::Skipped;
     result.coarseNotes.push_back(std::string("coarse stage skipped: ") + e.what() +
                                  "; the filter runs on the raw samples, outside its linear range");
     events.warning(result.coarseNotes.back());
+    return {};
+  }
+  if (!needed) {  // fitted for the turn closure's evidence only
+    result.coarse.reset();
+    result.coarseNotes.push_back("coarse stage not needed: the spec's prior is within the filter's linear range");
     return {};
   }
   const MultiPositionResult& coarse = *result.coarse;
@@ -140,7 +186,7 @@ ErrorTerms runCoarseStage(const std::vector<ImuSample>& samples, const SensorSpe
 
 /// Steps 2 and 3: filter passes from `point` until one moves no term by more than
 /// kFixedPointChange sigma.
-void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTerms point, const SensorSpec& spec,
+void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTerms point, SensorSpec& spec,
                UnitCalibration& result, StageEvents& events) {
   const TermPrior prior = unitPrior(spec, result.coarse ? &*result.coarse : nullptr);
   for (int pass = 1; pass <= spec.filter.maxPasses; ++pass) {
@@ -155,7 +201,10 @@ void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTe
     events.info("pass " + std::to_string(pass) + ": the largest change " + numberText(p.largestChange(), "%.3f") +
                 " sigma (" + std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")");
     if (result.run.failed) return;
-    if (p.largestChange() < kFixedPointChange) {
+    const ModelDecision* changed = pass == 1 ? refineTurnClosure(samples, result.run, spec, result.decisions) : nullptr;
+    if (changed) events.info("model option sized again on the first pass's accelerometer terms: " + changed->text());
+    const bool modelChanged = changed != nullptr;
+    if (p.largestChange() < kFixedPointChange && !modelChanged) {
       result.converged = true;
       return;
     }
@@ -194,17 +243,27 @@ void checkAndInflate(const std::vector<ImuSample>& samples, std::size_t first, c
 
 }  // namespace
 
-UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const SensorSpec& spec) {
+UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const SensorSpec& userSpec) {
   UnitCalibration result;
   StageEvents events(samples.empty() ? 0.0 : samples.front().t);
+  SensorSpec spec = userSpec;
+  const StillPeriod start = filterStartPeriod(samples, spec);
+  const MultiPositionOptions poseOptions;
+  result.decisions = decideFromPoses(samples, start.first, start.last + 1,
+                                     findHeldPoses(samples, spec, poseOptions.minPoseDuration, poseOptions.poseMargin),
+                                     spec);
   const ErrorTerms point = runCoarseStage(samples, spec, result, events);
-  const std::size_t first = filterStartIndex(samples, spec);
+  for (const ModelDecision& d : result.decisions)
+    if (d.automatic) events.info("model option " + d.text());
+  result.spec = spec;
+  const std::size_t first = start.first;
   result.startTime = samples[first].t;
   if (first > 0)
     events.info("the filter starts at t = " + numberText(samples[first].t, "%.2f") +
                 " s, the first still period of at least " + numberText(spec.filter.startStill, "%.1f") +
                 " s (filter.start_still_s)");
   runPasses(samples, first, point, spec, result, events);
+  result.spec = spec;
   if (!result.run.failed) checkAndInflate(samples, first, spec, result, events);
   result.run.events.insert(result.run.events.begin(), events.events().begin(), events.events().end());
   return result;

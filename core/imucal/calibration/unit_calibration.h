@@ -2,9 +2,14 @@
 // The calibration of a unit from a log (DESIGN.md section 12), what `imucal calibrate`
 // and the workbench's final result run:
 //
+//  0. the model options the spec leaves "auto", decided from the log (model_options.h):
+//     noise, rotation during holds and g-sensitivity from the first still period and the
+//     held poses, then the turn closure from the coarse stage's motions; every later
+//     step works with the spec in force;
 //  1. the coarse stage (multi_position.h) where the spec's prior is too wide for the
 //     filter's first-order model (coarseStageNeeded); skipped, and said why, where the
-//     log's poses do not allow it;
+//     log's poses do not allow it. Where the turn closure is auto and the stage is not
+//     needed, it is fitted all the same for the closure's evidence, and not used;
 //  2. the filter (calibration_filter.h) on the samples compensated with the current
 //     terms; its estimates, residual terms of the compensated unit, composed exactly
 //     with the current terms (compose(), error_model.h), covariance J P J';
@@ -34,6 +39,7 @@
 
 #include "imucal/filter/calibration_filter.h"
 #include "imucal/calibration/model_check.h"
+#include "imucal/calibration/model_options.h"
 #include "imucal/coarse/multi_position.h"
 
 namespace imucal {
@@ -68,6 +74,10 @@ struct UnitCalibration {
   /// Whether the model fits; where it does not, run's sigmas (final, covariance and
   /// history) are multiplied by check.inflation.
   ModelCheck check;
+  /// What the log decided of the model options, and the spec in force after it: the one
+  /// the filter, the checks and a plan made from this session use.
+  std::vector<ModelDecision> decisions;
+  SensorSpec spec;
 };
 
 /// What the stages of a calibration did, as the result file, the report and the
@@ -82,6 +92,7 @@ struct CalibrationStages {
   bool converged = true;
   double inflation = 1.0;   ///< the sigmas' factor; 1: the model fits
   std::vector<std::string> findings;  ///< what the model checks found
+  std::vector<ModelDecision> decisions;  ///< the model options, as the log decided them
   bool mismatch() const { return inflation > 1.0; }
 };
 CalibrationStages stagesOf(const UnitCalibration& calibration);
@@ -106,9 +117,10 @@ TermPrior residualPrior(const TermPrior& prior, const ErrorTerms& point);
 /// diagonal only (for plots; the final covariance is carried whole).
 void composeSnapshot(CalibrationSnapshot& snapshot, const ErrorTerms& point);
 
-/// The index of the first sample of the first still period of at least
-/// filter.start_still_s. Throws CalibrationInputError when there is none, naming the
-/// longest there is.
+/// The first still period of at least filter.start_still_s, where the filter starts.
+/// Throws CalibrationInputError when there is none, naming the longest there is.
+StillPeriod filterStartPeriod(const std::vector<ImuSample>& samples, const SensorSpec& spec);
+/// The index of its first sample.
 std::size_t filterStartIndex(const std::vector<ImuSample>& samples, const SensorSpec& spec);
 
 }  // namespace imucal

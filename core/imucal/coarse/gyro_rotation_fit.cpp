@@ -7,6 +7,8 @@
 
 #include "imucal/model/attitude.h"
 #include "imucal/model/earth.h"
+#include "imucal/filter/error_state_model.h"
+#include "imucal/model/turn_closure.h"
 #include "imucal/coarse/least_squares.h"
 
 namespace imucal {
@@ -70,6 +72,35 @@ constexpr double kRateFloor = 1e-9;
 /// Per tangent axis, the 1-sigma of a pose's gravity direction from its scatter.
 double directionSigma(const HeldPose& p, double gravity) {
   return p.accelNoise.norm() / std::sqrt(3.0 * static_cast<double>(p.samples.size())) / gravity;
+}
+
+/// Per tangent axis, the variance of a pose's gravity direction that the accelerometer
+/// terms' covariance gives it: u = f / |f| with f = (I + dKa)^-1 (f~ - Ba), so
+/// du = -(I - u u') (dBa + d dKa f) / g to first order.
+double directionVarianceFromTerms(const Eigen::Vector3d& f, const Eigen::Matrix<double, 9, 9>& covariance,
+                                  double gravity) {
+  const Eigen::Vector3d u = f.normalized();
+  Eigen::Matrix<double, 3, 9> M;
+  M << Eigen::Matrix3d::Identity(), accelMatrixJacobian(f);
+  const Eigen::Matrix<double, 3, 9> J = (Eigen::Matrix3d::Identity() - u * u.transpose()) * M / gravity;
+  return (J * covariance * J.transpose()).trace() / 2.0;
+}
+
+/// int e dt over a motion (turn_closure.h), e from the mean force of each of the filter's
+/// update intervals, as the filter takes it.
+double motionExcessForce(const std::vector<ImuSample>& samples, const SampleRange& range,
+                         const SampleCompensation& c, const SensorSpec& spec, double gravity) {
+  const auto perInterval = static_cast<std::size_t>(
+      std::max(1.0, std::round(spec.sampleRate / std::min(spec.filter.updateRate, spec.sampleRate))));
+  const double noise = spec.accel.vrw * std::sqrt(spec.sampleRate / static_cast<double>(perInterval));
+  double sum = 0.0;
+  for (std::size_t k = range.first; k + perInterval <= range.last; k += perInterval) {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    for (std::size_t i = k + 1; i <= k + perInterval; ++i) f += c.force(samples[i].accel);
+    f /= static_cast<double>(perInterval);
+    sum += excessForce(f, gravity, noise) * (samples[k + perInterval].t - samples[k].t);
+  }
+  return sum;
 }
 
 }  // namespace
@@ -161,7 +192,7 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
                                  const SensorSpec& spec) {
   const Eigen::Vector3d w_ie = earth::earthRateNav(spec.site.latitude);
   const double vertical = w_ie.z(), horizontal = w_ie.y();
-  const double gravity = earth::normalGravity(spec.site.latitude, spec.site.height);
+  const double gravity = spec.gravity();
   const int motionRows = 3 * static_cast<int>(motions.size());
   const int biasRows = 3 * static_cast<int>(poses.size());
 
@@ -175,6 +206,24 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
 
   std::vector<PoseGravity> directions(poses.size());
   std::vector<Eigen::Vector3d> poseForce(poses.size());
+  std::vector<MotionMisfit> misfits(motions.size());
+  const SampleCompensation accelOnly = compensationOf(accel);
+  const auto poseDirectionVariance = [&](const HeldPose& p) {
+    return std::pow(directionSigma(p, gravity), 2) +
+           directionVarianceFromTerms(accelOnly.force(p.meanAccel), accel.accelCovariance, gravity);
+  };
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    const double T = samples[motions[m].samples.last].t - samples[motions[m].samples.first].t;
+    misfits[m].noiseVariance = poseDirectionVariance(poses[motions[m].from]) +
+                               poseDirectionVariance(poses[motions[m].from + 1]) +
+                               spec.gyro.arw * spec.gyro.arw * T + std::pow(horizontal * T, 2) +
+                               std::pow(kRateFloor * T, 2);
+    misfits[m].excessForce = motionExcessForce(samples, motions[m].samples, accelOnly, spec, gravity);
+  }
+  const auto motionSigma = [&](std::size_t m) {
+    return std::sqrt(misfits[m].noiseVariance +
+                     turnClosureVariance(spec.filter.turnClosure, misfits[m].excessForce, gravity, 1.0));
+  };
   LeastSquaresProblem problem;
   problem.parameterCount = fitted;
   problem.residualCount = motionRows + biasRows;
@@ -188,14 +237,9 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
     Eigen::Matrix<double, 3, kGyroTermCount> dv;
     for (std::size_t m = 0; m < motions.size(); ++m) {
       const PoseMotion& motion = motions[m];
-      const HeldPose& a = poses[motion.from];
-      const HeldPose& b = poses[motion.from + 1];
       const Eigen::Vector3d uA = directions[motion.from].last, uB = directions[motion.from + 1].first;
       const Eigen::Vector3d v = turnThroughMotion(samples, motion.samples, terms, uA, J ? &dv : nullptr);
-      const double T = samples[motion.samples.last].t - samples[motion.samples.first].t;
-      const double sigma = std::sqrt(std::pow(directionSigma(a, gravity), 2) + std::pow(directionSigma(b, gravity), 2) +
-                                     spec.gyro.arw * spec.gyro.arw * T + std::pow(horizontal * T, 2) +
-                                     std::pow(kRateFloor * T, 2));
+      const double sigma = motionSigma(m);
       // All three differences: |u_B - v| = 2 sin(angle / 2) grows up to 180 deg, where
       // the two across u_B would vanish again; along u_B it is second order.
       const auto row = static_cast<Eigen::Index>(3 * m);
@@ -258,6 +302,16 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
   out.covariance.diagonal().head<3>().array() += horizontal * horizontal / 2.0;
   out.varianceFactor = fit.varianceFactor();
   out.motions = static_cast<int>(motions.size());
+  // Each motion's misfit at the solution, and its leverage tr(J_m P J_m') (whitened).
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J;
+  problem.evaluate(x, r, &J);
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    const auto row = static_cast<Eigen::Index>(3 * m);
+    misfits[m].residual = r.segment<3>(row) * motionSigma(m);
+    misfits[m].leverage = (J.middleRows(row, 3) * fit.covariance * J.middleRows(row, 3).transpose()).trace();
+  }
+  out.misfits = std::move(misfits);
   double sum = 0.0;
   for (const PoseMotion& motion : motions) {
     const Eigen::Vector3d v = turnThroughMotion(samples, motion.samples, solved, directions[motion.from].last);

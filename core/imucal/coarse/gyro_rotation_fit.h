@@ -45,6 +45,18 @@ struct PoseMotion {
   SampleRange samples;
 };
 
+/// How one motion fits, for sizing the turn closure (model_options.h): its residual
+/// u_B - R' u_A (unit vectors), the variance per axis its noise and the horizontal Earth
+/// rate give it, the specific force beyond gravity it holds (int e dt, turn_closure.h,
+/// m/s), and its leverage: the trace over its rows of the fit's hat matrix, the share of
+/// its residual that the fitted terms took.
+struct MotionMisfit {
+  Eigen::Vector3d residual = Eigen::Vector3d::Zero();
+  double noiseVariance = 0.0;
+  double excessForce = 0.0;
+  double leverage = 0.0;
+};
+
 struct GyroRotationFit {
   Eigen::Vector3d bias = Eigen::Vector3d::Zero();
   Eigen::Matrix3d matrix = Eigen::Matrix3d::Zero();  ///< dKg
@@ -53,6 +65,7 @@ struct GyroRotationFit {
   double directionRms = 0.0;    ///< RMS angle between measured and turned gravity (rad)
   double varianceFactor = 1.0;  ///< chi^2 per degree of freedom (the sigmas hold max(1, it))
   int motions = 0;
+  std::vector<MotionMisfit> misfits;  ///< per motion, in the order given
 
   /// Prior sigma over fit sigma per term.
   GyroTermVector determination(const SensorSpec& spec) const;
@@ -66,6 +79,9 @@ struct PoseCompensation {
   GyroTermVector gyro = GyroTermVector::Zero();
   Eigen::Vector3d accelBias = Eigen::Vector3d::Zero();
   Eigen::Matrix3d accelMatrix = Eigen::Matrix3d::Zero();
+  /// The accelerometer terms' covariance (Ba, dKa as in accel_pose_fit.h): their error
+  /// turns each pose's gravity direction, which a motion's residual holds too.
+  Eigen::Matrix<double, 9, 9> accelCovariance = Eigen::Matrix<double, 9, 9>::Zero();
 };
 
 /// v = R' u, R the rotation the compensated gyro integrates over `range` (body at its

@@ -1,6 +1,7 @@
 #include "imucal/coarse/multi_position.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -60,7 +61,7 @@ MultiPositionResult multiPositionCalibration(const std::vector<ImuSample>& sampl
                              numberText(options.minPoseDuration, "%.1f") +
                              " s; the coarse stage needs a pose on every face, or at least " +
                              std::to_string(options.minSpreadPoses) + " poses spread over the sphere");
-  const double gravity = earth::normalGravity(spec.site.latitude, spec.site.height);
+  const double gravity = spec.gravity();
 
   // Accelerometer: the norm where it determines everything, else the faces, else what
   // the norm can do.
@@ -94,8 +95,10 @@ MultiPositionResult multiPositionCalibration(const std::vector<ImuSample>& sampl
   PoseCompensation compensation;
   compensation.accelBias = accel.bias;
   compensation.accelMatrix = accel.matrix;
+  compensation.accelCovariance = accel.covariance;
   const GyroRotationFit gyro = fitGyroRotations(samples, result.poses, result.motions, compensation, spec);
   result.directionRms = gyro.directionRms;
+  result.motionMisfits = gyro.misfits;
   result.gyroVarianceFactor = gyro.varianceFactor;
 
   ErrorTerms terms;
@@ -122,6 +125,23 @@ MultiPositionResult multiPositionCalibration(const std::vector<ImuSample>& sampl
     result.notes.push_back("not determined by the poses and motions (sigma above a third of the prior): " +
                            joined(undetermined));
   return result;
+}
+
+std::vector<MotionMisfit> motionMisfitsAt(const std::vector<ImuSample>& samples, const SensorSpec& spec,
+                                          const ErrorTerms& terms, const TermMatrix& covariance,
+                                          const MultiPositionOptions& options) {
+  const std::vector<HeldPose> poses = findHeldPoses(samples, spec, options.minPoseDuration, options.poseMargin);
+  if (poses.size() < 3) return {};
+  std::vector<std::string> notes;
+  const std::vector<PoseMotion> motions = measurableMotions(samples, poses, spec, notes);
+  PoseCompensation accel;
+  accel.accelBias = terms.accelBias;
+  accel.accelMatrix = terms.accelMatrix;
+  // Ba (terms 3-5) and dKa (15-20) in the order of accel_pose_fit.h.
+  const std::array<int, 9> index = {3, 4, 5, 15, 16, 17, 18, 19, 20};
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 9; ++j) accel.accelCovariance(i, j) = covariance(index[i], index[j]);
+  return fitGyroRotations(samples, poses, motions, accel, spec).misfits;
 }
 
 bool coarseStageNeeded(const SensorSpec& spec) {

@@ -51,6 +51,7 @@ struct MultiPositionResult {
   AccelCoarseMethod accelMethod = AccelCoarseMethod::GravityNorm;
   std::vector<HeldPose> poses;
   std::vector<PoseMotion> motions;  ///< the ones the gyro fit used
+  std::vector<MotionMisfit> motionMisfits;  ///< of each of those
   double gravityNormRmsRaw = 0.0;   ///< RMS of |f| - g over the poses used, raw (m/s^2)
   double gravityNormRms = 0.0;      ///< the same after the fit
   double directionRms = 0.0;        ///< gyro fit: RMS of the gravity direction misfit (rad)
@@ -71,6 +72,14 @@ class MultiPositionError : public std::runtime_error {
 
 MultiPositionResult multiPositionCalibration(const std::vector<ImuSample>& samples, const SensorSpec& spec,
                                              const MultiPositionOptions& options = {});
+
+/// The motions' misfits (gyro_rotation_fit.h) of a log with its accelerometer known as
+/// `terms` with `covariance` (a filter pass's, better than the coarse stage knows them),
+/// the gyro fitted again on them: what the turn closure is sized from once the filter has
+/// run (model_options.h). Empty where the log has fewer than three poses.
+std::vector<MotionMisfit> motionMisfitsAt(const std::vector<ImuSample>& samples, const SensorSpec& spec,
+                                          const ErrorTerms& terms, const TermMatrix& covariance,
+                                          const MultiPositionOptions& options = {});
 
 /// Whether the spec's prior is too wide for the filter's first-order model, so that a
 /// calibration needs the coarse stage first: the attitude error that one sigma of any

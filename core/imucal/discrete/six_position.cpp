@@ -59,7 +59,7 @@ class Solver {
       : samples_(samples), options_(options), result_(result) {
     const Eigen::Vector3d w = earth::earthRateNav(spec.site.latitude);
     earth_ = {w.z(), w.y()};
-    result_.gravity = earth::normalGravity(spec.site.latitude, spec.site.height);
+    result_.gravity = spec.gravity();
   }
 
   void solveAccel() {

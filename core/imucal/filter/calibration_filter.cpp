@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 
 #include "imucal/model/earth.h"
+#include "imucal/model/turn_closure.h"
 #include "imucal/sim/trajectory.h"
 #include "imucal/model/units.h"
 
@@ -71,6 +72,7 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode, co
       updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)),
       termCount_(spec.termCount()),
       zeroRotation_(spec.hasGSensitivity()),
+      gravity_(spec.gravity()),
       turns_(turningRateThreshold(spec)) {
   priorVariance_ = spec.termPriorSigma().cwiseAbs2();
   prior_ = prior.value_or(TermPrior{TermVector::Zero(), spec.termPriorSigma()});
@@ -240,6 +242,13 @@ void CalibrationFilter::propagateAndUpdate() {
   if (intervalSaturated_ > 0) {
     const double angle = spec_.gyro.range * intervalSaturated_ / spec_.sampleRate;
     Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() += angle * angle;
+  }
+  // Turn closure (turn_closure.h): a hand's motion turns the attitude by more than the
+  // gyro's noise, with the interval's specific force beyond gravity.
+  if (intervalTurning_ && spec_.filter.turnClosure > 0.0) {
+    const double forceNoise = spec_.accel.vrw * std::sqrt(spec_.sampleRate / n);
+    Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() +=
+        turnClosureVariance(spec_.filter.turnClosure, excessForce(point.f_b, gravity_, forceNoise), gravity_, T);
   }
 
   // Propagate: the navigation errors grow from themselves and the residual sensor terms.

@@ -167,6 +167,7 @@ class CalibrationFilter {
   int termCount_;  ///< 21, or 30 with g-sensitivity
   bool previousIntervalTurning_ = false;  ///< for the start of a carried turn
   bool zeroRotation_;                     ///< the zero-rotation update (models with G)
+  double gravity_;                        ///< the site's (m/s^2)
   std::deque<ImuSample> pending_;         ///< samples admitted, not yet processed
   std::deque<double> rotatingTimes_;      ///< times of admitted samples above kStillCoreRate
   bool intervalStillCore_ = true;         ///< every sample of the interval in a still core

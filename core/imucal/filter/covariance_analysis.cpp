@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "imucal/model/turn_closure.h"
 #include "imucal/sim/imu_simulator.h"
 
 namespace imucal {
@@ -14,6 +15,7 @@ CovarianceAnalysis::CovarianceAnalysis(const SensorSpec& spec, double step, bool
       turningThreshold_(turningRateThreshold(spec)),
       termCount_(spec.termCount()),
       zeroRotation_(spec.hasGSensitivity()),
+      gravity_(spec.gravity()),
       priorVariance_(spec.termPriorSigma().cwiseAbs2()) {
   step_ = step > 0.0 ? std::max(step, updateInterval_) : updateInterval_;
   if (spec.carried()) step_ = std::min(step_, std::max(kCarriedStep, updateInterval_));
@@ -122,7 +124,10 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     const bool split = updates > 1.0 && !inCore && !dense_;
     const double propagated = split ? 0.5 * T : T;
     const Transition Phi = discretize(errorDynamics(p), propagated);
-    const NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, spec_.gyro.arw, spec_.accel.vrw, propagated);
+    NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, spec_.gyro.arw, spec_.accel.vrw, propagated);
+    if (segment.angle != 0.0 && spec_.filter.turnClosure > 0.0)  // the filter's, from the true force
+      Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() += turnClosureVariance(
+          spec_.filter.turnClosure, excessForce(p.f_b, gravity_, 0.0), gravity_, propagated);
     if (dense_) propagateCovarianceDense(state.P, Phi, Qk, termCount_);
     else propagateCovariance(state.P, Phi, Qk, termCount_);
     if (inCore) updateStillRate(state.P, stillRateObservation(p, Phi, spec_.gyro.arw, T), termCount_);

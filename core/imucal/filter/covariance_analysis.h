@@ -68,6 +68,7 @@ class CovarianceAnalysis {
   double turningThreshold_;
   int termCount_;
   bool zeroRotation_;  ///< the filter's zero-rotation update at stills (models with G)
+  double gravity_;     ///< the site's (m/s^2)
   TermVector priorVariance_;
 
   /// The core of a still segment where the filter makes its zero-rotation update.

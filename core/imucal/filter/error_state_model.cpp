@@ -272,7 +272,7 @@ StateMatrix initialCovariance(const SensorSpec& spec, const Matrix3d& C_nb, cons
   P.bottomRightCorner<kSensorStateCount, kSensorStateCount>() = termSigma.cwiseAbs2().asDiagonal();
 
   // Tilt from levelling: phi_E = -(C df)_N / g, phi_N = (C df)_E / g, df = Ba + dKa f.
-  const double g = earth::normalGravity(spec.site.latitude, spec.site.height);
+  const double g = spec.gravity();
   Eigen::Matrix<double, 3, kSensorStateCount> dfJ = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();
   dfJ.block<3, 3>(0, 3) = Matrix3d::Identity();
   dfJ.block<3, 6>(0, 15) = accelMatrixJacobian(f_b);

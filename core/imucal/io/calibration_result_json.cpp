@@ -74,12 +74,25 @@ QJsonArray strings(const std::vector<std::string>& texts) {
   return a;
 }
 
+QJsonArray decisionsJson(const std::vector<ModelDecision>& decisions) {
+  QJsonArray a;
+  for (const ModelDecision& d : decisions)
+    a.append(QJsonObject{{QStringLiteral("key"), QString::fromStdString(d.key)},
+                         {QStringLiteral("name"), QString::fromStdString(d.name)},
+                         {QStringLiteral("automatic"), d.automatic},
+                         {QStringLiteral("on"), d.on},
+                         {QStringLiteral("value"), QString::fromStdString(d.value)},
+                         {QStringLiteral("evidence"), QString::fromStdString(d.evidence)}});
+  return a;
+}
+
 QJsonObject stagesJson(const CalibrationStages& stages) {
   return QJsonObject{{QStringLiteral("coarse"), QString::fromStdString(stages.coarse)},
                      {QStringLiteral("coarse_notes"), strings(stages.coarseNotes)},
                      {QStringLiteral("passes"), stages.passes},
                      {QStringLiteral("last_change_sigma"), stages.lastChange},
-                     {QStringLiteral("converged"), stages.converged}};
+                     {QStringLiteral("converged"), stages.converged},
+                     {QStringLiteral("model_options"), decisionsJson(stages.decisions)}};
 }
 
 QJsonObject modelCheckJson(const ModelCheck& check) {

@@ -100,6 +100,7 @@ class ResultReader {
       stages.passes = static_cast<int>(passes);
       stages.lastChange = number(s.value(QStringLiteral("last_change_sigma")), {"stages", "last_change_sigma"});
       stages.converged = boolean(s, {"stages", "converged"});
+      if (s.contains(QStringLiteral("model_options"))) readDecisions(array(s, {"stages", "model_options"}), stages);
     }
     if (root.contains(QStringLiteral("model_check"))) {
       const QJsonObject m = object(root, {"model_check"});
@@ -107,6 +108,31 @@ class ResultReader {
       if (stages.inflation < 1.0) source_.fail({"model_check", "sigma_inflation"}, "must be at least 1");
       stages.findings = strings(m, {"model_check", "findings"});
     }
+  }
+
+  /// stages.model_options: what the log decided of each model option (files written
+  /// before it have none).
+  void readDecisions(const QJsonArray& options, CalibrationStages& stages) const {
+    for (int k = 0; k < options.size(); ++k) {
+      const std::string at = indexed("model_options", k);
+      if (!options[k].isObject())
+        source_.fail({"stages", at}, "must be an object {\"key\", \"name\", \"automatic\", \"on\", \"value\", \"evidence\"}");
+      const QJsonObject o = options[k].toObject();
+      ModelDecision d;
+      d.key = requiredString(o, {"stages", at, "key"});
+      d.name = requiredString(o, {"stages", at, "name"});
+      d.automatic = boolean(o, {"stages", at, "automatic"});
+      d.on = boolean(o, {"stages", at, "on"});
+      d.value = optionalString(o, {"stages", at, "value"});
+      d.evidence = requiredString(o, {"stages", at, "evidence"});
+      stages.decisions.push_back(d);
+    }
+  }
+
+  std::string requiredString(const QJsonObject& parent, const KeyPath& path) const {
+    if (!parent.value(QString::fromStdString(path.back())).isString())
+      source_.fail(path, parent.contains(QString::fromStdString(path.back())) ? "must be a string" : "missing");
+    return optionalString(parent, path);
   }
 
   void readEvents(CalibrationRun& run) const {

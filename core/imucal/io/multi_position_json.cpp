@@ -34,7 +34,7 @@ QJsonObject multiPositionJson(const MultiPositionResult& result, const SensorSpe
   return QJsonObject{
       {QStringLiteral("method"), QStringLiteral("multi-position")},
       {QStringLiteral("accel_method"), norm ? QStringLiteral("gravity-norm") : QStringLiteral("face-vectors")},
-      {QStringLiteral("gravity_m_s2"), earth::normalGravity(spec.site.latitude, spec.site.height)},
+      {QStringLiteral("gravity_m_s2"), spec.gravity()},
       {QStringLiteral("determination"), determination},
       {QStringLiteral("residuals"),
        QJsonObject{{QStringLiteral("gravity_norm_rms_raw_m_s2"), result.gravityNormRmsRaw},

@@ -59,8 +59,6 @@ const std::vector<NumberKey>& numberKeys() {
        [](SensorSpec& s) { return &s.gyro.quantization; }},
       {"gyro", "range_deg_s", kDegPerSecond, Shape::One,
        [](SensorSpec& s) { return &s.gyro.range; }},
-      {"gyro", "g_sensitivity_deg_s_g", kDegPerSecond / kG, Shape::One,
-       [](SensorSpec& s) { return &s.gyro.gSensitivity; }},
       {"accel", "bias_mg", kMilliG, Shape::One, [](SensorSpec& s) { return &s.accel.bias; }},
       {"accel", "scale_ppm", kPpm, Shape::One, [](SensorSpec& s) { return &s.accel.scale; }},
       {"accel", "nonorth_arcsec", kArcsec, Shape::One,
@@ -78,6 +76,7 @@ const std::vector<NumberKey>& numberKeys() {
       {"site", "latitude_deg", kDeg, Shape::One, [](SensorSpec& s) { return &s.site.latitude; }},
       {"site", "height_m", 1.0, Shape::One, [](SensorSpec& s) { return &s.site.height; }},
       {"site", "heading_deg", kDeg, Shape::One, [](SensorSpec& s) { return &s.site.heading; }},
+      {"site", "gravity_m_s2", 1.0, Shape::One, [](SensorSpec& s) { return &s.site.gravity; }},
       {"filter", "attitude_sigma_arcmin", kArcmin, Shape::Three,
        [](SensorSpec& s) { return s.filter.attitudeSigma.data(); }},
       {"filter", "zupt_sigma_m_s", 1.0, Shape::One,
@@ -127,6 +126,42 @@ const std::vector<NumberKey>& numberKeys() {
       {"hand_motion", "lever_arm_m", 1.0, Shape::Three,
        [](SensorSpec& s) { return s.handMotion.leverArm.data(); }},
       {"hand_motion", "carry_m", 1.0, Shape::One, [](SensorSpec& s) { return &s.handMotion.carry; }},
+      {"simulation", "g_sensitivity_deg_s_g", kDegPerSecond / kG, Shape::One,
+       [](SensorSpec& s) { return &s.simulation.gSensitivity; }},
+      {"simulation", "hold_rate_deg_s", kDegPerSecond, Shape::One,
+       [](SensorSpec& s) { return &s.simulation.holdRate; }},
+      {"simulation", "turn_closure_deg", kDeg, Shape::One,
+       [](SensorSpec& s) { return &s.simulation.turnClosure; }},
+      {"simulation", "noise_factor", 1.0, Shape::One, [](SensorSpec& s) { return &s.simulation.noiseFactor; }},
+      {"simulation", "warm_up_drift_deg_h", kDegPerHour, Shape::One,
+       [](SensorSpec& s) { return &s.simulation.warmUpDrift; }},
+      {"simulation", "warm_up_time_s", 1.0, Shape::One, [](SensorSpec& s) { return &s.simulation.warmUpTime; }},
+  };
+  return keys;
+}
+
+/// The words an option key takes besides a number (DESIGN.md section 13).
+constexpr std::string_view kAuto = "auto";
+constexpr std::string_view kOff = "off";
+
+/// A model option of DESIGN.md section 13: "auto" (the default), "off" or a number in
+/// its display unit (0 is off).
+struct OptionKey {
+  std::string_view section;
+  std::string_view name;
+  double toSi;
+  double* (*field)(SensorSpec&);
+  OptionSetting* (*setting)(SensorSpec&);
+};
+
+const std::vector<OptionKey>& optionKeys() {
+  static const std::vector<OptionKey> keys = {
+      {"gyro", "g_sensitivity_deg_s_g", kDegPerSecond / kG, [](SensorSpec& s) { return &s.gyro.gSensitivity; },
+       [](SensorSpec& s) { return &s.gyro.gSensitivitySetting; }},
+      {"filter", "turn_closure_deg", kDeg, [](SensorSpec& s) { return &s.filter.turnClosure; },
+       [](SensorSpec& s) { return &s.filter.turnClosureSetting; }},
+      {"hand_motion", "hold_rate_deg_s", kDegPerSecond, [](SensorSpec& s) { return &s.handMotion.holdRate; },
+       [](SensorSpec& s) { return &s.handMotion.holdRateSetting; }},
   };
   return keys;
 }
@@ -155,6 +190,12 @@ constexpr std::string_view kTimeKey = "time";
 /// The values of log.time: a time or counter column, or none (rows at the sample rate).
 constexpr std::string_view kTimeFromColumn = "column";
 constexpr std::string_view kTimeFromRows = "rows";
+/// filter.noise: "auto" or "off" (DESIGN.md section 13); hand_motion.fixed_centre: a bool.
+constexpr std::string_view kFilterSection = "filter";
+constexpr std::string_view kNoiseKey = "noise";
+constexpr std::string_view kHandSection = "hand_motion";
+constexpr std::string_view kFixedCentreKey = "fixed_centre";
+constexpr std::string_view kCarryKey = "carry_m";
 
 struct KeyName {
   std::string_view section;
@@ -167,6 +208,9 @@ const std::vector<KeyName>& allKeys() {
     std::vector<KeyName> all = {{"", kNameKey}};
     for (const NumberKey& key : numberKeys()) all.push_back({key.section, key.name});
     for (const WholeNumberKey& key : wholeNumberKeys()) all.push_back({key.section, key.name});
+    for (const OptionKey& key : optionKeys()) all.push_back({key.section, key.name});
+    all.push_back({kFilterSection, kNoiseKey});
+    all.push_back({kHandSection, kFixedCentreKey});
     all.push_back({kLogSection, kColumnsKey});
     all.push_back({kLogSection, kTimeKey});
     return all;
@@ -235,6 +279,9 @@ class SpecReader {
     for (const NumberKey& key : numberKeys()) readNumbers(key, key.field(spec));
     readName(spec);
     for (const WholeNumberKey& key : wholeNumberKeys()) readWholeNumber(key, key.field(spec));
+    for (const OptionKey& key : optionKeys()) readOption(key, spec);
+    readNoise(spec);
+    readHandMotion(spec);
     readColumns(spec);
     readTime(spec);
     requireValid(spec);
@@ -280,6 +327,51 @@ class SpecReader {
       source_.fail(path, key.shape == Shape::Three ? "must be an array of 3 numbers"
                                                    : "must be a number or an array of 3 numbers");
     for (int i = 0; i < 3; ++i) field[i] = array[i].toDouble() * key.toSi;
+  }
+
+  /// A missing option is "auto"; a number 0 is off.
+  void readOption(const OptionKey& key, SensorSpec& spec) const {
+    const QJsonValue value = valueAt(key.section, key.name);
+    double& field = *key.field(spec);
+    OptionSetting& setting = *key.setting(spec);
+    field = 0.0;
+    setting = OptionSetting::Auto;
+    if (value.isUndefined() || value == QJsonValue(qs(kAuto))) return;
+    if (value == QJsonValue(qs(kOff))) {
+      setting = OptionSetting::Off;
+      return;
+    }
+    if (!value.isDouble())
+      source_.fail(keyPath(key.section, key.name), "must be \"auto\" (the log decides), \"off\" or a number");
+    requireWithinLimit(key.section, key.name, value.toDouble());
+    field = value.toDouble() * key.toSi;
+    setting = field > 0.0 ? OptionSetting::Value : OptionSetting::Off;
+  }
+
+  void readNoise(SensorSpec& spec) const {
+    const QJsonValue value = valueAt(kFilterSection, kNoiseKey);
+    spec.filter.noiseSetting = OptionSetting::Auto;
+    if (value.isUndefined() || value == QJsonValue(qs(kAuto))) return;
+    if (value != QJsonValue(qs(kOff)))
+      source_.fail(keyPath(kFilterSection, kNoiseKey),
+                   "must be \"auto\" (the first still period's noise where it differs from the spec's) or \"off\" "
+                   "(the spec's ARW and VRW as given)");
+    spec.filter.noiseSetting = OptionSetting::Off;
+  }
+
+  /// By hand unless fixed_centre says otherwise; a hand carries the unit kHandCarry
+  /// where carry_m does not say how far.
+  void readHandMotion(SensorSpec& spec) const {
+    const QJsonValue fixed = valueAt(kHandSection, kFixedCentreKey);
+    if (!fixed.isUndefined() && !fixed.isBool())
+      source_.fail(keyPath(kHandSection, kFixedCentreKey),
+                   "must be true (the unit turns about a fixed centre: a turntable, a gimbal) or false (by hand)");
+    spec.handMotion.fixedCentre = fixed.toBool(false);
+    const bool carryGiven = !valueAt(kHandSection, kCarryKey).isUndefined();
+    if (spec.handMotion.fixedCentre && spec.handMotion.carry > 0.0)
+      source_.fail(keyPath(kHandSection, kCarryKey),
+                   "must be 0 or absent for a unit turned about a fixed centre (hand_motion.fixed_centre)");
+    if (!spec.handMotion.fixedCentre && !carryGiven) spec.handMotion.carry = kHandCarry;
   }
 
   void readName(SensorSpec& spec) const {
@@ -397,6 +489,14 @@ QByteArray sensorSpecToJson(const SensorSpec& spec) {
   }
   root.insert(qs(kNameKey), QString::fromStdString(spec.name));
   for (const WholeNumberKey& key : wholeNumberKeys()) sections[key.section].insert(qs(key.name), *key.field(copy));
+  for (const OptionKey& key : optionKeys()) {
+    const double value = *key.field(copy);
+    sections[key.section].insert(qs(key.name), *key.setting(copy) == OptionSetting::Auto ? QJsonValue(qs(kAuto))
+                                               : value > 0.0 ? QJsonValue(displayValue(value, key.toSi))
+                                                             : QJsonValue(qs(kOff)));
+  }
+  sections[kFilterSection].insert(qs(kNoiseKey), qs(spec.filter.noiseSetting == OptionSetting::Auto ? kAuto : kOff));
+  sections[kHandSection].insert(qs(kFixedCentreKey), spec.handMotion.fixedCentre);
   QJsonObject columns;
   for (const auto& [theirs, canonical] : spec.log.columns)
     columns.insert(QString::fromStdString(theirs), QString::fromStdString(canonical));

@@ -14,7 +14,20 @@
 //          gyro_nonorth_arcsec, accel_bias_ug, accel_scale_ppm, accel_nonorth_arcsec
 //          (the 1-sigma each group should reach; 0 or absent: none); with it
 //          plan.target_observability may be 0 (no target degree)
-//   hand_motion: axis_error_deg, rate_unevenness, lever_arm_m [x, y, z]
+//   hand_motion: axis_error_deg, rate_unevenness, lever_arm_m [x, y, z] (the simulated
+//          hand), fixed_centre (true: a turntable or gimbal; default false: by hand),
+//          carry_m (how far the hand carries the unit while it turns; default 0.3 by
+//          hand, 0 about a fixed centre)
+//   model options (DESIGN.md section 13), each "auto" (default: the log decides,
+//          calibration/model_options.h), "off" or a number: gyro.g_sensitivity_deg_s_g,
+//          filter.turn_closure_deg (the attitude 1-sigma a motion leaves per sqrt(g s) of
+//          specific force beyond gravity), hand_motion.hold_rate_deg_s (the hand's
+//          rotation rate while it holds the unit, RMS per axis); filter.noise "auto" or
+//          "off" (the spec's ARW and VRW as given)
+//   site.gravity_m_s2 (local gravity where known; absent: the normal gravity formula)
+//   simulation: g_sensitivity_deg_s_g, hold_rate_deg_s, turn_closure_deg, noise_factor,
+//          warm_up_drift_deg_h, warm_up_time_s: what the simulated unit does beyond the
+//          model (SimulationSpec)
 //   log:   columns {"their_name": "gx_deg_s", ...},
 //          preamble_lines (lines before the header that are not # comments: a logger's
 //          metadata such as "Fs,100"; kept as comments), time: "column" (default) or

@@ -67,6 +67,15 @@ constexpr std::array kLimits = {
     KeyLimit{"hand_motion.rate_unevenness", {0.0, 0.9}},
     KeyLimit{"hand_motion.lever_arm_m", {-1.0, 1.0}},
     KeyLimit{"hand_motion.carry_m", {0.0, 10.0}},
+    KeyLimit{"hand_motion.hold_rate_deg_s", {0.0, 100.0}},
+    KeyLimit{"filter.turn_closure_deg", {0.0, 90.0}},
+    KeyLimit{"site.gravity_m_s2", {9.7, 9.9, true}},
+    KeyLimit{"simulation.g_sensitivity_deg_s_g", {0.0, 100.0}},
+    KeyLimit{"simulation.hold_rate_deg_s", {0.0, 100.0}},
+    KeyLimit{"simulation.turn_closure_deg", {0.0, 90.0}},
+    KeyLimit{"simulation.noise_factor", {0.01, 100.0}},
+    KeyLimit{"simulation.warm_up_drift_deg_h", {0.0, 1e6}},
+    KeyLimit{"simulation.warm_up_time_s", {1.0, limits::kPlanSeconds}},
 };
 
 }  // namespace

@@ -61,7 +61,7 @@ double normalGravityHeightDerivative(double latitude, double height) {
 }
 
 Eigen::Vector3d gravityNav(const Site& site) {
-  return {0.0, 0.0, -normalGravity(site.latitude, site.height)};
+  return {0.0, 0.0, -(normalGravity(site.latitude, site.height) + site.gravityAnomaly)};
 }
 
 Eigen::Vector3d earthRateNav(double latitude) {

@@ -14,11 +14,13 @@ inline constexpr double kGm = 3.986004418e14;              ///< GM (m^3/s^2)
 inline constexpr double kGammaEquator = 9.7803253359;      ///< normal gravity at the equator
 inline constexpr double kSomiglianaK = 0.00193185265241;   ///< Somigliana's constant k
 
-/// A place on the ellipsoid: geodetic latitude and longitude (rad), height (m).
+/// A place on the ellipsoid: geodetic latitude and longitude (rad), height (m), and how
+/// far its gravity is from the normal gravity there (m/s^2, where a user knows it).
 struct Site {
   double latitude = 0.0;
   double longitude = 0.0;
   double height = 0.0;
+  double gravityAnomaly = 0.0;
 };
 
 /// Meridian radius of curvature R_M (m).
@@ -35,7 +37,7 @@ double normalGravity(double latitude, double height);
 double normalGravityLatitudeDerivative(double latitude, double height);
 double normalGravityHeightDerivative(double latitude, double height);
 
-/// Gravity vector in n (ENU): [0, 0, -g].
+/// Gravity vector in n (ENU): [0, 0, -g], g the normal gravity plus the site's anomaly.
 Eigen::Vector3d gravityNav(const Site& site);
 
 /// omega_ie^n = [0, Omega cos L, Omega sin L].

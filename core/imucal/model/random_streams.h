@@ -17,6 +17,9 @@ enum class RandomStream : std::uint64_t {
   GyroBiasDrift = 4,
   AccelBiasDrift = 5,
   TrueErrors = 6,
+  HoldMotion = 7,   ///< the hand's rotation while it holds the unit
+  TurnClosure = 8,  ///< the gyro's error beyond its noise in a hand's motion
+  WarmUp = 9,       ///< the gyro bias's change while the unit warms up
 };
 
 /// An engine for stream `id` of `seed` (SplitMix64 of the pair: nearby seeds give

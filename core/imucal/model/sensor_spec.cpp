@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "imucal/model/earth.h"
 #include "imucal/model/units.h"
 
 namespace imucal {
@@ -26,6 +27,10 @@ SensorSpec SensorSpec::defaults() {
   s.plan.rotationRate = 3.0 * kDeg;
   s.plan.rotationAngle = 90.0 * kDeg;
   return s;
+}
+
+double SensorSpec::gravity() const {
+  return site.gravity > 0.0 ? site.gravity : earth::normalGravity(site.latitude, site.height);
 }
 
 TermVector TermGroupValues::perTerm() const {
@@ -123,6 +128,17 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
   if (!s.handMotion.leverArm.allFinite() || s.handMotion.leverArm.norm() > 1.0)
     p.push_back({"hand_motion.lever_arm_m", "must be finite and shorter than 1 m"});
   requireAtLeast(p, "hand_motion.carry_m", s.handMotion.carry, 0.0, nonNegative);
+  if (s.handMotion.fixedCentre && s.handMotion.carry > 0.0)
+    p.push_back({"hand_motion.carry_m", "must be 0 for a unit turned about a fixed centre (hand_motion.fixed_centre)"});
+  requireAtLeast(p, "hand_motion.hold_rate_deg_s", s.handMotion.holdRate, 0.0, nonNegative);
+  requireAtLeast(p, "filter.turn_closure_deg", s.filter.turnClosure, 0.0, nonNegative);
+  requireAtLeast(p, "site.gravity_m_s2", s.site.gravity, 0.0, nonNegative);
+  requireAtLeast(p, "simulation.g_sensitivity_deg_s_g", s.simulation.gSensitivity, 0.0, nonNegative);
+  requireAtLeast(p, "simulation.hold_rate_deg_s", s.simulation.holdRate, 0.0, nonNegative);
+  requireAtLeast(p, "simulation.turn_closure_deg", s.simulation.turnClosure, 0.0, nonNegative);
+  requirePositive(p, "simulation.noise_factor", s.simulation.noiseFactor);
+  requireAtLeast(p, "simulation.warm_up_drift_deg_h", s.simulation.warmUpDrift, 0.0, nonNegative);
+  requirePositive(p, "simulation.warm_up_time_s", s.simulation.warmUpTime);
   return p;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The sensor spec (DESIGN.md section 9) in SI units. The JSON form, with a display
 // unit in every key, is read and written by imucal/io/sensor_spec_json.h; the defaults
-// here are the documented defaults of missing keys (paper, Table 1).
+// here are the documented defaults of missing keys (paper, Table 1), but for those of
+// DESIGN.md section 13: a spec file without them is a hand session whose model options
+// are "auto", where defaults() is the paper's simulation (a fixed centre, options off).
 
 #include <string>
 #include <utility>
@@ -13,6 +15,14 @@
 
 namespace imucal {
 
+/// How the spec sets a model option that a datasheet does not give (DESIGN.md section
+/// 13): "auto" (the default of a spec file) lets the log decide before the filter runs
+/// (calibration/model_options.h), "off" leaves the effect out of the model, a number
+/// sets it. The option's value in force sits beside its setting: the spec's number, what
+/// the log decided, or 0 (off, or auto before a log decided it). Only Auto changes what
+/// is used: Off and Value both take the value in force as it is.
+enum class OptionSetting { Auto, Off, Value };
+
 struct GyroSpec {
   double bias = 0.0;             ///< turn-on bias 1-sigma (rad/s)
   double scale = 0.0;            ///< scale-factor error 1-sigma (ratio)
@@ -22,9 +32,10 @@ struct GyroSpec {
   double biasCorrelationTime = 100.0;  ///< its correlation time (s)
   double quantization = 0.0;     ///< output resolution (rad/s); 0: none
   double range = 0.0;            ///< full scale (rad/s); 0: not known
-  /// g-sensitivity 1-sigma, each of the nine entries of G (rad/s per m/s^2); 0: the
-  /// model has no G (21 terms, README "Gyro g-sensitivity").
+  /// g-sensitivity 1-sigma, each of the nine entries of G (rad/s per m/s^2), in force;
+  /// 0: the model has no G (21 terms, README "Gyro g-sensitivity").
   double gSensitivity = 0.0;
+  OptionSetting gSensitivitySetting = OptionSetting::Off;
 };
 
 struct AccelSpec {
@@ -42,7 +53,14 @@ struct SiteSpec {
   double latitude = 0.0;  ///< rad
   double height = 0.0;    ///< m
   double heading = 0.0;   ///< azimuth of body x at the start, North to East (rad)
+  /// Local gravity (m/s^2) where the user knows it; 0: the normal gravity formula,
+  /// whose error the model check allows for (kNormalGravityError).
+  double gravity = 0.0;
 };
+
+/// What the normal gravity formula may miss of a site's gravity (1-sigma, m/s^2): local
+/// anomalies of about 50 mGal, up to a few hundred in mountains.
+inline constexpr double kNormalGravityError = 5e-4;
 
 struct FilterSpec {
   Eigen::Vector3d attitudeSigma = Eigen::Vector3d::Zero();  ///< initial phi 1-sigma E, N, U (rad)
@@ -53,6 +71,13 @@ struct FilterSpec {
   double startStill = 10.0;         ///< still time the filter starts from (s), DESIGN.md section 5
   /// Filter passes at most when re-linearizing to a fixed point (DESIGN.md section 12.2).
   int maxPasses = 5;
+  /// Turn closure (turn_closure.h), in force: the attitude 1-sigma per axis (rad) that a
+  /// motion leaves for each sqrt(g s) of specific force beyond gravity it holds; 0: none.
+  double turnClosure = 0.0;
+  OptionSetting turnClosureSetting = OptionSetting::Off;
+  /// Auto: the ARW and VRW in force are the first still period's where they differ from
+  /// the spec's beyond what its length can tell (model_options.h); Off: the spec's.
+  OptionSetting noiseSetting = OptionSetting::Off;
 };
 
 /// One value per group of terms (the six groups of the prior and of plan.target_sigma).
@@ -89,7 +114,9 @@ struct RawCountsSpec {
   Eigen::Vector3d accelOffset = Eigen::Vector3d::Zero(); ///< counts
 };
 
-/// How a hand rotation differs from a turntable's, for the simulator.
+/// How the unit is turned: by hand (the default of a spec file) or about a fixed centre.
+/// The simulator makes the hand's motion from axisError .. carry; the filter models a
+/// carry and the rotation during holds.
 struct HandMotionSpec {
   double axisError = 0.0;       ///< 1-sigma tilt of the rotation axis (rad)
   double rateUnevenness = 0.0;  ///< relative rate modulation amplitude, in [0, 0.9]
@@ -98,6 +125,28 @@ struct HandMotionSpec {
   /// horizontally; the filter then holds position only within a still period
   /// (README "A unit carried between poses"). 0: it turns in place.
   double carry = 0.0;
+  /// The unit turns about a fixed centre (a turntable, a gimbal): no carry. A spec file
+  /// without the key is a hand session, carried by kHandCarry unless carry_m says.
+  bool fixedCentre = true;
+  /// The hand's rotation rate while it holds the unit still, RMS per axis (rad/s), in
+  /// force (model_options.h, model_check.h); 0: the unit rests.
+  double holdRate = 0.0;
+  OptionSetting holdRateSetting = OptionSetting::Off;
+};
+
+/// How far a hand carries the unit while it turns, where the spec does not say (m).
+inline constexpr double kHandCarry = 0.3;
+
+/// What the simulated unit does beyond the spec's model (DESIGN.md section 13 rule 2):
+/// the effects that the spec leaves to the log ("auto") or out ("off"), at these sizes.
+/// Each 0 takes the spec's value in force (the simulator makes what the model holds).
+struct SimulationSpec {
+  double gSensitivity = 0.0;   ///< 1-sigma of each G entry (rad/s per m/s^2)
+  double holdRate = 0.0;       ///< the hand's rate during a hold, RMS per axis (rad/s)
+  double turnClosure = 0.0;    ///< as FilterSpec::turnClosure (rad per sqrt(g s))
+  double noiseFactor = 1.0;    ///< the unit's white noise over the spec's ARW and VRW
+  double warmUpDrift = 0.0;    ///< gyro bias change over the warm-up, 1-sigma per axis (rad/s)
+  double warmUpTime = 300.0;   ///< its time constant (s): the bias is b + d exp(-t / tau)
 };
 
 /// The log's own column names mapped to the canonical ones (`gx_deg_s`, `sample`, ...),
@@ -122,8 +171,10 @@ struct SensorSpec {
   RawCountsSpec raw;
   HandMotionSpec handMotion;
   LogFormatSpec log;
+  SimulationSpec simulation;
 
-  /// The spec of DESIGN.md section 9 (paper, Table 1), also the defaults of missing keys.
+  /// The spec of DESIGN.md section 9 (paper, Table 1) as the paper simulates it: turned
+  /// about a fixed centre, every model option off.
   static SensorSpec defaults();
 
   /// Whether the model has the gyro's g-sensitivity (gyro.g_sensitivity_deg_s_g > 0).
@@ -132,6 +183,15 @@ struct SensorSpec {
   int termCount() const { return imucal::termCount(hasGSensitivity()); }
   /// Whether the unit is carried between poses (hand_motion.carry_m > 0).
   bool carried() const { return handMotion.carry > 0.0; }
+  /// The site's gravity: site.gravity_m_s2, or the normal gravity formula's.
+  double gravity() const;
+  /// What the simulator makes of each effect: the simulation section's size, or where
+  /// that is 0 the value in force of the model's option.
+  double simulatedGSensitivity() const { return simulation.gSensitivity > 0.0 ? simulation.gSensitivity : gyro.gSensitivity; }
+  double simulatedHoldRate() const { return simulation.holdRate > 0.0 ? simulation.holdRate : handMotion.holdRate; }
+  double simulatedTurnClosure() const {
+    return simulation.turnClosure > 0.0 ? simulation.turnClosure : filter.turnClosure;
+  }
 
   /// Prior 1-sigma of the terms in state order: the spec values (0 for G without
   /// g-sensitivity).

@@ -48,6 +48,32 @@ HeldPose measureHeldPose(const std::vector<ImuSample>& samples, const SampleRang
   return p;
 }
 
+PoseTilt measurePoseTilt(const std::vector<ImuSample>& samples, const HeldPose& pose) {
+  const std::size_t first = pose.samples.first, last = pose.samples.last;
+  const double n = static_cast<double>(last - first + 1);
+  double meanT = 0.0;
+  Eigen::Vector3d meanU = Eigen::Vector3d::Zero();
+  for (std::size_t k = first; k <= last; ++k) {
+    meanT += samples[k].t / n;
+    meanU += samples[k].accel.normalized() / n;
+  }
+  double stt = 0.0;
+  Eigen::Vector3d stu = Eigen::Vector3d::Zero();
+  for (std::size_t k = first; k <= last; ++k) {
+    const double dt = samples[k].t - meanT;
+    stt += dt * dt;
+    stu += dt * (samples[k].accel.normalized() - meanU);
+  }
+  PoseTilt tilt;
+  if (!(stt > 0.0)) return tilt;
+  tilt.slope = stu / stt;
+  Eigen::Vector3d scatter = Eigen::Vector3d::Zero();  // per axis, about the line
+  for (std::size_t k = first; k <= last; ++k)
+    scatter += (samples[k].accel.normalized() - meanU - tilt.slope * (samples[k].t - meanT)).cwiseAbs2();
+  tilt.noiseVariance = scatter / (std::max(1.0, n - 2.0) * stt);
+  return tilt;
+}
+
 std::vector<HeldPose> findHeldPoses(const std::vector<ImuSample>& samples, const SensorSpec& spec,
                                     double minDuration, double margin) {
   std::vector<HeldPose> poses;

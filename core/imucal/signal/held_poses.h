@@ -42,4 +42,14 @@ std::vector<HeldPose> findHeldPoses(const std::vector<ImuSample>& samples, const
 /// Means and per-sample scatter of samples [first, last].
 HeldPose measureHeldPose(const std::vector<ImuSample>& samples, const SampleRange& range);
 
+/// How a held pose turns while it is held: the slope in time of the direction of its raw
+/// specific force (1/s, across that direction; the hand's rotation about the horizontal
+/// axes, du/dt = u x w), and the variance of each body-axis component of the slope from
+/// the samples' scatter about that line.
+struct PoseTilt {
+  Eigen::Vector3d slope = Eigen::Vector3d::Zero();
+  Eigen::Vector3d noiseVariance = Eigen::Vector3d::Zero();
+};
+PoseTilt measurePoseTilt(const std::vector<ImuSample>& samples, const HeldPose& pose);
+
 }  // namespace imucal

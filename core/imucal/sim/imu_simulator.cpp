@@ -2,11 +2,15 @@
 
 #include <cmath>
 
+#include "imucal/model/turn_closure.h"
+
 namespace imucal {
 
 ErrorTerms drawTrueErrors(const SensorSpec& spec, std::uint64_t seed) {
   NormalStream normal(seed, RandomStream::TrueErrors);
-  const TermVector sigma = spec.termPriorSigma();
+  SensorSpec simulated = spec;
+  simulated.gyro.gSensitivity = spec.simulatedGSensitivity();
+  const TermVector sigma = simulated.termPriorSigma();
   TermVector value;
   for (int i = 0; i < kTermCount; ++i) value(i) = sigma(i) * normal.draw();
   return ErrorTerms::fromVector(value);
@@ -42,8 +46,12 @@ ImuSimulator::ImuSimulator(const Trajectory& trajectory, const SensorSpec& spec,
       options_(options),
       rate_(spec.sampleRate),
       count_(static_cast<std::size_t>(std::floor(trajectory.duration() * spec.sampleRate + 1e-9)) + 1),
-      gyroSigma_(options.whiteNoise ? spec.gyro.arw * std::sqrt(spec.sampleRate) : 0.0),
-      accelSigma_(options.whiteNoise ? spec.accel.vrw * std::sqrt(spec.sampleRate) : 0.0),
+      gyroSigma_(options.whiteNoise ? spec.simulation.noiseFactor * spec.gyro.arw * std::sqrt(spec.sampleRate) : 0.0),
+      accelSigma_(options.whiteNoise ? spec.simulation.noiseFactor * spec.accel.vrw * std::sqrt(spec.sampleRate)
+                                     : 0.0),
+      turnClosure_(spec.simulatedTurnClosure()),
+      gravity_(spec.gravity()),
+      warmUpTime_(spec.simulation.warmUpTime),
       gyroLsb_(options.quantization ? spec.gyro.quantization : 0.0),
       accelLsb_(options.quantization ? spec.accel.quantization : 0.0),
       gyroRange_(options.quantization ? spec.gyro.range : 0.0),
@@ -55,7 +63,11 @@ ImuSimulator::ImuSimulator(const Trajectory& trajectory, const SensorSpec& spec,
       gyroNoise_(options.seed, RandomStream::GyroNoise),
       accelNoise_(options.seed, RandomStream::AccelNoise),
       gyroDriftNoise_(options.seed, RandomStream::GyroBiasDrift),
-      accelDriftNoise_(options.seed, RandomStream::AccelBiasDrift) {}
+      accelDriftNoise_(options.seed, RandomStream::AccelBiasDrift),
+      closureNoise_(options.seed, RandomStream::TurnClosure) {
+  NormalStream warmUp(options.seed, RandomStream::WarmUp);
+  warmUp_ = warmUp.draw3(spec.simulation.warmUpDrift);
+}
 
 ImuSimulator::Drift ImuSimulator::makeDrift(double sigma, double correlationTime, double dt,
                                             bool enabled) {
@@ -82,7 +94,13 @@ bool ImuSimulator::next(ImuSample& sample) {
   if (index_ >= count_) return false;
   const ImuSample ideal = idealImuSample(trajectory_, static_cast<double>(index_) / rate_);
   sample.t = ideal.t;
-  sample.gyro = quantize(truth_.applyGyro(ideal.gyro, ideal.accel) + gyroDrift_.value + gyroNoise_.draw3(gyroSigma_),
+  Eigen::Vector3d closure = Eigen::Vector3d::Zero();  // rate noise of density k^2 e / g while turning
+  if (turnClosure_ > 0.0 && !trajectory_.segmentAt(ideal.t).isStill())
+    closure = closureNoise_.draw3(
+        std::sqrt(turnClosureVariance(turnClosure_, excessForce(ideal.accel, gravity_, 0.0), gravity_, rate_)));
+  const Eigen::Vector3d warmUp = warmUp_ * std::exp(-ideal.t / warmUpTime_);
+  sample.gyro = quantize(truth_.applyGyro(ideal.gyro, ideal.accel) + gyroDrift_.value + warmUp + closure +
+                             gyroNoise_.draw3(gyroSigma_),
                          gyroLsb_, gyroRange_);
   sample.accel = quantize(
       truth_.applyAccel(ideal.accel) + accelDrift_.value + accelNoise_.draw3(accelSigma_), accelLsb_,

@@ -1,8 +1,12 @@
 #pragma once
 // The IMU simulator: ideal rates and specific force along a trajectory, the 21 error
-// terms of error_model.h, white noise from ARW and VRW (sigma = ARW / sqrt(dt)),
-// optional first-order Gauss-Markov bias drift, quantization and range clipping. Every
-// random stream is seeded explicitly (random_streams.h).
+// terms of error_model.h (30 with G), white noise from ARW and VRW (sigma = ARW /
+// sqrt(dt), times the spec's simulation.noise_factor), optional first-order Gauss-Markov
+// bias drift, quantization and range clipping; and what a hand session does beyond the
+// model where the spec says (SimulationSpec): turn closure, rate noise of density
+// k^2 e / g while the unit turns (turn_closure.h, from the true specific force), and a
+// warm-up, a gyro bias change d exp(-t / tau) with d drawn per axis. Every random stream
+// is seeded explicitly (random_streams.h).
 
 #include <cstdint>
 #include <vector>
@@ -22,7 +26,8 @@ struct SimulationOptions {
   bool quantization = true;  ///< rounding and clipping where the spec has them
 };
 
-/// True error terms drawn from the spec's prior, N(0, sigma^2) each (random signs).
+/// True error terms drawn from the spec's prior, N(0, sigma^2) each (random signs); G
+/// from the simulated g-sensitivity (SensorSpec::simulatedGSensitivity).
 ErrorTerms drawTrueErrors(const SensorSpec& spec, std::uint64_t seed);
 
 /// Error-free IMU output at time t: w_ib^b = w_nb^b + C_n^b (w_ie^n + w_en^n) and
@@ -63,9 +68,13 @@ class ImuSimulator {
   std::size_t count_;
   std::size_t index_ = 0;
   double gyroSigma_, accelSigma_;
+  double turnClosure_;  ///< k (rad per sqrt(g s)), 0: none
+  double gravity_;
+  Eigen::Vector3d warmUp_ = Eigen::Vector3d::Zero();  ///< d (rad/s)
+  double warmUpTime_;
   double gyroLsb_, accelLsb_, gyroRange_, accelRange_;
   Drift gyroDrift_, accelDrift_;
-  NormalStream gyroNoise_, accelNoise_, gyroDriftNoise_, accelDriftNoise_;
+  NormalStream gyroNoise_, accelNoise_, gyroDriftNoise_, accelDriftNoise_, closureNoise_;
 };
 
 }  // namespace imucal

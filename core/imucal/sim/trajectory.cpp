@@ -62,7 +62,7 @@ Trajectory::Trajectory(const earth::Site& site, const Quaternion& start,
 
 void Trajectory::addStill(double duration) {
   if (duration <= 0.0) return;
-  if (!segments_.empty() && segments_.back().angle == 0.0) {
+  if (!segments_.empty() && segments_.back().angle == 0.0 && !segments_.back().held) {
     segments_.back().duration += duration;  // one still period, however it was composed
     return;
   }
@@ -72,6 +72,15 @@ void Trajectory::addStill(double duration) {
   seg.q0 = endAttitude();
   seg.centre0_n = endCentre();
   segments_.push_back(seg);
+}
+
+void Trajectory::addHold(const Eigen::Vector3d& axis_b, double angle, double duration) {
+  if (angle == 0.0) {
+    addStill(duration);
+    return;
+  }
+  addTurn(axis_b, angle, duration, nominalTurnProfile(duration));
+  segments_.back().held = true;
 }
 
 void Trajectory::addTurn(const Eigen::Vector3d& axis_b, double angle, double duration,
@@ -153,7 +162,8 @@ double Trajectory::rotationRate(double t) const {
 }
 
 earth::Site siteOf(const SensorSpec& spec) {
-  return {spec.site.latitude, 0.0, spec.site.height};
+  return {spec.site.latitude, 0.0, spec.site.height,
+          spec.gravity() - earth::normalGravity(spec.site.latitude, spec.site.height)};
 }
 
 Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& spec,
@@ -163,6 +173,8 @@ Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& s
   std::mt19937_64 rng = randomStream(seed, RandomStream::HandMotion);
   std::normal_distribution<double> normal(0.0, 1.0);  // this stream's own distributions
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  NormalStream holdRates(seed, RandomStream::HoldMotion);
+  const double holdRate = spec.simulatedHoldRate();
 
   trajectory.addStill(sequence.initialStill);
   Quaternion nominal = trajectory.endAttitude();
@@ -208,7 +220,12 @@ Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& s
     } else {
       trajectory.addTurn(axis, turn.angle, duration, profile, index, carry);
     }
-    trajectory.addStill(turn.dwell);
+    if (holdRate > 0.0 && turn.dwell > 0.0) {
+      const Eigen::Vector3d rate = holdRates.draw3(holdRate);
+      trajectory.addHold(rate.normalized(), rate.norm() * turn.dwell, turn.dwell);
+    } else {
+      trajectory.addStill(turn.dwell);
+    }
     nominal = nominalEnd;
   }
   trajectory.addStill(sequence.finalStill);

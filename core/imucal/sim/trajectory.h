@@ -53,6 +53,10 @@ struct TrajectorySegment {
   double angle = 0.0;
   TurnProfile profile;
   int turnIndex = -1;  ///< the turn of the sequence it belongs to; -1 for still periods
+  /// A still period in a hand that turns the unit slowly while it holds it (`angle` over
+  /// the period): a still for the session, a motion for the sensor.
+  bool held = false;
+  bool isStill() const { return angle == 0.0 || held; }
   Eigen::Vector3d centre0_n = Eigen::Vector3d::Zero();  ///< rotation centre at t0, from the start (m)
   /// How far the segment carries the centre (ENU, m), along a smooth path that starts and
   /// ends at rest: c(s) = carry (s - sin(2 pi s) / (2 pi)).
@@ -67,6 +71,9 @@ class Trajectory {
 
   /// Appends a still period; one that follows a still period extends it.
   void addStill(double duration);
+  /// Appends a still period held in a hand that turns the unit by `angle` about body axis
+  /// `axis_b` meanwhile, at an even rate with raised-cosine ends.
+  void addHold(const Eigen::Vector3d& axis_b, double angle, double duration);
   /// Turns by `angle` about body axis `axis_b` (normalised here) in `duration`.
   /// `carry_n`: the centre moves by that much meanwhile (ENU, m).
   void addTurn(const Eigen::Vector3d& axis_b, double angle, double duration,
@@ -99,7 +106,10 @@ class Trajectory {
 /// about hand_motion.axis_error, its rate made uneven, and the unit then settles onto
 /// the nominal face (a cube lands flat on the table) in the last part of the turn; the
 /// sensor sits on the lever arm; with hand_motion.carry_m each turn carries the unit up
-/// to that far in a random horizontal direction. `seed` drives the hand motion only.
+/// to that far in a random horizontal direction; with a simulated hold rate
+/// (SensorSpec::simulatedHoldRate) each dwell after a turn is held in the hand, which
+/// turns the unit at a rate drawn per axis from that RMS. `seed` drives the hand motion
+/// only.
 Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& spec,
                            std::uint64_t seed);
 
