@@ -40,6 +40,8 @@ imucal_add_test(test_six_position LIBS imucal::io)
 imucal_add_test(test_multi_position LIBS imucal::io)
 imucal_add_test(test_unit_calibration LIBS imucal::io)
 imucal_add_test(test_carried_g_sensitive_unit LIBS imucal::io)
+imucal_add_test(test_model_options LIBS imucal::io)
+imucal_add_test(test_hand_held_unit LIBS imucal::io)
 imucal_add_test(test_comparison LIBS imucal::core)
 
 # files

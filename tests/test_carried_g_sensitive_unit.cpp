@@ -22,7 +22,7 @@ using namespace imucal;
 
 namespace {
 
-enum class Option { GSensitivity, Carry, Both, ConsumerBoth };
+enum class Option { GSensitivity, Carry, Both, ConsumerBoth, Every };
 
 /// Table 1 with 4 s dwells: a G of 0.1 deg/s/g turns the attitude by about 1 deg over a
 /// turn, outside the filter's linear range, so the coarse stage fits it first from the
@@ -31,11 +31,20 @@ SensorSpec specWith(Option option) {
   if (option == Option::ConsumerBoth) {  // the consumer preset's errors, 5 s dwells, both options
     SensorSpec spec = testing::presetSpec("consumer-mems-raw.json");
     spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+    spec.gyro.gSensitivitySetting = OptionSetting::Value;
     spec.handMotion.carry = 0.3;
+    spec.filter.turnClosureSetting = spec.handMotion.holdRateSetting = OptionSetting::Off;
     return spec;
   }
   SensorSpec spec = SensorSpec::defaults();
   spec.plan.dwell = 4.0;
+  if (option == Option::Every) {
+    // Every model option: both, the turn closure and the rotation during holds, with turns
+    // of 3 s whose carry has the specific force the turn closure grows with.
+    spec.plan.rotationRate = 30.0 * units::kDegPerSecond;
+    spec.filter.turnClosure = 0.8 * units::kDeg;
+    spec.handMotion.holdRate = 0.05 * units::kDegPerSecond;
+  }
   if (option != Option::Carry) spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
   if (option != Option::GSensitivity) spec.handMotion.carry = 0.3;
   return spec;
@@ -82,12 +91,18 @@ void TestCarriedGSensitiveUnit::predictionMatchesTheFilter_data() {
   QTest::addColumn<double>("tolerance");
   // Every row within 1 % (the bound). Both options on noisy data were 27 % apart
   // before the zero-rotation update (README): the trace of G only turns the heading,
-  // which nothing held while the unit was still.
+  // which nothing held while the unit was still. With every option (G, the carry, the
+  // turn closure and the rotation during holds in the model) the analysis follows the
+  // simulated trajectory, whose carry has the specific force the turn closure grows with;
+  // the simulated unit makes the model's noise and no more (the test is of the
+  // covariance, which the data do not change).
   QTest::newRow("g-sensitivity, noise-free") << int(Option::GSensitivity) << false << 0.01;
   QTest::newRow("g-sensitivity") << int(Option::GSensitivity) << true << 0.01;
   QTest::newRow("carried") << int(Option::Carry) << true << 0.01;
   QTest::newRow("both, noise-free") << int(Option::Both) << false << 0.01;
   QTest::newRow("both") << int(Option::Both) << true << 0.01;
+  QTest::newRow("every option, noise-free") << int(Option::Every) << false << 0.01;
+  QTest::newRow("every option") << int(Option::Every) << true << 0.01;
 }
 
 void TestCarriedGSensitiveUnit::predictionMatchesTheFilter() {
@@ -98,12 +113,21 @@ void TestCarriedGSensitiveUnit::predictionMatchesTheFilter() {
   QFETCH(double, tolerance);
   const SensorSpec spec = specWith(Option(option));
   const RotationSequence path = ownPlan(spec);
-  const PathAnalysis predicted = analyzePath(path, spec, 0.0);
+  PathAnalysis predicted = analyzePath(path, spec, 0.0);
+  SensorSpec world = spec;  // what the simulator makes
+  if (Option(option) == Option::Every) {
+    world.filter.turnClosure = world.handMotion.holdRate = 0.0;
+    const Trajectory simulated = buildTrajectory(path, world, 7);
+    const CovarianceAnalysis analysis(spec, 0.0);
+    CovarianceState state = analysis.start(simulated, path.initialStill);
+    analysis.propagate(state, simulated, 0.0, simulated.duration());
+    predicted.sigma = CovarianceAnalysis::sigma(state);
+  }
   // The log compensated with its truth: one pass is then inside its linear range, as
   // the last of calibrateUnit's passes is, with the spec's prior as the analysis has.
   const ErrorTerms truth = drawTrueErrors(spec, 7);
   const CalibrationRun run =
-      calibrateLog(testing::compensated(testing::simulateSession(spec, path, truth, 7, noise), truth), spec);
+      calibrateLog(testing::compensated(testing::simulateSession(world, path, truth, 7, noise), truth), spec);
   QVERIFY(!run.failed);
   double worst = 0.0;
   int worstTerm = 0;

@@ -118,8 +118,9 @@ void TestUnitCalibration::thePriorPassesExactlyThroughALinearizationPoint() {
 }
 
 void TestUnitCalibration::understatedNoiseIsAMismatch() {
-  // The same log with a spec that claims half the unit's noise: the noise check names
-  // both, the sigmas are inflated, and the inflated ones cover the errors.
+  // The same log with a spec that claims half the unit's noise: with filter.noise "auto"
+  // the log's noise is taken; with "off" the noise check names both, the sigmas are
+  // inflated, and the inflated ones cover the errors.
   const SensorSpec spec = consumerSpec();
   const ErrorTerms truth = drawTrueErrors(spec, 51);
   const std::vector<ImuSample> log = testing::simulateSession(spec, planPath(spec).sequence, truth, 51);
@@ -129,6 +130,12 @@ void TestUnitCalibration::understatedNoiseIsAMismatch() {
   SensorSpec optimistic = spec;
   optimistic.gyro.arw /= 2.0;
   optimistic.accel.vrw /= 2.0;
+  QCOMPARE(optimistic.filter.noiseSetting, OptionSetting::Auto);
+  const UnitCalibration measured = calibrateUnit(log, optimistic);
+  QVERIFY(!measured.check.mismatch());
+  QVERIFY(std::abs(measured.spec.gyro.arw / spec.gyro.arw - 1.0) < 0.2);
+  QVERIFY(std::abs(measured.spec.accel.vrw / spec.accel.vrw - 1.0) < 0.2);
+  optimistic.filter.noiseSetting = OptionSetting::Off;
   const UnitCalibration c = calibrateUnit(log, optimistic);
   QVERIFY(c.check.noise.apart());
   QVERIFY(c.check.mismatch());

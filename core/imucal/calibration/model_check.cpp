@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "imucal/filter/error_state_model.h"
 #include "imucal/signal/still_noise.h"
@@ -70,7 +69,7 @@ StillResidualCheck checkStills(const std::vector<ImuSample>& samples, const Erro
   const Eigen::Vector3d w_ie = earth::earthRateNav(spec.site.latitude);
   const double hold = spec.handMotion.holdRate;
   StillResidualCheck check;
-  double chi2 = 0.0, norm2 = 0.0, rate2 = 0.0;
+  double normChi2 = 0.0, rateChi2 = 0.0, norm2 = 0.0, rate2 = 0.0;
   // The norm residuals with a common offset of variance s^2 where the site's gravity is
   // the formula's: r' (D + s^2 1 1')^-1 r = sum r^2 / d - s^2 (sum r / d)^2 / (1 + s^2 sum 1 / d).
   const double offset = spec.site.gravity > 0.0 ? 0.0 : kNormalGravityError * kNormalGravityError;
@@ -83,7 +82,7 @@ StillResidualCheck checkStills(const std::vector<ImuSample>& samples, const Erro
     const double normVariance = std::pow(up.cwiseAbs().dot(p.accelNoise), 2) / n +
                                 (Jn * covariance * Jn.transpose())(0, 0) + 1e-18;
     const double normResidual = f.norm() - g;
-    chi2 += normResidual * normResidual / normVariance;
+    normChi2 += normResidual * normResidual / normVariance;
     normSum += normResidual / normVariance;
     normWeight += 1.0 / normVariance;
     norm2 += normResidual * normResidual;
@@ -101,21 +100,17 @@ StillResidualCheck checkStills(const std::vector<ImuSample>& samples, const Erro
       rate += U * tilt.slope;
       variance += (U * tilt.noiseVariance.asDiagonal() * U.transpose()).diagonal() + hold * hold * up.cwiseAbs2();
     }
-    chi2 += rate.cwiseAbs2().cwiseQuotient(variance).sum();
+    rateChi2 += rate.cwiseAbs2().cwiseQuotient(variance).sum();
     rate2 += rate.squaredNorm() / 3.0;
-    if (std::getenv("IMUCAL_DEBUG_CHECK"))
-      std::fprintf(stderr, "pose %.1f-%.1f n=%.0f up=(%.2f %.2f %.2f) norm %.4f z=%.1f | rate %.1f %.1f %.1f sd %.1f %.1f %.1f (deg/h) z2=%.1f\n",
-                   p.startTime, p.endTime, n, up.x(), up.y(), up.z(), normResidual, normResidual / std::sqrt(normVariance),
-                   rate.x() / units::kDegPerHour, rate.y() / units::kDegPerHour, rate.z() / units::kDegPerHour,
-                   std::sqrt(variance.x()) / units::kDegPerHour, std::sqrt(variance.y()) / units::kDegPerHour,
-                   std::sqrt(variance.z()) / units::kDegPerHour, rate.cwiseAbs2().cwiseQuotient(variance).sum());
   }
-  chi2 -= offset * normSum * normSum / (1.0 + offset * normWeight);
+  normChi2 -= offset * normSum * normSum / (1.0 + offset * normWeight);
   check.poses = static_cast<int>(poses.size());
   if (check.poses == 0) return check;
   check.normRms = std::sqrt(norm2 / check.poses);
   check.rateRms = std::sqrt(rate2 / check.poses);
-  check.test = chiSquareCheck(chi2, 4.0 * check.poses);
+  check.test = chiSquareCheck(normChi2 + rateChi2, 4.0 * check.poses);
+  check.norm = chiSquareCheck(normChi2, check.poses);
+  check.rate = chiSquareCheck(rateChi2, 3.0 * check.poses);
   return check;
 }
 
@@ -135,19 +130,39 @@ double ChiSquareCheck::factor() const { return exceeded() ? std::sqrt(chiSquare 
 
 namespace {
 
-/// What the spec leaves out that makes the still updates' innovations too large.
-std::string innovationCauses(const SensorSpec& spec) {
-  std::vector<std::string> causes;
-  if (!spec.carried())
-    causes.push_back("a unit carried between poses (it moves where the filter holds its position; "
-                     "hand_motion.carry_m)");
-  if (!spec.hasGSensitivity())
-    causes.push_back("a gyro whose rate error changes with the face down (it turns the computed attitude "
-                     "while the unit is still; gyro.g_sensitivity_deg_s_g)");
+/// "; a or b or c gives such ..., and the model has each only with its option (set it to
+/// auto to let the log decide)", or nothing where no option is left out.
+std::string causesText(const std::vector<std::string>& causes, const std::string& gives) {
   if (causes.empty()) return {};
   std::string text = "; " + causes.front();
   for (std::size_t i = 1; i < causes.size(); ++i) text += " or " + causes[i];
-  return text + " gives such innovations, and the model has each only with its option";
+  return text + " gives " + gives + ", and the model has each only with its option (\"auto\" lets the log decide)";
+}
+
+/// What the spec leaves out that a still pose's rate, less the Earth rate, would show.
+std::vector<std::string> rateCauses(const SensorSpec& spec) {
+  std::vector<std::string> causes;
+  if (spec.handMotion.holdRate == 0.0)
+    causes.push_back("a hand that turns the unit while it holds it (hand_motion.hold_rate_deg_s)");
+  if (!spec.hasGSensitivity())
+    causes.push_back("a gyro whose rate changes with the face down (gyro.g_sensitivity_deg_s_g)");
+  if (spec.filter.turnClosure == 0.0)
+    causes.push_back("turns that do not close, which pull the gyro terms (filter.turn_closure_deg)");
+  return causes;
+}
+
+/// What the spec leaves out that makes the still updates' innovations too large.
+std::vector<std::string> innovationCauses(const SensorSpec& spec) {
+  std::vector<std::string> causes;
+  if (!spec.carried())
+    causes.push_back("a unit carried between poses (it moves where the filter holds its position; "
+                     "hand_motion.fixed_centre false, hand_motion.carry_m)");
+  if (!spec.hasGSensitivity())
+    causes.push_back("a gyro whose rate error changes with the face down (it turns the computed attitude "
+                     "while the unit is still; gyro.g_sensitivity_deg_s_g)");
+  if (spec.filter.turnClosure == 0.0)
+    causes.push_back("turns that do not close (they leave the attitude off after each turn; filter.turn_closure_deg)");
+  return causes;
 }
 
 }  // namespace
@@ -167,25 +182,34 @@ ModelCheck checkModel(const std::vector<ImuSample>& samples, std::size_t first, 
         numberText(noise.gyroDensity / units::kDegPerSqrtHour, "%.3g") + " deg/sqrt(h) measured against " +
         numberText(spec.gyro.arw / units::kDegPerSqrtHour, "%.3g") + ", VRW " +
         numberText(noise.accelDensity / units::kMicroGPerSqrtHz, "%.3g") + " ug/sqrt(Hz) against " +
-        numberText(spec.accel.vrw / units::kMicroGPerSqrtHz, "%.3g") + " (Allan deviation at 1 s)");
+        numberText(spec.accel.vrw / units::kMicroGPerSqrtHz, "%.3g") + " (Allan deviation at 1 s)" +
+        (spec.filter.noiseSetting == OptionSetting::Auto
+             ? std::string()
+             : "; filter.noise \"auto\" takes the measured noise where it differs from the spec's"));
   const StillResidualCheck& stills = check.stills;
-  if (stills.test.exceeded())
+  if (stills.test.exceeded()) {
+    std::string parts;
+    if (stills.rate.exceeded())
+      parts += "; the rates are " + numberText(stills.rate.factor(), "%.2f") + " times what they allow" +
+               causesText(rateCauses(spec), "such rates");
+    if (stills.norm.exceeded())
+      parts += "; the gravity norms are " + numberText(stills.norm.factor(), "%.2f") +
+               " times what they allow: the accelerometers do not repeat from pose to pose" +
+               (spec.site.gravity > 0.0 ? std::string() : ", or the site's gravity is not the normal formula's "
+                                                          "(site.gravity_m_s2)");
     check.findings.push_back("the still poses do not fit the calibrated model: over " + std::to_string(stills.poses) +
                              " poses the residuals are " + numberText(stills.test.factor(), "%.2f") +
                              " times what their scatter allows (|f| - g RMS " + numberText(stills.normRms, "%.4f") +
                              " m/s^2, rate less the vertical Earth rate RMS " +
-                             numberText(stills.rateRms / units::kDegPerHour, "%.1f") + " deg/h)" +
-                             (spec.hasGSensitivity() ? std::string()
-                                                     : "; rates that change with the face down are what a g-sensitive "
-                                                       "gyro gives, which the model has only with "
-                                                       "gyro.g_sensitivity_deg_s_g"));
+                             numberText(stills.rateRms / units::kDegPerHour, "%.1f") + " deg/h)" + parts);
+  }
   const NisCheck& innovations = check.innovations;
   if (innovations.test.exceeded())
     check.findings.push_back("the filter's innovations are larger than its model allows: mean NIS " +
                              numberText(innovations.nis.mean(), "%.2f") + " over " +
                              std::to_string(innovations.nis.count) + " still updates, 99 % bound " +
                              numberText(innovations.test.bound / std::max(1, innovations.nis.count), "%.2f") +
-                             innovationCauses(spec));
+                             causesText(innovationCauses(spec), "such innovations"));
   check.inflation = std::max({noise.factor(), stills.test.factor(), innovations.test.factor()});
   return check;
 }

@@ -53,7 +53,8 @@ struct StillResidualCheck {
   int poses = 0;
   double normRms = 0.0;  ///< RMS of |f| - g over the poses (m/s^2)
   double rateRms = 0.0;  ///< RMS of the rate less the vertical Earth rate (rad/s, per axis)
-  ChiSquareCheck test;
+  ChiSquareCheck test;   ///< both parts
+  ChiSquareCheck norm, rate;  ///< each part on its own, to say which does not fit
 };
 
 struct NisCheck {

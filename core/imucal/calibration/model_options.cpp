@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -269,11 +267,6 @@ ModelDecision decideTurnClosure(const std::vector<MotionMisfit>& misfits, Sensor
     return d;
   }
   const double c = closureMaximumLikelihood(misfits);
-  if (std::getenv("IMUCAL_DEBUG_CHECK"))
-    for (const MotionMisfit& m : misfits)
-      std::fprintf(stderr, "misfit |r| %.3f deg  noise sd %.3f deg  E %.3f m/s  leverage %.2f  -> sd at c %.3f deg\n",
-                   m.residual.norm() / units::kDeg, std::sqrt(m.noiseVariance) / units::kDeg, m.excessForce, m.leverage,
-                   std::sqrt(m.noiseVariance + c * m.excessForce) / units::kDeg);
   const double ratio = 2.0 * (closureLikelihood(misfits, c) - closureLikelihood(misfits, 0.0));
   const double bound = kNormal995 * kNormal995;  // chi-square(1) at 99 %
   const std::string test = "likelihood ratio " + numberText(ratio, "%.1f") + " against none, 1 % bound " +

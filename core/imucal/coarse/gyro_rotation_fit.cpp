@@ -86,12 +86,11 @@ double directionVarianceFromTerms(const Eigen::Vector3d& f, const Eigen::Matrix<
   return (J * covariance * J.transpose()).trace() / 2.0;
 }
 
-/// int e dt over a motion (turn_closure.h), e from the mean force of each of the filter's
-/// update intervals, as the filter takes it.
+/// int e dt over a motion (turn_closure.h), e from the mean force of each kClosureWindow,
+/// as the filter takes it.
 double motionExcessForce(const std::vector<ImuSample>& samples, const SampleRange& range,
                          const SampleCompensation& c, const SensorSpec& spec, double gravity) {
-  const auto perInterval = static_cast<std::size_t>(
-      std::max(1.0, std::round(spec.sampleRate / std::min(spec.filter.updateRate, spec.sampleRate))));
+  const auto perInterval = static_cast<std::size_t>(std::max(1.0, std::round(spec.sampleRate * kClosureWindow)));
   const double noise = spec.accel.vrw * std::sqrt(spec.sampleRate / static_cast<double>(perInterval));
   double sum = 0.0;
   for (std::size_t k = range.first; k + perInterval <= range.last; k += perInterval) {

@@ -244,11 +244,27 @@ void CalibrationFilter::propagateAndUpdate() {
     Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() += angle * angle;
   }
   // Turn closure (turn_closure.h): a hand's motion turns the attitude by more than the
-  // gyro's noise, with the interval's specific force beyond gravity.
-  if (intervalTurning_ && spec_.filter.turnClosure > 0.0) {
-    const double forceNoise = spec_.accel.vrw * std::sqrt(spec_.sampleRate / n);
-    Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() +=
-        turnClosureVariance(spec_.filter.turnClosure, excessForce(point.f_b, gravity_, forceNoise), gravity_, T);
+  // gyro's noise, with the specific force beyond gravity of each kClosureWindow while the
+  // unit turns (a window a turn's end cuts short counts as it is), beyond what its noise
+  // and the accelerometer terms' uncertainty explain. At rest the force is gravity, and
+  // its noise alone would add attitude noise that a unit of Table 1's precision feels:
+  // its gyro terms' sigma grew by 18 % on it.
+  if (spec_.filter.turnClosure > 0.0) {
+    if (intervalTurning_) {
+      closureForce_ += sumF_;
+      closureSamples_ += intervalSamples_;
+      closureTime_ += T;
+    }
+    if (closureSamples_ > 0 && (closureTime_ >= kClosureWindow - 1e-9 || !intervalTurning_)) {
+      const Eigen::Vector3d f = closureForce_ / closureSamples_;
+      const double noise = std::hypot(spec_.accel.vrw * std::sqrt(spec_.sampleRate / closureSamples_),
+                                      forceNormSigma(P_, f));
+      Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() +=
+          turnClosureVariance(spec_.filter.turnClosure, excessForce(f, gravity_, noise), gravity_, closureTime_);
+      closureForce_.setZero();
+      closureSamples_ = 0;
+      closureTime_ = 0.0;
+    }
   }
 
   // Propagate: the navigation errors grow from themselves and the residual sensor terms.
@@ -259,7 +275,7 @@ void CalibrationFilter::propagateAndUpdate() {
   if (zeroRotation_ && intervalStillCore_) {
     const Eigen::Vector3d angle = (sumGyro_ / n - point.C_nb.transpose() * earth::earthRateNav(point.latitude)) * T;
     stillRate_.add(Phi, point, angle, spec_.gyro.arw, T);
-    if (stillRate_.full()) applyStillRate();
+    if (stillRate_.full(spec_.handMotion.holdRate)) applyStillRate();
   }
 
   // A carried unit moves while it turns: no zero-motion update then, and its position
@@ -303,7 +319,7 @@ void CalibrationFilter::propagateAndUpdate() {
 }
 
 void CalibrationFilter::applyStillRate() {
-  const StillRateObservation o = stillRate_.observation(spec_.gyro.arw);
+  const StillRateObservation o = stillRate_.observation(spec_.gyro.arw, spec_.handMotion.holdRate);
   x_ += updateStillRate(P_, o, termCount_) * (stillRate_.z() - o.H * x_);
   stillRate_.reset();
 }

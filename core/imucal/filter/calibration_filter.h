@@ -168,6 +168,10 @@ class CalibrationFilter {
   bool previousIntervalTurning_ = false;  ///< for the start of a carried turn
   bool zeroRotation_;                     ///< the zero-rotation update (models with G)
   double gravity_;                        ///< the site's (m/s^2)
+  // The turn closure's window (turn_closure.h): the force summed over its samples.
+  Eigen::Vector3d closureForce_ = Eigen::Vector3d::Zero();
+  int closureSamples_ = 0;
+  double closureTime_ = 0.0;
   std::deque<ImuSample> pending_;         ///< samples admitted, not yet processed
   std::deque<double> rotatingTimes_;      ///< times of admitted samples above kStillCoreRate
   bool intervalStillCore_ = true;         ///< every sample of the interval in a still core

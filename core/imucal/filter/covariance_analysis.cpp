@@ -16,6 +16,7 @@ CovarianceAnalysis::CovarianceAnalysis(const SensorSpec& spec, double step, bool
       termCount_(spec.termCount()),
       zeroRotation_(spec.hasGSensitivity()),
       gravity_(spec.gravity()),
+      forceNoise_(spec.accel.vrw / std::sqrt(kClosureWindow)),
       priorVariance_(spec.termPriorSigma().cwiseAbs2()) {
   step_ = step > 0.0 ? std::max(step, updateInterval_) : updateInterval_;
   if (spec.carried()) step_ = std::min(step_, std::max(kCarriedStep, updateInterval_));
@@ -53,7 +54,7 @@ std::pair<double, double> CovarianceAnalysis::stillCore(const Trajectory& trajec
   const auto index = static_cast<std::size_t>(&still - segments.data());
   double start = -1e300, end = turnFollows ? trajectory.duration() : 1e300;
   for (std::size_t i = index; i-- > 0;) {
-    if (segments[i].angle == 0.0) continue;
+    if (segments[i].isStill()) continue;
     const auto part = rotatingPart(trajectory, segments[i], updateInterval_);
     if (part.first <= part.second) {
       start = part.second;
@@ -61,7 +62,7 @@ std::pair<double, double> CovarianceAnalysis::stillCore(const Trajectory& trajec
     }
   }
   for (std::size_t i = index + 1; i < segments.size(); ++i) {
-    if (segments[i].angle == 0.0) continue;
+    if (segments[i].isStill()) continue;
     const auto part = rotatingPart(trajectory, segments[i], updateInterval_);
     if (part.first <= part.second) {
       end = part.first;
@@ -74,6 +75,7 @@ std::pair<double, double> CovarianceAnalysis::stillCore(const Trajectory& trajec
 void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& trajectory, double t0, double t1,
                                    bool turnFollows) const {
   const double lat = spec_.site.latitude;
+  const double hold = zeroRotation_ ? spec_.handMotion.holdRate : 0.0;
   const TrajectorySegment* coreOf = nullptr;  // the still segment `core` belongs to
   std::pair<double, double> core;
   double t = t0;
@@ -85,18 +87,19 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     // part of a turn, and with the zero-rotation update at the ends of each still's
     // core, whose steps are at most kCoreStep.
     const TrajectorySegment& segment = trajectory.segmentAt(t + 0.5 * updateInterval_);
-    double step = std::min(step_, segment.angle != 0.0
+    double step = std::min(step_, !segment.isStill()
                                       ? segment.duration / kStepsPerTurn
                                       : std::max(updateInterval_, kStillStepGrowth * (t - segment.t0)));
     double end = std::min(t1, segment.t0 + segment.duration);
     bool inCore = false;
-    if (zeroRotation_ && segment.angle == 0.0) {
+    if (zeroRotation_ && segment.isStill()) {
       if (coreOf != &segment) {
         core = stillCore(trajectory, segment, turnFollows);
         coreOf = &segment;
       }
       const double mid = t + 0.5 * updateInterval_;
       inCore = mid >= core.first && mid < core.second;
+      if (!inCore && state.holdWindow.open()) closeHoldWindow(state);
       if (inCore) {
         end = std::min(end, core.second);
         step = std::min(step, kCoreStep);
@@ -114,7 +117,7 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     p.f_b = ideal.accel;
     p.latitude = lat;
     p.height = spec_.site.height;
-    p.carriedTurn = spec_.carried() && segment.angle != 0.0;
+    p.carriedTurn = spec_.carried() && !segment.isStill();
     // The step's zero-motion updates are merged into one in the middle of the step:
     // half the propagation, the update, the other half. An update merged at the step's
     // end would credit the whole step's drift to every one of its updates; in the middle
@@ -125,12 +128,17 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     const double propagated = split ? 0.5 * T : T;
     const Transition Phi = discretize(errorDynamics(p), propagated);
     NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, spec_.gyro.arw, spec_.accel.vrw, propagated);
-    if (segment.angle != 0.0 && spec_.filter.turnClosure > 0.0)  // the filter's, from the true force
-      Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() += turnClosureVariance(
-          spec_.filter.turnClosure, excessForce(p.f_b, gravity_, 0.0), gravity_, propagated);
+    if (spec_.filter.turnClosure > 0.0 && !segment.isStill())  // the filter's: while turning, with its margin
+      Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() +=
+          turnClosureVariance(spec_.filter.turnClosure,
+                              excessForce(p.f_b, gravity_, std::hypot(forceNoise_, forceNormSigma(state.P, p.f_b))),
+                              gravity_, propagated);
     if (dense_) propagateCovarianceDense(state.P, Phi, Qk, termCount_);
     else propagateCovariance(state.P, Phi, Qk, termCount_);
-    if (inCore) updateStillRate(state.P, stillRateObservation(p, Phi, spec_.gyro.arw, T), termCount_);
+    if (inCore && hold > 0.0)
+      state.holdWindow.add(Phi, p, Eigen::Vector3d::Zero(), spec_.gyro.arw, T);
+    else if (inCore)
+      updateStillRate(state.P, stillRateObservation(p, Phi, spec_.gyro.arw, T), termCount_);
 
     // The merged update: information adds, so R_step = R / sum of 1 / f^2 over the
     // updates, f the noise factor of each (the filter's turn detector with its
@@ -139,8 +147,8 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     // merged first.
     double information = 0.0;
     const double factor = spec_.filter.turningSigmaFactor;
-    const bool detectTurns = segment.angle != 0.0 && (factor != 1.0 || spec_.carried());
-    if (segment.angle == 0.0) state.turning = false;  // still: no rate, no inflation
+    const bool detectTurns = !segment.isStill() && (factor != 1.0 || spec_.carried());
+    if (segment.isStill()) state.turning = false;  // still: no rate, no inflation
     if (!detectTurns) information = updates;
     for (int k = 1; detectTurns && k <= int(updates); ++k) {
       const double rate = trajectory.rotationRate(t + k * updateInterval_);
@@ -160,6 +168,13 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     if (split) propagateCovariance(state.P, Phi, Qk, termCount_);
     t += T;
   }
+  // The log ends here: the filter makes the open window's update as it finishes.
+  if (state.holdWindow.open() && t1 >= trajectory.duration() - 1e-9) closeHoldWindow(state);
+}
+
+void CovarianceAnalysis::closeHoldWindow(CovarianceState& state) const {
+  updateStillRate(state.P, state.holdWindow.observation(spec_.gyro.arw, spec_.handMotion.holdRate), termCount_);
+  state.holdWindow.reset();
 }
 
 void CovarianceAnalysis::update(CovarianceState& state, double information) const {
@@ -167,8 +182,9 @@ void CovarianceAnalysis::update(CovarianceState& state, double information) cons
   ZeroMotionNoise noise = zeroMotionNoise(spec_, false);
   noise.velocity /= std::sqrt(information);
   noise.position /= std::sqrt(information);
-  if (dense_) updateCovarianceDense(state.P, noise, termCount_);
-  else updateCovariance(state.P, noise, termCount_);
+  const ZeroMotionGain gain =
+      dense_ ? updateCovarianceDense(state.P, noise, termCount_) : updateCovariance(state.P, noise, termCount_);
+  state.holdWindow.afterZeroMotionUpdate(gain.K);
 }
 
 TermVector CovarianceAnalysis::observability(const CovarianceState& state) const {

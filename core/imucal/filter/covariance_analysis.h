@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "imucal/filter/error_state_model.h"
+#include "imucal/filter/still_rate_window.h"
 #include "imucal/sim/trajectory.h"
 
 namespace imucal {
@@ -24,6 +25,9 @@ namespace imucal {
 struct CovarianceState {
   StateMatrix P = StateMatrix::Zero();
   bool turning = false;  ///< the turn detector's state (it has hysteresis)
+  /// The zero-rotation update's window over a still core, with a hold rate (as the
+  /// filter's, still_rate_window.h): open until the core ends.
+  StillRateWindow holdWindow;
 };
 
 class CovarianceAnalysis {
@@ -69,6 +73,7 @@ class CovarianceAnalysis {
   int termCount_;
   bool zeroRotation_;  ///< the filter's zero-rotation update at stills (models with G)
   double gravity_;     ///< the site's (m/s^2)
+  double forceNoise_;  ///< the noise of the mean force over the turn closure's window (m/s^2)
   TermVector priorVariance_;
 
   /// The core of a still segment where the filter makes its zero-rotation update.
@@ -77,6 +82,8 @@ class CovarianceAnalysis {
 
   /// The zero-motion update of `information` merged updates (none for 0).
   void update(CovarianceState& state, double information) const;
+  /// The zero-rotation update of the hold window so far, which it closes.
+  void closeHoldWindow(CovarianceState& state) const;
 };
 
 /// The predicted result of a whole path.

@@ -183,7 +183,7 @@ ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning) {
 double turningRateThreshold(const SensorSpec& spec) { return StillDetectorConfig::forSpec(spec).rotationRate; }
 
 StillRateObservation stillRateObservation(const LinearizationPoint& p, const Transition& Phi, double arw,
-                                          double T) {
+                                          double T, double holdRate) {
   using namespace states;
   StillRateObservation o;
   const Matrix3d C_bn = p.C_nb.transpose();
@@ -192,7 +192,7 @@ StillRateObservation stillRateObservation(const LinearizationPoint& p, const Tra
   o.H.block<3, 9>(0, kSensor + 6) = fullMatrixJacobian(p.omega_b);
   o.H.block<3, 9>(0, kSensor + kGSensitivityOffset) = fullMatrixJacobian(p.f_b);
   o.M.topRows<kNavStateCount>() = stillRateCrossCovariance(Phi, p.C_nb, arw);
-  o.R = Matrix3d::Identity() * (arw * arw / T);
+  o.R = Matrix3d::Identity() * (arw * arw / T + holdRate * holdRate);
   return o;
 }
 
@@ -258,6 +258,17 @@ ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& nois
   const Eigen::MatrixXd updated = IKH * Pn * IKH.transpose() + K * R * K.transpose();
   P.topLeftCorner(n, n) = 0.5 * (updated + updated.transpose());
   return g;
+}
+
+double forceNormSigma(const StateMatrix& P, const Vector3d& f_b) {
+  using namespace states;
+  Eigen::Matrix<double, 1, 9> J;  // over Ba (states 12-14) and dKa (24-29)
+  const Eigen::RowVector3d u = f_b.normalized().transpose();
+  J << -u, -u * accelMatrixJacobian(f_b);
+  constexpr int kBa = kSensor + 3, kKa = kSensor + 15;
+  Eigen::Matrix<double, 9, 9> C;
+  C << P.block<3, 3>(kBa, kBa), P.block<3, 6>(kBa, kKa), P.block<6, 3>(kKa, kBa), P.block<6, 6>(kKa, kKa);
+  return std::sqrt(std::max(0.0, (J * C * J.transpose())(0, 0)));
 }
 
 HeadingSource headingSource(const SensorSpec& spec) {

@@ -134,8 +134,10 @@ struct StillRateObservation {
   Eigen::Matrix<double, kStateCount, 3> M = Eigen::Matrix<double, kStateCount, 3>::Zero();
   Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
 };
+/// `holdRate`: the hand's rotation while it holds the unit (hand_motion.hold_rate_deg_s),
+/// one unknown rate for the whole window, which adds holdRate^2 to R on each axis.
 StillRateObservation stillRateObservation(const LinearizationPoint& point, const Transition& Phi, double arw,
-                                          double T);
+                                          double T, double holdRate = 0.0);
 /// M's navigation rows alone, 0.5 (A + I) [-C_nb; 0; 0] ARW^2 (what a window of
 /// intervals adds up, still_rate_window.h).
 Eigen::Matrix<double, kNavStateCount, 3> stillRateCrossCovariance(const Transition& Phi,
@@ -144,6 +146,12 @@ Eigen::Matrix<double, kNavStateCount, 3> stillRateCrossCovariance(const Transiti
 /// (39x3, zero beyond the model's states).
 Eigen::Matrix<double, kStateCount, 3> updateStillRate(StateMatrix& P, const StillRateObservation& o,
                                                       int termCount);
+
+/// The 1-sigma of |f| that the accelerometer terms' covariance in P gives a specific force
+/// f compensated with their estimate: d|f| = -u' (dBa + d dKa f), u = f / |f|. The turn
+/// closure (turn_closure.h) counts only the force beyond gravity that neither this nor
+/// the noise explains.
+double forceNormSigma(const StateMatrix& P, const Eigen::Vector3d& f_b);
 
 /// The zero-rotation update uses only the core of each still period: samples no nearer
 /// than this to one whose rate (Earth rate included) exceeds kStillCoreRate. A turn

@@ -27,12 +27,12 @@ void StillRateWindow::afterZeroMotionUpdate(const Eigen::Matrix<double, kStateCo
   if (open()) cross_ -= K * cross_.middleRows<6>(states::kVelocity);
 }
 
-StillRateObservation StillRateWindow::observation(double arw) const {
+StillRateObservation StillRateWindow::observation(double arw, double holdRate) const {
   LinearizationPoint mean = sum_;
   mean.C_nb /= time_;
   mean.omega_b /= time_;
   mean.f_b /= time_;
-  StillRateObservation o = stillRateObservation(mean, Transition{}, arw, time_);
+  StillRateObservation o = stillRateObservation(mean, Transition{}, arw, time_, holdRate);
   o.M = cross_ / time_;
   return o;
 }

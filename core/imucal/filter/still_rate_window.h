@@ -11,6 +11,11 @@
 // each propagation (C <- Phi C, plus the interval's own share) and each zero-motion
 // update (C <- (I - K H) C), so that the one update at the window's end is the exact
 // one for noise correlated with the process.
+//
+// A hand that holds the unit turns it at a rate of its own (hand_motion.hold_rate_deg_s),
+// one unknown for the whole hold: windows of kStillRateWindow would each count it
+// afresh, so with a hold rate the window is the whole core, and its update adds the
+// hold rate's variance once.
 
 #include "imucal/filter/error_state_model.h"
 
@@ -21,7 +26,9 @@ inline constexpr double kStillRateWindow = 0.1;  ///< s, the covariance analysis
 class StillRateWindow {
  public:
   bool open() const { return time_ > 0.0; }
-  bool full() const { return time_ >= kStillRateWindow - 1e-9; }
+  /// Whether the window is complete: kStillRateWindow long, or never with a hold rate
+  /// (it closes with the core).
+  bool full(double holdRate) const { return holdRate == 0.0 && time_ >= kStillRateWindow - 1e-9; }
 
   /// An interval of the core after the filter propagated it by Phi: `angle` the rate the
   /// strapdown integrated over it less the Earth rate it expected (rad), `point` its
@@ -31,7 +38,7 @@ class StillRateWindow {
   /// After a zero-motion update of gain K (rows of the velocity and position states).
   void afterZeroMotionUpdate(const Eigen::Matrix<double, kStateCount, 6>& K);
   /// The update's observation and its z, for the window so far.
-  StillRateObservation observation(double arw) const;
+  StillRateObservation observation(double arw, double holdRate) const;
   Eigen::Vector3d z() const { return angle_ / time_; }
   void reset() { *this = StillRateWindow(); }
 

@@ -128,8 +128,6 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
   if (!s.handMotion.leverArm.allFinite() || s.handMotion.leverArm.norm() > 1.0)
     p.push_back({"hand_motion.lever_arm_m", "must be finite and shorter than 1 m"});
   requireAtLeast(p, "hand_motion.carry_m", s.handMotion.carry, 0.0, nonNegative);
-  if (s.handMotion.fixedCentre && s.handMotion.carry > 0.0)
-    p.push_back({"hand_motion.carry_m", "must be 0 for a unit turned about a fixed centre (hand_motion.fixed_centre)"});
   requireAtLeast(p, "hand_motion.hold_rate_deg_s", s.handMotion.holdRate, 0.0, nonNegative);
   requireAtLeast(p, "filter.turn_closure_deg", s.filter.turnClosure, 0.0, nonNegative);
   requireAtLeast(p, "site.gravity_m_s2", s.site.gravity, 0.0, nonNegative);

@@ -125,8 +125,9 @@ struct HandMotionSpec {
   /// horizontally; the filter then holds position only within a still period
   /// (README "A unit carried between poses"). 0: it turns in place.
   double carry = 0.0;
-  /// The unit turns about a fixed centre (a turntable, a gimbal): no carry. A spec file
-  /// without the key is a hand session, carried by kHandCarry unless carry_m says.
+  /// The unit turns about a fixed centre (a turntable, a gimbal): a spec file that says
+  /// so has no carry. A spec file without the key is a hand session, carried by
+  /// kHandCarry unless carry_m says (the spec reader sets carry; carried() reads it).
   bool fixedCentre = true;
   /// The hand's rotation rate while it holds the unit still, RMS per axis (rad/s), in
   /// force (model_options.h, model_check.h); 0: the unit rests.

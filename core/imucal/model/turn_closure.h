@@ -8,14 +8,16 @@
 // share at 0. The same coefficient came out of both units (0.80 and 0.76 deg per
 // sqrt(g s)), where a turntable's or a simulated turn closes within noise.
 //
-// Model: white attitude noise while the unit moves, of density k^2 e / g per axis
+// Model: white attitude noise while the unit turns, of density k^2 e / g per axis
 // (rad^2/s), k = filter.turn_closure_deg in rad per sqrt(g s) and e = | |f| - g | the
 // specific force beyond gravity; a motion's attitude variance is k^2 int e dt / g per
-// axis. The filter and the covariance analysis add it to the attitude's process noise
-// while turning, the coarse stage to each motion's residual variance (where it is also
-// sized, model_options.h), and the simulator makes it as rate noise of that density.
-// Measured forces are noisy, and | |f| - g | of pure noise is not 0: e is taken less
-// kClosureNoiseMargin sigmas of the noise of the mean force it is computed from.
+// axis. The filter and the covariance analysis add it to the attitude's process noise,
+// the coarse stage to each motion's residual variance (where it is also sized,
+// model_options.h), and the simulator makes it as rate noise of that density.
+// Measured forces are noisy and compensated with terms known to their sigma, and
+// | |f| - g | of either is not 0: e is that of the mean force over kClosureWindow, less
+// kClosureNoiseMargin sigmas of both (with 2 sigmas of the noise alone, at one sample a
+// window, what cleared the margin doubled e on a consumer unit's log).
 
 #include <algorithm>
 #include <cmath>
@@ -24,11 +26,12 @@
 
 namespace imucal {
 
-inline constexpr double kClosureNoiseMargin = 2.0;
+inline constexpr double kClosureNoiseMargin = 4.0;
+inline constexpr double kClosureWindow = 0.1;  ///< s
 
-/// e of a mean specific force `f` (m/s^2) at a site of gravity `g`, whose noise is
-/// `noiseSigma` per axis (0 for a true force): | |f| - g | less kClosureNoiseMargin
-/// sigmas, at least 0.
+/// e of a mean specific force `f` (m/s^2) at a site of gravity `g`, whose norm is known to
+/// `noiseSigma` (0 for a true force): | |f| - g | less kClosureNoiseMargin sigmas, at
+/// least 0.
 inline double excessForce(const Eigen::Vector3d& f, double g, double noiseSigma) {
   return std::max(0.0, std::abs(f.norm() - g) - kClosureNoiseMargin * noiseSigma);
 }

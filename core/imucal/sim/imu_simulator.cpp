@@ -94,8 +94,8 @@ bool ImuSimulator::next(ImuSample& sample) {
   if (index_ >= count_) return false;
   const ImuSample ideal = idealImuSample(trajectory_, static_cast<double>(index_) / rate_);
   sample.t = ideal.t;
-  Eigen::Vector3d closure = Eigen::Vector3d::Zero();  // rate noise of density k^2 e / g while turning
-  if (turnClosure_ > 0.0 && !trajectory_.segmentAt(ideal.t).isStill())
+  Eigen::Vector3d closure = Eigen::Vector3d::Zero();  // rate noise of density k^2 e / g
+  if (turnClosure_ > 0.0)
     closure = closureNoise_.draw3(
         std::sqrt(turnClosureVariance(turnClosure_, excessForce(ideal.accel, gravity_, 0.0), gravity_, rate_)));
   const Eigen::Vector3d warmUp = warmUp_ * std::exp(-ideal.t / warmUpTime_);

@@ -1,0 +1,145 @@
+// Hand sessions as the real ones are (DESIGN.md section 13): the realistic hand-held
+// consumer preset (resources/presets/consumer-mems-handheld.json: a hand that turns the
+// unit while it holds it, turns that do not close, twice the datasheet's noise, a lever
+// arm, a carry and a warm-up) and the paper's Table 3 hand preset (a tilted axis and a
+// lever arm), each along its own plan over 20 seeds with every option "auto"; the same
+// hand-held logs with every option off, where the model check must fire and name what
+// the model lacks; and the paper's Table 1 and the consumer preset, where "auto" must
+// turn nothing on.
+//
+// A consistent estimator's mean NEES over 20 seeds lies in its 95 % band (chi-square of
+// 20 n over 20); |z| > 3 happens with p = 0.0027, so 420 term-seeds show 1.1 on average
+// and 5 or more with probability 0.6 %: at most 4 are allowed, one per term.
+#include <QtTest>
+
+#include "imucal/calibration/unit_calibration.h"
+#include "imucal/plan/path_planner.h"
+#include "heavy_test.h"
+#include "simulation_support.h"
+
+using namespace imucal;
+
+namespace {
+
+TermVector errorInSigmas(const UnitCalibration& c, const ErrorTerms& truth) {
+  return inSigmas(c.run.final.estimate - truth.toVector(), c.run.final.sigma);
+}
+
+/// The spec with every model option off: the spec's noise as given, no G, no turn
+/// closure, no rotation during holds.
+SensorSpec everyOptionOff(SensorSpec spec) {
+  spec.filter.noiseSetting = OptionSetting::Off;
+  spec.gyro.gSensitivitySetting = spec.filter.turnClosureSetting = spec.handMotion.holdRateSetting =
+      OptionSetting::Off;
+  spec.gyro.gSensitivity = spec.filter.turnClosure = spec.handMotion.holdRate = 0.0;
+  return spec;
+}
+
+/// 20 seeds of `preset` along its own plan: the NEES tally, and on how many seeds each
+/// option came out on.
+struct MonteCarlo {
+  testing::NeesTally tally{kBaseTermCount};
+  std::map<std::string, int> on;
+  int inflated = 0;
+};
+MonteCarlo monteCarlo(const std::string& preset, int runs = 20) {
+  const SensorSpec spec = testing::presetSpec(preset);
+  const RotationSequence path = planPath(spec).sequence;
+  MonteCarlo mc;
+  for (int seed = 1; seed <= runs; ++seed) {
+    const ErrorTerms truth = drawTrueErrors(spec, std::uint64_t(seed));
+    const UnitCalibration c = calibrateUnit(testing::simulateSession(spec, path, truth, std::uint64_t(seed)), spec);
+    if (c.run.failed) qFatal("%s seed %d: no result", preset.c_str(), seed);
+    mc.tally.add(errorInSigmas(c, truth), seed);
+    for (const ModelDecision& d : c.decisions)
+      if (d.automatic && d.on) {
+        ++mc.on[d.key];
+        qInfo("%s seed %d: %s", preset.c_str(), seed, d.text().c_str());
+      }
+    if (c.check.mismatch()) ++mc.inflated;
+  }
+  mc.tally.print();
+  return mc;
+}
+
+void requireConsistent(const MonteCarlo& mc) {
+  QVERIFY2(mc.tally.mean() > mc.tally.low() && mc.tally.mean() < mc.tally.high(),
+           qPrintable(QString::number(mc.tally.mean())));
+  QVERIFY(mc.tally.beyond() <= 4);
+  QVERIFY(mc.tally.mostBeyondForOneTerm() <= 1);
+}
+
+}  // namespace
+
+class TestHandHeldUnit : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void handHeldPresetMonteCarlo();
+  void tableThreePresetMonteCarlo();
+  void withEveryOptionOffTheCheckNamesWhatIsMissing();
+  void autoTurnsNothingOnForUnitsWithoutTheEffects_data();
+  void autoTurnsNothingOnForUnitsWithoutTheEffects();
+};
+
+void TestHandHeldUnit::handHeldPresetMonteCarlo() {
+  IMUCAL_HEAVY_TEST();
+  const MonteCarlo mc = monteCarlo("consumer-mems-handheld.json");
+  requireConsistent(mc);
+  // What the simulated hand does, the log decides on every seed but one at most: the
+  // noise, the rotation during holds and the turn closure.
+  for (const char* key : {"filter.noise", "hand_motion.hold_rate_deg_s", "filter.turn_closure_deg"})
+    QVERIFY2(mc.on.count(key) && mc.on.at(key) >= 19, key);
+  QVERIFY(mc.inflated <= 1);
+}
+
+void TestHandHeldUnit::tableThreePresetMonteCarlo() {
+  IMUCAL_HEAVY_TEST();
+  // The paper's hand preset turns the sensor on a 6 cm lever arm about a tilted axis:
+  // a spec file without hand_motion.fixed_centre is a hand session, carried, which holds.
+  const SensorSpec spec = testing::presetSpec("mems-paper-table3.json");
+  QVERIFY(spec.carried());
+  requireConsistent(monteCarlo("mems-paper-table3.json"));
+}
+
+void TestHandHeldUnit::withEveryOptionOffTheCheckNamesWhatIsMissing() {
+  // The realistic logs read with every option off look like the real sessions did: the
+  // check fires, inflates the sigmas by several times (the real ones: 3.4 and 5.6), and
+  // names the noise option, the rotation during holds and the turn closure.
+  const SensorSpec world = testing::presetSpec("consumer-mems-handheld.json");
+  const SensorSpec off = everyOptionOff(world);
+  const RotationSequence path = planPath(world).sequence;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const UnitCalibration c =
+        calibrateUnit(testing::simulateSession(world, path, drawTrueErrors(world, seed), seed), off);
+    QVERIFY(c.check.mismatch());
+    qInfo("seed %d: inflated by %.2f, pose rates %.0f deg/h RMS", int(seed), c.check.inflation,
+          c.check.stills.rateRms / units::kDegPerHour);
+    QVERIFY(c.check.inflation > 2.5);
+    std::string all;
+    for (const std::string& f : c.check.findings) all += f + "\n";
+    for (const char* key : {"filter.noise", "hand_motion.hold_rate_deg_s", "filter.turn_closure_deg"})
+      QVERIFY2(all.find(key) != std::string::npos, qPrintable(QString::fromStdString(all)));
+  }
+}
+
+void TestHandHeldUnit::autoTurnsNothingOnForUnitsWithoutTheEffects_data() {
+  QTest::addColumn<QString>("preset");
+  QTest::newRow("Table 1") << QStringLiteral("mems-paper-table1.json");
+  QTest::newRow("consumer") << QStringLiteral("consumer-mems-raw.json");
+}
+
+void TestHandHeldUnit::autoTurnsNothingOnForUnitsWithoutTheEffects() {
+  IMUCAL_HEAVY_TEST();
+  // Units whose simulation has none of the effects: on 19 of 20 seeds at least no option
+  // comes out on (each test is at 1 %), and the results stay consistent.
+  QFETCH(QString, preset);
+  const MonteCarlo mc = monteCarlo(preset.toStdString());
+  int seedsWithAnOption = 0;
+  for (const auto& [key, count] : mc.on) seedsWithAnOption += count;
+  QVERIFY2(seedsWithAnOption <= 1, qPrintable(QString::number(seedsWithAnOption)));
+  requireConsistent(mc);
+}
+
+QTEST_GUILESS_MAIN(TestHandHeldUnit)
+#include "test_hand_held_unit.moc"
