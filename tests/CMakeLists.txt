@@ -43,6 +43,7 @@ imucal_add_test(test_carried_g_sensitive_unit LIBS imucal::io)
 imucal_add_test(test_comparison LIBS imucal::core)
 
 # files
+imucal_add_test(test_atomic_file LIBS imucal::io)
 imucal_add_test(test_imu_log_csv LIBS imucal::io)
 imucal_add_test(test_sensor_spec_json LIBS imucal::io LABELS json)
 imucal_add_test(test_terms_json LIBS imucal::io LABELS json)

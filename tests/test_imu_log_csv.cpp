@@ -8,6 +8,7 @@
 #include <limits>
 #include <random>
 
+#include "imucal/io/atomic_file.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/input_limits.h"
 #include "imucal/model/units.h"
@@ -535,7 +536,13 @@ class TestImuLogCsv : public QObject {
 
   void failedWriteLeavesNoFile() {
     const std::string path = dir_.path(QStringLiteral("no-such-dir/log.csv"));
-    IMUCAL_VERIFY_INPUT_ERROR(writeImuLog(path, {ImuSample{}}, {}), 0, "", "cannot");
+    try {  // not bad input: the job failed
+      writeImuLog(path, {ImuSample{}}, {});
+      QFAIL("written into a folder that does not exist");
+    } catch (const WriteError& e) {
+      QCOMPARE(QString::fromStdString(e.what()),
+               QStringLiteral("cannot write %1: no such file or directory").arg(QString::fromStdString(path)));
+    }
     QVERIFY(!QFile::exists(QString::fromStdString(path)));
     ImuSample bad;
     bad.gyro.x() = std::numeric_limits<double>::quiet_NaN();

@@ -4,11 +4,14 @@
 #include <QTemporaryFile>
 #include <cmath>
 #include <cstdio>
+#include <new>
 
+#include "imucal/io/atomic_file.h"
 #include "imucal/io/input_error.h"
 #include "imucal/io/input_limits.h"
 #include "imucal/io/plan_json.h"
 #include "imucal/io/terms_json.h"
+#include "imucal/plan/path_planner.h"
 
 namespace imucal::cli {
 
@@ -101,6 +104,12 @@ int runGuarded(const char* command, const std::function<int()>& body) {
   } catch (const PathError& e) {
     std::fprintf(stderr, "imucal %s: %s\n", command, e.what());
     return kBadInput;
+  } catch (const io::WriteError& e) {  // a full disk: the job failed, the input was good
+    std::fprintf(stderr, "imucal %s: %s\n", command, e.what());
+    return kJobFailed;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "imucal %s: failed: out of memory\n", command);
+    return kJobFailed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "imucal %s: failed: %s\n", command, e.what());
     return kJobFailed;

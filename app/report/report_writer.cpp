@@ -3,9 +3,9 @@
 #include <QBuffer>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
+#include <stdexcept>
 
-#include "imucal/io/input_error.h"
+#include "imucal/io/atomic_file.h"
 #include "report/report_sections.h"
 #include "report/report_text.h"
 
@@ -26,7 +26,7 @@ int paintReport(QIODevice& device, const ReportInput& input, int pageCount, cons
   writer.setTitle(title);
   writer.setCreator(QStringLiteral("imucal"));
   QPainter painter;
-  if (!painter.begin(&writer)) throw io::InputError(path, 0, "", "cannot paint the PDF");
+  if (!painter.begin(&writer)) throw std::runtime_error(path + ": cannot paint the PDF");
   ReportCanvas canvas(writer, painter, Report::tr("%1 · %2").arg(title, QString::fromStdString(input.spec.name)),
                       pageCount);
   paintTitlePage(canvas, input);
@@ -49,10 +49,12 @@ int writeReportPdf(const ReportInput& input, const QString& path) {
   counting.open(QIODevice::WriteOnly);
   const int pages = paintReport(counting, input, 0, file);
 
-  QSaveFile out(path);
-  if (!out.open(QIODevice::WriteOnly)) throw io::InputError(file, 0, "", "cannot write: " + out.errorString().toStdString());
-  paintReport(out, input, pages, file);
-  if (!out.commit()) throw io::InputError(file, 0, "", "cannot write: " + out.errorString().toStdString());
+  // Painted into memory, written through the one checked writer: QPdfWriter does not
+  // see a short write to a file.
+  QBuffer pdf;
+  pdf.open(QIODevice::WriteOnly);
+  paintReport(pdf, input, pages, file);
+  io::writeFileAtomically(file, std::string_view(pdf.data().constData(), static_cast<std::size_t>(pdf.data().size())));
   return pages;
 }
 

@@ -9,9 +9,9 @@
 
 namespace imucal::report {
 
-/// Writes the report to `path` atomically: the file appears only when complete.
-/// Returns its page count. Throws io::InputError (the path and the reason) when it
-/// cannot be written.
+/// Writes the report to `path` atomically (io::writeFileAtomically): the file appears
+/// only when complete. Returns its page count. Throws io::WriteError (the path and the
+/// reason) when it cannot be written.
 int writeReportPdf(const ReportInput& input, const QString& path);
 
 }  // namespace imucal::report

@@ -3,9 +3,6 @@
 #include <array>
 #include <charconv>
 #include <limits>
-#include <unistd.h>
-
-#include "imucal/io/input_error.h"
 
 namespace imucal::workbench {
 
@@ -32,11 +29,9 @@ void appendLogLine(std::string& out, const ImuSample& s) {
 }
 
 LogStreamWriter::LogStreamWriter(const QString& path, const std::vector<std::string>& comments)
-    : file_(path),
+    : file_(path.toStdString()),
       pendingUntil_(-std::numeric_limits<double>::infinity()),
       flushedUntil_(-std::numeric_limits<double>::infinity()) {
-  if (!file_.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Unbuffered))
-    throw io::InputError(path.toStdString(), 0, "", file_.errorString().toStdString());
   for (const std::string& comment : comments) pending_ += "# " + comment + "\n";
   pending_ += logHeaderLine();
   flush();
@@ -45,7 +40,7 @@ LogStreamWriter::LogStreamWriter(const QString& path, const std::vector<std::str
 LogStreamWriter::~LogStreamWriter() {
   try {
     flush();
-  } catch (const io::InputError&) {
+  } catch (const io::WriteError&) {
     // Nothing to tell anyone any more; the last flush that worked is on the disk.
   }
 }
@@ -57,10 +52,7 @@ void LogStreamWriter::append(const std::vector<ImuSample>& samples) {
 
 void LogStreamWriter::flush() {
   if (pending_.empty()) return;
-  const auto size = static_cast<qint64>(pending_.size());
-  if (file_.write(pending_.data(), size) != size || ::fsync(file_.handle()) != 0)
-    throw io::InputError(file_.fileName().toStdString(), 0, "", file_.errorString().toStdString());
-  pending_.clear();
+  file_.appendAndSync(pending_);  // what it wrote is off pending_, also when it throws
   flushedUntil_ = pendingUntil_;
 }
 

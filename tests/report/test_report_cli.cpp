@@ -2,7 +2,8 @@
 // 20, so that the greedy plan fills three plan pages) along its plan, simulated, calibrated, and a six-position session of the same unit for the
 // comparison. The PDF is read back with poppler: every term with its estimate and sigma
 // as the result file has them (at the printed precision), the page count the layout
-// gives, vector plots (no raster image), and bad input rejected with no PDF left.
+// gives, vector plots (no raster image), bad input rejected with no PDF left, and a full
+// disk that keeps the old report.
 #include <QDir>
 #include <QImage>
 #include <QProcess>
@@ -213,6 +214,26 @@ class TestReportCli : public QObject {
                qPrintable(output.err));
     QVERIFY(!QFile::exists(out));
     QCOMPARE(QDir(dir_.path()).entryList({QStringLiteral("bad.pdf*")}).size(), 0);  // no temporary left
+  }
+
+  void aFullDiskKeepsTheOldReport() {
+    // The PDF is painted in memory and written through the checked writer: a disk that
+    // takes 100 kB of its 0.5 MB is exit 1, and the old report stays. QPdfWriter wrote a
+    // file without its trailer and said "7 pages -> r.pdf" with exit 0.
+    const QString out = path(QStringLiteral("full.pdf"));
+    QFile old(out);
+    QVERIFY(old.open(QIODevice::WriteOnly) && old.write("the old report\n") > 0);
+    old.close();
+    const Output output =
+        run(QStringLiteral("/bin/sh"), QStringList{QStringLiteral("-c"),
+                                                   QStringLiteral("trap '' XFSZ; exec prlimit --fsize=100000 -- \"$0\" \"$@\""),
+                                                   QStringLiteral(IMUCAL_CLI_PATH)} +
+                                           reportArguments(out, true));
+    QCOMPARE(output.exitCode, 1);
+    QVERIFY2(output.err.contains(QStringLiteral("cannot write %1: file too large").arg(out)), qPrintable(output.err));
+    QVERIFY(!output.out.contains(QStringLiteral("pages ->")));
+    QVERIFY(old.open(QIODevice::ReadOnly));
+    QCOMPARE(old.readAll(), QByteArray("the old report\n"));
   }
 
   /// The pages as pictures, for people to look at; each must hold something.

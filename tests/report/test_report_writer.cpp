@@ -6,7 +6,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include "imucal/io/input_error.h"
+#include "imucal/io/atomic_file.h"
 #include "imucal/io/plan_steps_reader.h"
 #include "report/report_writer.h"
 
@@ -72,10 +72,10 @@ class TestReportWriter : public QObject {
     bool thrown = false;
     try {
       report::writeReportPdf(smallInput(), path);
-    } catch (const io::InputError& e) {
+    } catch (const io::WriteError& e) {
       thrown = true;
-      QCOMPARE(QString::fromStdString(e.file()), path);
-      QVERIFY2(QString::fromStdString(e.reason()).startsWith(QStringLiteral("cannot write")), e.what());
+      QCOMPARE(QString::fromStdString(e.path()), path);
+      QCOMPARE(QString::fromStdString(e.what()), QStringLiteral("cannot write %1: no such file or directory").arg(path));
     }
     QVERIFY(thrown);
     QVERIFY(!QDir(folder).exists());
