@@ -58,18 +58,20 @@ Continuation beamSearch(const PlanTree& tree, Deadline deadline) {
   std::string termination = "max_rotations";
 
   const auto late = [&] { return std::chrono::steady_clock::now() > deadline; };
-  // The greedy continuations of the kept plans, offered in beam order; the root's (the
-  // greedy plan) whatever the time.
-  const auto offerContinuations = [&](Deadline until) {
+  // The greedy continuations of the kept plans, offered in beam order; the first, the
+  // root's, is the greedy plan (to the deadline, as greedy itself stops there).
+  const auto offerContinuations = [&]() {
     std::vector<NodePtr> ends(beam.size());
     const double cutoff = best.time();  // the same for every continuation of the round
     parallelFor(beam.size(), serial, [&](std::size_t i) {
-      ends[i] = greedyContinuation(tree, beam[i], serial || beam.size() > 1, cutoff, until).node;
+      ends[i] = greedyContinuation(tree, beam[i], serial || beam.size() > 1, cutoff, deadline).node;
     });
     for (const NodePtr& e : ends) best.offer(e);
+    return ends.empty() ? nullptr : ends.front();
   };
   best.offer(beam.front());
-  if (!best.node()) offerContinuations(Deadline::max());
+  // Where no plan reaches the target, the greedy plan's end is the one to beat.
+  NodePtr greedyEnd = best.node() ? best.node() : offerContinuations();
 
   for (int r = 0; r < tree.spec().plan.maxRotations && !beam.empty() && !late(); ++r) {
     // Every child of every kept plan, ranked by its best continuation d - 1 deeper.
@@ -98,11 +100,13 @@ Continuation beamSearch(const PlanTree& tree, Deadline deadline) {
       else if (k->time + tree.shortestTurn() + finalStill <= best.time())
         beam.push_back(k);
     }
-    offerContinuations(deadline);
+    offerContinuations();
     tree.keepOnly(beam);
   }
   if (best.node()) return {best.node(), "target"};
-  return {beam.empty() ? tree.root() : beam.front(), termination};
+  if (late() && termination != "stagnation") termination = "time_limit";
+  const NodePtr& partial = !beam.empty() && beam.front()->score > greedyEnd->score ? beam.front() : greedyEnd;
+  return {partial, termination};
 }
 
 Plan beamPlan(const PlanTree& tree) {

@@ -10,15 +10,14 @@ Deadline deadlineOf(const PlanTree& tree) {
   return std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(limit);
 }
 
-Continuation greedyContinuation(const PlanTree& tree, NodePtr from, bool serial, double cutoff, Deadline deadline) {
-  const int maxTurns = tree.spec().plan.maxRotations;
+Continuation greedyContinuation(const PlanTree& tree, NodePtr from, bool serial, double cutoff, Deadline deadline,
+                                bool cache) {
   for (;;) {
     if (tree.reachedTarget(*from)) return {from, "target"};
-    if (int(from->steps.size()) >= maxTurns) return {from, "max_rotations"};
-    if (from->time + tree.shortestTurn() + tree.spec().plan.finalStill > cutoff ||
-        std::chrono::steady_clock::now() > deadline)
-      return {from, "cutoff"};
-    const std::vector<NodePtr> kids = tree.children(from, serial);
+    if (tree.atMaxTurns(*from)) return {from, "max_rotations"};
+    if (from->time + tree.shortestTurn() + tree.spec().plan.finalStill > cutoff) return {from, "cutoff"};
+    if (std::chrono::steady_clock::now() > deadline) return {from, "time_limit"};
+    const std::vector<NodePtr> kids = tree.children(from, serial, cache);
     NodePtr best = kids.front();
     for (const NodePtr& k : kids)  // the first of equal weights
       if (k->score > best->score) best = k;
@@ -28,8 +27,9 @@ Continuation greedyContinuation(const PlanTree& tree, NodePtr from, bool serial,
 }
 
 Plan greedyPlan(const PlanTree& tree) {
-  const Continuation c =
-      greedyContinuation(tree, tree.root(), false, std::numeric_limits<double>::infinity());
+  // Nothing comes back to a node: none is cached, and only the path so far is held.
+  const Continuation c = greedyContinuation(tree, tree.root(), false, std::numeric_limits<double>::infinity(),
+                                            deadlineOf(tree), false);
   return tree.conclude(c.node, c.termination);
 }
 

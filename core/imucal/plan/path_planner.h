@@ -35,9 +35,10 @@ struct PlanOptions {
   int lookahead = 1;       ///< d
   bool perSecond = false;  ///< weigh candidates by observability gained per second
   bool halfTurns = false;  ///< also +/-180 deg turns
-  /// Beam and shortest search: the wall time they may take (s). Beam search then
-  /// returns its best plan so far (never longer than greedy's), the shortest search the
-  /// shortest plan found and the fewest turns it proved necessary.
+  /// The wall time a search may take (s). Greedy then ends its plan where it is (the
+  /// termination "time_limit"), beam search returns its best plan so far (never longer
+  /// than greedy's), the shortest search the shortest plan found and the fewest turns
+  /// it proved necessary.
   double timeLimit = 60.0;
   /// Covariance propagation step (s): coarser than the analysis default, still within
   /// 0.5 % of the full-rate sigma (test_path_planner).
@@ -67,8 +68,9 @@ struct Plan {
   std::vector<PlannedStep> steps;
   RotationSequence sequence;  ///< the plan as a path (still, turns, still)
   double totalTime = 0.0;
-  /// "target" (every term reached it, final still included), "max_rotations" or
-  /// "stagnation" (no candidate gains observability any more).
+  /// "target" (every term reached it, final still included), "max_rotations",
+  /// "stagnation" (no candidate gains observability any more) or "time_limit" (the
+  /// search ran out of PlanOptions::timeLimit).
   std::string termination;
   TermVector finalObservability = TermVector::Ones();  ///< after the final still
   int termCount = kBaseTermCount;  ///< the model's terms (21, or 30 with g-sensitivity)

@@ -16,7 +16,7 @@ namespace imucal {
 inline constexpr double kStagnation = 1e-7;
 
 /// Where a greedy continuation ended, and why ("target", "max_rotations",
-/// "stagnation" when no candidate gains anything any more).
+/// "stagnation" when no candidate gains anything any more, "cutoff", "time_limit").
 struct Continuation {
   NodePtr node;
   std::string termination;
@@ -28,13 +28,14 @@ using Deadline = std::chrono::steady_clock::time_point;
 Deadline deadlineOf(const PlanTree& tree);
 
 /// The paper's greedy search from `from`: the candidate of the largest weight, turn
-/// after turn. Stops early (termination "cutoff") once a plan through the next turn
-/// would end after `cutoff` s, or at `deadline`. `serial`: this thread only (for
-/// callers that already run on all cores).
+/// after turn. Stops early once a plan through the next turn would end after `cutoff` s
+/// (termination "cutoff"), or at `deadline` ("time_limit"). `serial`: this thread only
+/// (for callers that already run on all cores); `cache`: keep the nodes in the tree's
+/// cache.
 Continuation greedyContinuation(const PlanTree& tree, NodePtr from, bool serial, double cutoff,
-                                Deadline deadline = Deadline::max());
+                                Deadline deadline = Deadline::max(), bool cache = true);
 
-/// The greedy plan.
+/// The greedy plan; at the tree's time limit the plan so far ("time_limit").
 Plan greedyPlan(const PlanTree& tree);
 
 /// Beam search, width k and look-ahead d (the tree's options): each round the children
@@ -42,8 +43,9 @@ Plan greedyPlan(const PlanTree& tree);
 /// best are kept, and the greedy continuation of each kept plan is a finished plan
 /// among the others. The root's continuation is the greedy plan, so the result is
 /// never longer; k = d = 1 gives exactly the greedy plan. At `deadline` the search
-/// stops with the best plan so far (the greedy plan at least); a plan found that way
-/// depends on the machine's speed.
+/// stops with the best plan so far (the greedy plan at least, as far as greedy got by
+/// then; where none reaches the target, the partial plan of the highest score); a plan
+/// found that way depends on the machine's speed.
 Plan beamPlan(const PlanTree& tree);
 /// The same, before the face-cover turns and the final still.
 Continuation beamSearch(const PlanTree& tree, Deadline deadline);

@@ -23,11 +23,14 @@ std::vector<Turn> candidateTurns(const SensorSpec& spec, const PlanOptions& opti
   return turns;
 }
 
-bool startsWith(const std::vector<std::uint8_t>& path, const std::vector<std::uint8_t>& prefix) {
-  return path.size() >= prefix.size() && std::equal(prefix.begin(), prefix.end(), path.begin());
-}
-
 }  // namespace
+
+std::vector<PlannedStep> PlanNode::steps() const {
+  std::vector<PlannedStep> steps(static_cast<std::size_t>(turns()));
+  std::size_t i = steps.size();
+  for (const StepLink* link = last.get(); link; link = link->previous.get()) steps[--i] = link->step;
+  return steps;
+}
 
 PlanTree::PlanTree(const SensorSpec& spec, const PlanOptions& options, std::optional<PlanStart> start)
     : spec_(spec),
@@ -38,6 +41,7 @@ PlanTree::PlanTree(const SensorSpec& spec, const PlanOptions& options, std::opti
       candidates_(candidateTurns(spec, options)) {
   shortestTurn_ = std::numeric_limits<double>::infinity();
   for (const Turn& t : candidates_) shortestTurn_ = std::min(shortestTurn_, stepTime(t));
+  root_ = makeRoot();
 }
 
 Quaternion PlanTree::after(const Quaternion& attitude, std::size_t candidate) const {
@@ -52,13 +56,19 @@ Trajectory PlanTree::turnTrajectory(const Quaternion& attitude, const Turn& turn
   return t;
 }
 
-NodePtr PlanTree::root() const {
+NodePtr PlanTree::makeRoot() const {
   if (start_) {
     auto n = std::make_shared<PlanNode>();
     n->state = start_->state;
     n->attitude = start_->attitude;
     n->time = start_->time;
-    n->steps = start_->steps;
+    for (const PlannedStep& made : start_->steps) {
+      auto link = std::make_shared<StepLink>();
+      link->previous = n->last;
+      link->step = made;
+      link->count = n->turns() + 1;
+      n->last = std::move(link);
+    }
     if (start_->stillLeft > 0.0) {
       Trajectory still(siteOf(spec_), start_->attitude);
       still.addStill(start_->stillLeft);
@@ -79,45 +89,73 @@ NodePtr PlanTree::root() const {
   return n;
 }
 
+PlanTree::ChildKey PlanTree::keyOf(const PlanNode& from, std::size_t candidate) const {
+  return {from.last.get(), candidate};
+}
+
 NodePtr PlanTree::child(const NodePtr& from, std::size_t candidate, bool cache) const {
-  std::vector<std::uint8_t> path = from->path;
-  path.push_back(static_cast<std::uint8_t>(candidate));
-  {
+  const ChildKey key = keyOf(*from, candidate);
+  if (cache) {
     const std::lock_guard<std::mutex> lock(mutex_);
-    const auto found = cache_.find(path);
+    const auto found = cache_.find(key);
     if (found != cache_.end()) return found->second;
   }
   // Computed outside the lock; two threads that meet here compute the same node.
   const Turn& turn = candidates_[candidate];
   const Trajectory t = turnTrajectory(from->attitude, turn);
-  auto n = std::make_shared<PlanNode>(*from);
-  n->path = std::move(path);
+  auto n = std::make_shared<PlanNode>();
+  n->state = from->state;
+  n->depth = from->depth + 1;
   analysis_.propagate(n->state, t, 0.0, t.duration(), true);  // another turn follows, or the final still (README)
   n->attitude = t.endAttitude();
   n->observability = analysis_.observability(n->state);
   double weight = target_.progress(n->observability) - target_.progress(from->observability);
   if (options_.perSecond) weight /= t.duration();
   n->score = from->score + weight;
-  n->steps.push_back({turn, from->time, downAxis(n->attitude), n->observability, start_.has_value()});
+  auto link = std::make_shared<StepLink>();
+  link->previous = from->last;
+  link->step = {turn, from->time, downAxis(n->attitude), n->observability, start_.has_value()};
+  link->count = from->turns() + 1;
+  n->last = std::move(link);
   n->time = from->time + t.duration();
   if (!cache) return n;
   const std::lock_guard<std::mutex> lock(mutex_);
-  return cache_.emplace(n->path, n).first->second;
+  if (cache_.size() >= kMaxCachedNodes) {
+    const auto found = cache_.find(key);
+    return found != cache_.end() ? found->second : n;
+  }
+  return cache_.emplace(key, n).first->second;
 }
 
-std::vector<NodePtr> PlanTree::children(const NodePtr& from, bool serial) const {
+std::vector<NodePtr> PlanTree::children(const NodePtr& from, bool serial, bool cache) const {
   std::vector<NodePtr> kids(candidates_.size());
-  parallelFor(kids.size(), serial || this->serial(), [&](std::size_t i) { kids[i] = child(from, i); });
+  parallelFor(kids.size(), serial || this->serial(), [&](std::size_t i) { kids[i] = child(from, i, cache); });
   return kids;
 }
 
 void PlanTree::keepOnly(const std::vector<NodePtr>& kept) const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  for (auto it = cache_.begin(); it != cache_.end();) {
-    const bool needed = std::any_of(kept.begin(), kept.end(),
-                                    [&](const NodePtr& k) { return startsWith(it->first, k->path); });
-    it = needed ? std::next(it) : cache_.erase(it);
+  // A node is kept when it is one of `kept` or its parent is kept: decided parents
+  // first, in the order of their turns.
+  std::vector<std::pair<int, ChildKey>> entries;
+  entries.reserve(cache_.size());
+  for (const auto& [key, node] : cache_) entries.push_back({node->turns(), key});
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::unordered_map<const StepLink*, bool> keptLinks;
+  for (const NodePtr& k : kept) keptLinks[k->last.get()] = true;
+  for (const auto& [turns, key] : entries) {
+    const auto entry = cache_.find(key);
+    const StepLink* link = entry->second->last.get();
+    if (keptLinks.count(link) > 0 || keptLinks.count(key.parent) > 0)
+      keptLinks[link] = true;
+    else
+      cache_.erase(entry);
   }
+}
+
+std::size_t PlanTree::cachedNodes() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return cache_.size();
 }
 
 std::vector<std::size_t> PlanTree::faceCover(const PlanNode& node) const {
@@ -126,7 +164,7 @@ std::vector<std::size_t> PlanTree::faceCover(const PlanNode& node) const {
   std::array<bool, kPoseCount> seen{};
   const auto mark = [&](const SignedAxis& down) { seen[static_cast<std::size_t>(poseIndex(down))] = true; };
   mark(downAxis(levelAttitude(spec_.site.heading)));
-  for (const PlannedStep& s : node.steps) mark(s.downAfter);
+  for (const StepLink* link = node.last.get(); link; link = link->previous.get()) mark(link->step.downAfter);
   const auto missing = [&](const Quaternion& q) { return !seen[static_cast<std::size_t>(poseIndex(downAxis(q)))]; };
   Quaternion q = node.attitude;
   for (;;) {
@@ -159,7 +197,7 @@ Plan PlanTree::conclude(const NodePtr& node, const std::string& termination) con
   CovarianceState state = last->state;
   analysis_.propagate(state, still, 0.0, still.duration());
   Plan plan;
-  plan.steps = last->steps;
+  plan.steps = last->steps();
   plan.totalTime = last->time + still.duration();
   plan.termination = termination;
   plan.termCount = spec_.termCount();

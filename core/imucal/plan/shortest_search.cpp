@@ -68,7 +68,7 @@ class DepthSearch {
       return nullptr;
     }
     const std::vector<bool> worth = bound_.worthTrying(*node, turns);
-    const bool cache = node->path.size() < kCachedDepth;
+    const bool cache = static_cast<std::size_t>(node->depth) < kCachedDepth;
     for (std::size_t c = 0; c < worth.size(); ++c)
       if (worth[c])
         if (NodePtr hit = search(tree_.child(node, c, cache), turns - 1, cancelled)) return hit;
@@ -86,9 +86,9 @@ class DepthSearch {
 Plan shortestPlan(const PlanTree& tree) {
   const Deadline deadline = deadlineOf(tree);
   const Continuation beam = beamSearch(tree, deadline);
-  const NodePtr root = tree.root();
+  const NodePtr& root = tree.root();
   const bool beamReached = beam.termination == "target";
-  const int ceiling = beamReached ? int(beam.node->steps.size()) : tree.spec().plan.maxRotations;
+  const int ceiling = beamReached ? beam.node->depth : tree.spec().plan.maxRotations;
   NodePtr best = beamReached ? beam.node : nullptr;
   int proved = tree.reachedTarget(*root) ? 0 : 1;  // no plan of fewer turns reaches the target
   const GainBound bound(tree);
