@@ -17,6 +17,7 @@ add_library(imucal_core STATIC
   imucal/signal/still_detector.cpp
   imucal/signal/turn_detector.cpp
   imucal/signal/held_poses.cpp
+  imucal/signal/log_checks.cpp
   # filter: the 30-state model, the calibration filter, the covariance analysis
   imucal/filter/error_state_model.cpp
   imucal/filter/calibration_filter.cpp

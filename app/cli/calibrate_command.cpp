@@ -13,6 +13,7 @@
 #include "imucal/io/terms_json.h"
 #include "imucal/model/units.h"
 #include "imucal/plan/plan_target.h"
+#include "imucal/signal/log_checks.h"
 
 namespace imucal::cli {
 
@@ -79,6 +80,7 @@ int runCalibrate(const QStringList& arguments) {
     const std::optional<TermVector> truth = truthOption(parser);
     io::ImuLog log = io::readImuLog(logPath, spec);
     printLogWarnings("calibrate", logPath, log.warnings);
+    printLogWarnings("calibrate", logPath, logWarnings(log.samples, spec, log.sampleRate));
     const double t0 = log.samples.front().t + start;
     std::vector<ImuSample> samples;
     for (const ImuSample& s : log.samples)

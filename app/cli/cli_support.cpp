@@ -133,13 +133,20 @@ RotationSequence pathFromOptions(const QCommandLineParser& parser, const SensorS
                     int(parser.isSet(QStringLiteral("path"))) +
                     int(parser.isSet(QStringLiteral("rotations")));
   if (given != 1) throw UsageError("give exactly one of --plan, --path and --rotations");
-  if (parser.isSet(QStringLiteral("plan")))
-    return io::readPlanFile(parser.value(QStringLiteral("plan")).toStdString(), spec);  // checks its length
-  const bool named = parser.isSet(QStringLiteral("path"));
-  const RotationSequence path = named ? namedPath(parser.value(QStringLiteral("path")).toStdString(), spec)
-                                      : rotationsPath(parser.value(QStringLiteral("rotations")).toStdString(), spec);
-  if (path.totalTime() > io::limits::kPlanSeconds)
-    throw UsageError((named ? "--path: " : "--rotations: ") + io::limits::planTooLong(path.totalTime()));
+  const bool file = parser.isSet(QStringLiteral("plan")), named = parser.isSet(QStringLiteral("path"));
+  const std::string option = file ? "--plan: " : named ? "--path: " : "--rotations: ";
+  RotationSequence path;
+  if (file) {
+    path = io::readPlanFile(parser.value(QStringLiteral("plan")).toStdString(), spec);  // checks its size
+  } else {
+    path = named ? namedPath(parser.value(QStringLiteral("path")).toStdString(), spec)
+                 : rotationsPath(parser.value(QStringLiteral("rotations")).toStdString(), spec);
+    if (path.turns.size() > io::limits::kPlanSteps) throw UsageError(option + io::limits::tooManySteps(path.turns.size()));
+    if (path.totalTime() > io::limits::kPlanSeconds) throw UsageError(option + io::limits::planTooLong(path.totalTime()));
+  }
+  // Turns the samples cannot follow would be simulated and analysed as if they could.
+  const std::vector<std::string> aliased = turnSamplingProblems(path, spec);
+  if (!aliased.empty()) throw UsageError(option + aliased.front());
   return path;
 }
 

@@ -44,12 +44,15 @@ bool parseCommandLine(QCommandLineParser& parser, const QStringList& arguments,
 std::string requiredValue(const QCommandLineParser& parser, const QString& option);
 
 /// Runs a command body, turning every error into a message on stderr that names the
-/// command, and an exit code: bad input or usage 2, anything else 1.
+/// command, and an exit code: bad input or usage 2, anything else 1 (a file that could
+/// not be written, io::WriteError: "cannot write R.json: no space left on device").
 int runGuarded(const char* command, const std::function<int()>& body);
 
 /// Adds the options that choose a path (--plan, --path, --rotations).
 void addPathOptions(QCommandLineParser& parser);
-/// The rotation sequence those options name; exactly one of them must be given.
+/// The rotation sequence those options name; exactly one of them must be given. Refused
+/// (UsageError) beyond the plan limits, or with turns faster than the spec's sample rate
+/// can follow (turnSamplingProblems).
 RotationSequence pathFromOptions(const QCommandLineParser& parser, const SensorSpec& spec);
 
 /// The value of a required option naming a file to write, checked before any work:

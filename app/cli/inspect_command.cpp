@@ -14,6 +14,7 @@
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/sim/rotation_sequence.h"
+#include "imucal/signal/log_checks.h"
 #include "imucal/signal/still_detector.h"
 #include "imucal/model/units.h"
 
@@ -34,7 +35,8 @@ int runInspect(const QStringList& arguments) {
     const bool summarize = parser.isSet(QStringLiteral("out"));
     const std::string outPath = summarize ? outputPath(parser, QStringLiteral("out")) : std::string();
     const SensorSpec spec = io::readSensorSpec(specPath);
-    const io::ImuLog log = io::readImuLog(logPath, spec);
+    io::ImuLog log = io::readImuLog(logPath, spec);
+    for (std::string& w : logWarnings(log.samples, spec, log.sampleRate)) log.warnings.push_back(std::move(w));
     const double duration = log.samples.back().t - log.samples.front().t;
     const double g = earth::normalGravity(spec.site.latitude, spec.site.height);
 

@@ -20,6 +20,10 @@ std::string planTooLong(double seconds) {
   return "the plan would last " + text(seconds) + " s, more than the limit of " + text(kPlanSeconds) + " s (a day)";
 }
 
+std::string tooManySteps(std::size_t steps) {
+  return std::to_string(steps) + " steps, more than the limit of " + std::to_string(kPlanSteps);
+}
+
 std::string between(double low, double high, std::string_view unit) {
   std::string reason = "must lie between " + text(low) + " and " + text(high);
   if (!unit.empty()) reason += " " + std::string(unit);

@@ -13,6 +13,8 @@ namespace imucal::io::limits {
 std::string between(double low, double high, std::string_view unit);
 /// Why a plan of `seconds` is refused (more than kPlanSeconds).
 std::string planTooLong(double seconds);
+/// Why a plan of `steps` turns is refused (more than kPlanSteps).
+std::string tooManySteps(std::size_t steps);
 
 /// Any line of a log (comment, header or row), in bytes without the line break.
 inline constexpr std::size_t kLogLineBytes = 64 * 1024;

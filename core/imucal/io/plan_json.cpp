@@ -47,8 +47,7 @@ class PlanReader {
                                                   : "must be an array of steps");
     const QJsonArray array = steps.toArray();
     if (static_cast<std::size_t>(array.size()) > limits::kPlanSteps)
-      source_.fail({"steps"}, std::to_string(array.size()) + " steps, more than the limit of " +
-                                  std::to_string(limits::kPlanSteps));
+      source_.fail({"steps"}, limits::tooManySteps(static_cast<std::size_t>(array.size())));
     double total = sequence.initialStill + sequence.finalStill;
     requireWithinADay(total, {"final_still_s"});
     for (int i = 0; i < array.size(); ++i) {

@@ -1,6 +1,7 @@
 #include "imucal/plan/path_planner.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -9,8 +10,47 @@
 #include "imucal/coarse/multi_position.h"
 #include "imucal/model/units.h"
 #include "imucal/plan/plan_search.h"
+#include "imucal/signal/log_checks.h"
 
 namespace imucal {
+
+namespace {
+
+/// The peak rate of a turn of `angle` at the mean rate `rate` (rad/s): its plateau runs
+/// faster than the mean, with raised-cosine ramps of a share r at each end (angle = peak
+/// T (1 - r), trajectory.h), and a hand's uneven rate adds its amplitude.
+double peakTurnRate(double angle, double rate, double unevenness) {
+  if (!(rate > 0.0) || !(angle > 0.0)) return 0.0;
+  const double turnTime = angle / rate;
+  return angle / (turnTime * (1.0 - nominalTurnProfile(turnTime).rampFraction)) * (1.0 + unevenness);
+}
+
+/// The problem of turns at the mean rate `rate` that peak at `peak` (rad/s), for the
+/// spec's sample rate, if any.
+std::optional<std::string> samplingProblem(double rate, double peak, const SensorSpec& spec) {
+  if (!(spec.sampleRate > 0.0) || peak / spec.sampleRate <= kMaxTurnPerSample) return std::nullopt;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "the turns would peak at %.0f deg/s, %.1f deg between samples at %.6g Hz (sample_rate_hz): beyond %.0f "
+                "deg a sample the filter cannot follow a turn, and the result would be wrong; turn at most at %.0f "
+                "deg/s, or sample at %.0f Hz or more",
+                peak / units::kDeg, peak / spec.sampleRate / units::kDeg, spec.sampleRate,
+                kMaxTurnPerSample / units::kDeg, spec.sampleRate * kMaxTurnPerSample / peak * rate / units::kDeg,
+                std::ceil(peak / kMaxTurnPerSample));
+  return std::string(text);
+}
+
+}  // namespace
+
+std::vector<std::string> turnSamplingProblems(const RotationSequence& sequence, const SensorSpec& spec) {
+  std::vector<std::string> problems;
+  for (std::size_t i = 0; i < sequence.turns.size(); ++i) {
+    const Turn& t = sequence.turns[i];
+    if (const auto problem = samplingProblem(t.rate, peakTurnRate(t.angle, t.rate, spec.handMotion.rateUnevenness), spec))
+      problems.push_back("turn " + std::to_string(i + 1) + " (" + t.axis.name() + "): " + *problem);
+  }
+  return problems;
+}
 
 std::vector<std::string> planningProblems(const SensorSpec& spec) {
   std::vector<std::string> problems;
@@ -22,11 +62,8 @@ std::vector<std::string> planningProblems(const SensorSpec& spec) {
   if (spec.plan.maxRotations < 1) problems.push_back("plan.max_rotations: must allow at least one rotation");
   if (!(spec.plan.rotationRate > 0.0)) problems.push_back("plan.rotation_rate_deg_s: must be greater than 0");
   if (!(spec.plan.rotationAngle > 0.0)) problems.push_back("plan.rotation_angle_deg: must be greater than 0");
-  // The planned rate is a turn's mean; its plateau runs faster: with raised-cosine ramps
-  // of a share r at each end, angle = peak T (1 - r) (trajectory.h).
-  const double turnTime = spec.plan.rotationRate > 0.0 ? spec.plan.rotationAngle / spec.plan.rotationRate : 0.0;
-  const double peakRate =
-      turnTime > 0.0 ? spec.plan.rotationAngle / (turnTime * (1.0 - nominalTurnProfile(turnTime).rampFraction)) : 0.0;
+  // The planned rate is a turn's mean; its plateau runs faster.
+  const double peakRate = peakTurnRate(spec.plan.rotationAngle, spec.plan.rotationRate, 0.0);
   if (spec.gyro.range > 0.0 && peakRate >= spec.gyro.range) {
     char text[200];
     std::snprintf(text, sizeof text,
@@ -35,6 +72,8 @@ std::vector<std::string> planningProblems(const SensorSpec& spec) {
                   peakRate / units::kDeg, spec.gyro.range / units::kDeg);
     problems.push_back(text);
   }
+  const double handPeak = peakTurnRate(spec.plan.rotationAngle, spec.plan.rotationRate, spec.handMotion.rateUnevenness);
+  if (const auto problem = samplingProblem(spec.plan.rotationRate, handPeak, spec)) problems.push_back("plan.rotation_rate_deg_s: " + *problem);
   if (coarseStageNeeded(spec) && spec.plan.dwell < coarsePoseTime()) {
     char text[160];
     std::snprintf(text, sizeof text,

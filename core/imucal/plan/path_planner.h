@@ -92,8 +92,14 @@ class PlanError : public std::runtime_error {
 /// (every degree 1), termination "file".
 Plan planOfPath(const RotationSequence& sequence, double heading);
 
-/// Every reason the spec cannot be planned; empty when it can.
+/// Every reason the spec cannot be planned; empty when it can. Among them: turns that
+/// move more than kMaxTurnPerSample (log_checks.h) between samples at their peak.
 std::vector<std::string> planningProblems(const SensorSpec& spec);
+
+/// The turns of a path made elsewhere (a plan file, --rotations, a named path) that
+/// move more than kMaxTurnPerSample between samples at the spec's rate, each "turn N
+/// (+x): the reason"; empty when none does. Neither simulated nor analysed.
+std::vector<std::string> turnSamplingProblems(const RotationSequence& sequence, const SensorSpec& spec);
 
 /// Plans a path for the spec; throws PlanError with the reasons when it cannot.
 Plan planPath(const SensorSpec& spec, const PlanOptions& options = {});
