@@ -303,7 +303,7 @@ class TestSensorSpecJson : public QObject {
         << "must be a canonical column name";
     QTest::newRow("latitude out of range")
         << QByteArray("{\"site\": {\n\"latitude_deg\": 95}}") << 2 << "site.latitude_deg"
-        << "must lie between -90 and 90";
+        << "must lie between -89.99 and 89.99";
     QTest::newRow("zero sample rate")
         << QByteArray("{\n\"sample_rate_hz\": 0}") << 2 << "sample_rate_hz"
         << "must be greater than 0";

@@ -1,4 +1,4 @@
-// imucal apply --cal R.json --in RAW.csv --out CORRECTED.csv [--spec S.json]
+// imucal apply --cal R.json --in RAW.csv --out CORRECTED.csv [--spec S.json] [--allow-unobservable]
 #include <QCommandLineParser>
 #include <cstdio>
 
@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "imucal/io/calibration_file.h"
 #include "imucal/io/imu_log_csv.h"
+#include "imucal/io/input_error.h"
 #include "imucal/io/sensor_spec_json.h"
 
 namespace imucal::cli {
@@ -24,6 +25,9 @@ int runApply(const QStringList& arguments) {
                       QStringLiteral("Sensor spec, for logs with a sample counter, raw counts or other "
                                      "software's column names."),
                       QStringLiteral("S.json")});
+    parser.addOption({QStringLiteral("allow-unobservable"),
+                      QStringLiteral("Apply also the terms the calibration's log left not observable (their "
+                                     "estimates are the prior's guess).")});
     if (!parseCommandLine(parser, arguments, QStringLiteral("imucal apply"),
                           QStringLiteral("Corrects a raw log with a calibration: w = (I + dKg)^-1 (w~ - Bg), "
                                          "f = (I + dKa)^-1 (f~ - Ba). The corrected log has a t_s column, the "
@@ -40,6 +44,17 @@ int runApply(const QStringList& arguments) {
       spec.sampleRate = 0.0;  // a counter log needs the rate from a spec, not a default
 
     const io::CalibrationFile cal = io::readCalibrationFile(calPath);
+    if (!cal.notObservable.empty()) {
+      std::string names;
+      for (int i : cal.notObservable) names += (names.empty() ? "" : ", ") + std::string(kTermNames[std::size_t(i)]);
+      if (!parser.isSet(QStringLiteral("allow-unobservable")))
+        throw io::InputError(calPath, 0, "status.not_observable",
+                             names + ": not observable in the log of this calibration, so their estimates are not "
+                                     "measurements; calibrate with a log that turns the unit, or give "
+                                     "--allow-unobservable to apply them anyway");
+      std::fprintf(stderr, "imucal apply: %s: warning: applying terms that are not observable (%s)\n", calPath.c_str(),
+                   names.c_str());
+    }
     io::ImuLog log = io::readImuLog(inPath, spec);
     printLogWarnings("apply", inPath, log.warnings);
     const SampleCompensation compensate(cal.terms);

@@ -65,7 +65,7 @@ int runMultiPosition(const QStringList& arguments) {
       return int(kDone);
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
     const std::string logPath = requiredValue(parser, QStringLiteral("log"));
-    const std::string outPath = requiredValue(parser, QStringLiteral("out"));
+    const std::string outPath = outputPath(parser, QStringLiteral("out"));  // checked before the work
     const SensorSpec spec = io::readSensorSpec(specPath);
     const std::optional<TermVector> truth = truthOption(parser);
     const io::ImuLog log = io::readImuLog(logPath, spec);

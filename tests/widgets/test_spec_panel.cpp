@@ -117,7 +117,7 @@ class TestSpecPanel : public QObject {
     QTest::newRow("negative ARW") << "gyro.arw_deg_sqrt_h" << "-0.1" << "Angle random walk"
                                   << "must not be negative" << "0.3";
     QTest::newRow("latitude 95") << "site.latitude_deg" << "95" << "Latitude"
-                                 << "must lie between -90 and 90" << "-33.9";
+                                 << "must lie between -89.99 and 89.99" << "-33.9";
     QTest::newRow("not a number") << "accel.bias_mg" << "2x" << "Bias" << "is not a number"
                                   << "3";
     QTest::newRow("implausible") << "gyro.bias_deg_h" << "2000000" << "Bias" << "plausible"

@@ -75,6 +75,17 @@ CalibrationFile readCalibrationFile(const std::string& path) {
                   "a scale factor or misalignment of " + std::to_string(file.value(i)) +
                       " is not a calibration (SI: a ratio, rad)");
 
+  // The terms the calibration's own log left not observable (a result of calibrate).
+  const QJsonValue notObservable = file.extra.value(QStringLiteral("status")).toObject().value(QStringLiteral("not_observable"));
+  if (!notObservable.isUndefined() && !notObservable.isArray())
+    source.fail({"status", "not_observable"}, "must be an array of term names");
+  for (const QJsonValue& name : notObservable.toArray()) {
+    const std::optional<int> term = termIndex(name.toString().toStdString());
+    if (!name.isString() || !term)
+      source.fail({"status", "not_observable"}, "'" + name.toString().toStdString() + "' is not a term name");
+    cal.notObservable.push_back(*term);
+  }
+
   const QJsonValue compensation = file.extra.value(QStringLiteral("compensation"));
   if (compensation.isUndefined()) return cal;
   if (!compensation.isObject()) source.fail({"compensation"}, "must be an object");

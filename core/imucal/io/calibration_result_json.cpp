@@ -116,6 +116,13 @@ TermStatus termStatus(double observability, double target) {
   return TermStatus::NotObservable;
 }
 
+std::vector<int> notObservableTerms(const TermVector& observability, int termCount) {
+  std::vector<int> terms;
+  for (int i = 0; i < termCount; ++i)
+    if (!(observability(i) >= kNotObservableBelow)) terms.push_back(i);
+  return terms;
+}
+
 void writeCalibrationResult(const std::string& path, const UnitCalibration& calibration, const SensorSpec& spec,
                             const std::string& logPath) {
   const CalibrationRun& run = calibration.run;

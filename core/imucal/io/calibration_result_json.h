@@ -22,6 +22,7 @@
 //   "spec", "log", "generator"
 
 #include <string>
+#include <vector>
 
 #include "imucal/calibration/unit_calibration.h"
 
@@ -35,6 +36,8 @@ inline constexpr double kNotObservableBelow = 2.0;
 /// result file's "status", the report's verdict and the command line's table.
 enum class TermStatus { AtTarget, BelowTarget, NotObservable };
 TermStatus termStatus(double observability, double target);
+/// The first `termCount` terms whose observability is below kNotObservableBelow.
+std::vector<int> notObservableTerms(const TermVector& observability, int termCount);
 
 /// Writes the result atomically.
 void writeCalibrationResult(const std::string& path, const UnitCalibration& calibration, const SensorSpec& spec,

@@ -86,8 +86,10 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
   requireAtLeast(p, "accel.quantization_mg", s.accel.quantization, 0.0, nonNegative);
   requireAtLeast(p, "accel.range_g", s.accel.range, 0.0, nonNegative);
   requirePositive(p, "sample_rate_hz", s.sampleRate);
-  if (!(std::abs(s.site.latitude) <= 0.5 * units::kPi))
-    p.push_back({"site.latitude_deg", "must lie between -90 and 90"});
+  // At a pole the navigation frame's east and north, and the filter's tan(latitude), are
+  // not defined (at 90 the filter diverged at once; at 89.999 it calibrates).
+  if (!(std::abs(s.site.latitude) <= 89.99 * units::kDeg))
+    p.push_back({"site.latitude_deg", "must lie between -89.99 and 89.99 (at a pole north is not defined)"});
   if (!(std::abs(s.site.height) <= 1e5))
     p.push_back({"site.height_m", "must lie between -100000 and 100000"});
   if (!std::isfinite(s.site.heading)) p.push_back({"site.heading_deg", "must be a number"});

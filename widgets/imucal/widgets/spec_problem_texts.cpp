@@ -8,7 +8,7 @@ const std::vector<const char*>& specProblemTexts() {
   static const std::vector<const char*> texts = {
       QT_TRANSLATE_NOOP("imucal::SpecProblem", "must be greater than 0"),
       QT_TRANSLATE_NOOP("imucal::SpecProblem", "must not be negative"),
-      QT_TRANSLATE_NOOP("imucal::SpecProblem", "must lie between -90 and 90"),
+      QT_TRANSLATE_NOOP("imucal::SpecProblem", "must lie between -89.99 and 89.99 (at a pole north is not defined)"),
       QT_TRANSLATE_NOOP("imucal::SpecProblem", "must lie between -100000 and 100000"),
       QT_TRANSLATE_NOOP("imucal::SpecProblem", "must be a number"),
       QT_TRANSLATE_NOOP("imucal::SpecProblem", "must be at least 1"),
