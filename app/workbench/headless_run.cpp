@@ -3,7 +3,10 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QDir>
+#include <QSocketNotifier>
+#include <csignal>
 #include <cstdio>
+#include <unistd.h>
 
 #include "imucal/io/input_error.h"
 #include "imucal/io/sensor_spec_json.h"
@@ -39,6 +42,50 @@ void printResult(const CalibrationRun& run, const std::optional<TermVector>& tru
 }
 
 
+/// SIGINT and SIGTERM in the event loop: the handler only writes the signal's number
+/// to a pipe, which a notifier reads. After the first, the default action is back, so a
+/// second signal ends the program at once.
+class TerminationSignals {
+ public:
+  explicit TerminationSignals(std::function<void(int)> received) : received_(std::move(received)) {
+    if (::pipe(pipe_) != 0) return;
+    writeEnd = pipe_[1];
+    notifier_ = std::make_unique<QSocketNotifier>(pipe_[0], QSocketNotifier::Read);
+    QObject::connect(notifier_.get(), &QSocketNotifier::activated, [this]() {
+      char number = 0;
+      if (::read(pipe_[0], &number, 1) != 1) return;
+      restoreDefaults();
+      received_(number);
+    });
+    std::signal(SIGINT, &TerminationSignals::handle);
+    std::signal(SIGTERM, &TerminationSignals::handle);
+  }
+  ~TerminationSignals() {
+    restoreDefaults();
+    writeEnd = -1;
+    notifier_.reset();
+    for (int fd : pipe_)
+      if (fd >= 0) ::close(fd);
+  }
+  TerminationSignals(const TerminationSignals&) = delete;
+  TerminationSignals& operator=(const TerminationSignals&) = delete;
+
+ private:
+  static void restoreDefaults() {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+  }
+  static void handle(int number) {
+    const char byte = static_cast<char>(number);
+    if (writeEnd >= 0 && ::write(writeEnd, &byte, 1) < 0) return;  // nothing else is safe here
+  }
+
+  static inline volatile std::sig_atomic_t writeEnd = -1;
+  int pipe_[2] = {-1, -1};
+  std::unique_ptr<QSocketNotifier> notifier_;
+  std::function<void(int)> received_;
+};
+
 }  // namespace
 
 int runHeadless(const QStringList& arguments) {
@@ -72,7 +119,8 @@ int runHeadless(const QStringList& arguments) {
   bool seedOk = false, speedOk = false;
   const qulonglong seed = parser.value(QStringLiteral("seed")).toULongLong(&seedOk);
   const double speed = parser.value(QStringLiteral("speed")).toDouble(&speedOk);
-  if (!parser.isSet(QStringLiteral("out")) || !seedOk || !speedOk || speed < 0.0) {
+  if (!parser.isSet(QStringLiteral("out")) || parser.value(QStringLiteral("out")).isEmpty() || !seedOk || !speedOk ||
+      speed < 0.0) {
     printLine(QCoreApplication::translate("headless", "usage: imucal-workbench --headless --out DIR "
                                                       "[--spec S.json] [--seed N] [--speed X] [--replan-each-step]"));
     return 2;
@@ -96,6 +144,7 @@ int runHeadless(const QStringList& arguments) {
   replan.askBeforeExtraTurns = false;
   controller.setReplanPolicy(replan);
   int status = 0;
+  int stoppedBy = 0;  // the signal that stopped the session, if one did
   QObject::connect(&controller, &SessionController::problem, [](const QString& message) { printLine(message); });
   QString lastInstruction;
   int lastStep = -1;
@@ -117,28 +166,48 @@ int runHeadless(const QStringList& arguments) {
     for (const FilterEvent& e : run.events)
       if (e.severity != FilterEvent::Severity::Info) printLine(QString::fromStdString(e.message));
     printResult(run, controller.truth());
-    status = run.failed ? 1 : 0;
-    if (!run.failed) {
+    // Any file of the folder that could not be written fails the run, as a stop does.
+    status = run.failed || controller.folderFailed() ? 1 : 0;
+    if (status == 0) {
       const QString report = sessionFile(controller.folder(), session_files::kReport);
       try {
         const int pages = writeFolderReport(controller);
         printLine(QCoreApplication::translate("headless", "report: %1 (%2 pages)").arg(report).arg(pages));
-      } catch (const io::InputError& error) {
+      } catch (const std::runtime_error& error) {  // io::WriteError
         printLine(QString::fromStdString(error.what()));
         status = 1;
       }
     }
+    if (controller.resultIsPartial()) {
+      printLine(QCoreApplication::translate("headless", "partial result: %1")
+                    .arg(sessionFile(controller.folder(), session_files::kPartialResult)));
+      if (status == 0) status = stoppedBy > 0 ? 128 + stoppedBy : 1;
+    }
     printLine(QCoreApplication::translate("headless", "session folder: %1").arg(controller.folder()));
     QCoreApplication::exit(status);
   });
+  // Stopped without a result to come, or a stop's result that cannot be made.
   QObject::connect(&controller.session(), &Session::stateChanged, [&](SessionState state) {
-    if (state == SessionState::Stopped) QCoreApplication::exit(1);
+    if (state == SessionState::Stopped && !controller.resultIsPartial()) QCoreApplication::exit(1);
+  });
+  QObject::connect(&controller, &SessionController::noResult, []() { QCoreApplication::exit(1); });
+  // SIGINT and SIGTERM stop the session as Stop does: its samples and the partial result stay.
+  const TerminationSignals terminations([&](int number) {
+    stoppedBy = number;
+    if (controller.session().isRunning()) {
+      printLine(QCoreApplication::translate("headless", "stopped by signal %1: the result on the samples so far "
+                                                        "follows (a second signal ends at once)")
+                    .arg(number));
+      controller.stopWithPartialResult();
+    } else if (controller.session().state() != SessionState::Finishing) {
+      QCoreApplication::exit(128 + number);
+    }  // else the whole result is on its way
   });
 
   controller.newSession(spec);
   if (!controller.plan()) return 2;
   controller.setNextSessionFolder(QDir(parser.value(QStringLiteral("out"))).absolutePath());
-  if (!controller.startSimulated(seed, speed)) return 1;
+  if (!controller.startSimulated(seed, speed)) return controller.folderFailed() ? 1 : 2;
   printLine(QCoreApplication::translate("headless", "session folder: %1").arg(controller.folder()));
   return QCoreApplication::exec();
 }

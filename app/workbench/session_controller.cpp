@@ -5,6 +5,8 @@
 #include <QStandardPaths>
 #include <algorithm>
 
+#include "imucal/io/atomic_file.h"
+#include "imucal/io/calibration_result_json.h"
 #include "imucal/io/input_error.h"
 #include "workbench/replay_source.h"
 #include "workbench/simulated_source.h"
@@ -21,9 +23,12 @@ QString sampleRateText(const SessionStatus& status) {
 }
 
 QString lostText(const SessionStatus& status) {
-  return SessionController::tr("lost %1 samples (%2 garbled lines)")
-      .arg(status.counters.samplesLost)
-      .arg(status.counters.garbledLines);
+  const SourceCounters& c = status.counters;
+  QString text = SessionController::tr("lost %1 samples (%2 garbled lines)").arg(c.samplesLost).arg(c.garbledLines);
+  if (c.segments > 0) text = SessionController::tr("%1; %n new segments", nullptr, int(c.segments)).arg(text);
+  if (c.stalledFor > 0.0)
+    text = SessionController::tr("%1; no samples for %2 s").arg(text).arg(c.stalledFor, 0, 'f', 0);
+  return text;
 }
 
 QString healthText(const SessionStatus& status) {
@@ -74,7 +79,8 @@ SessionController::SessionController(QObject* parent) : QObject(parent) {
     if (!writer_) return;
     try {
       writer_->writePlan(*session_.plan());
-    } catch (const io::InputError& error) {
+    } catch (const std::runtime_error& error) {  // io::WriteError
+      folderFailed_ = true;
       emit problem(tr("cannot write the session folder: %1").arg(QString::fromStdString(error.what())));
     }
   });
@@ -94,6 +100,7 @@ void SessionController::newSession(const SensorSpec& spec) {
   truth_.reset();
   held_.clear();
   snapshotWritten_ = -1.0;
+  folderFailed_ = false;
   recentTimes_.clear();
   status_ = SessionStatus{};
   session_.setSpec(spec);
@@ -140,7 +147,8 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
     nextFolder_.clear();
     try {
       writer_ = std::make_unique<SessionFolderWriter>(folderPath_, spec, plan, truth);
-    } catch (const io::InputError& error) {
+    } catch (const std::runtime_error& error) {  // io::InputError (in use), io::WriteError
+      folderFailed_ = dynamic_cast<const io::WriteError*>(&error) != nullptr;
       emit problem(tr("cannot write the session folder: %1").arg(QString::fromStdString(error.what())));
       folderPath_.clear();
       return false;
@@ -162,6 +170,13 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
   connect(filter_.get(), &FilterThread::healthChanged, this, [this](const FilterHealth& health) {
     status_.health = health;
     emit statusChanged(status_);
+    // A unit turned by an operator: a failed live filter stops the guidance at once.
+    if (health.phase == CalibrationFilter::Phase::Failed && session_.isRunning() && source_ && source_->isLive()) {
+      emit problem(tr("the live filter failed: %1. The session stops: its samples are kept, and the result on "
+                      "them is partial")
+                       .arg(health.lastMessage));
+      stopWithPartialResult();
+    }
   });
   connect(filter_.get(), &FilterThread::covarianceReady, this, &SessionController::onCovariance);
   connect(filter_.get(), &FilterThread::finished, this, &SessionController::onFilterFinished);
@@ -169,6 +184,7 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
   connect(source_.get(), &DataSource::samplesArrived, this, &SessionController::onSamples);
   connect(source_.get(), &DataSource::countersChanged, this, [this](const SourceCounters& counters) {
     status_.counters = counters;
+    emit statusChanged(status_);  // also while no sample comes (every line rejected, a stall)
   });
   connect(source_.get(), &DataSource::failed, this, &SessionController::onSourceFailed);
   connect(source_.get(), &DataSource::warning, this, &SessionController::problem);
@@ -328,9 +344,23 @@ void SessionController::onFilterFinished(const UnitCalibration& calibration) {
     try {
       writer_->flush();
       writer_->writeResult(calibration, session_.spec(), partial_);
-    } catch (const io::InputError& error) {
+    } catch (const std::runtime_error& error) {  // io::WriteError
+      folderFailed_ = true;
       emit problem(tr("cannot write the result: %1").arg(QString::fromStdString(error.what())));
     }
+  }
+  const std::vector<int> unobservable =
+      io::notObservableTerms(calibration.run.final.observability, session_.spec().termCount());
+  if (!unobservable.empty()) {
+    QStringList names;
+    for (int i : unobservable) {
+      const std::string_view name = kTermNames[std::size_t(i)];
+      names << QString::fromLatin1(name.data(), int(name.size()));
+    }
+    emit problem(tr("%n terms are not observable in this session (%1): their estimates stay near the prior, and "
+                    "'imucal apply' refuses them without --allow-unobservable",
+                    nullptr, int(names.size()))
+                     .arg(names.join(QStringLiteral(", "))));
   }
   if (!partial_) session_.markResults();
   emit statusChanged(status_);
@@ -347,9 +377,16 @@ void SessionController::onFilterFailed(const QString& reason) {
     emit problem(tr("the filter did not run: %1").arg(reason));
   session_.stop();
   emit statusChanged(status_);
+  emit noResult();
 }
 
 void SessionController::onSourceFailed(const QString& reason) {
+  if (session_.isRunning() && filter_ && status_.counters.samples > 0) {
+    // A lost port: the samples so far are in the folder; the result on them, as Stop gives.
+    emit problem(tr("%1. The session stops: its samples are kept, and the result on them is partial").arg(reason));
+    stopWithPartialResult();
+    return;
+  }
   emit problem(reason);
   stop();
 }
@@ -375,11 +412,11 @@ void SessionController::stopWithPartialResult() {
     stop();
     return;
   }
+  partial_ = true;  // before the state changes: a result follows
   endSource();
   releaseHeld();
   session_.stop();
   flushFolder();
-  partial_ = true;
   filter_->finish();  // onFilterFinished or onFilterFailed follows
 }
 
@@ -396,7 +433,8 @@ void SessionController::flushFolder() {
       writer_->writeSnapshot(*std::prev(past));
       snapshotWritten_ = std::prev(past)->t;
     }
-  } catch (const io::InputError& error) {
+  } catch (const std::runtime_error& error) {  // io::WriteError
+    folderFailed_ = true;
     emit problem(tr("cannot write the session folder: %1").arg(QString::fromStdString(error.what())));
     writer_.reset();
   }

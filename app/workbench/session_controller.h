@@ -62,12 +62,15 @@ class SessionController : public QObject {
   bool openSaved(const QString& folder, double speed);
   /// Ends the session at once; the filter's work is dropped (a new session, quitting).
   void stop();
-  /// Ends a running session early (the operator's Stop): the filter finishes on the
-  /// samples so far, and its result, marked partial (resultIsPartial), goes to
-  /// result-partial.json in the folder; the session stays Stopped.
+  /// Ends a running session early (the operator's Stop, a lost port, a failed live
+  /// filter, SIGINT headless): the filter finishes on the samples so far, and its result,
+  /// marked partial (resultIsPartial), goes to result-partial.json in the folder; the
+  /// session stays Stopped.
   void stopWithPartialResult();
-  /// The result is that of a session stopped early.
+  /// The result is that of a session stopped early (or that comes of one being stopped).
   bool resultIsPartial() const { return partial_; }
+  /// A file of the session folder could not be written (problem() said which).
+  bool folderFailed() const { return folderFailed_; }
 
   /// When the sessions started from now on re-plan (session.h); a replay only follows
   /// its log's turns where they leave the plan (DataSource::isLive). None by default. The plan starts from the live filter's
@@ -101,6 +104,8 @@ class SessionController : public QObject {
   void stageChanged(const QString& stage);
   /// Something went wrong that the user must see (status bar, message area).
   void problem(const QString& message);
+  /// The session ended without a result: the filter could not run on its samples.
+  void noResult();
 
  private:
   void onSamples(const SampleBatch& samples);
@@ -130,6 +135,7 @@ class SessionController : public QObject {
   double snapshotWritten_ = -1.0;  ///< t of the snapshot last written to the folder
   std::optional<UnitCalibration> result_;
   bool partial_ = false;  ///< the filter finishes, or finished, a session stopped early
+  bool folderFailed_ = false;
   std::optional<TermVector> truth_;
   ReplanPolicy replanPolicy_;
   SampleBatch held_;  ///< samples the session could not take before its plan came

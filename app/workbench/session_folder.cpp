@@ -5,6 +5,7 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 
+#include "imucal/io/atomic_file.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/input_error.h"
@@ -57,9 +58,30 @@ SavedSession openSessionFolder(const QString& folder) {
 
 SessionFolderWriter::SessionFolderWriter(const QString& folder, const SensorSpec& spec, const Plan& plan,
                                          const std::optional<ErrorTerms>& truth)
-    : folder_(folder) {
+    : folder_(folder), lock_(sessionFile(folder, session_files::kLock)) {
+  if (folder.isEmpty()) throw io::InputError("", 0, "", "the session folder's name is empty");
   if (!QDir().mkpath(folder))
-    throw io::InputError(folder.toStdString(), 0, "", "cannot create the session folder");
+    throw io::WriteError(folder.toStdString(), "cannot create the session folder");
+  // One session a folder: a lock left by a process that died is taken over.
+  lock_.setStaleLockTime(0);
+  if (!lock_.tryLock()) {
+    qint64 pid = 0;
+    QString host, application;
+    lock_.getLockInfo(&pid, &host, &application);
+    throw io::InputError(folder.toStdString(), 0, "",
+                         lock_.error() == QLockFile::LockFailedError
+                             ? "another session writes this folder (process " + std::to_string(pid) + " on " +
+                                   host.toStdString() + "): choose another folder"
+                             : "cannot lock the session folder (" + std::string(session_files::kLock) + ")");
+  }
+  // Nothing of an earlier session may stay beside this one's log.
+  for (const char* old : {session_files::kSnapshot, session_files::kResult, session_files::kPartialResult,
+                          session_files::kReport, session_files::kTruth, session_files::kLog}) {
+    QFile file(sessionFile(folder, old));
+    if (file.exists() && !file.remove())
+      throw io::WriteError(file.fileName().toStdString(),
+                           "cannot remove the earlier session's file: " + file.errorString().toStdString());
+  }
   io::writeSensorSpec(sessionFile(folder, session_files::kSpec).toStdString(), spec);
   writePlan(plan);
   if (truth) {

@@ -8,9 +8,12 @@
 //   result.json    the calibration result, on finish
 //   result-partial.json  instead, for a session stopped early: the result on its samples
 //   report.pdf     the PDF report of the result (partial or not)
+//   session.lock   while a session writes the folder (QLockFile: a second one is refused)
 // A folder opens again and replays through the same session and filter code; after a
-// crash, a last line cut short is left out.
+// crash, a last line cut short is left out. A new session in a folder first removes
+// what an earlier one left there, so that no result stands beside another run's log.
 
+#include <QLockFile>
 #include <QString>
 #include <memory>
 #include <optional>
@@ -32,6 +35,7 @@ inline const char* const kSnapshot = "snapshot.json";
 inline const char* const kResult = "result.json";
 inline const char* const kPartialResult = "result-partial.json";
 inline const char* const kReport = "report.pdf";
+inline const char* const kLock = "session.lock";
 }  // namespace session_files
 
 /// The path of one of the files above in `folder`.
@@ -53,8 +57,9 @@ SavedSession openSessionFolder(const QString& folder);
 /// Writes a session folder as the session runs.
 class SessionFolderWriter {
  public:
-  /// Creates the folder and writes spec.json, plan.json (and truth.json) and the head of
-  /// imu.csv. Throws io::InputError when it cannot.
+  /// Creates the folder, locks it, removes an earlier session's files and writes
+  /// spec.json, plan.json (and truth.json) and the head of imu.csv. Throws io::InputError
+  /// when another session holds the folder, io::WriteError when it cannot write.
   SessionFolderWriter(const QString& folder, const SensorSpec& spec, const Plan& plan,
                       const std::optional<ErrorTerms>& truth);
 
@@ -65,11 +70,12 @@ class SessionFolderWriter {
   void writePlan(const Plan& plan);
   /// Rewrites snapshot.json with `snapshot` (its t_s beside the terms).
   void writeSnapshot(const CalibrationSnapshot& snapshot);
-  /// Writes result.json, or result-partial.json when `partial`.
+  /// Writes result.json, or result-partial.json when `partial`. Throws io::WriteError.
   void writeResult(const UnitCalibration& calibration, const SensorSpec& spec, bool partial);
 
  private:
   QString folder_;
+  QLockFile lock_;  ///< held while the writer lives
   std::unique_ptr<LogStreamWriter> log_;
 };
 

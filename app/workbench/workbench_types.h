@@ -16,12 +16,15 @@ namespace imucal::workbench {
 using SampleBatch = std::vector<ImuSample>;
 using SnapshotBatch = std::vector<CalibrationSnapshot>;
 
-/// What a data source counts: lines it could not read and samples missing from the
-/// stream (gaps in the time stamps, garbled lines included).
+/// What a data source counts: lines it could not read, samples missing from the
+/// stream (gaps in the time stamps, garbled lines included), the new segments of a
+/// stream (log_line_parser.h) and how long no sample came.
 struct SourceCounters {
   long long samples = 0;       ///< samples delivered
   long long garbledLines = 0;  ///< lines that did not read as a sample
   long long samplesLost = 0;   ///< samples missing from the time series
+  long long segments = 0;      ///< segments begun after the first (a new header, a clock reset)
+  double stalledFor = 0.0;     ///< s without a sample while the source runs; 0 while they come
 };
 
 /// How the filter is doing, for the status bar.

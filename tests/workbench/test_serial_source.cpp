@@ -1,12 +1,19 @@
 // The serial source's line parser on its own (garbled lines, lost samples, a counter,
-// raw counts, foreign column names, header problems), then the source through a
-// pseudo-terminal pair: a planned session's log, written line by line into the master
-// side, with 5 % of the lines dropped, cut short or garbled. The session must complete,
-// and the counts it shows must be what was injected.
+// raw counts, foreign column names, header problems, a new header and a clock reset as
+// new segments, garbled times), then the source through a pseudo-terminal pair: a
+// planned session's log, written line by line into the master side, with 5 % of the
+// lines dropped, cut short or garbled (the session must complete, and the counts it
+// shows must be what was injected); a unit that restarts with another header and resets
+// its clock (every sample in its own units, the folder replays to the same result); a
+// port that goes away (the partial result); a stall, rejected lines and a long line in
+// the status bar.
 #include <QTemporaryDir>
+#include <QSignalSpy>
 #include <QTimer>
 #include <QtTest>
 #include <cerrno>
+#include <cstdio>
+#include <limits>
 #include <fcntl.h>
 #include <pty.h>
 #include <termios.h>
@@ -37,22 +44,28 @@ struct Stream {
 constexpr std::size_t kFaultPeriod = 16;
 
 /// The log of an operator following `plan` with a few seconds to spare at each still
-/// period, with faulty lines.
-Stream faultyStream(const SensorSpec& spec, const Plan& plan) {
+/// period; `finalStill`: the length of its final still period.
+std::vector<ImuSample> operatorLog(const SensorSpec& spec, const Plan& plan, double& finalStill) {
   RotationSequence script = plan.sequence;
   script.initialStill += 3.0;
   for (Turn& turn : script.turns) turn.dwell += 3.0;
   script.finalStill += 5.0;
+  finalStill = script.finalStill;
   const Trajectory trajectory = buildTrajectory(script, spec, 7);
   SimulationOptions options;
   options.seed = 7;
-  ImuSimulator simulator(trajectory, spec, drawTrueErrors(spec, 7), options);
-  const double faultsUntil = trajectory.duration() - script.finalStill;
+  return ImuSimulator(trajectory, spec, drawTrueErrors(spec, 7), options).remaining();
+}
+
+/// The operator's log with faulty lines.
+Stream faultyStream(const SensorSpec& spec, const Plan& plan) {
+  double finalStill = 0.0;
+  const std::vector<ImuSample> samples = operatorLog(spec, plan, finalStill);
+  const double faultsUntil = samples.back().t - finalStill;
   Stream stream;
   std::string text = "# a unit on a serial line\n" + logHeaderLine();
   std::size_t k = 0;
-  ImuSample sample;
-  while (simulator.next(sample)) {
+  for (const ImuSample& sample : samples) {
     std::string line;
     appendLogLine(line, sample);
     if (++k % kFaultPeriod == 0 && sample.t < faultsUntil) {
@@ -69,6 +82,86 @@ Stream faultyStream(const SensorSpec& spec, const Plan& plan) {
   return stream;
 }
 
+/// A sample as a unit in ms, deg/s and g writes it, its clock started at `zero` (s).
+std::string unitLine(const ImuSample& s, double zero) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", (s.t - zero) * 1000.0,
+                s.gyro.x() / units::kDeg, s.gyro.y() / units::kDeg, s.gyro.z() / units::kDeg, s.accel.x() / 9.80665,
+                s.accel.y() / 9.80665, s.accel.z() / 9.80665);
+  return line;
+}
+
+/// A pseudo-terminal pair in raw mode; the test writes the master side without blocking.
+class Pty {
+ public:
+  Pty() {
+    char path[256] = {};
+    if (openpty(&master_, &slave_, path, nullptr, nullptr) != 0) return;
+    name_ = QString::fromLatin1(path);
+    termios raw{};
+    tcgetattr(slave_, &raw);
+    cfmakeraw(&raw);
+    tcsetattr(slave_, TCSANOW, &raw);
+    fcntl(master_, F_SETFL, fcntl(master_, F_GETFL) | O_NONBLOCK);
+  }
+  ~Pty() {
+    closeMaster();
+    if (slave_ >= 0) ::close(slave_);
+  }
+  Pty(const Pty&) = delete;
+  Pty& operator=(const Pty&) = delete;
+
+  bool isOpen() const { return master_ >= 0; }
+  const QString& name() const { return name_; }
+  /// Writes what the terminal takes of `bytes` from `offset`; returns the new offset.
+  qint64 feed(const QByteArray& bytes, qint64 offset) const {
+    const qint64 chunk = std::min<qint64>(4096, bytes.size() - offset);
+    const ssize_t n = ::write(master_, bytes.constData() + offset, static_cast<std::size_t>(chunk));
+    return n > 0 ? offset + n : offset;
+  }
+  /// The unit goes away (unplugged).
+  void closeMaster() {
+    if (master_ >= 0) ::close(master_);
+    master_ = -1;
+  }
+
+ private:
+  int master_ = -1, slave_ = -1;
+  QString name_;
+};
+
+/// Feeds `bytes` into `pty` from the event loop, as fast as the terminal takes them,
+/// up to `until` bytes.
+class Feeder {
+ public:
+  Feeder(const Pty& pty, QByteArray bytes) : pty_(pty), bytes_(std::move(bytes)), until_(bytes_.size()) {
+    timer_.setInterval(0);
+    QObject::connect(&timer_, &QTimer::timeout, [this]() {
+      written_ = pty_.feed(bytes_, written_);
+      if (written_ >= until_) timer_.stop();
+    });
+  }
+  void start(qint64 until) {
+    until_ = std::min<qint64>(until, bytes_.size());
+    timer_.start();
+  }
+  bool done() const { return written_ >= until_; }
+
+ private:
+  const Pty& pty_;
+  QByteArray bytes_;
+  qint64 until_;
+  qint64 written_ = 0;
+  QTimer timer_;
+};
+
+/// The samples one line completes.
+std::vector<ImuSample> parsed(LogLineParser& parser, std::string_view line) {
+  std::vector<ImuSample> out;
+  parser.parse(line, out);
+  return out;
+}
+
 }  // namespace
 
 class TestSerialSource : public QObject {
@@ -79,16 +172,16 @@ class TestSerialSource : public QObject {
     SensorSpec spec;
     spec.sampleRate = 100.0;
     LogLineParser parser(spec);
-    QVERIFY(!parser.parse("# comment"));
-    QVERIFY(!parser.parse("t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g"));
+    QVERIFY(parsed(parser, "# comment").empty());
+    QVERIFY(parsed(parser, "t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g").empty());
     QVERIFY(parser.hasHeader());
-    const auto first = parser.parse("0.00,1,0,0,0,0,1\r");
-    QVERIFY(first);
-    QCOMPARE(first->accel.z(), 9.80665);
-    QVERIFY(!parser.parse("0.01,1,0,0,0,0"));    // a field short
-    QVERIFY(!parser.parse("0.02,1,0,x,0,0,1"));  // text in a number
-    QVERIFY(!parser.parse("0.00,1,0,0,0,0,1"));  // time not after the last
-    QVERIFY(parser.parse("0.05,1,0,0,0,0,1"));   // 0.01 .. 0.04 missing
+    const auto first = parsed(parser, "0.00,1,0,0,0,0,1\r");
+    QCOMPARE(first.size(), std::size_t{1});
+    QCOMPARE(first[0].accel.z(), 9.80665);
+    QVERIFY(parsed(parser, "0.01,1,0,0,0,0").empty());    // a field short
+    QVERIFY(parsed(parser, "0.02,1,0,x,0,0,1").empty());  // text in a number
+    QVERIFY(parsed(parser, "0.00,1,0,0,0,0,1").empty());  // time not after the last
+    QCOMPARE(parsed(parser, "0.05,1,0,0,0,0,1").size(), std::size_t{1});  // 0.01 .. 0.04 missing
     QCOMPARE(parser.garbledLines(), 3LL);
     QCOMPARE(parser.samplesLost(), 4LL);
   }
@@ -102,21 +195,21 @@ class TestSerialSource : public QObject {
     spec.log.columns = {{"Counter", "sample"}, {"GyrX", "gx_counts"}, {"GyrY", "gy_counts"},
                        {"GyrZ", "gz_counts"}};
     LogLineParser parser(spec);
-    QVERIFY(!parser.parse("Counter,GyrX,GyrY,GyrZ,ax_g,ay_g,az_g,temperature"));
+    QVERIFY(parsed(parser, "Counter,GyrX,GyrY,GyrZ,ax_g,ay_g,az_g,temperature").empty());
     QVERIFY2(parser.hasHeader(), parser.headerProblem().c_str());
-    const auto first = parser.parse("1000,100,0,-50,0,0,1,21.5");
-    QVERIFY(first);
-    QCOMPARE(first->t, 0.0);
-    QVERIFY(std::abs(first->gyro.x() - units::kDeg) < 1e-15);  // 100 counts: 1 deg/s
-    QVERIFY(std::abs(first->gyro.z() + 0.5 * units::kDeg) < 1e-15);
-    const auto next = parser.parse("1001,0,0,0,0,0,1,21.5");
-    QVERIFY(next);
-    QCOMPARE(next->t, 1.0 / 200.0);
-    QVERIFY(!parser.parse("1001,0,0,0,0,0,1,21.5"));  // the same count again
-    QVERIFY(!parser.parse("1002.5,0,0,0,0,0,1,21.5"));  // not a whole count
-    const auto later = parser.parse("1005,0,0,0,0,0,1,21.5");  // 1002 .. 1004 missing
-    QVERIFY(later);
-    QCOMPARE(later->t, 5.0 / 200.0);
+    const auto first = parsed(parser, "1000,100,0,-50,0,0,1,21.5");
+    QCOMPARE(first.size(), std::size_t{1});
+    QCOMPARE(first[0].t, 0.0);
+    QVERIFY(std::abs(first[0].gyro.x() - units::kDeg) < 1e-15);  // 100 counts: 1 deg/s
+    QVERIFY(std::abs(first[0].gyro.z() + 0.5 * units::kDeg) < 1e-15);
+    const auto next = parsed(parser, "1001,0,0,0,0,0,1,21.5");
+    QCOMPARE(next.size(), std::size_t{1});
+    QCOMPARE(next[0].t, 1.0 / 200.0);
+    QVERIFY(parsed(parser, "1001,0,0,0,0,0,1,21.5").empty());    // the same count again
+    QVERIFY(parsed(parser, "1002.5,0,0,0,0,0,1,21.5").empty());  // not a whole count
+    const auto later = parsed(parser, "1005,0,0,0,0,0,1,21.5");  // 1002 .. 1004 missing
+    QCOMPARE(later.size(), std::size_t{1});
+    QCOMPARE(later[0].t, 5.0 / 200.0);
     QCOMPARE(parser.garbledLines(), 2LL);
     QCOMPARE(parser.samplesLost(), 3LL);
   }
@@ -125,12 +218,111 @@ class TestSerialSource : public QObject {
     SensorSpec spec;
     spec.sampleRate = 100.0;
     LogLineParser parser(spec);
-    QVERIFY(!parser.parse("t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g"));
+    QVERIFY(parsed(parser, "t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g").empty());
     QVERIFY(!parser.hasHeader());
     QCOMPARE(QString::fromStdString(parser.headerProblem()), QStringLiteral("missing column az (az_m_s2, az_g or az_counts)"));
     QCOMPARE(parser.garbledLines(), 1LL);
-    QVERIFY(!parser.parse("t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g"));  // a later one is taken
+    QVERIFY(parsed(parser, "t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g").empty());  // a later one is taken
     QVERIFY(parser.hasHeader() && parser.headerProblem().empty());
+  }
+
+  void aNewHeaderIsReadInItsOwnUnits() {
+    // A unit that restarts with another header: its rows are read with it (ms, deg/s,
+    // g), never with the old one (s, rad/s, m/s^2), and its clock continues the stream's.
+    SensorSpec spec;
+    spec.sampleRate = 100.0;
+    LogLineParser parser(spec);
+    std::vector<ImuSample> out;
+    parser.parse("t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2", out);
+    parser.parse("10.00,0.01,0,0,0,0,9.8", out);
+    parser.parse("10.01,0.01,0,0,0,0,9.8", out);
+    parser.parse("t_ms,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g", out);
+    parser.parse("0,2,0,0,0,0,1", out);
+    parser.parse("10,2,0,0,0,0,1", out);
+    QCOMPARE(out.size(), std::size_t{4});
+    QCOMPARE(out[2].t, 10.02);  // one period after the last, not 0
+    QVERIFY(std::abs(out[3].t - 10.03) < 1e-12);
+    QVERIFY(std::abs(out[2].gyro.x() - 2.0 * units::kDeg) < 1e-15);
+    QCOMPARE(out[2].accel.z(), 9.80665);
+    QCOMPARE(parser.garbledLines(), 0LL);
+    QCOMPARE(parser.samplesLost(), 0LL);
+    QCOMPARE(parser.segments().size(), std::size_t{1});
+    const StreamSegment& segment = parser.segments().front();
+    QCOMPARE(int(segment.cause), int(StreamSegment::Cause::Header));
+    QCOMPARE(segment.line, 5);
+    QCOMPARE(segment.timeColumn, std::string("t_ms"));
+    QVERIFY(segment.units.gyroDegPerSecond && segment.units.accelG);
+  }
+
+  void aHeaderThatDoesNotReadStopsTheRows() {
+    SensorSpec spec;
+    spec.sampleRate = 100.0;
+    LogLineParser parser(spec);
+    std::vector<ImuSample> out;
+    parser.parse("t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2", out);
+    parser.parse("0.00,0.01,0,0,0,0,9.8", out);
+    parser.parse("t_s,gx_dps,gy_dps,gz_dps,ax_g,ay_g,az_g", out);  // a unit the reader does not know
+    parser.parse("0.01,2,0,0,0,0,1", out);                        // rows of unknown units
+    parser.parse("0.02,2,0,0,0,0,1", out);
+    QCOMPARE(out.size(), std::size_t{1});
+    QVERIFY(!parser.hasHeader());
+    QVERIFY2(!parser.headerProblem().empty(), "no header problem");
+    QCOMPARE(parser.garbledLines(), 3LL);
+    // Noise that is no header does not stop the rows.
+    LogLineParser noisy(spec);
+    out.clear();
+    noisy.parse("t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2", out);
+    noisy.parse("0.00,0.01,0,0,0,0,9.8", out);
+    noisy.parse("\x01\x7f garbage, on the line", out);
+    noisy.parse("0.01,0.01,0,0,0,0,9.8", out);
+    QCOMPARE(out.size(), std::size_t{2});
+    QCOMPARE(noisy.garbledLines(), 1LL);
+  }
+
+  void aClockResetIsANewSegment() {
+    SensorSpec spec;
+    spec.sampleRate = 100.0;
+    LogLineParser parser(spec);
+    std::vector<ImuSample> out;
+    parser.parse("t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2", out);
+    parser.parse("100.00,0,0,0,0,0,9.8", out);
+    parser.parse("100.01,0,0,0,0,0,9.8", out);
+    parser.parse("0.00,0,0,0,0,0,9.8", out);  // held: which clock is right?
+    QCOMPARE(out.size(), std::size_t{2});
+    parser.parse("0.01,0,0,0,0,0,9.8", out);  // the new one
+    QCOMPARE(out.size(), std::size_t{4});
+    QCOMPARE(out[2].t, 100.02);
+    QVERIFY(std::abs(out[3].t - 100.03) < 1e-12);
+    QCOMPARE(parser.garbledLines(), 0LL);
+    QCOMPARE(parser.samplesLost(), 0LL);
+    QCOMPARE(parser.segments().size(), std::size_t{1});
+    QCOMPARE(int(parser.segments().front().cause), int(StreamSegment::Cause::ClockReset));
+    QCOMPARE(parser.segments().front().unitTime, 0.0);
+  }
+
+  void aGarbledTimeIsNeitherAResetNorAGap() {
+    // One time garbled far back or far ahead, the next row on the old clock: one
+    // garbled line, no segment, no millions of samples lost (the window said "lost
+    // 42,962,999 samples").
+    SensorSpec spec;
+    spec.sampleRate = 100.0;
+    LogLineParser parser(spec);
+    std::vector<ImuSample> out;
+    parser.parse("t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2", out);
+    parser.parse("500.00,0,0,0,0,0,9.8", out);
+    parser.parse("50.01,0,0,0,0,0,9.8", out);
+    parser.parse("500.02,0,0,0,0,0,9.8", out);
+    parser.parse("500030.03,0,0,0,0,0,9.8", out);
+    parser.parse("500.04,0,0,0,0,0,9.8", out);
+    QCOMPARE(out.size(), std::size_t{3});
+    QCOMPARE(parser.garbledLines(), 2LL);
+    QCOMPARE(parser.samplesLost(), 2LL);  // 500.01 and 500.03
+    QVERIFY(parser.segments().empty());
+    // A real gap, confirmed by the row after it, counts what it lost.
+    parser.parse("505.04,0,0,0,0,0,9.8", out);
+    parser.parse("505.05,0,0,0,0,0,9.8", out);
+    QCOMPARE(out.size(), std::size_t{5});
+    QCOMPARE(parser.samplesLost(), 2LL + 499LL);
   }
 
   void sessionSurvivesAFaultyLine() {
@@ -180,6 +372,144 @@ class TestSerialSource : public QObject {
                                                 .arg(stream.garbled));
     ::close(master);
     ::close(slave);
+  }
+
+  void aRestartedUnitIsReadInItsOwnUnitsAndReplays() {
+    // Mid-session the unit restarts with another header (ms, deg/s, g) and its clock at
+    // 0; later its clock resets again. Every sample must come in its own units at its
+    // time, and the folder replay to the live result. Before, the rows after the new
+    // header were read as s, rad/s and m/s^2 (the filter diverged at t = 360000 s).
+    Pty pty;
+    QVERIFY(pty.isOpen());
+    const SensorSpec spec = io::readSensorSpec(IMUCAL_SOURCE_DIR "/resources/presets/mems-paper-table1.json");
+    QTemporaryDir dir;
+    SessionController controller;
+    controller.setSessionRoot(dir.path());
+    controller.newSession(spec);
+    QVERIFY(controller.plan());
+    double finalStill = 0.0;
+    const std::vector<ImuSample> samples = operatorLog(spec, *controller.session().plan(), finalStill);
+    const std::size_t restart = samples.size() * 2 / 5, reset = samples.size() * 7 / 10;
+    std::string text = logHeaderLine();
+    for (std::size_t k = 0; k < restart; ++k) appendLogLine(text, samples[k]);
+    text += "t_ms,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g\n";
+    for (std::size_t k = restart; k < reset; ++k) text += unitLine(samples[k], samples[restart].t);
+    for (std::size_t k = reset; k < samples.size(); ++k) text += unitLine(samples[k], samples[reset].t);
+    QStringList problems;
+    connect(&controller, &SessionController::problem, [&](const QString& m) { problems << m; });
+
+    QVERIFY(controller.start(std::make_unique<SerialSource>(pty.name(), 115200, spec), std::nullopt));
+    Feeder feeder(pty, QByteArray::fromStdString(text));
+    feeder.start(std::numeric_limits<qint64>::max());
+    QTRY_COMPARE_WITH_TIMEOUT(controller.session().state(), SessionState::Results, 120000);
+    const SourceCounters counters = controller.status().counters;
+    qInfo("shown: %s; %s", qPrintable(lostText(controller.status())), qPrintable(problems.join(QStringLiteral(" | "))));
+    QCOMPARE(counters.segments, 2LL);
+    QCOMPARE(counters.garbledLines, 0LL);
+    QCOMPARE(counters.samplesLost, 0LL);
+    QVERIFY(problems.filter(QStringLiteral("from line %1 on, a new segment: a new header").arg(restart + 3)).size() == 1);
+    QVERIFY(problems.filter(QStringLiteral("clock went back")).size() == 1);
+
+    const SavedSession saved = openSessionFolder(controller.folder());
+    QVERIFY(saved.samples.size() > reset && saved.samples.size() <= samples.size());
+    double worstTime = 0.0, worstValue = 0.0;
+    for (std::size_t k = 0; k < saved.samples.size(); ++k) {
+      worstTime = std::max(worstTime, std::abs(saved.samples[k].t - samples[k].t));
+      worstValue = std::max({worstValue, (saved.samples[k].gyro - samples[k].gyro).cwiseAbs().maxCoeff() / units::kDeg,
+                             (saved.samples[k].accel - samples[k].accel).cwiseAbs().maxCoeff()});
+    }
+    qInfo("imu.csv: %zu samples; largest difference from the unit's: %.3g s, %.3g (deg/s or m/s^2)",
+          saved.samples.size(), worstTime, worstValue);
+    QVERIFY(worstTime < 1e-9);
+    QVERIFY(worstValue < 1e-12);
+
+    SessionController replay;
+    QVERIFY(replay.openSaved(controller.folder(), 0.0));
+    QTRY_VERIFY_WITH_TIMEOUT(replay.result().has_value(), 120000);
+    const CalibrationRun& live = controller.result()->run;
+    const CalibrationRun& again = replay.result()->run;
+    QVERIFY(!live.failed);
+    const double moved = (again.final.estimate - live.final.estimate).cwiseQuotient(live.final.sigma).cwiseAbs().maxCoeff();
+    qInfo("the replay's estimates differ from the live ones by %.3g sigma at most", moved);
+    QVERIFY(moved < 1e-9);
+  }
+
+  void aLostPortKeepsTheDataAndGivesThePartialResult() {
+    // The unit is unplugged 60 % into the session: the samples so far stay in the
+    // folder, and the result on them comes, marked partial. Before, the session ended
+    // with neither, and said "File exists".
+    Pty pty;
+    QVERIFY(pty.isOpen());
+    const SensorSpec spec = io::readSensorSpec(IMUCAL_SOURCE_DIR "/resources/presets/mems-paper-table1.json");
+    QTemporaryDir dir;
+    SessionController controller;
+    controller.setSessionRoot(dir.path());
+    controller.newSession(spec);
+    QVERIFY(controller.plan());
+    double finalStill = 0.0;
+    const std::vector<ImuSample> samples = operatorLog(spec, *controller.session().plan(), finalStill);
+    const long long sent = static_cast<long long>(samples.size() * 3 / 5);
+    std::string text = logHeaderLine();
+    for (long long k = 0; k < sent; ++k) appendLogLine(text, samples[std::size_t(k)]);
+    QStringList problems;
+    connect(&controller, &SessionController::problem, [&](const QString& m) { problems << m; });
+    QVERIFY(controller.start(std::make_unique<SerialSource>(pty.name(), 115200, spec), std::nullopt));
+    Feeder feeder(pty, QByteArray::fromStdString(text));
+    feeder.start(std::numeric_limits<qint64>::max());
+    QTRY_COMPARE_WITH_TIMEOUT(controller.status().counters.samples, sent, 60000);
+    pty.closeMaster();
+    QTRY_VERIFY_WITH_TIMEOUT(controller.result().has_value(), 60000);
+    QCOMPARE(controller.session().state(), SessionState::Stopped);
+    QVERIFY(controller.resultIsPartial());
+    QVERIFY(!controller.result()->run.failed);
+    QVERIFY(QFile::exists(sessionFile(controller.folder(), session_files::kPartialResult)));
+    qInfo("%s", qPrintable(problems.join(QStringLiteral(" | "))));
+    QVERIFY(problems.filter(QStringLiteral("the port went away")).size() == 1);
+    QVERIFY(problems.filter(QStringLiteral("File exists")).isEmpty());
+    const SavedSession saved = openSessionFolder(controller.folder());
+    QCOMPARE(static_cast<long long>(saved.samples.size()), sent);
+  }
+
+  void stallsRejectedLinesAndLongLinesShowInTheStatus() {
+    Pty pty;
+    QVERIFY(pty.isOpen());
+    const SensorSpec spec = io::readSensorSpec(IMUCAL_SOURCE_DIR "/resources/presets/mems-paper-table1.json");
+    QTemporaryDir dir;
+    SessionController controller;
+    controller.setSessionRoot(dir.path());
+    controller.newSession(spec);
+    QVERIFY(controller.plan());
+    double finalStill = 0.0;
+    const std::vector<ImuSample> samples = operatorLog(spec, *controller.session().plan(), finalStill);
+    std::string text = logHeaderLine();
+    for (std::size_t k = 0; k < 200; ++k) appendLogLine(text, samples[k]);
+    QVERIFY(controller.start(std::make_unique<SerialSource>(pty.name(), 115200, spec), std::nullopt));
+    Feeder good(pty, QByteArray::fromStdString(text));
+    good.start(std::numeric_limits<qint64>::max());
+    QTRY_COMPARE_WITH_TIMEOUT(controller.status().counters.samples, 200LL, 30000);
+
+    // Nothing comes: after 2 s the status says so.
+    QTRY_VERIFY_WITH_TIMEOUT(controller.status().counters.stalledFor > SerialSource::kStallSeconds, 10000);
+    QVERIFY2(lostText(controller.status()).contains(QStringLiteral("; no samples for ")),
+             qPrintable(lostText(controller.status())));
+
+    // Only lines that are rejected: the status follows every one (it stopped updating).
+    QSignalSpy shown(&controller, &SessionController::statusChanged);
+    Feeder rejected(pty, QByteArray("garbage,1,2\n").repeated(50));
+    rejected.start(std::numeric_limits<qint64>::max());
+    QTRY_COMPARE_WITH_TIMEOUT(controller.status().counters.garbledLines, 50LL, 30000);
+    QVERIFY(shown.count() >= 1);
+    QCOMPARE(shown.last().first().value<SessionStatus>().counters.garbledLines, 50LL);
+
+    // A line of 1 MB is one garbled line, not 256 (one per 4 kB chunk).
+    Feeder longLine(pty, QByteArray(1 << 20, 'x') + "\n");
+    longLine.start(std::numeric_limits<qint64>::max());
+    QTRY_VERIFY_WITH_TIMEOUT(longLine.done(), 30000);
+    QTRY_COMPARE_WITH_TIMEOUT(controller.status().counters.garbledLines, 51LL, 30000);
+    QTest::qWait(200);
+    QCOMPARE(controller.status().counters.garbledLines, 51LL);
+    QCOMPARE(controller.status().counters.samples, 200LL);
+    controller.stop();
   }
 };
 
