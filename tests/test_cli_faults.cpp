@@ -9,6 +9,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -158,6 +159,30 @@ class TestCliFaults : public QObject {
     QCOMPARE(analyze.exitCode, 2);
     QCOMPARE(runImucal({QStringLiteral("plan"), QStringLiteral("--spec"), quick, QStringLiteral("--out"), path("p.json")}).exitCode,
              0);
+  }
+
+  void everyMethodHonoursTheTimeLimit_data() {
+    QTest::addColumn<QString>("method");
+    QTest::newRow("greedy") << "greedy";
+    QTest::newRow("beam") << "beam";
+    QTest::newRow("shortest") << "shortest";
+  }
+  void everyMethodHonoursTheTimeLimit() {
+    // max_rotations 10,000 and a target no plan reaches: greedy ignored --time-limit.
+    QFETCH(QString, method);
+    const QString spec = specWith("unreachable.json", [](QJsonObject& root) {
+      QJsonObject plan = root.value(QStringLiteral("plan")).toObject();
+      plan.insert(QStringLiteral("target_observability"), 1000);
+      plan.insert(QStringLiteral("max_rotations"), 10000);
+      root.insert(QStringLiteral("plan"), plan);
+    });
+    const Run r = runImucal({QStringLiteral("plan"), QStringLiteral("--spec"), spec, QStringLiteral("--method"), method,
+                             QStringLiteral("--time-limit"), QStringLiteral("2"), QStringLiteral("--out"), path("u.json")});
+    QCOMPARE(r.exitCode, 0);
+    const QRegularExpressionMatch planned =
+        QRegularExpression(QStringLiteral("ended on time_limit; planned in ([0-9.]+) s")).match(r.out);
+    QVERIFY2(planned.hasMatch(), qPrintable(r.out.right(1500)));
+    QVERIFY2(planned.captured(1).toDouble() <= 2.2, qPrintable(planned.captured(0)));
   }
 
   void aLogOfSuchTurnsIsWarnedAbout() {

@@ -78,9 +78,9 @@ void TestPlanSearch::beamIsNeverLongerThanGreedy_data() {
 }
 
 void TestPlanSearch::beamIsNeverLongerThanGreedy() {
-  // Each search is cut at 0.5 s (the wide ones do not finish in it, less still under a
-  // sanitizer): the guarantee holds at any point, since the greedy plan is the first
-  // finished plan beam search holds.
+  // Each search is cut at 3 s (the wide ones do not finish in it, less still under a
+  // sanitizer): the guarantee holds at any point after the greedy plan, the first
+  // finished plan beam search holds (0.06 s here; the cut applies to it too).
   QFETCH(bool, tableThree);
   QFETCH(int, k);
   QFETCH(int, d);
@@ -91,7 +91,7 @@ void TestPlanSearch::beamIsNeverLongerThanGreedy() {
   options.method = PlanOptions::Method::Beam;
   options.beamWidth = k;
   options.lookahead = d;
-  options.timeLimit = 0.5;
+  options.timeLimit = 3.0;
   const Plan beam = planPath(spec, options);
   qInfo("greedy %d turns %.0f s; beam %d turns %.0f s (%s)", int(greedy.steps.size()), greedy.totalTime,
         int(beam.steps.size()), beam.totalTime, qPrintable(axes(beam)));

@@ -68,8 +68,8 @@ int runPlan(const QStringList& arguments) {
     parser.addOption({QStringLiteral("lookahead"), QStringLiteral("Turns beam search looks ahead (d)."),
                       QStringLiteral("D"), QStringLiteral("2")});
     parser.addOption({QStringLiteral("time-limit"),
-                      QStringLiteral("Seconds beam or shortest search may take; beam search then gives its best plan so far, "
-                                     "the shortest search what it proved."),
+                      QStringLiteral("Seconds the search may take; greedy then gives its plan so far, beam search its best "
+                                     "plan so far, the shortest search what it proved."),
                       QStringLiteral("S"), QStringLiteral("60")});
     parser.addOption({QStringLiteral("per-second"),
                       QStringLiteral("Weigh turns by observability gained per second of calibration time.")});
@@ -87,10 +87,10 @@ int runPlan(const QStringList& arguments) {
       options.method = method == QLatin1String("beam") ? PlanOptions::Method::Beam : PlanOptions::Method::Shortest;
       options.beamWidth = positiveValue(parser, QStringLiteral("beam-width"));
       options.lookahead = positiveValue(parser, QStringLiteral("lookahead"));
-      options.timeLimit = numberValue(parser, QStringLiteral("time-limit"), true);
     } else if (method != QLatin1String("greedy")) {
       throw UsageError("--method must be greedy, beam or shortest, not '" + method.toStdString() + "'");
     }
+    options.timeLimit = numberValue(parser, QStringLiteral("time-limit"), true);
     options.perSecond = parser.isSet(QStringLiteral("per-second"));
     options.halfTurns = parser.isSet(QStringLiteral("half-turns"));
 
