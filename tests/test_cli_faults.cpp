@@ -209,6 +209,8 @@ class TestCliFaults : public QObject {
     const Run calibrate = runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"),
                                      log, QStringLiteral("--out"), path("still.json")});
     QVERIFY2(calibrate.exitCode == 0, qPrintable(calibrate.err));
+    QVERIFY2(calibrate.err.contains(QStringLiteral("terms are not observable in this log (marked so in ")),
+             qPrintable(calibrate.err));
     const QJsonArray marked = QJsonDocument::fromJson(readAll(path("still.json")))
                                   .object()
                                   .value(QStringLiteral("status"))

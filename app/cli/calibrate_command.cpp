@@ -105,6 +105,13 @@ int runCalibrate(const QStringList& arguments) {
     io::writeCalibrationResult(outPath, calibration, spec, logPath);
     std::printf("  result -> %s\n", outPath.c_str());
     printResult(run, spec, truth);
+    const std::vector<int> unobservable = io::notObservableTerms(run.final.observability, spec.termCount());
+    if (!unobservable.empty())
+      std::fprintf(stderr,
+                   "imucal calibrate: warning: %zu of %d terms are not observable in this log (marked so in %s): "
+                   "their estimates are the prior's guess, and 'imucal apply' refuses them without "
+                   "--allow-unobservable\n",
+                   unobservable.size(), spec.termCount(), outPath.c_str());
     return int(kDone);
   });
 }

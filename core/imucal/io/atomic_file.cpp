@@ -1,5 +1,6 @@
 #include "imucal/io/atomic_file.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cerrno>
