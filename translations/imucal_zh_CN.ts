@@ -47,6 +47,14 @@
         <source>usage: imucal-workbench --headless --out DIR [--spec S.json] [--seed N] [--speed X] [--replan-each-step]</source>
         <translation>用法：imucal-workbench --headless --out DIR [--spec S.json] [--seed N] [--speed X] [--replan-each-step]</translation>
     </message>
+    <message>
+        <source>partial result: %1</source>
+        <translation>部分结果：%1</translation>
+    </message>
+    <message>
+        <source>stopped by signal %1: the result on the samples so far follows (a second signal ends at once)</source>
+        <translation>已被信号 %1 停止：随后给出基于目前样本的结果（再次发送信号将立即结束）</translation>
+    </message>
 </context>
 <context>
     <name>imucal::SpecProblem</name>
@@ -57,10 +65,6 @@
     <message>
         <source>must not be negative</source>
         <translation>不能为负</translation>
-    </message>
-    <message>
-        <source>must lie between -90 and 90</source>
-        <translation>必须在 -90 到 90 之间</translation>
     </message>
     <message>
         <source>must lie between -100000 and 100000</source>
@@ -85,6 +89,10 @@
     <message>
         <source>must be finite and shorter than 1 m</source>
         <translation>必须为有限值且短于 1 m</translation>
+    </message>
+    <message>
+        <source>must lie between -89.99 and 89.99 (at a pole north is not defined)</source>
+        <translation>必须在 -89.99 到 89.99 之间（在极点处北向没有定义）</translation>
     </message>
 </context>
 <context>
@@ -1263,6 +1271,38 @@
         <source>serial %1: %2</source>
         <translation>串口 %1：%2</translation>
     </message>
+    <message>
+        <source>serial %1: %2; its rows are skipped until a header that reads</source>
+        <translation>串口 %1：%2；在出现可读的表头之前，其数据行均被跳过</translation>
+    </message>
+    <message>
+        <source>its samples continue at %1 s</source>
+        <translation>其样本从 %1 s 处接续</translation>
+    </message>
+    <message>
+        <source>serial %1: from line %2 on, a new segment: a new header, read in its own units (time %3, gyro %4, accelerometer %5); %6</source>
+        <translation>串口 %1：自第 %2 行起为新的一段：新的表头，按其自身单位读取（时间 %3，陀螺 %4，加速度计 %5）；%6</translation>
+    </message>
+    <message>
+        <source>row numbers</source>
+        <translation>行号</translation>
+    </message>
+    <message>
+        <source>serial %1: from line %2 on, a new segment: the unit&apos;s clock went back to %3 s after %4 s (a reset); %5</source>
+        <translation>串口 %1：自第 %2 行起为新的一段：设备时钟在 %4 s 之后回到 %3 s（复位）；%5</translation>
+    </message>
+    <message>
+        <source>the port went away (unplugged?)</source>
+        <translation>端口已消失（被拔出？）</translation>
+    </message>
+    <message>
+        <source>no permission to use the port</source>
+        <translation>没有使用该端口的权限</translation>
+    </message>
+    <message>
+        <source>there is no such port</source>
+        <translation>没有这个端口</translation>
+    </message>
 </context>
 <context>
     <name>imucal::workbench::Session</name>
@@ -1462,6 +1502,30 @@
     <message>
         <source>cannot plan from here: %1</source>
         <translation>无法从当前位置规划：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1; %n new segments</source>
+        <translation>
+            <numerusform>%1；%n 个新段</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1; no samples for %2 s</source>
+        <translation>%1；已有 %2 s 没有样本</translation>
+    </message>
+    <message>
+        <source>the live filter failed: %1. The session stops: its samples are kept, and the result on them is partial</source>
+        <translation>实时滤波器失败：%1。会话停止：其样本被保留，基于这些样本的结果为部分结果</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n terms are not observable in this session (%1): their estimates stay near the prior, and &apos;imucal apply&apos; refuses them without --allow-unobservable</source>
+        <translation>
+            <numerusform>本次会话中有 %n 个误差项不可观测（%1）：其估计值停留在先验附近；不加 --allow-unobservable 时 “imucal apply” 拒绝使用它们</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1. The session stops: its samples are kept, and the result on them is partial</source>
+        <translation>%1。会话停止：其样本被保留，基于这些样本的结果为部分结果</translation>
     </message>
 </context>
 <context>
