@@ -59,7 +59,7 @@ imucal_add_test(test_plan_steps_reader LIBS imucal::io LABELS json)
 # command line
 imucal_add_test(test_cli LIBS imucal::io LABELS json)
 add_dependencies(test_cli imucal)
-imucal_add_test(test_cli_faults LIBS imucal::io)
+imucal_add_test(test_cli_faults LIBS imucal::io LABELS json)  # the command reads JSON through Qt
 add_dependencies(test_cli_faults imucal)
 
 # widgets (offscreen)

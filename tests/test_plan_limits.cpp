@@ -104,6 +104,9 @@ class TestPlanLimits : public QObject {
     qInfo("greedy: %zu turns in %.0f s of plan, peak RSS %.0f MB (bound %.0f MB)", plan.steps.size(), plan.totalTime,
           peakRssMb(), kPeakRssBoundMb);
     QVERIFY(plan.steps.size() > 100);
+#if defined(__SANITIZE_ADDRESS__)
+    QSKIP("AddressSanitizer's shadow memory and quarantine are not the planner's");
+#endif
     QVERIFY2(peakRssMb() < kPeakRssBoundMb, qPrintable(QString::number(peakRssMb())));
   }
 };

@@ -40,8 +40,13 @@ class DepthSearch {
     const int split = std::min(turns, 2);
     for (int level = 0; level < split; ++level) {
       std::vector<NodePtr> next;
-      for (const NodePtr& t : tops)
+      for (const NodePtr& t : tops) {
+        if (Clock::now() > deadline_) {  // 36 nodes take a while on a slow machine
+          timedOut_ = true;
+          return nullptr;
+        }
         for (std::size_t c = 0; c < tree_.candidates().size(); ++c) next.push_back(tree_.child(t, c));
+      }
       tops = std::move(next);
     }
     std::vector<NodePtr> found(tops.size());
