@@ -182,7 +182,12 @@ class TestCliFaults : public QObject {
     const QRegularExpressionMatch planned =
         QRegularExpression(QStringLiteral("ended on time_limit; planned in ([0-9.]+) s")).match(r.out);
     QVERIFY2(planned.hasMatch(), qPrintable(r.out.right(1500)));
-    QVERIFY2(planned.captured(1).toDouble() <= 2.2, qPrintable(planned.captured(0)));
+#if defined(__SANITIZE_ADDRESS__)
+    const double late = 0.25;  // a greedy step takes some 90 ms sanitized
+#else
+    const double late = 0.10;
+#endif
+    QVERIFY2(planned.captured(1).toDouble() <= 2.0 * (1.0 + late), qPrintable(planned.captured(0)));
   }
 
   void aLogOfSuchTurnsIsWarnedAbout() {

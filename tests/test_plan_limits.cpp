@@ -33,6 +33,14 @@ double peakRssMb() {
 /// planner's cache (kMaxCachedNodes nodes), the plans' links and the program itself.
 constexpr double kPeakRssBoundMb = 200.0;
 
+/// How far past its limit a search may end: 10 %, and under a sanitizer, where one
+/// greedy step takes some 90 ms (60 times the plain build's), 25 %.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kLateShare = 0.25;
+#else
+constexpr double kLateShare = 0.10;
+#endif
+
 }  // namespace
 
 class TestPlanLimits : public QObject {
@@ -91,22 +99,22 @@ class TestPlanLimits : public QObject {
     qInfo("%s after %.3f s of a %.1f s limit: %zu turns, peak RSS %.0f MB", plan.termination.c_str(), elapsed,
           options.timeLimit, plan.steps.size(), peakRssMb());
     QCOMPARE(QString::fromStdString(plan.termination), QStringLiteral("time_limit"));
-    QVERIFY2(elapsed <= 1.1 * options.timeLimit, qPrintable(QString::number(elapsed)));
+    QVERIFY2(elapsed <= (1.0 + kLateShare) * options.timeLimit, qPrintable(QString::number(elapsed)));
     QVERIFY(!plan.steps.empty());
   }
 
   void thePlannersMemoryStaysBelowItsBound() {
     // Greedy for 4 s at max_rotations 10,000 (about 1.3 ms a turn here): the nodes used
     // to copy their paths and stay cached, 0.67 GB after 800 turns.
+#if defined(__SANITIZE_ADDRESS__)
+    QSKIP("AddressSanitizer's shadow memory and quarantine are not the planner's, and it plans 60 times slower");
+#endif
     PlanOptions options;
     options.timeLimit = 4.0;
     const Plan plan = planPath(unreachable(), options);
     qInfo("greedy: %zu turns in %.0f s of plan, peak RSS %.0f MB (bound %.0f MB)", plan.steps.size(), plan.totalTime,
           peakRssMb(), kPeakRssBoundMb);
     QVERIFY(plan.steps.size() > 100);
-#if defined(__SANITIZE_ADDRESS__)
-    QSKIP("AddressSanitizer's shadow memory and quarantine are not the planner's");
-#endif
     QVERIFY2(peakRssMb() < kPeakRssBoundMb, qPrintable(QString::number(peakRssMb())));
   }
 };
