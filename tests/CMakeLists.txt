@@ -36,6 +36,8 @@ imucal_add_test(test_calibration_filter LIBS imucal::core)
 imucal_add_test(test_turn_detector LIBS imucal::core)
 imucal_add_test(test_path_planner LIBS imucal::io)
 imucal_add_test(test_plan_search LIBS imucal::io)
+imucal_add_test(test_plan_limits LIBS imucal::io)
+imucal_add_test(test_parallel_for LIBS imucal::core)
 imucal_add_test(test_six_position LIBS imucal::io)
 imucal_add_test(test_multi_position LIBS imucal::io)
 imucal_add_test(test_unit_calibration LIBS imucal::io)
@@ -45,6 +47,7 @@ imucal_add_test(test_hand_held_unit LIBS imucal::io)
 imucal_add_test(test_comparison LIBS imucal::core)
 
 # files
+imucal_add_test(test_atomic_file LIBS imucal::io)
 imucal_add_test(test_imu_log_csv LIBS imucal::io)
 imucal_add_test(test_sensor_spec_json LIBS imucal::io LABELS json)
 imucal_add_test(test_terms_json LIBS imucal::io LABELS json)
@@ -58,6 +61,8 @@ imucal_add_test(test_plan_steps_reader LIBS imucal::io LABELS json)
 # command line
 imucal_add_test(test_cli LIBS imucal::io LABELS json)
 add_dependencies(test_cli imucal)
+imucal_add_test(test_cli_faults LIBS imucal::io LABELS json)  # the command reads JSON through Qt
+add_dependencies(test_cli_faults imucal)
 
 # widgets (offscreen)
 if(IMUCAL_BUILD_GUI)

@@ -13,6 +13,7 @@
 #include "imucal/io/terms_json.h"
 #include "imucal/model/units.h"
 #include "imucal/plan/plan_target.h"
+#include "imucal/signal/log_checks.h"
 
 namespace imucal::cli {
 
@@ -79,6 +80,7 @@ int runCalibrate(const QStringList& arguments) {
     const std::optional<TermVector> truth = truthOption(parser);
     io::ImuLog log = io::readImuLog(logPath, spec);
     printLogWarnings("calibrate", logPath, log.warnings);
+    printLogWarnings("calibrate", logPath, logWarnings(log.samples, spec, log.sampleRate));
     const double t0 = log.samples.front().t + start;
     std::vector<ImuSample> samples;
     for (const ImuSample& s : log.samples)
@@ -103,7 +105,15 @@ int runCalibrate(const QStringList& arguments) {
     // The spec in force: with the model options the log decided (a G decided on adds nine terms).
     io::writeCalibrationResult(outPath, calibration, calibration.spec, logPath);
     std::printf("  result -> %s\n", outPath.c_str());
-    printResult(run, calibration.spec, truth);
+    const SensorSpec& inForce = calibration.spec;
+    printResult(run, inForce, truth);
+    const std::vector<int> unobservable = io::notObservableTerms(run.final.observability, inForce.termCount());
+    if (!unobservable.empty())
+      std::fprintf(stderr,
+                   "imucal calibrate: warning: %zu of %d terms are not observable in this log (marked so in %s): "
+                   "their estimates are the prior's guess, and 'imucal apply' refuses them without "
+                   "--allow-unobservable\n",
+                   unobservable.size(), inForce.termCount(), outPath.c_str());
     return int(kDone);
   });
 }

@@ -35,9 +35,10 @@ struct PlanOptions {
   int lookahead = 1;       ///< d
   bool perSecond = false;  ///< weigh candidates by observability gained per second
   bool halfTurns = false;  ///< also +/-180 deg turns
-  /// Beam and shortest search: the wall time they may take (s). Beam search then
-  /// returns its best plan so far (never longer than greedy's), the shortest search the
-  /// shortest plan found and the fewest turns it proved necessary.
+  /// The wall time a search may take (s). Greedy then ends its plan where it is (the
+  /// termination "time_limit"), beam search returns its best plan so far (never longer
+  /// than greedy's), the shortest search the shortest plan found and the fewest turns
+  /// it proved necessary.
   double timeLimit = 60.0;
   /// Covariance propagation step (s): coarser than the analysis default, still within
   /// 0.5 % of the full-rate sigma (test_path_planner).
@@ -67,8 +68,9 @@ struct Plan {
   std::vector<PlannedStep> steps;
   RotationSequence sequence;  ///< the plan as a path (still, turns, still)
   double totalTime = 0.0;
-  /// "target" (every term reached it, final still included), "max_rotations" or
-  /// "stagnation" (no candidate gains observability any more).
+  /// "target" (every term reached it, final still included), "max_rotations",
+  /// "stagnation" (no candidate gains observability any more) or "time_limit" (the
+  /// search ran out of PlanOptions::timeLimit).
   std::string termination;
   TermVector finalObservability = TermVector::Ones();  ///< after the final still
   int termCount = kBaseTermCount;  ///< the model's terms (21, or 30 with g-sensitivity)
@@ -90,8 +92,14 @@ class PlanError : public std::runtime_error {
 /// (every degree 1), termination "file".
 Plan planOfPath(const RotationSequence& sequence, double heading);
 
-/// Every reason the spec cannot be planned; empty when it can.
+/// Every reason the spec cannot be planned; empty when it can. Among them: turns that
+/// move more than kMaxTurnPerSample (log_checks.h) between samples at their peak.
 std::vector<std::string> planningProblems(const SensorSpec& spec);
+
+/// The turns of a path made elsewhere (a plan file, --rotations, a named path) that
+/// move more than kMaxTurnPerSample between samples at the spec's rate, each "turn N
+/// (+x): the reason"; empty when none does. Neither simulated nor analysed.
+std::vector<std::string> turnSamplingProblems(const RotationSequence& sequence, const SensorSpec& spec);
 
 /// Plans a path for the spec; throws PlanError with the reasons when it cannot.
 Plan planPath(const SensorSpec& spec, const PlanOptions& options = {});
