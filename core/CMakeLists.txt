@@ -32,6 +32,7 @@ add_library(imucal_core STATIC
   imucal/plan/gain_bound.cpp
   imucal/plan/coarse_coverage.cpp
   imucal/plan/turns_made.cpp
+  imucal/plan/log_path.cpp
   # coarse: the multi-position stage
   imucal/coarse/least_squares.cpp
   imucal/coarse/accel_pose_fit.cpp
