@@ -60,9 +60,9 @@ int runPlan(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.addOption({QStringLiteral("spec"), QStringLiteral("Sensor spec (JSON)."), QStringLiteral("S.json")});
     parser.addOption({QStringLiteral("method"),
-                      QStringLiteral("greedy (the paper's), beam, or shortest (the fewest turns, searched from the "
-                                     "beam plan)."),
-                      QStringLiteral("greedy|beam|shortest"), QStringLiteral("greedy")});
+                      QStringLiteral("beam (the default: the best plan in about a second), greedy (the paper's), or "
+                                     "shortest (the fewest turns, searched from the beam plan)."),
+                      QStringLiteral("greedy|beam|shortest"), QStringLiteral("beam")});
     parser.addOption({QStringLiteral("beam-width"), QStringLiteral("Partial plans kept by beam search (k)."),
                       QStringLiteral("K"), QStringLiteral("6")});
     parser.addOption({QStringLiteral("lookahead"), QStringLiteral("Turns beam search looks ahead (d)."),
@@ -81,14 +81,16 @@ int runPlan(const QStringList& arguments) {
       return int(kDone);
     const std::string specPath = requiredValue(parser, QStringLiteral("spec"));
     const std::string outPath = outputPath(parser, QStringLiteral("out"));
-    PlanOptions options;
+    PlanOptions options = defaultPlanOptions();
     const QString method = parser.value(QStringLiteral("method"));
-    if (method == QLatin1String("beam") || method == QLatin1String("shortest")) {
+    if (method == QLatin1String("greedy")) {
+      options = PlanOptions{};
+    } else if (method == QLatin1String("beam") || method == QLatin1String("shortest")) {
       options.method = method == QLatin1String("beam") ? PlanOptions::Method::Beam : PlanOptions::Method::Shortest;
       options.beamWidth = positiveValue(parser, QStringLiteral("beam-width"));
       options.lookahead = positiveValue(parser, QStringLiteral("lookahead"));
       options.timeLimit = numberValue(parser, QStringLiteral("time-limit"), true);
-    } else if (method != QLatin1String("greedy")) {
+    } else {
       throw UsageError("--method must be greedy, beam or shortest, not '" + method.toStdString() + "'");
     }
     options.perSecond = parser.isSet(QStringLiteral("per-second"));

@@ -70,6 +70,14 @@ Plan search(const SensorSpec& spec, const PlanOptions& options, const std::optio
 
 }  // namespace
 
+PlanOptions defaultPlanOptions() {
+  PlanOptions options;
+  options.method = PlanOptions::Method::Beam;
+  options.beamWidth = 6;
+  options.lookahead = 2;
+  return options;
+}
+
 Plan planPath(const SensorSpec& spec, const PlanOptions& options) { return search(spec, options, std::nullopt); }
 
 Plan planPathFrom(const SensorSpec& spec, const PlanStart& start, const PlanOptions& options) {

@@ -53,6 +53,11 @@ struct PlanOptions {
   double settle = 0.0;
 };
 
+/// The plan the workbench and `imucal plan` make unless told otherwise: beam search with
+/// k = 6 plans kept and d = 2 turns looked ahead, the best plan found in about a second
+/// (Table 1: 9 turns and 390 s, where the paper's greedy, PlanOptions{}, takes 10 and 420 s).
+PlanOptions defaultPlanOptions();
+
 /// One step of a plan: the turn and its dwell, when it starts (s from the start of the
 /// session), the face down after it, and the predicted observability at its end.
 struct PlannedStep {
