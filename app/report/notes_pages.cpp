@@ -85,14 +85,22 @@ void paintDiscreteNotes(ReportCanvas& canvas, const ReportInput& input) {
 
 ReportWarnings reportWarnings(const ReportInput& input) {
   ReportWarnings w;
-  if (input.spec.filter.turningSigmaFactor <= 1.0)
+  // A simulated unit without hand motion turns as on a turntable, as the factor 1 models.
+  const HandMotionSpec& hand = input.spec.handMotion;
+  const bool turntableLike = input.truth && hand.axisError == 0.0 && hand.rateUnevenness == 0.0 &&
+                             hand.leverArm.isZero() && hand.carry == 0.0;
+  if (input.spec.filter.turningSigmaFactor <= 1.0 && !turntableLike)
     w.turning = Report::tr("WARNING: no noise inflation while turning (filter.turning_sigma_factor = %1): the model "
                            "treats every turn as a rigid rotation in place, as on a turntable; a hand turn is not "
                            "one.")
                     .arg(specNumberText(input.spec.filter.turningSigmaFactor, input.locale));
+  // A log's path is what the unit did: there is no plan to miss.
   const std::size_t planned = input.plan.steps.size(), seen = input.run.turns.size();
-  if (planned != seen) w.turns = Report::tr("WARNING: the filter saw %1 turns where the plan has %2.").arg(seen).arg(planned);
-  const Verdict verdict = verdictOf(input.run.final.observability, PlanTarget(input.spec));
+  if (planned != seen && !input.logPath)
+    w.turns = Report::tr("WARNING: the filter saw %1 where the plan has %2.")
+                  .arg(widgets::countText(int(seen), Report::tr("%1 turn"), Report::tr("%1 turns")))
+                  .arg(planned);
+  const Verdict verdict = resultVerdict(input.run.final.observability, input.stages.inflation, PlanTarget(input.spec));
   if (!verdict.notObservable.empty()) {
     QStringList names;
     for (const int i : verdict.notObservable) names << termName(i);

@@ -12,6 +12,7 @@
 
 #include "imucal/calibration/unit_calibration.h"
 #include "imucal/discrete/comparison.h"
+#include "imucal/plan/log_path.h"
 #include "imucal/plan/path_planner.h"
 #include "imucal/model/sensor_spec.h"
 
@@ -31,6 +32,10 @@ struct ReportInput {
   /// predicted observability (`planPredicted` false: the plan holds no prediction).
   Plan plan;
   bool planPredicted = true;
+  /// A recorded log's own path, when the run followed no plan (a replay, DESIGN.md
+  /// section 13): `plan` is then that path (planOfLogPath) and the plan pages show it
+  /// as the path made.
+  std::optional<LogPath> logPath;
   CalibrationRun run;
   /// What the stages did: coarse stage, passes, model mismatch and sigma inflation.
   CalibrationStages stages;

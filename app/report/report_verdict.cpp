@@ -6,15 +6,29 @@
 namespace imucal::report {
 
 Verdict verdictOf(const TermVector& observability, const PlanTarget& target) {
+  return resultVerdict(observability, 1.0, target);
+}
+
+Verdict resultVerdict(const TermVector& observability, double inflation, const PlanTarget& target) {
   Verdict verdict;
   for (int i = 0; i < target.termCount(); ++i) {
-    switch (io::termStatus(observability(i), target.degree()(i))) {
+    switch (resultStatus(observability(i), inflation, target.degree()(i))) {
       case TermStatus::AtTarget: verdict.atTarget.push_back(i); break;
       case TermStatus::BelowTarget: verdict.belowTarget.push_back(i); break;
       case TermStatus::NotObservable: verdict.notObservable.push_back(i); break;
     }
   }
   return verdict;
+}
+
+TermVector resultDegree(const TermVector& observability, double inflation) {
+  return inflation > 1.0 ? TermVector(observability / inflation) : observability;
+}
+
+TermStatus resultStatus(double observability, double inflation, double required) {
+  const TermStatus filter = io::termStatus(observability, required);
+  if (filter == TermStatus::NotObservable || !(inflation > 1.0)) return filter;
+  return observability / inflation >= required ? TermStatus::AtTarget : TermStatus::BelowTarget;
 }
 
 QString termStatusText(TermStatus status) {

@@ -33,15 +33,16 @@ std::vector<TableRow> resultRows(const ReportInput& input) {
   const CalibrationSnapshot& final = input.run.final;
   const QLocale& locale = input.locale;
   const PlanTarget target(input.spec);
+  const TermVector degree = resultDegree(final.observability, input.stages.inflation);
   std::vector<TableRow> rows;
   for (int i = 0; i < input.spec.termCount(); ++i) {
-    const TermStatus status = io::termStatus(final.observability(i), target.degree()(i));
+    const TermStatus status = resultStatus(final.observability(i), input.stages.inflation, target.degree()(i));
     TableRow row;
     row.cells = {termName(i),
                  termUnitText(i),
                  termValueText(i, final.estimate(i), locale),
                  termValueText(i, final.sigma(i), locale),
-                 observabilityText(final.observability(i), locale),
+                 observabilityText(degree(i), locale),
                  input.planPredicted ? observabilityText(input.plan.finalObservability(i), locale)
                                      : Report::tr("n/a"),
                  termStatusText(status)};

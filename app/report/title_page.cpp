@@ -24,8 +24,8 @@ QString termList(const std::vector<int>& terms, const TermVector& observability,
 
 /// The verdict's headline and its details.
 QStringList verdictLines(const ReportInput& input) {
-  const TermVector& o = input.run.final.observability;
-  const Verdict verdict = verdictOf(o, PlanTarget(input.spec));
+  const TermVector o = resultDegree(input.run.final.observability, input.stages.inflation);
+  const Verdict verdict = resultVerdict(input.run.final.observability, input.stages.inflation, PlanTarget(input.spec));
   QStringList lines;
   if (input.stages.mismatch())
     lines << Report::tr("Model mismatch: the data do not fit the error model; every sigma is inflated by %1.")
@@ -43,7 +43,7 @@ QStringList verdictLines(const ReportInput& input) {
   if (!verdict.notObservable.empty())
     lines << Report::tr("Not observable (degree below %1): %2.")
                  .arg(widgets::significantText(io::kNotObservableBelow, 2, input.locale),
-                      termList(verdict.notObservable, o, input.locale));
+                      termList(verdict.notObservable, input.run.final.observability, input.locale));
   for (const std::string& finding : input.stages.findings) lines << QString::fromStdString(finding) + QLatin1Char('.');
   return lines;
 }
@@ -74,13 +74,14 @@ void paintRun(ReportCanvas& canvas, const ReportInput& input) {
     if (e.severity == FilterEvent::Severity::Error) ++errors;
   }
   const double start = run.history.empty() ? 0.0 : run.history.front().t;
-  canvas.paragraph(Report::tr("Run: %1 of log from t = %2; %3 turns seen, %4 planned; %5 warnings and %6 errors "
-                              "(last page).")
-                       .arg(secondsText(run.final.t - start, input.locale), secondsText(start, input.locale))
-                       .arg(run.turns.size())
-                       .arg(input.plan.steps.size())
-                       .arg(warnings)
-                       .arg(errors));
+  const int planned = static_cast<int>(input.plan.steps.size()), seen = static_cast<int>(run.turns.size());
+  const QString path =
+      input.logPath ? Report::tr("%1 in the log's path").arg(planned) : Report::tr("%1 planned").arg(planned);
+  canvas.paragraph(Report::tr("Run: %1 of log from t = %2; %3, %4; %5 and %6 (last page).")
+                       .arg(secondsText(run.final.t - start, input.locale), secondsText(start, input.locale),
+                            widgets::countText(seen, Report::tr("%1 turn seen"), Report::tr("%1 turns seen")), path,
+                            widgets::countText(warnings, Report::tr("%1 warning"), Report::tr("%1 warnings")),
+                            widgets::countText(errors, Report::tr("%1 error"), Report::tr("%1 errors"))));
 }
 
 /// The stages: coarse stage, filter passes, the fixed point.
@@ -91,13 +92,12 @@ void paintStages(ReportCanvas& canvas, const ReportInput& input) {
                          : s.coarse == "skipped"      ? Report::tr("coarse stage skipped (see the last page)")
                                                       : Report::tr("no coarse stage (the prior is within the filter's "
                                                                    "linear range)");
-  const QString passes = s.converged
-                             ? Report::tr("%n filter passes to the fixed point (the last moved no term by more than %1 σ)",
-                                          nullptr, s.passes)
-                                   .arg(widgets::fixedText(s.lastChange, 2, input.locale))
-                             : Report::tr("%n filter passes, no fixed point (the last moved a term by %1 σ)", nullptr,
-                                          s.passes)
-                                   .arg(widgets::fixedText(s.lastChange, 2, input.locale));
+  const QString count = widgets::countText(s.passes, Report::tr("%1 filter pass"), Report::tr("%1 filter passes"));
+  const QString passes =
+      s.converged ? Report::tr("%1 to the fixed point (the last moved no term by more than %2 σ)")
+                        .arg(count, widgets::fixedText(s.lastChange, 2, input.locale))
+                  : Report::tr("%1, no fixed point (the last moved a term by %2 σ)")
+                        .arg(count, widgets::fixedText(s.lastChange, 2, input.locale));
   canvas.paragraph(Report::tr("Calibration: %1; %2.").arg(coarse, passes));
 }
 

@@ -145,7 +145,9 @@ class TestReportCli : public QObject {
         QRegularExpression(QStringLiteral("(\\d+) warnings and (\\d+) errors")).match(text.out);
     QVERIFY2(count.hasMatch(), qPrintable(text.out.left(2000)));
     QCOMPARE(count.captured(1).toInt(), int(text.out.count(QStringLiteral("WARNING:"))));
-    QVERIFY(count.captured(1).toInt() > 0);  // the spec has no noise inflation while turning
+    // A simulated unit without hand motion turns as turning_sigma_factor 1 models: no
+    // warning of it (the default preset's own report carried one).
+    QVERIFY(!text.out.contains(QStringLiteral("no noise inflation while turning")));
     QVERIFY(text.out.contains(QStringLiteral("Bias instability none")));
     QVERIFY(!text.out.contains(QStringLiteral("Bias instability 0")));
   }

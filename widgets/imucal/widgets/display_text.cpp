@@ -54,4 +54,6 @@ QString significantText(double value, int digits, const QLocale& locale) {
   return fixedText(value, decimalsFor(value, digits), locale);
 }
 
+QString countText(int n, const QString& one, const QString& many) { return (n == 1 ? one : many).arg(n); }
+
 }  // namespace imucal::widgets

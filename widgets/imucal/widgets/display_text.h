@@ -36,4 +36,9 @@ QString fixedText(double value, int decimals, const QLocale& locale = QLocale())
 /// "2000"), as fixedText().
 QString significantText(double value, int digits, const QLocale& locale = QLocale());
 
+/// A count with its noun: `one` for 1, `many` otherwise, each a translated text with %1
+/// for the number ("1 warning", "3 warnings"). English is the source language and has
+/// no translation file to take plural forms from.
+QString countText(int n, const QString& one, const QString& many);
+
 }  // namespace imucal::widgets
