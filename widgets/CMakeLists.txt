@@ -11,6 +11,9 @@ add_library(imucal_widgets STATIC
   imucal/widgets/plan_table_model.h imucal/widgets/plan_table_model.cpp
   imucal/widgets/comparison_table_model.h imucal/widgets/comparison_table_model.cpp
   imucal/widgets/table_view.h imucal/widgets/table_view.cpp
+  # importing a log of other software
+  imucal/widgets/log_import.h imucal/widgets/log_import.cpp
+  imucal/widgets/log_import_dialog.h imucal/widgets/log_import_dialog.cpp
   # cube view and the step list beside it
   imucal/widgets/cube_projection.h imucal/widgets/cube_projection.cpp
   imucal/widgets/cube_painter.h imucal/widgets/cube_painter.cpp
