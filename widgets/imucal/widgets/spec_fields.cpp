@@ -1,6 +1,8 @@
 #include "imucal/widgets/spec_fields.h"
 
+#include <QCoreApplication>
 #include <QtGlobal>
+#include <algorithm>
 #include <limits>
 #include <utility>
 
@@ -174,6 +176,62 @@ const char* specGroupTitle(SpecGroup group) {
     case SpecGroup::Plan: break;
   }
   return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Plan");
+}
+
+const SpecField* specFieldOf(std::string_view key) {
+  for (const SpecField& field : specFields())
+    if (field.key == key) return &field;
+  return nullptr;
+}
+
+QString specFieldName(std::string_view key) {
+  const SpecField* field = specFieldOf(key);
+  if (!field) return QString::fromUtf8(key.data(), static_cast<int>(key.size()));
+  const char* context = "imucal::widgets::SpecPanel";
+  return QCoreApplication::translate(context, "%1 › %2")
+      .arg(QCoreApplication::translate(context, specGroupTitle(field->group)),
+           QCoreApplication::translate(context, field->label));
+}
+
+namespace {
+
+/// Where `key` stands in `text` as a whole key (not the start of a longer one), from
+/// `from`; -1 when it does not.
+int keyIndex(const QString& text, std::string_view key, int from) {
+  const QString k = QString::fromUtf8(key.data(), static_cast<int>(key.size()));
+  for (int at = text.indexOf(k, from); at >= 0; at = text.indexOf(k, at + 1)) {
+    const int end = at + k.size();
+    const bool whole = end == text.size() || !(text[end].isLetterOrNumber() || text[end] == QLatin1Char('_'));
+    const bool starts = at == 0 || !(text[at - 1].isLetterOrNumber() || text[at - 1] == QLatin1Char('_') ||
+                                     text[at - 1] == QLatin1Char('.'));
+    if (whole && starts) return at;
+  }
+  return -1;
+}
+
+}  // namespace
+
+std::vector<std::string_view> specKeysIn(const QString& text) {
+  std::vector<std::pair<int, std::string_view>> found;
+  for (const SpecField& field : specFields()) {
+    if (field.component > 0) continue;  // one entry per key
+    const int at = keyIndex(text, field.key, 0);
+    if (at >= 0) found.emplace_back(at, field.key);
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::string_view> keys;
+  for (const auto& entry : found) keys.push_back(entry.second);
+  return keys;
+}
+
+QString withFieldNames(const QString& text) {
+  QString result = text;
+  for (const std::string_view key : specKeysIn(text)) {
+    const QString name = QStringLiteral("\u201C%1\u201D").arg(specFieldName(key));
+    for (int at = keyIndex(result, key, 0); at >= 0; at = keyIndex(result, key, at + name.size()))
+      result.replace(at, static_cast<int>(key.size()), name);
+  }
+  return result;
 }
 
 }  // namespace imucal::widgets

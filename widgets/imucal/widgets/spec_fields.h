@@ -6,6 +6,7 @@
 // Raw counts, hand motion and log columns are not listed: the panel keeps them as they
 // come.
 
+#include <QString>
 #include <string_view>
 #include <vector>
 
@@ -45,5 +46,18 @@ const std::vector<SpecField>& specFields();
 
 /// The English name of a group, translated in the context "imucal::widgets::SpecPanel".
 const char* specGroupTitle(SpecGroup group);
+
+/// The field of a JSON key (the first of a three-number key's); null where the panel has
+/// none.
+const SpecField* specFieldOf(std::string_view key);
+/// A field as the user sees it, "Gyroscope › g-sensitivity (1σ)", translated; the key
+/// itself where the panel has no field.
+QString specFieldName(std::string_view key);
+/// The keys of panel fields that `text` (a message of the core's) names, in order.
+std::vector<std::string_view> specKeysIn(const QString& text);
+/// `text` with each key of a panel field in it replaced by the field's name in quotes:
+/// "plan.dwell_s: ..." -> "“Plan › Still after each turn”: ..." (DESIGN.md section 13:
+/// findings in the user's words).
+QString withFieldNames(const QString& text);
 
 }  // namespace imucal::widgets

@@ -14,6 +14,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStyle>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -74,7 +75,8 @@ void markProblem(QLineEdit* edit, bool problem) {
 SpecPanel::SpecPanel(QWidget* parent) : QWidget(parent), presets_(builtInPresets()) {
   qRegisterMetaType<SensorSpec>();
   setStyleSheet(QStringLiteral("QLineEdit[%1=\"true\"] { background-color: #ffd5d5; border: 1px solid #b00000; }"
-                               "QLabel[%2=\"true\"] { color: #b00000; }")
+                               "QLabel[%2=\"true\"] { color: #b00000; background-color: #fff4f4; "
+                               "border: 1px solid #e0a0a0; padding: 1px 3px; }")
                     .arg(QLatin1String(kProblemProperty), QLatin1String(kReasonProperty)));
 
   columns_ = new QBoxLayout(QBoxLayout::LeftToRight);
@@ -110,6 +112,8 @@ SpecPanel::SpecPanel(QWidget* parent) : QWidget(parent), presets_(builtInPresets
   // Two columns of groups where they fit, else one (resizeEvent): the panel is no wider
   // than one column needs, so that the window fits a 1366 px screen.
   twoColumnWidth_ = fields->minimumSizeHint().width();
+  // The problem labels float over the fields, in no layout.
+  for (Editor& e : editors_) e.problem->setParent(fields);
   columns_->setDirection(QBoxLayout::TopToBottom);
   fieldsArea_->setMinimumWidth(fields->minimumSizeHint().width() +
                                fieldsArea_->verticalScrollBar()->sizeHint().width());
@@ -201,14 +205,10 @@ QWidget* SpecPanel::makeFieldEditor(const SpecField& field) {
 
   auto* row = new QWidget;
   row->setToolTip(tip);
-  auto* line = new QHBoxLayout;
+  auto* line = new QHBoxLayout(row);
+  line->setContentsMargins(0, 0, 0, 0);
   line->addWidget(edit, 1);
   line->addWidget(unit);
-  auto* layout = new QVBoxLayout(row);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->setSpacing(1);
-  layout->addLayout(line);
-  layout->addWidget(problem);
   return row;
 }
 
@@ -220,6 +220,42 @@ void SpecPanel::setSpec(const SensorSpec& spec) {
   }
   nameEdit_->setText(QString::fromStdString(spec_.name));
   showProblems(problemsOf(validateSpec(spec_), {}));
+  showPreset();
+}
+
+void SpecPanel::showPreset() {
+  const QByteArray json = io::sensorSpecToJson(spec_);
+  int match = -1;
+  for (std::size_t i = 0; i < presets_.size() && match < 0; ++i)
+    if (io::sensorSpecToJson(presets_[i].spec) == json) match = static_cast<int>(i);
+  const int custom = static_cast<int>(presets_.size());
+  if (match >= 0) {
+    presetBox_->setCurrentIndex(match);
+    if (presetBox_->count() > custom) presetBox_->removeItem(custom);
+    return;
+  }
+  if (presetBox_->count() == custom) presetBox_->addItem(tr("custom"));
+  presetBox_->setCurrentIndex(custom);
+}
+
+QString SpecPanel::presetText() const { return presetBox_->currentText(); }
+
+void SpecPanel::showUseProblems(const QStringList& problems) {
+  std::vector<Problem> all = problems_;
+  for (const QString& problem : problems) {
+    const int colon = problem.indexOf(QStringLiteral(": "));
+    const std::string key = colon > 0 ? problem.left(colon).toStdString() : std::string();
+    const QString reason = colon > 0 ? problem.mid(colon + 2) : problem;
+    std::vector<Editor*> editors;
+    for (Editor& e : editors_)
+      if (!key.empty() && e.field->key == key) editors.push_back(&e);
+    if (editors.empty()) {
+      all.push_back({messageFor(nullptr, key.empty() ? std::string_view() : key, reason), reason, {}});
+      continue;
+    }
+    for (Editor* e : editors) all.push_back({messageFor(e->field, e->field->key, reason), reason, {e}});
+  }
+  showProblems(all);
 }
 
 bool SpecPanel::applyEdits() {
@@ -256,6 +292,7 @@ bool SpecPanel::applyEdits() {
 
   spec_ = candidate;
   for (Editor* e : edited) e->shownText = e->edit->text().trimmed();
+  showPreset();
   if (changed) emit specChanged(spec_);
   return true;
 }
@@ -306,6 +343,28 @@ void SpecPanel::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
   const int room = fieldsArea_->width() - fieldsArea_->verticalScrollBar()->sizeHint().width();
   columns_->setDirection(room >= twoColumnWidth_ ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+  QTimer::singleShot(0, this, &SpecPanel::placeProblemLabels);  // once the layouts have moved the editors
+}
+
+void SpecPanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  QTimer::singleShot(0, this, &SpecPanel::placeProblemLabels);
+}
+
+void SpecPanel::placeProblemLabels() {
+  QWidget* fields = fieldsArea_->widget();
+  fields->layout()->activate();
+  for (Editor& e : editors_) {
+    if (e.problem->isHidden()) continue;
+    // Under the editor and its unit, as wide as the two.
+    const QWidget* row = e.edit->parentWidget();
+    const QPoint at = row->mapTo(fields, QPoint(e.edit->x(), row->height()));
+    const int width = std::max(e.edit->width(), row->width() - e.edit->x());
+    e.problem->setFixedWidth(width);
+    e.problem->setFixedHeight(e.problem->heightForWidth(width));
+    e.problem->move(at);
+    e.problem->raise();
+  }
 }
 
 QSize SpecPanel::sizeHint() const {
@@ -329,6 +388,7 @@ void SpecPanel::showProblems(const std::vector<Problem>& problems) {
     e.problem->setText(reasons.join(QLatin1Char('\n')));
     e.problem->setVisible(!reasons.isEmpty());
   }
+  placeProblemLabels();
   showSummary();
 }
 
@@ -375,7 +435,10 @@ bool SpecPanel::saveFile(const QString& path) {
 }
 
 void SpecPanel::choosePreset(int index) {
-  if (index < 0 || index >= static_cast<int>(presets_.size())) return;
+  if (index < 0 || index >= static_cast<int>(presets_.size())) {
+    showPreset();  // "custom" is no spec to choose
+    return;
+  }
   setSpec(presets_[static_cast<std::size_t>(index)].spec);
   emit specChanged(spec_);
 }

@@ -1,9 +1,11 @@
 #pragma once
 // The sensor spec panel (DESIGN.md sections 9, 10): the numbers of a spec, grouped
 // (gyroscope, accelerometer, sampling, site, filter, plan), each with its display unit;
-// presets; loading and saving spec files. What is wrong shows under its field, and a
-// summary above the fields names them; the fields scroll under the header and the
-// summary, which stay in sight.
+// presets (the box says "custom" for a spec that is none of them); loading and saving
+// spec files. What is wrong shows right under its field, over the rows below it rather
+// than pushing them down (the field under the cursor stays where it was), and a summary
+// above the fields names them; the fields scroll under the header and the summary,
+// which stay in sight.
 //
 // The panel knows nothing of the app. It emits specChanged for every edit that leaves
 // a valid spec, and for a preset chosen or a file loaded; setSpec() does not emit.
@@ -51,12 +53,18 @@ class SpecPanel : public QWidget {
   /// The messages shown now, one per problem ("Gyroscope › Angle random walk
   /// (gyro.arw_deg_sqrt_h): must not be negative"); empty when the spec is valid.
   QStringList problems() const;
+  /// Problems the spec has for a use beyond its own validity, "key: reason" each (a plan:
+  /// planningProblems), shown and summed up as the panel's own are, until the spec changes.
+  void showUseProblems(const QStringList& problems);
+  /// The preset box's text: the preset the spec is, or "custom".
+  QString presetText() const;
 
   /// As tall as every field needs, though the fields scroll when the panel is shorter.
   QSize sizeHint() const override;
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  signals:
   void specChanged(const imucal::SensorSpec& spec);
@@ -95,6 +103,10 @@ class SpecPanel : public QWidget {
   /// others) and sums them up above the fields.
   void showProblems(const std::vector<Problem>& problems);
   void showSummary();
+  /// Puts each shown problem label right under its editor (they are in no layout).
+  void placeProblemLabels();
+  /// The preset box on the preset the spec is, or on "custom".
+  void showPreset();
   void choosePreset(int index);
   void loadWithDialog();
   void saveWithDialog();
