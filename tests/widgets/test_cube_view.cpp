@@ -30,6 +30,26 @@ QImage render(const CubeScene& scene) {
   return image;
 }
 
+/// The distance between a segment and a polygon's outline; 0 where they cross or the
+/// segment starts inside.
+double distance(const QLineF& segment, const QPolygonF& polygon) {
+  if (polygon.containsPoint(segment.p1(), Qt::OddEvenFill)) return 0.0;
+  const auto pointToSegment = [](const QPointF& p, const QLineF& s) {
+    const QPointF d = s.p2() - s.p1();
+    const double length2 = QPointF::dotProduct(d, d);
+    const double t = length2 > 0.0 ? std::clamp(QPointF::dotProduct(p - s.p1(), d) / length2, 0.0, 1.0) : 0.0;
+    return QLineF(p, s.p1() + t * d).length();
+  };
+  double nearest = 1e9;
+  for (int i = 0; i < polygon.size(); ++i) {
+    const QLineF edge(polygon[i], polygon[(i + 1) % polygon.size()]);
+    if (segment.intersects(edge, nullptr) == QLineF::BoundedIntersection) return 0.0;
+    nearest = std::min({nearest, pointToSegment(segment.p1(), edge), pointToSegment(segment.p2(), edge),
+                        pointToSegment(edge.p1(), segment), pointToSegment(edge.p2(), segment)});
+  }
+  return nearest;
+}
+
 /// Faces only: no labels or arrows over the pixels the tests read.
 CubeScene bareScene(const Quaternion& q_nb) {
   CubeScene scene;
@@ -249,6 +269,66 @@ class TestCubeView : public QObject {
     QFETCH(double, rate);
     QFETCH(int, cue);
     QCOMPARE(int(rateCue(rate * units::kDeg, 3.0 * units::kDeg)), cue);
+  }
+
+  void theRampsAtATurnsEndsAreNotJudged() {
+    // A turn of 90 deg at 3 deg/s: 1 s ramps at both ends, 1.55 deg each. The simulated
+    // unit's own slow-down there read "1.4 deg/s, too slow".
+    TurnProgress p{89.5 * units::kDeg, 90.0 * units::kDeg, 1.4 * units::kDeg, 3.0 * units::kDeg};
+    QCOMPARE(int(turnCue(p)), int(RateCue::Ramp));
+    QVERIFY(!rateText(p).contains(QStringLiteral("too slow")));
+    p.turned = 0.5 * units::kDeg;
+    QCOMPARE(int(turnCue(p)), int(RateCue::Ramp));
+    p.turned = 45.0 * units::kDeg;  // the plateau: judged
+    QCOMPARE(int(turnCue(p)), int(RateCue::TooSlow));
+  }
+
+  void labelsHideNoOtherLabelOrArrow() {
+    // At every face attitude and every turn: the turn's angle is inside the picture and
+    // off every axis letter ("90y"), and a face's name is clear of the arrow that leaves
+    // its face ("+X" under the x arrow).
+    const QRectF rect(QPointF(0.0, 0.0), QSizeF(kImageSize));
+    const QFont font;
+    double nearestShaft = 1e9;
+    for (const Quaternion& q : faceAttitudes(0.3))
+      for (int axis = 0; axis < 3; ++axis)
+        for (int sign : {1, -1}) {
+          CubeScene scene;
+          scene.attitude = q;
+          scene.nextTurn = TurnArrow{{axis, sign}, 90.0 * units::kDeg};
+          const CubeLayout layout = cubeLayout(rect, scene, font);
+          QVERIFY(rect.contains(layout.turnAngle));
+          // A letter's glyph fills the middle of its square.
+          for (const QRectF& square : layout.axisLetters)
+            QVERIFY2(!layout.turnAngle.intersects(square.adjusted(0.25 * square.width(), 0.25 * square.height(),
+                                                                  -0.25 * square.width(), -0.25 * square.height())),
+                     qPrintable(QStringLiteral("turn about %1").arg(QString::fromStdString(scene.nextTurn->axis.name()))));
+          // The arrow that leaves a face, with its white halo, stays off the box of the
+          // face's name.
+          for (const auto& [face, box] : layout.faceLabels) {
+            if (face.sign < 0) continue;
+            nearestShaft = std::min(nearestShaft, distance(layout.axisShafts[std::size_t(face.axis)], box));
+          }
+        }
+    const double scale = CubeProjection(rect).scale();
+    qInfo("nearest arrow to its face's name: %.1f px (%.3f of the half edge)", nearestShaft, nearestShaft / scale);
+    // The shaft's halo is 0.1 of the half edge wide (cube_painter.cpp).
+    QVERIFY2(nearestShaft > 0.05 * scale, qPrintable(QString::number(nearestShaft / scale)));
+  }
+
+  void theOutlineShowsWhereAQuarterTurnEnds() {
+    // A cube after a quarter turn has the silhouette it had: the outline of the turn's
+    // end must differ from the outline of its start.
+    CubeScene scene;
+    scene.attitude = levelAttitude(0.0) * Quaternion(Eigen::AngleAxisd(30.0 * units::kDeg, Eigen::Vector3d::UnitY()));
+    scene.outline = levelAttitude(0.0);
+    const QImage atStart = render(scene);
+    scene.outline = attitudeAfterTurn(levelAttitude(0.0), {1, 1}, 90.0 * units::kDeg);
+    const QImage atEnd = render(scene);
+    int differ = 0;
+    for (int y = 0; y < atStart.height(); ++y)
+      for (int x = 0; x < atStart.width(); ++x) differ += atStart.pixel(x, y) != atEnd.pixel(x, y) ? 1 : 0;
+    QVERIFY2(differ > 500, qPrintable(QString::number(differ)));
   }
 
   void rateCueColoursAreDistinctAndPainted() {

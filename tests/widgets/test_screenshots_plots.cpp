@@ -96,6 +96,15 @@ class TestScreenshotsPlots : public QObject {
     scene.nextTurn = TurnArrow{{1, -1}, 180.0 * units::kDeg};
     scene.instruction = QStringLiteral("Wrong face: expected +z down");
     saveCube(QStringLiteral("cube-face-13-next-minus-y-180.png"), scene);
+
+    // Live, half-way through a quarter turn about +y: the outline of where it ends, with
+    // the axes that turn dashed (the outline alone is the cube's own silhouette).
+    scene.attitude = levelAttitude(0.0) * Quaternion(Eigen::AngleAxisd(45.0 * units::kDeg, Eigen::Vector3d::UnitY()));
+    scene.nextTurn = TurnArrow{{1, 1}, 90.0 * units::kDeg};
+    scene.outline = attitudeAfterTurn(levelAttitude(0.0), {1, 1}, 90.0 * units::kDeg);
+    scene.progress = TurnProgress{45.0 * units::kDeg, 90.0 * units::kDeg, 3.1 * units::kDeg, 3.0 * units::kDeg};
+    scene.instruction.clear();
+    saveCube(QStringLiteral("cube-live-half-way-plus-y.png"), scene);
   }
 
   void plotsOfASimulatedCalibration() {

@@ -32,7 +32,10 @@ constexpr double kDiffuse = 0.38;
 constexpr double kAxisLength = 1.85;     // body axis arrow tips, from the centre
 constexpr double kTurnOffset = 1.3;      // turn arrow plane, along its axis
 constexpr double kTurnRadius = 1.12;     // round the face's label, not through it
-constexpr double kLabelShift = 0.42;     // face label off an axis arrow's root
+constexpr double kLabelShift = 0.55;     // face label off an axis arrow's root, clear of its shaft
+constexpr double kAngleLabelOffset = 0.6;  // the turn's angle, clear of its arc
+/// A target axis is drawn where it differs from the cube's by more than this (rad).
+constexpr double kTargetAxisAngle = 10.0 * units::kDeg;
 constexpr double kTurnSweep = 1.5 * units::kPi;  // drawn arc; its gap faces away
 constexpr int kArcSegments = 64;
 
@@ -85,10 +88,15 @@ QColor shaded(const SignedAxis& face, const Eigen::Vector3d& normal_n) {
   return {shade(base.red()), shade(base.green()), shade(base.blue())};
 }
 
-/// The face's name printed on it, upright as far as a quarter turn on the face allows,
-/// and moved away from the body axis arrow that leaves its centre, if one does.
-void paintFaceLabel(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
-                    const SignedAxis& face, const QColor& fill, bool arrowLeaves) {
+/// Where a face's name goes: its in-face directions as the text runs (e1 right, e2 up,
+/// upright as far as a quarter turn on the face allows) and its centre, moved away from
+/// the body axis arrow that leaves the face's centre, if one does (body frame).
+struct FaceLabelFrame {
+  Eigen::Vector3d e1, e2, centre_b;
+};
+
+FaceLabelFrame faceLabelFrame(const CubeProjection& projection, const Eigen::Matrix3d& C_nb, const SignedAxis& face,
+                              bool arrowLeaves) {
   Eigen::Vector3d e1, e2;
   faceBasis(face, e1, e2);
   // Quarter turns about the normal keep e1 x e2 = n (no mirror image): take the one
@@ -104,39 +112,56 @@ void paintFaceLabel(QPainter& painter, const CubeProjection& projection, const E
       bestE2 = e2;
     }
   }
-  e1 = bestE1;
-  e2 = bestE2;
+  FaceLabelFrame frame{bestE1, bestE2, face.vector()};
+  if (arrowLeaves) {
+    // The in-face direction that looks opposite to the arrow on the screen.
+    const auto screen = [&](const Eigen::Vector3d& v_b) {
+      const Eigen::Vector3d v_n = C_nb * v_b;
+      return Eigen::Vector2d(v_n.dot(projection.right()), -v_n.dot(projection.up()));
+    };
+    Eigen::Matrix2d toScreen;
+    toScreen << screen(frame.e1), screen(frame.e2);
+    const Eigen::Vector2d away = toScreen.fullPivLu().solve(-screen(face.vector()));
+    if (away.allFinite() && away.norm() > 1e-9) {
+      const Eigen::Vector2d w = away.normalized();
+      frame.centre_b += kLabelShift * (w(0) * frame.e1 + w(1) * frame.e2);
+    }
+  }
+  return frame;
+}
+
+/// An affine map from face units (1/100 of the half-edge, x along e1, y down along -e2,
+/// 0 at the label's centre) onto the screen: exact, the projection being orthographic.
+QTransform faceLabelTransform(const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
+                              const FaceLabelFrame& frame) {
   const auto screen = [&](const Eigen::Vector3d& v_b) {
     const Eigen::Vector3d v_n = C_nb * v_b;
     return Eigen::Vector2d(v_n.dot(projection.right()), -v_n.dot(projection.up()));  // pixels / scale, y down
   };
-  const Eigen::Vector3d normal_b = face.vector();
-  Eigen::Vector3d centre_b = normal_b;
-  if (arrowLeaves) {
-    // The in-face direction that looks opposite to the arrow on the screen.
-    Eigen::Matrix2d toScreen;
-    toScreen << screen(e1), screen(e2);
-    const Eigen::Vector2d away = toScreen.fullPivLu().solve(-screen(normal_b));
-    if (away.allFinite() && away.norm() > 1e-9) {
-      const Eigen::Vector2d w = away.normalized();
-      centre_b += kLabelShift * (w(0) * e1 + w(1) * e2);
-    }
-  }
-
-  // An affine map from face units (1/100 of the half-edge, x along e1, y down along
-  // -e2) onto the screen: exact, the projection being orthographic.
   const double k = projection.scale() / 100.0;
-  const Eigen::Vector2d x = k * screen(e1), y = -k * screen(e2);
-  const QPointF origin = projection.toScreen(C_nb * centre_b);
-  painter.save();
-  painter.setTransform(QTransform(x(0), x(1), y(0), y(1), origin.x(), origin.y()), true);
-  QFont font = painter.font();
-  font.setPixelSize(56);
+  const Eigen::Vector2d x = k * screen(frame.e1), y = -k * screen(frame.e2);
+  const QPointF origin = projection.toScreen(C_nb * frame.centre_b);
+  return {x(0), x(1), y(0), y(1), origin.x(), origin.y()};
+}
+
+QFont faceLabelFont(const QFont& base) {
+  QFont font = base;
+  font.setPixelSize(56);  // face units
   font.setBold(true);
-  painter.setFont(font);
+  return font;
+}
+
+QString faceLabelText(const SignedAxis& face) { return QString::fromStdString(face.name()).toUpper(); }
+
+/// The face's name printed on it (faceLabelFrame).
+void paintFaceLabel(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
+                    const SignedAxis& face, const QColor& fill, bool arrowLeaves) {
+  const FaceLabelFrame frame = faceLabelFrame(projection, C_nb, face, arrowLeaves);
+  painter.save();
+  painter.setTransform(faceLabelTransform(projection, C_nb, frame), true);
+  painter.setFont(faceLabelFont(painter.font()));
   painter.setPen(luminance(fill) < 140.0 ? QColor(Qt::white) : QColor(30, 30, 30));
-  painter.drawText(QRectF(-100.0, -100.0, 200.0, 200.0), Qt::AlignCenter,
-                   QString::fromStdString(face.name()).toUpper());
+  painter.drawText(QRectF(-100.0, -100.0, 200.0, 200.0), Qt::AlignCenter, faceLabelText(face));
   painter.restore();
 }
 
@@ -162,6 +187,32 @@ QColor axisColour(int axis) {
   return colours[axis];
 }
 
+/// The square the letter of body axis `axis` is centred in, beyond its arrow's tip.
+QRectF axisLetterRect(const CubeProjection& projection, const Eigen::Matrix3d& C_nb, int axis) {
+  const QPointF at = projection.toScreen((kAxisLength + 0.35) * C_nb.col(axis));
+  const double half = 0.3 * projection.scale();
+  return {at.x() - half, at.y() - half, 2.0 * half, 2.0 * half};
+}
+
+/// The shaft of body axis `axis`'s arrow, from the face it leaves to its tip.
+QLineF axisShaft(const CubeProjection& projection, const Eigen::Matrix3d& C_nb, int axis) {
+  return {projection.toScreen(C_nb.col(axis)), projection.toScreen(kAxisLength * C_nb.col(axis))};
+}
+
+QFont axisLetterFont(const QFont& base, const CubeProjection& projection) {
+  QFont font = base;
+  font.setPixelSize(fontPixels(0.32 * projection.scale()));
+  font.setBold(true);
+  return font;
+}
+
+QFont turnAngleFont(const QFont& base, const CubeProjection& projection) {
+  QFont font = base;
+  font.setPixelSize(fontPixels(0.3 * projection.scale()));
+  font.setBold(true);
+  return font;
+}
+
 void paintBodyAxis(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb, int axis) {
   const Eigen::Vector3d direction_n = C_nb.col(axis);
   const QPointF from = projection.toScreen(direction_n);
@@ -170,33 +221,75 @@ void paintBodyAxis(QPainter& painter, const CubeProjection& projection, const Ei
   shaft.lineTo(to);
   paintArrowPath(painter, shaft, to, to - from, 0.045 * projection.scale(), axisColour(axis));
 
-  QFont font = painter.font();
-  font.setPixelSize(fontPixels(0.32 * projection.scale()));
-  font.setBold(true);
-  painter.setFont(font);
+  painter.setFont(axisLetterFont(painter.font(), projection));
   painter.setPen(axisColour(axis));
-  const QPointF at = projection.toScreen((kAxisLength + 0.35) * direction_n);
-  const double half = 0.3 * projection.scale();
-  painter.drawText(QRectF(at.x() - half, at.y() - half, 2.0 * half, 2.0 * half), Qt::AlignCenter,
-                   QString(QChar(u'x' + axis)));
+  painter.drawText(axisLetterRect(projection, C_nb, axis), Qt::AlignCenter, QString(QChar(u'x' + axis)));
 }
 
-/// A 3/4 circle about the turn's axis in a plane beyond the cube on the camera's side,
-/// running in the positive (right-handed) sense about the signed axis, head at the end.
-void paintTurnArrow(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
-                    const TurnArrow& turn) {
+/// The plane of a turn's arrow: its centre beyond the cube on the camera's side, and
+/// (u, v, axis) right-handed, u as far towards the camera as the plane goes.
+struct TurnPlane {
+  Eigen::Vector3d centre_n, u, v;
+};
+
+TurnPlane turnPlane(const CubeProjection& projection, const Eigen::Matrix3d& C_nb, const TurnArrow& turn) {
   const Eigen::Vector3d axis_n = C_nb * turn.axis.vector();
   const Eigen::Vector3d& d = projection.towardsCamera();
-  const Eigen::Vector3d centre_n = (axis_n.dot(d) >= 0.0 ? kTurnOffset : -kTurnOffset) * axis_n;
-  // u: in the plane, as far towards the camera as it goes; (u, v, axis) right-handed.
+  TurnPlane plane;
+  plane.centre_n = (axis_n.dot(d) >= 0.0 ? kTurnOffset : -kTurnOffset) * axis_n;
   Eigen::Vector3d u = d - d.dot(axis_n) * axis_n;
   if (u.norm() < 1e-6) u = axis_n.unitOrthogonal();
-  u.normalize();
-  const Eigen::Vector3d v = axis_n.cross(u);
-  const auto at = [&](double phi) {
-    return projection.toScreen(centre_n + kTurnRadius * (std::cos(phi) * u + std::sin(phi) * v));
-  };
+  plane.u = u.normalized();
+  plane.v = axis_n.cross(plane.u);
+  return plane;
+}
 
+/// The angle's text and where it goes: outside the arc (the gap lies on the screen's line
+/// of the turn's own axis, whose letter it would cover), at the first of a few places
+/// round it, a quarter turn from the gap first, that is within `bounds` and clear of every
+/// axis letter (`letters`); failing all, the first kept inside the bounds.
+QRectF turnAngleRect(const CubeProjection& projection, const Eigen::Matrix3d& C_nb, const TurnArrow& turn,
+                     const QRectF& bounds, const QFont& font, const QString& text,
+                     const std::array<QRectF, 3>& letters) {
+  const TurnPlane plane = turnPlane(projection, C_nb, turn);
+  const QFontMetricsF metrics(font);
+  const QSizeF size(metrics.horizontalAdvance(text), metrics.height());
+  const auto labelRect = [&](double phi) {
+    const Eigen::Vector3d radial = std::cos(phi) * plane.u + std::sin(phi) * plane.v;
+    const QPointF centre = projection.toScreen(plane.centre_n + (kTurnRadius + kAngleLabelOffset) * radial);
+    return QRectF(centre - QPointF(0.5 * size.width(), 0.5 * size.height()), size);
+  };
+  const auto clear = [&](const QRectF& r) {
+    return bounds.contains(r) && std::none_of(letters.begin(), letters.end(), [&](const QRectF& l) {
+             return r.intersects(l.adjusted(0.25 * l.width(), 0.25 * l.height(), -0.25 * l.width(), -0.25 * l.height()));
+           });
+  };
+  const double pi = units::kPi;
+  for (const double phi : {1.5 * pi, 0.5 * pi, 1.75 * pi, 0.25 * pi, 0.0, 0.75 * pi, 1.25 * pi}) {
+    const QRectF r = labelRect(phi);
+    if (clear(r)) return r;
+  }
+  QRectF label = labelRect(1.5 * pi);
+  label.moveLeft(std::clamp(label.left(), bounds.left(), std::max(bounds.left(), bounds.right() - size.width())));
+  label.moveTop(std::clamp(label.top(), bounds.top(), std::max(bounds.top(), bounds.bottom() - size.height())));
+  return label;
+}
+
+/// The letters of the three body axes.
+std::array<QRectF, 3> axisLetterRects(const CubeProjection& projection, const Eigen::Matrix3d& C_nb) {
+  return {axisLetterRect(projection, C_nb, 0), axisLetterRect(projection, C_nb, 1), axisLetterRect(projection, C_nb, 2)};
+}
+
+QString turnAngleText(const TurnArrow& turn) { return QStringLiteral("%1\u00B0").arg(std::lround(turn.angle / units::kDeg)); }
+
+/// A 3/4 circle about the turn's axis in its plane (turnPlane), running in the positive
+/// (right-handed) sense about the signed axis, head at the end; its angle beside it.
+void paintTurnArrow(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
+                    const TurnArrow& turn, const QRectF& bounds) {
+  const TurnPlane plane = turnPlane(projection, C_nb, turn);
+  const auto at = [&](double phi) {
+    return projection.toScreen(plane.centre_n + kTurnRadius * (std::cos(phi) * plane.u + std::sin(phi) * plane.v));
+  };
   const double start = units::kPi + 0.5 * (2.0 * units::kPi - kTurnSweep);
   QPainterPath arc(at(start));
   for (int i = 1; i <= kArcSegments; ++i) arc.lineTo(at(start + kTurnSweep * i / kArcSegments));
@@ -205,15 +298,12 @@ void paintTurnArrow(QPainter& painter, const CubeProjection& projection, const E
   const QColor colour(235, 120, 0);
   paintArrowPath(painter, arc, tip, tip - beforeTip, 0.07 * projection.scale(), colour);
 
-  QFont font = painter.font();
-  font.setPixelSize(fontPixels(0.3 * projection.scale()));
-  font.setBold(true);
+  const QFont font = turnAngleFont(painter.font(), projection);
   painter.setFont(font);
   painter.setPen(colour.darker(130));
-  const QPointF label = at(units::kPi);  // in the arc's gap
-  const double half = 0.5 * projection.scale();
-  painter.drawText(QRectF(label.x() - half, label.y() - half, 2.0 * half, 2.0 * half), Qt::AlignCenter,
-                   QStringLiteral("%1\u00B0").arg(std::lround(turn.angle / units::kDeg)));
+  const QString text = turnAngleText(turn);
+  painter.drawText(turnAngleRect(projection, C_nb, turn, bounds, font, text, axisLetterRects(projection, C_nb)),
+                   Qt::AlignCenter, text);
 }
 
 /// The twelve edges of the cube at C_nb, no fill: those of a face the camera sees solid
@@ -246,6 +336,33 @@ void paintOutline(QPainter& painter, const CubeProjection& projection, const Eig
     }
 }
 
+/// The body axes of the target attitude C_nb that point elsewhere than the cube's
+/// (C_cube), dashed and paler, each with its letter: where the turn under way ends (the
+/// outline of a cube after a quarter turn is the cube's own).
+void paintTargetAxes(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
+                     const Eigen::Matrix3d& C_cube) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const Eigen::Vector3d direction_n = C_nb.col(axis);
+    if (std::acos(std::clamp(direction_n.dot(C_cube.col(axis)), -1.0, 1.0)) < kTargetAxisAngle) continue;
+    QColor colour = axisColour(axis);
+    colour.setAlpha(170);
+    const QPointF from = projection.toScreen(direction_n), to = projection.toScreen(kAxisLength * direction_n);
+    QPen pen(colour, std::max(1.0, 0.035 * projection.scale()), Qt::DashLine, Qt::FlatCap);
+    painter.setPen(pen);
+    painter.setBrush(Qt::NoBrush);
+    painter.drawLine(from, to);
+    QFont font = painter.font();
+    font.setPixelSize(fontPixels(0.28 * projection.scale()));
+    font.setBold(false);
+    font.setItalic(true);
+    painter.setFont(font);
+    const QPointF at = projection.toScreen((kAxisLength + 0.3) * direction_n);
+    const double half = 0.3 * projection.scale();
+    painter.drawText(QRectF(at.x() - half, at.y() - half, 2.0 * half, 2.0 * half), Qt::AlignCenter,
+                     QString(QChar(u'x' + axis)));
+  }
+}
+
 /// `font` at `pixels`, or smaller so that `text` fits `width`.
 void fitFont(QFont& font, int pixels, const QString& text, double width) {
   font.setPixelSize(pixels);
@@ -266,7 +383,7 @@ void paintProgress(QPainter& painter, const QRectF& rect, const TurnProgress& pr
   painter.drawText(first, Qt::AlignCenter, done);
   fitFont(font, fontPixels(0.75 * second.height()), rate, 0.96 * rect.width());
   painter.setFont(font);
-  painter.setPen(rateCueColour(rateCue(progress.rate, progress.planRate)));
+  painter.setPen(rateCueColour(turnCue(progress)));
   painter.drawText(second, Qt::AlignCenter, rate);
 }
 
@@ -281,6 +398,19 @@ void paintInstruction(QPainter& painter, const QRectF& band, const QString& text
 }
 
 }  // namespace
+
+RateCue turnCue(const TurnProgress& progress) {
+  // The planned profile: raised-cosine ramps of kTurnRampDuration (a quarter of the turn
+  // at most) at each end, a plateau between; a ramp turns half its time at the plateau rate.
+  if (progress.planRate > 0.0 && progress.angle > 0.0) {
+    const double duration = progress.angle / progress.planRate;
+    const double ramp = std::min(kTurnRampDuration, 0.25 * duration);
+    const double rampAngle = 0.5 * ramp * progress.angle / (duration - ramp);
+    const double margin = 2.0 * rampAngle;
+    if (progress.turned < margin || progress.turned > progress.angle - margin) return RateCue::Ramp;
+  }
+  return rateCue(progress.rate, progress.planRate);
+}
 
 RateCue rateCue(double rate, double planRate) {
   if (rate < -kNotTurningShare * planRate) return RateCue::WrongWay;
@@ -297,6 +427,7 @@ QColor rateCueColour(RateCue cue) {
     case RateCue::TooSlow: return {200, 120, 0};
     case RateCue::AboutRight: return {0, 140, 50};
     case RateCue::TooFast: return {205, 30, 30};
+    case RateCue::Ramp: return {110, 110, 110};
   }
   return {};
 }
@@ -308,6 +439,7 @@ QString rateCueText(RateCue cue) {
     case RateCue::TooSlow: return QCoreApplication::translate("imucal::widgets::CubeView", "too slow");
     case RateCue::AboutRight: return QCoreApplication::translate("imucal::widgets::CubeView", "about right");
     case RateCue::TooFast: return QCoreApplication::translate("imucal::widgets::CubeView", "too fast");
+    case RateCue::Ramp: return QCoreApplication::translate("imucal::widgets::CubeView", "starting or stopping");
   }
   return {};
 }
@@ -323,7 +455,29 @@ QString rateText(const TurnProgress& progress) {
   return QCoreApplication::translate("imucal::widgets::CubeView", "%1°/s — plan %2°/s · %3")
       .arg(locale.toString(progress.rate / units::kDeg, 'f', 1),
            locale.toString(progress.planRate / units::kDeg, 'g', 3),
-           rateCueText(rateCue(progress.rate, progress.planRate)));
+           rateCueText(turnCue(progress)));
+}
+
+CubeLayout cubeLayout(const QRectF& rect, const CubeScene& scene, const QFont& font) {
+  const CubeProjection projection(rect);
+  const Eigen::Matrix3d C_nb = scene.attitude.normalized().toRotationMatrix();
+  CubeLayout layout;
+  for (int axis = 0; axis < 3; ++axis) {
+    layout.axisLetters[std::size_t(axis)] = axisLetterRect(projection, C_nb, axis);
+    layout.axisShafts[std::size_t(axis)] = axisShaft(projection, C_nb, axis);
+  }
+  for (const SignedAxis& face : allFaces()) {
+    if ((C_nb * face.vector()).dot(projection.towardsCamera()) <= 0.0) continue;
+    const FaceLabelFrame frame = faceLabelFrame(projection, C_nb, face, scene.bodyAxes && face.sign > 0);
+    // The text's box as painted: centred in face units, then onto the screen.
+    const QRectF box = QFontMetricsF(faceLabelFont(font)).tightBoundingRect(faceLabelText(face));
+    layout.faceLabels.emplace_back(
+        face, faceLabelTransform(projection, C_nb, frame).map(QPolygonF(box.translated(-box.center()))));
+  }
+  if (scene.nextTurn)
+    layout.turnAngle = turnAngleRect(projection, C_nb, *scene.nextTurn, rect, turnAngleFont(font, projection),
+                                     turnAngleText(*scene.nextTurn), layout.axisLetters);
+  return layout;
 }
 
 QColor faceBaseColour(const SignedAxis& face) {
@@ -361,11 +515,15 @@ void paintCube(QPainter& painter, const QRectF& rect, const CubeScene& scene) {
   for (const SignedAxis& face : visible)
     paintFace(painter, projection, C_nb, face, scene.faceLabels, scene.bodyAxes && face.sign > 0);
 
-  if (scene.outline) paintOutline(painter, projection, scene.outline->normalized().toRotationMatrix());
+  if (scene.outline) {
+    const Eigen::Matrix3d target = scene.outline->normalized().toRotationMatrix();
+    paintOutline(painter, projection, target);
+    if (scene.bodyAxes) paintTargetAxes(painter, projection, target, C_nb);
+  }
   if (scene.bodyAxes)
     for (int axis = 0; axis < 3; ++axis)
       if (facesCamera(C_nb.col(axis))) paintBodyAxis(painter, projection, C_nb, axis);
-  if (scene.nextTurn) paintTurnArrow(painter, projection, C_nb, *scene.nextTurn);
+  if (scene.nextTurn) paintTurnArrow(painter, projection, C_nb, *scene.nextTurn, rect);
   // The band below the cube: the instruction, the progress, or both one above the other.
   QRectF band = projection.instructionRect();
   if (scene.progress) {
