@@ -29,6 +29,8 @@ constexpr int kReplotIntervalMs = 100;  // 10 Hz
 constexpr std::size_t kVectorPointBudget = 800;
 /// Points per curve on screen at least, however narrow (or not yet laid out) the canvas.
 constexpr double kMinimumScreenBudget = 1000.0;
+/// The time axis without data (s).
+constexpr double kEmptyTimeSpan = 60.0;
 /// How near (canvas pixels) a curve must be for the readout to name its term.
 constexpr double kNearCurvePixels = 24.0;
 
@@ -194,6 +196,13 @@ void ConvergencePlot::replot() {
   if (buffer_.size() == 0 && isZoomed()) {
     resetZoom();  // replots
     return;
+  }
+  if (buffer_.size() == 0) {
+    // Autoscaling keeps the last scale where nothing has data: start from a plain one.
+    setAxisScale(QwtPlot::xBottom, 0.0, kEmptyTimeSpan);
+    setAxisScale(QwtPlot::yLeft, emptyMin_, emptyMax_);
+    setAxisAutoScale(QwtPlot::xBottom, true);
+    setAxisAutoScale(QwtPlot::yLeft, true);
   }
   // Two points per device pixel of the canvas keep a thinned curve's look.
   const double pixels = canvas()->width() * canvas()->devicePixelRatioF();

@@ -3,7 +3,8 @@
 // SnapshotBuffer, curves per term that the legend shows and hides, vertical markers at
 // the rotations, replots coalesced to at most one per tick of a 10 Hz timer, zoom, pan
 // and a readout under the cursor (plot_interaction.h), and vector output for the
-// report. ObservabilityPlot and EstimatePlot add the curves.
+// report; without data (a new session) the axes of no earlier run. ObservabilityPlot and
+// EstimatePlot add the curves.
 
 #include <map>
 #include <vector>
@@ -85,6 +86,8 @@ class ConvergencePlot : public QwtPlot {
   virtual void updateItems();
   /// The unit of the values in the readout ("°/h"); none by default.
   void setReadoutUnit(const QString& unit) { readoutUnit_ = unit; }
+  /// The value axis without data (a new session): not the last run's.
+  void setEmptyRange(double min, double max) { emptyMin_ = min, emptyMax_ = max; }
 
  private:
   void onLegendChecked(const QVariant& itemInfo, bool on);
@@ -101,6 +104,7 @@ class ConvergencePlot : public QwtPlot {
   std::vector<QwtPlotMarker*> rotationMarkers_;
   PlotInteraction* interaction_;
   QString readoutUnit_;
+  double emptyMin_ = -1.0, emptyMax_ = 1.0;
 };
 
 }  // namespace imucal::widgets

@@ -12,9 +12,13 @@ namespace imucal::widgets {
 
 EstimatePlot::EstimatePlot(const SnapshotBuffer& buffer, TermGroup group, QWidget* parent)
     : ConvergencePlot(buffer, parent), group_(group), terms_(termsOf(group)) {
-  setTitle(QwtText(termGroupTitle(group)));
+  // A narrow plot wraps its title rather than clipping it; the value axis names only the
+  // unit (the title says what), which fits a short plot.
+  QwtText title(termGroupTitle(group));
+  title.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
+  setTitle(title);
   const QString unit = unitText(termDisplayUnit(terms_.front()));
-  setAxisTitle(QwtPlot::yLeft, QwtText(tr("Estimate (%1)").arg(unit)));
+  setAxisTitle(QwtPlot::yLeft, QwtText(unit));
   setReadoutUnit(unit);
 
   for (std::size_t i = 0; i < terms_.size(); ++i) {

@@ -45,6 +45,7 @@ ObservabilityPlot::ObservabilityPlot(const SnapshotBuffer& buffer, QWidget* pare
       endLabels_(new EndLabels) {
   setAxisTitle(QwtPlot::yLeft, QwtText(tr("Degree \u221A(P\u2080/P)")));
   setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine);
+  setEmptyRange(1.0, kDefaultTarget);
   insertLegend(nullptr);  // 21 entries said less than the names at the curve ends
 
   for (int term = 0; term < kTermCount; ++term) {

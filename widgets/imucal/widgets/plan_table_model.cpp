@@ -112,16 +112,29 @@ QVariant PlanTableModel::data(const QModelIndex& index, int role) const {
 }
 
 QVariant PlanTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
-  if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
-    return QAbstractTableModel::headerData(section, orientation, role);
+  if (orientation != Qt::Horizontal) return QAbstractTableModel::headerData(section, orientation, role);
+  // Short headers, so that every column shows in a narrow panel; the tooltips say more.
+  if (role == Qt::ToolTipRole) {
+    switch (section) {
+      case StepColumn: return tr("The step");
+      case RotationColumn: return tr("The turn: its angle and the body axis it turns about");
+      case StartColumn: return tr("When the step starts (s from the start)");
+      case DurationColumn: return tr("How long its turn and the still after it take (s)");
+      case DownColumn: return tr("The face down after the turn");
+      case DegreeColumn: return tr("The smallest predicted observability degree after the step");
+      case WeakestTermColumn: return tr("The term with that smallest degree");
+      default: return {};
+    }
+  }
+  if (role != Qt::DisplayRole) return QAbstractTableModel::headerData(section, orientation, role);
   switch (section) {
     case StepColumn: return tr("Step");
-    case RotationColumn: return tr("Rotation");
-    case StartColumn: return tr("Start (s)");
-    case DurationColumn: return tr("Duration (s)");
-    case DownColumn: return tr("Face down after");
-    case DegreeColumn: return tr("Smallest degree");
-    case WeakestTermColumn: return tr("Weakest term");
+    case RotationColumn: return tr("Turn");
+    case StartColumn: return tr("At (s)");
+    case DurationColumn: return tr("Takes (s)");
+    case DownColumn: return tr("Down");
+    case DegreeColumn: return tr("Lowest");
+    case WeakestTermColumn: return tr("Term");
     default: return {};
   }
 }
