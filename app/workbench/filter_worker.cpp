@@ -20,8 +20,7 @@ bool accelerometerDetermined(const MultiPositionResult& coarse) {
 }
 }  // namespace
 
-FilterWorker::FilterWorker(const SensorSpec& spec)
-    : spec_(spec), filter_(std::make_unique<CalibrationFilter>(spec)), nextCoarseTry_(kCoarseTryInterval) {
+FilterWorker::FilterWorker(const SensorSpec& spec) : spec_(spec), nextCoarseTry_(kCoarseTryInterval) {
   sincePublish_.start();
 }
 
@@ -29,14 +28,33 @@ void FilterWorker::push(const SampleBatch& samples) {
   if (done_) return;
   for (const ImuSample& s : samples) {
     samples_.push_back(s);
-    pushLive(s);
+    if (filter_)
+      pushLive(s);
+    else if (s.t - samples_.front().t >= nextStartTry_)
+      tryStart();
     answerCovariance();
-    if (!onCoarseTerms_ && coarseStageNeeded(spec_) && s.t - samples_.front().t >= nextCoarseTry_) tryCoarseStage();
+    if (filter_ && !onCoarseTerms_ && coarseStageNeeded(spec_) && s.t - samples_.front().t >= nextCoarseTry_)
+      tryCoarseStage();
   }
   if (sincePublish_.elapsed() >= kPublishIntervalMs) publish();
 }
 
 void FilterWorker::pushLive(const ImuSample& raw) { filter_->push(compensation_(raw)); }
+
+void FilterWorker::tryStart() {
+  nextStartTry_ += kStartTryInterval;
+  try {
+    start_ = filterStartIndex(samples_, spec_);
+  } catch (const CalibrationInputError&) {
+    return;  // no still period long enough yet
+  }
+  startLive(std::nullopt);
+}
+
+void FilterWorker::startLive(const std::optional<TermPrior>& prior) {
+  filter_ = std::make_unique<CalibrationFilter>(spec_, CalibrationFilter::Covariance::Structured, prior);
+  for (std::size_t k = start_; k < samples_.size(); ++k) pushLive(samples_[k]);
+}
 
 void FilterWorker::requestCovariance(double t) {
   covarianceWanted_ = t;
@@ -45,10 +63,13 @@ void FilterWorker::requestCovariance(double t) {
 
 void FilterWorker::answerCovariance() {
   if (!covarianceWanted_) return;
-  const bool running = filter_->phase() == CalibrationFilter::Phase::Running;
+  const bool running = filter_ && filter_->phase() == CalibrationFilter::Phase::Running;
   if (running && filter_->covarianceTime() < *covarianceWanted_ - 1e-9) return;
   // A failed or never started filter answers at once, not valid.
-  emit covarianceReady({filter_->covarianceTime(), filter_->covariance(), running});
+  if (running)
+    emit covarianceReady({filter_->covarianceTime(), filter_->covariance(), true});
+  else
+    emit covarianceReady({*covarianceWanted_, StateMatrix::Zero(), false});
   covarianceWanted_.reset();
 }
 
@@ -64,9 +85,7 @@ void FilterWorker::tryCoarseStage() {
   onCoarseTerms_ = true;
   point_ = coarse.errorTerms();
   compensation_ = SampleCompensation(point_);
-  filter_ = std::make_unique<CalibrationFilter>(spec_, CalibrationFilter::Covariance::Structured,
-                                                residualPrior(unitPrior(spec_, &coarse), point_));
-  for (const ImuSample& s : samples_) pushLive(s);
+  startLive(residualPrior(unitPrior(spec_, &coarse), point_));
   published_ = 0;
   eventsSeen_ = 0;
   health_ = FilterHealth{};
@@ -75,6 +94,7 @@ void FilterWorker::tryCoarseStage() {
 
 void FilterWorker::publish() {
   sincePublish_.restart();
+  if (!filter_) return;  // waiting for the still period to start from
   const auto& history = filter_->history();
   if (history.size() > published_) {
     SnapshotBatch batch(history.begin() + static_cast<std::ptrdiff_t>(published_), history.end());
@@ -91,6 +111,7 @@ void FilterWorker::publish() {
     if (e.severity == FilterEvent::Severity::Info) continue;
     if (e.severity == FilterEvent::Severity::Warning) ++health.warnings;
     health.lastMessage = QString::fromStdString(e.message);
+    health.events.push_back(e);
   }
   if (health.phase != health_.phase || health.warnings != health_.warnings ||
       health.lastMessage != health_.lastMessage) {

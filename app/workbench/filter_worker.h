@@ -4,7 +4,10 @@
 // FilterWorker in its own QThread through queued signals; the worker publishes the new
 // snapshots of the live filter's history and its health at about 10 Hz (wall clock).
 //
-// Live: the filter runs on the spec's prior; where the spec needs the coarse stage
+// Live: the filter starts where the final calibration and `imucal calibrate` do, at the
+// first still period of filter.start_still_s (filterStartIndex, tried every
+// kStartTryInterval of samples until the log has one), and runs on the spec's prior;
+// where the spec needs the coarse stage
 // (DESIGN.md section 12), the worker tries it every kCoarseTryInterval of samples, and
 // once the poses determine every accelerometer term it starts the live filter over on
 // the samples compensated with the coarse terms (the snapshots are then terms of the
@@ -31,6 +34,8 @@ class FilterWorker : public QObject {
  public:
   /// Seconds of samples between tries of the coarse stage.
   static constexpr double kCoarseTryInterval = 5.0;
+  /// Seconds of samples between looks for the still period the filter starts from.
+  static constexpr double kStartTryInterval = 1.0;
 
   explicit FilterWorker(const SensorSpec& spec);
 
@@ -59,12 +64,18 @@ class FilterWorker : public QObject {
   void answerCovariance();
 
   void pushLive(const ImuSample& raw);
+  /// Starts the live filter at the first still period long enough, once there is one.
+  void tryStart();
+  /// The live filter from the start on the samples so far, on `prior` (none: the spec's).
+  void startLive(const std::optional<TermPrior>& prior);
   void tryCoarseStage();
   void publish();
 
   SensorSpec spec_;
   std::vector<ImuSample> samples_;  ///< every raw sample, for the coarse stage and the passes
-  std::unique_ptr<CalibrationFilter> filter_;
+  std::unique_ptr<CalibrationFilter> filter_;  ///< null until the start is found
+  std::size_t start_ = 0;   ///< the index of the first sample the live filter takes
+  double nextStartTry_ = 0.0;
   ErrorTerms point_;  ///< what the live filter's samples are compensated with
   SampleCompensation compensation_{ErrorTerms{}};
   bool onCoarseTerms_ = false;

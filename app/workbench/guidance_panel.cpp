@@ -21,6 +21,22 @@ constexpr int kReplayPauseMs = 1000;  ///< pause before the turn's animation rep
 /// px: the cube, the step list and the instruction in large type beside each other.
 constexpr int kMinimumWidth = 320;
 
+/// A row of the step list per motion of a log's path: "3  92° about +x  → -z down".
+QStringList pathTexts(const LogPath& path) {
+  QStringList texts;
+  for (std::size_t i = 0; i < path.motions.size(); ++i) {
+    const LogMotion& m = path.motions[i];
+    const long degrees = std::lround(m.angle / units::kDeg);
+    const QString turn = m.aboutBodyAxis()
+                             ? GuidancePanel::tr("%1  %2° about %3").arg(i + 1).arg(degrees).arg(
+                                   widgets::axisText(m.nearestAxis, true))
+                             : GuidancePanel::tr("%1  %2° about an oblique axis").arg(i + 1).arg(degrees);
+    texts << (m.onFace ? GuidancePanel::tr("%1  → %2 down").arg(turn, widgets::axisText(m.downAfter, true))
+                       : GuidancePanel::tr("%1  → on no face").arg(turn));
+  }
+  return texts;
+}
+
 /// A row of the step list per planned step: "3  +90° about +x  → -z down".
 QStringList stepTexts(const Plan& plan) {
   QStringList texts;
@@ -97,6 +113,8 @@ GuidancePanel::GuidancePanel(QWidget* parent)
 
 QString GuidancePanel::instruction() const { return instruction_->text(); }
 
+QString GuidancePanel::stepText() const { return step_->text(); }
+
 void GuidancePanel::show(const Session& session) {
   const Guidance& g = session.guidance();
   instruction_->setText(g.instruction);
@@ -106,7 +124,10 @@ void GuidancePanel::show(const Session& session) {
   if (g.stillRestarts > 0) stepText += QStringLiteral(" · ") + tr("still periods restarted: %1").arg(g.stillRestarts);
   step_->setText(stepText);
   progress_->setValue(static_cast<int>(g.progress * 1000.0 + 0.5));
-  steps_->setSteps(session.plan() ? stepTexts(*session.plan()) : QStringList());
+  progress_->setFormat(session.logPath() ? tr("%p % of the log") : tr("%p % of the plan"));
+  steps_->setSteps(session.logPath() ? pathTexts(*session.logPath())
+                   : session.plan()  ? stepTexts(*session.plan())
+                                     : QStringList());
   steps_->setCurrentStep(currentStepRow(g));
 
   running_ = session.isRunning();
@@ -114,8 +135,11 @@ void GuidancePanel::show(const Session& session) {
     live_ = false;
     cube_->setAttitude(session.attitude());  // the face it is on, no longer the measurement
   }
-  // The turn under way, also while the face is checked: its end is the outline.
+  // The turn under way, also while the face is checked: its end is the outline; its
+  // progress shows where the tracker measures it about the turn's axis.
   targetTurn_ = session.currentTurn();
+  targetAttitude_ = session.targetAttitude();
+  turnMeasured_ = session.measured().turn().has_value();
 
   // The cube: the face the unit is on, and the turn due (previewed while it waits).
   const std::optional<Turn> turn = g.cue == Guidance::Cue::Rotate ? session.currentTurn() : std::nullopt;
@@ -137,13 +161,9 @@ void GuidancePanel::show(const Session& session) {
 void GuidancePanel::showLive(const Quaternion& measured_nb, double turned, double rate) {
   if (!running_) return;
   live_ = true;
-  Quaternion target = shownAttitude_;
   std::optional<widgets::TurnProgress> progress;
-  if (targetTurn_) {
-    target = attitudeAfterTurn(shownAttitude_, targetTurn_->axis, targetTurn_->angle);
-    progress = widgets::TurnProgress{turned, targetTurn_->angle, rate, targetTurn_->rate};
-  }
-  cube_->showLive(measured_nb, target, progress);
+  if (targetTurn_ && turnMeasured_) progress = widgets::TurnProgress{turned, targetTurn_->angle, rate, targetTurn_->rate};
+  cube_->showLive(measured_nb, targetTurn_ ? targetAttitude_ : shownAttitude_, progress);
 }
 
 void GuidancePanel::replayTurn() {

@@ -57,6 +57,8 @@ Session::~Session() = default;
 void Session::setSpec(const SensorSpec& spec) {
   spec_ = spec;
   plan_.reset();
+  logPath_.reset();
+  stillRestarts_ = 0;
   stepAttitudes_.clear();
   attitude_ = levelAttitude(spec.site.heading);
   enterState(SessionState::SetUp);
@@ -65,9 +67,19 @@ void Session::setSpec(const SensorSpec& spec) {
 
 void Session::setPlan(const Plan& plan) {
   plan_ = plan;
+  logPath_.reset();
+  stillRestarts_ = 0;
   stepAttitudes_ = nominalAttitudes(plan.sequence, spec_.site.heading);
   attitude_ = stepAttitudes_.front();
   enterState(SessionState::Planned);
+  publishGuidance();
+}
+
+void Session::followLog(const LogPath& path, const Plan& plan) {
+  setPlan(plan);
+  logPath_ = path;
+  stepAttitudes_ = path.attitudes();
+  attitude_ = stepAttitudes_.front();
   publishGuidance();
 }
 
@@ -123,6 +135,13 @@ void Session::markResults() {
   publishGuidance();
 }
 
+Quaternion Session::targetAttitude() const {
+  const std::optional<Turn> turn = currentTurn();
+  if (!turn) return attitude_;
+  if (logPath_) return stepAttitudes_[step_ + 1];
+  return attitudeAfterTurn(attitude_, turn->axis, turn->angle);
+}
+
 std::optional<Turn> Session::currentTurn() const {
   if (!plan_ || step_ >= plan_->steps.size()) return std::nullopt;
   if (state_ != SessionState::Rotate && state_ != SessionState::CheckFace) return std::nullopt;
@@ -153,6 +172,10 @@ void Session::processSample(const ImuSample& s) {
   const double alpha = std::min(1.0, 1.0 / (kFaceAverageTime * spec_.sampleRate));
   meanAccel_ = haveAccel_ ? Eigen::Vector3d(meanAccel_ + alpha * (s.accel - meanAccel_)) : s.accel;
   haveAccel_ = true;
+  if (logPath_) {
+    followLogTo(s.t);
+    return;
+  }
 
   switch (state_) {
     case SessionState::InitialStill:
@@ -203,6 +226,36 @@ void Session::processSample(const ImuSample& s) {
       break;
     default: break;
   }
+}
+
+void Session::followLogTo(double t) {
+  const std::vector<LogMotion>& motions = logPath_->motions;
+  // The motions begun by t; the one under way, if it has not ended.
+  std::size_t begun = rotationTimes_.size();
+  while (begun < motions.size() && t >= motions[begun].start) {
+    step_ = begun;
+    rotationTimes_.push_back(motions[begun].start);
+    emit rotationStarted(motions[begun].start);
+    const LogMotion& motion = motions[begun];
+    if (motion.aboutBodyAxis()) tracker_.beginTurn(motion.turn());
+    else tracker_.endTurn();
+    ++begun;
+  }
+  if (begun == 0) {
+    enterState(SessionState::InitialStill);
+    return;
+  }
+  const LogMotion& motion = motions[begun - 1];
+  if (t < motion.end) {
+    step_ = begun - 1;
+    attitude_ = stepAttitudes_[step_];
+    enterState(SessionState::Rotate);
+    return;
+  }
+  if (state_ == SessionState::Rotate) tracker_.endTurn();
+  step_ = begun;
+  attitude_ = stepAttitudes_[step_];
+  enterState(begun == motions.size() ? SessionState::FinalStill : SessionState::Dwell);
 }
 
 double Session::stillTarget() const {
@@ -423,7 +476,51 @@ double Session::timeDone() const {
   return std::min(done, plan_->totalTime);
 }
 
+QString Session::logInstructionText() const {
+  const LogPath& path = *logPath_;
+  const int turns = static_cast<int>(path.motions.size());
+  switch (state_) {
+    case SessionState::Planned:
+      return tr("a recorded log: %n turns found in %1 s; start to replay it", nullptr, turns)
+          .arg(widgets::fixedText(path.duration(), 0));
+    case SessionState::InitialStill:
+      if (lastTime_ < path.startTime)
+        return tr("the log: moving before its first still period of %1 s; the filter starts at t = %2 s")
+            .arg(widgets::fixedText(spec_.filter.startStill, 1), widgets::fixedText(path.startTime, 2));
+      return tr("the log: the still period the filter starts from, %1 s")
+          .arg(widgets::fixedText(path.initialStill, 1));
+    case SessionState::Rotate: {
+      const LogMotion& motion = path.motions[step_];
+      const QString angle = QString::number(std::lround(motion.angle / units::kDeg));
+      return motion.aboutBodyAxis() ? tr("the log: turn %1 of %2, %3° about %4")
+                                          .arg(step_ + 1)
+                                          .arg(turns)
+                                          .arg(angle, widgets::axisText(motion.nearestAxis))
+                                    : tr("the log: turn %1 of %2, %3° about an oblique axis")
+                                          .arg(step_ + 1)
+                                          .arg(turns)
+                                          .arg(angle);
+    }
+    case SessionState::Dwell: {
+      const LogMotion& motion = path.motions[step_ - 1];
+      return motion.onFace ? tr("the log: still after turn %1, %2 s, %3 down")
+                                 .arg(step_)
+                                 .arg(widgets::fixedText(motion.rest, 1), widgets::axisText(motion.downAfter))
+                           : tr("the log: still after turn %1, %2 s, on no face")
+                                 .arg(step_)
+                                 .arg(widgets::fixedText(motion.rest, 1));
+    }
+    case SessionState::FinalStill:
+      return tr("the log: the still at its end, %1 s").arg(widgets::fixedText(path.finalStill(), 1));
+    case SessionState::Finishing: return tr("end of the log: the calibration is running");
+    case SessionState::Results: return tr("results ready");
+    case SessionState::Stopped: return tr("stopped");
+    default: return {};
+  }
+}
+
 QString Session::instructionText() const {
+  if (logPath_ && state_ != SessionState::SetUp) return logInstructionText();
   const auto holdStill = [&]() {
     if (!still_ && moved_) return tr("moved during the still period: hold still, it starts again");
     if (!still_) return tr("hold still");
@@ -491,6 +588,8 @@ Guidance Session::makeGuidance() const {
     g.step = g.stepCount;
   if (state_ == SessionState::SetUp || state_ == SessionState::Planned) g.step = 0;
   g.progress = plan_ && plan_->totalTime > 0.0 ? timeDone() / plan_->totalTime : 0.0;
+  if (logPath_ && state_ != SessionState::SetUp && state_ != SessionState::Planned)
+    g.progress = std::clamp((lastTime_ - logPath_->startTime) / std::max(logPath_->duration(), 1e-9), 0.0, 1.0);
   return g;
 }
 

@@ -14,6 +14,12 @@
 // batch of samples stops there while the plan has not come, so the session goes the
 // same whatever the batches and the speed.
 //
+// A recorded log is followed, not guided (followLog; DESIGN.md section 13, rule 3): its
+// own path (log_path.h) is the plan, and the states follow that path's times (still,
+// then each motion and the still after it) instead of the still detector, so that
+// nothing is asked of an operator who is not there: no still period starts again, no
+// face is wrong, no plan is made; the log's end is the session's.
+//
 // It sees every sample, runs the one still detector (still_detector.h, with its
 // hysteresis) and decides what the operator must do now: hold still with a countdown,
 // rotate, put the unit on the expected face, or hold still again after moving during a
@@ -30,6 +36,7 @@
 
 #include "imucal/model/attitude.h"
 #include "imucal/model/sensor_spec.h"
+#include "imucal/plan/log_path.h"
 #include "imucal/plan/path_planner.h"
 #include "imucal/signal/attitude_tracker.h"
 #include "imucal/signal/still_detector.h"
@@ -105,6 +112,11 @@ class Session : public QObject {
   /// The plan to follow: SetUp -> Planned.
   void setPlan(const Plan& plan);
   const std::optional<Plan>& plan() const { return plan_; }
+  /// A recorded log to follow: its path and that path as a plan (planOfLogPath).
+  /// SetUp -> Planned; setPlan() and setSpec() end it.
+  void followLog(const LogPath& path, const Plan& plan);
+  /// The log followed, if the session follows one.
+  const std::optional<LogPath>& logPath() const { return logPath_; }
 
   /// Planned -> InitialStill: the next sample is the first of the session.
   void start();
@@ -158,6 +170,9 @@ class Session : public QObject {
   const Quaternion& attitude() const { return attitude_; }
   /// The turn of the current step while one is due; nothing otherwise.
   std::optional<Turn> currentTurn() const;
+  /// The attitude the unit should reach: after the turn due, or the one it is on. A
+  /// log's motion ends where the log's path says, whatever its axis.
+  Quaternion targetAttitude() const;
   /// When the unit started each turn so far (s, sample time).
   const std::vector<double>& rotationTimes() const { return rotationTimes_; }
   /// The mean time the steps so far took beyond their turn and dwell as planned (s, 0
@@ -187,6 +202,9 @@ class Session : public QObject {
 
  private:
   void processSample(const ImuSample& sample);
+  /// A log's sample at time t: the state its path has there.
+  void followLogTo(double t);
+  QString logInstructionText() const;
   void enterState(SessionState state);
   void enterRotate();
   void checkFace();
@@ -212,6 +230,7 @@ class Session : public QObject {
 
   SensorSpec spec_;
   std::optional<Plan> plan_;
+  std::optional<LogPath> logPath_;
   std::vector<Quaternion> stepAttitudes_;  ///< nominal attitude before step i (and after the last)
   SessionState state_ = SessionState::SetUp;
   std::unique_ptr<StillDetector> detector_;

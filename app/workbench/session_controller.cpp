@@ -92,6 +92,9 @@ void SessionController::newSession(const SensorSpec& spec) {
   result_.reset();
   partial_ = false;
   truth_.reset();
+  logAnalysis_.reset();
+  samples_.clear();
+  sampleRate_ = 0.0;
   held_.clear();
   snapshotWritten_ = -1.0;
   recentTimes_.clear();
@@ -104,7 +107,7 @@ void SessionController::newSession(const SensorSpec& spec) {
 
 bool SessionController::plan() {
   try {
-    const Plan plan = planPath(session_.spec());
+    const Plan plan = planPath(session_.spec(), planOptions_);
     session_.setPlan(plan);
     const std::string shortfall = planShortfall(plan, session_.spec());
     if (!shortfall.empty()) emit problem(tr("Plan failed: %1.").arg(QString::fromStdString(shortfall)));
@@ -129,8 +132,19 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
   }
   const SensorSpec spec = session_.spec();
   const Plan plan = *session_.plan();
+  const std::optional<LogPath> path = session_.logPath();
+  const std::optional<LogPathAnalysis> analysis = logAnalysis_;
+  const SampleBatch replayed = path ? samples_ : SampleBatch();
+  const double replayedRate = sampleRate_;
   newSession(spec);
-  session_.setPlan(plan);
+  if (path) {
+    logAnalysis_ = analysis;  // before the session's Planned: the window shows the prediction then
+    session_.followLog(*path, plan);
+  } else {
+    session_.setPlan(plan);
+  }
+  samples_ = replayed;  // a replay's whole log; a live source's samples as they come
+  sampleRate_ = path ? replayedRate : 0.0;
   if (truth) truth_ = truth->toVector();
   if (record) {
     folderPath_ = !nextFolder_.isEmpty()
@@ -174,7 +188,9 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
   connect(source_.get(), &DataSource::warning, this, &SessionController::problem);
   connect(source_.get(), &DataSource::ended, this, [this]() {
     if (!session_.isRunning()) return;
-    emit problem(tr("the data ended before the session was complete: results up to the last sample"));
+    // A log's end is the session's; a plan's data ended early.
+    if (!session_.logPath())
+      emit problem(tr("the data ended before the session was complete: results up to the last sample"));
     onDataComplete();
   });
   connect(&session_, &Session::turnRequested, source_.get(), [this](const Turn& turn) {
@@ -195,6 +211,39 @@ bool SessionController::start(std::unique_ptr<DataSource> source, const std::opt
   return true;
 }
 
+bool SessionController::startReplay(SampleBatch samples, double sampleRate, double speed, const QString& name,
+                                    bool record, const std::optional<TermVector>& truth) {
+  const SensorSpec spec = session_.spec();
+  LogPath path;
+  try {
+    path = logPath(samples, spec);
+  } catch (const CalibrationInputError& error) {
+    emit problem(tr("cannot replay %1: %2").arg(name, QString::fromStdString(error.what())));
+    return false;
+  }
+  const LogPathAnalysis analysis = analyzeLogPath(path, spec);
+  const Plan plan = planOfLogPath(path, analysis, spec);
+  newSession(spec);
+  logAnalysis_ = analysis;
+  session_.followLog(path, plan);
+  samples_ = samples;
+  sampleRate_ = sampleRate;
+  const std::optional<ErrorTerms> terms = truth ? std::optional<ErrorTerms>(ErrorTerms::fromVector(*truth)) : std::nullopt;
+  return start(std::make_unique<ReplaySource>(std::move(samples), sampleRate, speed, name), terms, record);
+}
+
+bool SessionController::recalibrate(const SensorSpec& spec) {
+  if (samples_.size() < 2 || session_.isRunning()) return false;
+  const double rate =
+      sampleRate_ > 0.0 ? sampleRate_
+                        : static_cast<double>(samples_.size() - 1) / (samples_.back().t - samples_.front().t);
+  const std::optional<TermVector> truth = truth_;
+  const QString name = tr("the last session's samples");
+  SampleBatch samples = samples_;
+  newSession(spec);
+  return startReplay(std::move(samples), rate, 0.0, name, false, truth);
+}
+
 bool SessionController::openSaved(const QString& folder, double speed) {
   SavedSession saved;
   try {
@@ -204,12 +253,9 @@ bool SessionController::openSaved(const QString& folder, double speed) {
     return false;
   }
   newSession(saved.spec);
-  session_.setPlan(saved.plan);
   if (saved.cutShort) emit problem(tr("the session's last line was cut short (a crash?) and is left out"));
-  auto source = std::make_unique<ReplaySource>(std::move(saved.samples), saved.sampleRate, speed,
-                                               QDir(folder).dirName());
-  if (!start(std::move(source), std::nullopt, false)) return false;
-  truth_ = saved.truth;
+  if (!startReplay(std::move(saved.samples), saved.sampleRate, speed, QDir(folder).dirName(), false, saved.truth))
+    return false;
   folderPath_ = folder;
   return true;
 }
@@ -225,6 +271,7 @@ void SessionController::onSamples(const SampleBatch& batch) {
   const std::size_t used = session_.process(batch);
   const SampleBatch samples = used == batch.size() ? batch : SampleBatch(batch.begin(), batch.begin() + long(used));
   if (session_.waitsForPlan()) held_.assign(batch.begin() + long(used), batch.end());
+  if (!session_.logPath()) samples_.insert(samples_.end(), samples.begin(), samples.end());
   if (writer_) writer_->append(samples);
   if (filter_) filter_->push(samples);
   measureRate(samples);
@@ -269,7 +316,7 @@ void SessionController::onCovariance(const LiveCovariance& covariance) {
     for (PlannedStep& step : start.steps)
       if (step.observability == TermVector::Ones()) step.observability = reached;
     try {
-      PlanOptions options;
+      PlanOptions options = planOptions_;
       options.settle = session_.extraStepTime();  // the steps take as long as those so far
       const Plan plan = planPathFrom(session_.spec(), start, options);
       session_.replan(plan);
@@ -306,6 +353,7 @@ void SessionController::endSource() {
 
 void SessionController::releaseHeld() {
   if (held_.empty()) return;
+  if (!session_.logPath()) samples_.insert(samples_.end(), held_.begin(), held_.end());
   if (writer_) writer_->append(held_);
   if (filter_) filter_->push(held_);
   held_.clear();

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "imucal/plan/log_path.h"
 #include "imucal/plan/path_planner.h"
 #include "workbench/data_source.h"
 #include "workbench/filter_worker.h"
@@ -58,8 +59,23 @@ class SessionController : public QObject {
   bool start(std::unique_ptr<DataSource> source, const std::optional<ErrorTerms>& truth, bool record = true);
   /// Starts the simulated unit (seed, speed; 0 = as fast as possible).
   bool startSimulated(std::uint64_t seed, double speed);
+  /// Replays recorded samples at `speed` as a log is replayed (DESIGN.md section 13,
+  /// rule 3): no plan; the session follows the log's own path (log_path.h), whose
+  /// analysis is the prediction. `name` for the status bar; `record`: write a session
+  /// folder; `truth`: the unit's, when known. False, and problem(), when the log has no
+  /// still period to start from.
+  bool startReplay(SampleBatch samples, double sampleRate, double speed, const QString& name, bool record = true,
+                   const std::optional<TermVector>& truth = std::nullopt);
   /// Opens a saved session folder and replays it at `speed` (nothing is written).
   bool openSaved(const QString& folder, double speed);
+  /// The analysis of the log's path the session follows, if it follows one.
+  const std::optional<LogPathAnalysis>& logAnalysis() const { return logAnalysis_; }
+  /// The samples of the last session so far (a replay's log, a recording's samples), to
+  /// calibrate again with another spec (recalibrate).
+  const SampleBatch& samples() const { return samples_; }
+  /// Replays the last session's samples with `spec` as fast as possible, writing
+  /// nothing: "calibrate again with this change". False when there are none.
+  bool recalibrate(const SensorSpec& spec);
   /// Ends the session at once; the filter's work is dropped (a new session, quitting).
   void stop();
   /// Ends a running session early (the operator's Stop): the filter finishes on the
@@ -74,6 +90,10 @@ class SessionController : public QObject {
   /// covariance where the session asked for it (planPathFrom), and a new plan is written
   /// to the folder's plan.json.
   void setReplanPolicy(const ReplanPolicy& policy) { replanPolicy_ = policy; }
+  /// How plans are made (path_planner.h): defaultPlanOptions() unless set; re-planning
+  /// uses them too.
+  void setPlanOptions(const PlanOptions& options) { planOptions_ = options; }
+  const PlanOptions& planOptions() const { return planOptions_; }
   /// The operator's answer to the extra turns offered (SessionState::ExtraTurnsOffered).
   void acceptExtraTurns();
   void declineExtraTurns();
@@ -132,6 +152,10 @@ class SessionController : public QObject {
   bool partial_ = false;  ///< the filter finishes, or finished, a session stopped early
   std::optional<TermVector> truth_;
   ReplanPolicy replanPolicy_;
+  PlanOptions planOptions_ = defaultPlanOptions();
+  std::optional<LogPathAnalysis> logAnalysis_;
+  SampleBatch samples_;  ///< every sample the session took
+  double sampleRate_ = 0.0;  ///< of the samples (the source's nominal rate)
   SampleBatch held_;  ///< samples the session could not take before its plan came
 };
 

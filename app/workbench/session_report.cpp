@@ -10,6 +10,7 @@ report::ReportInput sessionReport(const SessionController& controller,
   report::ReportInput input;
   input.spec = session.spec();
   if (session.plan()) input.plan = *session.plan();
+  input.logPath = session.logPath();  // a replay: the plan pages show the path made
   input.run = controller.result()->run;
   input.stages = stagesOf(*controller.result());
   input.discrete = discrete;

@@ -29,6 +29,7 @@ struct FilterHealth {
   CalibrationFilter::Phase phase = CalibrationFilter::Phase::WaitingForStill;
   int warnings = 0;
   QString lastMessage;  ///< the latest warning or error, empty when none
+  std::vector<FilterEvent> events;  ///< its warnings and errors so far, for the Findings tab
 };
 
 /// The live filter's covariance of every state at sample time t, for a plan from there
