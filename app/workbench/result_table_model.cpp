@@ -13,6 +13,7 @@ namespace imucal::workbench {
 namespace {
 
 const QColor kShortfallColour(0xb0, 0x00, 0x00);  ///< the status of a term not at target
+const QColor kPendingColour(0x70, 0x70, 0x70);    ///< the same while the filter runs
 
 }  // namespace
 
@@ -26,15 +27,16 @@ void ResultTableModel::setPlan(const Plan& plan, const SensorSpec& spec) {
 }
 
 void ResultTableModel::setLive(const CalibrationSnapshot& snapshot, const std::optional<TermVector>& truth) {
-  show(snapshot, truth, true);
+  show(snapshot, truth, true, 1.0);
 }
 
-void ResultTableModel::setResult(const CalibrationSnapshot& result, const std::optional<TermVector>& truth) {
-  show(result, truth, false);
+void ResultTableModel::setResult(const CalibrationSnapshot& result, const std::optional<TermVector>& truth,
+                                 double inflation) {
+  show(result, truth, false, inflation);
 }
 
 void ResultTableModel::show(const CalibrationSnapshot& snapshot, const std::optional<TermVector>& truth,
-                            bool live) {
+                            bool live, double inflation) {
   // Live updates of the same shape change the cells only: the view keeps its selection.
   const bool sameShape = snapshot_ && termCountOf(snapshot_->sigma) == termCountOf(snapshot.sigma) &&
                          truth_.has_value() == truth.has_value();
@@ -43,6 +45,7 @@ void ResultTableModel::show(const CalibrationSnapshot& snapshot, const std::opti
   truth_ = truth;
   errorInSigmas_ = truth ? inSigmas(snapshot.estimate - *truth, snapshot.sigma) : TermVector::Zero();
   live_ = live;
+  inflation_ = inflation;
   if (!sameShape)
     endResetModel();
   else
@@ -54,12 +57,13 @@ void ResultTableModel::clear() {
   snapshot_.reset();
   truth_.reset();
   live_ = false;
+  inflation_ = 1.0;
   endResetModel();
 }
 
 report::Verdict ResultTableModel::verdict() const {
   if (!snapshot_) return {};
-  if (target_) return report::verdictOf(snapshot_->observability, *target_);
+  if (target_) return report::resultVerdict(snapshot_->observability, inflation_, *target_);
   report::Verdict none;  // no plan: nothing is required, every term is at its target
   for (int i = 0; i < rowCount(); ++i) none.atTarget.push_back(i);
   return none;
@@ -68,7 +72,11 @@ report::Verdict ResultTableModel::verdict() const {
 double ResultTableModel::targetShare(int term) const {
   const double required = target_ ? target_->degree()(term) : 0.0;
   if (!snapshot_ || !(required > 0.0)) return std::numeric_limits<double>::infinity();
-  return snapshot_->observability(term) / required;
+  return degree(term) / required;
+}
+
+double ResultTableModel::degree(int term) const {
+  return report::resultDegree(snapshot_->observability, inflation_)(term);
 }
 
 std::vector<int> ResultTableModel::beyondTruth() const {
@@ -81,7 +89,7 @@ std::vector<int> ResultTableModel::beyondTruth() const {
 bool ResultTableModel::isBeyondTruth(int term) const { return std::abs(errorInSigmas_(term)) > kTruthSigmaLimit; }
 
 report::TermStatus ResultTableModel::targetStatus(int term) const {
-  return io::termStatus(snapshot_->observability(term), target_ ? target_->degree()(term) : 0.0);
+  return report::resultStatus(snapshot_->observability(term), inflation_, target_ ? target_->degree()(term) : 0.0);
 }
 
 int ResultTableModel::rowCount(const QModelIndex& parent) const {
@@ -102,7 +110,7 @@ QVariant ResultTableModel::data(const QModelIndex& index, int role) const {
                : QVariant(Qt::AlignRight | Qt::AlignVCenter);
   if (role == Qt::ForegroundRole && index.column() == StatusColumn) {
     const bool shortfall = isBeyondTruth(term) || targetStatus(term) != report::TermStatus::AtTarget;
-    return shortfall ? QVariant(QBrush(kShortfallColour)) : QVariant();
+    return shortfall ? QVariant(QBrush(live_ ? kPendingColour : kShortfallColour)) : QVariant();
   }
   if (role != Qt::DisplayRole) return {};
   const units::Unit& unit = termDisplayUnit(term);
@@ -117,9 +125,14 @@ QVariant ResultTableModel::data(const QModelIndex& index, int role) const {
       const double target = target_ ? target_->sigma()(term) : 0.0;
       return target > 0.0 ? shown(target) : tr("none");
     }
-    case ObservabilityColumn: return widgets::significantText(snapshot_->observability(term), 3);
-    case StatusColumn:
-      return isBeyondTruth(term) ? tr("beyond 3σ of truth") : report::termStatusText(targetStatus(term));
+    case ObservabilityColumn: return widgets::significantText(degree(term), 3);
+    case StatusColumn: {
+      if (isBeyondTruth(term)) return tr("beyond 3σ of truth");
+      const report::TermStatus status = targetStatus(term);
+      // While the filter runs, a term the turns so far have not reached is yet to come.
+      if (live_ && status == report::TermStatus::NotObservable) return tr("not yet observable");
+      return report::termStatusText(status);
+    }
     case TruthColumn: return truth_ ? shown((*truth_)(term)) : QVariant();
     case ErrorColumn: return truth_ ? widgets::fixedText(errorInSigmas_(term), 2) : QVariant();
     default: return {};
@@ -131,7 +144,8 @@ QVariant ResultTableModel::headerData(int section, Qt::Orientation orientation, 
   if (role == Qt::ToolTipRole) {
     if (section == PredictedColumn) return tr("The 1σ the plan predicts at its end");
     if (section == TargetColumn) return tr("The 1σ the spec's targets require");
-    if (section == ObservabilityColumn) return tr("The observability degree √(P₀/P) reached");
+    if (section == ObservabilityColumn)
+      return tr("The observability degree √(P₀/P) reached; a result's over its σ inflation, as its 1σ is");
     return {};
   }
   if (role != Qt::DisplayRole) return {};

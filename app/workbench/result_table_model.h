@@ -2,7 +2,9 @@
 // The calibration as a table, live while the filter runs and final at the end: per term
 // its display unit, the estimate, its 1-sigma, the plan's predicted 1-sigma, the target
 // 1-sigma (plan_target.h: from either kind of target; "none" where nothing is required), the
-// observability degree and the status against the spec's target (report_verdict.h),
+// observability degree and the status against the spec's target (report_verdict.h: a
+// final result's degree and status count its sigma inflation; while the filter runs, a
+// term not yet reached is "not yet observable", not a failure),
 // and, when the truth is known (simulation), the truth and the error in sigmas. A term
 // whose error exceeds kTruthSigmaLimit sigmas reads "beyond 3σ of truth" instead.
 
@@ -32,8 +34,9 @@ class ResultTableModel : public QAbstractTableModel {
   void setPlan(const Plan& plan, const SensorSpec& spec);
   /// The filter's estimates now, while it runs.
   void setLive(const CalibrationSnapshot& snapshot, const std::optional<TermVector>& truth);
-  /// The final result.
-  void setResult(const CalibrationSnapshot& result, const std::optional<TermVector>& truth);
+  /// The final result, its sigmas inflated by `inflation` (model_check.h; 1: the model
+  /// fits), which the degree and the status count (report_verdict.h, resultStatus).
+  void setResult(const CalibrationSnapshot& result, const std::optional<TermVector>& truth, double inflation = 1.0);
   /// No estimates (the plan stays).
   void clear();
   /// What is shown is the live filter's (setLive), not the final result.
@@ -51,7 +54,9 @@ class ResultTableModel : public QAbstractTableModel {
   QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
 
  private:
-  void show(const CalibrationSnapshot& snapshot, const std::optional<TermVector>& truth, bool live);
+  void show(const CalibrationSnapshot& snapshot, const std::optional<TermVector>& truth, bool live, double inflation);
+  /// The degree term i stands at: the filter's over the inflation.
+  double degree(int term) const;
   bool isBeyondTruth(int term) const;
   /// Term i against its target (nothing required without a plan).
   report::TermStatus targetStatus(int term) const;
@@ -62,6 +67,7 @@ class ResultTableModel : public QAbstractTableModel {
   std::optional<TermVector> truth_;
   TermVector errorInSigmas_ = TermVector::Zero();
   bool live_ = false;
+  double inflation_ = 1.0;
 };
 
 }  // namespace imucal::workbench

@@ -42,9 +42,13 @@ void ResultsPane::showLive(const CalibrationSnapshot& snapshot, const std::optio
 
 void ResultsPane::showResult(const UnitCalibration& calibration, const std::optional<TermVector>& truth,
                              bool partial) {
-  model_->setResult(calibration.run.final, truth);
+  model_->setResult(calibration.run.final, truth, calibration.check.inflation);
   banner_->showResult(*model_, calibration, partial);
 }
+
+QString ResultsPane::verdict() const { return banner_->text(); }
+
+QString ResultsPane::verdictHeadline() const { return banner_->headline(); }
 
 void ResultsPane::clear() {
   model_->clear();

@@ -31,6 +31,10 @@ class ResultsPane : public QWidget {
   void showResult(const UnitCalibration& calibration, const std::optional<TermVector>& truth, bool partial = false);
   /// No estimates (the plan stays).
   void clear();
+  /// The verdict the banner shows, and its headline for the status bar: one verdict
+  /// everywhere.
+  QString verdict() const;
+  QString verdictHeadline() const;
 
  private:
   ResultTableModel* model_;

@@ -100,6 +100,7 @@ void VerdictBanner::showResult(const ResultTableModel& table, const UnitCalibrat
 }
 
 void VerdictBanner::display(Tone tone, QString text, const QStringList& clauses, const QString& details) {
+  headline_ = text;
   for (const QString& clause : clauses) text = tr("%1; %2").arg(text, clause);
   tone_ = tone;
   setStyleSheet(styleOf(tone));

@@ -28,12 +28,16 @@ class VerdictBanner : public QLabel {
   void showResult(const ResultTableModel& table, const UnitCalibration& calibration, bool partial = false);
 
   Tone tone() const { return tone_; }
+  /// The verdict without its clauses ("Not calibrated: 1 of 21 terms below target,
+  /// weakest Kgyy"), for the status bar.
+  const QString& headline() const { return headline_; }
 
  private:
   /// `clauses` joined after the headline; `details` in the tooltip.
   void display(Tone tone, QString text, const QStringList& clauses, const QString& details = {});
 
   Tone tone_ = Tone::Neutral;
+  QString headline_;
 };
 
 }  // namespace imucal::workbench
