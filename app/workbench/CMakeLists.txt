@@ -29,6 +29,9 @@ add_library(imucal_workbench_lib STATIC
   source_panel.h source_panel.cpp
   guidance_panel.h guidance_panel.cpp
   problem_bar.h problem_bar.cpp
+  findings.h findings.cpp
+  findings_panel.h findings_panel.cpp
+  plan_panel.h plan_panel.cpp
   main_window.h main_window.cpp
 )
 set_target_properties(imucal_workbench_lib PROPERTIES AUTOMOC ON)

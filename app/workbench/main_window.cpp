@@ -24,6 +24,7 @@
 #include <QUrl>
 #include <QTabWidget>
 #include <QTableView>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -35,13 +36,17 @@
 #include "imucal/io/input_error.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/widgets/comparison_table_model.h"
+#include "imucal/widgets/log_import_dialog.h"
+#include "imucal/widgets/spec_fields.h"
 #include "imucal/widgets/estimate_plot.h"
 #include "imucal/widgets/observability_plot.h"
 #include "imucal/widgets/plan_table_model.h"
 #include "imucal/widgets/spec_panel.h"
 #include "imucal/widgets/table_view.h"
 #include "imucal/widgets/term_groups.h"
+#include "workbench/findings_panel.h"
 #include "workbench/guidance_panel.h"
+#include "workbench/plan_panel.h"
 #include "workbench/language.h"
 #include "workbench/problem_bar.h"
 #include "workbench/replay_source.h"
@@ -70,7 +75,7 @@ constexpr int kSpecPanelRoom = 32;
 
 constexpr int kSuccessMessageMs = 15000;  ///< how long a success stays in the status bar
 constexpr double kScreenShare = 0.92;     ///< of the screen's width and height, on the first run
-constexpr QSize kEstimatePlotMinimum(260, 200);  ///< px; below it the estimates tab scrolls
+constexpr QSize kEstimatePlotMinimum(260, 200);  ///< px; below it the estimates tab scrolls down
 
 }  // namespace
 
@@ -83,8 +88,20 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   confirm_ = [this](const QString& question) {
     return QMessageBox::question(this, windowTitle(), question) == QMessageBox::Yes;
   };
+  askQuit_ = [this](const QString& question) {
+    QMessageBox box(QMessageBox::Question, windowTitle(), question, QMessageBox::NoButton, this);
+    QPushButton* keep = box.addButton(tr("Stop and keep the partial result"), QMessageBox::AcceptRole);
+    QPushButton* discard = box.addButton(tr("Quit without a result"), QMessageBox::DestructiveRole);
+    box.addButton(QMessageBox::Cancel);
+    box.setDefaultButton(keep);
+    box.exec();
+    return box.clickedButton() == keep      ? QuitAnswer::KeepPartial
+           : box.clickedButton() == discard ? QuitAnswer::Discard
+                                            : QuitAnswer::Cancel;
+  };
   splitter_ = new QSplitter(Qt::Horizontal);
-  splitter_->addWidget(makeLeft());
+  left_ = makeLeft();
+  splitter_->addWidget(left_);
   guidance_ = new GuidancePanel;
   splitter_->addWidget(guidance_);
   splitter_->addWidget(makeRight());
@@ -127,6 +144,7 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   connect(&controller_, &SessionController::sessionReset, this, [this]() {
     buffer_.clear();
     resultsPane_->clear();
+    showFindings();
     observabilityPlot_->clearPrediction();
     comparisonModel_->clear();
     discrete_.reset();
@@ -157,6 +175,9 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   connect(&controller_, &SessionController::resultReady, this, &MainWindow::onResult);
   connect(&controller_, &SessionController::problem, this, &MainWindow::showProblem);
   connect(specPanel_, &widgets::SpecPanel::specChanged, this, [this](const SensorSpec& spec) {
+    // A valid spec: what was said of the one before no longer stands.
+    problemBar_->clear();
+    logWarnings_.clear();
     if (!controller_.session().isRunning()) controller_.newSession(spec);
     estimatePlots_.back()->setVisible(spec.hasGSensitivity());  // the G group
     observabilityPlot_->setTermCount(spec.termCount());
@@ -167,6 +188,17 @@ MainWindow::MainWindow(QSettings& settings, QWidget* parent)
   restoreState(settings_.value(QStringLiteral("window/state")).toByteArray());
   splitterRestored_ = splitter_->restoreState(settings_.value(QStringLiteral("window/splitter")).toByteArray());
   sourcePanel_->load(settings_);
+  planPanel_->load(settings_);
+  controller_.setPlanOptions(planPanel_->options());
+  controller_.setSessionRoot(sourcePanel_->sessionRoot());
+  connect(sourcePanel_, &SourcePanel::sessionRootChanged, this,
+          [this](const QString& folder) { controller_.setSessionRoot(folder); });
+  connect(sourcePanel_, &SourcePanel::importRequested, this, [this](const QString& path) { importLog(path); });
+  connect(planPanel_, &PlanPanel::methodChanged, this, [this]() {
+    controller_.setPlanOptions(planPanel_->options());
+    planPanel_->save(settings_);
+  });
+  connect(findings_, &FindingsPanel::changeRequested, this, &MainWindow::calibrateAgainWith);
   SensorSpec spec = widgets::defaultPresetSpec();
   const QByteArray savedSpec = settings_.value(QStringLiteral("spec")).toByteArray();
   if (!savedSpec.isEmpty()) {
@@ -213,10 +245,8 @@ QWidget* MainWindow::makeLeft() {
   specArea->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   specArea->setMinimumWidth(specPanel_->minimumSizeHint().width() + kSpecPanelRoom);
   tabs->addTab(specArea, tr("Spec"));
-  auto* planView = new QTableView;
-  planView->setModel(planModel_.get());
-  widgets::setUpReadOnlyTable(*planView);
-  tabs->addTab(planView, tr("Plan"));
+  planPanel_ = new PlanPanel(*planModel_);
+  tabs->addTab(planPanel_, tr("Plan"));
   sourcePanel_ = new SourcePanel;
   tabs->addTab(sourcePanel_, tr("Source"));
   return tabs;
@@ -242,7 +272,9 @@ QWidget* MainWindow::makeRight() {
     estimatePlots_.push_back(plot);
     grid->addWidget(plot, static_cast<int>(i % 3), static_cast<int>(i / 3));
   }
-  rightTabs_->addTab(scrolled(estimates), tr("Estimates"));
+  QScrollArea* estimatesArea = scrolled(estimates);
+  estimatesArea->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);  // the plots narrow, never scroll sideways
+  rightTabs_->addTab(estimatesArea, tr("Estimates"));
 
   auto* results = new QWidget;
   auto* layout = new QVBoxLayout(results);
@@ -255,7 +287,13 @@ QWidget* MainWindow::makeRight() {
   comparisonView_->setModel(comparisonModel_.get());
   widgets::setUpReadOnlyTable(*comparisonView_);
   layout->addWidget(comparisonView_, 1);
+  // The comparison takes room only once there is one: the results get it until then.
+  comparisonView_->hide();
+  connect(comparisonModel_.get(), &QAbstractItemModel::modelReset, this,
+          [this]() { comparisonView_->setVisible(comparisonModel_->rowCount() > 0); });
   rightTabs_->addTab(results, tr("Results"));
+  findings_ = new FindingsPanel;
+  rightTabs_->addTab(findings_, findings_->tabTitle());
   return right;
 }
 
@@ -280,6 +318,12 @@ void MainWindow::makeActions() {
   replanEachStep_->setChecked(settings_.value(QStringLiteral("session/replanEachStep"), false).toBool());
   replanEachStep_->setStatusTip(tr("Plan the rest again from the filter's covariance after every step, not only "
                                    "when the unit ends up on another face than planned"));
+  showSetUp_ = new QAction(tr("Show the &set-up (spec, plan, source)"), this);
+  showSetUp_->setCheckable(true);
+  showSetUp_->setChecked(true);
+  showSetUp_->setShortcut(QKeySequence(Qt::Key_F9));
+  showSetUp_->setStatusTip(tr("The set-up folds away while a session runs and while its result shows"));
+  connect(showSetUp_, &QAction::toggled, this, &MainWindow::updateActions);
   connect(replanEachStep_, &QAction::toggled, this, [this](bool on) {
     settings_.setValue(QStringLiteral("session/replanEachStep"), on);
     applyReplanPolicy();
@@ -295,6 +339,7 @@ void MainWindow::makeActions() {
     if (s.which == Action::Quit) {
       menu->addSeparator();
       menu->addAction(replanEachStep_);
+      menu->addAction(showSetUp_);
       menu->addSeparator();
     }
     menu->addAction(action);
@@ -346,6 +391,7 @@ QString MainWindow::statusFields() const {
 void MainWindow::newSession() {
   controller_.newSession(specPanel_->spec());
   planModel_->clear();
+  planPanel_->clear();
 }
 
 bool MainWindow::specIsValid() {
@@ -360,36 +406,85 @@ void MainWindow::planSession() { planFromPanel(); }
 bool MainWindow::planFromPanel() {
   if (controller_.session().isRunning() || !specIsValid()) return false;
   problemBar_->clear();  // a later success: the plan's own problem, if any, follows
-  controller_.newSession(specPanel_->spec());
+  const SensorSpec spec = specPanel_->spec();
+  controller_.newSession(spec);
+  // What a plan needs of the spec beyond its validity: marked at the fields, named by them.
+  QStringList problems;
+  for (const std::string& p : planningProblems(spec)) problems << QString::fromStdString(p);
+  if (!problems.isEmpty()) {
+    specPanel_->showUseProblems(problems);
+    showProblem(tr("cannot plan: %1").arg(problems.join(QStringLiteral("; "))));
+    return false;
+  }
   return controller_.plan();
 }
 
 void MainWindow::startSession() {
   if (controller_.session().isRunning()) return;
+  const SourceChoice choice = sourcePanel_->choice();
+  // A recorded log needs no plan: the session follows its own path.
+  if (choice.kind == SourceChoice::Kind::Replay) {
+    if (!specIsValid()) return;
+    problemBar_->clear();
+    const SensorSpec spec = specPanel_->spec();
+    controller_.newSession(spec);
+    io::ImuLog log;
+    try {
+      log = io::readImuLog(choice.logPath.toStdString(), spec);
+    } catch (const io::InputError& error) {
+      showProblem(tr("cannot replay: %1. Load the spec that goes with this log (Spec › Load…), or import the log "
+                     "(Source › Import…) to say what its columns, units and rate are.")
+                      .arg(QString::fromStdString(error.what())));
+      return;
+    }
+    logWarnings_ = log.warnings;
+    controller_.startReplay(std::move(log.samples), log.sampleRate, choice.speed, QFileInfo(choice.logPath).fileName());
+    return;
+  }
   if (!controller_.session().plan() && !planFromPanel()) return;
   problemBar_->clear();
-  const SourceChoice choice = sourcePanel_->choice();
+  logWarnings_.clear();
   const SensorSpec& spec = controller_.session().spec();
   switch (choice.kind) {
     case SourceChoice::Kind::Simulated: controller_.startSimulated(choice.seed, choice.speed); break;
-    case SourceChoice::Kind::Replay: {
-      io::ImuLog log;
-      try {
-        log = io::readImuLog(choice.logPath.toStdString(), spec);
-      } catch (const io::InputError& error) {
-        showProblem(tr("cannot replay: %1").arg(QString::fromStdString(error.what())));
-        return;
-      }
-      controller_.start(std::make_unique<ReplaySource>(std::move(log.samples), log.sampleRate, choice.speed,
-                                                       QFileInfo(choice.logPath).fileName()),
-                        std::nullopt);
-      break;
-    }
     case SourceChoice::Kind::Serial:
       controller_.start(std::make_unique<SerialSource>(choice.port, choice.baud, spec), std::nullopt);
       break;
+    case SourceChoice::Kind::Replay: break;
   }
 }
+
+bool MainWindow::importLog(const QString& path, const ImportDecision& decide) {
+  if (controller_.session().isRunning()) return false;
+  widgets::LogImportDialog dialog(path, specPanel_->spec(), this);
+  const bool accepted = decide ? decide(dialog) : dialog.exec() == QDialog::Accepted;
+  if (!accepted || !dialog.reads()) return false;
+  const SensorSpec spec = dialog.spec();
+  specPanel_->setSpec(spec);  // the preset box says "custom"
+  problemBar_->clear();
+  controller_.newSession(spec);
+  SourceChoice choice = sourcePanel_->choice();
+  choice.kind = SourceChoice::Kind::Replay;
+  choice.logPath = path;
+  sourcePanel_->setChoice(choice);
+  return true;
+}
+
+bool MainWindow::calibrateAgainWith(const std::vector<SpecChange>& changes) {
+  if (controller_.session().isRunning() || controller_.status().filterRunning) return false;
+  SensorSpec spec;
+  try {
+    spec = withChanges(controller_.session().spec(), changes);
+  } catch (const io::InputError& error) {
+    showProblem(tr("cannot make the change: %1").arg(QString::fromStdString(error.what())));
+    return false;
+  }
+  specPanel_->setSpec(spec);
+  problemBar_->clear();
+  return controller_.recalibrate(spec);
+}
+
+bool MainWindow::setUpPanelsShown() const { return !left_->isHidden(); }
 
 bool MainWindow::openSession(const QString& folder) {
   if (!controller_.openSaved(folder, sourcePanel_->choice().speed)) return false;
@@ -476,6 +571,10 @@ void MainWindow::showFolder() {
 
 void MainWindow::onStateChanged(SessionState state) {
   const Session& session = controller_.session();
+  // The set-up shows while the session is set up, and folds away from its start until
+  // the next set-up (F9 shows it meanwhile).
+  const bool settingUp = state == SessionState::SetUp || state == SessionState::Planned;
+  if (settingUp || state == SessionState::InitialStill) showSetUp_->setChecked(settingUp);
   if (state == SessionState::InitialStill) showFolder();
   if (state == SessionState::Planned && session.plan()) showPlan();
   if (state == SessionState::SetUp) {
@@ -498,9 +597,16 @@ void MainWindow::onStateChanged(SessionState state) {
 void MainWindow::showPlan() {
   const Session& session = controller_.session();
   planModel_->setPlan(*session.plan());
+  planPanel_->showPlan(*session.plan(), session.spec(), session.logPath().has_value());
   resultsPane_->setPlan(*session.plan(), session.spec());
-  predicted_ = predictedObservability(session.plan()->sequence, session.spec());
-  predictionAligned_ = false;
+  if (controller_.logAnalysis()) {
+    // A log's path: its analysis, in the log's own time.
+    predicted_ = controller_.logAnalysis()->curve;
+    predictionAligned_ = true;
+  } else {
+    predicted_ = predictedObservability(session.plan()->sequence, session.spec());
+    predictionAligned_ = false;
+  }
   observabilityPlot_->setPrediction(predicted_.times, predicted_.degrees);
 }
 
@@ -515,6 +621,11 @@ void MainWindow::updateActions() {
   action(Action::Export)->setEnabled(controller_.result().has_value());
   specPanel_->setEnabled(!running);
   sourcePanel_->setEnabled(!running);
+  planPanel_->setEnabled(!running);
+  // The set-up folds away while a session runs: the cube the operator follows gets the room.
+  left_->setVisible(!running && showSetUp_->isChecked());
+  showSetUp_->setEnabled(!running);
+  findings_->setActionsEnabled(!running);
   languageMenu_->setEnabled(!running);  // a new language means a new window
 }
 
@@ -522,7 +633,34 @@ void MainWindow::onStatus(const SessionStatus& status) {
   updateActions();
   rateLabel_->setText(tr("rate %1").arg(sampleRateText(status)));
   lostLabel_->setText(lostText(status));
-  healthLabel_->setText(healthText(status));
+  showHealth(status);
+  if (!controller_.result()) showFindings();
+  // Quitting with the partial result kept: once it is written, the window closes.
+  if (quitWhenResult_ && !controller_.session().isRunning() && !status.filterRunning)
+    QTimer::singleShot(0, this, &QWidget::close);
+}
+
+void MainWindow::showHealth(const SessionStatus& status) {
+  // Once there is a result, its verdict: the live filter's last words are superseded.
+  if (controller_.result()) {
+    healthLabel_->setText(tr("result: %1").arg(resultsPane_->verdictHeadline()));
+    healthLabel_->setToolTip(resultsPane_->verdict());
+  } else {
+    healthLabel_->setText(widgets::withFieldNames(healthText(status)));
+    healthLabel_->setToolTip(QString());
+  }
+}
+
+void MainWindow::showFindings() {
+  std::vector<Finding> findings = logFindings(logWarnings_);
+  const std::vector<Finding> run = controller_.result()
+                                       ? findingsOf(*controller_.result(), controller_.session().spec(),
+                                                    controller_.samples().empty() ? 0.0
+                                                                                  : controller_.samples().front().t)
+                                       : liveFindings(controller_.status().health.events);
+  findings.insert(findings.end(), run.begin(), run.end());
+  findings_->setFindings(std::move(findings));
+  rightTabs_->setTabText(rightTabs_->indexOf(findings_), findings_->tabTitle());
 }
 
 void MainWindow::onResult(const UnitCalibration& calibration) {
@@ -530,6 +668,8 @@ void MainWindow::onResult(const UnitCalibration& calibration) {
   buffer_.clear();  // the plots show the final pass
   buffer_.append(run.history);
   resultsPane_->showResult(calibration, controller_.truth(), controller_.resultIsPartial());
+  showHealth(controller_.status());
+  showFindings();
   rightTabs_->setCurrentIndex(2);
   if (run.failed) showProblem(tr("the filter diverged: the estimates are those before it did"));
   if (!run.failed) {
@@ -547,7 +687,7 @@ void MainWindow::setRotationTimes(const std::vector<double>& times) {
   for (widgets::EstimatePlot* plot : estimatePlots_) plot->setRotationTimes(times);
 }
 
-void MainWindow::showProblem(const QString& message) { problemBar_->showProblem(message); }
+void MainWindow::showProblem(const QString& message) { problemBar_->showProblem(widgets::withFieldNames(message)); }
 
 QString MainWindow::problem() const { return problemBar_->message(); }
 
@@ -571,9 +711,27 @@ void MainWindow::stopSession() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if ((controller_.session().isRunning() || controller_.status().filterRunning) &&
-      !confirm_(tr("A session is running. Quit, and end it without a result?"))) {
-    event->ignore();
+  const bool busy = controller_.session().isRunning() || controller_.status().filterRunning;
+  if (busy && !quitWhenResult_) {
+    // Stop and keep what the session has, end it without a result, or go on.
+    const QuitAnswer answer =
+        askQuit_(controller_.session().isRunning()
+                     ? tr("A session is running. Stop it and keep the partial result (the filter finishes on the "
+                          "samples so far, then the window closes), or quit without a result?")
+                     : tr("The filter is finishing a result. Wait for it and keep it, or quit without it?"));
+    if (answer == QuitAnswer::Cancel) {
+      event->ignore();
+      return;
+    }
+    if (answer == QuitAnswer::KeepPartial) {
+      quitWhenResult_ = true;
+      if (controller_.session().isRunning()) controller_.stopWithPartialResult();
+      event->ignore();  // onResult closes the window once the result is written
+      return;
+    }
+  }
+  if (busy && quitWhenResult_) {
+    event->ignore();  // still finishing the result that was asked for
     return;
   }
   saveSettings();

@@ -1,10 +1,13 @@
 #pragma once
 // The workbench's main window (DESIGN.md section 10): the spec, plan and source on the
-// left, the cube and what to do now in the middle, the live plots and the results on
-// the right; a toolbar and menus for the workflow (new session, plan, start, stop, open
-// a saved session, export the result) with keyboard shortcuts; the sample rate, the
-// samples lost and the filter's health in the status bar; problems in a bar above the
-// panels until dismissed or a later success. Layout, source and spec are kept between runs in QSettings.
+// left (folded away while a session runs, so that the cube has the room), the cube and
+// what to do now in the middle, the live plots, the results and the findings on the
+// right; a toolbar and menus for the workflow (new session, plan, start, stop, open a
+// saved session, export the result) with keyboard shortcuts; the sample rate, the
+// samples lost and the filter's health in the status bar, the result's verdict once
+// there is one; problems in a bar above the panels until dismissed or a later success.
+// A log is replayed without a plan, along its own path (DESIGN.md section 13, rule 3).
+// Layout, source, spec, plan method and session folder are kept between runs in QSettings.
 
 #include <QMainWindow>
 #include <functional>
@@ -14,6 +17,7 @@
 #include "imucal/filter/covariance_analysis.h"
 #include "imucal/widgets/snapshot_buffer.h"
 #include "report/report_input.h"
+#include "workbench/findings.h"
 #include "workbench/session_controller.h"
 
 class QAction;
@@ -25,6 +29,7 @@ class QTableView;
 
 namespace imucal::widgets {
 class ComparisonTableModel;
+class LogImportDialog;
 class EstimatePlot;
 class ObservabilityPlot;
 class PlanTableModel;
@@ -33,7 +38,9 @@ class SpecPanel;
 
 namespace imucal::workbench {
 
+class FindingsPanel;
 class GuidancePanel;
+class PlanPanel;
 class ProblemBar;
 class ResultsPane;
 class SourcePanel;
@@ -65,10 +72,27 @@ class MainWindow : public QMainWindow {
   bool exportTo(const QString& path);
   /// Reads a discrete result (`imucal sixpos`) and compares it with the session's.
   bool compareWith(const QString& discretePath);
-  /// Asks the user a yes/no question before a running session is ended (quit, stop);
-  /// a message box unless replaced (tests).
+  /// Asks the user a yes/no question before a running session is stopped; a message
+  /// box unless replaced (tests).
   using Confirmation = std::function<bool(const QString& question)>;
   void setConfirmation(Confirmation confirm) { confirm_ = std::move(confirm); }
+  /// What the user answers when quitting while a session runs.
+  enum class QuitAnswer { KeepPartial, Discard, Cancel };
+  using QuitQuestion = std::function<QuitAnswer(const QString& question)>;
+  void setQuitQuestion(QuitQuestion ask) { askQuit_ = std::move(ask); }
+  /// Imports the log at `path` (LogImportDialog); `decide` stands in for the user in
+  /// tests (it gets the dialog and returns whether to accept), a modal dialog otherwise.
+  using ImportDecision = std::function<bool(widgets::LogImportDialog& dialog)>;
+  bool importLog(const QString& path, const ImportDecision& decide = {});
+  /// Calibrates the last session's samples again with the spec changed (the Findings
+  /// tab's button).
+  bool calibrateAgainWith(const std::vector<SpecChange>& changes);
+
+  widgets::SpecPanel& specPanel() const { return *specPanel_; }
+  FindingsPanel& findingsPanel() const { return *findings_; }
+  PlanPanel& planPanel() const { return *planPanel_; }
+  /// Whether the left panels (spec, plan, source) show now.
+  bool setUpPanelsShown() const;
 
   /// The problem message shown above the panels; empty when there is none.
   QString problem() const;
@@ -112,7 +136,13 @@ class MainWindow : public QMainWindow {
   void applyReplanPolicy();
   void onStatus(const SessionStatus& status);
   void onResult(const UnitCalibration& calibration);
+  /// Shows a problem, the spec's keys in it named by their fields.
   void showProblem(const QString& message);
+  /// The filter's health in the status bar, or once there is a result its verdict.
+  void showHealth(const SessionStatus& status);
+  /// The findings of the moment: the log reader's, then the live filter's or the result's.
+  void showFindings();
+  void onQuitRequested(QCloseEvent* event);
   /// The rotation markers of every plot.
   void setRotationTimes(const std::vector<double>& times);
   void updateActions();
@@ -128,6 +158,12 @@ class MainWindow : public QMainWindow {
   GuidancePanel* guidance_ = nullptr;
   ProblemBar* problemBar_ = nullptr;
   Confirmation confirm_;
+  QuitQuestion askQuit_;
+  bool quitWhenResult_ = false;  ///< quit once the partial result is written
+  PlanPanel* planPanel_ = nullptr;
+  FindingsPanel* findings_ = nullptr;
+  QWidget* left_ = nullptr;
+  std::vector<std::string> logWarnings_;  ///< the replayed log reader's
   widgets::ObservabilityPlot* observabilityPlot_ = nullptr;
   ResultsPane* resultsPane_ = nullptr;
   std::vector<widgets::EstimatePlot*> estimatePlots_;
@@ -136,7 +172,7 @@ class MainWindow : public QMainWindow {
   QSplitter* splitter_ = nullptr;
   bool splitterRestored_ = false;
   ObservabilityCurve predicted_;    ///< the plan's, from its time 0
-  bool predictionAligned_ = false;  ///< shifted to the session's first sample  ///< the panels' widths came from the settings, or were shared out
+  bool predictionAligned_ = false;  ///< shifted to the session's first sample
   QLabel* stageLabel_ = nullptr;  ///< what the plots show: the live filter's stage, the final pass
   QLabel* folderLabel_ = nullptr;
   QLabel* rateLabel_ = nullptr;
@@ -145,6 +181,7 @@ class MainWindow : public QMainWindow {
   std::vector<QAction*> actions_;
   QMenu* languageMenu_ = nullptr;
   QAction* replanEachStep_ = nullptr;  ///< checkable: re-plan after every step
+  QAction* showSetUp_ = nullptr;       ///< checkable: the left panels show
   std::optional<report::DiscreteInput> discrete_;  ///< loaded for the comparison
 };
 

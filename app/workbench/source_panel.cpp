@@ -4,6 +4,7 @@
 
 #include <QButtonGroup>
 #include <QComboBox>
+#include <QDir>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -15,6 +16,7 @@
 #include <QSerialPortInfo>
 #include <QSettings>
 #include <QSpinBox>
+#include <QStandardPaths>
 #include <QVBoxLayout>
 
 namespace imucal::workbench {
@@ -43,9 +45,18 @@ SourcePanel::SourcePanel(QWidget* parent) : QWidget(parent), kinds_(new QButtonG
   logPath_->setPlaceholderText(tr("IMU log (CSV)"));
   auto* browse = new QPushButton(tr("Browse…"));
   connect(browse, &QPushButton::clicked, this, &SourcePanel::browseLog);
+  auto* import = new QPushButton(tr("Import…"));
+  import->setObjectName(QStringLiteral("importLog"));
+  import->setToolTip(tr("Read a log that other software wrote: say what its columns are, their units and the "
+                        "rate; the spec's log section follows"));
+  connect(import, &QPushButton::clicked, this, [this]() {
+    if (logPath_->text().isEmpty()) browseLog();
+    if (!logPath_->text().isEmpty()) emit importRequested(logPath_->text());
+  });
   auto* logRow = new QHBoxLayout;
   logRow->addWidget(logPath_);
   logRow->addWidget(browse);
+  logRow->addWidget(import);
 
   port_ = new QComboBox;
   port_->setEditable(true);
@@ -77,6 +88,24 @@ SourcePanel::SourcePanel(QWidget* parent) : QWidget(parent), kinds_(new QButtonG
   auto* pace = new QGroupBox(tr("Pace"));
   pace->setLayout(paceForm);
   layout->addWidget(pace);
+  // Where the sessions are kept: the user's choice, remembered.
+  sessionRoot_ = new QLineEdit;
+  sessionRoot_->setObjectName(QStringLiteral("sessionRoot"));
+  sessionRoot_->setToolTip(tr("Each session writes a folder here: its spec, plan, raw samples, result and report"));
+  connect(sessionRoot_, &QLineEdit::editingFinished, this, [this]() { emit sessionRootChanged(sessionRoot()); });
+  auto* chooseRoot = new QPushButton(tr("Choose…"));
+  connect(chooseRoot, &QPushButton::clicked, this, [this]() {
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Where session folders go"), sessionRoot());
+    if (folder.isEmpty()) return;
+    setSessionRoot(folder);
+    emit sessionRootChanged(folder);
+  });
+  auto* rootRow = new QHBoxLayout;
+  rootRow->addWidget(sessionRoot_, 1);
+  rootRow->addWidget(chooseRoot);
+  auto* folders = new QGroupBox(tr("Session folders"));
+  folders->setLayout(rootRow);
+  layout->addWidget(folders);
   layout->addStretch(1);
 
   connect(kinds_, &QButtonGroup::idClicked, this, &SourcePanel::updateEnabled);
@@ -116,6 +145,16 @@ void SourcePanel::load(const QSettings& settings) {
   c.port = settings.value(QStringLiteral("source/port")).toString();
   c.baud = settings.value(QStringLiteral("source/baud"), 115200).toInt();
   setChoice(c);
+  setSessionRoot(settings.value(QStringLiteral("session/root"), defaultSessionRoot()).toString());
+}
+
+QString SourcePanel::sessionRoot() const { return sessionRoot_->text(); }
+
+void SourcePanel::setSessionRoot(const QString& folder) { sessionRoot_->setText(folder); }
+
+QString SourcePanel::defaultSessionRoot() {
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
+      .filePath(QStringLiteral("imucal sessions"));
 }
 
 void SourcePanel::save(QSettings& settings) const {
@@ -126,6 +165,7 @@ void SourcePanel::save(QSettings& settings) const {
   settings.setValue(QStringLiteral("source/log"), c.logPath);
   settings.setValue(QStringLiteral("source/port"), c.port);
   settings.setValue(QStringLiteral("source/baud"), c.baud);
+  settings.setValue(QStringLiteral("session/root"), sessionRoot());
 }
 
 void SourcePanel::refreshPorts() {

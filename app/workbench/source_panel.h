@@ -1,6 +1,8 @@
 #pragma once
 // Where the next session's samples come from: the simulated unit (seed, speed), a log
-// file to replay, or a serial port (port, baud). Kept between runs in QSettings.
+// file to replay (with an import of a log that other software wrote), or a serial port
+// (port, baud); and where session folders go, as the user chose. Kept between runs in
+// QSettings.
 
 #include <QString>
 #include <QWidget>
@@ -34,6 +36,17 @@ class SourcePanel : public QWidget {
   void load(const QSettings& settings);
   void save(QSettings& settings) const;
 
+  /// The folder each session's own folder is made in.
+  QString sessionRoot() const;
+  void setSessionRoot(const QString& folder);
+  /// Where session folders go until the user chooses: "imucal sessions" in Documents.
+  static QString defaultSessionRoot();
+
+ signals:
+  /// The user wants the log at `path` read with an import (its columns, units, rate).
+  void importRequested(const QString& path);
+  void sessionRootChanged(const QString& folder);
+
  private:
   void refreshPorts();
   void browseLog();
@@ -43,6 +56,7 @@ class SourcePanel : public QWidget {
   QComboBox* speed_;
   QSpinBox* seed_;
   QLineEdit* logPath_;
+  QLineEdit* sessionRoot_;
   QComboBox* port_;
   QComboBox* baud_;
 };
