@@ -12,6 +12,7 @@
 #include "imucal/io/terms_json.h"
 #include "workbench/guidance_panel.h"
 #include "workbench/main_window.h"
+#include "workbench/plan_panel.h"
 #include "workbench/session_folder.h"
 #include "workbench/source_panel.h"
 
@@ -26,6 +27,9 @@ class TestWorkbenchEndToEnd : public QObject {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     QSettings settings(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+    // The paper's greedy plan, along which this single-seed check of every term within
+    // 3 sigma was set up; the window's default is beam search (test_workbench_replay).
+    settings.setValue(QStringLiteral("plan/method"), int(PlanPanel::Method::Greedy));
     MainWindow window(settings);
     window.controller().setSessionRoot(dir.filePath(QStringLiteral("sessions")));
     window.resize(1400, 900);

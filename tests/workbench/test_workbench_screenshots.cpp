@@ -5,7 +5,10 @@
 // measured attitude, the target as an outline, "45 of 90°"), the results and the
 // estimates; and the extra turns offered at the end of a plan that falls short. Checks
 // what each stage must show, and that at 1920 x 1080 the six estimate plots fit without
-// scrolling.
+// scrolling. Then the two real sessions of ../shared/data replayed with their tests/data
+// specs and no other edit (issue 23): the log's own steps, the start found, one verdict
+// in the banner and the status bar, the Findings tab, and the estimates and results
+// without a horizontal scroll bar at 1366 x 768.
 #include <QAction>
 #include <QDir>
 #include <QImage>
@@ -25,7 +28,11 @@
 #include "imucal/plan/path_planner.h"
 #include "imucal/widgets/estimate_plot.h"
 #include "imucal/widgets/plan_table_model.h"
+#include "imucal/widgets/spec_panel.h"
+#include "workbench/result_table_model.h"
+#include "workbench/findings_panel.h"
 #include "workbench/guidance_panel.h"
+#include "workbench/results_pane.h"
 #include "workbench/main_window.h"
 #include "window_support.h"
 #include "workbench/source_panel.h"
@@ -43,6 +50,14 @@ void save(QWidget& window, const QString& name) {
   QVERIFY(image.save(screenshotPath(name)));
 }
 
+
+/// The table whose model is of type Model.
+template <class Model>
+const QTableView* tableOf(const MainWindow& window) {
+  for (const QTableView* table : window.findChildren<QTableView*>())
+    if (qobject_cast<const Model*>(table->model())) return table;
+  return nullptr;
+}
 
 /// The scroll area that holds the estimate plots.
 const QScrollArea* estimatesArea(const MainWindow& window) {
@@ -140,6 +155,85 @@ class TestWorkbenchScreenshots : public QObject {
       QCOMPARE(area->verticalScrollBar()->maximum(), 0);
       QCOMPARE(area->horizontalScrollBar()->maximum(), 0);
     }
+  }
+
+  void replays_data() {
+    QTest::addColumn<QSize>("size");
+    QTest::addColumn<QString>("log");
+    QTest::addColumn<QString>("spec");
+    QTest::addColumn<QString>("name");
+    const QString ferraris = QStringLiteral(IMUCAL_SHARED_DATA_DIR "/imucal-ferraris-session/example_ferraris_session.csv");
+    const QString ferrarisSpec = QStringLiteral(IMUCAL_TEST_DATA_DIR "/ferraris-session-spec.json");
+    const QString mpu = QStringLiteral(IMUCAL_SHARED_DATA_DIR "/mpu6050-free-poses/example_data_calibration.csv");
+    const QString mpuSpec = QStringLiteral(IMUCAL_TEST_DATA_DIR "/mpu6050-session-spec.json");
+    for (const QSize& size : {QSize(1920, 1080), QSize(1366, 768)}) {
+      const QString at = QStringLiteral("%1x%2").arg(size.width()).arg(size.height());
+      QTest::newRow(qPrintable(QStringLiteral("ferraris ") + at)) << size << ferraris << ferrarisSpec << QStringLiteral("ferraris");
+      QTest::newRow(qPrintable(QStringLiteral("mpu6050 ") + at)) << size << mpu << mpuSpec << QStringLiteral("mpu6050");
+    }
+  }
+
+  void replays() {
+    QFETCH(QSize, size);
+    QFETCH(QString, log);
+    QFETCH(QString, spec);
+    QFETCH(QString, name);
+    const QString prefix = QStringLiteral("replay-%1-%2x%3-").arg(name).arg(size.width()).arg(size.height());
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+    MainWindow window(settings);
+    window.controller().setSessionRoot(dir.path());
+    window.resize(size);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    // The spec file loaded and the log chosen, nothing else edited.
+    QVERIFY(window.specPanel().loadFile(spec));
+    SourceChoice choice;
+    choice.kind = SourceChoice::Kind::Replay;
+    choice.logPath = log;
+    choice.speed = 10.0;
+    window.sourcePanel().setChoice(choice);
+    save(window, prefix + QStringLiteral("1-setup.png"));
+    const Session& session = window.controller().session();
+    // The third of the log's turns under way: the cube, the step list, the found start.
+    bool pictured = false;
+    connect(&session, &Session::guidanceChanged, this, [&](const Guidance& g) {
+      if (pictured || g.state != SessionState::Rotate || g.step != 3) return;
+      pictured = true;
+      QTimer::singleShot(300, &window, [&window, prefix]() {
+        window.showResultTab(0);
+        save(window, prefix + QStringLiteral("2-turn-3.png"));
+      });
+    });
+    window.action(MainWindow::Action::Start)->trigger();
+    QVERIFY2(window.problem().isEmpty(), qPrintable(window.problem()));
+    QVERIFY(session.logPath() && session.logPath()->motions.size() >= 3);
+    QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Results, 180000);
+    QVERIFY(pictured);
+    QTest::qWait(500);
+    // One verdict: the banner's in the status bar; the step list is the log's turns.
+    const QString verdict = window.findChild<ResultsPane*>()->verdictHeadline();
+    QVERIFY2(window.statusFields().contains(verdict), qPrintable(window.statusFields()));
+    QCOMPARE(window.guidancePanel().stepList().steps().size(), int(session.logPath()->motions.size()));
+    window.showResultTab(2);
+    QTest::qWait(200);
+    save(window, prefix + QStringLiteral("3-results.png"));
+    const QTableView* results = tableOf<ResultTableModel>(window);
+    QVERIFY(results);
+    QCOMPARE(results->horizontalScrollBar()->maximum(), 0);
+    window.showResultTab(3);
+    QTest::qWait(200);
+    save(window, prefix + QStringLiteral("4-findings.png"));
+    QVERIFY(!window.findingsPanel().findings().empty());
+    window.showResultTab(1);
+    QTest::qWait(300);
+    save(window, prefix + QStringLiteral("5-estimates.png"));
+    const QScrollArea* area = estimatesArea(window);
+    QVERIFY(area);
+    QCOMPARE(area->horizontalScrollBar()->maximum(), 0);
+    window.showResultTab(0);
+    QTest::qWait(200);
+    save(window, prefix + QStringLiteral("6-observability.png"));
   }
 
   void extraTurnsOffered() {
