@@ -178,10 +178,6 @@
         <translation>%1：%2</translation>
     </message>
     <message>
-        <source>WARNING: the filter saw %1 turns where the plan has %2.</source>
-        <translation>警告：滤波器检测到 %1 次转动，而计划中有 %2 次。</translation>
-    </message>
-    <message>
         <source>WARNING: not observable in this log, their estimates stay near the prior: %1.</source>
         <translation>警告：以下误差项在此记录中不可观，其估计值停留在先验附近：%1。</translation>
     </message>
@@ -204,10 +200,6 @@
     <message>
         <source>The planner stopped at: %1.</source>
         <translation>规划器停止原因：%1。</translation>
-    </message>
-    <message>
-        <source>Predicted at the end: %1 of %2 terms at target.</source>
-        <translation>预测结束时：%2 项中有 %1 项达到目标。</translation>
     </message>
     <message>
         <source>at %1: turn %2, still %3</source>
@@ -421,18 +413,6 @@
         <source>no coarse stage (the prior is within the filter&apos;s linear range)</source>
         <translation>无粗标定阶段（先验在滤波器的线性范围内）</translation>
     </message>
-    <message numerus="yes">
-        <source>%n filter passes to the fixed point (the last moved no term by more than %1 σ)</source>
-        <translation>
-            <numerusform>滤波 %n 遍后到达不动点（最后一遍对任何误差项的改变都不超过 %1 σ）</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>%n filter passes, no fixed point (the last moved a term by %1 σ)</source>
-        <translation>
-            <numerusform>滤波 %n 遍，未到达不动点（最后一遍使某误差项改变了 %1 σ）</numerusform>
-        </translation>
-    </message>
     <message>
         <source>Calibration: %1; %2.</source>
         <translation>标定：%1；%2。</translation>
@@ -440,10 +420,6 @@
     <message>
         <source>Multi-position result</source>
         <translation>多位置标定结果</translation>
-    </message>
-    <message>
-        <source>Run: %1 of log from t = %2; %3 turns seen, %4 planned; %5 warnings and %6 errors (last page).</source>
-        <translation>运行：从 t = %2 起共 %1 的记录；检测到 %3 次转动，计划 %4 次；%5 条警告和 %6 条错误（见最后一页）。</translation>
     </message>
     <message>
         <source>%1 %2</source>
@@ -456,6 +432,114 @@
     <message>
         <source>then %1 down · re-planned</source>
         <translation>之后 %1 朝下 · 重新规划</translation>
+    </message>
+    <message>
+        <source>WARNING: the filter saw %1 where the plan has %2.</source>
+        <translation>警告：滤波器检测到%1，而计划有 %2 次转动。</translation>
+    </message>
+    <message>
+        <source>%1 turn</source>
+        <translation>%1 次转动</translation>
+    </message>
+    <message>
+        <source>%1 turns</source>
+        <translation>%1 次转动</translation>
+    </message>
+    <message>
+        <source>%1 of %2 terms at target</source>
+        <translation>%2 项中 %1 项达到目标</translation>
+    </message>
+    <message>
+        <source>The path made, as found in the log (no plan was followed): %1 between still poses, %2 from the filter&apos;s start at t = %3 (the first still period of %4); still %5 at the start and %6 at the end. Predicted by the analysis of this path: %7.</source>
+        <translation>日志中实际走过的路径（未按计划进行）：静止姿态之间共%1，从滤波器起点 t = %3（第一个长于 %4 的静止段）起共 %2；开始静止 %5，结束静止 %6。按此路径分析的预测：%7。</translation>
+    </message>
+    <message>
+        <source>%1 motion</source>
+        <translation>%1 次运动</translation>
+    </message>
+    <message>
+        <source>%1 motions</source>
+        <translation>%1 次运动</translation>
+    </message>
+    <message>
+        <source>Predicted at the end: %1.</source>
+        <translation>结束时的预测：%1。</translation>
+    </message>
+    <message>
+        <source>Turn %1: %2° about %3</source>
+        <translation>第 %1 次转动：绕 %3 转 %2°</translation>
+    </message>
+    <message>
+        <source>Turn %1: %2° about an oblique axis</source>
+        <translation>第 %1 次转动：绕斜轴转 %2°</translation>
+    </message>
+    <message>
+        <source>at %1: turning %2, then still %3</source>
+        <translation>于 %1：转动 %2，然后静止 %3</translation>
+    </message>
+    <message>
+        <source>then on no face (a free pose)</source>
+        <translation>然后不在任何面上（自由姿态）</translation>
+    </message>
+    <message>
+        <source>The path made</source>
+        <translation>实际路径</translation>
+    </message>
+    <message>
+        <source>The path made: turns %1 to %2 of %3</source>
+        <translation>实际路径：第 %1 至 %2 次转动，共 %3 次</translation>
+    </message>
+    <message>
+        <source>%1 in the log&apos;s path</source>
+        <translation>日志路径中 %1 次</translation>
+    </message>
+    <message>
+        <source>%1 planned</source>
+        <translation>计划 %1 次</translation>
+    </message>
+    <message>
+        <source>Run: %1 of log from t = %2; %3, %4; %5 and %6 (last page).</source>
+        <translation>运行：从 t = %2 起共 %1 的日志；%3，%4；%5，%6（见最后一页）。</translation>
+    </message>
+    <message>
+        <source>%1 turn seen</source>
+        <translation>检测到 %1 次转动</translation>
+    </message>
+    <message>
+        <source>%1 turns seen</source>
+        <translation>检测到 %1 次转动</translation>
+    </message>
+    <message>
+        <source>%1 warning</source>
+        <translation>%1 个警告</translation>
+    </message>
+    <message>
+        <source>%1 warnings</source>
+        <translation>%1 个警告</translation>
+    </message>
+    <message>
+        <source>%1 error</source>
+        <translation>%1 个错误</translation>
+    </message>
+    <message>
+        <source>%1 errors</source>
+        <translation>%1 个错误</translation>
+    </message>
+    <message>
+        <source>%1 filter pass</source>
+        <translation>%1 遍滤波</translation>
+    </message>
+    <message>
+        <source>%1 filter passes</source>
+        <translation>%1 遍滤波</translation>
+    </message>
+    <message>
+        <source>%1 to the fixed point (the last moved no term by more than %2 σ)</source>
+        <translation>%1 达到不动点（最后一遍任何误差项的变化都不超过 %2 σ）</translation>
+    </message>
+    <message>
+        <source>%1, no fixed point (the last moved a term by %2 σ)</source>
+        <translation>%1，未达到不动点（最后一遍有误差项变化了 %2 σ）</translation>
     </message>
 </context>
 <context>
@@ -554,12 +638,192 @@
         <source>%1°/s — plan %2°/s · %3</source>
         <translation>%1°/s — 计划 %2°/s · %3</translation>
     </message>
+    <message>
+        <source>starting or stopping</source>
+        <translation>正在起动或停止</translation>
+    </message>
 </context>
 <context>
-    <name>imucal::widgets::EstimatePlot</name>
+    <name>imucal::widgets::LogImportDialog</name>
     <message>
-        <source>Estimate (%1)</source>
-        <translation>估计值 (%1)</translation>
+        <source>(not used)</source>
+        <translation>（不使用）</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>时间</translation>
+    </message>
+    <message>
+        <source>sample counter</source>
+        <translation>采样计数</translation>
+    </message>
+    <message>
+        <source>gyro x</source>
+        <translation>陀螺 x</translation>
+    </message>
+    <message>
+        <source>gyro y</source>
+        <translation>陀螺 y</translation>
+    </message>
+    <message>
+        <source>gyro z</source>
+        <translation>陀螺 z</translation>
+    </message>
+    <message>
+        <source>accelerometer x</source>
+        <translation>加速度计 x</translation>
+    </message>
+    <message>
+        <source>accelerometer y</source>
+        <translation>加速度计 y</translation>
+    </message>
+    <message>
+        <source>accelerometer z</source>
+        <translation>加速度计 z</translation>
+    </message>
+    <message>
+        <source>from the time column</source>
+        <translation>来自时间列</translation>
+    </message>
+    <message>
+        <source>from the lines before the header</source>
+        <translation>来自表头前的行</translation>
+    </message>
+    <message>
+        <source>not in the file: the spec&apos;s; give the log&apos;s</source>
+        <translation>文件中没有：当前为规格中的值，请给出日志的采样率</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>ms</source>
+        <translation>ms</translation>
+    </message>
+    <message>
+        <source>µs</source>
+        <translation>µs</translation>
+    </message>
+    <message>
+        <source>°/s</source>
+        <translation>°/s</translation>
+    </message>
+    <message>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <source>counts</source>
+        <translation>计数</translation>
+    </message>
+    <message>
+        <source>m/s²</source>
+        <translation>m/s²</translation>
+    </message>
+    <message>
+        <source>g</source>
+        <translation>g</translation>
+    </message>
+    <message>
+        <source>Import a log: %1</source>
+        <translation>导入日志：%1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>The line that names the columns; the lines before it are the logger&apos;s own</source>
+        <translation>给出列名的那一行；它之前的行是记录程序自己的信息</translation>
+    </message>
+    <message>
+        <source>Column</source>
+        <translation>列</translation>
+    </message>
+    <message>
+        <source>First values</source>
+        <translation>前几个值</translation>
+    </message>
+    <message>
+        <source>Is</source>
+        <translation>含义</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source>°/s per count</source>
+        <translation>每计数 °/s</translation>
+    </message>
+    <message>
+        <source>mg per count</source>
+        <translation>每计数 mg</translation>
+    </message>
+    <message>
+        <source>Header line</source>
+        <translation>表头行</translation>
+    </message>
+    <message>
+        <source>Time in</source>
+        <translation>时间单位</translation>
+    </message>
+    <message>
+        <source>Gyro in</source>
+        <translation>陀螺单位</translation>
+    </message>
+    <message>
+        <source>Accelerometer in</source>
+        <translation>加速度计单位</translation>
+    </message>
+    <message>
+        <source>Sample rate</source>
+        <translation>采样率</translation>
+    </message>
+    <message>
+        <source>Use for the spec</source>
+        <translation>用于规格</translation>
+    </message>
+    <message>
+        <source>The first lines of %1:</source>
+        <translation>%1 的前几行：</translation>
+    </message>
+    <message>
+        <source>as given</source>
+        <translation>按所给</translation>
+    </message>
+    <message>
+        <source>Reads: %1 samples, %2 s.</source>
+        <translation>可以读取：%1 个采样，%2 s。</translation>
+    </message>
+    <message>
+        <source>Does not read yet: %1</source>
+        <translation>尚不能读取：%1</translation>
+    </message>
+    <message>
+        <source>say which column holds each gyro and accelerometer axis</source>
+        <translation>请指出每个陀螺和加速度计轴所在的列</translation>
+    </message>
+    <message>
+        <source>give the gyro&apos;s °/s per count</source>
+        <translation>请给出陀螺每个计数对应的 °/s</translation>
+    </message>
+    <message>
+        <source>give the accelerometer&apos;s mg per count</source>
+        <translation>请给出加速度计每个计数对应的 mg</translation>
+    </message>
+    <message>
+        <source>give the sample rate</source>
+        <translation>请给出采样率</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>无法读取 %1</translation>
+    </message>
+    <message>
+        <source>no header line naming the columns, followed by rows of comma-separated numbers</source>
+        <translation>没有找到给出列名的表头行，且其后为逗号分隔的数值行</translation>
     </message>
 </context>
 <context>
@@ -608,32 +872,60 @@
         <translation>步骤</translation>
     </message>
     <message>
-        <source>Rotation</source>
+        <source>%1 (re-planned)</source>
+        <translation>%1（重新规划）</translation>
+    </message>
+    <message>
+        <source>The step</source>
+        <translation>步骤</translation>
+    </message>
+    <message>
+        <source>The turn: its angle and the body axis it turns about</source>
+        <translation>转动：角度及所绕的载体轴</translation>
+    </message>
+    <message>
+        <source>When the step starts (s from the start)</source>
+        <translation>该步开始的时刻（从开始算起，s）</translation>
+    </message>
+    <message>
+        <source>How long its turn and the still after it take (s)</source>
+        <translation>转动及其后静止所用的时间（s）</translation>
+    </message>
+    <message>
+        <source>The face down after the turn</source>
+        <translation>转动后朝下的面</translation>
+    </message>
+    <message>
+        <source>The smallest predicted observability degree after the step</source>
+        <translation>该步之后预测的最小可观度</translation>
+    </message>
+    <message>
+        <source>The term with that smallest degree</source>
+        <translation>可观度最小的误差项</translation>
+    </message>
+    <message>
+        <source>Turn</source>
         <translation>转动</translation>
     </message>
     <message>
-        <source>Start (s)</source>
-        <translation>开始 (s)</translation>
+        <source>At (s)</source>
+        <translation>时刻 (s)</translation>
     </message>
     <message>
-        <source>Duration (s)</source>
-        <translation>时长 (s)</translation>
+        <source>Takes (s)</source>
+        <translation>用时 (s)</translation>
     </message>
     <message>
-        <source>Face down after</source>
-        <translation>转后朝下的面</translation>
+        <source>Down</source>
+        <translation>朝下</translation>
     </message>
     <message>
-        <source>Smallest degree</source>
-        <translation>最小可观度</translation>
+        <source>Lowest</source>
+        <translation>最小</translation>
     </message>
     <message>
-        <source>Weakest term</source>
-        <translation>最弱误差项</translation>
-    </message>
-    <message>
-        <source>%1 (re-planned)</source>
-        <translation>%1（重新规划）</translation>
+        <source>Term</source>
+        <translation>误差项</translation>
     </message>
 </context>
 <context>
@@ -922,6 +1214,10 @@
         <source>Not saved: correct the marked fields first.</source>
         <translation>未保存：请先更正标出的字段。</translation>
     </message>
+    <message>
+        <source>custom</source>
+        <translation>自定义</translation>
+    </message>
 </context>
 <context>
     <name>imucal::widgets::TermGroup</name>
@@ -964,6 +1260,85 @@
     </message>
 </context>
 <context>
+    <name>imucal::workbench::FindingsPanel</name>
+    <message>
+        <source>log</source>
+        <translation>日志</translation>
+    </message>
+    <message>
+        <source>live filter</source>
+        <translation>实时滤波器</translation>
+    </message>
+    <message>
+        <source>calibration</source>
+        <translation>标定</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <source>whole run</source>
+        <translation>整个运行</translation>
+    </message>
+    <message>
+        <source>%1 · %2 · %3</source>
+        <translation>%1 · %2 · %3</translation>
+    </message>
+    <message>
+        <source>What to do: %1</source>
+        <translation>建议：%1</translation>
+    </message>
+    <message>
+        <source>Calibrate again with this change</source>
+        <translation>按此修改重新标定</translation>
+    </message>
+    <message>
+        <source>No findings.</source>
+        <translation>没有发现。</translation>
+    </message>
+    <message>
+        <source>%1, %2, %3</source>
+        <translation>%1，%2，%3</translation>
+    </message>
+    <message>
+        <source>%1 error</source>
+        <translation>%1 个错误</translation>
+    </message>
+    <message>
+        <source>%1 errors</source>
+        <translation>%1 个错误</translation>
+    </message>
+    <message>
+        <source>%1 warning</source>
+        <translation>%1 个警告</translation>
+    </message>
+    <message>
+        <source>%1 warnings</source>
+        <translation>%1 个警告</translation>
+    </message>
+    <message>
+        <source>%1 note</source>
+        <translation>%1 条说明</translation>
+    </message>
+    <message>
+        <source>%1 notes</source>
+        <translation>%1 条说明</translation>
+    </message>
+    <message>
+        <source>%1; %2 with a change to try</source>
+        <translation>%1；其中 %2 条附有可尝试的修改</translation>
+    </message>
+    <message>
+        <source>Findings (%1)</source>
+        <translation>发现 (%1)</translation>
+    </message>
+    <message>
+        <source>Findings</source>
+        <translation>发现</translation>
+    </message>
+</context>
+<context>
     <name>imucal::workbench::GuidancePanel</name>
     <message>
         <source>%p % of the plan</source>
@@ -992,6 +1367,26 @@
     <message>
         <source>Finish now</source>
         <translation>现在结束</translation>
+    </message>
+    <message>
+        <source>%1  %2° about %3</source>
+        <translation>%1  绕 %3 转 %2°</translation>
+    </message>
+    <message>
+        <source>%1  %2° about an oblique axis</source>
+        <translation>%1  绕斜轴转 %2°</translation>
+    </message>
+    <message>
+        <source>%1  → %2 down</source>
+        <translation>%1  → %2 朝下</translation>
+    </message>
+    <message>
+        <source>%1  → on no face</source>
+        <translation>%1  → 不在任何面上</translation>
+    </message>
+    <message>
+        <source>%p % of the log</source>
+        <translation>已完成日志的 %p %</translation>
     </message>
 </context>
 <context>
@@ -1080,10 +1475,6 @@
         <translation>语言(&amp;L)</translation>
     </message>
     <message>
-        <source>cannot replay: %1</source>
-        <translation>无法回放：%1</translation>
-    </message>
-    <message>
         <source>Open a saved session</source>
         <translation>打开已保存的会话</translation>
     </message>
@@ -1140,10 +1531,6 @@
         <translation>规格存在问题，无法规划：%1</translation>
     </message>
     <message>
-        <source>A session is running. Quit, and end it without a result?</source>
-        <translation>会话正在运行。是否退出并在没有结果的情况下结束它？</translation>
-    </message>
-    <message>
         <source>folder: &lt;a href=&quot;%1&quot;&gt;%2&lt;/a&gt;</source>
         <translation>文件夹：&lt;a href=&quot;%1&quot;&gt;%2&lt;/a&gt;</translation>
     </message>
@@ -1162,6 +1549,89 @@
     <message>
         <source>Plan the rest again from the filter&apos;s covariance after every step, not only when the unit ends up on another face than planned</source>
         <translation>每一步之后都根据滤波器的协方差重新规划其余步骤，而不仅是在器件落到计划之外的面上时</translation>
+    </message>
+    <message>
+        <source>Stop and keep the partial result</source>
+        <translation>停止并保留部分结果</translation>
+    </message>
+    <message>
+        <source>Quit without a result</source>
+        <translation>不保留结果直接退出</translation>
+    </message>
+    <message>
+        <source>Show the &amp;set-up (spec, plan, source)</source>
+        <translation>显示设置（规格、计划、数据源）(&amp;S)</translation>
+    </message>
+    <message>
+        <source>The set-up folds away while a session runs and while its result shows</source>
+        <translation>会话运行期间和显示结果时，设置面板会收起</translation>
+    </message>
+    <message>
+        <source>cannot plan: %1</source>
+        <translation>无法规划：%1</translation>
+    </message>
+    <message>
+        <source>cannot replay: %1. Load the spec that goes with this log (Spec › Load…), or import the log (Source › Import…) to say what its columns, units and rate are.</source>
+        <translation>无法回放：%1。请加载与此日志配套的规格（规格 › 加载…），或导入该日志（数据源 › 导入…），说明其各列、单位和采样率。</translation>
+    </message>
+    <message>
+        <source>cannot make the change: %1</source>
+        <translation>无法进行此修改：%1</translation>
+    </message>
+    <message>
+        <source>result: %1</source>
+        <translation>结果：%1</translation>
+    </message>
+    <message>
+        <source>A session is running. Stop it and keep the partial result (the filter finishes on the samples so far, then the window closes), or quit without a result?</source>
+        <translation>会话正在运行。停止它并保留部分结果（滤波器用已有的采样完成计算，然后关闭窗口），还是不保留结果直接退出？</translation>
+    </message>
+    <message>
+        <source>The filter is finishing a result. Wait for it and keep it, or quit without it?</source>
+        <translation>滤波器正在完成结果的计算。等待并保留结果，还是不保留直接退出？</translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::PlanPanel</name>
+    <message>
+        <source>beam search, k = 6, d = 2 (the best in about a second)</source>
+        <translation>束搜索，k = 6，d = 2（约一秒内的最优）</translation>
+    </message>
+    <message>
+        <source>greedy (the paper&apos;s)</source>
+        <translation>贪心（论文的方法）</translation>
+    </message>
+    <message>
+        <source>Beam search keeps the 6 best partial plans, looks 2 turns ahead and never ends later than greedy; greedy takes the best turn at each step, as the paper does</source>
+        <translation>束搜索保留 6 个最好的部分计划，向前看 2 次转动，结束时间不会晚于贪心；贪心在每一步取最好的转动，与论文相同</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <source>%1 turn</source>
+        <translation>%1 次转动</translation>
+    </message>
+    <message>
+        <source>%1 turns</source>
+        <translation>%1 次转动</translation>
+    </message>
+    <message>
+        <source>%1 of %2 terms at target</source>
+        <translation>%2 项中 %1 项达到目标</translation>
+    </message>
+    <message>
+        <source>The log&apos;s own path (no plan): %1, %2 s from the filter&apos;s start; predicted by its analysis: %3.</source>
+        <translation>日志自身的路径（无计划）：%1，从滤波器起点起 %2 s；按其分析的预测：%3。</translation>
+    </message>
+    <message>
+        <source>%1, %2 s in all; predicted: %3.</source>
+        <translation>%1，共 %2 s；预测：%3。</translation>
+    </message>
+    <message>
+        <source>No plan yet: Plan (Ctrl+P) makes one for the spec.</source>
+        <translation>尚无计划：“规划”(Ctrl+P) 会为当前规格生成一个。</translation>
     </message>
 </context>
 <context>
@@ -1233,10 +1703,6 @@
         <translation>规格目标所要求的 1σ</translation>
     </message>
     <message>
-        <source>The observability degree √(P₀/P) reached</source>
-        <translation>达到的可观度 √(P₀/P)</translation>
-    </message>
-    <message>
         <source>Predicted</source>
         <translation>预测</translation>
     </message>
@@ -1247,6 +1713,14 @@
     <message>
         <source>Degree</source>
         <translation>可观度</translation>
+    </message>
+    <message>
+        <source>not yet observable</source>
+        <translation>尚不可观</translation>
+    </message>
+    <message>
+        <source>The observability degree √(P₀/P) reached; a result&apos;s over its σ inflation, as its 1σ is</source>
+        <translation>达到的可观度 √(P₀/P)；最终结果的可观度已除以 σ 放大系数，与其 1σ 一致</translation>
     </message>
 </context>
 <context>
@@ -1364,6 +1838,44 @@
             <numerusform>再转 %n 次可使 %2 项中的 %1 项达到目标：进行这些转动，或现在结束</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>a recorded log: %n turns found in %1 s; start to replay it</source>
+        <translation>
+            <numerusform>已记录的日志：在 %1 s 中找到 %n 次转动；开始即可回放</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the log: moving before its first still period of %1 s; the filter starts at t = %2 s</source>
+        <translation>日志：在第一个 %1 s 静止段之前处于运动中；滤波器从 t = %2 s 开始</translation>
+    </message>
+    <message>
+        <source>the log: the still period the filter starts from, %1 s</source>
+        <translation>日志：滤波器起始的静止段，%1 s</translation>
+    </message>
+    <message>
+        <source>the log: turn %1 of %2, %3° about %4</source>
+        <translation>日志：第 %1 次转动（共 %2 次），绕 %4 转 %3°</translation>
+    </message>
+    <message>
+        <source>the log: turn %1 of %2, %3° about an oblique axis</source>
+        <translation>日志：第 %1 次转动（共 %2 次），绕斜轴转 %3°</translation>
+    </message>
+    <message>
+        <source>the log: still after turn %1, %2 s, %3 down</source>
+        <translation>日志：第 %1 次转动后静止 %2 s，%3 朝下</translation>
+    </message>
+    <message>
+        <source>the log: still after turn %1, %2 s, on no face</source>
+        <translation>日志：第 %1 次转动后静止 %2 s，不在任何面上</translation>
+    </message>
+    <message>
+        <source>the log: the still at its end, %1 s</source>
+        <translation>日志：结尾的静止段，%1 s</translation>
+    </message>
+    <message>
+        <source>end of the log: the calibration is running</source>
+        <translation>日志结束：正在标定</translation>
+    </message>
 </context>
 <context>
     <name>imucal::workbench::SessionController</name>
@@ -1463,6 +1975,14 @@
         <source>cannot plan from here: %1</source>
         <translation>无法从当前位置规划：%1</translation>
     </message>
+    <message>
+        <source>cannot replay %1: %2</source>
+        <translation>无法回放 %1：%2</translation>
+    </message>
+    <message>
+        <source>the last session&apos;s samples</source>
+        <translation>上一会话的采样</translation>
+    </message>
 </context>
 <context>
     <name>imucal::workbench::SimulatedSource</name>
@@ -1544,6 +2064,30 @@
     <message>
         <source>Pace</source>
         <translation>节奏</translation>
+    </message>
+    <message>
+        <source>Import…</source>
+        <translation>导入…</translation>
+    </message>
+    <message>
+        <source>Read a log that other software wrote: say what its columns are, their units and the rate; the spec&apos;s log section follows</source>
+        <translation>读取其他软件写的日志：说明各列的含义、单位和采样率；规格的日志部分随之写好</translation>
+    </message>
+    <message>
+        <source>Each session writes a folder here: its spec, plan, raw samples, result and report</source>
+        <translation>每个会话在这里写一个文件夹：规格、计划、原始采样、结果和报告</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>选择…</translation>
+    </message>
+    <message>
+        <source>Where session folders go</source>
+        <translation>会话文件夹的位置</translation>
+    </message>
+    <message>
+        <source>Session folders</source>
+        <translation>会话文件夹</translation>
     </message>
 </context>
 <context>
