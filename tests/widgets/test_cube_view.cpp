@@ -284,13 +284,22 @@ class TestCubeView : public QObject {
   }
 
   void labelsHideNoOtherLabelOrArrow() {
-    // At every face attitude and every turn: the turn's angle is inside the picture and
+    // At every attitude and every turn: the turn's angle is inside the picture and
     // off every axis letter ("90y"), and a face's name is clear of the arrow that leaves
     // its face ("+X" under the x arrow).
     const QRectF rect(QPointF(0.0, 0.0), QSizeF(kImageSize));
     const QFont font;
     double nearestShaft = 1e9;
-    for (const Quaternion& q : faceAttitudes(0.3))
+    // Every face attitude, and each tilted by 6 deg about each axis either way (a unit set
+    // down by hand, levelled from its gravity).
+    std::vector<Quaternion> attitudes;
+    for (const Quaternion& q : faceAttitudes(0.3)) {
+      attitudes.push_back(q);
+      for (int tilt = 0; tilt < 3; ++tilt)
+        for (double angle : {-6.0, 6.0})
+          attitudes.push_back(q * Quaternion(Eigen::AngleAxisd(angle * units::kDeg, Eigen::Vector3d::Unit(tilt))));
+    }
+    for (const Quaternion& q : attitudes)
       for (int axis = 0; axis < 3; ++axis)
         for (int sign : {1, -1}) {
           CubeScene scene;

@@ -97,6 +97,24 @@ class TestScreenshotsPlots : public QObject {
     scene.instruction = QStringLiteral("Wrong face: expected +z down");
     saveCube(QStringLiteral("cube-face-13-next-minus-y-180.png"), scene);
 
+    // The unit with x up, at each of the four headings a face-aligned attitude has: the
+    // x arrow leaves the top face, whose name it must not cover.
+    int k = 0;
+    for (const Quaternion& q : faceAttitudes(0.0))
+      if (downAxis(q) == SignedAxis{0, -1}) {
+        CubeScene up;
+        up.attitude = q;
+        saveCube(QStringLiteral("cube-x-up-%1.png").arg(k++), up);
+      }
+
+    // The Ferraris session's start: x up, tilted by its accelerometer's 4 deg.
+    CubeScene tilted;
+    tilted.attitude = faceAttitudes(0.0)[0];
+    for (const Quaternion& q : faceAttitudes(0.0))
+      if (downAxis(q) == SignedAxis{0, -1}) tilted.attitude = q;
+    tilted.attitude = tilted.attitude * Quaternion(Eigen::AngleAxisd(4.0 * units::kDeg, Eigen::Vector3d(0.0, 1.0, 1.0).normalized()));
+    saveCube(QStringLiteral("cube-x-up-tilted.png"), tilted);
+
     // Live, half-way through a quarter turn about +y: the outline of where it ends, with
     // the axes that turn dashed (the outline alone is the cube's own silhouette).
     scene.attitude = levelAttitude(0.0) * Quaternion(Eigen::AngleAxisd(45.0 * units::kDeg, Eigen::Vector3d::UnitY()));

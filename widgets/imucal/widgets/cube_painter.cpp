@@ -32,7 +32,10 @@ constexpr double kDiffuse = 0.38;
 constexpr double kAxisLength = 1.85;     // body axis arrow tips, from the centre
 constexpr double kTurnOffset = 1.3;      // turn arrow plane, along its axis
 constexpr double kTurnRadius = 1.12;     // round the face's label, not through it
-constexpr double kLabelShift = 0.55;     // face label off an axis arrow's root, clear of its shaft
+constexpr double kLabelShift = 0.55;     // face label off an axis arrow's root, at least
+constexpr double kLabelRoom = 0.97;      // a face label's box stays within this of the face's centre
+constexpr double kAxisArrowWidth = 0.045;         // an axis arrow's line, of the half edge
+constexpr double kArrowHalo = 1.1 * kAxisArrowWidth;  // half its white halo (2.2 widths)
 constexpr double kAngleLabelOffset = 0.6;  // the turn's angle, clear of its arc
 /// A target axis is drawn where it differs from the cube's by more than this (rad).
 constexpr double kTargetAxisAngle = 10.0 * units::kDeg;
@@ -95,8 +98,37 @@ struct FaceLabelFrame {
   Eigen::Vector3d e1, e2, centre_b;
 };
 
+/// The shaft of body axis `axis`'s arrow, from the face it leaves to its tip.
+QLineF axisShaft(const CubeProjection& projection, const Eigen::Matrix3d& C_nb, int axis) {
+  return {projection.toScreen(C_nb.col(axis)), projection.toScreen(kAxisLength * C_nb.col(axis))};
+}
+
+/// The distance between a segment and a polygon's outline (0 where they cross, or the
+/// segment starts inside).
+double segmentToPolygon(const QLineF& segment, const QPolygonF& polygon) {
+  if (polygon.containsPoint(segment.p1(), Qt::OddEvenFill)) return 0.0;
+  const auto pointToSegment = [](const QPointF& p, const QLineF& s) {
+    const QPointF d = s.p2() - s.p1();
+    const double length2 = QPointF::dotProduct(d, d);
+    const double t = length2 > 0.0 ? std::clamp(QPointF::dotProduct(p - s.p1(), d) / length2, 0.0, 1.0) : 0.0;
+    return QLineF(p, s.p1() + t * d).length();
+  };
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < polygon.size(); ++i) {
+    const QLineF edge(polygon[i], polygon[(i + 1) % polygon.size()]);
+    if (segment.intersects(edge, nullptr) == QLineF::BoundedIntersection) return 0.0;
+    nearest = std::min({nearest, pointToSegment(segment.p1(), edge), pointToSegment(segment.p2(), edge),
+                        pointToSegment(edge.p1(), segment), pointToSegment(edge.p2(), segment)});
+  }
+  return nearest;
+}
+
+QTransform faceLabelTransform(const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
+                              const FaceLabelFrame& frame);
+
+/// `textBox`: the name's glyphs in face units about the label's centre (faceLabelBox).
 FaceLabelFrame faceLabelFrame(const CubeProjection& projection, const Eigen::Matrix3d& C_nb, const SignedAxis& face,
-                              bool arrowLeaves) {
+                              bool arrowLeaves, const QRectF& textBox) {
   Eigen::Vector3d e1, e2;
   faceBasis(face, e1, e2);
   // Quarter turns about the normal keep e1 x e2 = n (no mirror image): take the one
@@ -123,8 +155,23 @@ FaceLabelFrame faceLabelFrame(const CubeProjection& projection, const Eigen::Mat
     toScreen << screen(frame.e1), screen(frame.e2);
     const Eigen::Vector2d away = toScreen.fullPivLu().solve(-screen(face.vector()));
     if (away.allFinite() && away.norm() > 1e-9) {
+      // As far as it takes to clear the arrow and its halo on the screen (a face seen
+      // aslant foreshortens the shift), within the face.
       const Eigen::Vector2d w = away.normalized();
-      frame.centre_b += kLabelShift * (w(0) * frame.e1 + w(1) * frame.e2);
+      const QLineF shaft = axisShaft(projection, C_nb, face.axis);
+      const double clearance = 2.0 * kArrowHalo * projection.scale();  // the halo and as much again
+      // The box's reach from the label's centre, in half edges.
+      const double half1 = 0.01 * std::max(-textBox.left(), textBox.right());
+      const double half2 = 0.01 * std::max(-textBox.top(), textBox.bottom());
+      const Eigen::Vector3d centre = frame.centre_b;
+      for (double shift = kLabelShift; std::abs(shift * w(0)) + half1 <= kLabelRoom &&
+                                       std::abs(shift * w(1)) + half2 <= kLabelRoom;
+           shift += 0.05) {
+        frame.centre_b = centre + shift * (w(0) * frame.e1 + w(1) * frame.e2);
+        if (segmentToPolygon(shaft, faceLabelTransform(projection, C_nb, frame).map(QPolygonF(textBox))) >= clearance)
+          break;
+      }
+      if (frame.centre_b == centre) frame.centre_b = centre + kLabelShift * (w(0) * frame.e1 + w(1) * frame.e2);
     }
   }
   return frame;
@@ -153,15 +200,25 @@ QFont faceLabelFont(const QFont& base) {
 
 QString faceLabelText(const SignedAxis& face) { return QString::fromStdString(face.name()).toUpper(); }
 
+/// Where a face's name is written, in face units about its centre, and the glyphs' box there.
+constexpr QRectF kFaceLabelRect(-100.0, -100.0, 200.0, 200.0);
+QRectF faceLabelBox(const QFont& font, const QString& text) {
+  const QFontMetricsF metrics(font);
+  const QRectF line = metrics.boundingRect(kFaceLabelRect, Qt::AlignCenter, text);
+  return metrics.tightBoundingRect(text).translated(line.left(), line.top() + metrics.ascent());
+}
+
 /// The face's name printed on it (faceLabelFrame).
 void paintFaceLabel(QPainter& painter, const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
                     const SignedAxis& face, const QColor& fill, bool arrowLeaves) {
-  const FaceLabelFrame frame = faceLabelFrame(projection, C_nb, face, arrowLeaves);
+  const QFont font = faceLabelFont(painter.font());
+  const FaceLabelFrame frame =
+      faceLabelFrame(projection, C_nb, face, arrowLeaves, faceLabelBox(font, faceLabelText(face)));
   painter.save();
   painter.setTransform(faceLabelTransform(projection, C_nb, frame), true);
-  painter.setFont(faceLabelFont(painter.font()));
+  painter.setFont(font);
   painter.setPen(luminance(fill) < 140.0 ? QColor(Qt::white) : QColor(30, 30, 30));
-  painter.drawText(QRectF(-100.0, -100.0, 200.0, 200.0), Qt::AlignCenter, faceLabelText(face));
+  painter.drawText(kFaceLabelRect, Qt::AlignCenter, faceLabelText(face));
   painter.restore();
 }
 
@@ -194,11 +251,6 @@ QRectF axisLetterRect(const CubeProjection& projection, const Eigen::Matrix3d& C
   return {at.x() - half, at.y() - half, 2.0 * half, 2.0 * half};
 }
 
-/// The shaft of body axis `axis`'s arrow, from the face it leaves to its tip.
-QLineF axisShaft(const CubeProjection& projection, const Eigen::Matrix3d& C_nb, int axis) {
-  return {projection.toScreen(C_nb.col(axis)), projection.toScreen(kAxisLength * C_nb.col(axis))};
-}
-
 QFont axisLetterFont(const QFont& base, const CubeProjection& projection) {
   QFont font = base;
   font.setPixelSize(fontPixels(0.32 * projection.scale()));
@@ -219,7 +271,7 @@ void paintBodyAxis(QPainter& painter, const CubeProjection& projection, const Ei
   const QPointF to = projection.toScreen(kAxisLength * direction_n);
   QPainterPath shaft(from);
   shaft.lineTo(to);
-  paintArrowPath(painter, shaft, to, to - from, 0.045 * projection.scale(), axisColour(axis));
+  paintArrowPath(painter, shaft, to, to - from, kAxisArrowWidth * projection.scale(), axisColour(axis));
 
   painter.setFont(axisLetterFont(painter.font(), projection));
   painter.setPen(axisColour(axis));
@@ -468,11 +520,10 @@ CubeLayout cubeLayout(const QRectF& rect, const CubeScene& scene, const QFont& f
   }
   for (const SignedAxis& face : allFaces()) {
     if ((C_nb * face.vector()).dot(projection.towardsCamera()) <= 0.0) continue;
-    const FaceLabelFrame frame = faceLabelFrame(projection, C_nb, face, scene.bodyAxes && face.sign > 0);
-    // The text's box as painted: centred in face units, then onto the screen.
-    const QRectF box = QFontMetricsF(faceLabelFont(font)).tightBoundingRect(faceLabelText(face));
-    layout.faceLabels.emplace_back(
-        face, faceLabelTransform(projection, C_nb, frame).map(QPolygonF(box.translated(-box.center()))));
+    // The glyphs' box as painted, in face units, then onto the screen.
+    const QRectF box = faceLabelBox(faceLabelFont(font), faceLabelText(face));
+    const FaceLabelFrame frame = faceLabelFrame(projection, C_nb, face, scene.bodyAxes && face.sign > 0, box);
+    layout.faceLabels.emplace_back(face, faceLabelTransform(projection, C_nb, frame).map(QPolygonF(box)));
   }
   if (scene.nextTurn)
     layout.turnAngle = turnAngleRect(projection, C_nb, *scene.nextTurn, rect, turnAngleFont(font, projection),
