@@ -1845,8 +1845,8 @@
         </translation>
     </message>
     <message>
-        <source>the log: moving before its first still period of %1 s; the filter starts at t = %2 s</source>
-        <translation>日志：在第一个 %1 s 静止段之前处于运动中；滤波器从 t = %2 s 开始</translation>
+        <source>the log: moving until the filter&apos;s start at t = %1 s</source>
+        <translation>日志：运动中，直到 t = %1 s 滤波器开始</translation>
     </message>
     <message>
         <source>the log: the still period the filter starts from, %1 s</source>

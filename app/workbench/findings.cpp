@@ -115,6 +115,18 @@ std::vector<Finding> findingsOf(const UnitCalibration& calibration, const Sensor
       f.action = actionFor(check, static_cast<std::size_t>(found - check.findings.begin()), spec);
     findings.push_back(f);
   }
+  // What the stages found that is no event (CalibrationStages::findings: where decisions
+  // of the calibration's own may be written), of the whole run.
+  for (const std::string& text : stagesOf(calibration).findings) {
+    const bool listed = std::any_of(calibration.run.events.begin(), calibration.run.events.end(),
+                                    [&](const FilterEvent& e) { return e.message == text; });
+    if (listed) continue;
+    Finding f;
+    f.timed = false;
+    f.severity = FilterEvent::Severity::Info;
+    f.text = widgets::withFieldNames(QString::fromStdString(text));
+    findings.push_back(f);
+  }
   // Those of the whole run first, then in time order.
   std::stable_sort(findings.begin(), findings.end(), [](const Finding& a, const Finding& b) {
     return a.timed != b.timed ? !a.timed : a.t < b.t;

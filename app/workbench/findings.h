@@ -43,8 +43,9 @@ struct Finding {
 };
 
 /// The findings of a finished calibration of `spec`: its events in time order, each model
-/// mismatch with its action. The stages' events carry the log's first time, `logStart`:
-/// they are of the whole run.
+/// mismatch with its action, and what its stages found that is no event (stagesOf's
+/// findings). The stages' events carry the log's first time, `logStart`: they are of the
+/// whole run.
 std::vector<Finding> findingsOf(const UnitCalibration& calibration, const SensorSpec& spec, double logStart);
 /// The live filter's warnings and errors so far.
 std::vector<Finding> liveFindings(const std::vector<FilterEvent>& events);

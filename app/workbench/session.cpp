@@ -485,8 +485,7 @@ QString Session::logInstructionText() const {
           .arg(widgets::fixedText(path.duration(), 0));
     case SessionState::InitialStill:
       if (lastTime_ < path.startTime)
-        return tr("the log: moving before its first still period of %1 s; the filter starts at t = %2 s")
-            .arg(widgets::fixedText(spec_.filter.startStill, 1), widgets::fixedText(path.startTime, 2));
+        return tr("the log: moving until the filter's start at t = %1 s").arg(widgets::fixedText(path.startTime, 2));
       return tr("the log: the still period the filter starts from, %1 s")
           .arg(widgets::fixedText(path.initialStill, 1));
     case SessionState::Rotate: {

@@ -79,6 +79,10 @@ class TestWorkbenchProblems : public QObject {
       asked << question;
       return answer;
     });
+    window.setQuitQuestion([&](const QString& question) {
+      asked << question;
+      return answer ? MainWindow::QuitAnswer::Discard : MainWindow::QuitAnswer::Cancel;
+    });
     window.close();  // not running: no question
     QVERIFY(asked.isEmpty());
     window.show();

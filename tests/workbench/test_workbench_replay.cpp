@@ -220,16 +220,19 @@ class TestWorkbenchReplay : public QObject {
     QVERIFY(window_->specPanel().presetText() != QStringLiteral("custom"));
     QVERIFY(window_->specPanel().loadFile(kFerrarisSpec));
     QCOMPARE(window_->specPanel().presetText(), QStringLiteral("custom"));
-    // Or the import: the columns, units and the rate (a counter says none) as the user
-    // confirms them; the spec's log section is the hand-written one's, and F5 replays.
-    emit window_->specPanel().findChild<QComboBox*>()->activated(0);
+    // Or the import: the unit's spec without its log section and rate, then the columns,
+    // units and rate (a counter says none) as the user confirms them: the spec is the
+    // hand-written one, and F5 replays.
+    const SensorSpec byHand = io::readSensorSpec(kFerrarisSpec.toStdString());
+    SensorSpec withoutLog = byHand;
+    withoutLog.log = {};
+    withoutLog.sampleRate = 100.0;
+    window_->specPanel().setSpec(withoutLog);
     QVERIFY(window_->importLog(kFerrarisLog, [](widgets::LogImportDialog& dialog) {
       dialog.setSampleRate(102.4);
       return dialog.reads();
     }));
-    const SensorSpec byHand = io::readSensorSpec(kFerrarisSpec.toStdString());
-    QVERIFY(window_->specPanel().spec().log.columns.size() == byHand.log.columns.size());
-    QCOMPARE(window_->specPanel().spec().sampleRate, byHand.sampleRate);
+    QCOMPARE(io::sensorSpecToJson(window_->specPanel().spec()), io::sensorSpecToJson(byHand));
     QCOMPARE(window_->specPanel().presetText(), QStringLiteral("custom"));
     QCOMPARE(window_->sourcePanel().choice().logPath, kFerrarisLog);
     window_->action(MainWindow::Action::Start)->trigger();

@@ -195,21 +195,30 @@ class TestWorkbenchScreenshots : public QObject {
     window.sourcePanel().setChoice(choice);
     save(window, prefix + QStringLiteral("1-setup.png"));
     const Session& session = window.controller().session();
-    // The third of the log's turns under way: the cube, the step list, the found start.
-    bool pictured = false;
+    // The found start (while the log moves before it, or as its still begins), then the
+    // third of the log's turns: the cube, the step list.
+    bool startPictured = false, pictured = false;
     connect(&session, &Session::guidanceChanged, this, [&](const Guidance& g) {
+      if (!startPictured && g.state == SessionState::InitialStill) {
+        startPictured = true;
+        QVERIFY2(g.instruction.contains(QStringLiteral("the filter's start at t = ")) ||
+                     g.instruction.contains(QStringLiteral("the still period the filter starts from")),
+                 qPrintable(g.instruction));
+        // Once the window has laid the folded set-up out, before the next batch.
+        QTimer::singleShot(0, &window, [&window, prefix]() { save(window, prefix + QStringLiteral("2-found-start.png")); });
+      }
       if (pictured || g.state != SessionState::Rotate || g.step != 3) return;
       pictured = true;
       QTimer::singleShot(300, &window, [&window, prefix]() {
         window.showResultTab(0);
-        save(window, prefix + QStringLiteral("2-turn-3.png"));
+        save(window, prefix + QStringLiteral("2-after-turn-3.png"));
       });
     });
     window.action(MainWindow::Action::Start)->trigger();
     QVERIFY2(window.problem().isEmpty(), qPrintable(window.problem()));
     QVERIFY(session.logPath() && session.logPath()->motions.size() >= 3);
     QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Results, 180000);
-    QVERIFY(pictured);
+    QVERIFY(startPictured && pictured);
     QTest::qWait(500);
     // One verdict: the banner's in the status bar; the step list is the log's turns.
     const QString verdict = window.findChild<ResultsPane*>()->verdictHeadline();
