@@ -83,9 +83,20 @@ class TestWorkbenchReplay : public QObject {
 
   // Problem 1: F5 on a recorded log with its spec answered "cannot plan".
   void aRecordedLogReplaysWithoutAPlan() {
+    // The live filter too starts at the found start: it failed at t = 3.12 s, "the log
+    // must start with the unit still".
+    bool liveFailed = false;
+    std::size_t liveSnapshots = 0;
+    connect(&window_->controller(), &SessionController::statusChanged, this, [&](const SessionStatus& status) {
+      liveFailed = liveFailed || status.health.phase == CalibrationFilter::Phase::Failed;
+    });
+    connect(&window_->controller(), &SessionController::snapshotsArrived, this,
+            [&](const SnapshotBatch& batch) { liveSnapshots += batch.size(); });
     replay(kFerrarisLog, kFerrarisSpec);
     const Session& session = window_->controller().session();
     QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Results, kReplayTimeoutMs);
+    QVERIFY(!liveFailed);
+    QVERIFY(liveSnapshots > 100);
     QVERIFY2(window_->problem().isEmpty(), qPrintable(window_->problem()));
     // It started where `imucal calibrate` does, without --start.
     QVERIFY(session.logPath());
