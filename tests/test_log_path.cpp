@@ -66,10 +66,13 @@ class TestLogPath : public QObject {
     }
     const PathAnalysis planned = analyzePath(plan.sequence, spec);
     const LogPathAnalysis found = analyzeLogPath(path, spec);
+    double worst = 0.0;
     for (int term = 0; term < spec.termCount(); ++term) {
       const double ratio = found.end.sigma(term) / planned.sigma(term);
-      QVERIFY2(std::abs(ratio - 1.0) < 0.05, qPrintable(QStringLiteral("%1: %2").arg(QLatin1String(kTermNames[term].data())).arg(ratio)));
+      worst = std::max(worst, std::abs(ratio - 1.0));
+      QVERIFY2(std::abs(ratio - 1.0) < 0.02, qPrintable(QStringLiteral("%1: %2").arg(QLatin1String(kTermNames[term].data())).arg(ratio)));
     }
+    qInfo("the log's path against its plan: every sigma within %.2f %%", 100.0 * worst);
     QCOMPARE(found.afterMotion.size(), path.motions.size());
     QCOMPARE(found.curve.times.front(), path.startTime);
     QCOMPARE(found.curve.times.back(), path.endTime);
