@@ -3,6 +3,7 @@
 // rejected with its line and field.
 
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QtTest>
@@ -112,6 +113,26 @@ class TestCalibrationResultReader : public QObject {
     QCOMPARE(file.stages.inflation, 2.5);
     QVERIFY(file.stages.mismatch());
     QCOMPARE(file.stages.findings.size(), std::size_t(1));
+  }
+
+  // The status judges each term at its inflated sigma (resultStatus), as the workbench,
+  // the report and the command line do: a degree of 11 at an inflation of 2.5 stands for
+  // 4.4, below Table 1's target of 10.
+  void theStatusJudgesEachTermAtItsInflatedSigma() {
+    const QJsonObject status =
+        QJsonDocument::fromJson(readAll(written_)).object().value(QStringLiteral("status")).toObject();
+    const CalibrationRun run = sampleRun();
+    const double target = SensorSpec::defaults().plan.targetObservability;
+    int belowOnlyInflated = 0;
+    for (int i = 0; i < kBaseTermCount; ++i) {
+      const double o = run.final.observability(i);
+      const char* expected = o < kNotObservableBelow ? "not_observable" : o / 2.5 >= target ? "at_target" : "below_target";
+      QVERIFY2(status.value(QLatin1String(expected)).toArray().contains(termKey(i)),
+               qPrintable(QStringLiteral("%1 (degree %2) is not %3").arg(termKey(i)).arg(o).arg(QLatin1String(expected))));
+      QCOMPARE(resultStatus(o, 2.5, target) == TermStatus::BelowTarget, QByteArray(expected) == "below_target");
+      belowOnlyInflated += o >= target && o / 2.5 < target ? 1 : 0;
+    }
+    QVERIFY(belowOnlyInflated >= 5);  // the case the inflation decides
   }
 
   void aFileWithoutStagesReadsAsOnePass() {

@@ -358,10 +358,6 @@
         <translation>传感器规格</translation>
     </message>
     <message>
-        <source>%1 %2 %3</source>
-        <translation>%1 %2 %3</translation>
-    </message>
-    <message>
         <source>Sensor: %1</source>
         <translation>传感器：%1</translation>
     </message>
@@ -548,6 +544,34 @@
     <message>
         <source>%1, no fixed point (the last moved a term by %2 σ)</source>
         <translation>%1，未达到不动点（最后一遍有误差项变化了 %2 σ）</translation>
+    </message>
+    <message>
+        <source>Model options</source>
+        <translation>模型选项</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>开启</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1，%2</translation>
+    </message>
+    <message>
+        <source>decided from the log</source>
+        <translation>由日志决定</translation>
+    </message>
+    <message>
+        <source>from the spec</source>
+        <translation>来自规格</translation>
+    </message>
+    <message>
+        <source>%1: %2 (%3)</source>
+        <translation>%1：%2（%3）</translation>
     </message>
 </context>
 <context>
@@ -1175,10 +1199,6 @@
         <translation>g 敏感度 (1σ)</translation>
     </message>
     <message>
-        <source>Rate error per g of specific force, each of the nine terms G: 0 leaves them out (21 terms, 30 filter states)</source>
-        <translation>每 g 比力引起的角速度误差，G 的九项各自的值：0 表示不含这些项（21 项，滤波器 30 个状态）</translation>
-    </message>
-    <message>
         <source>Carried while turning</source>
         <translation>转动时的搬移距离</translation>
     </message>
@@ -1225,6 +1245,100 @@
     <message>
         <source>custom</source>
         <translation>自定义</translation>
+    </message>
+    <message>
+        <source>normal gravity formula</source>
+        <translation>正常重力公式</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <source>Rate error per g of specific force, the prior 1σ of each of the nine terms G.
+auto: on where the still poses&apos; mean rates fit G f better than a bias alone, held out and by an F-test at 1 %; the prior from that fit.
+off: no G (21 terms, 30 filter states). A number: that prior.</source>
+        <translation>每 g 比力引起的角速度误差，G 的九项各自的先验 1σ。
+自动：当各静止姿态的平均角速度用 G f 拟合优于单独的零偏时（留一验证并经 1 % 的 F 检验）开启；先验取自该拟合。
+关闭：不含 G（21 项，滤波器 30 个状态）。数字：即该先验。</translation>
+    </message>
+    <message>
+        <source>Turned about a fixed centre (turntable, gimbal)</source>
+        <translation>绕固定中心转动（转台、云台）</translation>
+    </message>
+    <message>
+        <source>The unit turns about a fixed centre, as on a turntable or a gimbal, and is not carried. Unchecked: it is turned by hand and carried up to “Carried while turning” (0.3 m unless you say); a fixture that is lifted and set down is carried.</source>
+        <translation>器件绕固定中心转动（如转台或云台上），不被搬移。不勾选：用手转动，并可被搬移至多“转动时的搬移距离”（未指定时为 0.3 m）；被拿起再放下的夹具也算搬移。</translation>
+    </message>
+    <message>
+        <source>Rotation during holds</source>
+        <translation>持握时的转动</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s rotation rate while it holds the unit still, RMS per axis.
+auto: from the tilt the accelerometers see within the held poses beyond their noise (chi-square at 1 %).
+off: the unit rests. A number: that rate.</source>
+        <translation>手持器件静止时手的转动角速度，每轴均方根。
+自动：由加速度计在各静止姿态内看到的超出其噪声的倾斜决定（1 % 的卡方检验）。
+关闭：器件静止不动。数字：即该角速度。</translation>
+    </message>
+    <message>
+        <source>Local gravity</source>
+        <translation>当地重力</translation>
+    </message>
+    <message>
+        <source>The site&apos;s gravity where you know it (a gravity survey). Empty: the normal gravity formula at the latitude and height; the model check allows for its error (about 0.5 mm/s², more in mountains).</source>
+        <translation>已知时填写当地重力（重力测量值）。留空：按纬度和高度用正常重力公式；模型检验会计入其误差（约 0.5 mm/s²，山区更大）。</translation>
+    </message>
+    <message>
+        <source>Turn closure</source>
+        <translation>转动闭合</translation>
+    </message>
+    <message>
+        <source>The attitude 1σ a turn leaves per √(g·s) of specific force beyond gravity: hand turns that do not close.
+auto: from how far the motions between still poses miss the change of the gravity direction, on where a likelihood ratio against none passes its 1 % bound.
+off: turns close. A number: that 1σ.</source>
+        <translation>每 √(g·s) 超出重力的比力在一次转动后留下的姿态 1σ：不闭合的手动转动。
+自动：由静止姿态之间的运动与重力方向变化的偏差决定，当相对于无此项的似然比超过其 1 % 界限时开启。
+关闭：转动闭合。数字：即该 1σ。</translation>
+    </message>
+    <message>
+        <source>Noise from the log</source>
+        <translation>由日志测定噪声</translation>
+    </message>
+    <message>
+        <source>auto: the ARW and VRW of the first still period (Allan deviation at 1 s) where they differ from the spec&apos;s beyond what its length can tell.
+off: the spec&apos;s ARW and VRW as given.</source>
+        <translation>自动：当第一个静止段的 ARW 和 VRW（1 s 处的 Allan 偏差）与规格值的差异超出其长度所能分辨的范围时，采用测得值。
+关闭：按规格给出的 ARW 和 VRW。</translation>
+    </message>
+    <message>
+        <source>Hand motion</source>
+        <translation>手持运动</translation>
+    </message>
+    <message>
+        <source>“%1” is not “%2”, “%3” or a number</source>
+        <translation>“%1”不是“%2”、“%3”或数字</translation>
+    </message>
+    <message>
+        <source>must lie between %1 and %2</source>
+        <translation>必须在 %1 到 %2 之间</translation>
+    </message>
+    <message>
+        <source>must lie between %1 and %2, or be empty</source>
+        <translation>必须在 %1 到 %2 之间，或留空</translation>
+    </message>
+    <message>
+        <source>must lie between %1 and %2, or be 0</source>
+        <translation>必须在 %1 到 %2 之间，或为 0</translation>
     </message>
 </context>
 <context>
@@ -1344,6 +1458,42 @@
     <message>
         <source>Findings</source>
         <translation>发现</translation>
+    </message>
+    <message>
+        <source>“%1” = %2</source>
+        <translation>“%1” = %2</translation>
+    </message>
+    <message>
+        <source>try %1</source>
+        <translation>可尝试 %1</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>开启</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1，%2</translation>
+    </message>
+    <message>
+        <source>model option %1: %2</source>
+        <translation>模型选项 %1：%2</translation>
+    </message>
+    <message>
+        <source>info</source>
+        <translation>信息</translation>
+    </message>
+    <message>
+        <source>warning</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>错误</translation>
     </message>
 </context>
 <context>

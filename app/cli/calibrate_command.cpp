@@ -19,18 +19,21 @@ namespace imucal::cli {
 
 namespace {
 
-/// The result table in display units, each term with what the log says about it; with
-/// a truth file (a simulated log), the truth, the relative error and the error in sigmas
-/// as in the paper's Table 2.
-void printResult(const CalibrationRun& run, const SensorSpec& spec, const std::optional<TermVector>& truth) {
+/// The result table in display units, each term with what the log says about it, judged
+/// at its inflated sigma as the result file's status (io::resultStatus); with a truth
+/// file (a simulated log), the truth, the relative error and the error in sigmas as in
+/// the paper's Table 2.
+void printResult(const CalibrationRun& run, double inflation, const SensorSpec& spec,
+                 const std::optional<TermVector>& truth) {
   std::printf("\n  term   %12s %10s  %-7s %6s", "estimate", "1-sigma", "unit", "obs");
   if (truth) std::printf(" %12s %9s %8s", "truth", "rel. err", "err/sig");
   std::printf("\n");
   const PlanTarget target(spec);
+  const TermVector degree = io::resultDegree(run.final.observability, inflation);
   for (int i = 0; i < spec.termCount(); ++i) {
     const units::Unit& unit = termDisplayUnit(i);
-    const double o = run.final.observability(i);
-    const io::TermStatus status = io::termStatus(o, target.degree()(i));
+    const double o = degree(i);
+    const io::TermStatus status = io::resultStatus(run.final.observability(i), inflation, target.degree()(i));
     const char* verdict = status == io::TermStatus::AtTarget      ? ""
                           : status == io::TermStatus::BelowTarget ? "  below target"
                                                                   : "  NOT OBSERVABLE in this log: sigma stays near the prior";
@@ -44,6 +47,10 @@ void printResult(const CalibrationRun& run, const SensorSpec& spec, const std::o
     }
     std::printf("%s\n", verdict);
   }
+  if (inflation > 1.0)
+    std::printf("\n  the model does not fit: each 1-sigma is the filter's times %.2f, and obs is the filter's "
+                "degree over that\n",
+                inflation);
   if (truth) {
     const int n = spec.termCount();
     const double nees = inSigmas(run.final.estimate - *truth, run.final.sigma).squaredNorm();
@@ -106,7 +113,7 @@ int runCalibrate(const QStringList& arguments) {
     io::writeCalibrationResult(outPath, calibration, calibration.spec, logPath);
     std::printf("  result -> %s\n", outPath.c_str());
     const SensorSpec& inForce = calibration.spec;
-    printResult(run, inForce, truth);
+    printResult(run, calibration.check.inflation, inForce, truth);
     const std::vector<int> unobservable = io::notObservableTerms(run.final.observability, inForce.termCount());
     if (!unobservable.empty())
       std::fprintf(stderr,

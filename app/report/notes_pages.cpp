@@ -1,11 +1,13 @@
 // What the numbers rest on and what the run flagged: the heading and where it came
-// from, the noise inflation while turning, the measurement model, the filter's events,
-// turns seen against turns planned, and the discrete calibration's notes.
+// from, the noise inflation while turning, the measurement model, the model options and
+// what decided each, the filter's events, turns seen against turns planned, and the
+// discrete calibration's notes.
 #include <cmath>
 
 #include "imucal/model/earth.h"
 #include "imucal/model/units.h"
 #include "imucal/widgets/display_text.h"
+#include "imucal/widgets/spec_fields.h"
 #include "report/report_sections.h"
 #include "report/report_text.h"
 #include "report/report_verdict.h"
@@ -64,6 +66,22 @@ void paintMeasurementModel(ReportCanvas& canvas, const ReportInput& input) {
                    TextStyle::Body, 3.0);
 }
 
+/// What the log decided of each model option (DESIGN.md section 13), and what the spec
+/// set itself: the option by its field's name, on or off with the value in force, and the
+/// evidence of the test.
+void paintModelOptions(ReportCanvas& canvas, const ReportInput& input) {
+  const std::vector<ModelDecision>& decisions = input.stages.decisions;
+  if (decisions.empty()) return;  // a result written before the options were decided
+  canvas.paragraph(Report::tr("Model options"), TextStyle::TableHeader);
+  for (const ModelDecision& d : decisions) {
+    QString state = d.on ? Report::tr("on") : Report::tr("off");
+    if (d.on && !d.value.empty()) state = Report::tr("%1, %2").arg(state, QString::fromStdString(d.value));
+    const QString origin = d.automatic ? Report::tr("decided from the log") : Report::tr("from the spec");
+    canvas.paragraph(Report::tr("%1: %2 (%3)").arg(widgets::specFieldName(d.key), state, origin), TextStyle::Body, 3.0);
+    canvas.paragraph(widgets::withFieldNames(QString::fromStdString(d.evidence)), TextStyle::Small, 8.0);
+  }
+}
+
 void paintEvents(ReportCanvas& canvas, const ReportInput& input) {
   canvas.paragraph(Report::tr("What the filter reported"), TextStyle::TableHeader);
   for (const FilterEvent& e : input.run.events)
@@ -116,6 +134,8 @@ void paintNotesPages(ReportCanvas& canvas, const ReportInput& input) {
   paintHeading(canvas, input);
   canvas.skip(2.0);
   paintMeasurementModel(canvas, input);
+  canvas.skip(2.0);
+  paintModelOptions(canvas, input);
   canvas.skip(2.0);
   paintEvents(canvas, input);
   canvas.skip(2.0);

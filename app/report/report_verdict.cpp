@@ -21,16 +21,6 @@ Verdict resultVerdict(const TermVector& observability, double inflation, const P
   return verdict;
 }
 
-TermVector resultDegree(const TermVector& observability, double inflation) {
-  return inflation > 1.0 ? TermVector(observability / inflation) : observability;
-}
-
-TermStatus resultStatus(double observability, double inflation, double required) {
-  const TermStatus filter = io::termStatus(observability, required);
-  if (filter == TermStatus::NotObservable || !(inflation > 1.0)) return filter;
-  return observability / inflation >= required ? TermStatus::AtTarget : TermStatus::BelowTarget;
-}
-
 QString termStatusText(TermStatus status) {
   switch (status) {
     case TermStatus::AtTarget: return Report::tr("at target");

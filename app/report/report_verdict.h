@@ -22,14 +22,10 @@ struct Verdict {
 
 Verdict verdictOf(const TermVector& observability, const PlanTarget& target);
 
-/// The degree a result's sigma stands for: the filter's degree over the model check's
-/// inflation (an inflated sigma is prior / (degree / inflation)).
-TermVector resultDegree(const TermVector& observability, double inflation);
-/// A result's term: not observable where the filter's degree says the log leaves it at
-/// its prior; else at or below its `required` degree by resultDegree, so that a term
-/// whose inflated sigma misses its target is below it. The report and the workbench judge
-/// a result by this one rule.
-TermStatus resultStatus(double observability, double inflation, double required);
+/// A result's degree and term status at its inflated sigma: the one rule of the result
+/// file, the command line, the workbench and the report (calibration_result_json.h).
+using io::resultDegree;
+using io::resultStatus;
 /// The verdict on a result (resultStatus per term).
 Verdict resultVerdict(const TermVector& observability, double inflation, const PlanTarget& target);
 

@@ -121,13 +121,7 @@ void paintSpec(ReportCanvas& canvas, const ReportInput& input) {
     for (; k < fields.size() && fields[k].group == group; ++k) {
       const widgets::SpecField& field = fields[k];
       const QString label = QCoreApplication::translate("imucal::widgets::SpecPanel", field.label);
-      const double value = field.displayValue(input.spec);
-      if (field.zeroMeans && value == 0.0)
-        entries << Report::tr("%1 %2").arg(label, QCoreApplication::translate("imucal::widgets::SpecPanel", field.zeroMeans));
-      else
-        entries << Report::tr("%1 %2 %3")
-                       .arg(label, specNumberText(value, input.locale), widgets::unitText(field.unit))
-                       .trimmed();
+      entries << Report::tr("%1 %2").arg(label, widgets::specValueText(field, input.spec, input.locale));
     }
     canvas.paragraph(QCoreApplication::translate("imucal::widgets::SpecPanel", widgets::specGroupTitle(group)),
                      TextStyle::TableHeader);

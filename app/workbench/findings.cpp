@@ -15,9 +15,12 @@ namespace imucal::workbench {
 
 namespace {
 
-const char* const kContext = "imucal::workbench::FindingsPanel";
+/// The words of the findings, translated in the Findings tab's context.
+class FindingsText {
+  Q_DECLARE_TR_FUNCTIONS(imucal::workbench::FindingsPanel)
+};
 
-/// A value to try, rounded up to `digits` significant digits (a prior a little wider
+/// A value to try, rounded up to `digits` significant digits (a figure a little wider
 /// than the evidence, and a number a user would type).
 double roundedUp(double value, int digits) {
   if (!(value > 0.0)) return value;
@@ -25,26 +28,28 @@ double roundedUp(double value, int digits) {
   return std::ceil(value * scale - 1e-9) / scale;
 }
 
-/// A carried unit's reach to try: a hand moves a unit this far between poses on a bench
-/// (README, "A unit carried between poses").
-constexpr double kCarryToTry = 0.3;  ///< m
-/// The g-sensitivity prior to try: this many times the pose rates the model leaves
-/// unexplained, per g (a 1-sigma prior that holds them at three sigma).
-constexpr double kGSensitivityMargin = 3.0;
-constexpr double kGSensitivityLeast = 0.01;  ///< deg/s/g
+/// The word of the spec file that lets the log decide (sensor_spec_json.h).
+const QString kAuto = QStringLiteral("auto");
 
-/// "“Gyroscope › g-sensitivity (1σ)” = 0.05 °/s/g" for each change.
+/// A change's value as the user reads it: a number with its field's unit, "auto" or
+/// "off" in the panel's words, "yes" or "no" for a check box.
+QString valueText(const SpecChange& c) {
+  const widgets::SpecField* field = widgets::specFieldOf(c.key);
+  if (c.value.isBool()) return widgets::flagText(c.value.toBool());
+  if (c.value.isDouble())
+    return QStringLiteral("%1 %2")
+        .arg(widgets::significantText(c.value.toDouble(), 2), field ? widgets::unitText(field->unit) : QString())
+        .trimmed();
+  const QString word = c.value.toString();
+  return widgets::isAutoText(word) ? widgets::autoText() : widgets::isOffText(word) ? widgets::offText() : word;
+}
+
+/// "try “Hand motion › Rotation during holds” = auto, ..." for the changes.
 QString changesText(const std::vector<SpecChange>& changes) {
   QStringList parts;
-  for (const SpecChange& c : changes) {
-    const widgets::SpecField* field = widgets::specFieldOf(c.key);
-    const QString value = c.value.isDouble() ? widgets::significantText(c.value.toDouble(), 2) : c.value.toString();
-    const QString unit = field ? widgets::unitText(field->unit) : QString();
-    parts << QCoreApplication::translate(kContext, "“%1” = %2 %3")
-                 .arg(widgets::specFieldName(c.key), value, unit)
-                 .trimmed();
-  }
-  return QCoreApplication::translate(kContext, "try %1").arg(parts.join(QStringLiteral(", ")));
+  for (const SpecChange& c : changes)
+    parts << FindingsText::tr("“%1” = %2").arg(widgets::specFieldName(c.key), valueText(c));
+  return FindingsText::tr("try %1").arg(parts.join(QStringLiteral(", ")));
 }
 
 std::optional<FindingAction> actionOf(std::vector<SpecChange> changes) {
@@ -52,23 +57,46 @@ std::optional<FindingAction> actionOf(std::vector<SpecChange> changes) {
   return FindingAction{changesText(changes), std::move(changes)};
 }
 
-SpecChange gSensitivityToTry(const ModelCheck& check) {
-  const double perG = check.stills.rateRms / units::kDeg;  // deg/s at 1 g
-  return {"gyro.g_sensitivity_deg_s_g", std::max(kGSensitivityLeast, roundedUp(kGSensitivityMargin * perG, 1))};
+/// "auto" for an option the spec turned off (a number the user gave stays).
+void offerAuto(std::vector<SpecChange>& changes, const char* key, OptionSetting setting) {
+  if (setting == OptionSetting::Off) changes.push_back({key, kAuto});
+}
+
+/// A hand session for a unit the spec says turns about a fixed centre; the hand's carry
+/// where a hand session had none.
+void offerCarry(std::vector<SpecChange>& changes, const SensorSpec& inForce) {
+  if (inForce.handMotion.fixedCentre) changes.push_back({"hand_motion.fixed_centre", false});
+  if (!inForce.carried()) changes.push_back({"hand_motion.carry_m", kHandCarry});
+}
+
+/// Whether an event is one of the calibration's words on a model option (unit_calibration.cpp
+/// writes "model option " + ModelDecision::text(), and again where a pass sized one anew):
+/// the decisions themselves are listed instead, once each.
+bool isDecisionEvent(const FilterEvent& e) {
+  return e.severity == FilterEvent::Severity::Info && e.message.rfind("model option ", 0) == 0;
 }
 
 }  // namespace
 
-QString severityText(FilterEvent::Severity severity) {
-  switch (severity) {
-    case FilterEvent::Severity::Info: return QCoreApplication::translate(kContext, "info");
-    case FilterEvent::Severity::Warning: return QCoreApplication::translate(kContext, "warning");
-    case FilterEvent::Severity::Error: break;
-  }
-  return QCoreApplication::translate(kContext, "error");
+QString decisionText(const ModelDecision& d) {
+  QString head = QStringLiteral("“%1” %2").arg(widgets::specFieldName(d.key),
+                                             d.on ? FindingsText::tr("on")
+                                                  : FindingsText::tr("off"));
+  if (d.on && !d.value.empty()) head = FindingsText::tr("%1, %2").arg(head, QString::fromStdString(d.value));
+  return FindingsText::tr("model option %1: %2")
+      .arg(head, widgets::withFieldNames(QString::fromStdString(d.evidence)));
 }
 
-std::optional<FindingAction> actionFor(const ModelCheck& check, std::size_t index, const SensorSpec& spec) {
+QString severityText(FilterEvent::Severity severity) {
+  switch (severity) {
+    case FilterEvent::Severity::Info: return FindingsText::tr("info");
+    case FilterEvent::Severity::Warning: return FindingsText::tr("warning");
+    case FilterEvent::Severity::Error: break;
+  }
+  return FindingsText::tr("error");
+}
+
+std::optional<FindingAction> actionFor(const ModelCheck& check, std::size_t index, const SensorSpec& inForce) {
   // The checks that failed, in the order checkModel writes their findings.
   enum class Check { Noise, Stills, Innovations };
   std::vector<Check> failed;
@@ -79,7 +107,11 @@ std::optional<FindingAction> actionFor(const ModelCheck& check, std::size_t inde
   std::vector<SpecChange> changes;
   switch (failed[index]) {
     case Check::Noise: {
-      // The measured noise, where it is beyond the limit either way.
+      if (inForce.filter.noiseSetting == OptionSetting::Off) {
+        changes.push_back({"filter.noise", kAuto});
+        break;
+      }
+      // The log decided, and the check still finds the noise apart: the measured figures.
       const NoiseCheck& n = check.noise;
       const auto apart = [](double ratio) { return ratio > kNoiseRatioLimit || ratio * kNoiseRatioLimit < 1.0; };
       if (n.measured && apart(n.gyroRatio))
@@ -89,21 +121,43 @@ std::optional<FindingAction> actionFor(const ModelCheck& check, std::size_t inde
       break;
     }
     case Check::Stills:
-      if (!spec.hasGSensitivity()) changes.push_back(gSensitivityToTry(check));
+      // The rates' part: what the model has only with its option (model_check.cpp's
+      // rateCauses). The gravity norms' part has no option to offer: the finding names
+      // the site's gravity, a number only the user can know.
+      if (check.stills.rate.exceeded()) {
+        offerAuto(changes, "hand_motion.hold_rate_deg_s", inForce.handMotion.holdRateSetting);
+        offerAuto(changes, "gyro.g_sensitivity_deg_s_g", inForce.gyro.gSensitivitySetting);
+        offerAuto(changes, "filter.turn_closure_deg", inForce.filter.turnClosureSetting);
+      }
       break;
-    case Check::Innovations:
-      if (!spec.carried()) changes.push_back({"hand_motion.carry_m", kCarryToTry});
-      // The stills' finding offers G already where it fired.
-      if (!spec.hasGSensitivity() && !check.stills.test.exceeded()) changes.push_back(gSensitivityToTry(check));
+    case Check::Innovations:  // innovationCauses
+      offerCarry(changes, inForce);
+      offerAuto(changes, "gyro.g_sensitivity_deg_s_g", inForce.gyro.gSensitivitySetting);
+      offerAuto(changes, "filter.turn_closure_deg", inForce.filter.turnClosureSetting);
       break;
   }
   return actionOf(changes);
 }
 
-std::vector<Finding> findingsOf(const UnitCalibration& calibration, const SensorSpec& spec, double logStart) {
+std::vector<Finding> findingsOf(const UnitCalibration& calibration, double logStart) {
   std::vector<Finding> findings;
   const ModelCheck& check = calibration.check;
+  bool decisionsListed = false;
   for (const FilterEvent& e : calibration.run.events) {
+    if (isDecisionEvent(e)) {
+      // Where the calibration first spoke of them, each option the log decided, as decided last.
+      if (decisionsListed) continue;
+      decisionsListed = true;
+      for (const ModelDecision& d : calibration.decisions) {
+        if (!d.automatic) continue;
+        Finding f;
+        f.timed = false;
+        f.severity = FilterEvent::Severity::Info;
+        f.text = decisionText(d);
+        findings.push_back(f);
+      }
+      continue;
+    }
     Finding f;
     f.t = e.t;
     f.timed = e.t > logStart;
@@ -112,7 +166,7 @@ std::vector<Finding> findingsOf(const UnitCalibration& calibration, const Sensor
     f.text = widgets::withFieldNames(QString::fromStdString(e.message));
     const auto found = std::find(check.findings.begin(), check.findings.end(), e.message);
     if (found != check.findings.end())
-      f.action = actionFor(check, static_cast<std::size_t>(found - check.findings.begin()), spec);
+      f.action = actionFor(check, static_cast<std::size_t>(found - check.findings.begin()), calibration.spec);
     findings.push_back(f);
   }
   // What the stages found that is no event (CalibrationStages::findings: where decisions

@@ -5,9 +5,10 @@
 // option explains, what to change (the field's name and a value to try), which one click
 // applies to the same log.
 //
-// A finding is generic: any event is one, its action optional. Decisions the calibration
-// makes itself (the spec's `auto` options) arrive as events of the run and show the same
-// way; where one comes with a change to try, actionFor() is the one place that says so.
+// A finding is generic: any event is one, its action optional. The decisions the
+// calibration makes itself (the spec's `auto` options, UnitCalibration::decisions) show
+// as one note each, the option named by its field; where a finding comes with a change to
+// try, actionFor() is the one place that says so.
 
 #include <QJsonValue>
 #include <QString>
@@ -28,7 +29,7 @@ struct SpecChange {
 
 /// What to do about a finding: in the user's words, and the changes it makes.
 struct FindingAction {
-  QString text;  ///< "try “Gyroscope › g-sensitivity (1σ)” = 0.05 °/s/g"
+  QString text;  ///< "try “Gyroscope › g-sensitivity (1σ)” = auto"
   std::vector<SpecChange> changes;
 };
 
@@ -42,19 +43,25 @@ struct Finding {
   std::optional<FindingAction> action;
 };
 
-/// The findings of a finished calibration of `spec`: its events in time order, each model
-/// mismatch with its action, and what its stages found that is no event (stagesOf's
-/// findings). The stages' events carry the log's first time, `logStart`: they are of the
-/// whole run.
-std::vector<Finding> findingsOf(const UnitCalibration& calibration, const SensorSpec& spec, double logStart);
+/// The findings of a finished calibration: its events in time order, each model mismatch
+/// with its action (for the spec in force, calibration.spec), each model option the log
+/// decided once, and what its stages found that is no event (stagesOf's findings). The
+/// stages' events carry the log's first time, `logStart`: they are of the whole run.
+std::vector<Finding> findingsOf(const UnitCalibration& calibration, double logStart);
 /// The live filter's warnings and errors so far.
 std::vector<Finding> liveFindings(const std::vector<FilterEvent>& events);
 /// The log reader's warnings (io::ImuLog::warnings).
 std::vector<Finding> logFindings(const std::vector<std::string>& warnings);
 
 /// What to change for the model check's finding `index` (in ModelCheck::findings), if a
-/// spec option explains it.
-std::optional<FindingAction> actionFor(const ModelCheck& check, std::size_t index, const SensorSpec& spec);
+/// spec option explains it: `inForce` is the spec the calibration ran with
+/// (UnitCalibration::spec). An option the spec turned off is offered "auto" (the log
+/// decides); a unit taken about a fixed centre, a hand session.
+std::optional<FindingAction> actionFor(const ModelCheck& check, std::size_t index, const SensorSpec& inForce);
+
+/// A model option the log decided, as the Findings tab lists it: "model option
+/// “Gyroscope › g-sensitivity (1σ)” off: G f does not explain ...".
+QString decisionText(const ModelDecision& decision);
 
 /// `spec` with `changes` made, read back as a spec file is (throws io::InputError where
 /// a value is refused).

@@ -654,7 +654,7 @@ void MainWindow::showHealth(const SessionStatus& status) {
 void MainWindow::showFindings() {
   std::vector<Finding> findings = logFindings(logWarnings_);
   const std::vector<Finding> run = controller_.result()
-                                       ? findingsOf(*controller_.result(), controller_.session().spec(),
+                                       ? findingsOf(*controller_.result(),
                                                     controller_.samples().empty() ? 0.0
                                                                                   : controller_.samples().front().t)
                                        : liveFindings(controller_.status().health.events);

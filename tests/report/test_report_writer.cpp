@@ -3,6 +3,7 @@
 // a path that cannot be written throws and leaves nothing.
 #include <QDir>
 #include <QFile>
+#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -43,6 +44,14 @@ report::ReportInput smallInput() {
   return input;
 }
 
+/// The text of a PDF (pdftotext), on one line.
+QString pdfText(const QString& path) {
+  QProcess pdftotext;
+  pdftotext.start(QStringLiteral("pdftotext"), {path, QStringLiteral("-")});
+  if (!pdftotext.waitForFinished(60000)) return {};
+  return QString::fromUtf8(pdftotext.readAllStandardOutput()).simplified();
+}
+
 }  // namespace
 
 class TestReportWriter : public QObject {
@@ -64,6 +73,30 @@ class TestReportWriter : public QObject {
     const QByteArray bytes = file.readAll();
     QVERIFY(bytes.startsWith("%PDF"));
     QCOMPARE(bytes.count("/Type /Page\n") + bytes.count("/Type /Page\r") + bytes.count("/Type /Page "), pages);
+  }
+
+  // What the log decided of each model option, and what the spec set itself (DESIGN.md
+  // section 13), each with its evidence.
+  void listsTheModelOptionsWithTheirEvidence() {
+    report::ReportInput input = smallInput();
+    input.stages.decisions = {
+        {"filter.noise", "noise from the log", true, true, {}, "the first still period (60.0 s) measures ARW 0.6 deg/sqrt(h)"},
+        {"hand_motion.hold_rate_deg_s", "rotation during holds", true, true, "0.0479 deg/s RMS per axis",
+         "the accelerometers see the unit tilt within its 20 held poses beyond their noise"},
+        {"gyro.g_sensitivity_deg_s_g", "g-sensitivity", true, false, {},
+         "G f does not explain the pose means beyond a bias: -12 % held out"},
+        {"filter.turn_closure_deg", "turn closure", false, false, {}, "the spec leaves it out"}};
+    const QString path = dir_.filePath(QStringLiteral("options.pdf"));
+    report::writeReportPdf(input, path);
+    const QString text = pdfText(path);
+    QVERIFY2(text.contains(QStringLiteral("Model options")), qPrintable(text.right(3000)));
+    for (const QString& line :
+         {QStringLiteral("Filter › Noise from the log: on (decided from the log)"),
+          QStringLiteral("Hand motion › Rotation during holds: on, 0.0479 deg/s RMS per axis (decided from the log)"),
+          QStringLiteral("the accelerometers see the unit tilt within its 20 held poses beyond their noise"),
+          QStringLiteral("Gyroscope › g-sensitivity (1σ): off (decided from the log)"),
+          QStringLiteral("Filter › Turn closure: off (from the spec) the spec leaves it out")})
+      QVERIFY2(text.contains(line), qPrintable(line + QStringLiteral("\n in: ") + text.right(3000)));
   }
 
   void anUnwritablePathThrowsAndLeavesNothing() {

@@ -1,5 +1,6 @@
 // The sensor spec panel: presets, edits through the editors, what it rejects and how it
 // says so, and spec files loaded, edited and saved.
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFile>
 #include <QGroupBox>
@@ -329,6 +330,148 @@ class TestSpecPanel : public QObject {
     emit presets->activated(2);
     QCOMPARE(changed.count(), 1);
     QCOMPARE(io::sensorSpecToJson(panel_->spec()), io::sensorSpecToJson(table3()));
+  }
+
+  // The model options of DESIGN.md section 13: "auto", "off" or a number, each into its
+  // setting and value in force, as the spec file reads them.
+  void aModelOptionIsTypedAsAutoOffOrANumber_data() {
+    QTest::addColumn<QString>("key");
+    QTest::addColumn<double>("unitToSi");
+    QTest::newRow("g-sensitivity") << "gyro.g_sensitivity_deg_s_g" << units::kDegPerSecond / units::kG;
+    QTest::newRow("turn closure") << "filter.turn_closure_deg" << units::kDeg;
+    QTest::newRow("rotation during holds") << "hand_motion.hold_rate_deg_s" << units::kDegPerSecond;
+  }
+
+  void aModelOptionIsTypedAsAutoOffOrANumber() {
+    QFETCH(QString, key);
+    QFETCH(double, unitToSi);
+    const widgets::SpecField* field = widgets::specFieldOf(key.toStdString());
+    QVERIFY(field);
+    const auto setting = [&] { return field->settingOf(panel_->spec()); };
+    const auto value = [&] { return field->displayValue(panel_->spec()) * unitToSi; };
+    QLineEdit* edit = editor(key);
+    QCOMPARE(edit->text(), QStringLiteral("auto"));  // Table 1 leaves it to the log
+    QCOMPARE(setting(), OptionSetting::Auto);
+    QVERIFY2(edit->toolTip().contains(QStringLiteral("auto: ")), qPrintable(edit->toolTip()));
+    QSignalSpy changed(panel_.get(), &SpecPanel::specChanged);
+
+    typeInto(edit, QStringLiteral("0.05"));
+    QCOMPARE(setting(), OptionSetting::Value);
+    QCOMPARE(value(), 0.05 * unitToSi);
+    typeInto(edit, QStringLiteral("off"));
+    QCOMPARE(setting(), OptionSetting::Off);
+    QCOMPARE(value(), 0.0);
+    QCOMPARE(edit->text(), QStringLiteral("off"));
+    typeInto(edit, QStringLiteral("Auto"));
+    QCOMPARE(setting(), OptionSetting::Auto);
+    QCOMPARE(edit->text(), QStringLiteral("auto"));
+    typeInto(edit, QStringLiteral("0"));  // 0 is off, as in the file
+    QCOMPARE(setting(), OptionSetting::Off);
+    QCOMPARE(edit->text(), QStringLiteral("off"));
+    QCOMPARE(changed.count(), 4);
+
+    typeInto(edit, QStringLiteral("sometimes"));
+    QCOMPARE(panel_->problems().size(), 1);
+    QVERIFY2(panel_->problems().front().contains(QStringLiteral("is not “auto”, “off” or a number")),
+             qPrintable(panel_->problems().front()));
+    QCOMPARE(setting(), OptionSetting::Off);
+    typeInto(edit, QStringLiteral("-1"));
+    QVERIFY2(panel_->problems().front().contains(QStringLiteral("must not be negative")),
+             qPrintable(panel_->problems().front()));
+    typeInto(edit, QStringLiteral("0.2"));
+    QVERIFY(panel_->problems().isEmpty());
+
+    // The spec file says what the panel says.
+    io::testing::FixtureFolder folder;
+    const std::string saved = folder.path(QStringLiteral("options.json"));
+    QVERIFY(panel_->saveFile(QString::fromStdString(saved)));
+    const SensorSpec readBack = io::readSensorSpec(saved);
+    QCOMPARE(field->settingOf(readBack), OptionSetting::Value);
+    QCOMPARE(field->displayValue(readBack), 0.2);
+    // An option the log decided shows "auto", not the value it came to.
+    SensorSpec decided = panel_->spec();
+    *field->setting(decided) = OptionSetting::Auto;
+    field->setDisplayValue(decided, 0.07);
+    panel_->setSpec(decided);
+    QCOMPARE(edit->text(), QStringLiteral("auto"));
+  }
+
+  void theNoiseFromTheLogIsAutoOrOff() {
+    auto* noise = panel_->findChild<QComboBox*>(QStringLiteral("filter.noise"));
+    QVERIFY(noise);
+    QCOMPARE(noise->currentText(), QStringLiteral("auto"));
+    QVERIFY(noise->toolTip().contains(QStringLiteral("Allan deviation")));
+    QSignalSpy changed(panel_.get(), &SpecPanel::specChanged);
+    noise->setCurrentIndex(noise->findText(QStringLiteral("off")));
+    emit noise->activated(noise->currentIndex());
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(panel_->spec().filter.noiseSetting, OptionSetting::Off);
+    panel_->setSpec(table3());
+    QCOMPARE(noise->currentText(), QStringLiteral("auto"));
+  }
+
+  void aFixedCentreIsNotCarried() {
+    auto* fixed = panel_->findChild<QCheckBox*>(QStringLiteral("hand_motion.fixed_centre"));
+    QVERIFY(fixed);
+    QCOMPARE(fixed->text(), QStringLiteral("Turned about a fixed centre (turntable, gimbal)"));
+    QVERIFY(fixed->isChecked());  // Table 1: the paper's simulation
+    QLineEdit* carry = editor(QStringLiteral("hand_motion.carry_m"));
+    QVERIFY(!carry->isEnabled());
+    QSignalSpy changed(panel_.get(), &SpecPanel::specChanged);
+    fixed->click();  // by hand: a hand's carry
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(!panel_->spec().handMotion.fixedCentre);
+    QCOMPARE(panel_->spec().handMotion.carry, kHandCarry);
+    QVERIFY(carry->isEnabled());
+    QCOMPARE(carry->text(), QStringLiteral("0.3"));
+    typeInto(carry, QStringLiteral("0.1"));
+    fixed->click();
+    QVERIFY(panel_->spec().handMotion.fixedCentre);
+    QCOMPARE(panel_->spec().handMotion.carry, 0.0);
+    QVERIFY(!carry->isEnabled());
+    // What the file reads back (a fixed centre with a carry is refused there).
+    io::testing::FixtureFolder folder;
+    const std::string saved = folder.path(QStringLiteral("fixed.json"));
+    QVERIFY(panel_->saveFile(QString::fromStdString(saved)));
+    QVERIFY(io::readSensorSpec(saved).handMotion.fixedCentre);
+    panel_->setSpec(table3());
+    QVERIFY(!fixed->isChecked());
+    QVERIFY(carry->isEnabled());
+  }
+
+  void theSitesGravityIsOptional() {
+    QLineEdit* gravity = editor(QStringLiteral("site.gravity_m_s2"));
+    QCOMPARE(gravity->text(), QString());
+    QCOMPARE(gravity->placeholderText(), QStringLiteral("normal gravity formula"));
+    typeInto(gravity, QStringLiteral("9.7963"));
+    QCOMPARE(panel_->spec().site.gravity, 9.7963);
+    QCOMPARE(panel_->spec().gravity(), 9.7963);
+    typeInto(gravity, QStringLiteral("9.5"));  // beyond what the file reads
+    QCOMPARE(panel_->problems().size(), 1);
+    QVERIFY2(panel_->problems().front().contains(QStringLiteral("must lie between 9.7 and 9.9, or be empty")),
+             qPrintable(panel_->problems().front()));
+    QCOMPARE(panel_->spec().site.gravity, 9.7963);
+    typeInto(gravity, QString());
+    QVERIFY(panel_->problems().isEmpty());
+    QCOMPARE(panel_->spec().site.gravity, 0.0);
+    QCOMPARE(gravity->text(), QString());
+  }
+
+  void everyNewFieldNamesItsKeyInTheUsersWords() {
+    const std::pair<const char*, const char*> names[] = {
+        {"gyro.g_sensitivity_deg_s_g", "Gyroscope › g-sensitivity (1σ)"},
+        {"filter.turn_closure_deg", "Filter › Turn closure"},
+        {"hand_motion.hold_rate_deg_s", "Hand motion › Rotation during holds"},
+        {"filter.noise", "Filter › Noise from the log"},
+        {"hand_motion.fixed_centre", "Hand motion › Turned about a fixed centre (turntable, gimbal)"},
+        {"hand_motion.carry_m", "Hand motion › Carried while turning"},
+        {"site.gravity_m_s2", "Site › Local gravity"},
+    };
+    for (const auto& [key, name] : names) {
+      QCOMPARE(widgets::specFieldName(key), QString::fromUtf8(name));
+      const QString text = widgets::withFieldNames(QStringLiteral("set %1 to \"auto\"").arg(QLatin1String(key)));
+      QCOMPARE(text, QStringLiteral("set “%1” to \"auto\"").arg(QString::fromUtf8(name)));
+    }
   }
 
   void everyReasonOfTheCoreIsMarkedForTranslation() {

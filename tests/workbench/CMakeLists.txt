@@ -6,6 +6,7 @@ imucal_add_test(test_workbench_end_to_end LIBS imucal::workbench)
 imucal_add_test(test_workbench_problems LIBS imucal::workbench)
 imucal_add_test(test_workbench_replay LIBS imucal::workbench)
 imucal_add_test(test_results_pane LIBS imucal::workbench)
+imucal_add_test(test_findings LIBS imucal::workbench)
 imucal_add_test(test_serial_source LIBS imucal::workbench)
 target_link_libraries(test_serial_source PRIVATE util)  # openpty
 imucal_add_test(test_session_folder LIBS imucal::workbench)

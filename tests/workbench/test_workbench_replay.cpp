@@ -31,8 +31,10 @@
 #include "imucal/widgets/log_import_dialog.h"
 #include "imucal/widgets/observability_plot.h"
 #include "imucal/widgets/plan_table_model.h"
+#include "imucal/widgets/spec_fields.h"
 #include "imucal/widgets/spec_panel.h"
 #include "window_support.h"
+#include "workbench/findings.h"
 #include "workbench/findings_panel.h"
 #include "workbench/guidance_panel.h"
 #include "workbench/plan_panel.h"
@@ -181,37 +183,93 @@ class TestWorkbenchReplay : public QObject {
              qPrintable(banner));
   }
 
-  // Problem 4: "model does not fit" only in a tooltip, no action, no warnings list.
+  // Problem 4: "model does not fit" only in a tooltip, no action, no warnings list; and
+  // issue 22: with every model option off, the findings offer "auto" for what explains
+  // them, and one click calibrates the same log again with it.
   void theFindingsListEveryWarningWithWhatToTry() {
-    replay(kMpuLog, kMpuSpec);
+    replay(kMpuLog, mpuSpecWithEveryOptionOff());
     QTRY_VERIFY_WITH_TIMEOUT(window_->controller().result().has_value(), kReplayTimeoutMs);
     const FindingsPanel& panel = window_->findingsPanel();
     const UnitCalibration& result = *window_->controller().result();
+    QVERIFY(result.check.mismatch());
     int warnings = 0;
     for (const FilterEvent& e : result.run.events) warnings += e.severity == FilterEvent::Severity::Warning ? 1 : 0;
     int listed = 0;
     for (const Finding& f : panel.findings())
       listed += f.severity == FilterEvent::Severity::Warning && f.origin == Finding::Origin::Calibration ? 1 : 0;
     QCOMPARE(listed, warnings);
-    QVERIFY(warnings >= 5);
-    // A mismatch says what to change in the field's words, with a value, and a button.
-    const auto with = std::find_if(panel.findings().begin(), panel.findings().end(),
-                                   [](const Finding& f) { return f.action.has_value(); });
-    QVERIFY(with != panel.findings().end());
-    QVERIFY2(with->action->text.contains(QStringLiteral("“Gyroscope › ")) && with->action->text.contains(QStringLiteral("=")),
-             qPrintable(with->action->text));
+    QVERIFY(warnings >= 3);
+    // The still poses' rates: each option the spec left off, "auto", in the fields' words.
+    std::size_t button = 0;
+    const Finding* stills = nullptr;
+    for (const Finding& f : panel.findings()) {
+      if (!f.action) continue;
+      if (f.text.contains(QStringLiteral("still poses do not fit"))) {
+        stills = &f;
+        break;
+      }
+      ++button;
+    }
+    QVERIFY(stills);
+    const QString todo = stills->action->text;
+    QVERIFY2(todo.contains(QStringLiteral("“Hand motion › Rotation during holds” = auto")) &&
+                 todo.contains(QStringLiteral("“Gyroscope › g-sensitivity (1σ)” = auto")) &&
+                 todo.contains(QStringLiteral("“Filter › Turn closure” = auto")),
+             qPrintable(todo));
+    const std::vector<SpecChange> changes = stills->action->changes;
+    for (const SpecChange& c : changes) QCOMPARE(c.value, QJsonValue(QStringLiteral("auto")));
     for (const Finding& f : panel.findings())
-      QVERIFY2(!f.text.contains(QStringLiteral("gyro.g_sensitivity_deg_s_g")), qPrintable(f.text));
-    QVERIFY(!panel.actionButtons().empty() && panel.actionButtons().front()->isEnabled());
-    // One click: the same log again with the change, which the spec panel shows.
-    const SpecChange change = with->action->changes.front();
-    QTest::mouseClick(panel.actionButtons().front(), Qt::LeftButton);
+      for (const char* key : {"gyro.g_sensitivity_deg_s_g", "hand_motion.hold_rate_deg_s", "filter.turn_closure_deg",
+                              "filter.noise", "site.gravity_m_s2"})
+        QVERIFY2(!f.text.contains(QLatin1String(key)), qPrintable(f.text));
+    QVERIFY(button < panel.actionButtons().size() && panel.actionButtons()[button]->isEnabled());
+    // One click: the same log again with the change, which the spec panel shows; the log
+    // then decides each option, and the findings say how.
+    QTest::mouseClick(panel.actionButtons()[button], Qt::LeftButton);
     const Session& session = window_->controller().session();
     QTRY_COMPARE_WITH_TIMEOUT(session.state(), SessionState::Results, kReplayTimeoutMs);
-    const QByteArray json = io::sensorSpecToJson(session.spec());
-    QVERIFY2(json.contains(QByteArray::number(change.value.toDouble())), json.constData());
+    QTRY_VERIFY_WITH_TIMEOUT(window_->controller().result().has_value(), kReplayTimeoutMs);
+    for (const SpecChange& c : changes) {
+      const widgets::SpecField* field = widgets::specFieldOf(c.key);
+      QCOMPARE(field->settingOf(session.spec()), OptionSetting::Auto);
+      QCOMPARE(window_->findChild<QLineEdit*>(QString::fromStdString(c.key))->text(), QStringLiteral("auto"));
+    }
     QCOMPARE(window_->specPanel().presetText(), QStringLiteral("custom"));
     QCOMPARE(window_->controller().samples().size(), std::size_t(10245));
+    QStringList decided;
+    for (const ModelDecision& d : window_->controller().result()->decisions)
+      if (d.automatic) decided << QString::fromStdString(d.key);
+    for (const SpecChange& c : changes) QVERIFY2(decided.contains(QString::fromStdString(c.key)), qPrintable(decided.join(QLatin1Char(','))));
+  }
+
+  // Issue 22: each model option the log decided is a note of the Findings tab, once, the
+  // option named by its field, with the test's evidence.
+  void theFindingsListWhatTheLogDecided() {
+    replay(kMpuLog, kMpuSpec);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->controller().result().has_value(), kReplayTimeoutMs);
+    const UnitCalibration& result = *window_->controller().result();
+    const std::vector<Finding>& findings = window_->findingsPanel().findings();
+    int automatic = 0;
+    for (const ModelDecision& d : result.decisions) {
+      if (!d.automatic) continue;
+      ++automatic;
+      const QString name = QStringLiteral("“%1”").arg(widgets::specFieldName(d.key));
+      const int shown = int(std::count_if(findings.begin(), findings.end(), [&](const Finding& f) {
+        return f.text.startsWith(QStringLiteral("model option ") + name);
+      }));
+      QVERIFY2(shown == 1, qPrintable(QStringLiteral("%1 shown %2 times").arg(name).arg(shown)));
+      const auto f = std::find_if(findings.begin(), findings.end(),
+                                  [&](const Finding& x) { return x.text == decisionText(d); });
+      QVERIFY(f != findings.end());
+      QCOMPARE(f->severity, FilterEvent::Severity::Info);
+      QVERIFY(!f->timed);
+      QVERIFY2(f->text.contains(QString::fromStdString(d.evidence).left(20)), qPrintable(f->text));
+    }
+    QCOMPARE(automatic, 4);  // the session's spec leaves every option to the log
+    for (const Finding& f : findings)
+      for (const char* words : {"model option g-sensitivity", "model option turn closure", "model option rotation",
+                                "model option noise"})
+        QVERIFY2(!f.text.startsWith(QLatin1String(words)), qPrintable(f.text));
   }
 
   // Problem 5: a foreign log with the wrong spec said "csv:1: missing time column", no more;
@@ -406,6 +464,18 @@ class TestWorkbenchReplay : public QObject {
   }
 
  private:
+  /// The MPU-6050 session's spec with every model option off, written beside the test's files.
+  QString mpuSpecWithEveryOptionOff() const {
+    SensorSpec spec = io::readSensorSpec(kMpuSpec.toStdString());
+    spec.gyro.gSensitivitySetting = OptionSetting::Off;
+    spec.filter.turnClosureSetting = OptionSetting::Off;
+    spec.handMotion.holdRateSetting = OptionSetting::Off;
+    spec.filter.noiseSetting = OptionSetting::Off;
+    const QString path = dir_->filePath(QStringLiteral("mpu6050-every-option-off.json"));
+    io::writeSensorSpec(path.toStdString(), spec);
+    return path;
+  }
+
   /// The log replayed as fast as it goes with the spec file loaded, as a user would.
   void replay(const QString& log, const QString& spec, double speed = 0.0) {
     QVERIFY(window_->specPanel().loadFile(spec));

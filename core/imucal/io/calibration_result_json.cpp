@@ -8,6 +8,7 @@
 #include "imucal/io/multi_position_json.h"
 #include "imucal/io/terms_json.h"
 #include "imucal/model/units.h"
+#include "imucal/plan/plan_target.h"
 
 namespace imucal::io {
 
@@ -19,10 +20,10 @@ QJsonObject perTerm(const TermVector& v, int count) {
   return o;
 }
 
-QJsonObject status(const TermVector& observability, double target, int count) {
+QJsonObject status(const TermVector& observability, double inflation, const PlanTarget& target, int count) {
   QJsonArray atTarget, belowTarget, notObservable;
   for (int i = 0; i < count; ++i) {
-    switch (termStatus(observability(i), target)) {
+    switch (resultStatus(observability(i), inflation, target.degree()(i))) {
       case TermStatus::AtTarget: atTarget.append(termKey(i)); break;
       case TermStatus::BelowTarget: belowTarget.append(termKey(i)); break;
       case TermStatus::NotObservable: notObservable.append(termKey(i)); break;
@@ -129,6 +130,16 @@ TermStatus termStatus(double observability, double target) {
   return TermStatus::NotObservable;
 }
 
+TermVector resultDegree(const TermVector& observability, double inflation) {
+  return inflation > 1.0 ? TermVector(observability / inflation) : observability;
+}
+
+TermStatus resultStatus(double observability, double inflation, double required) {
+  const TermStatus filter = termStatus(observability, required);
+  if (filter == TermStatus::NotObservable || !(inflation > 1.0)) return filter;
+  return observability / inflation >= required ? TermStatus::AtTarget : TermStatus::BelowTarget;
+}
+
 std::vector<int> notObservableTerms(const TermVector& observability, int termCount) {
   std::vector<int> terms;
   for (int i = 0; i < termCount; ++i)
@@ -153,7 +164,8 @@ void writeCalibrationResult(const std::string& path, const UnitCalibration& cali
                            {QStringLiteral("spec"), QString::fromStdString(spec.name)},
                            {QStringLiteral("log"), QString::fromStdString(logPath)},
                            {QStringLiteral("observability"), perTerm(run.final.observability, count)},
-                           {QStringLiteral("status"), status(run.final.observability, spec.plan.targetObservability, count)},
+                           {QStringLiteral("status"),
+                            status(run.final.observability, calibration.check.inflation, PlanTarget(spec), count)},
                            {QStringLiteral("compensation"), compensationJson(ErrorTerms::fromVector(run.final.estimate))},
                            {QStringLiteral("events"), events},
                            {QStringLiteral("turns"), turns},

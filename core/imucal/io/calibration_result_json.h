@@ -3,6 +3,8 @@
 // {"units": "SI", "terms": {"Bgx": {"value", "sigma"}, ...}} followed by
 //   "observability": {"Bgx": o, ...}          sqrt(P0 / P) at the end (paper eq. 3)
 //   "status": {"at_target": [...], "below_target": [...], "not_observable": [...]}
+//               each term against its target (plan_target.h) at its inflated sigma
+//               (resultStatus)
 //   "compensation": the form of DESIGN.md section 5 with its numbers:
 //       w = gyro_correction (w~ - gyro_bias_rad_s), f = accel_correction (f~ - accel_bias_m_s2)
 //       gyro_correction = (I + dKg)^-1, accel_correction = (I + dKa)^-1 (rows)
@@ -32,10 +34,18 @@ namespace imucal::io {
 /// not determine it.
 inline constexpr double kNotObservableBelow = 2.0;
 
-/// Where a term with this observability degree stands against the spec's target: the
-/// result file's "status", the report's verdict and the command line's table.
+/// Where a term with this observability degree stands against the spec's target.
 enum class TermStatus { AtTarget, BelowTarget, NotObservable };
 TermStatus termStatus(double observability, double target);
+
+/// The degree a result's sigma stands for: the filter's degree over the model check's
+/// inflation (an inflated sigma is prior / (degree / inflation)).
+TermVector resultDegree(const TermVector& observability, double inflation);
+/// A result's term: not observable where the filter's degree says the log leaves it at
+/// its prior; else at or below its `required` degree by resultDegree, so that a term
+/// whose inflated sigma misses its target is below it. The result file's "status", the
+/// command line's table, the workbench and the report judge a result by this one rule.
+TermStatus resultStatus(double observability, double inflation, double required);
 /// The first `termCount` terms whose observability is below kNotObservableBelow.
 std::vector<int> notObservableTerms(const TermVector& observability, int termCount);
 

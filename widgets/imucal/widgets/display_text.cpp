@@ -25,7 +25,7 @@ QString unitText(const units::Unit& unit) {
   static constexpr Typeset kTypeset[] = {
       {"deg_s", u"°/s"},       {"deg_h", u"°/h"},         {"deg", u"°"},
       {"ug", u"µg"},           {"m_s2", u"m/s²"},         {"deg_sqrt_h", u"°/√h"},
-      {"ug_sqrt_hz", u"µg/√Hz"}, {"us", u"µs"},
+      {"ug_sqrt_hz", u"µg/√Hz"}, {"us", u"µs"},      {"deg_sqrt_g_s", u"°/√(g·s)"},
   };
   for (const Typeset& t : kTypeset)
     if (t.key == unit.key) return QStringView(t.text).toString();

@@ -1,10 +1,13 @@
 #include "imucal/widgets/spec_fields.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 #include <QtGlobal>
 #include <algorithm>
 #include <limits>
 #include <utility>
+
+#include "imucal/widgets/display_text.h"
 
 // Labels are marked for translation in the panel's context (QT_TRANSLATE_NOOP, written
 // out so that lupdate sees it); SpecPanel translates them.
@@ -22,6 +25,9 @@ units::Unit unit(std::string_view key) { return *units::unitByKey(key); }
 const units::Unit kHertz{"hz", "Hz", "frequency", 1.0};
 const units::Unit kMetrePerSecond{"m_s", "m/s", "speed", 1.0};
 const units::Unit kPlainNumber{"", "", "number", 1.0};
+/// The turn closure's: the attitude 1-sigma (deg) a motion leaves per sqrt(g s) of
+/// specific force beyond gravity (filter.turn_closure_deg).
+const units::Unit kClosureUnit{"deg_sqrt_g_s", "deg/sqrt(g s)", "turn closure", units::kDeg};
 
 /// What 0 means for the keys where it is no value (SpecField::zeroMeans).
 const char* zeroMeaningOf(std::string_view key) {
@@ -29,7 +35,7 @@ const char* zeroMeaningOf(std::string_view key) {
       {"gyro.bias_instability_deg_h", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "none")},
       {"gyro.quantization_deg_s", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "none")},
       {"gyro.range_deg_s", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "not given")},
-      {"gyro.g_sensitivity_deg_s_g", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "off")},
+      {"site.gravity_m_s2", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "normal gravity formula")},
       {"accel.bias_instability_ug", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "none")},
       {"accel.quantization_mg", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "none")},
       {"accel.range_g", QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "not given")},
@@ -42,22 +48,91 @@ const char* zeroMeaningOf(std::string_view key) {
 SpecField number(SpecGroup group, const char* label, std::string_view key, const units::Unit& u,
                  double plausibleMaximum, double* (*field)(SensorSpec&),
                  const char* note = nullptr, int component = -1) {
-  return {group, label, key, component, u, plausibleMaximum, false, note, field, nullptr, zeroMeaningOf(key)};
+  return {group, label, key, component, u, plausibleMaximum, SpecFieldKind::Number, note, field, nullptr,
+          zeroMeaningOf(key)};
+}
+
+SpecField wholeNumber(SpecGroup group, const char* label, std::string_view key, double plausibleMaximum,
+                int* (*field)(SensorSpec&), const char* note = nullptr) {
+  return {group, label, key, -1, kPlainNumber, plausibleMaximum, SpecFieldKind::Whole, note, nullptr, field};
+}
+
+/// A model option of DESIGN.md section 13: "auto", "off" or a number.
+SpecField option(SpecGroup group, const char* label, std::string_view key, const units::Unit& u,
+                 double plausibleMaximum, double* (*field)(SensorSpec&), OptionSetting* (*setting)(SensorSpec&),
+                 const char* note) {
+  SpecField f = number(group, label, key, u, plausibleMaximum, field, note);
+  f.kind = SpecFieldKind::Option;
+  f.setting = setting;
+  return f;
+}
+
+// The words of the spec file (sensor_spec_json.h), which the panel also accepts typed.
+const QString kAutoWord = QStringLiteral("auto");
+const QString kOffWord = QStringLiteral("off");
+
+QString plainNumberText(double value, const QLocale& locale) {
+  return withoutGroupSeparator(locale).toString(value, 'f', QLocale::FloatingPointShortest);
 }
 
 }  // namespace
 
 double SpecField::displayValue(const SensorSpec& spec) const {
   SensorSpec copy = spec;  // the accessors give non-const pointers
-  if (whole) return *count(copy);
+  if (kind == SpecFieldKind::Whole) return *count(copy);
+  if (!number) return 0.0;
   return units::fromSi(number(copy)[component < 0 ? 0 : component], unit);
 }
 
 void SpecField::setDisplayValue(SensorSpec& spec, double value) const {
-  if (whole)
+  if (kind == SpecFieldKind::Whole)
     *count(spec) = static_cast<int>(value);
-  else
+  else if (number)
     number(spec)[component < 0 ? 0 : component] = units::toSi(value, unit);
+}
+
+OptionSetting SpecField::settingOf(const SensorSpec& spec) const {
+  SensorSpec copy = spec;
+  return setting ? *setting(copy) : OptionSetting::Value;
+}
+
+bool SpecField::flagOf(const SensorSpec& spec) const {
+  SensorSpec copy = spec;
+  return flag ? *flag(copy) : false;
+}
+
+QString autoText() { return QCoreApplication::translate("imucal::widgets::SpecPanel", "auto"); }
+QString offText() { return QCoreApplication::translate("imucal::widgets::SpecPanel", "off"); }
+bool isAutoText(const QString& text) {
+  const QString t = text.trimmed();
+  return t.compare(kAutoWord, Qt::CaseInsensitive) == 0 || t.compare(autoText(), Qt::CaseInsensitive) == 0;
+}
+bool isOffText(const QString& text) {
+  const QString t = text.trimmed();
+  return t.compare(kOffWord, Qt::CaseInsensitive) == 0 || t.compare(offText(), Qt::CaseInsensitive) == 0;
+}
+
+QString flagText(bool on) {
+  return on ? QCoreApplication::translate("imucal::widgets::SpecPanel", "yes")
+            : QCoreApplication::translate("imucal::widgets::SpecPanel", "no");
+}
+
+QString specValueText(const SpecField& field, const SensorSpec& spec, const QLocale& locale) {
+  const char* context = "imucal::widgets::SpecPanel";
+  switch (field.kind) {
+    case SpecFieldKind::Check: return flagText(field.flagOf(spec));
+    case SpecFieldKind::Choice: return field.settingOf(spec) == OptionSetting::Auto ? autoText() : offText();
+    case SpecFieldKind::Option:
+      if (field.settingOf(spec) == OptionSetting::Auto) return autoText();
+      if (field.displayValue(spec) == 0.0) return offText();
+      break;
+    case SpecFieldKind::Number:
+    case SpecFieldKind::Whole:
+      if (field.zeroMeans && field.displayValue(spec) == 0.0)
+        return QCoreApplication::translate(context, field.zeroMeans);
+      break;
+  }
+  return QStringLiteral("%1 %2").arg(plainNumberText(field.displayValue(spec), locale), unitText(field.unit)).trimmed();
 }
 
 const std::vector<SpecField>& specFields() {
@@ -80,10 +155,13 @@ const std::vector<SpecField>& specFields() {
              10, [](SensorSpec& s) { return &s.gyro.quantization; }, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "0: none")),
       number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Full scale"), "gyro.range_deg_s", unit("deg_s"), 1e5,
              [](SensorSpec& s) { return &s.gyro.range; }, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "0: not known")),
-      number(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "g-sensitivity (1σ)"), "gyro.g_sensitivity_deg_s_g",
+      option(G::Gyro, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "g-sensitivity (1σ)"), "gyro.g_sensitivity_deg_s_g",
              unit("deg_s_g"), 100, [](SensorSpec& s) { return &s.gyro.gSensitivity; },
-             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Rate error per g of specific force, each of the nine terms G: "
-                               "0 leaves them out (21 terms, 30 filter states)")),
+             [](SensorSpec& s) { return &s.gyro.gSensitivitySetting; },
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Rate error per g of specific force, the prior 1σ of each of the "
+                               "nine terms G.\nauto: on where the still poses' mean rates fit G f better than a bias "
+                               "alone, held out and by an F-test at 1 %; the prior from that fit.\noff: no G (21 "
+                               "terms, 30 filter states). A number: that prior.")),
 
       number(G::Accel, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Bias (1σ)"), "accel.bias_mg", unit("mg"), 1e3,
              [](SensorSpec& s) { return &s.accel.bias; }),
@@ -103,6 +181,23 @@ const std::vector<SpecField>& specFields() {
       number(G::Accel, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Full scale"), "accel.range_g", unit("g"), 1e4,
              [](SensorSpec& s) { return &s.accel.range; }, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "0: not known")),
 
+      {G::HandMotion, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Turned about a fixed centre (turntable, gimbal)"),
+       "hand_motion.fixed_centre", -1, kPlainNumber, 0, SpecFieldKind::Check,
+       QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "The unit turns about a fixed centre, as on a turntable or a "
+                         "gimbal, and is not carried. Unchecked: it is turned by hand and carried up to “Carried "
+                         "while turning” (0.3 m unless you say); a fixture that is lifted and set down is carried."),
+       nullptr, nullptr, nullptr, nullptr, [](SensorSpec& s) { return &s.handMotion.fixedCentre; }},
+      number(G::HandMotion, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Carried while turning"), "hand_motion.carry_m",
+             unit("m"), 10, [](SensorSpec& s) { return &s.handMotion.carry; },
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "How far the unit may be moved during a turn: the position is held "
+                               "only within each still period. 0: it turns in place")),
+      option(G::HandMotion, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Rotation during holds"),
+             "hand_motion.hold_rate_deg_s", unit("deg_s"), 100, [](SensorSpec& s) { return &s.handMotion.holdRate; },
+             [](SensorSpec& s) { return &s.handMotion.holdRateSetting; },
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "The hand's rotation rate while it holds the unit still, RMS per "
+                               "axis.\nauto: from the tilt the accelerometers see within the held poses beyond their "
+                               "noise (chi-square at 1 %).\noff: the unit rests. A number: that rate.")),
+
       number(G::Sampling, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Sample rate"), "sample_rate_hz", kHertz, 1e5,
              [](SensorSpec& s) { return &s.sampleRate; }),
       number(G::Sampling, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Zero-motion updates"), "filter.update_rate_hz", kHertz,
@@ -118,6 +213,16 @@ const std::vector<SpecField>& specFields() {
              QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Azimuth of body x at the start, from north towards east, as far as "
                                "you know it. Its uncertainty is the initial attitude 1σ (Up); a "
                                "10° error misplaces the Earth rate by about 2 °/h.")),
+      [] {
+        SpecField gravity = number(
+            G::Site, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Local gravity"), "site.gravity_m_s2", unit("m_s2"),
+            kNoLimit, [](SensorSpec& s) { return &s.site.gravity; },
+            QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "The site's gravity where you know it (a gravity survey). "
+                              "Empty: the normal gravity formula at the latitude and height; the model check "
+                              "allows for its error (about 0.5 mm/s², more in mountains)."));
+        gravity.blankIsZero = true;
+        return gravity;
+      }(),
 
       number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Initial attitude 1σ East"), "filter.attitude_sigma_arcmin",
              unit("arcmin"), 10800, [](SensorSpec& s) { return s.filter.attitudeSigma.data(); },
@@ -136,16 +241,24 @@ const std::vector<SpecField>& specFields() {
              kPlainNumber, 1e3, [](SensorSpec& s) { return &s.filter.turningSigmaFactor; },
              QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Measurement 1σ multiplier while the unit turns: 1 for a turntable, "
                                "more for hand rotation")),
-      number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Carried while turning"), "hand_motion.carry_m", unit("m"),
-             10, [](SensorSpec& s) { return &s.handMotion.carry; },
-             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "How far the unit may be moved during a turn: the position is held "
-                               "only within each still period. 0: it turns in place")),
       number(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Still time to start"), "filter.start_still_s", unit("s"),
              3600, [](SensorSpec& s) { return &s.filter.startStill; }),
-      {G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Filter passes at most"), "filter.max_passes", -1,
-       kPlainNumber, 20, true,
-       QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Passes of the filter when re-linearizing to a fixed point"),
-       nullptr, [](SensorSpec& s) { return &s.filter.maxPasses; }},
+      wholeNumber(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Filter passes at most"), "filter.max_passes", 20,
+                  [](SensorSpec& s) { return &s.filter.maxPasses; },
+                  QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Passes of the filter when re-linearizing to a fixed point")),
+      option(G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Turn closure"), "filter.turn_closure_deg",
+             kClosureUnit, 90, [](SensorSpec& s) { return &s.filter.turnClosure; },
+             [](SensorSpec& s) { return &s.filter.turnClosureSetting; },
+             QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "The attitude 1σ a turn leaves per √(g·s) of specific force "
+                               "beyond gravity: hand turns that do not close.\nauto: from how far the motions between "
+                               "still poses miss the change of the gravity direction, on where a likelihood ratio "
+                               "against none passes its 1 % bound.\noff: turns close. A number: that 1σ.")),
+      {G::Filter, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Noise from the log"), "filter.noise", -1, kPlainNumber,
+       0, SpecFieldKind::Choice,
+       QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "auto: the ARW and VRW of the first still period (Allan deviation "
+                         "at 1 s) where they differ from the spec's beyond what its length can tell.\noff: the "
+                         "spec's ARW and VRW as given."),
+       nullptr, nullptr, nullptr, [](SensorSpec& s) { return &s.filter.noiseSetting; }},
 
       number(G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Rotation rate"), "plan.rotation_rate_deg_s", unit("deg_s"),
              1e3, [](SensorSpec& s) { return &s.plan.rotationRate; }),
@@ -160,8 +273,8 @@ const std::vector<SpecField>& specFields() {
       number(G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Target observability"), "plan.target_observability",
              kPlainNumber, 1e6, [](SensorSpec& s) { return &s.plan.targetObservability; },
              QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Planning stops when every term's degree reaches it")),
-      {G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Maximum rotations"), "plan.max_rotations", -1, kPlainNumber, 1e4,
-       true, nullptr, nullptr, [](SensorSpec& s) { return &s.plan.maxRotations; }},
+      wholeNumber(G::Plan, QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Maximum rotations"), "plan.max_rotations", 1e4,
+                  [](SensorSpec& s) { return &s.plan.maxRotations; }),
   };
   return fields;
 }
@@ -170,6 +283,7 @@ const char* specGroupTitle(SpecGroup group) {
   switch (group) {
     case SpecGroup::Gyro: return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Gyroscope");
     case SpecGroup::Accel: return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Accelerometer");
+    case SpecGroup::HandMotion: return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Hand motion");
     case SpecGroup::Sampling: return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Sampling");
     case SpecGroup::Site: return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Site");
     case SpecGroup::Filter: return QT_TRANSLATE_NOOP("imucal::widgets::SpecPanel", "Filter");

@@ -1,5 +1,6 @@
 #include "imucal/widgets/spec_panel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QFileDialog>
@@ -13,6 +14,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QSignalBlocker>
 #include <QStyle>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -22,6 +24,7 @@
 
 #include "imucal/io/input_error.h"
 #include "imucal/io/sensor_spec_json.h"
+#include "imucal/io/spec_limits.h"
 #include "imucal/widgets/display_text.h"
 
 namespace imucal::widgets {
@@ -62,6 +65,13 @@ int unitColumnWidth(const QFontMetrics& metrics) {
 }
 
 constexpr int kPresetNameChars = 16;  ///< the preset box's width, in characters
+
+/// The tooltip of a field: its key, and its note.
+QString fieldTip(const SpecField& field) {
+  QString tip = qs(field.key);
+  if (field.note) tip += QStringLiteral("\n") % SpecPanel::tr(field.note);
+  return tip;
+}
 
 void markProblem(QLineEdit* edit, bool problem) {
   if (edit->property(kProblemProperty).toBool() == problem) return;
@@ -168,14 +178,68 @@ QWidget* SpecPanel::makeGroup(SpecGroup group, std::vector<QLabel*>& labels) {
   form->setLabelAlignment((form->labelAlignment() & Qt::AlignHorizontal_Mask) | Qt::AlignTop);
   for (const SpecField& field : specFields()) {
     if (field.group != group) continue;
+    if (field.kind == SpecFieldKind::Check) {  // its label is its own text, across the row
+      form->addRow(makeCheck(field));
+      continue;
+    }
     auto* label = new QLabel(tr(field.label));
     labels.push_back(label);
-    QWidget* editor = makeFieldEditor(field);
+    QWidget* editor = field.kind == SpecFieldKind::Choice ? makeChoice(field) : makeFieldEditor(field);
     label->setToolTip(editor->toolTip());
-    label->setFixedHeight(editors_.back().edit->sizeHint().height());
+    if (field.kind != SpecFieldKind::Choice) label->setFixedHeight(editors_.back().edit->sizeHint().height());
     form->addRow(label, editor);
   }
   return box;
+}
+
+QWidget* SpecPanel::makeChoice(const SpecField& field) {
+  auto* choice = new QComboBox;
+  choice->setObjectName(qs(field.key));
+  choice->addItem(autoText(), static_cast<int>(OptionSetting::Auto));
+  choice->addItem(offText(), static_cast<int>(OptionSetting::Off));
+  const QString tip = fieldTip(field);
+  choice->setToolTip(tip);
+  connect(choice, QOverload<int>::of(&QComboBox::activated), this, [this] { applyEdits(); });
+  toggles_.push_back({&field, choice, nullptr});
+  // As wide as the line edits, the unit's column left empty.
+  auto* row = new QWidget;
+  row->setToolTip(tip);
+  auto* line = new QHBoxLayout(row);
+  line->setContentsMargins(0, 0, 0, 0);
+  line->addWidget(choice, 1);
+  auto* noUnit = new QLabel;
+  noUnit->setMinimumWidth(unitColumnWidth(noUnit->fontMetrics()));
+  line->addWidget(noUnit);
+  return row;
+}
+
+QCheckBox* SpecPanel::makeCheck(const SpecField& field) {
+  auto* check = new QCheckBox(tr(field.label));
+  check->setObjectName(qs(field.key));
+  check->setToolTip(fieldTip(field));
+  connect(check, &QCheckBox::toggled, this, [this](bool on) {
+    followFixedCentre(on);
+    applyEdits();
+  });
+  toggles_.push_back({&field, nullptr, check});
+  return check;
+}
+
+SpecPanel::Editor* SpecPanel::editorOf(std::string_view key) {
+  for (Editor& e : editors_)
+    if (e.field->key == key) return &e;
+  return nullptr;
+}
+
+void SpecPanel::followFixedCentre(bool fixedCentre) {
+  Editor* carry = editorOf("hand_motion.carry_m");
+  if (!carry) return;
+  const std::optional<double> shown = parseNumber(carry->edit->text(), locale());
+  if (fixedCentre)
+    carry->edit->setText(numberText(0.0, locale()));
+  else if (shown && *shown == 0.0)
+    carry->edit->setText(numberText(kHandCarry, locale()));
+  carry->edit->setEnabled(!fixedCentre);
 }
 
 QWidget* SpecPanel::makeFieldEditor(const SpecField& field) {
@@ -185,8 +249,8 @@ QWidget* SpecPanel::makeFieldEditor(const SpecField& field) {
                                                       QString::number(field.component) %
                                                       QLatin1Char(']'));
   edit->setAlignment(Qt::AlignRight);
-  QString tip = key;
-  if (field.note) tip += QStringLiteral("\n") % tr(field.note);
+  if (field.blankIsZero && field.zeroMeans) edit->setPlaceholderText(tr(field.zeroMeans));
+  const QString tip = fieldTip(field);
   edit->setToolTip(tip);
   connect(edit, &QLineEdit::editingFinished, this, [this] { applyEdits(); });
 
@@ -215,9 +279,15 @@ QWidget* SpecPanel::makeFieldEditor(const SpecField& field) {
 void SpecPanel::setSpec(const SensorSpec& spec) {
   spec_ = spec;
   for (Editor& e : editors_) {
-    e.shownText = numberText(e.field->displayValue(spec_), locale());
+    e.shownText = editorText(*e.field, spec_);
     e.edit->setText(e.shownText);
   }
+  for (const Toggle& t : toggles_) {
+    const QSignalBlocker blockChoice(t.choice), blockCheck(t.check);
+    if (t.choice) t.choice->setCurrentIndex(t.choice->findData(static_cast<int>(t.field->settingOf(spec_))));
+    if (t.check) t.check->setChecked(t.field->flagOf(spec_));
+  }
+  if (Editor* carry = editorOf("hand_motion.carry_m")) carry->edit->setEnabled(!spec_.handMotion.fixedCentre);
   nameEdit_->setText(QString::fromStdString(spec_.name));
   showProblems(problemsOf(validateSpec(spec_), {}));
   showPreset();
@@ -264,37 +334,94 @@ bool SpecPanel::applyEdits() {
   bool changed = candidate.name != spec_.name;
   std::vector<Problem> problems;
   std::vector<Editor*> edited;
-  const QLocale locale = this->locale();
-  for (Editor& e : editors_) {
-    const QString text = e.edit->text().trimmed();
-    if (text == e.shownText) continue;
-    edited.push_back(&e);
-    const SpecField& field = *e.field;
-    const std::optional<double> value = parseNumber(text, locale);
-    QString reason;
-    if (!value)
-      reason = tr("“%1” is not a number").arg(text);
-    else if (field.whole && std::floor(*value) != *value)
-      reason = tr("must be a whole number");
-    else if (std::abs(*value) > field.plausibleMaximum)
-      reason = tr("%1 %2 is more than is plausible (%3 %2); is it in the right unit?")
-                   .arg(text, unitText(field.unit), numberText(field.plausibleMaximum, locale));
-    if (!reason.isEmpty()) {
-      problems.push_back({messageFor(&field, field.key, reason), reason, {&e}});
-      continue;
+  for (const Toggle& t : toggles_) {
+    if (t.check && t.check->isChecked() != t.field->flagOf(candidate)) {
+      *t.field->flag(candidate) = t.check->isChecked();
+      changed = true;
     }
-    changed = changed || *value != field.displayValue(candidate);
-    field.setDisplayValue(candidate, *value);
+    if (t.choice) {
+      const auto setting = static_cast<OptionSetting>(t.choice->currentData().toInt());
+      changed = changed || setting != t.field->settingOf(candidate);
+      *t.field->setting(candidate) = setting;
+    }
   }
-  for (Problem& p : problemsOf(validateSpec(candidate), edited)) problems.push_back(std::move(p));
+  for (Editor& e : editors_) {
+    if (e.edit->text().trimmed() == e.shownText) continue;
+    edited.push_back(&e);
+    const QString reason = readEditor(e, candidate, changed);
+    if (!reason.isEmpty()) problems.push_back({messageFor(e.field, e.field->key, reason), reason, {&e}});
+  }
+  const std::vector<SpecProblem> found = validateSpec(candidate);
+  for (Problem& p : problemsOf(found, edited)) problems.push_back(std::move(p));
+  for (Editor* e : edited) {
+    const bool reported = std::any_of(problems.begin(), problems.end(), [&](const Problem& p) {
+      return std::find(p.editors.begin(), p.editors.end(), e) != p.editors.end();
+    });
+    const QString reason = reported ? QString() : limitReason(*e->field, candidate);
+    if (!reason.isEmpty()) problems.push_back({messageFor(e->field, e->field->key, reason), reason, {e}});
+  }
   showProblems(problems);
   if (!problems.empty()) return false;
 
   spec_ = candidate;
-  for (Editor* e : edited) e->shownText = e->edit->text().trimmed();
+  for (Editor* e : edited) {
+    // An option shows its word as the panel writes it ("Auto" typed shows "auto").
+    if (e->field->kind == SpecFieldKind::Option) e->edit->setText(editorText(*e->field, spec_));
+    e->shownText = e->edit->text().trimmed();
+  }
   showPreset();
   if (changed) emit specChanged(spec_);
   return true;
+}
+
+QString SpecPanel::editorText(const SpecField& field, const SensorSpec& spec) const {
+  const double value = field.displayValue(spec);
+  if (field.kind == SpecFieldKind::Option && field.settingOf(spec) == OptionSetting::Auto) return autoText();
+  if (field.kind == SpecFieldKind::Option && value == 0.0) return offText();
+  return field.blankIsZero && value == 0.0 ? QString() : numberText(value, locale());
+}
+
+QString SpecPanel::readEditor(const Editor& editor, SensorSpec& candidate, bool& changed) const {
+  const SpecField& field = *editor.field;
+  const QString text = editor.edit->text().trimmed();
+  if (field.kind == SpecFieldKind::Option && (isAutoText(text) || isOffText(text))) {
+    // A word: the setting, with no value in force until a log decides it.
+    const OptionSetting setting = isAutoText(text) ? OptionSetting::Auto : OptionSetting::Off;
+    changed = changed || setting != field.settingOf(candidate) || field.displayValue(candidate) != 0.0;
+    *field.setting(candidate) = setting;
+    field.setDisplayValue(candidate, 0.0);
+    return {};
+  }
+  const std::optional<double> value =
+      field.blankIsZero && text.isEmpty() ? std::optional<double>(0.0) : parseNumber(text, locale());
+  if (!value)
+    return field.kind == SpecFieldKind::Option ? tr("“%1” is not “%2”, “%3” or a number").arg(text, autoText(), offText())
+                                               : tr("“%1” is not a number").arg(text);
+  if (field.kind == SpecFieldKind::Whole && std::floor(*value) != *value) return tr("must be a whole number");
+  if (std::abs(*value) > field.plausibleMaximum)
+    return tr("%1 %2 is more than is plausible (%3 %2); is it in the right unit?")
+        .arg(text, unitText(field.unit), numberText(field.plausibleMaximum, locale()));
+  changed = changed || *value != field.displayValue(candidate);
+  if (field.kind == SpecFieldKind::Option) {
+    // As the spec file reads it: 0 is off, any other number a value (validateSpec
+    // refuses a negative one).
+    const OptionSetting setting = *value == 0.0 ? OptionSetting::Off : OptionSetting::Value;
+    changed = changed || setting != field.settingOf(candidate);
+    *field.setting(candidate) = setting;
+  }
+  field.setDisplayValue(candidate, *value);
+  return {};
+}
+
+QString SpecPanel::limitReason(const SpecField& field, const SensorSpec& candidate) const {
+  const std::optional<io::SpecLimit> limit = io::specLimit(field.key);
+  if (!limit) return {};
+  const double value = field.displayValue(candidate);
+  if ((limit->zeroAllowed && value == 0.0) || (value >= limit->low && value <= limit->high)) return {};
+  const QString low = numberText(limit->low, locale()), high = numberText(limit->high, locale());
+  if (!limit->zeroAllowed) return tr("must lie between %1 and %2").arg(low, high);
+  return field.blankIsZero ? tr("must lie between %1 and %2, or be empty").arg(low, high)
+                           : tr("must lie between %1 and %2, or be 0").arg(low, high);
 }
 
 std::vector<SpecPanel::Problem> SpecPanel::problemsOf(const std::vector<SpecProblem>& found,

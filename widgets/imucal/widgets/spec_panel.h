@@ -1,6 +1,8 @@
 #pragma once
 // The sensor spec panel (DESIGN.md sections 9, 10): the numbers of a spec, grouped
-// (gyroscope, accelerometer, sampling, site, filter, plan), each with its display unit;
+// (gyroscope, accelerometer, hand motion, sampling, site, filter, plan), each with its
+// display unit; the model options (DESIGN.md section 13) typed as "auto", "off" or a
+// number, the noise from the log chosen auto or off, the fixed centre a check box;
 // presets (the box says "custom" for a spec that is none of them); loading and saving
 // spec files. What is wrong shows right under its field, over the rows below it rather
 // than pushing them down (the field under the cursor stays where it was), and a summary
@@ -9,8 +11,8 @@
 //
 // The panel knows nothing of the app. It emits specChanged for every edit that leaves
 // a valid spec, and for a preset chosen or a file loaded; setSpec() does not emit.
-// Parts of the spec it does not show (raw counts, hand motion, log columns) pass
-// through edits unchanged.
+// Parts of the spec it does not show (raw counts, the simulated hand, the simulation
+// section, log columns) pass through edits unchanged.
 
 #include <QMetaType>
 #include <QString>
@@ -24,6 +26,7 @@
 #include "imucal/widgets/spec_fields.h"
 
 class QBoxLayout;
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -79,6 +82,13 @@ class SpecPanel : public QWidget {
     QLabel* problem;
     QString shownText;
   };
+  /// The editor of a Choice (a combo box) or a Check (a check box) field: it takes its
+  /// value when changed and has no problem of its own.
+  struct Toggle {
+    const SpecField* field;
+    QComboBox* choice;
+    QCheckBox* check;
+  };
   /// A message, the reason it gives, and the editors it is about (marked), if any.
   struct Problem {
     QString message;
@@ -90,6 +100,19 @@ class SpecPanel : public QWidget {
   /// A group box of the group's fields; adds its labels to `labels`.
   QWidget* makeGroup(SpecGroup group, std::vector<QLabel*>& labels);
   QWidget* makeFieldEditor(const SpecField& field);
+  QWidget* makeChoice(const SpecField& field);
+  QCheckBox* makeCheck(const SpecField& field);
+  /// What a line edit shows for its field's value in `spec`.
+  QString editorText(const SpecField& field, const SensorSpec& spec) const;
+  /// Reads one edited line edit into `candidate`; the reason when it does not read.
+  QString readEditor(const Editor& editor, SensorSpec& candidate, bool& changed) const;
+  /// The range of the spec file (io::specLimit) for an edited value that validateSpec
+  /// accepts but the reader would refuse; empty when within it.
+  QString limitReason(const SpecField& field, const SensorSpec& candidate) const;
+  /// A unit turned about a fixed centre is not carried: checking the box puts the carry
+  /// at 0 and locks it; unchecking gives a hand's carry (kHandCarry) where it was 0.
+  void followFixedCentre(bool fixedCentre);
+  Editor* editorOf(std::string_view key);
 
   /// Reads the edited fields into a copy of the spec; takes it (and emits when a value
   /// changed) if it is valid; shows the problems otherwise. True when valid.
@@ -114,6 +137,7 @@ class SpecPanel : public QWidget {
   SensorSpec spec_;
   std::vector<Preset> presets_;
   std::vector<Editor> editors_;
+  std::vector<Toggle> toggles_;
   std::vector<Problem> problems_;
   QLineEdit* nameEdit_ = nullptr;
   QComboBox* presetBox_ = nullptr;
