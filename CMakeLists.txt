@@ -20,7 +20,12 @@ set(IMUCAL_QT_MAJOR "" CACHE STRING
 include(ImucalQt)       # chooses the Qt major by where Qwt is, finds Qt and Qwt
 include(ImucalCommon)   # imucal::common INTERFACE target with the shared flags
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# No version in find_package: Eigen 5's version file accepts only Eigen 5, and a range
+# (3.3...<6) needs CMake 3.19.
+find_package(Eigen3 REQUIRED NO_MODULE)
+if(Eigen3_VERSION VERSION_LESS 3.3)
+  message(FATAL_ERROR "imucal needs Eigen 3.3 or later, found ${Eigen3_VERSION} in ${Eigen3_DIR}")
+endif()
 
 add_subdirectory(core)
 if(IMUCAL_BUILD_GUI)

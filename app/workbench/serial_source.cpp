@@ -37,8 +37,10 @@ QString SerialSource::description() const {
 void SerialSource::readLines() {
   buffer_ += port_.readAll();
   SampleBatch batch;
-  int start = 0;
-  for (int end = buffer_.indexOf('\n'); end >= 0; end = buffer_.indexOf('\n', start)) {
+  // QByteArray's index type: int in Qt 5, qsizetype in Qt 6.
+  using Index = decltype(buffer_.size());
+  Index start = 0;
+  for (Index end = buffer_.indexOf('\n'); end >= 0; end = buffer_.indexOf('\n', start)) {
     const std::string_view line(buffer_.constData() + start, static_cast<std::size_t>(end - start));
     if (std::optional<ImuSample> sample = parser_.parse(line)) batch.push_back(*sample);
     start = end + 1;

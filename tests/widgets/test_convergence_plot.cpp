@@ -5,6 +5,7 @@
 // count and prediction; the readout under the cursor, zoom and pan.
 #include <QApplication>
 #include <QMouseEvent>
+#include <QPen>
 #include <QSet>
 #include <QSignalSpy>
 #include <QtTest>

@@ -4,6 +4,7 @@
 
 #include <QEvent>
 #include <QMouseEvent>
+#include <QPen>
 #include <qwt_plot.h>
 #include <qwt_plot_magnifier.h>
 #include <qwt_plot_panner.h>
