@@ -65,7 +65,7 @@ void ReportCanvas::newPage() {
 }
 
 void ReportCanvas::ensureSpace(double height) {
-  if (height > remaining() && y_ > body().top()) newPage();
+  if (height > remaining() + mm(kFitToleranceMm) && y_ > body().top()) newPage();
 }
 
 int ReportCanvas::finish() {
@@ -176,13 +176,13 @@ void ReportCanvas::table(const std::vector<TableColumn>& columns, const std::vec
   y_ += mm(2.0);
 }
 
-void ReportCanvas::block(double heightMm, const std::function<void(QPainter&, const QRectF&)>& paint) {
-  ensureSpace(mm(heightMm));
-  const QRectF rect(body().left(), y_, body().width(), mm(heightMm));
+void ReportCanvas::block(double height, const std::function<void(QPainter&, const QRectF&)>& paint) {
+  ensureSpace(height);
+  const QRectF rect(body().left(), y_, body().width(), height);
   painter_.save();
   paint(painter_, rect);
   painter_.restore();
-  y_ += mm(heightMm);
+  y_ += height;
 }
 
 }  // namespace imucal::report

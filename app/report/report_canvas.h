@@ -48,8 +48,11 @@ class ReportCanvas {
 
   /// Finishes the page (its footer) and starts a new one at the top of the body.
   void newPage();
-  /// Starts a new page unless `height` fits below the flow.
+  /// Starts a new page unless `height` fits below the flow: overshoots the body by no more
+  /// than kFitToleranceMm, far below what a page shows, so that a height worked out from
+  /// remaining() through other units (a rounding error larger) still fits.
   void ensureSpace(double height);
+  static constexpr double kFitToleranceMm = 0.001;
   /// Finishes the last page; returns the number of pages.
   int finish();
 
@@ -62,8 +65,9 @@ class ReportCanvas {
   void skip(double millimetres) { y_ += mm(millimetres); }
   /// A table with ruled header and rows; the header repeats on each new page.
   void table(const std::vector<TableColumn>& columns, const std::vector<TableRow>& rows);
-  /// A block of `heightMm` across the body width, painted by `paint` into its rect.
-  void block(double heightMm, const std::function<void(QPainter&, const QRectF&)>& paint);
+  /// A block of `height` (device units, as remaining()) across the body width, painted by
+  /// `paint` into its rect.
+  void block(double height, const std::function<void(QPainter&, const QRectF&)>& paint);
 
  private:
   void paintFooter();

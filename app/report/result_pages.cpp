@@ -61,8 +61,8 @@ std::vector<double> rotationTimes(const CalibrationRun& run) {
   return times;
 }
 
-void paintPlot(ReportCanvas& canvas, widgets::ConvergencePlot& plot, double heightMm) {
-  canvas.block(heightMm, [&plot](QPainter& painter, const QRectF& rect) { plot.renderTo(&painter, rect); });
+void paintPlot(ReportCanvas& canvas, widgets::ConvergencePlot& plot, double height) {
+  canvas.block(height, [&plot](QPainter& painter, const QRectF& rect) { plot.renderTo(&painter, rect); });
 }
 
 }  // namespace
@@ -83,7 +83,7 @@ void paintResultPage(ReportCanvas& canvas, const ReportInput& input) {
   widgets::ObservabilityPlot plot(buffer);
   plot.setTarget(input.spec.plan.targetObservability);
   plot.setRotationTimes(rotationTimes(input.run));
-  paintPlot(canvas, plot, canvas.remaining() / canvas.mm(1.0));
+  paintPlot(canvas, plot, canvas.remaining());
 }
 
 void paintEstimatePages(ReportCanvas& canvas, const ReportInput& input) {
@@ -103,9 +103,9 @@ void paintEstimatePages(ReportCanvas& canvas, const ReportInput& input) {
     if (input.truth) plot.setTruth(*input.truth);
     plot.setRotationTimes(rotations);
     labelCurveEnds(plot, input.run);
-    const double heightMm = k % 2 == 0 ? (canvas.remaining() / canvas.mm(1.0) - kPlotGapMm) / 2.0
-                                       : canvas.remaining() / canvas.mm(1.0);
-    paintPlot(canvas, plot, heightMm);
+    const double height =
+        k % 2 == 0 ? (canvas.remaining() - canvas.mm(kPlotGapMm)) / 2.0 : canvas.remaining();
+    paintPlot(canvas, plot, height);
     canvas.skip(kPlotGapMm);
   }
 }

@@ -9,3 +9,5 @@ target_compile_definitions(test_report_cli PRIVATE IMUCAL_REPORT_PAGES_DIR="${CM
 set_tests_properties(test_report_cli PROPERTIES TIMEOUT 600)
 
 imucal_add_test(test_report_writer LIBS imucal::report)
+
+imucal_add_test(test_report_canvas LIBS imucal::report)
