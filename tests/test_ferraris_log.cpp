@@ -17,6 +17,7 @@
 #include "imucal/model/units.h"
 #include "imucal/discrete/six_position.h"
 #include "imucal/calibration/unit_calibration.h"
+#include "shared_data.h"
 
 using namespace imucal;
 using namespace imucal::io;
@@ -100,6 +101,7 @@ class TestFerrarisLog : public QObject {
 
  private slots:
   void initTestCase() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     log_ = readImuLog(
         QString(kSessionDir + QStringLiteral("example_ferraris_session.csv")).toStdString(),
         readSensorSpec(kSpecPath));

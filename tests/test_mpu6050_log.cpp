@@ -12,6 +12,7 @@
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/coarse/multi_position.h"
 #include "imucal/calibration/unit_calibration.h"
+#include "shared_data.h"
 
 using namespace imucal;
 
@@ -41,6 +42,7 @@ class TestMpu6050Log : public QObject {
 
  private slots:
   void initTestCase() {
+    IMUCAL_REQUIRE_SHARED_DATA("mpu6050-free-poses");
     spec_ = io::readSensorSpec(kSpecPath);
     log_ = io::readImuLog(kLogPath, spec_);
   }

@@ -3,6 +3,7 @@
 #include <QtTest>
 
 #include "imucal/io/section_list_json.h"
+#include "shared_data.h"
 #include "test_support.h"
 
 using namespace imucal;
@@ -29,6 +30,7 @@ class TestSectionListJson : public QObject {
   }
 
   void realSessionListHasAllNineSections() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     const SixPositionSections s =
         readSectionList(IMUCAL_SHARED_DATA_DIR "/imucal-ferraris-session/example_ferraris_session_list.json");
     for (const auto& pose : s.poses) QVERIFY(pose.has_value());

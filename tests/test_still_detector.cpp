@@ -10,6 +10,7 @@
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/signal/still_detector.h"
 #include "imucal/model/units.h"
+#include "shared_data.h"
 
 using namespace imucal;
 
@@ -81,6 +82,7 @@ void TestStillDetector::briefPauseIsNotAPose() {
 }
 
 void TestStillDetector::findsTheStillSectionsOfTheRealSession() {
+  IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
   const QString dir = QStringLiteral(IMUCAL_SHARED_DATA_DIR "/imucal-ferraris-session/");
   const SensorSpec spec = io::readSensorSpec(IMUCAL_TEST_DATA_DIR "/ferraris-session-spec.json");
   const io::ImuLog log = io::readImuLog(QString(dir + QStringLiteral("example_ferraris_session.csv")).toStdString(), spec);

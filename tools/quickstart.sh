@@ -35,7 +35,15 @@ cmake -S "$source_dir" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DIMUCAL_WARNINGS_AS_ERRORS="$werror" >/dev/null
 if [ "$job" = test ]; then
   cmake --build "$build_dir" --parallel "$(nproc)"
-  exec ctest --test-dir "$build_dir" --output-on-failure --parallel "$(nproc)"
+  status=0
+  ctest --test-dir "$build_dir" --output-on-failure --parallel "$(nproc)" || status=$?
+  # The tests of the real recordings skip where ../shared/data is not beside the checkout.
+  skipped=$(grep -h 'shared data missing' "$build_dir/Testing/Temporary/LastTest.log" | sed 's/^SKIP *: */  /' || true)
+  if [ -n "$skipped" ]; then
+    echo "quickstart: skipped without the real recordings (README, \"Real recordings\"):"
+    echo "$skipped"
+  fi
+  exit "$status"
 fi
 cmake --build "$build_dir" --parallel "$(nproc)" --target imucal-workbench
 
