@@ -19,6 +19,7 @@ set(IMUCAL_QT_MAJOR "" CACHE STRING
 
 include(ImucalQt)       # chooses the Qt major by where Qwt is, finds Qt and Qwt
 include(ImucalCommon)   # imucal::common INTERFACE target with the shared flags
+include(ImucalPch)      # precompiled headers of the third-party headers
 
 # No version in find_package: Eigen 5's version file accepts only Eigen 5, and a range
 # (3.3...<6) needs CMake 3.19.

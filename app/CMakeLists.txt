@@ -16,6 +16,7 @@ add_executable(imucal
 target_include_directories(imucal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imucal PRIVATE IMUCAL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(imucal PRIVATE imucal::io Qt${QT_VERSION_MAJOR}::Core imucal::common)
+imucal_precompile_headers(imucal QTCORE)
 
 if(IMUCAL_BUILD_GUI)
   add_subdirectory(report)

@@ -48,6 +48,7 @@ add_library(imucal_core STATIC
 target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the planner weighs its candidates on all cores
 target_link_libraries(imucal_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE imucal::common)
+imucal_precompile_headers(imucal_core CORE)
 add_library(imucal::core ALIAS imucal_core)
 
 # imucal_io: file formats (logs, specs, term files). QtCore only.
@@ -73,4 +74,5 @@ add_library(imucal_io STATIC
 )
 target_include_directories(imucal_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imucal_io PUBLIC imucal_core Qt${QT_VERSION_MAJOR}::Core PRIVATE imucal::common)
+imucal_precompile_headers(imucal_io QTCORE)
 add_library(imucal::io ALIAS imucal_io)

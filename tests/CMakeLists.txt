@@ -14,6 +14,17 @@ function(imucal_add_test name)
     IMUCAL_SHARED_DATA_DIR="${IMUCAL_SHARED_DATA_DIR}"
     IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     IMUCAL_CLI_PATH="$<TARGET_FILE:imucal>")
+  # The precompiled header of the Qt modules it uses (cmake/ImucalPch.cmake); the one
+  # test of QtCore and QtGui alone and the one of QtTest alone go without. A test
+  # includes its own .moc, so that moc's file of the target is empty.
+  set_target_properties(${name} PROPERTIES QT_SKIP_DEFAULT_TESTCASE_DIRS ON)
+  if(ARG_LIBS MATCHES "imucal::(widgets|report|workbench)")
+    imucal_precompile_headers(${name} TEST_QTWIDGETS)
+  elseif(ARG_LIBS AND NOT ARG_LIBS MATCHES "::Gui")
+    imucal_precompile_headers(${name} TEST_QTCORE)
+  endif()
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${name}_autogen/mocs_compilation.cpp
+                              PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   add_test(NAME ${name} COMMAND ${name})
   # QtTest's 5-minute limit per test function is a hang guard only; a Monte Carlo row
   # takes a minute here, five on a busy machine and up to 20 times as long sanitized.

@@ -33,4 +33,5 @@ target_include_directories(imucal_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imucal_widgets
   PUBLIC imucal::io imucal::resources Qt${QT_VERSION_MAJOR}::Widgets Qwt::Qwt
   PRIVATE imucal::common)
+imucal_precompile_headers(imucal_widgets QTWIDGETS)
 add_library(imucal::widgets ALIAS imucal_widgets)

@@ -20,4 +20,5 @@ target_include_directories(imucal_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(imucal_report
   PUBLIC imucal::widgets Qt${QT_VERSION_MAJOR}::Gui
   PRIVATE imucal::common)
+imucal_precompile_headers(imucal_report QTWIDGETS)
 add_library(imucal::report ALIAS imucal_report)

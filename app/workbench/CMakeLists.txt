@@ -36,6 +36,7 @@ target_include_directories(imucal_workbench_lib PUBLIC ${PROJECT_SOURCE_DIR}/app
 target_link_libraries(imucal_workbench_lib
   PUBLIC imucal::widgets imucal::report imucal::translations Qt${QT_VERSION_MAJOR}::SerialPort
   PRIVATE imucal::common)
+imucal_precompile_headers(imucal_workbench_lib QTWIDGETS)
 add_library(imucal::workbench ALIAS imucal_workbench_lib)
 
 add_executable(imucal-workbench main.cpp)
