@@ -12,7 +12,7 @@
 # The chroot is made once per machine in IMUCAL_QT6_CHROOT (/var/cache/imucal-ci/sid-qt6),
 # outside the checkout, and reused; a changed package list below is installed into it.
 # The checkout and, where it exists, ../shared/data are bind-mounted into it while the
-# build runs. Needs root (debootstrap, chroot, mount).
+# build runs, with /proc and /dev/pts. Needs root (debootstrap, chroot, mount).
 set -euo pipefail
 
 job=${1:-}
@@ -84,6 +84,7 @@ prepare() {
     echo 'Acquire::Check-Valid-Until "false";' >"$root/etc/apt/apt.conf.d/80imucal-valid-until"
   fi
   mount_into -t proc proc "$root/proc"
+  mount_into --bind /dev/pts "$root/dev/pts"
   in_chroot apt-get update -qq
   in_chroot DEBIAN_FRONTEND=noninteractive apt-get install -y -qq -o Dpkg::Use-Pty=0 --no-install-recommends "${packages[@]}" >/dev/null
   in_chroot apt-get clean
@@ -95,6 +96,7 @@ prepare
 [ "$job" = prepare ] && exit 0
 
 mount_into -t proc proc "$root/proc"
+mount_into --bind /dev/pts "$root/dev/pts"  # pseudo-terminals: test_serial_source's port
 mount_into --bind "$source_dir" "$root/imucal/src"
 if [ -d "$source_dir/../shared/data" ]; then
   mount_into --bind -o ro "$source_dir/../shared/data" "$root/imucal/shared/data"
