@@ -42,8 +42,10 @@ QString SerialSource::description() const {
 void SerialSource::readLines() {
   buffer_ += port_.readAll();
   SampleBatch batch;
-  int start = 0;
-  for (int end = buffer_.indexOf('\n'); end >= 0; end = buffer_.indexOf('\n', start)) {
+  // QByteArray's index type: int in Qt 5, qsizetype in Qt 6.
+  using Index = decltype(buffer_.size());
+  Index start = 0;
+  for (Index end = buffer_.indexOf('\n'); end >= 0; end = buffer_.indexOf('\n', start)) {
     if (discarding_)
       discarding_ = false;  // the end of a line too long to read, counted already
     else
