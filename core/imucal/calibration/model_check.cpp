@@ -74,6 +74,11 @@ StillResidualCheck checkStills(const std::vector<ImuSample>& samples, const Erro
   // the formula's: r' (D + s^2 1 1')^-1 r = sum r^2 / d - s^2 (sum r / d)^2 / (1 + s^2 sum 1 / d).
   const double offset = spec.site.gravity > 0.0 ? 0.0 : kNormalGravityError * kNormalGravityError;
   double normSum = 0.0, normWeight = 0.0;
+  struct Seen {
+    Eigen::Vector3d up;
+    double residual, noiseVariance, start;
+  };
+  std::vector<Seen> seen;
   for (const HeldPose& p : poses) {
     const double n = static_cast<double>(p.samples.size());
     const Eigen::Vector3d f = terms.compensateAccel(p.meanAccel), w = terms.compensateGyro(p.meanGyro, f);
@@ -82,6 +87,7 @@ StillResidualCheck checkStills(const std::vector<ImuSample>& samples, const Erro
     const double normVariance = std::pow(up.cwiseAbs().dot(p.accelNoise), 2) / n +
                                 (Jn * covariance * Jn.transpose())(0, 0) + 1e-18;
     const double normResidual = f.norm() - g;
+    seen.push_back({up, normResidual, std::pow(up.cwiseAbs().dot(p.accelNoise), 2) / n, p.startTime});
     normChi2 += normResidual * normResidual / normVariance;
     normSum += normResidual / normVariance;
     normWeight += 1.0 / normVariance;
@@ -111,6 +117,13 @@ StillResidualCheck checkStills(const std::vector<ImuSample>& samples, const Erro
   check.test = chiSquareCheck(normChi2 + rateChi2, 4.0 * check.poses);
   check.norm = chiSquareCheck(normChi2, check.poses);
   check.rate = chiSquareCheck(rateChi2, 3.0 * check.poses);
+  for (std::size_t a = 0; a < seen.size(); ++a)
+    for (std::size_t b = a + 1; b < seen.size(); ++b) {
+      if (seen[a].up.dot(seen[b].up) < std::cos(kSameFace)) continue;
+      const double difference = seen[b].residual - seen[a].residual;
+      const double sigmas = std::abs(difference) / std::sqrt(seen[a].noiseVariance + seen[b].noiseVariance + 1e-18);
+      if (sigmas > check.repeat.sigmas) check.repeat = {difference, sigmas, seen[a].start, seen[b].start};
+    }
   return check;
 }
 
@@ -192,11 +205,16 @@ ModelCheck checkModel(const std::vector<ImuSample>& samples, std::size_t first, 
     if (stills.rate.exceeded())
       parts += "; the rates are " + numberText(stills.rate.factor(), "%.2f") + " times what they allow" +
                causesText(rateCauses(spec), "such rates");
-    if (stills.norm.exceeded())
+    if (stills.norm.exceeded()) {
       parts += "; the gravity norms are " + numberText(stills.norm.factor(), "%.2f") +
-               " times what they allow: the accelerometers do not repeat from pose to pose" +
-               (spec.site.gravity > 0.0 ? std::string() : ", or the site's gravity is not the normal formula's "
-                                                          "(site.gravity_m_s2)");
+               " times what they allow: the accelerometers do not repeat from pose to pose";
+      if (stills.repeat.sigmas > 3.0)
+        parts += " (two poses facing the same way, from " + numberText(stills.repeat.firstTime, "%.1f") + " s and " +
+                 numberText(stills.repeat.secondTime, "%.1f") + " s, differ by " +
+                 numberText(stills.repeat.difference / units::kMilliG, "%+.2f") + " mg in |f|, " +
+                 numberText(stills.repeat.sigmas, "%.0f") + " times their noise)";
+      if (spec.site.gravity == 0.0) parts += ", or the site's gravity is not the normal formula's (site.gravity_m_s2)";
+    }
     check.findings.push_back("the still poses do not fit the calibrated model: over " + std::to_string(stills.poses) +
                              " poses the residuals are " + numberText(stills.test.factor(), "%.2f") +
                              " times what their scatter allows (|f| - g RMS " + numberText(stills.normRms, "%.4f") +

@@ -25,10 +25,13 @@
 #include "imucal/model/error_model.h"
 #include "imucal/model/imu_sample.h"
 #include "imucal/model/sensor_spec.h"
+#include "imucal/model/units.h"
 
 namespace imucal {
 
 inline constexpr double kNoiseRatioLimit = 1.5;
+/// Poses whose gravity directions are this close face the same way.
+inline constexpr double kSameFace = 5.0 * units::kDeg;
 
 struct NoiseCheck {
   bool measured = false;         ///< false: the first still was too short for an Allan point at 1 s
@@ -55,6 +58,14 @@ struct StillResidualCheck {
   double rateRms = 0.0;  ///< RMS of the rate less the vertical Earth rate (rad/s, per axis)
   ChiSquareCheck test;   ///< both parts
   ChiSquareCheck norm, rate;  ///< each part on its own, to say which does not fit
+  /// Of the poses that face the same way (within kSameFace), the pair whose |f| differ
+  /// most against their noise: how far the accelerometers failed to repeat, which no
+  /// calibration changes (both poses see it the same). 0 sigmas where no two face alike.
+  struct Repeat {
+    double difference = 0.0;  ///< m/s^2
+    double sigmas = 0.0;
+    double firstTime = 0.0, secondTime = 0.0;  ///< the poses' start (s)
+  } repeat;
 };
 
 struct NisCheck {

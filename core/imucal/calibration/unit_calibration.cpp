@@ -126,33 +126,49 @@ MultiPositionResult coarseWithClosure(const std::vector<ImuSample>& samples, Sen
   return coarse;
 }
 
-/// After the first pass, the turn closure (auto) sized again on the pass's accelerometer
-/// terms, which turn the poses' gravity directions far less than the coarse stage's (a
-/// closure below what those hide still biases the filter's gyro terms); the decision
-/// when the size changed, else null.
-const ModelDecision* refineTurnClosure(const std::vector<ImuSample>& samples, const CalibrationRun& run,
-                                       SensorSpec& spec, std::vector<ModelDecision>& decisions) {
-  if (spec.filter.turnClosureSetting != OptionSetting::Auto) return nullptr;
+/// After the first pass, the turn closure (auto) sized on the pass's accelerometer terms,
+/// which turn the poses' gravity directions far less than the coarse stage's (a closure
+/// below what those hide still biases the filter's gyro terms; without a coarse stage
+/// it is sized here first); the decision replaces the one before. Returns whether the
+/// closure in force changed.
+bool refineTurnClosure(const std::vector<ImuSample>& samples, const CalibrationRun& run, SensorSpec& spec,
+                       std::vector<ModelDecision>& decisions) {
+  if (spec.filter.turnClosureSetting != OptionSetting::Auto) return false;
   const double before = spec.filter.turnClosure;
   const ErrorTerms terms = ErrorTerms::fromVector(run.final.estimate);
-  const ModelDecision closure = sizeTurnClosure(
-      spec, [&](const SensorSpec& s) { return motionMisfitsAt(samples, s, terms, run.covariance); });
-  const double after = spec.filter.turnClosure;
-  if (std::abs(after - before) <= 0.05 * before && (before == 0.0) == (after == 0.0)) return nullptr;
-  for (ModelDecision& d : decisions)
-    if (d.key == closure.key) {
-      d = closure;
-      return &d;
+  const std::vector<MotionMisfit> first = motionMisfitsAt(samples, spec, terms, run.covariance);
+  if (first.empty()) return false;  // no poses: the decision before stands
+  bool fitted = false;  // `first` is the fit with the closure before
+  const ModelDecision closure = sizeTurnClosure(spec, [&](const SensorSpec& s) {
+    if (!fitted) {
+      fitted = true;
+      return first;
     }
-  return nullptr;
+    return motionMisfitsAt(samples, s, terms, run.covariance);
+  });
+  for (ModelDecision& d : decisions)
+    if (d.key == closure.key) d = closure;
+  const double after = spec.filter.turnClosure;
+  return std::abs(after - before) > 0.05 * before || (before == 0.0) != (after == 0.0);
+}
+
+/// Whether pass `k`'s change, with the pass before it under the same model, says the
+/// passes have reached the fixed point: its largest change below kFixedPointChange, or
+/// (the passes shrinking each change by the ratio of the last two, at most a half) what
+/// the next passes would still move below it.
+bool atFixedPoint(const std::vector<CalibrationPass>& passes, bool sameModelAsBefore) {
+  const double last = passes.back().largestChange();
+  if (last < kFixedPointChange) return true;
+  if (!sameModelAsBefore || passes.size() < 2) return false;
+  const double ratio = last / passes[passes.size() - 2].largestChange();
+  return ratio < 0.5 && last * ratio / (1.0 - ratio) < kFixedPointChange;
 }
 
 /// Step 1: the coarse stage where the spec needs it; its terms are the first point.
 ErrorTerms runCoarseStage(const std::vector<ImuSample>& samples, SensorSpec& spec, UnitCalibration& result,
                           StageEvents& events) {
-  const bool needed = coarseStageNeeded(spec);
-  if (!needed && spec.filter.turnClosureSetting != OptionSetting::Auto) {
-    result.decisions.push_back(decideTurnClosure({}, spec));
+  if (!coarseStageNeeded(spec)) {  // the turn closure is sized on the first pass (refineTurnClosure)
+    result.decisions.push_back(turnClosureUndecided("no motions fitted before the first pass", spec));
     result.coarseNotes.push_back("coarse stage not needed: the spec's prior is within the filter's linear range");
     return {};
   }
@@ -161,16 +177,10 @@ ErrorTerms runCoarseStage(const std::vector<ImuSample>& samples, SensorSpec& spe
   } catch (const MultiPositionError& e) {
     result.decisions.push_back(
         turnClosureUndecided(std::string("no coarse fit of the motions to tell from: ") + e.what(), spec));
-    if (!needed) return {};
     result.coarseStage = UnitCalibration::Coarse::Skipped;
     result.coarseNotes.push_back(std::string("coarse stage skipped: ") + e.what() +
                                  "; the filter runs on the raw samples, outside its linear range");
     events.warning(result.coarseNotes.back());
-    return {};
-  }
-  if (!needed) {  // fitted for the turn closure's evidence only
-    result.coarse.reset();
-    result.coarseNotes.push_back("coarse stage not needed: the spec's prior is within the filter's linear range");
     return {};
   }
   const MultiPositionResult& coarse = *result.coarse;
@@ -184,11 +194,12 @@ ErrorTerms runCoarseStage(const std::vector<ImuSample>& samples, SensorSpec& spe
   return coarse.errorTerms();
 }
 
-/// Steps 2 and 3: filter passes from `point` until one moves no term by more than
-/// kFixedPointChange sigma.
+/// Steps 2 and 3: filter passes from `point` to the fixed point (atFixedPoint), the turn
+/// closure sized again after the first.
 void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTerms point, SensorSpec& spec,
                UnitCalibration& result, StageEvents& events) {
   const TermPrior prior = unitPrior(spec, result.coarse ? &*result.coarse : nullptr);
+  bool closureChangedAtFirst = false;  // then passes 1 and 2 had different models
   for (int pass = 1; pass <= spec.filter.maxPasses; ++pass) {
     CalibrationRun run = runPass(samples, first, point, spec, prior);
     CalibrationPass p;
@@ -201,13 +212,12 @@ void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTe
     events.info("pass " + std::to_string(pass) + ": the largest change " + numberText(p.largestChange(), "%.3f") +
                 " sigma (" + std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")");
     if (result.run.failed) return;
-    const ModelDecision* changed = pass == 1 ? refineTurnClosure(samples, result.run, spec, result.decisions) : nullptr;
-    if (changed) events.info("model option sized again on the first pass's accelerometer terms: " + changed->text());
-    const bool modelChanged = changed != nullptr;
-    if (p.largestChange() < kFixedPointChange && !modelChanged) {
+    const bool modelChanged = pass == 1 && refineTurnClosure(samples, result.run, spec, result.decisions);
+    if (!modelChanged && atFixedPoint(result.passes, pass > 2 || !closureChangedAtFirst)) {
       result.converged = true;
       return;
     }
+    if (pass == 1) closureChangedAtFirst = modelChanged;
   }
   const CalibrationPass& last = result.passes.back();
   const std::string moved = "the last pass still moved " +
@@ -253,9 +263,6 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
                                      findHeldPoses(samples, spec, poseOptions.minPoseDuration, poseOptions.poseMargin),
                                      spec);
   const ErrorTerms point = runCoarseStage(samples, spec, result, events);
-  for (const ModelDecision& d : result.decisions)
-    if (d.automatic) events.info("model option " + d.text());
-  result.spec = spec;
   const std::size_t first = start.first;
   result.startTime = samples[first].t;
   if (first > 0)
@@ -264,6 +271,8 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
                 " s (filter.start_still_s)");
   runPasses(samples, first, point, spec, result, events);
   result.spec = spec;
+  for (const ModelDecision& d : result.decisions)
+    if (d.automatic) events.info("model option " + d.text());
   if (!result.run.failed) checkAndInflate(samples, first, spec, result, events);
   result.run.events.insert(result.run.events.begin(), events.events().begin(), events.events().end());
   return result;

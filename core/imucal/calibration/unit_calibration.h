@@ -4,17 +4,20 @@
 //
 //  0. the model options the spec leaves "auto", decided from the log (model_options.h):
 //     noise, rotation during holds and g-sensitivity from the first still period and the
-//     held poses, then the turn closure from the coarse stage's motions; every later
-//     step works with the spec in force;
+//     held poses, then the turn closure from the coarse stage's motions and again after
+//     the first pass (step 3); every later step works with the spec in force;
 //  1. the coarse stage (multi_position.h) where the spec's prior is too wide for the
 //     filter's first-order model (coarseStageNeeded); skipped, and said why, where the
-//     log's poses do not allow it. Where the turn closure is auto and the stage is not
-//     needed, it is fitted all the same for the closure's evidence, and not used;
+//     log's poses do not allow it;
 //  2. the filter (calibration_filter.h) on the samples compensated with the current
 //     terms; its estimates, residual terms of the compensated unit, composed exactly
 //     with the current terms (compose(), error_model.h), covariance J P J';
 //  3. step 2 again on the raw samples compensated with the new terms, until a pass moves
-//     no term by more than kFixedPointChange of its sigma, at most filter.max_passes;
+//     no term by more than kFixedPointChange of its sigma, or the passes shrink their
+//     changes so fast (each by the ratio of the last two, at most a half) that the rest
+//     of the way is below it; at most filter.max_passes. After the first pass the turn
+//     closure (auto) is sized again on that pass's accelerometer terms (sized there
+//     first where there is no coarse stage), and a change of it takes one more pass;
 //  4. the model checks of model_check.h, and the sigma inflation they call for.
 //
 // Every pass has the same prior of the raw unit's terms, expressed around its

@@ -203,6 +203,7 @@ void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
   const Eigen::Vector3d f = accelInverse_ * (raw.accel - linearization_.accelBias);
   sumOmega_ += gyroInverse_ * (raw.gyro - linearization_.gyroBias - linearization_.gSensitivity * f);
   sumF_ += f;
+  sumInputForce_ += raw.accel;
   intervalTurning_ = intervalTurning_ || turningNow;
   if (spec_.gyro.range > 0.0 && raw.gyro.cwiseAbs().maxCoeff() >= kSaturated * spec_.gyro.range) {
     ++intervalSaturated_;
@@ -246,19 +247,20 @@ void CalibrationFilter::propagateAndUpdate() {
   // Turn closure (turn_closure.h): a hand's motion turns the attitude by more than the
   // gyro's noise, with the specific force beyond gravity of each kClosureWindow while the
   // unit turns (a window a turn's end cuts short counts as it is), beyond what its noise
-  // and the accelerometer terms' uncertainty explain. At rest the force is gravity, and
-  // its noise alone would add attitude noise that a unit of Table 1's precision feels:
-  // its gyro terms' sigma grew by 18 % on it.
+  // explains. The force is the samples' as given (compensated with the pass's
+  // linearization point, which the fixed point makes the unit's terms), not with the
+  // running estimate, whose error early in a log reads as force. At rest the force is
+  // gravity, and its noise alone would add attitude noise that a unit of Table 1's
+  // precision feels: its gyro terms' sigma grew by 18 % on it.
   if (spec_.filter.turnClosure > 0.0) {
     if (intervalTurning_) {
-      closureForce_ += sumF_;
+      closureForce_ += sumInputForce_;
       closureSamples_ += intervalSamples_;
       closureTime_ += T;
     }
     if (closureSamples_ > 0 && (closureTime_ >= kClosureWindow - 1e-9 || !intervalTurning_)) {
       const Eigen::Vector3d f = closureForce_ / closureSamples_;
-      const double noise = std::hypot(spec_.accel.vrw * std::sqrt(spec_.sampleRate / closureSamples_),
-                                      forceNormSigma(P_, f));
+      const double noise = spec_.accel.vrw * std::sqrt(spec_.sampleRate / closureSamples_);
       Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() +=
           turnClosureVariance(spec_.filter.turnClosure, excessForce(f, gravity_, noise), gravity_, closureTime_);
       closureForce_.setZero();
@@ -312,6 +314,7 @@ void CalibrationFilter::propagateAndUpdate() {
   sumC_.setZero();
   sumOmega_.setZero();
   sumF_.setZero();
+  sumInputForce_.setZero();
   sumGyro_.setZero();
   intervalStillCore_ = true;
   intervalTurning_ = false;

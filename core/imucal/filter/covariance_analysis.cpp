@@ -130,9 +130,7 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, spec_.gyro.arw, spec_.accel.vrw, propagated);
     if (spec_.filter.turnClosure > 0.0 && !segment.isStill())  // the filter's: while turning, with its margin
       Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() +=
-          turnClosureVariance(spec_.filter.turnClosure,
-                              excessForce(p.f_b, gravity_, std::hypot(forceNoise_, forceNormSigma(state.P, p.f_b))),
-                              gravity_, propagated);
+          turnClosureVariance(spec_.filter.turnClosure, excessForce(p.f_b, gravity_, forceNoise_), gravity_, propagated);
     if (dense_) propagateCovarianceDense(state.P, Phi, Qk, termCount_);
     else propagateCovariance(state.P, Phi, Qk, termCount_);
     if (inCore && hold > 0.0)

@@ -260,17 +260,6 @@ ZeroMotionGain updateCovarianceDense(StateMatrix& P, const ZeroMotionNoise& nois
   return g;
 }
 
-double forceNormSigma(const StateMatrix& P, const Vector3d& f_b) {
-  using namespace states;
-  Eigen::Matrix<double, 1, 9> J;  // over Ba (states 12-14) and dKa (24-29)
-  const Eigen::RowVector3d u = f_b.normalized().transpose();
-  J << -u, -u * accelMatrixJacobian(f_b);
-  constexpr int kBa = kSensor + 3, kKa = kSensor + 15;
-  Eigen::Matrix<double, 9, 9> C;
-  C << P.block<3, 3>(kBa, kBa), P.block<3, 6>(kBa, kKa), P.block<6, 3>(kKa, kBa), P.block<6, 6>(kKa, kKa);
-  return std::sqrt(std::max(0.0, (J * C * J.transpose())(0, 0)));
-}
-
 HeadingSource headingSource(const SensorSpec& spec) {
   const double horizontalEarthRate = earth::kEarthRate * std::cos(spec.site.latitude);
   return spec.gyro.bias < 0.1 * horizontalEarthRate ? HeadingSource::Gyrocompass : HeadingSource::Spec;

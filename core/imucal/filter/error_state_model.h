@@ -147,12 +147,6 @@ Eigen::Matrix<double, kNavStateCount, 3> stillRateCrossCovariance(const Transiti
 Eigen::Matrix<double, kStateCount, 3> updateStillRate(StateMatrix& P, const StillRateObservation& o,
                                                       int termCount);
 
-/// The 1-sigma of |f| that the accelerometer terms' covariance in P gives a specific force
-/// f compensated with their estimate: d|f| = -u' (dBa + d dKa f), u = f / |f|. The turn
-/// closure (turn_closure.h) counts only the force beyond gravity that neither this nor
-/// the noise explains.
-double forceNormSigma(const StateMatrix& P, const Eigen::Vector3d& f_b);
-
 /// The zero-rotation update uses only the core of each still period: samples no nearer
 /// than this to one whose rate (Earth rate included) exceeds kStillCoreRate. A turn
 /// starts and ends on slow tails that the turn detector does not see (README).

@@ -14,10 +14,9 @@
 // axis. The filter and the covariance analysis add it to the attitude's process noise,
 // the coarse stage to each motion's residual variance (where it is also sized,
 // model_options.h), and the simulator makes it as rate noise of that density.
-// Measured forces are noisy and compensated with terms known to their sigma, and
-// | |f| - g | of either is not 0: e is that of the mean force over kClosureWindow, less
-// kClosureNoiseMargin sigmas of both (with 2 sigmas of the noise alone, at one sample a
-// window, what cleared the margin doubled e on a consumer unit's log).
+// Measured forces are noisy, and | |f| - g | of noise is not 0: e is that of the mean force
+// over kClosureWindow, less kClosureNoiseMargin sigmas of its noise (with 2 sigmas at one
+// sample a window, what cleared the margin doubled e on a consumer unit's log).
 
 #include <algorithm>
 #include <cmath>
@@ -29,9 +28,9 @@ namespace imucal {
 inline constexpr double kClosureNoiseMargin = 4.0;
 inline constexpr double kClosureWindow = 0.1;  ///< s
 
-/// e of a mean specific force `f` (m/s^2) at a site of gravity `g`, whose norm is known to
-/// `noiseSigma` (0 for a true force): | |f| - g | less kClosureNoiseMargin sigmas, at
-/// least 0.
+/// e of a mean specific force `f` (m/s^2) at a site of gravity `g`, whose noise is
+/// `noiseSigma` per axis (0 for a true force): | |f| - g | less kClosureNoiseMargin
+/// sigmas, at least 0.
 inline double excessForce(const Eigen::Vector3d& f, double g, double noiseSigma) {
   return std::max(0.0, std::abs(f.norm() - g) - kClosureNoiseMargin * noiseSigma);
 }
