@@ -191,7 +191,7 @@ class TestFerrarisLog : public QObject {
     const SensorSpec spec = readSensorSpec(kSpecPath);
     const UnitCalibration first = calibrateUnit(log_.samples, spec);
     std::vector<ImuSample> corrected = log_.samples;
-    const SampleCompensation compensate(ErrorTerms::fromVector(first.run.final.estimate));
+    const SampleCompensation compensate(ErrorTerms::fromVector(first.run.final.estimate), spec.gyro.range);
     for (ImuSample& s : corrected) s = compensate(s);
     const UnitCalibration again = calibrateUnit(corrected, spec);
     const TermVector sigma = again.run.final.sigma / again.check.inflation;

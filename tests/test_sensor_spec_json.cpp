@@ -258,7 +258,7 @@ class TestSensorSpecJson : public QObject {
     QTest::newRow("unknown top-level key")
         << QByteArray("{\n  \"name\": \"x\",\n  \"gyros\": {}\n}") << 3 << "gyros"
         << "unknown key 'gyros'; allowed: name, sample_rate_hz, gyro, accel, site, filter, plan, "
-           "raw, hand_motion, log";
+           "raw, hand_motion, simulation, log";
     QTest::newRow("unknown nested key")
         << QByteArray("{\n  \"gyro\": {\n    \"scale_ppm\": 20,\n    \"bias_deg_hr\": 20\n  }\n}")
         << 4 << "gyro.bias_deg_hr"

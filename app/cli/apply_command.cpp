@@ -23,7 +23,8 @@ int runApply(const QStringList& arguments) {
                       QStringLiteral("CORRECTED.csv")});
     parser.addOption({QStringLiteral("spec"),
                       QStringLiteral("Sensor spec, for logs with a sample counter, raw counts or other "
-                                     "software's column names."),
+                                     "software's column names; with its gyro.range_deg_s, a clipped gyro reading "
+                                     "stays at full scale."),
                       QStringLiteral("S.json")});
     parser.addOption({QStringLiteral("allow-unobservable"),
                       QStringLiteral("Apply also the terms the calibration's log left not observable (their "
@@ -57,7 +58,7 @@ int runApply(const QStringList& arguments) {
     }
     io::ImuLog log = io::readImuLog(inPath, spec);
     printLogWarnings("apply", inPath, log.warnings);
-    const SampleCompensation compensate(cal.terms);
+    const SampleCompensation compensate(cal.terms, spec.gyro.range);
     for (ImuSample& s : log.samples) s = compensate(s);
     log.comments.push_back("corrected by imucal apply with " + calPath +
                            (cal.generator.empty() ? std::string() : " (written by " + cal.generator + ")") +

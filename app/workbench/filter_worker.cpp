@@ -84,7 +84,7 @@ void FilterWorker::tryCoarseStage() {
   if (!accelerometerDetermined(coarse)) return;
   onCoarseTerms_ = true;
   point_ = coarse.errorTerms();
-  compensation_ = SampleCompensation(point_);
+  compensation_ = SampleCompensation(point_, spec_.gyro.range);
   startLive(residualPrior(unitPrior(spec_, &coarse), point_));
   published_ = 0;
   eventsSeen_ = 0;

@@ -151,6 +151,7 @@ std::vector<Finding> findingsOf(const UnitCalibration& calibration, double logSt
       for (const ModelDecision& d : calibration.decisions) {
         if (!d.automatic) continue;
         Finding f;
+        f.t = e.t;
         f.timed = false;
         f.severity = FilterEvent::Severity::Info;
         f.text = decisionText(d);

@@ -49,7 +49,8 @@ QString pdfText(const QString& path) {
   QProcess pdftotext;
   pdftotext.start(QStringLiteral("pdftotext"), {path, QStringLiteral("-")});
   if (!pdftotext.waitForFinished(60000)) return {};
-  return QString::fromUtf8(pdftotext.readAllStandardOutput()).simplified();
+  // NFKC: the PDF's ligatures ("ﬀ") as their letters
+  return QString::fromUtf8(pdftotext.readAllStandardOutput()).normalized(QString::NormalizationForm_KC).simplified();
 }
 
 }  // namespace
@@ -96,7 +97,8 @@ class TestReportWriter : public QObject {
           QStringLiteral("the accelerometers see the unit tilt within its 20 held poses beyond their noise"),
           QStringLiteral("Gyroscope › g-sensitivity (1σ): off (decided from the log)"),
           QStringLiteral("Filter › Turn closure: off (from the spec) the spec leaves it out")})
-      QVERIFY2(text.contains(line), qPrintable(line + QStringLiteral("\n in: ") + text.right(3000)));
+      QVERIFY2(text.contains(line),
+               qPrintable(line + QStringLiteral("\n in: ") + text.mid(text.indexOf(QStringLiteral("Model options")), 1000)));
   }
 
   void anUnwritablePathThrowsAndLeavesNothing() {

@@ -41,6 +41,7 @@ QByteArray fileBytes(const std::string& path) {
 void typeInto(QLineEdit* edit, const QString& text) {
   edit->setFocus();
   edit->selectAll();
+  QTest::keyClick(edit, Qt::Key_Delete);  // an empty text clears the field
   QTest::keyClicks(edit, text);
   QTest::keyClick(edit, Qt::Key_Return);
 }
@@ -94,9 +95,10 @@ class TestSpecPanel : public QObject {
     QCOMPARE(io::sensorSpecToJson(panel_->spec()), io::sensorSpecToJson(table1()));
     const auto* presets = panel_->findChild<QComboBox*>();
     QVERIFY(presets);
-    QCOMPARE(presets->count(), 3);  // the default first, then by file name
-    QCOMPARE(presets->itemText(1), QStringLiteral("Consumer MEMS read with datasheet factors (raw errors)"));
-    QCOMPARE(presets->itemText(2), QStringLiteral("MEMS hand calibration (paper Table 3)"));
+    QCOMPARE(presets->count(), 4);  // the default first, then by file name
+    QCOMPARE(presets->itemText(1), QStringLiteral("Consumer MEMS held by hand (a realistic simulated session)"));
+    QCOMPARE(presets->itemText(2), QStringLiteral("Consumer MEMS read with datasheet factors (raw errors)"));
+    QCOMPARE(presets->itemText(3), QStringLiteral("MEMS hand calibration (paper Table 3)"));
     QVERIFY(panel_->problems().isEmpty());
   }
 
@@ -326,8 +328,8 @@ class TestSpecPanel : public QObject {
   void aPresetChosenIsEmitted() {
     QSignalSpy changed(panel_.get(), &SpecPanel::specChanged);
     auto* presets = panel_->findChild<QComboBox*>();
-    presets->setCurrentIndex(2);
-    emit presets->activated(2);
+    presets->setCurrentIndex(3);
+    emit presets->activated(3);
     QCOMPARE(changed.count(), 1);
     QCOMPARE(io::sensorSpecToJson(panel_->spec()), io::sensorSpecToJson(table3()));
   }
@@ -452,7 +454,7 @@ class TestSpecPanel : public QObject {
              qPrintable(panel_->problems().front()));
     QCOMPARE(panel_->spec().site.gravity, 9.7963);
     typeInto(gravity, QString());
-    QVERIFY(panel_->problems().isEmpty());
+    QVERIFY2(panel_->problems().isEmpty(), qPrintable(panel_->problems().join(QLatin1Char('\n'))));
     QCOMPARE(panel_->spec().site.gravity, 0.0);
     QCOMPARE(gravity->text(), QString());
   }

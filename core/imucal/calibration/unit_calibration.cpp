@@ -11,12 +11,13 @@ namespace imucal {
 
 namespace {
 
-/// One filter pass over the samples from `first`, compensated with `terms`, with the
-/// prior of the raw unit's terms `prior`.
+/// One filter pass over the samples from `first`, compensated with `terms` (clipped gyro
+/// readings left at full scale, for the filter to see), with the prior of the raw unit's
+/// terms `prior`.
 CalibrationRun runPass(const std::vector<ImuSample>& samples, std::size_t first, const ErrorTerms& terms,
                        const SensorSpec& spec, const TermPrior& prior) {
   CalibrationFilter filter(spec, CalibrationFilter::Covariance::Structured, residualPrior(prior, terms));
-  const SampleCompensation compensate(terms);
+  const SampleCompensation compensate(terms, spec.gyro.range);
   for (std::size_t k = first; k < samples.size(); ++k) filter.push(compensate(samples[k]));
   return finishRun(filter);
 }

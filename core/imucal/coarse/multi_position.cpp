@@ -29,9 +29,8 @@ std::vector<PoseMotion> measurableMotions(const std::vector<ImuSample>& samples,
   for (std::size_t p = 0; p + 1 < poses.size(); ++p) {
     const SampleRange range{poses[p].samples.last, poses[p + 1].samples.first};
     bool saturated = false;
-    if (spec.gyro.range > 0.0)
-      for (std::size_t k = range.first; k <= range.last && !saturated; ++k)
-        saturated = samples[k].gyro.cwiseAbs().maxCoeff() >= 0.999 * spec.gyro.range;
+    for (std::size_t k = range.first; k <= range.last && !saturated; ++k)
+      saturated = gyroClipped(samples[k].gyro, spec.gyro.range);
     if (saturated)
       notes.push_back("the motion from " + numberText(poses[p].endTime, "%.1f") + " s to " +
                       numberText(poses[p + 1].startTime, "%.1f") +

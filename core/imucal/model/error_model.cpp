@@ -1,5 +1,7 @@
 #include "imucal/model/error_model.h"
 
+#include <cmath>
+
 #include <Eigen/LU>
 
 namespace imucal {
@@ -81,14 +83,19 @@ Eigen::Vector3d ErrorTerms::compensateAccel(const Eigen::Vector3d& measured) con
   return (Eigen::Matrix3d::Identity() + accelMatrix).partialPivLu().solve(measured - accelBias);
 }
 
-SampleCompensation::SampleCompensation(const ErrorTerms& terms)
+SampleCompensation::SampleCompensation(const ErrorTerms& terms, double gyroRange)
     : terms_(terms),
+      gyroRange_(gyroRange),
       gyroInverse_((Eigen::Matrix3d::Identity() + terms.gyroMatrix).inverse()),
       accelInverse_((Eigen::Matrix3d::Identity() + terms.accelMatrix).inverse()) {}
 
 ImuSample SampleCompensation::operator()(ImuSample sample) const {
+  const Eigen::Vector3d raw = sample.gyro;
   sample.accel = force(sample.accel);
   sample.gyro = rate(sample.gyro, sample.accel);
+  if (gyroClipped(raw, gyroRange_))
+    for (int axis = 0; axis < 3; ++axis)
+      if (std::abs(raw(axis)) >= kClippedFraction * gyroRange_) sample.gyro(axis) = std::copysign(gyroRange_, raw(axis));
   return sample;
 }
 

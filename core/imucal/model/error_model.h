@@ -85,10 +85,12 @@ struct ErrorTerms {
 };
 
 /// A log's samples compensated with a set of terms (what `imucal apply` writes), the
-/// two inverses computed once.
+/// two inverses computed once. A gyro axis clipped at its full scale `gyroRange` (rad/s,
+/// gyroClipped) cannot be corrected: it is left at full scale, so that the corrected log
+/// shows it clipped where the raw one did (0: no range given).
 class SampleCompensation {
  public:
-  explicit SampleCompensation(const ErrorTerms& terms);
+  explicit SampleCompensation(const ErrorTerms& terms, double gyroRange = 0.0);
   ImuSample operator()(ImuSample sample) const;
   /// The specific force (I + dKa)^-1 (f~ - Ba).
   Eigen::Vector3d force(const Eigen::Vector3d& accel) const { return accelInverse_ * (accel - terms_.accelBias); }
@@ -100,6 +102,7 @@ class SampleCompensation {
 
  private:
   ErrorTerms terms_;
+  double gyroRange_;
   Eigen::Matrix3d gyroInverse_, accelInverse_;
 };
 

@@ -92,7 +92,7 @@ SpecPanel::SpecPanel(QWidget* parent) : QWidget(parent), presets_(builtInPresets
   columns_ = new QBoxLayout(QBoxLayout::LeftToRight);
   auto* columns = columns_;
   const std::vector<std::vector<SpecGroup>> groupsByColumn = {
-      {SpecGroup::Gyro, SpecGroup::Accel},
+      {SpecGroup::Gyro, SpecGroup::Accel, SpecGroup::HandMotion},
       {SpecGroup::Sampling, SpecGroup::Site, SpecGroup::Filter, SpecGroup::Plan}};
   for (const std::vector<SpecGroup>& groups : groupsByColumn) {
     auto* column = new QVBoxLayout;
