@@ -96,10 +96,7 @@ class TestHandHeldUnit : public QObject {
 void TestHandHeldUnit::handHeldPresetMonteCarlo() {
   IMUCAL_HEAVY_TEST();
   const MonteCarlo mc = monteCarlo("consumer-mems-handheld.json");
-  // Measured: mean NEES 31 with 8 of 420 term-seeds beyond 3 sigma; with the simulated
-  // closure's own k in the spec 33, with twice it 22, and 22.5 with no simulated closure:
-  // the filter's closure model (turn_closure.h) holds less of the simulated one than it is.
-  requireKnownInconsistency(mc, "the turn closure's model holds less than the simulated closure (issue 22)", 1.5);
+  requireConsistent(mc);
   // What the simulated hand does, the log decides on every seed but one at most: the
   // noise, the rotation during holds and the turn closure.
   for (const char* key : {"filter.noise", "hand_motion.hold_rate_deg_s", "filter.turn_closure_deg"})

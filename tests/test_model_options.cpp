@@ -152,8 +152,8 @@ void TestModelOptions::theSpecsOwnSettingsStand() {
 
 void TestModelOptions::turnClosureMatchesItsClosedForm() {
   // Misfits drawn with variance noise + c E per axis, two axes each and no leverage: the
-  // maximum likelihood of c over 400 motions is within 15 % of the truth (its sigma is
-  // about 7 %), and the decision says on.
+  // c used, the upper end of its likelihood's 68 % interval over 400 motions, is within
+  // 15 % of the truth (the estimate's sigma is about 7 %), and the decision says on.
   NormalStream normal(1, RandomStream::TurnClosure);
   const double c = 2e-5, g = 9.8;
   std::vector<MotionMisfit> misfits;

@@ -244,6 +244,20 @@ double closureMaximumLikelihood(const std::vector<MotionMisfit>& misfits) {
   return std::pow(10.0, 0.5 * (a + b));
 }
 
+/// The coefficient used: the upper end of the profile likelihood's 68 % interval above
+/// `best` (where 2 (L(best) - L(c)) = 1). A variance estimated from a dozen motions is
+/// low on some logs, and the filter made with it is then overconfident; the upper end
+/// is about one of its sigmas more.
+double closureUpperBound(const std::vector<MotionMisfit>& misfits, double best) {
+  const double target = closureLikelihood(misfits, best) - 0.5;
+  double a = std::log10(best), b = a + 3.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (a + b);
+    (closureLikelihood(misfits, std::pow(10.0, mid)) > target ? a : b) = mid;
+  }
+  return std::pow(10.0, 0.5 * (a + b));
+}
+
 }  // namespace
 
 std::vector<ModelDecision> decideFromPoses(const std::vector<ImuSample>& samples, std::size_t stillFirst,
@@ -273,11 +287,12 @@ ModelDecision decideTurnClosure(const std::vector<MotionMisfit>& misfits, Sensor
                            numberText(bound, "%.1f") + ", " + std::to_string(misfits.size()) + " motions";
   d.on = c > 0.0 && ratio > bound;
   const double g = spec.gravity();
-  spec.filter.turnClosure = d.on ? std::sqrt(c * g) : 0.0;
+  spec.filter.turnClosure = d.on ? std::sqrt(closureUpperBound(misfits, c) * g) : 0.0;
   if (d.on) {
     d.value = closureText(spec.filter.turnClosure);
     d.evidence = "the motions miss the gravity direction by more than the gyro's noise, growing with the "
-                 "specific force beyond gravity they hold (" + test + ")";
+                 "specific force beyond gravity they hold (" + test + "; the most likely " +
+                 closureText(std::sqrt(c * g)) + ", the upper end of its 68 % interval used)";
   } else {
     d.evidence = "the motions close within the gyro's noise (" + test + ")";
   }

@@ -22,8 +22,10 @@
 //    gravity direction (MotionMisfit) against the force model of turn_closure.h, its
 //    coefficient by maximum likelihood with each misfit's leverage taken off its
 //    degrees of freedom, on where the likelihood ratio against none passes its 1 %
-//    bound; the coarse stage is then fitted again with it, and the coefficient sized
-//    again, until it holds.
+//    bound, and used at the upper end of its 68 % profile-likelihood interval (an
+//    estimate from a dozen motions that comes out low made the filter overconfident);
+//    the coarse stage is then fitted again with it, and the coefficient sized again,
+//    until it holds.
 //
 // Options set "off" or to a number are written as such, with no test.
 
