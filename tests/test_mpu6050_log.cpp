@@ -101,7 +101,11 @@ class TestMpu6050Log : public QObject {
     z.cwiseAbs().maxCoeff(&worst);
     qInfo("the compensated log's largest term: %s at %.3f of its sigma", kTermNames[std::size_t(worst)].data(), z(worst));
     // Known (issue 22's note): the first re-calibration moves Kgxx and Kgxz by 2 sigma,
-    // while a second one stays within 0.7 of every sigma; the cause is not found yet.
+    // while a second one stays within 0.7 of every sigma. The coarse stage's fit holds
+    // each term to its prior around 0 in the log's own coordinates, and 10 free poses
+    // leave Kayx to that prior: on the raw log 0 is the raw unit, on the corrected one it
+    // is the first result, and the coarse accelerometer terms the passes start from (and
+    // are held near, at three times their sigma) differ (|f| - g 1.36 against 1.24 mm/s^2).
     QEXPECT_FAIL("", "the compensated log moves Kgxx and Kgxz by 2 sigma (issue 22)", Continue);
     QVERIFY(z.cwiseAbs().maxCoeff() < 1.0);
     QVERIFY(z.cwiseAbs().maxCoeff() < 3.0);

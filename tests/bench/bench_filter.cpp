@@ -7,6 +7,7 @@
 // line with the times, the ratios and the real-time factor.
 #include <chrono>
 #include <cstdio>
+#include <string>
 
 #include "imucal/filter/calibration_filter.h"
 #include "imucal/calibration/unit_calibration.h"
@@ -43,10 +44,14 @@ void compareWithOnePass(const char* name, const std::vector<ImuSample>& samples,
   UnitCalibration whole;
   const double onePass = bestOfThree([&] { once = calibrateLog(samples, spec); });
   const double all = bestOfThree([&] { whole = calibrateUnit(samples, spec); });
+  std::string changes;  // each pass's largest change, in sigmas
+  for (const CalibrationPass& p : whole.passes)
+    changes += (changes.empty() ? "" : ", ") + std::to_string(p.largestChange());
   std::printf("{\"benchmark\": \"calibration_%s\", \"log_s\": %.1f, \"samples\": %zu, \"one_pass_seconds\": %.4f, "
-              "\"whole_seconds\": %.4f, \"coarse_stage\": %s, \"passes\": %zu, \"converged\": %s}\n",
+              "\"whole_seconds\": %.4f, \"coarse_stage\": %s, \"passes\": %zu, \"largest_changes\": [%s], "
+              "\"converged\": %s}\n",
               name, samples.back().t - samples.front().t, samples.size(), onePass, all,
-              whole.coarse ? "true" : "false", whole.passes.size(), whole.converged ? "true" : "false");
+              whole.coarse ? "true" : "false", whole.passes.size(), changes.c_str(), whole.converged ? "true" : "false");
   std::printf("{\"ratio\": \"whole calibration / one pass (%s)\", \"value\": %.2f, \"target\": 3}\n", name,
               all / onePass);
 }
