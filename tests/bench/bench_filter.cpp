@@ -46,7 +46,8 @@ void compareWithOnePass(const char* name, const std::vector<ImuSample>& samples,
   const double all = bestOfThree([&] { whole = calibrateUnit(samples, spec); });
   std::string changes;  // each pass's largest change, in sigmas
   for (const CalibrationPass& p : whole.passes)
-    changes += (changes.empty() ? "" : ", ") + std::to_string(p.largestChange());
+    changes += (changes.empty() ? "\"" : ", \"") + std::string(kTermNames[std::size_t(p.largestTerm())]) + " " +
+               std::to_string(p.largestChange()) + "\"";
   std::printf("{\"benchmark\": \"calibration_%s\", \"log_s\": %.1f, \"samples\": %zu, \"one_pass_seconds\": %.4f, "
               "\"whole_seconds\": %.4f, \"coarse_stage\": %s, \"passes\": %zu, \"largest_changes\": [%s], "
               "\"converged\": %s}\n",
