@@ -83,6 +83,11 @@ void Session::followLog(const LogPath& path, const Plan& plan) {
   publishGuidance();
 }
 
+void Session::repredictLog(const Plan& plan) {
+  plan_ = plan;
+  emit planChanged();
+}
+
 bool Session::isRunning() const {
   switch (state_) {
     case SessionState::InitialStill:

@@ -117,6 +117,9 @@ class Session : public QObject {
   void followLog(const LogPath& path, const Plan& plan);
   /// The log followed, if the session follows one.
   const std::optional<LogPath>& logPath() const { return logPath_; }
+  /// The followed log's plan predicted again (its steps the same, planOfLogPath with
+  /// another spec in force): planChanged.
+  void repredictLog(const Plan& plan);
 
   /// Planned -> InitialStill: the next sample is the first of the session.
   void start();

@@ -410,6 +410,12 @@ void SessionController::onFilterFinished(const UnitCalibration& calibration) {
                     nullptr, int(names.size()))
                      .arg(names.join(QStringLiteral(", "))));
   }
+  if (logAnalysis_ && session_.logPath() && !partial_) {
+    // The log's prediction with the model its calibration ran with (the options the log
+    // decided, UnitCalibration::spec), so that the predicted sigma is the filter's.
+    logAnalysis_ = analyzeLogPath(*session_.logPath(), calibration.spec);
+    session_.repredictLog(planOfLogPath(*session_.logPath(), *logAnalysis_, calibration.spec));
+  }
   if (!partial_) session_.markResults();
   emit statusChanged(status_);
   emit stageChanged(finalStageText(stagesOf(calibration)));

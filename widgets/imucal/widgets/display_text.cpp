@@ -26,6 +26,7 @@ QString unitText(const units::Unit& unit) {
       {"deg_s", u"°/s"},       {"deg_h", u"°/h"},         {"deg", u"°"},
       {"ug", u"µg"},           {"m_s2", u"m/s²"},         {"deg_sqrt_h", u"°/√h"},
       {"ug_sqrt_hz", u"µg/√Hz"}, {"us", u"µs"},      {"deg_sqrt_g_s", u"°/√(g·s)"},
+      {"deg_s_g", u"°/s/g"},   {"deg_h_g", u"°/h/g"},
   };
   for (const Typeset& t : kTypeset)
     if (t.key == unit.key) return QStringView(t.text).toString();
