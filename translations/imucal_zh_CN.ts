@@ -2179,11 +2179,9 @@ off: the spec&apos;s ARW and VRW as given.</source>
         <source>the live filter failed: %1. The session stops: its samples are kept, and the result on them is partial</source>
         <translation>实时滤波器失败：%1。会话停止：其样本被保留，基于这些样本的结果为部分结果</translation>
     </message>
-    <message numerus="yes">
-        <source>%n terms are not observable in this session (%1): their estimates stay near the prior, and &apos;imucal apply&apos; refuses them without --allow-unobservable</source>
-        <translation>
-            <numerusform>本次会话中有 %n 个误差项不可观测（%1）：其估计值停留在先验附近；不加 --allow-unobservable 时 “imucal apply” 拒绝使用它们</numerusform>
-        </translation>
+    <message>
+        <source>not observable in this session: %1 (their estimates stay near the prior, and &apos;imucal apply&apos; refuses them without --allow-unobservable)</source>
+        <translation>本次会话中不可观测：%1（其估计值停留在先验附近；不加 --allow-unobservable 时 “imucal apply” 拒绝使用它们）</translation>
     </message>
     <message>
         <source>%1. The session stops: its samples are kept, and the result on them is partial</source>

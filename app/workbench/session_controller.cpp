@@ -405,9 +405,8 @@ void SessionController::onFilterFinished(const UnitCalibration& calibration) {
       const std::string_view name = kTermNames[std::size_t(i)];
       names << QString::fromLatin1(name.data(), int(name.size()));
     }
-    emit problem(tr("%n terms are not observable in this session (%1): their estimates stay near the prior, and "
-                    "'imucal apply' refuses them without --allow-unobservable",
-                    nullptr, int(names.size()))
+    emit problem(tr("not observable in this session: %1 (their estimates stay near the prior, and 'imucal apply' "
+                    "refuses them without --allow-unobservable)")
                      .arg(names.join(QStringLiteral(", "))));
   }
   if (logAnalysis_ && session_.logPath() && !partial_) {
