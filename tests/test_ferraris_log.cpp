@@ -212,6 +212,7 @@ class TestFerrarisLog : public QObject {
     // 1057 deg/h off.
     SensorSpec spec = readSensorSpec(kSpecPath);
     const UnitCalibration without = calibrateUnit(log_.samples, spec);
+    spec.gyro.gSensitivitySetting = OptionSetting::Value;
     spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
     spec.handMotion.carry = 0.3;
     const UnitCalibration c = calibrateUnit(log_.samples, spec);

@@ -98,6 +98,7 @@ ModelDecision decideHoldRate(const std::vector<ImuSample>& samples, const std::v
     return fromSpec("hand_motion.hold_rate_deg_s", "rotation during holds", spec.handMotion.holdRate,
                     degPerSecondText(spec.handMotion.holdRate));
   ModelDecision d{"hand_motion.hold_rate_deg_s", "rotation during holds", true, false, {}, {}};
+  spec.handMotion.holdRate = 0.0;  // until the test says on
   double chi2 = 0.0, excess = 0.0;
   for (const HeldPose& pose : poses) {
     const TangentTilt tilt = tangentTilt(samples, pose);
@@ -159,6 +160,7 @@ ModelDecision decideGSensitivity(const std::vector<HeldPose>& poses, SensorSpec&
     return fromSpec("gyro.g_sensitivity_deg_s_g", "g-sensitivity", spec.gyro.gSensitivity,
                     gSensitivityText(spec.gyro.gSensitivity));
   ModelDecision d{"gyro.g_sensitivity_deg_s_g", "g-sensitivity", true, false, {}, {}};
+  spec.gyro.gSensitivity = 0.0;  // until the test says on
   const Eigen::Index n = static_cast<Eigen::Index>(poses.size());
   constexpr Eigen::Index kGTerms = 9, kBias = 3;
   if (3 * n <= kGTerms + kBias + 2) {
