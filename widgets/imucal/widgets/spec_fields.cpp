@@ -309,12 +309,15 @@ QString specFieldName(std::string_view key) {
 
 namespace {
 
+/// QString's index type: int in Qt 5, qsizetype in Qt 6.
+using TextIndex = decltype(QString().size());
+
 /// Where `key` stands in `text` as a whole key (not the start of a longer one), from
 /// `from`; -1 when it does not.
-int keyIndex(const QString& text, std::string_view key, int from) {
+TextIndex keyIndex(const QString& text, std::string_view key, TextIndex from) {
   const QString k = QString::fromUtf8(key.data(), static_cast<int>(key.size()));
-  for (int at = text.indexOf(k, from); at >= 0; at = text.indexOf(k, at + 1)) {
-    const int end = at + k.size();
+  for (TextIndex at = text.indexOf(k, from); at >= 0; at = text.indexOf(k, at + 1)) {
+    const TextIndex end = at + k.size();
     const bool whole = end == text.size() || !(text[end].isLetterOrNumber() || text[end] == QLatin1Char('_'));
     const bool starts = at == 0 || !(text[at - 1].isLetterOrNumber() || text[at - 1] == QLatin1Char('_') ||
                                      text[at - 1] == QLatin1Char('.'));
@@ -326,10 +329,10 @@ int keyIndex(const QString& text, std::string_view key, int from) {
 }  // namespace
 
 std::vector<std::string_view> specKeysIn(const QString& text) {
-  std::vector<std::pair<int, std::string_view>> found;
+  std::vector<std::pair<TextIndex, std::string_view>> found;
   for (const SpecField& field : specFields()) {
     if (field.component > 0) continue;  // one entry per key
-    const int at = keyIndex(text, field.key, 0);
+    const TextIndex at = keyIndex(text, field.key, 0);
     if (at >= 0) found.emplace_back(at, field.key);
   }
   std::sort(found.begin(), found.end());
@@ -342,8 +345,8 @@ QString withFieldNames(const QString& text) {
   QString result = text;
   for (const std::string_view key : specKeysIn(text)) {
     const QString name = QStringLiteral("\u201C%1\u201D").arg(specFieldName(key));
-    for (int at = keyIndex(result, key, 0); at >= 0; at = keyIndex(result, key, at + name.size()))
-      result.replace(at, static_cast<int>(key.size()), name);
+    for (TextIndex at = keyIndex(result, key, 0); at >= 0; at = keyIndex(result, key, at + name.size()))
+      result.replace(at, static_cast<TextIndex>(key.size()), name);
   }
   return result;
 }

@@ -313,7 +313,7 @@ QString SpecPanel::presetText() const { return presetBox_->currentText(); }
 void SpecPanel::showUseProblems(const QStringList& problems) {
   std::vector<Problem> all = problems_;
   for (const QString& problem : problems) {
-    const int colon = problem.indexOf(QStringLiteral(": "));
+    const auto colon = problem.indexOf(QStringLiteral(": "));  // int in Qt 5, qsizetype in Qt 6
     const std::string key = colon > 0 ? problem.left(colon).toStdString() : std::string();
     const QString reason = colon > 0 ? problem.mid(colon + 2) : problem;
     std::vector<Editor*> editors;
