@@ -102,11 +102,6 @@ void guessUnits(LogImport& import, const SensorSpec& spec) {
   const std::vector<std::vector<double>> rows = rowsOf(import);
   double gyroMax = 0.0, normSum = 0.0;
   bool gyroWhole = true, accelWhole = true;
-  int gyroColumns = 0, accelColumns = 0;
-  for (std::size_t c = 0; c < import.roles.size(); ++c) {
-    gyroColumns += isGyro(import.roles[c]) ? 1 : 0;
-    accelColumns += isAccel(import.roles[c]) ? 1 : 0;
-  }
   for (const auto& row : rows) {
     double norm = 0.0;
     for (std::size_t c = 0; c < import.roles.size(); ++c) {

@@ -95,7 +95,7 @@ LogImportDialog::LogImportDialog(const QString& path, const SensorSpec& spec, QW
   lines_->setLineWrapMode(QPlainTextEdit::NoWrap);
   lines_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   QStringList first;
-  for (int i = 0; i < std::min<int>(kShownLines, import_.lines.size()); ++i)
+  for (int i = 0; i < kShownLines && i < import_.lines.size(); ++i)
     first << tr("%1: %2").arg(i + 1, 3).arg(import_.lines[i]);
   lines_->setPlainText(first.join(QLatin1Char('\n')));
   lines_->setMaximumHeight(lines_->fontMetrics().lineSpacing() * (kShownLines / 2 + 2));
@@ -172,7 +172,7 @@ LogImportDialog::LogImportDialog(const QString& path, const SensorSpec& spec, QW
 void LogImportDialog::showImport() {
   updating_ = true;
   header_->setValue(import_.headerLine + 1);
-  columns_->setRowCount(import_.columns.size());
+  columns_->setRowCount(static_cast<int>(import_.columns.size()));
   roleBoxes_.clear();
   for (int c = 0; c < import_.columns.size(); ++c) {
     columns_->setItem(c, 0, new QTableWidgetItem(import_.columns[c]));
