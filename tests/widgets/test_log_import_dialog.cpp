@@ -4,6 +4,7 @@
 // MPU-6050 sessions with their tests/data specs, and the Ferraris samples written with
 // other column names and units (time in ms, gyro in rad/s, accelerometer in g).
 #include <QFile>
+#include <QLocale>
 #include <QTemporaryDir>
 #include <QTextStream>
 #include <QtTest>
@@ -59,7 +60,9 @@ class TestLogImportDialog : public QObject {
     QCOMPARE(int(guess.rateSource), int(LogImport::RateSource::Spec));
     dialog.setSampleRate(102.4);
     QVERIFY2(dialog.reads(), qPrintable(dialog.checkText()));
-    QVERIFY2(dialog.checkText().contains(QStringLiteral("10,376 samples")), qPrintable(dialog.checkText()));
+    // In the user's locale ("10,376" in English, "10376" in C).
+    QVERIFY2(dialog.checkText().contains(QLocale().toString(10376) + QStringLiteral(" samples")),
+             qPrintable(dialog.checkText()));
     const SensorSpec imported = dialog.spec();
     QVERIFY(columnsOf(imported) == columnsOf(byHand));
     QCOMPARE(imported.sampleRate, byHand.sampleRate);
