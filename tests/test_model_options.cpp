@@ -35,10 +35,10 @@ Decided decide(const SensorSpec& world, const SensorSpec& spec, std::uint64_t se
   return d;
 }
 
-const ModelDecision& decision(const Decided& d, const std::string& key) {
+const ModelDecision& decision(const Decided& d, const char* key) {
   for (const ModelDecision& m : d.decisions)
     if (m.key == key) return m;
-  qFatal("no decision for %s", key.c_str());
+  qFatal("no decision for %s", key);
 }
 
 }  // namespace
