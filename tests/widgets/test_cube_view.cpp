@@ -30,26 +30,6 @@ QImage render(const CubeScene& scene) {
   return image;
 }
 
-/// The distance between a segment and a polygon's outline; 0 where they cross or the
-/// segment starts inside.
-double distance(const QLineF& segment, const QPolygonF& polygon) {
-  if (polygon.containsPoint(segment.p1(), Qt::OddEvenFill)) return 0.0;
-  const auto pointToSegment = [](const QPointF& p, const QLineF& s) {
-    const QPointF d = s.p2() - s.p1();
-    const double length2 = QPointF::dotProduct(d, d);
-    const double t = length2 > 0.0 ? std::clamp(QPointF::dotProduct(p - s.p1(), d) / length2, 0.0, 1.0) : 0.0;
-    return QLineF(p, s.p1() + t * d).length();
-  };
-  double nearest = 1e9;
-  for (int i = 0; i < polygon.size(); ++i) {
-    const QLineF edge(polygon[i], polygon[(i + 1) % polygon.size()]);
-    if (segment.intersects(edge, nullptr) == QLineF::BoundedIntersection) return 0.0;
-    nearest = std::min({nearest, pointToSegment(segment.p1(), edge), pointToSegment(segment.p2(), edge),
-                        pointToSegment(edge.p1(), segment), pointToSegment(edge.p2(), segment)});
-  }
-  return nearest;
-}
-
 /// Faces only: no labels or arrows over the pixels the tests read.
 CubeScene bareScene(const Quaternion& q_nb) {
   CubeScene scene;
@@ -316,7 +296,7 @@ class TestCubeView : public QObject {
           // face's name.
           for (const auto& [face, box] : layout.faceLabels) {
             if (face.sign < 0) continue;
-            nearestShaft = std::min(nearestShaft, distance(layout.axisShafts[std::size_t(face.axis)], box));
+            nearestShaft = std::min(nearestShaft, segmentToPolygon(layout.axisShafts[std::size_t(face.axis)], box));
           }
         }
     const double scale = CubeProjection(rect).scale();

@@ -103,26 +103,6 @@ QLineF axisShaft(const CubeProjection& projection, const Eigen::Matrix3d& C_nb, 
   return {projection.toScreen(C_nb.col(axis)), projection.toScreen(kAxisLength * C_nb.col(axis))};
 }
 
-/// The distance between a segment and a polygon's outline (0 where they cross, or the
-/// segment starts inside).
-double segmentToPolygon(const QLineF& segment, const QPolygonF& polygon) {
-  if (polygon.containsPoint(segment.p1(), Qt::OddEvenFill)) return 0.0;
-  const auto pointToSegment = [](const QPointF& p, const QLineF& s) {
-    const QPointF d = s.p2() - s.p1();
-    const double length2 = QPointF::dotProduct(d, d);
-    const double t = length2 > 0.0 ? std::clamp(QPointF::dotProduct(p - s.p1(), d) / length2, 0.0, 1.0) : 0.0;
-    return QLineF(p, s.p1() + t * d).length();
-  };
-  double nearest = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < polygon.size(); ++i) {
-    const QLineF edge(polygon[i], polygon[(i + 1) % polygon.size()]);
-    if (segment.intersects(edge, nullptr) == QLineF::BoundedIntersection) return 0.0;
-    nearest = std::min({nearest, pointToSegment(segment.p1(), edge), pointToSegment(segment.p2(), edge),
-                        pointToSegment(edge.p1(), segment), pointToSegment(edge.p2(), segment)});
-  }
-  return nearest;
-}
-
 QTransform faceLabelTransform(const CubeProjection& projection, const Eigen::Matrix3d& C_nb,
                               const FaceLabelFrame& frame);
 
@@ -450,6 +430,24 @@ void paintInstruction(QPainter& painter, const QRectF& band, const QString& text
 }
 
 }  // namespace
+
+double segmentToPolygon(const QLineF& segment, const QPolygonF& polygon) {
+  if (polygon.containsPoint(segment.p1(), Qt::OddEvenFill)) return 0.0;
+  const auto pointToSegment = [](const QPointF& p, const QLineF& s) {
+    const QPointF d = s.p2() - s.p1();
+    const double length2 = QPointF::dotProduct(d, d);
+    const double t = length2 > 0.0 ? std::clamp(QPointF::dotProduct(p - s.p1(), d) / length2, 0.0, 1.0) : 0.0;
+    return QLineF(p, s.p1() + t * d).length();
+  };
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < polygon.size(); ++i) {
+    const QLineF edge(polygon[i], polygon[(i + 1) % polygon.size()]);
+    if (segment.intersects(edge, nullptr) == QLineF::BoundedIntersection) return 0.0;
+    nearest = std::min({nearest, pointToSegment(segment.p1(), edge), pointToSegment(segment.p2(), edge),
+                        pointToSegment(edge.p1(), segment), pointToSegment(edge.p2(), segment)});
+  }
+  return nearest;
+}
 
 RateCue turnCue(const TurnProgress& progress) {
   // The planned profile: raised-cosine ramps of kTurnRampDuration (a quarter of the turn

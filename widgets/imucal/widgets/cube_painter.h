@@ -95,6 +95,9 @@ struct CubeLayout {
   QRectF turnAngle;
 };
 CubeLayout cubeLayout(const QRectF& rect, const CubeScene& scene, const QFont& font);
+/// The distance between a segment and a polygon's outline (0 where they cross, or the
+/// segment starts inside): how far a face's label keeps from an axis arrow's shaft.
+double segmentToPolygon(const QLineF& segment, const QPolygonF& polygon);
 
 /// The colour of a face before shading: x red, y green, z blue; + faces dark, - faces
 /// pale, so that sign and axis read apart in grey too.
