@@ -65,6 +65,7 @@ class TestCli : public QObject {
   void unplannableSpecGivesExitTwo();
   void calibrateWritesTheResult();
   void calibrateStartsAtTheFirstLongStill();
+  void calibrateWithoutAFixedPointWritesItMarkedExitThree();
   void sixposAndCompareShowBothAgainstTruth();
   void sixposFromARateTable();
   void sixposNamesMissingPoses();
@@ -341,6 +342,44 @@ void TestCli::calibrateStartsAtTheFirstLongStill() {
                       QStringLiteral("--out"), result})
                .exitCode,
            2);
+}
+
+void TestCli::calibrateWithoutAFixedPointWritesItMarkedExitThree() {
+  // The consumer unit's first pass moves its terms by many sigmas: with filter.max_passes
+  // 1 there is no fixed point. The result is written all the same, marked not converged,
+  // and the exit status says so (3), for a batch to tell it from a good one.
+  const QString consumer = QStringLiteral(IMUCAL_SOURCE_DIR "/resources/presets/consumer-mems-raw.json");
+  const QString plan = path(QStringLiteral("p.json")), log = path(QStringLiteral("s.csv"));
+  QCOMPARE(runImucal({QStringLiteral("plan"), QStringLiteral("--spec"), consumer, QStringLiteral("--method"),
+                      QStringLiteral("greedy"), QStringLiteral("--out"), plan})
+               .exitCode,
+           0);
+  QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), consumer, QStringLiteral("--plan"), plan,
+                      QStringLiteral("--seed"), QStringLiteral("71"), QStringLiteral("--out"), log,
+                      QStringLiteral("--truth"), path(QStringLiteral("t.json"))})
+               .exitCode,
+           0);
+  imucal::SensorSpec spec = imucal::io::readSensorSpec(consumer.toStdString());
+  spec.filter.maxPasses = 1;
+  const QString onePass = path(QStringLiteral("one-pass.json"));
+  imucal::io::writeSensorSpec(onePass.toStdString(), spec);
+  const QString result = path(QStringLiteral("r.json"));
+  const Run r = runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), onePass, QStringLiteral("--log"), log,
+                           QStringLiteral("--out"), result});
+  QVERIFY2(r.exitCode == 3, qPrintable(r.err));
+  QVERIFY2(r.err.contains(QStringLiteral("not converged: no fixed point within 1 pass (filter.max_passes)")) &&
+               r.err.contains(QStringLiteral("r.json holds the last pass's result, marked so")),
+           qPrintable(r.err));
+  const imucal::io::TermsFile file = imucal::io::readTermsFile(result.toStdString());
+  QVERIFY(file.sigma.has_value());
+  const QJsonObject stages = file.extra.value(QStringLiteral("stages")).toObject();
+  QCOMPARE(stages.value(QStringLiteral("converged")).toBool(true), false);
+  QVERIFY(stages.value(QStringLiteral("last_change_sigma")).toDouble() > 1.0);
+  // With the default five passes the same log converges: exit 0.
+  QCOMPARE(runImucal({QStringLiteral("calibrate"), QStringLiteral("--spec"), consumer, QStringLiteral("--log"), log,
+                      QStringLiteral("--out"), result})
+               .exitCode,
+           0);
 }
 
 void TestCli::sixposAndCompareShowBothAgainstTruth() {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "imucal/model/chi_square.h"
+#include "imucal/model/number_text.h"
 #include "imucal/plan/path_planner.h"
 #include "imucal/calibration/unit_calibration.h"
 #include "heavy_test.h"
@@ -34,7 +35,8 @@ class TestUnitCalibration : public QObject {
   void thePriorPassesExactlyThroughALinearizationPoint();
   void understatedNoiseIsAMismatch();
   void withoutPosesTheCoarseStageIsSkipped();
-  void passesThatDoNotConvergeFail();
+  void passesThatDoNotConvergeLeaveAResultMarkedSo();
+  void anOvershootingPassHalvesTheNextStep();
 };
 
 void TestUnitCalibration::consumerPresetMonteCarlo() {
@@ -166,23 +168,65 @@ void TestUnitCalibration::withoutPosesTheCoarseStageIsSkipped() {
   QVERIFY(!c.passes.empty());
 }
 
-void TestUnitCalibration::passesThatDoNotConvergeFail() {
+void TestUnitCalibration::passesThatDoNotConvergeLeaveAResultMarkedSo() {
   // One pass from the coarse terms moves them by many sigmas: with filter.max_passes 1
-  // that is no fixed point, and no result; with 2 the same log converges.
+  // that is no fixed point, and the result is that pass's, marked not converged, with
+  // the pass's change named; with 2 the same log converges.
   SensorSpec spec = consumerSpec();
   const std::vector<ImuSample> log =
       testing::simulateSession(spec, planPath(spec).sequence, drawTrueErrors(spec, 71), 71);
   spec.filter.maxPasses = 1;
   const UnitCalibration once = calibrateUnit(log, spec);
-  QVERIFY(once.run.failed);
+  QVERIFY(!once.run.failed);
   QVERIFY(!once.converged);
-  bool said = false;
+  QVERIFY(!stagesOf(once).converged);
+  QVERIFY(once.run.final.sigma.head(21).minCoeff() > 0.0);
+  QString said;
   for (const FilterEvent& e : once.run.events)
-    said = said || (e.severity == FilterEvent::Severity::Error &&
-                    QString::fromStdString(e.message).contains(QStringLiteral("do not converge within 1")));
-  QVERIFY(said);
+    if (QString::fromStdString(e.message).startsWith(QStringLiteral("not converged"))) {
+      QCOMPARE(e.severity, FilterEvent::Severity::Warning);
+      said = QString::fromStdString(e.message);
+    }
+  const QString change = QString::fromStdString(
+      numberText(once.passes.front().largestChange(), "%.3g") + " (" +
+      std::string(kTermNames[static_cast<std::size_t>(once.passes.front().largestTerm())]) + ")");
+  QVERIFY2(said.contains(QStringLiteral("no fixed point within 1 pass (filter.max_passes)")) && said.contains(change),
+           qPrintable(said + QStringLiteral(" / ") + change));
+  QVERIFY(once.passes.front().largestChange() > 1.0);
   spec.filter.maxPasses = 2;
   QVERIFY(calibrateUnit(log, spec).converged);
+}
+
+void TestUnitCalibration::anOvershootingPassHalvesTheNextStep() {
+  // Passes whose largest change turns back at least half of that term's change in the
+  // pass before overshoot: the step halves each time, down to kSmallestStep; a change of
+  // the same sign, a smaller reversal, or another term's largest, keeps it.
+  auto pass = [](int term, double change, int other = -1, double otherChange = 0.0) {
+    CalibrationPass p;
+    p.change(term) = change;
+    if (other >= 0) p.change(other) = otherChange;
+    return p;
+  };
+  std::vector<CalibrationPass> passes{pass(3, 5.0)};
+  QCOMPARE(dampedStep(passes, 1.0), 1.0);  // one pass: nothing to compare
+  passes.push_back(pass(3, 2.0));
+  QCOMPARE(dampedStep(passes, 1.0), 1.0);  // shrinking, same sign
+  passes.push_back(pass(3, -1.5));
+  QCOMPARE(dampedStep(passes, 1.0), 0.5);  // overshot
+  passes.push_back(pass(3, 1.2));
+  QCOMPARE(dampedStep(passes, 0.5), 0.25);
+  passes.push_back(pass(3, -0.9));
+  QCOMPARE(dampedStep(passes, 0.25), kSmallestStep);
+  QCOMPARE(dampedStep(passes, kSmallestStep), kSmallestStep);
+  // The largest change is another term's, whose change before was 0: no reversal.
+  passes.push_back(pass(7, 3.0, 3, 0.5));
+  QCOMPARE(dampedStep(passes, 1.0), 1.0);
+  // It reverses that term: the sign of the term itself counts, not the largest before.
+  passes.push_back(pass(7, -2.0, 3, 1.0));
+  QCOMPARE(dampedStep(passes, 1.0), 0.5);
+  // Turning back less than half: converging fast as it is.
+  passes.push_back(pass(7, 0.9));
+  QCOMPARE(dampedStep(passes, 1.0), 1.0);
 }
 
 QTEST_GUILESS_MAIN(TestUnitCalibration)

@@ -121,6 +121,11 @@ int runCalibrate(const QStringList& arguments) {
                    "their estimates are the prior's guess, and 'imucal apply' refuses them without "
                    "--allow-unobservable\n",
                    unobservable.size(), inForce.termCount(), outPath.c_str());
+    if (!calibration.converged) {
+      std::fprintf(stderr, "imucal calibrate: not converged: %s holds the last pass's result, marked so\n",
+                   outPath.c_str());
+      return int(kNotConverged);
+    }
     return int(kDone);
   });
 }

@@ -18,7 +18,8 @@
 
 namespace imucal::cli {
 
-enum ExitCode : int { kDone = 0, kJobFailed = 1, kBadInput = 2 };
+/// 3: `calibrate` wrote a result that is not at its fixed point (README, Command line).
+enum ExitCode : int { kDone = 0, kJobFailed = 1, kBadInput = 2, kNotConverged = 3 };
 
 /// A mistake in the command line itself.
 class UsageError : public std::runtime_error {

@@ -32,6 +32,10 @@ QStringList verdictLines(const ReportInput& input) {
                  .arg(widgets::fixedText(input.stages.inflation, 2, input.locale));
   if (input.run.failed)
     lines << Report::tr("Verdict: the filter diverged; the estimates are not trustworthy.");
+  else if (!input.stages.converged)
+    lines << Report::tr("Verdict: not converged; the filter passes reached no fixed point (the last moved a term by "
+                        "%1 σ), and the sigmas do not count what a further pass would move.")
+                 .arg(widgets::fixedText(input.stages.lastChange, 2, input.locale));
   else if (verdict.reached())
     lines << Report::tr("Verdict: every term reached its target.");
   else

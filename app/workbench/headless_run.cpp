@@ -183,6 +183,7 @@ int runHeadless(const QStringList& arguments) {
                     .arg(sessionFile(controller.folder(), session_files::kPartialResult)));
       if (status == 0) status = stoppedBy > 0 ? 128 + stoppedBy : 1;
     }
+    if (status == 0 && !calibration.converged) status = 3;  // as imucal calibrate's (README)
     printLine(QCoreApplication::translate("headless", "session folder: %1").arg(controller.folder()));
     QCoreApplication::exit(status);
   });

@@ -77,6 +77,12 @@ void VerdictBanner::showResult(const ResultTableModel& table, const UnitCalibrat
 
   if (calibration.run.failed) {
     display(Tone::Bad, tr("Not calibrated: the filter diverged"), {}, detailText);
+  } else if (!calibration.converged) {
+    const double last = calibration.passes.empty() ? 0.0 : calibration.passes.back().largestChange();
+    display(Tone::Bad,
+            tr("Not converged: the passes reached no fixed point (the last moved a term by %1 σ)")
+                .arg(widgets::fixedText(last, 2)),
+            clauses, detailText);
   } else if (!shortfall.empty()) {
     if (mismatch) clauses.prepend(tr("the model does not fit"));
     display(Tone::Bad,

@@ -232,6 +232,17 @@ class TestResultsPane : public QObject {
     QCOMPARE(banner().text(), QStringLiteral("Model does not fit: every σ inflated by 1.84; 21 of 21 terms at target"));
     QCOMPARE(banner().tone(), VerdictBanner::Tone::Warning);
     QVERIFY(banner().toolTip().contains(QStringLiteral("still residuals")));
+
+    // Passes that reached no fixed point: the result shows, and says so first.
+    UnitCalibration unconverged = calibrationOf(snapshotAt(spec, kAtTarget));
+    unconverged.converged = false;
+    CalibrationPass last;
+    last.change(kKgxy) = -1.37;
+    unconverged.passes = {last};
+    pane_->showResult(unconverged, std::nullopt);
+    QCOMPARE(banner().text(),
+             QStringLiteral("Not converged: the passes reached no fixed point (the last moved a term by 1.37 σ)"));
+    QCOMPARE(banner().tone(), VerdictBanner::Tone::Bad);
   }
 
   void theTableFitsA900By700Pane_data() {

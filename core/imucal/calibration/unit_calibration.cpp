@@ -1,5 +1,6 @@
 #include "imucal/calibration/unit_calibration.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -61,6 +62,16 @@ int CalibrationPass::largestTerm() const {
   int i = 0;
   change.cwiseAbs().maxCoeff(&i);
   return i;
+}
+
+double dampedStep(const std::vector<CalibrationPass>& passes, double step) {
+  if (passes.size() < 2) return step;
+  const int term = passes.back().largestTerm();
+  const double now = passes.back().change(term), before = passes[passes.size() - 2].change(term);
+  // Turning back at least half of it: the iteration's error changes sign with a ratio
+  // of 0.5 or more, where half a step converges faster (1 - a/2 against a - 1, for a
+  // gain a above 4/3); a smaller reversal converges fast as it is.
+  return now * before < 0.0 && std::abs(now) >= 0.5 * std::abs(before) ? std::max(0.5 * step, kSmallestStep) : step;
 }
 
 CalibrationStages stagesOf(const UnitCalibration& calibration) {
@@ -195,23 +206,39 @@ ErrorTerms runCoarseStage(const std::vector<ImuSample>& samples, SensorSpec& spe
   return coarse.errorTerms();
 }
 
+/// "209 (Kayx), 17.2 (Baz), 0.30 (Kgxx)": each pass's largest change in sigmas.
+std::string passChanges(const std::vector<CalibrationPass>& passes) {
+  std::string text;
+  for (const CalibrationPass& p : passes)
+    text += (text.empty() ? "" : ", ") + numberText(p.largestChange(), "%.3g") + " (" +
+            std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")";
+  return text;
+}
+
 /// Steps 2 and 3: filter passes from `point` to the fixed point (atFixedPoint), the turn
-/// closure sized again after the first.
+/// closure sized again after the first, the steps damped where they overshoot
+/// (dampedStep).
 void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTerms point, SensorSpec& spec,
                UnitCalibration& result, StageEvents& events) {
   const TermPrior prior = unitPrior(spec, result.coarse ? &*result.coarse : nullptr);
   bool closureChangedAtFirst = false;  // then passes 1 and 2 had different models
+  double step = 1.0;
   for (int pass = 1; pass <= spec.filter.maxPasses; ++pass) {
     CalibrationRun run = runPass(samples, first, point, spec, prior);
     CalibrationPass p;
     p.change = inSigmas(run.final.estimate, run.final.sigma);
     result.passes.push_back(p);
+    const double stepBefore = step;
+    step = dampedStep(result.passes, step);
     const ErrorTerms linearization = point;
-    point = compose(point, ErrorTerms::fromVector(run.final.estimate));
+    point = compose(point, ErrorTerms::fromVector(step * run.final.estimate));
     composeRun(run, linearization);
     result.run = std::move(run);
     events.info("pass " + std::to_string(pass) + ": the largest change " + numberText(p.largestChange(), "%.3f") +
-                " sigma (" + std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")");
+                " sigma (" + std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")" +
+                (step < stepBefore ? "; it turns back the pass before: the next takes " + numberText(step, "%g") +
+                                         " of each step"
+                                   : std::string()));
     if (result.run.failed) return;
     const bool modelChanged = pass == 1 && refineTurnClosure(samples, result.run, spec, result.decisions);
     if (!modelChanged && atFixedPoint(result.passes, pass > 2 || !closureChangedAtFirst)) {
@@ -220,21 +247,12 @@ void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTe
     }
     if (pass == 1) closureChangedAtFirst = modelChanged;
   }
-  const CalibrationPass& last = result.passes.back();
-  const std::string moved = "the last pass still moved " +
-                            std::string(kTermNames[static_cast<std::size_t>(last.largestTerm())]) + " by " +
-                            numberText(last.largestChange(), "%.2f") + " sigma";
-  if (last.largestChange() < kUsableChange) {
-    events.warning("no fixed point within " + std::to_string(spec.filter.maxPasses) +
-                   " passes (filter.max_passes): " + moved);
-    return;
-  }
-  // Passes that still move a term by its sigma have not found the terms: their sigma
-  // says nothing of the error.
-  result.run.failed = true;
-  result.run.events.push_back({samples[first].t, FilterEvent::Severity::Error,
-                               "the filter passes do not converge within " + std::to_string(spec.filter.maxPasses) +
-                                   " (filter.max_passes): " + moved + "; the estimates are not trustworthy"});
+  // The last pass's result stands, marked: its sigmas do not count how far the passes
+  // still move the terms.
+  const int passes = spec.filter.maxPasses;
+  events.warning("not converged: no fixed point within " + std::to_string(passes) +
+                 (passes == 1 ? " pass" : " passes") + " (filter.max_passes); their largest changes, in sigmas: " + passChanges(result.passes) +
+                 "; the result is the last pass's, and its sigmas do not count what a further pass would move");
 }
 
 /// Step 4: the model checks, and the inflation of every sigma of the run they call for.

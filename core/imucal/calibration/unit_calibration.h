@@ -15,7 +15,11 @@
 //  3. step 2 again on the raw samples compensated with the new terms, until a pass moves
 //     no term by more than kFixedPointChange of its sigma, or the passes shrink their
 //     changes so fast (each by the ratio of the last two, at most a half) that the rest
-//     of the way is below it; at most filter.max_passes. After the first pass the turn
+//     of the way is below it; at most filter.max_passes. A pass whose largest change
+//     turns back at least half of that term's change in the pass before overshot: the
+//     next point takes only half of each step from then on (dampedStep). Passes that reach no
+//     fixed point still leave the last pass's result, marked not converged, with every
+//     pass's change in its events. After the first pass the turn
 //     closure (auto) is sized again on that pass's accelerometer terms (sized there
 //     first where there is no coarse stage), and a change of it takes one more pass;
 //  4. the model checks of model_check.h, and the sigma inflation they call for.
@@ -49,9 +53,8 @@ namespace imucal {
 
 /// A pass is at the fixed point when it moves no term by more than this many sigmas.
 inline constexpr double kFixedPointChange = 0.1;
-/// Passes that end on a larger change than this (sigma) have not converged: the run
-/// fails. Below it and above kFixedPointChange the result stands with a warning.
-inline constexpr double kUsableChange = 1.0;
+/// The smallest share of a pass's step the next linearization point takes (dampedStep).
+inline constexpr double kSmallestStep = 0.125;
 /// The fine stage's prior, in coarse sigmas.
 inline constexpr double kCoarsePriorFactor = 3.0;
 
@@ -72,6 +75,8 @@ struct UnitCalibration {
   std::optional<MultiPositionResult> coarse;  ///< when Done
   std::vector<std::string> coarseNotes;  ///< why the coarse stage was skipped, what it lacked
   std::vector<CalibrationPass> passes;
+  /// Whether the passes reached the fixed point; a result that did not is the last
+  /// pass's, marked so (the result file's stages, the verdict, exit status 3).
   bool converged = false;
   double startTime = 0.0;  ///< the time of the first sample the filter used
   /// Whether the model fits; where it does not, run's sigmas (final, covariance and
@@ -101,9 +106,16 @@ struct CalibrationStages {
 CalibrationStages stagesOf(const UnitCalibration& calibration);
 
 /// Calibrates. Throws CalibrationInputError when the filter cannot start (no still
-/// period of filter.start_still_s); a pass that diverges, or passes that do not
-/// converge (kUsableChange), end the run marked failed with an error event.
+/// period of filter.start_still_s); a pass that diverges ends the run marked failed with
+/// an error event; passes that reach no fixed point leave the last one's result with
+/// converged false.
 UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const SensorSpec& spec);
+
+/// The share of its step the pass after `passes` moves the linearization point by, from
+/// `step`, the share the last pass's point took: halved (down to kSmallestStep) where the
+/// last pass's largest change turns back at least half of that term's change in the pass
+/// before (the passes overshoot the fixed point and oscillate about it), else kept.
+double dampedStep(const std::vector<CalibrationPass>& passes, double step);
 
 /// The prior of the raw unit's terms for the filter: the spec's (mean 0) without a coarse
 /// stage, else the coarse result with kCoarsePriorFactor times its sigma, at most the
