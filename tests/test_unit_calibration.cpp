@@ -36,7 +36,7 @@ class TestUnitCalibration : public QObject {
   void understatedNoiseIsAMismatch();
   void withoutPosesTheCoarseStageIsSkipped();
   void passesThatDoNotConvergeLeaveAResultMarkedSo();
-  void anOvershootingPassHalvesTheNextStep();
+  void theStepFollowsHowThePassesGo();
 };
 
 void TestUnitCalibration::consumerPresetMonteCarlo() {
@@ -197,36 +197,36 @@ void TestUnitCalibration::passesThatDoNotConvergeLeaveAResultMarkedSo() {
   QVERIFY(calibrateUnit(log, spec).converged);
 }
 
-void TestUnitCalibration::anOvershootingPassHalvesTheNextStep() {
-  // Passes whose largest change turns back at least half of that term's change in the
-  // pass before overshoot: the step halves each time, down to kSmallestStep; a change of
-  // the same sign, a smaller reversal, or another term's largest, keeps it.
+void TestUnitCalibration::theStepFollowsHowThePassesGo() {
+  // From the third pass, the ratio of the largest change to that term's change in the
+  // pass before: oscillating passes (ratio -1) halve the step, creeping ones (0.5) double
+  // it, both the secant step s / (1 - ratio) within [kSmallestStep, kLargestStep]; fast
+  // ones, and a term whose change grows, keep it.
   auto pass = [](int term, double change, int other = -1, double otherChange = 0.0) {
     CalibrationPass p;
     p.change(term) = change;
     if (other >= 0) p.change(other) = otherChange;
     return p;
   };
-  std::vector<CalibrationPass> passes{pass(3, 5.0)};
-  QCOMPARE(dampedStep(passes, 1.0), 1.0);  // one pass: nothing to compare
-  passes.push_back(pass(3, 2.0));
-  QCOMPARE(dampedStep(passes, 1.0), 1.0);  // shrinking, same sign
-  passes.push_back(pass(3, -1.5));
-  QCOMPARE(dampedStep(passes, 1.0), 0.5);  // overshot
-  passes.push_back(pass(3, 1.2));
-  QCOMPARE(dampedStep(passes, 0.5), 0.25);
-  passes.push_back(pass(3, -0.9));
-  QCOMPARE(dampedStep(passes, 0.25), kSmallestStep);
-  QCOMPARE(dampedStep(passes, kSmallestStep), kSmallestStep);
-  // The largest change is another term's, whose change before was 0: no reversal.
+  std::vector<CalibrationPass> passes{pass(3, 20.0), pass(3, -12.0)};
+  QCOMPARE(nextStep(passes, 1.0), 1.0);  // two passes: the first is beyond the linear range
+  passes.push_back(pass(3, 12.0));
+  QCOMPARE(nextStep(passes, 1.0), 0.5);  // oscillating
+  passes.push_back(pass(3, 6.0));
+  QCOMPARE(nextStep(passes, 1.0), 2.0);  // creeping
+  QCOMPARE(nextStep(passes, 2.0), kLargestStep);
+  passes.push_back(pass(3, -5.9));
+  QCOMPARE(nextStep(passes, 0.2), kSmallestStep);
+  passes.push_back(pass(3, -1.0));
+  QCOMPARE(nextStep(passes, 1.0), 1.0);  // fast (0.17)
+  passes.push_back(pass(3, -2.0));
+  QCOMPARE(nextStep(passes, 1.0), 1.0);  // growing: no gain to tell from
+  // The largest change is another term's, whose change before was small: fast.
   passes.push_back(pass(7, 3.0, 3, 0.5));
-  QCOMPARE(dampedStep(passes, 1.0), 1.0);
-  // It reverses that term: the sign of the term itself counts, not the largest before.
-  passes.push_back(pass(7, -2.0, 3, 1.0));
-  QCOMPARE(dampedStep(passes, 1.0), 0.5);
-  // Turning back less than half: converging fast as it is.
-  passes.push_back(pass(7, 0.9));
-  QCOMPARE(dampedStep(passes, 1.0), 1.0);
+  QCOMPARE(nextStep(passes, 1.0), 1.0);
+  // The sign and size of the term itself count, not those of the largest before.
+  passes.push_back(pass(7, -3.0, 3, 1.0));
+  QCOMPARE(nextStep(passes, 1.0), 0.5);
 }
 
 QTEST_GUILESS_MAIN(TestUnitCalibration)

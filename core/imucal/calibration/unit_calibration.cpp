@@ -64,14 +64,16 @@ int CalibrationPass::largestTerm() const {
   return i;
 }
 
-double dampedStep(const std::vector<CalibrationPass>& passes, double step) {
-  if (passes.size() < 2) return step;
+double nextStep(const std::vector<CalibrationPass>& passes, double step) {
+  if (passes.size() < 3) return step;  // the first pass's change is beyond the linear range
   const int term = passes.back().largestTerm();
-  const double now = passes.back().change(term), before = passes[passes.size() - 2].change(term);
-  // Turning back at least half of it: the iteration's error changes sign with a ratio
-  // of 0.5 or more, where half a step converges faster (1 - a/2 against a - 1, for a
-  // gain a above 4/3); a smaller reversal converges fast as it is.
-  return now * before < 0.0 && std::abs(now) >= 0.5 * std::abs(before) ? std::max(0.5 * step, kSmallestStep) : step;
+  const double ratio = passes.back().change(term) / passes[passes.size() - 2].change(term);
+  // Near the fixed point a pass with step s moves the error e of a term of gain a to
+  // (1 - s a) e: the ratio of the last two changes is 1 - s a, and s / (1 - ratio) is the
+  // step that would have landed on the fixed point (the secant on a). Taken where the
+  // passes oscillate (ratio -0.5 or below) or creep (0.3 to 1); a faster pass keeps it.
+  if (ratio >= 1.0 || (ratio > -0.5 && ratio < 0.3)) return step;
+  return std::clamp(step / (1.0 - ratio), kSmallestStep, kLargestStep);
 }
 
 CalibrationStages stagesOf(const UnitCalibration& calibration) {
@@ -216,8 +218,8 @@ std::string passChanges(const std::vector<CalibrationPass>& passes) {
 }
 
 /// Steps 2 and 3: filter passes from `point` to the fixed point (atFixedPoint), the turn
-/// closure sized again after the first, the steps damped where they overshoot
-/// (dampedStep).
+/// closure sized again after the first, the steps damped where the passes oscillate and
+/// lengthened where they creep (nextStep).
 void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTerms point, SensorSpec& spec,
                UnitCalibration& result, StageEvents& events) {
   const TermPrior prior = unitPrior(spec, result.coarse ? &*result.coarse : nullptr);
@@ -229,16 +231,16 @@ void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTe
     p.change = inSigmas(run.final.estimate, run.final.sigma);
     result.passes.push_back(p);
     const double stepBefore = step;
-    step = dampedStep(result.passes, step);
+    step = nextStep(result.passes, step);
     const ErrorTerms linearization = point;
     point = compose(point, ErrorTerms::fromVector(step * run.final.estimate));
     composeRun(run, linearization);
     result.run = std::move(run);
     events.info("pass " + std::to_string(pass) + ": the largest change " + numberText(p.largestChange(), "%.3f") +
                 " sigma (" + std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")" +
-                (step < stepBefore ? "; it turns back the pass before: the next takes " + numberText(step, "%g") +
-                                         " of each step"
-                                   : std::string()));
+                (step != stepBefore ? "; the next pass takes " + numberText(step, "%.2f") + " of its step" +
+                                          (step < stepBefore ? " (the passes oscillate)" : " (the passes creep)")
+                                    : std::string()));
     if (result.run.failed) return;
     const bool modelChanged = pass == 1 && refineTurnClosure(samples, result.run, spec, result.decisions);
     if (!modelChanged && atFixedPoint(result.passes, pass > 2 || !closureChangedAtFirst)) {

@@ -15,11 +15,11 @@
 //  3. step 2 again on the raw samples compensated with the new terms, until a pass moves
 //     no term by more than kFixedPointChange of its sigma, or the passes shrink their
 //     changes so fast (each by the ratio of the last two, at most a half) that the rest
-//     of the way is below it; at most filter.max_passes. A pass whose largest change
-//     turns back at least half of that term's change in the pass before overshot: the
-//     next point takes only half of each step from then on (dampedStep). Passes that reach no
-//     fixed point still leave the last pass's result, marked not converged, with every
-//     pass's change in its events. After the first pass the turn
+//     of the way is below it; at most filter.max_passes. From the third pass on, the
+//     next point takes a share of the pass's step that the last two changes call for
+//     (nextStep): less where the passes oscillate, more where they creep. Passes that
+//     reach no fixed point still leave the last pass's result, marked not converged, with
+//     every //     pass's change in its events. After the first pass the turn
 //     closure (auto) is sized again on that pass's accelerometer terms (sized there
 //     first where there is no coarse stage), and a change of it takes one more pass;
 //  4. the model checks of model_check.h, and the sigma inflation they call for.
@@ -53,8 +53,10 @@ namespace imucal {
 
 /// A pass is at the fixed point when it moves no term by more than this many sigmas.
 inline constexpr double kFixedPointChange = 0.1;
-/// The smallest share of a pass's step the next linearization point takes (dampedStep).
+/// The shares of a pass's step the next linearization point takes at least and at most
+/// (nextStep).
 inline constexpr double kSmallestStep = 0.125;
+inline constexpr double kLargestStep = 3.0;
 /// The fine stage's prior, in coarse sigmas.
 inline constexpr double kCoarsePriorFactor = 3.0;
 
@@ -112,10 +114,14 @@ CalibrationStages stagesOf(const UnitCalibration& calibration);
 UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const SensorSpec& spec);
 
 /// The share of its step the pass after `passes` moves the linearization point by, from
-/// `step`, the share the last pass's point took: halved (down to kSmallestStep) where the
-/// last pass's largest change turns back at least half of that term's change in the pass
-/// before (the passes overshoot the fixed point and oscillate about it), else kept.
-double dampedStep(const std::vector<CalibrationPass>& passes, double step);
+/// `step`, the share the last pass's point took. From the third pass (the first is far
+/// outside the linear range) the ratio of the last pass's largest change to that term's
+/// change in the pass before says how the passes go: at -0.5 or below they oscillate, from
+/// 0.3 to 1 they creep, and the step becomes step / (1 - ratio), the one that would have
+/// reached the fixed point had the term's gain been constant, within kSmallestStep and
+/// kLargestStep (a change that reverses the one before by as much halves the step); else
+/// it is kept.
+double nextStep(const std::vector<CalibrationPass>& passes, double step);
 
 /// The prior of the raw unit's terms for the filter: the spec's (mean 0) without a coarse
 /// stage, else the coarse result with kCoarsePriorFactor times its sigma, at most the
