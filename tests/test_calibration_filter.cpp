@@ -48,6 +48,7 @@ class TestCalibrationFilter : public QObject {
   void logTooShortIsRejected();
   void clippedGyroLetsTheAttitudeGo();
   void bumpDuringStillIsReported();
+  void knockDuringStillIsSetAside();
   void tacticalGradeGyrocompasses();
   void gSensitiveModelMeasuresTheStillRate();
 };
@@ -202,15 +203,51 @@ void TestCalibrationFilter::bumpDuringStillIsReported() {
   for (ImuSample& s : samples)
     if (s.t > 30.0 && s.t < 31.0) s.accel.x() += 0.02 * twoPi * twoPi * std::cos(twoPi * (s.t - 30.0)) / 2.0;
   const CalibrationRun run = calibrateLog(samples, spec);
-  bool warned = false;
-  for (const FilterEvent& e : run.events)
+  bool warned = false;  // the innovation test's warning, or the stretch set aside
+  for (const FilterEvent& e : run.events) {
+    const QString message = QString::fromStdString(e.message);
     warned = warned || (e.severity == FilterEvent::Severity::Warning &&
-                        QString::fromStdString(e.message).contains(QStringLiteral("zero-velocity assumption violated")) &&
+                        (message.contains(QStringLiteral("zero-velocity assumption violated")) ||
+                         message.contains(QStringLiteral("the unit moved while it should be still"))) &&
                         e.t > 30.0 && e.t < 34.0);
+  }
   QVERIFY(warned);
   // Without the bump, no warning.
   const CalibrationRun clean = calibrateLog(simulate(spec, path, drawTrueErrors(spec, 5), 5), spec);
   for (const FilterEvent& e : clean.events) QVERIFY2(e.severity == FilterEvent::Severity::Info, e.message.c_str());
+}
+
+void TestCalibrationFilter::knockDuringStillIsSetAside() {
+  // A knock the accelerometer reads as 2 g for 50 ms (1 m/s that never was) in the
+  // still after the sixth turn of twelve: the stretch from the knock until the unit is
+  // found still again is set aside, named, and the calibration is as good as without it:
+  // sum (error/sigma)^2 within the chi-square bound of 21 terms at 0.1 % (before the
+  // gate, such a knock left no result: README, robust updates).
+  SensorSpec spec = SensorSpec::defaults();
+  const RotationSequence path = twelveTurns(spec);
+  const ErrorTerms truth = drawTrueErrors(spec, 13);
+  std::vector<ImuSample> samples = simulate(spec, path, truth, 13);
+  const double knock = path.initialStill + 6.0 * (path.turns.front().duration() + spec.plan.dwell) - 5.0;
+  for (ImuSample& s : samples)
+    if (s.t >= knock && s.t < knock + 0.05) s.accel.y() += 2.0 * 9.8;
+  const CalibrationRun run = calibrateLog(samples, spec);
+  QVERIFY(!run.failed);
+  QCOMPARE(int(run.setAside.size()), 1);
+  const auto [from, to] = run.setAside.front();
+  QVERIFY2(from >= knock - 0.02 && from < knock + 0.05 && to > knock + 0.05 && to < knock + 4.0,
+           qPrintable(QStringLiteral("set aside %1-%2 s, the knock at %3 s").arg(from).arg(to).arg(knock)));
+  int named = 0;
+  for (const FilterEvent& e : run.events)
+    if (e.severity == FilterEvent::Severity::Warning &&
+        QString::fromStdString(e.message).contains(QStringLiteral("the unit moved while it should be still")) &&
+        QString::fromStdString(e.message).contains(QStringLiteral("set aside")))
+      ++named;
+  QCOMPARE(named, 1);
+  const double nees = normalizedError(run.final, truth);
+  qInfo("knocked log: sum (error/sigma)^2 %.1f over 21 terms", nees);
+  QVERIFY(nees < chiSquareQuantile(21.0, kNormal999));
+  // Without the knock nothing is set aside.
+  QVERIFY(calibrateLog(simulate(spec, path, truth, 13), spec).setAside.empty());
 }
 
 void TestCalibrationFilter::tacticalGradeGyrocompasses() {

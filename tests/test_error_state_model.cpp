@@ -240,7 +240,10 @@ void TestErrorStateModel::jointUpdateMatchesJosephForm() {
   StateMatrix P30 = P;
   Eigen::Matrix<double, kStateCount, 6> K;
   const StateMatrix expected = josephUpdate(P, K);
+  // The gate's S, taken before the update, is the update's own.
+  const Matrix6 gateS = zeroMotionInnovationCovariance(P, noise);
   const ZeroMotionGain gain = updateCovariance(P, noise, kTermCount);
+  QVERIFY((gateS - gain.S).cwiseAbs().maxCoeff() < 1e-12 * gain.S.cwiseAbs().maxCoeff());
   QVERIFY((gain.K - K).cwiseAbs().maxCoeff() < 1e-9 * K.cwiseAbs().maxCoeff());
   QVERIFY((P - expected).cwiseAbs().maxCoeff() < 1e-9 * expected.cwiseAbs().maxCoeff());
   QVERIFY((P - P.transpose()).cwiseAbs().maxCoeff() == 0.0);

@@ -69,6 +69,17 @@ class TestMpu6050Log : public QObject {
     qInfo("%zu passes, inflation %.2f; |f| - g RMS over the held poses %.4f m/s^2 raw, %.4f calibrated",
           c.passes.size(), c.check.inflation, raw, corrected);
     QVERIFY(corrected <= 0.01);
+    // A hand session, carried (the spec says no fixed centre): the hand's jerks that the
+    // model cannot follow are set aside, each named, and cost their own seconds only.
+    double setAside = 0.0;
+    for (const auto& [from, to] : c.run.setAside) {
+      qInfo("set aside: %.2f-%.2f s", from, to);
+      setAside += to - from;
+    }
+    int named = 0;
+    for (const FilterEvent& e : c.run.events) named += e.message.find("set aside") != std::string::npos ? 1 : 0;
+    QCOMPARE(named, int(c.run.setAside.size()));
+    QVERIFY2(setAside < 0.1 * (log_.samples.back().t - log_.samples.front().t), qPrintable(QString::number(setAside)));
     // The spec leaves every model option to the log (DESIGN.md section 13): this unit's
     // noise is not its datasheet's and the hand turns it during its holds, while its
     // pose means do not support G (10 poses) and its few motions close.
@@ -100,15 +111,10 @@ class TestMpu6050Log : public QObject {
     int worst = 0;
     z.cwiseAbs().maxCoeff(&worst);
     qInfo("the compensated log's largest term: %s at %.3f of its sigma", kTermNames[std::size_t(worst)].data(), z(worst));
-    // Known (issue 22's note): the first re-calibration moves Kgxx and Kgxz by 2 sigma,
-    // while a second one stays within 0.7 of every sigma. The coarse stage's fit holds
-    // each term to its prior around 0 in the log's own coordinates, and 10 free poses
-    // leave Kayx to that prior: on the raw log 0 is the raw unit, on the corrected one it
-    // is the first result, and the coarse accelerometer terms the passes start from (and
-    // are held near, at three times their sigma) differ (|f| - g 1.36 against 1.24 mm/s^2).
-    QEXPECT_FAIL("", "the compensated log moves Kgxx and Kgxz by 2 sigma (issue 22)", Continue);
+    // Every term within 1 sigma of zero (Kgyy at 0.85 the largest). Before the robust
+    // updates (three hand jerks set aside: calibration_filter.h) Kgxx and Kgxz moved by 2
+    // sigma here.
     QVERIFY(z.cwiseAbs().maxCoeff() < 1.0);
-    QVERIFY(z.cwiseAbs().maxCoeff() < 3.0);
   }
 };
 

@@ -573,6 +573,10 @@
         <source>%1: %2 (%3)</source>
         <translation>%1：%2（%3）</translation>
     </message>
+    <message>
+        <source>Verdict: not converged; the filter passes reached no fixed point (the last moved a term by %1 σ), and the sigmas do not count what a further pass would move.</source>
+        <translation>结论：未收敛；滤波迭代未达到不动点（最后一次迭代使某项改变了 %1 σ），其 σ 未计入再迭代一次仍会带来的改变。</translation>
+    </message>
 </context>
 <context>
     <name>imucal::widgets::ComparisonTableModel</name>
@@ -2351,6 +2355,10 @@ off: the spec&apos;s ARW and VRW as given.</source>
     <message>
         <source>%1; %2</source>
         <translation>%1；%2</translation>
+    </message>
+    <message>
+        <source>Not converged: the passes reached no fixed point (the last moved a term by %1 σ)</source>
+        <translation>未收敛：迭代未达到不动点（最后一次使某项改变了 %1 σ）</translation>
     </message>
 </context>
 </TS>

@@ -5,10 +5,12 @@
 
 #include <Eigen/Cholesky>
 
+#include "imucal/model/chi_square.h"
 #include "imucal/model/earth.h"
 #include "imucal/model/turn_closure.h"
 #include "imucal/sim/trajectory.h"
 #include "imucal/model/units.h"
+#include "imucal/signal/held_poses.h"
 
 namespace imucal {
 
@@ -24,6 +26,17 @@ constexpr double kZuptClearNis = 9.0;
 constexpr double kDivergenceNis = 1000.0;
 /// A gyro sample this close to the spec's full scale is clipped.
 constexpr double kSaturated = 0.999;
+/// The gate of a zero-motion update: chi-square with 6 degrees of freedom beyond its
+/// one-sided 1e-7 point (about 45; z = 5.2): a filter whose model fits passes 30,000
+/// updates (5 min at 100 Hz) without one beyond it 99.7 % of the time.
+const double kGateNis = chiSquareQuantile(6.0, 5.2);
+/// A stretch set aside ends when the unit is still again, or after this long (s) where it
+/// goes on turning (a plan without dwells).
+constexpr double kSetAsideLongest = 1.0;
+/// What it lets go of the attitude at its end (rad): a motion the model could not follow
+/// may have turned it by a degree beyond what the gyro says. The velocity and position
+/// start anew (anchorNavigation).
+constexpr double kSetAsideAttitude = units::kDeg;
 
 std::string fixed(double value, int decimals) {
   std::ostringstream s;
@@ -34,6 +47,10 @@ std::string fixed(double value, int decimals) {
 
 /// "t = 12.34 s: text", the form of every event message.
 std::string format(double t, const std::string& text) { return "t = " + fixed(t, 2) + " s: " + text; }
+/// "t = 12.34-13.50 s: text", for a stretch of the log.
+std::string format(double from, double to, const std::string& text) {
+  return "t = " + fixed(from, 2) + "-" + fixed(to, 2) + " s: " + text;
+}
 
 /// The body axis whose horizontal part carries the heading: x, or y where x is near
 /// vertical; y points 90 deg counter-clockwise of x seen from above, so its azimuth is
@@ -73,7 +90,8 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode, co
       termCount_(spec.termCount()),
       zeroRotation_(spec.hasGSensitivity()),
       gravity_(spec.gravity()),
-      turns_(turningRateThreshold(spec)) {
+      turns_(turningRateThreshold(spec)),
+      heldDetector_(heldPoseDetector(spec), spec.sampleRate) {
   priorVariance_ = spec.termPriorSigma().cwiseAbs2();
   prior_ = prior.value_or(TermPrior{TermVector::Zero(), spec.termPriorSigma()});
   recentNis_.assign(static_cast<std::size_t>(std::lround(1.0 / updateInterval_)), 6.0);
@@ -195,6 +213,7 @@ void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
   intervalStillCore_ = intervalStillCore_ && stillCore;
   if (previous_) nav_->update(*previous_, s);
   previous_ = s;
+  stillNow_ = heldDetector_.push(raw);
 
   const Eigen::Matrix3d C_nb = nav_->state().q_nb.toRotationMatrix();
   const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
@@ -274,7 +293,7 @@ void CalibrationFilter::propagateAndUpdate() {
   if (mode_ == Covariance::Structured) propagateCovariance(P_, Phi, Qk, termCount_);
   else propagateCovarianceDense(P_, Phi, Qk, termCount_);
 
-  if (zeroRotation_ && intervalStillCore_) {
+  if (zeroRotation_ && intervalStillCore_ && !setAsideStart_) {
     const Eigen::Vector3d angle = (sumGyro_ / n - point.C_nb.transpose() * earth::earthRateNav(point.latitude)) * T;
     stillRate_.add(Phi, point, angle, spec_.gyro.arw, T);
     if (stillRate_.full(spec_.handMotion.holdRate)) applyStillRate();
@@ -286,16 +305,21 @@ void CalibrationFilter::propagateAndUpdate() {
   if (carriedNow && !previousIntervalTurning_) releasePosition(P_, spec_.handMotion.carry);
   previousIntervalTurning_ = intervalTurning_;
   double nis = 0.0;
+  bool setAside = setAsideStart_.has_value();
+  if (setAside) setAsideTurning_ = setAsideTurning_ || intervalTurning_;
   if (!carriedNow) {
     const ZeroMotionNoise noise = zeroMotionNoise(spec_, intervalTurning_);
     Vector6 z;
     z << nav_->state().velocity_n, nav_->state().displacement_n;
-    const Vector6 innovation = z - x_.segment<6>(states::kVelocity);
-    const ZeroMotionGain gain = mode_ == Covariance::Structured ? updateCovariance(P_, noise, termCount_)
-                                                                : updateCovarianceDense(P_, noise, termCount_);
-    x_ += gain.K * innovation;
-    nis = innovation.dot(gain.S.llt().solve(innovation));
-    stillRate_.afterZeroMotionUpdate(gain.K);
+    setAside = setAsideUpdate(z - x_.segment<6>(states::kVelocity), noise);
+    if (!setAside) {
+      const Vector6 innovation = z - x_.segment<6>(states::kVelocity);  // 0 where an anchor came
+      const ZeroMotionGain gain = mode_ == Covariance::Structured ? updateCovariance(P_, noise, termCount_)
+                                                                  : updateCovarianceDense(P_, noise, termCount_);
+      x_ += gain.K * innovation;
+      nis = innovation.dot(gain.S.llt().solve(innovation));
+      stillRate_.afterZeroMotionUpdate(gain.K);
+    }
   }
 
   // Closed loop: the navigation errors go back into the strapdown and are reset.
@@ -307,7 +331,7 @@ void CalibrationFilter::propagateAndUpdate() {
   if (!P_.allFinite() || (P_.diagonal().head(kNavStateCount + termCount_).array() <= 0.0).any())
     fail(format(previous_->t, "the filter diverged: its covariance is no longer positive"));
   else
-    checkInnovation(nis, intervalTurning_);
+    checkInnovation(nis, intervalTurning_ || setAside);
 
   intervalStart_ = previous_->t;
   intervalSamples_ = 0;
@@ -319,6 +343,40 @@ void CalibrationFilter::propagateAndUpdate() {
   intervalStillCore_ = true;
   intervalTurning_ = false;
   intervalSaturated_ = 0;
+}
+
+bool CalibrationFilter::setAsideUpdate(const Vector6& innovation, const ZeroMotionNoise& noise) {
+  if (setAsideStart_) {
+    if (!stillNow_ && previous_->t - *setAsideStart_ < kSetAsideLongest) return true;
+    endSetAside(previous_->t, noise);
+    return false;  // the anchor after it
+  }
+  const Matrix6 S = zeroMotionInnovationCovariance(P_, noise);
+  const double nis = innovation.dot(S.llt().solve(innovation));
+  if (!(nis > kGateNis)) return false;
+  setAsideStart_ = intervalStart_;
+  setAsideNis_ = nis;
+  setAsideTurning_ = intervalTurning_;
+  if (stillRate_.open()) stillRate_.reset();  // the window's rates are the bad moment's too
+  return true;
+}
+
+void CalibrationFilter::endSetAside(double t, const ZeroMotionNoise& noise) {
+  // The unit is at rest (or turning in place): the strapdown's velocity and displacement
+  // are errors now, which the closed loop takes out.
+  x_.segment<3>(states::kVelocity) = nav_->state().velocity_n;
+  x_.segment<3>(states::kPosition) = nav_->state().displacement_n;
+  anchorNavigation(P_, kSetAsideAttitude, noise);
+  setAside_.emplace_back(*setAsideStart_, t);
+  const std::string what = setAsideTurning_ ? "a motion the model cannot follow"
+                                            : "the unit moved while it should be still (a knock, a drop, a grip)";
+  events_.push_back({*setAsideStart_, FilterEvent::Severity::Warning,
+                     format(*setAsideStart_, t,
+                            what + ", set aside: a zero-motion update's NIS " + fixed(setAsideNis_, 1) +
+                                " is beyond the gate (" + fixed(kGateNis, 1) +
+                                "); no update until the unit was still again (or 1 s), where the velocity and position "
+                                "start anew and the attitude is let go by a degree")});
+  setAsideStart_.reset();
 }
 
 void CalibrationFilter::applyStillRate() {
@@ -387,6 +445,7 @@ void CalibrationFilter::finish() {
     while (phase_ == Phase::Running && !pending_.empty()) processPending(lastKnown);
   }
   if (phase_ == Phase::Running && stillRate_.open()) applyStillRate();
+  if (phase_ == Phase::Running && setAsideStart_) endSetAside(previous_->t, zeroMotionNoise(spec_, false));
   if (previous_) turns_.finish(previous_->t);
   if (phase_ == Phase::Running && (history_.empty() || history_.back().t < previous_->t)) record(previous_->t);
 }
@@ -405,6 +464,7 @@ CalibrationRun finishRun(CalibrationFilter& filter) {
   run.history = filter.history();
   run.events = filter.events();
   run.turns = filter.turns();
+  run.setAside = filter.setAside();
   return run;
 }
 

@@ -14,6 +14,16 @@
 // prior mean (0 with the spec's sigma unless given), so the start-up data is not counted
 // twice.
 //
+// Robust updates (issue 27): each zero-motion update is gated against its innovation
+// covariance at kGateNis. An update beyond it sets the stretch of the log aside: no
+// zero-motion or zero-rotation update is made until the still detector of held poses
+// (held_poses.h: a hand's tremor counts as still) finds the unit still again, or for
+// kSetAsideLongest where it goes on turning; there the velocity and position start anew
+// and the attitude is let go by kSetAsideAttitude, and the next update anchors them, so
+// that one bad moment (a knock, a drop, a turn the model cannot follow) costs its own
+// segment, not the calibration. Each such stretch is a warning event and is listed by
+// setAside().
+//
 // With G the filter also has the zero-rotation update (error_state_model.h) in the core
 // of each still period, which needs to know whether a turn starts within
 // kStillCoreMargin: the filter then runs that far behind the samples it is given (its
@@ -104,6 +114,8 @@ class CalibrationFilter {
   const std::vector<CalibrationSnapshot>& history() const { return history_; }
   /// Start-up facts, warnings (zero-velocity assumption violated) and errors (divergence).
   const std::vector<FilterEvent>& events() const { return events_; }
+  /// Start and end times of the stretches set aside (robust updates, above).
+  const std::vector<std::pair<double, double>>& setAside() const { return setAside_; }
   /// Start and end times of the turns the filter saw (measured rate above threshold).
   const std::vector<std::pair<double, double>>& turns() const { return turns_.turns(); }
   /// The attitude the start-up found (levelled, heading from the spec or gyrocompassing)
@@ -126,6 +138,12 @@ class CalibrationFilter {
   void propagateAndUpdate();
   void record(double t);
   void checkInnovation(double nis, bool turning);
+  /// Whether the zero-motion update of `innovation` is set aside (robust updates);
+  /// begins and ends the stretches.
+  bool setAsideUpdate(const Vector6& innovation, const ZeroMotionNoise& noise);
+  /// Ends the stretch set aside at `t`: its event, and the navigation anchored anew
+  /// (anchorNavigation) with the zero-motion `noise` in force.
+  void endSetAside(double t, const ZeroMotionNoise& noise);
   /// The zero-rotation update of the window so far; closes it.
   void applyStillRate();
   void fail(const std::string& message);
@@ -186,6 +204,15 @@ class CalibrationFilter {
   bool zuptWarningActive_ = false;
   NisStatistics stillNis_;
 
+  // Robust updates: the held-pose still detector on every sample after the start, the
+  // stretch set aside now (its start, its largest NIS, whether the unit turned in it).
+  StillDetector heldDetector_;
+  bool stillNow_ = false;
+  std::optional<double> setAsideStart_;
+  double setAsideNis_ = 0.0;
+  bool setAsideTurning_ = false;
+  std::vector<std::pair<double, double>> setAside_;
+
   std::vector<CalibrationSnapshot> history_;
   double nextRecord_ = 0.0;
   std::vector<FilterEvent> events_;
@@ -199,6 +226,7 @@ struct CalibrationRun {
   std::vector<CalibrationSnapshot> history;
   std::vector<FilterEvent> events;
   std::vector<std::pair<double, double>> turns;
+  std::vector<std::pair<double, double>> setAside;  ///< stretches of the log set aside
   bool failed = false;  ///< diverged after starting; the history up to then is kept
 };
 

@@ -175,6 +175,21 @@ void releasePosition(StateMatrix& P, double carry) {
   P.block<3, 3>(states::kPosition, states::kPosition).diagonal().array() += carry * carry;
 }
 
+void anchorNavigation(StateMatrix& P, double attitude, const ZeroMotionNoise& noise) {
+  P.middleRows<6>(states::kVelocity).setZero();
+  P.middleCols<6>(states::kVelocity).setZero();
+  P.block<3, 3>(states::kVelocity, states::kVelocity).diagonal().setConstant(noise.velocity * noise.velocity);
+  P.block<3, 3>(states::kPosition, states::kPosition).diagonal().setConstant(noise.position * noise.position);
+  P.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() += attitude * attitude;
+}
+
+Matrix6 zeroMotionInnovationCovariance(const StateMatrix& P, const ZeroMotionNoise& noise) {
+  Matrix6 S = P.block<6, 6>(states::kVelocity, states::kVelocity);
+  S.diagonal().head<3>().array() += noise.velocity * noise.velocity;
+  S.diagonal().tail<3>().array() += noise.position * noise.position;
+  return S;
+}
+
 ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning) {
   const double factor = turning ? spec.filter.turningSigmaFactor : 1.0;
   return {spec.filter.zuptSigma * factor, spec.filter.positionSigma * factor};

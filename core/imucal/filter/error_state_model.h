@@ -89,6 +89,8 @@ void propagateCovariance(StateMatrix& P, const Transition& Phi, const NavMatrix&
 /// after it holds the position where the unit was put down, not where it was picked up.
 void releasePosition(StateMatrix& P, double carry);
 
+
+
 /// Measurement sigmas of the zero-velocity / zero-position-change update
 /// (DESIGN.md section 5), multiplied by filter.turning_sigma_factor while turning.
 struct ZeroMotionNoise {
@@ -117,6 +119,15 @@ struct ZeroMotionGain {
   Matrix6 S;
 };
 ZeroMotionGain updateCovariance(StateMatrix& P, const ZeroMotionNoise& noise, int termCount);
+/// The innovation covariance of that update, S = H P H' + R, before it is made (the
+/// filter's gate).
+Matrix6 zeroMotionInnovationCovariance(const StateMatrix& P, const ZeroMotionNoise& noise);
+
+/// Where a stretch of the log set aside ends (calibration_filter.h): the velocity and
+/// position errors start anew, known to the zero-motion update's sigmas and correlated
+/// with nothing (their rows and columns of P cleared), and the attitude is let go by
+/// `attitude` (rad) on each axis (P += attitude^2 I).
+void anchorNavigation(StateMatrix& P, double attitude, const ZeroMotionNoise& noise);
 
 /// The zero-rotation update at a still (README "The zero-rotation update"; models with
 /// G only): while the unit does not turn, the rate the strapdown integrates, less the
