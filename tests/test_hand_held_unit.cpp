@@ -14,6 +14,7 @@
 
 #include "imucal/calibration/unit_calibration.h"
 #include "imucal/plan/path_planner.h"
+#include "imucal/sim/trajectory.h"
 #include "heavy_test.h"
 #include "simulation_support.h"
 
@@ -41,14 +42,16 @@ struct MonteCarlo {
   testing::NeesTally tally{kBaseTermCount};
   std::map<std::string, int> on;
   int inflated = 0;
+  int setAside = 0;  ///< seeds with a stretch of the log set aside (robust updates)
+  std::vector<CalibrationRun> runs;  ///< each seed's
 };
-MonteCarlo monteCarlo(const std::string& preset, int runs = 20) {
-  const SensorSpec spec = testing::presetSpec(preset);
+MonteCarlo monteCarlo(const SensorSpec& spec, const std::string& preset, int runs = 20) {
   const RotationSequence path = planPath(spec).sequence;
   MonteCarlo mc;
   for (int seed = 1; seed <= runs; ++seed) {
     const ErrorTerms truth = drawTrueErrors(spec, std::uint64_t(seed));
     const UnitCalibration c = calibrateUnit(testing::simulateSession(spec, path, truth, std::uint64_t(seed)), spec);
+    mc.runs.push_back(c.run);
     if (c.run.failed) qFatal("%s seed %d: no result", preset.c_str(), seed);
     mc.tally.add(errorInSigmas(c, truth), seed);
     for (const ModelDecision& d : c.decisions)
@@ -57,9 +60,26 @@ MonteCarlo monteCarlo(const std::string& preset, int runs = 20) {
         qInfo("%s seed %d: %s", preset.c_str(), seed, d.text().c_str());
       }
     if (c.check.mismatch()) ++mc.inflated;
+    if (!c.run.setAside.empty()) {
+      ++mc.setAside;
+      for (const auto& [from, to] : c.run.setAside) qInfo("%s seed %d: set aside %.2f-%.2f s", preset.c_str(), seed, from, to);
+    }
   }
   mc.tally.print();
   return mc;
+}
+MonteCarlo monteCarlo(const std::string& preset, int runs = 20) {
+  return monteCarlo(testing::presetSpec(preset), preset, runs);
+}
+
+/// When the unit was knocked or dropped along `path` with `seed` (a shift of the
+/// trajectory: no turn, a move): start and end (s), none if the spec makes no such moment.
+std::vector<std::pair<double, double>> shifts(const SensorSpec& spec, const RotationSequence& path, int seed) {
+  std::vector<std::pair<double, double>> found;
+  const Trajectory trajectory = buildTrajectory(path, spec, std::uint64_t(seed));
+  for (const TrajectorySegment& s : trajectory.segments())
+    if (s.angle == 0.0 && !s.carry_n.isZero(0.0)) found.emplace_back(s.t0, s.t0 + s.duration);
+  return found;
 }
 
 void requireConsistent(const MonteCarlo& mc) {
@@ -89,6 +109,8 @@ class TestHandHeldUnit : public QObject {
   void handHeldPresetMonteCarlo();
   void tableThreePresetMonteCarlo();
   void withEveryOptionOffTheCheckNamesWhatIsMissing();
+  void badMomentsMonteCarlo_data();
+  void badMomentsMonteCarlo();
   void autoTurnsNothingOnForUnitsWithoutTheEffects_data();
   void autoTurnsNothingOnForUnitsWithoutTheEffects();
 };
@@ -102,6 +124,7 @@ void TestHandHeldUnit::handHeldPresetMonteCarlo() {
   for (const char* key : {"filter.noise", "hand_motion.hold_rate_deg_s", "filter.turn_closure_deg"})
     QVERIFY2(mc.on.count(key) && mc.on.at(key) >= 19, key);
   QVERIFY(mc.inflated <= 1);
+  QVERIFY2(mc.setAside <= 1, qPrintable(QString::number(mc.setAside)));
 }
 
 void TestHandHeldUnit::tableThreePresetMonteCarlo() {
@@ -135,6 +158,66 @@ void TestHandHeldUnit::withEveryOptionOffTheCheckNamesWhatIsMissing() {
   }
 }
 
+void TestHandHeldUnit::badMomentsMonteCarlo_data() {
+  QTest::addColumn<QString>("moments");  // after the 4th turn; "all": after turns 2, 4, 6, 8
+  QTest::newRow("knock") << QStringLiteral("knock");
+  QTest::newRow("drop") << QStringLiteral("drop");
+  QTest::newRow("grip") << QStringLiteral("grip");
+  QTest::newRow("double turn") << QStringLiteral("double turn");
+  QTest::newRow("one of each") << QStringLiteral("all");
+}
+
+void TestHandHeldUnit::badMomentsMonteCarlo() {
+  // The realistic hand-held session with a hand's bad moments (trajectory.h, BadMoment):
+  // every seed gives a result; the knock and the drop, which the zero-motion model
+  // cannot follow, are set aside on 19 of 20 seeds at least, each stretch named and
+  // holding the moment (a knock that falls between samples may leave nothing to see);
+  // the grip and the double turn the model follows (a motion like any other). The
+  // results stay consistent.
+  IMUCAL_HEAVY_TEST();
+  QFETCH(QString, moments);
+  SensorSpec spec = testing::presetSpec("consumer-mems-handheld.json");
+  SimulationSpec& sim = spec.simulation;
+  if (moments == QLatin1String("all")) {
+    sim.knockAfterTurn = 2;
+    sim.dropAfterTurn = 4;
+    sim.gripAfterTurn = 6;
+    sim.doubleTurnAfterTurn = 8;
+  } else {
+    int& after = moments == QLatin1String("knock")  ? sim.knockAfterTurn
+                 : moments == QLatin1String("drop") ? sim.dropAfterTurn
+                 : moments == QLatin1String("grip") ? sim.gripAfterTurn
+                                                    : sim.doubleTurnAfterTurn;
+    after = 4;
+  }
+  const MonteCarlo mc = monteCarlo(spec, "bad moments: " + moments.toStdString());
+  const RotationSequence path = planPath(spec).sequence;
+  int namedShifts = 0, shiftCount = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    const CalibrationRun& run = mc.runs[std::size_t(seed - 1)];
+    for (const auto& [from, to] : shifts(spec, path, seed)) {
+      ++shiftCount;
+      bool held = false;
+      for (const auto& [start, end] : run.setAside) held = held || (start <= to + 0.05 && end >= from);
+      namedShifts += held ? 1 : 0;
+      if (!held) qInfo("seed %d: the moment at %.2f-%.2f s not set aside", seed, from, to);
+    }
+    int named = 0;
+    for (const FilterEvent& e : run.events) named += e.message.find("set aside") != std::string::npos ? 1 : 0;
+    QCOMPARE(named, int(run.setAside.size()));
+  }
+  qInfo("knocks and drops set aside: %d of %d", namedShifts, shiftCount);
+  QVERIFY(namedShifts >= shiftCount - shiftCount / 20);
+  // The same seeds without the moments have 3 of 420 beyond 3 sigma (seeds 5, 10, 17:
+  // handHeldPresetMonteCarlo); a moment may push one more over: at most 6 of 420 (2e-4
+  // for a consistent estimator, 1.1 expected) and 2 for one term, with the mean NEES in
+  // its band.
+  QVERIFY2(mc.tally.mean() > mc.tally.low() && mc.tally.mean() < mc.tally.high(),
+           qPrintable(QString::number(mc.tally.mean())));
+  QVERIFY(mc.tally.beyond() <= 6);
+  QVERIFY(mc.tally.mostBeyondForOneTerm() <= 2);
+}
+
 void TestHandHeldUnit::autoTurnsNothingOnForUnitsWithoutTheEffects_data() {
   QTest::addColumn<QString>("preset");
   QTest::newRow("Table 1") << QStringLiteral("mems-paper-table1.json");
@@ -144,12 +227,14 @@ void TestHandHeldUnit::autoTurnsNothingOnForUnitsWithoutTheEffects_data() {
 void TestHandHeldUnit::autoTurnsNothingOnForUnitsWithoutTheEffects() {
   IMUCAL_HEAVY_TEST();
   // Units whose simulation has none of the effects: on 19 of 20 seeds at least no option
-  // comes out on (each test is at 1 %), and the results stay consistent.
+  // comes out on (each test is at 1 %), the gate sets nothing aside (a seed's chance is
+  // 0.3 % at most: calibration_filter.cpp, kGateNis), and the results stay consistent.
   QFETCH(QString, preset);
   const MonteCarlo mc = monteCarlo(preset.toStdString());
   int seedsWithAnOption = 0;
   for (const auto& [key, count] : mc.on) seedsWithAnOption += count;
   QVERIFY2(seedsWithAnOption <= 1, qPrintable(QString::number(seedsWithAnOption)));
+  QVERIFY2(mc.setAside <= 1, qPrintable(QString::number(mc.setAside)));
   requireConsistent(mc);
 }
 

@@ -64,6 +64,7 @@ class TestImuSimulator : public QObject {
   void seedsAreReproducibleAndStreamsIndependent();
   void trueErrorsAreDrawnFromThePrior();
   void handTurnsEndOnTheNominalFace();
+  void badMomentsHappenInTheirStills();
 };
 
 void TestImuSimulator::compensationGivesBackIdealSignals() {
@@ -223,6 +224,57 @@ void TestImuSimulator::handTurnsEndOnTheNominalFace() {
   // The sensor on its lever arm moves, at most twice the arm away from where it started.
   QVERIFY(hand.at(hand.duration()).position_n.norm() > 0.01);
   QVERIFY(hand.at(hand.duration()).position_n.norm() <= 0.1 + 1e-12);
+}
+
+void TestImuSimulator::badMomentsHappenInTheirStills() {
+  // Each bad moment in the middle fifth of the still after its turn, the session as long
+  // as without it, the turns' ends where they were until the grip: a knock moves the unit 2 mm sideways in
+  // 10 ms, a drop 3 cm down in 0.1 s (each with no turn), a grip turns it by 2 deg, and a
+  // double turn comes back where it started.
+  SensorSpec spec = SensorSpec::defaults();
+  spec.plan.dwell = 10.0;
+  const RotationSequence seq = rotationsPath("+x,+y,-z,+y,-x", spec);
+  const Trajectory plain = buildTrajectory(seq, spec, 3);
+  spec.simulation.knockAfterTurn = 1;
+  spec.simulation.dropAfterTurn = 2;
+  spec.simulation.gripAfterTurn = 3;
+  spec.simulation.doubleTurnAfterTurn = 4;
+  QCOMPARE(badMomentsAfterTurn(spec, 2), std::vector<BadMoment>{BadMoment::Drop});
+  QVERIFY(badMomentsAfterTurn(spec, 5).empty());
+  const Trajectory bad = buildTrajectory(seq, spec, 3);
+  QCOMPARE(bad.duration(), plain.duration());
+  std::vector<const TrajectorySegment*> moments;
+  for (const TrajectorySegment& s : bad.segments())
+    if (s.turnIndex < 0 && s.t0 > seq.initialStill && (s.angle != 0.0 || !s.carry_n.isZero(0.0)))
+      moments.push_back(&s);
+  QCOMPARE(int(moments.size()), 5);  // the double turn is two
+  for (std::size_t k = 0; k < 4; ++k) {
+    // The still after turn k + 1 runs from its turn's end for 10 s.
+    const double n = static_cast<double>(k);
+    const double stillStart = seq.initialStill + (n + 1.0) * seq.turns[k].duration() + n * 10.0;
+    QVERIFY2(moments[k]->t0 >= stillStart + 4.0 - 1e-9 && moments[k]->t0 <= stillStart + 6.0 + 1e-9,
+             qPrintable(QString::number(moments[k]->t0 - stillStart)));
+    // Until the grip turns it for good, each turn ends where it did without the moments.
+    if (k <= 2) QVERIFY(angleBetween(bad.at(stillStart).q_nb, plain.at(stillStart).q_nb) < 1e-9);
+  }
+  const TrajectorySegment& knock = *moments[0];
+  QCOMPARE(knock.duration, 0.01);
+  QVERIFY(std::abs(knock.carry_n.norm() - 0.002) < 1e-12 && knock.carry_n.z() == 0.0 && knock.angle == 0.0);
+  const TrajectorySegment& drop = *moments[1];
+  QVERIFY(drop.duration == 0.1 && drop.carry_n.isApprox(Eigen::Vector3d(0.0, 0.0, -0.03)) && drop.angle == 0.0);
+  const TrajectorySegment& grip = *moments[2];
+  QVERIFY(std::abs(grip.angle - 2.0 * units::kDeg) < 1e-12 && std::abs(grip.carry_n.norm() - 0.005) < 1e-12);
+  const TrajectorySegment& out = *moments[3];
+  const TrajectorySegment& back = *moments[4];
+  QVERIFY(std::abs(out.angle - 40.0 * units::kDeg) < 1e-12 && out.axis_b.isApprox(-back.axis_b));
+  QVERIFY(angleBetween(bad.at(back.t0 + back.duration).q_nb, bad.at(out.t0).q_nb) < 1e-9);
+  // Its peak rate is 150 deg/s with the ramps (the mean rate), higher at the plateau.
+  QVERIFY(std::abs(out.duration - 40.0 / 150.0) < 1e-12);
+  // The drop lands 3 cm lower, the unit at rest there.
+  const MotionState after = bad.at(drop.t0 + drop.duration + 0.5);
+  const MotionState before = bad.at(drop.t0 - 0.5);
+  QVERIFY(std::abs(after.position_n.z() - before.position_n.z() + 0.03) < 1e-9);
+  QVERIFY(after.velocity_n.norm() < 1e-12);
 }
 
 QTEST_GUILESS_MAIN(TestImuSimulator)

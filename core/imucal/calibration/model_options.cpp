@@ -120,6 +120,11 @@ ModelDecision decideHoldRate(const std::vector<ImuSample>& samples, const std::v
     d.value = degPerSecondText(rate) + " RMS per axis";
     d.evidence = "the accelerometers see the unit tilt within its " + std::to_string(poses.size()) +
                  " held poses beyond their noise (" + test + ")";
+  } else if (chi2 > bound) {
+    // Known (issue 27's note): one short, noisy pose, a piece a grip split off, can
+    // outweigh the rest in the mean of the squares less their noise.
+    d.evidence = "the held poses tilt beyond their noise (" + test +
+                 "), but their tilt rates less that noise come out at none: a short pose's noise outweighs them";
   } else {
     d.evidence = "the held poses' gravity directions stay within their noise (" + test + ")";
   }

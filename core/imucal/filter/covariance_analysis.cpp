@@ -199,10 +199,13 @@ TermVector CovarianceAnalysis::sigma(const CovarianceState& state) {
 
 namespace {
 
-/// The path as planned: the planned motion, not a hand's (the filter's carry model stays).
+/// The path as planned: the planned motion, not a hand's (the filter's carry model
+/// stays), nor its bad moments.
 Trajectory idealTrajectory(const RotationSequence& sequence, const SensorSpec& spec) {
   SensorSpec ideal = spec;
   ideal.handMotion = {};
+  ideal.simulation.knockAfterTurn = ideal.simulation.dropAfterTurn = ideal.simulation.gripAfterTurn =
+      ideal.simulation.doubleTurnAfterTurn = 0;
   return buildTrajectory(sequence, ideal, 0);
 }
 

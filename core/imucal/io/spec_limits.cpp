@@ -76,6 +76,10 @@ constexpr std::array kLimits = {
     KeyLimit{"simulation.noise_factor", {0.01, 100.0}},
     KeyLimit{"simulation.warm_up_drift_deg_h", {0.0, 1e6}},
     KeyLimit{"simulation.warm_up_time_s", {1.0, limits::kPlanSeconds}},
+    KeyLimit{"simulation.knock_after_turn", {0.0, static_cast<double>(limits::kPlanSteps)}},
+    KeyLimit{"simulation.drop_after_turn", {0.0, static_cast<double>(limits::kPlanSteps)}},
+    KeyLimit{"simulation.grip_after_turn", {0.0, static_cast<double>(limits::kPlanSteps)}},
+    KeyLimit{"simulation.double_turn_after_turn", {0.0, static_cast<double>(limits::kPlanSteps)}},
 };
 
 }  // namespace

@@ -20,6 +20,7 @@ enum class RandomStream : std::uint64_t {
   HoldMotion = 7,   ///< the hand's rotation while it holds the unit
   TurnClosure = 8,  ///< the gyro's error beyond its noise in a hand's motion
   WarmUp = 9,       ///< the gyro bias's change while the unit warms up
+  BadMoments = 10,  ///< the directions of a hand's bad moments (trajectory.h)
 };
 
 /// An engine for stream `id` of `seed` (SplitMix64 of the pair: nearby seeds give

@@ -148,6 +148,13 @@ struct SimulationSpec {
   double noiseFactor = 1.0;    ///< the unit's white noise over the spec's ARW and VRW
   double warmUpDrift = 0.0;    ///< gyro bias change over the warm-up, 1-sigma per axis (rad/s)
   double warmUpTime = 300.0;   ///< its time constant (s): the bias is b + d exp(-t / tau)
+  /// A hand's bad moments, each in the middle of the still after that turn (1: the
+  /// first; 0: none): a knock, a drop of a few centimetres, a brief grip during the hold
+  /// and a double turn (their sizes: trajectory.h, BadMoment).
+  int knockAfterTurn = 0;
+  int dropAfterTurn = 0;
+  int gripAfterTurn = 0;
+  int doubleTurnAfterTurn = 0;
 };
 
 /// The log's own column names mapped to the canonical ones (`gx_deg_s`, `sample`, ...),

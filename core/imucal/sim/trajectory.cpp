@@ -62,7 +62,8 @@ Trajectory::Trajectory(const earth::Site& site, const Quaternion& start,
 
 void Trajectory::addStill(double duration) {
   if (duration <= 0.0) return;
-  if (!segments_.empty() && segments_.back().angle == 0.0 && !segments_.back().held) {
+  if (!segments_.empty() && segments_.back().angle == 0.0 && !segments_.back().held &&
+      segments_.back().carry_n.isZero(0.0)) {
     segments_.back().duration += duration;  // one still period, however it was composed
     return;
   }
@@ -71,6 +72,17 @@ void Trajectory::addStill(double duration) {
   seg.duration = duration;
   seg.q0 = endAttitude();
   seg.centre0_n = endCentre();
+  segments_.push_back(seg);
+}
+
+void Trajectory::addShift(const Eigen::Vector3d& shift_n, double duration) {
+  if (duration <= 0.0) return;
+  TrajectorySegment seg;
+  seg.t0 = this->duration();
+  seg.duration = duration;
+  seg.q0 = endAttitude();
+  seg.centre0_n = endCentre();
+  seg.carry_n = shift_n;
   segments_.push_back(seg);
 }
 
@@ -166,6 +178,61 @@ earth::Site siteOf(const SensorSpec& spec) {
           spec.gravity() - earth::normalGravity(spec.site.latitude, spec.site.height)};
 }
 
+std::vector<BadMoment> badMomentsAfterTurn(const SensorSpec& spec, int turn) {
+  const SimulationSpec& sim = spec.simulation;
+  std::vector<BadMoment> moments;
+  if (sim.knockAfterTurn == turn) moments.push_back(BadMoment::Knock);
+  if (sim.dropAfterTurn == turn) moments.push_back(BadMoment::Drop);
+  if (sim.gripAfterTurn == turn) moments.push_back(BadMoment::Grip);
+  if (sim.doubleTurnAfterTurn == turn) moments.push_back(BadMoment::DoubleTurn);
+  return moments;
+}
+
+namespace {
+
+/// A unit vector drawn evenly over the sphere.
+Eigen::Vector3d randomDirection(std::mt19937_64& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::Vector3d v;
+  do v = Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+  while (v.norm() < 1e-6);
+  return v.normalized();
+}
+
+/// A horizontal unit vector at a random azimuth.
+Eigen::Vector3d randomHorizontal(std::mt19937_64& rng) {
+  const double azimuth = 2.0 * units::kPi * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  return {std::sin(azimuth), std::cos(azimuth), 0.0};
+}
+
+/// Appends `moment` (BadMoment); returns how long it took (s).
+double addBadMoment(Trajectory& trajectory, BadMoment moment, std::mt19937_64& rng) {
+  switch (moment) {
+    case BadMoment::Knock:
+      trajectory.addShift(0.002 * randomHorizontal(rng), 0.01);
+      return 0.01;
+    case BadMoment::Drop:
+      trajectory.addShift(Eigen::Vector3d(0.0, 0.0, -0.03), 0.1);
+      return 0.1;
+    case BadMoment::Grip: {
+      const double duration = 0.3;
+      trajectory.addTurn(randomDirection(rng), 2.0 * units::kDeg, duration, nominalTurnProfile(duration), -1,
+                         0.005 * randomHorizontal(rng));
+      return duration;
+    }
+    case BadMoment::DoubleTurn: {
+      const Eigen::Vector3d axis = randomDirection(rng);
+      const double angle = 40.0 * units::kDeg, out = angle / (150.0 * units::kDeg), back = angle / (80.0 * units::kDeg);
+      trajectory.addTurn(axis, angle, out, nominalTurnProfile(out));
+      trajectory.addTurn(-axis, angle, back, nominalTurnProfile(back));
+      return out + back;
+    }
+  }
+  return 0.0;
+}
+
+}  // namespace
+
 Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& spec,
                            std::uint64_t seed) {
   const HandMotionSpec& hand = spec.handMotion;
@@ -174,6 +241,7 @@ Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& s
   std::normal_distribution<double> normal(0.0, 1.0);  // this stream's own distributions
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   NormalStream holdRates(seed, RandomStream::HoldMotion);
+  std::mt19937_64 badMoments = randomStream(seed, RandomStream::BadMoments);
   const double holdRate = spec.simulatedHoldRate();
 
   trajectory.addStill(sequence.initialStill);
@@ -220,11 +288,24 @@ Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& s
     } else {
       trajectory.addTurn(axis, turn.angle, duration, profile, index, carry);
     }
-    if (holdRate > 0.0 && turn.dwell > 0.0) {
-      const Eigen::Vector3d rate = holdRates.draw3(holdRate);
-      trajectory.addHold(rate.normalized(), rate.norm() * turn.dwell, turn.dwell);
+    // The dwell, still or held, with the bad moments of the simulation in its middle.
+    const Eigen::Vector3d holdRateNow = holdRate > 0.0 && turn.dwell > 0.0 ? holdRates.draw3(holdRate)
+                                                                           : Eigen::Vector3d::Zero();
+    const auto dwell = [&](double length) {
+      if (holdRateNow.isZero(0.0)) trajectory.addStill(length);
+      else trajectory.addHold(holdRateNow.normalized(), holdRateNow.norm() * length, length);
+    };
+    const std::vector<BadMoment> moments = badMomentsAfterTurn(spec, index + 1);
+    if (moments.empty()) {
+      dwell(turn.dwell);
     } else {
-      trajectory.addStill(turn.dwell);
+      // From a random time in the middle fifth of the dwell: a moment as short as a
+      // knock falls anywhere between two samples.
+      const double before = turn.dwell * std::uniform_real_distribution<double>(0.4, 0.6)(badMoments);
+      double used = 0.0;
+      dwell(before);
+      for (const BadMoment moment : moments) used += addBadMoment(trajectory, moment, badMoments);
+      dwell(std::max(turn.dwell - before - used, 0.0));
     }
     nominal = nominalEnd;
   }

@@ -71,6 +71,9 @@ class Trajectory {
 
   /// Appends a still period; one that follows a still period extends it.
   void addStill(double duration);
+  /// Moves the unit by `shift_n` (ENU, m) in `duration` without turning it, along the
+  /// carry's smooth path (a knock, a drop).
+  void addShift(const Eigen::Vector3d& shift_n, double duration);
   /// Appends a still period held in a hand that turns the unit by `angle` about body axis
   /// `axis_b` meanwhile, at an even rate with raised-cosine ends.
   void addHold(const Eigen::Vector3d& axis_b, double angle, double duration);
@@ -100,6 +103,23 @@ class Trajectory {
   std::vector<TrajectorySegment> segments_;
 };
 
+/// A hand's bad moments (SimulationSpec: knock_after_turn ...), made from a random time in
+/// the middle fifth of the still after their turn (the still keeps its length; a hold
+/// goes on around them):
+///  - knock: the unit jolts 2 mm sideways in 10 ms (up to 13 g, beyond a MEMS range; one
+///    sample at 100 Hz catches it, or none);
+///  - drop: it falls 3 cm and stops, in 0.1 s;
+///  - grip: the hand grips it anew during the hold, turning it by 2 deg about a random
+///    axis and moving it 5 mm, in 0.3 s;
+///  - double turn: two quick motions within a second, 40 deg about a random body axis at
+///    150 deg/s and back at 80 deg/s, on the lever arm.
+/// Directions are drawn from the seed's RandomStream::BadMoments, so that they change no
+/// other draw of the session.
+enum class BadMoment { Knock, Drop, Grip, DoubleTurn };
+/// The bad moments after turn `turn` (1: the first) of the spec's simulation, in the
+/// order above.
+std::vector<BadMoment> badMomentsAfterTurn(const SensorSpec& spec, int turn);
+
 /// Builds the trajectory of a rotation sequence from a level, z-up attitude at the
 /// spec's site and heading. With the spec's hand motion (DESIGN.md section 5: a hand
 /// rotation is not a rigid in-place rotation), each turn's axis is tilted at random by
@@ -108,8 +128,8 @@ class Trajectory {
 /// sensor sits on the lever arm; with hand_motion.carry_m each turn carries the unit up
 /// to that far in a random horizontal direction; with a simulated hold rate
 /// (SensorSpec::simulatedHoldRate) each dwell after a turn is held in the hand, which
-/// turns the unit at a rate drawn per axis from that RMS. `seed` drives the hand motion
-/// only.
+/// turns the unit at a rate drawn per axis from that RMS; the simulation's bad moments
+/// (BadMoment) in their stills. `seed` drives the hand motion only.
 Trajectory buildTrajectory(const RotationSequence& sequence, const SensorSpec& spec,
                            std::uint64_t seed);
 
