@@ -50,9 +50,10 @@ void compareWithOnePass(const char* name, const std::vector<ImuSample>& samples,
                std::to_string(p.largestChange()) + "\"";
   std::printf("{\"benchmark\": \"calibration_%s\", \"log_s\": %.1f, \"samples\": %zu, \"one_pass_seconds\": %.4f, "
               "\"whole_seconds\": %.4f, \"coarse_stage\": %s, \"passes\": %zu, \"largest_changes\": [%s], "
-              "\"converged\": %s}\n",
+              "\"converged\": %s, \"set_aside\": %zu}\n",
               name, samples.back().t - samples.front().t, samples.size(), onePass, all,
-              whole.coarse ? "true" : "false", whole.passes.size(), changes.c_str(), whole.converged ? "true" : "false");
+              whole.coarse ? "true" : "false", whole.passes.size(), changes.c_str(), whole.converged ? "true" : "false",
+              whole.run.setAside.size());
   std::printf("{\"ratio\": \"whole calibration / one pass (%s)\", \"value\": %.2f, \"target\": 3}\n", name,
               all / onePass);
 }

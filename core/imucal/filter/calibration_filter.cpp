@@ -19,11 +19,10 @@ namespace {
 constexpr double kHistoryInterval = 0.1;     ///< s: about 10 Hz
 /// Mean NIS over a second of still updates (expectation 6, standard deviation 0.35 at
 /// 100 Hz) at twice its expectation means the zero-velocity assumption does not hold
-/// (a 2 cm push of the unit reaches 18); the warning ends below 1.5 times. Far above,
-/// the filter has diverged.
+/// (a 2 cm push of the unit reaches 18); the warning ends below 1.5 times. No mean can
+/// exceed the gate below (kGateNis): an update beyond it is set aside instead.
 constexpr double kZuptViolationNis = 12.0;
 constexpr double kZuptClearNis = 9.0;
-constexpr double kDivergenceNis = 1000.0;
 /// A gyro sample this close to the spec's full scale is clipped.
 constexpr double kSaturated = 0.999;
 /// The gate of a zero-motion update: chi-square with 6 degrees of freedom beyond its
@@ -398,9 +397,8 @@ void CalibrationFilter::checkInnovation(double nis, bool turning) {
   nisNext_ = (nisNext_ + 1) % recentNis_.size();
   const double meanNis = nisSum_ / static_cast<double>(recentNis_.size());
   const double t = previous_->t;
-  if (!std::isfinite(nis) || meanNis > kDivergenceNis) {
-    fail(format(t, "the filter diverged: innovations far beyond their covariance (mean NIS " +
-                       fixed(meanNis, 1) + ", expected 6)"));
+  if (!std::isfinite(nis)) {
+    fail(format(t, "the filter diverged: an innovation is not a number"));
   } else if (meanNis > kZuptViolationNis && !zuptWarningActive_) {
     zuptWarningActive_ = true;
     events_.push_back({t, FilterEvent::Severity::Warning,
