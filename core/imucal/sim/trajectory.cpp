@@ -76,14 +76,7 @@ void Trajectory::addStill(double duration) {
 }
 
 void Trajectory::addShift(const Eigen::Vector3d& shift_n, double duration) {
-  if (duration <= 0.0) return;
-  TrajectorySegment seg;
-  seg.t0 = this->duration();
-  seg.duration = duration;
-  seg.q0 = endAttitude();
-  seg.centre0_n = endCentre();
-  seg.carry_n = shift_n;
-  segments_.push_back(seg);
+  addTurn(Eigen::Vector3d::UnitZ(), 0.0, duration, {}, -1, shift_n);  // a turn by nothing, carried
 }
 
 void Trajectory::addHold(const Eigen::Vector3d& axis_b, double angle, double duration) {
