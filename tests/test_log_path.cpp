@@ -15,6 +15,7 @@
 #include "imucal/model/units.h"
 #include "imucal/plan/log_path.h"
 #include "simulation_support.h"
+#include "shared_data.h"
 
 using namespace imucal;
 
@@ -83,6 +84,7 @@ class TestLogPath : public QObject {
   }
 
   void theFerrarisSessionStartsWhereCalibrateDoesAndHasItsThreeFullTurns() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     const SensorSpec spec = io::readSensorSpec(kFerrarisSpec);
     const io::ImuLog log = io::readImuLog(kFerrarisLog, spec);
     const LogPath path = logPath(log.samples, spec);
@@ -117,6 +119,7 @@ class TestLogPath : public QObject {
   }
 
   void theMpuFreePosesAreTurnsBetweenHoldsOnNoFace() {
+    IMUCAL_REQUIRE_SHARED_DATA("mpu6050-free-poses");
     const SensorSpec spec = io::readSensorSpec(kMpuSpec);
     const io::ImuLog log = io::readImuLog(kMpuLog, spec);
     const LogPath path = logPath(log.samples, spec);

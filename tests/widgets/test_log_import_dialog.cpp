@@ -14,6 +14,7 @@
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/model/units.h"
 #include "imucal/widgets/log_import_dialog.h"
+#include "../shared_data.h"
 
 using namespace imucal;
 using namespace imucal::widgets;
@@ -48,6 +49,7 @@ class TestLogImportDialog : public QObject {
 
  private slots:
   void theFerrarisLogReadsAsItsHandWrittenSpec() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     const SensorSpec byHand = io::readSensorSpec(kFerrarisSpec);
     LogImportDialog dialog(kFerrarisLog, SensorSpec::defaults());
     const LogImport& guess = dialog.import();
@@ -71,6 +73,7 @@ class TestLogImportDialog : public QObject {
   }
 
   void theMpuLogReadsAsItsHandWrittenSpec() {
+    IMUCAL_REQUIRE_SHARED_DATA("mpu6050-free-poses");
     const SensorSpec byHand = io::readSensorSpec(kMpuSpec);
     LogImportDialog dialog(kMpuLog, SensorSpec::defaults());
     const LogImport& guess = dialog.import();
@@ -92,6 +95,7 @@ class TestLogImportDialog : public QObject {
   }
 
   void otherNamesAndUnitsReadAsTheHandWrittenSpec() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     // The Ferraris samples as another logger writes them.
     const SensorSpec ferraris = io::readSensorSpec(kFerrarisSpec);
     const io::ImuLog source = io::readImuLog(kFerrarisLog.toStdString(), ferraris);
@@ -124,6 +128,7 @@ class TestLogImportDialog : public QObject {
   }
 
   void aCorrectedRoleIsTaken() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     LogImportDialog dialog(kFerrarisLog, SensorSpec::defaults());
     dialog.setSampleRate(102.4);
     QVERIFY(dialog.reads());

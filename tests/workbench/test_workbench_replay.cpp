@@ -42,6 +42,7 @@
 #include "workbench/results_pane.h"
 #include "workbench/session_folder.h"
 #include "workbench/source_panel.h"
+#include "../shared_data.h"
 
 using namespace imucal;
 using namespace imucal::workbench;
@@ -85,6 +86,7 @@ class TestWorkbenchReplay : public QObject {
 
   // Problem 1: F5 on a recorded log with its spec answered "cannot plan".
   void aRecordedLogReplaysWithoutAPlan() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     // The live filter too starts at the found start: it failed at t = 3.12 s, "the log
     // must start with the unit still".
     bool liveFailed = false;
@@ -122,6 +124,7 @@ class TestWorkbenchReplay : public QObject {
 
   // Problem 2: the guidance held the log against a plan it never followed.
   void theGuidanceFollowsTheLogsOwnTurns() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     QStringList instructions;
     std::vector<int> steps;
     const Session& session = window_->controller().session();
@@ -158,6 +161,7 @@ class TestWorkbenchReplay : public QObject {
   // Problem 3: the status bar kept a superseded filter failure beside the banner, and a
   // term whose inflated sigma missed its target read "at target".
   void theEndScreenGivesOneVerdict() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     replay(kFerrarisLog, kFerrarisSpec);
     QTRY_VERIFY_WITH_TIMEOUT(window_->controller().result().has_value(), kReplayTimeoutMs);
     QTest::qWait(50);
@@ -189,6 +193,7 @@ class TestWorkbenchReplay : public QObject {
   // issue 22: with every model option off, the findings offer "auto" for what explains
   // them, and one click calibrates the same log again with it.
   void theFindingsListEveryWarningWithWhatToTry() {
+    IMUCAL_REQUIRE_SHARED_DATA("mpu6050-free-poses");
     replay(kMpuLog, mpuSpecWithEveryOptionOff());
     QTRY_VERIFY_WITH_TIMEOUT(window_->controller().result().has_value(), kReplayTimeoutMs);
     const FindingsPanel& panel = window_->findingsPanel();
@@ -247,6 +252,7 @@ class TestWorkbenchReplay : public QObject {
   // Issue 22: each model option the log decided is a note of the Findings tab, once, the
   // option named by its field, with the test's evidence.
   void theFindingsListWhatTheLogDecided() {
+    IMUCAL_REQUIRE_SHARED_DATA("mpu6050-free-poses");
     replay(kMpuLog, kMpuSpec);
     QTRY_VERIFY_WITH_TIMEOUT(window_->controller().result().has_value(), kReplayTimeoutMs);
     const UnitCalibration& result = *window_->controller().result();
@@ -277,6 +283,7 @@ class TestWorkbenchReplay : public QObject {
   // Problem 5: a foreign log with the wrong spec said "csv:1: missing time column", no more;
   // and after Load... the preset box kept the preset's name.
   void aForeignLogSaysHowToReadIt() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     SourceChoice choice;
     choice.kind = SourceChoice::Kind::Replay;
     choice.logPath = kFerrarisLog;
@@ -331,6 +338,7 @@ class TestWorkbenchReplay : public QObject {
   // Problem 8: "still periods restarted", the spec's old problem and the plots' axes of
   // the last run stayed in a new set-up.
   void aNewSetUpShowsNothingOfTheLastRun() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     MainWindow& window = *window_;
     window.action(MainWindow::Action::Plan)->trigger();
     Session& session = window.controller().session();
@@ -452,6 +460,7 @@ class TestWorkbenchReplay : public QObject {
 
   // Problem 9 and the report: "1 warnings"; the plan page of a replay described a plan.
   void theReportOfAReplayShowsThePathMadeInGoodEnglish() {
+    IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
     replay(kFerrarisLog, kFerrarisSpec);
     QTRY_VERIFY_WITH_TIMEOUT(window_->controller().result().has_value(), kReplayTimeoutMs);
     const QString pdf = dir_->filePath(QStringLiteral("report.pdf"));

@@ -36,6 +36,7 @@
 #include "workbench/main_window.h"
 #include "window_support.h"
 #include "workbench/source_panel.h"
+#include "../shared_data.h"
 
 using namespace imucal;
 using namespace imucal::workbench;
@@ -178,6 +179,10 @@ class TestWorkbenchScreenshots : public QObject {
     QFETCH(QString, log);
     QFETCH(QString, spec);
     QFETCH(QString, name);
+    if (name == QLatin1String("ferraris"))
+      IMUCAL_REQUIRE_SHARED_DATA("imucal-ferraris-session");
+    else
+      IMUCAL_REQUIRE_SHARED_DATA("mpu6050-free-poses");
     const QString prefix = QStringLiteral("replay-%1-%2x%3-").arg(name).arg(size.width()).arg(size.height());
     QTemporaryDir dir;
     QSettings settings(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
