@@ -44,7 +44,8 @@ void printToolHelp(std::FILE* out) {
   for (const auto& c : commands()) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
   std::fputs(
       "\n'imucal <command> --help' describes a command.\n"
-      "Exit status: 0 done, 1 the job failed, 2 bad input or usage.\n",
+      "Exit status: 0 done, 1 the job failed, 2 bad input or usage, 3 a calibration written that is\n"
+      "not at its fixed point (calibrate).\n",
       out);
 #ifndef IMUCAL_WITH_REPORT
   std::fputs("This imucal was built without the GUI libraries (IMUCAL_BUILD_GUI=OFF): no 'report' command.\n", out);
