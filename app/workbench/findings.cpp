@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "imucal/io/sensor_spec_json.h"
+#include "imucal/io/spec_limits.h"
 #include "imucal/model/units.h"
 #include "imucal/widgets/display_text.h"
 #include "imucal/widgets/spec_fields.h"
@@ -67,6 +68,14 @@ void offerAuto(std::vector<SpecChange>& changes, const char* key, OptionSetting 
 void offerCarry(std::vector<SpecChange>& changes, const SensorSpec& inForce) {
   if (inForce.handMotion.fixedCentre) changes.push_back({"hand_motion.fixed_centre", false});
   if (!inForce.carried()) changes.push_back({"hand_motion.carry_m", kHandCarry});
+}
+
+/// Twice the passes (at most the spec's limit) for a calibration whose passes reached no
+/// fixed point (unit_calibration.cpp's "not converged: ..." warning).
+std::optional<FindingAction> morePasses(const SensorSpec& inForce) {
+  const int most = static_cast<int>(io::specLimit("filter.max_passes")->high);
+  if (inForce.filter.maxPasses >= most) return std::nullopt;
+  return actionOf({{"filter.max_passes", static_cast<double>(std::min(2 * inForce.filter.maxPasses, most))}});
 }
 
 /// Whether an event is one of the calibration's words on a model option (unit_calibration.cpp
@@ -168,6 +177,8 @@ std::vector<Finding> findingsOf(const UnitCalibration& calibration, double logSt
     const auto found = std::find(check.findings.begin(), check.findings.end(), e.message);
     if (found != check.findings.end())
       f.action = actionFor(check, static_cast<std::size_t>(found - check.findings.begin()), calibration.spec);
+    else if (!calibration.converged && e.message.rfind("not converged", 0) == 0)
+      f.action = morePasses(calibration.spec);
     findings.push_back(f);
   }
   // What the stages found that is no event (CalibrationStages::findings: where decisions

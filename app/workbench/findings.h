@@ -7,8 +7,9 @@
 //
 // A finding is generic: any event is one, its action optional. The decisions the
 // calibration makes itself (the spec's `auto` options, UnitCalibration::decisions) show
-// as one note each, the option named by its field; where a finding comes with a change to
-// try, actionFor() is the one place that says so.
+// as one note each, the option named by its field; where a model check's finding comes
+// with a change to try, actionFor() is the one place that says so, and passes that
+// reached no fixed point are offered twice the passes (findingsOf).
 
 #include <QJsonValue>
 #include <QString>

@@ -2,7 +2,8 @@
 // the spec in force: an option the spec turned off is offered "auto", a unit taken about
 // a fixed centre a hand session, the measured noise where the log already decided; the
 // changes apply to a spec as a spec file reads them, words and flags too; and each model
-// option the log decided is one note in the user's words.
+// option the log decided is one note in the user's words; passes that reached no fixed
+// point are offered more passes.
 #include <QtTest>
 
 #include "imucal/io/sensor_spec_json.h"
@@ -132,6 +133,28 @@ class TestFindings : public QObject {
     // A hand session already carried: only the options.
     QCOMPARE(keysOf(*actionFor(check, 0, everyOptionOff())),
              (QStringList{QStringLiteral("gyro.g_sensitivity_deg_s_g"), QStringLiteral("filter.turn_closure_deg")}));
+  }
+
+  void passesWithoutAFixedPointOfferMorePasses() {
+    // The calibration's "not converged" warning offers twice the passes, as a spec file
+    // reads them; at the spec's limit of 20 nothing.
+    UnitCalibration calibration;
+    calibration.spec = everyOptionOff();
+    calibration.converged = false;
+    calibration.run.events = {{1.0, FilterEvent::Severity::Warning,
+                               "not converged: no fixed point within 5 passes (filter.max_passes); their largest "
+                               "changes, in sigmas: 209 (Kayx), 17.2 (Baz), 6.04 (Kgxx), 1 (Baz), 0.299 (Kgxx)"}};
+    std::vector<Finding> findings = findingsOf(calibration, 0.0);
+    QCOMPARE(int(findings.size()), 1);
+    QVERIFY(findings.front().action);
+    QCOMPARE(findings.front().action->text, QStringLiteral("try “Filter › Filter passes at most” = 10"));
+    QCOMPARE(withChanges(calibration.spec, findings.front().action->changes).filter.maxPasses, 10);
+    calibration.spec.filter.maxPasses = 20;
+    QVERIFY(!findingsOf(calibration, 0.0).front().action);
+    // A converged calibration's events offer nothing of the kind.
+    calibration.spec.filter.maxPasses = 5;
+    calibration.converged = true;
+    QVERIFY(!findingsOf(calibration, 0.0).front().action);
   }
 
   void eachDecisionOfTheLogIsOneNoteInTheUsersWords() {
