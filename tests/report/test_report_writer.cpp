@@ -101,6 +101,21 @@ class TestReportWriter : public QObject {
                qPrintable(line + QStringLiteral("\n in: ") + text.mid(text.indexOf(QStringLiteral("Model options")), 1000)));
   }
 
+  void aResultNotAtItsFixedPointSaysSoFirst() {
+    // The verdict of passes that reached no fixed point, with the last change, on page 1.
+    report::ReportInput input = smallInput();
+    input.stages.converged = false;
+    input.stages.passes = 5;
+    input.stages.lastChange = 0.299;
+    const QString path = dir_.filePath(QStringLiteral("unconverged.pdf"));
+    report::writeReportPdf(input, path);
+    const QString text = pdfText(path);
+    QVERIFY2(text.contains(QStringLiteral("Verdict: not converged; the filter passes reached no fixed point (the last "
+                                          "moved a term by 0.30 σ)")),
+             qPrintable(text.left(2000)));
+    QVERIFY(text.contains(QStringLiteral("5 filter passes, no fixed point (the last moved a term by 0.30 σ)")));
+  }
+
   void anUnwritablePathThrowsAndLeavesNothing() {
     const QString folder = dir_.filePath(QStringLiteral("missing-folder"));
     const QString path = folder + QStringLiteral("/report.pdf");
