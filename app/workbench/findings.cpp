@@ -74,8 +74,10 @@ void offerCarry(std::vector<SpecChange>& changes, const SensorSpec& inForce) {
 /// fixed point (unit_calibration.cpp's "not converged: ..." warning).
 std::optional<FindingAction> morePasses(const SensorSpec& inForce) {
   const int most = static_cast<int>(io::specLimit("filter.max_passes")->high);
-  if (inForce.filter.maxPasses >= most) return std::nullopt;
-  return actionOf({{"filter.max_passes", static_cast<double>(std::min(2 * inForce.filter.maxPasses, most))}});
+  std::vector<SpecChange> changes;
+  if (inForce.filter.maxPasses < most)
+    changes.push_back({"filter.max_passes", static_cast<double>(std::min(2 * inForce.filter.maxPasses, most))});
+  return actionOf(changes);
 }
 
 /// Whether an event is one of the calibration's words on a model option (unit_calibration.cpp
