@@ -177,17 +177,14 @@ void TestHandHeldUnit::badMomentsMonteCarlo() {
   IMUCAL_HEAVY_TEST();
   QFETCH(QString, moments);
   SensorSpec spec = testing::presetSpec("consumer-mems-handheld.json");
-  SimulationSpec& sim = spec.simulation;
+  SimulationSpec::BadMomentTurns& sim = spec.simulation.badMoments;
   if (moments == QLatin1String("all")) {
-    sim.knockAfterTurn = 2;
-    sim.dropAfterTurn = 4;
-    sim.gripAfterTurn = 6;
-    sim.doubleTurnAfterTurn = 8;
+    sim = {2, 4, 6, 8};  // knock, drop, grip, double turn
   } else {
-    int& after = moments == QLatin1String("knock")  ? sim.knockAfterTurn
-                 : moments == QLatin1String("drop") ? sim.dropAfterTurn
-                 : moments == QLatin1String("grip") ? sim.gripAfterTurn
-                                                    : sim.doubleTurnAfterTurn;
+    int& after = moments == QLatin1String("knock")  ? sim.knock
+                 : moments == QLatin1String("drop") ? sim.drop
+                 : moments == QLatin1String("grip") ? sim.grip
+                                                    : sim.doubleTurn;
     after = 4;
   }
   const MonteCarlo mc = monteCarlo(spec, "bad moments: " + moments.toStdString());

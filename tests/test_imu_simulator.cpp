@@ -235,10 +235,7 @@ void TestImuSimulator::badMomentsHappenInTheirStills() {
   spec.plan.dwell = 10.0;
   const RotationSequence seq = rotationsPath("+x,+y,-z,+y,-x", spec);
   const Trajectory plain = buildTrajectory(seq, spec, 3);
-  spec.simulation.knockAfterTurn = 1;
-  spec.simulation.dropAfterTurn = 2;
-  spec.simulation.gripAfterTurn = 3;
-  spec.simulation.doubleTurnAfterTurn = 4;
+  spec.simulation.badMoments = {1, 2, 3, 4};  // knock, drop, grip, double turn
   QCOMPARE(badMomentsAfterTurn(spec, 2), std::vector<BadMoment>{BadMoment::Drop});
   QVERIFY(badMomentsAfterTurn(spec, 5).empty());
   const Trajectory bad = buildTrajectory(seq, spec, 3);

@@ -253,7 +253,8 @@ void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTe
   // still move the terms.
   const int passes = spec.filter.maxPasses;
   events.warning("not converged: no fixed point within " + std::to_string(passes) +
-                 (passes == 1 ? " pass" : " passes") + " (filter.max_passes); their largest changes, in sigmas: " + passChanges(result.passes) +
+                 (passes == 1 ? " pass" : " passes") +
+                 " (filter.max_passes); their largest changes, in sigmas: " + passChanges(result.passes) +
                  "; the result is the last pass's, and its sigmas do not count what a further pass would move");
 }
 

@@ -19,9 +19,9 @@
 //     next point takes a share of the pass's step that the last two changes call for
 //     (nextStep): less where the passes oscillate, more where they creep. Passes that
 //     reach no fixed point still leave the last pass's result, marked not converged, with
-//     every //     pass's change in its events. After the first pass the turn
-//     closure (auto) is sized again on that pass's accelerometer terms (sized there
-//     first where there is no coarse stage), and a change of it takes one more pass;
+//     every pass's change in its events. After the first pass the turn closure (auto) is
+//     sized again on that pass's accelerometer terms (sized there first where there is
+//     no coarse stage), and a change of it takes one more pass;
 //  4. the model checks of model_check.h, and the sigma inflation they call for.
 //
 // Every pass has the same prior of the raw unit's terms, expressed around its

@@ -204,8 +204,7 @@ namespace {
 Trajectory idealTrajectory(const RotationSequence& sequence, const SensorSpec& spec) {
   SensorSpec ideal = spec;
   ideal.handMotion = {};
-  ideal.simulation.knockAfterTurn = ideal.simulation.dropAfterTurn = ideal.simulation.gripAfterTurn =
-      ideal.simulation.doubleTurnAfterTurn = 0;
+  ideal.simulation.badMoments = {};
   return buildTrajectory(sequence, ideal, 0);
 }
 

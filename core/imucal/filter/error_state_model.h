@@ -89,8 +89,6 @@ void propagateCovariance(StateMatrix& P, const Transition& Phi, const NavMatrix&
 /// after it holds the position where the unit was put down, not where it was picked up.
 void releasePosition(StateMatrix& P, double carry);
 
-
-
 /// Measurement sigmas of the zero-velocity / zero-position-change update
 /// (DESIGN.md section 5), multiplied by filter.turning_sigma_factor while turning.
 struct ZeroMotionNoise {

@@ -178,10 +178,10 @@ const std::vector<WholeNumberKey>& wholeNumberKeys() {
       {"filter", "max_passes", [](SensorSpec& s) { return &s.filter.maxPasses; }},
       {"log", "preamble_lines", [](SensorSpec& s) { return &s.log.preambleLines; }},
       {"plan", "max_rotations", [](SensorSpec& s) { return &s.plan.maxRotations; }},
-      {"simulation", "knock_after_turn", [](SensorSpec& s) { return &s.simulation.knockAfterTurn; }},
-      {"simulation", "drop_after_turn", [](SensorSpec& s) { return &s.simulation.dropAfterTurn; }},
-      {"simulation", "grip_after_turn", [](SensorSpec& s) { return &s.simulation.gripAfterTurn; }},
-      {"simulation", "double_turn_after_turn", [](SensorSpec& s) { return &s.simulation.doubleTurnAfterTurn; }},
+      {"simulation", "knock_after_turn", [](SensorSpec& s) { return &s.simulation.badMoments.knock; }},
+      {"simulation", "drop_after_turn", [](SensorSpec& s) { return &s.simulation.badMoments.drop; }},
+      {"simulation", "grip_after_turn", [](SensorSpec& s) { return &s.simulation.badMoments.grip; }},
+      {"simulation", "double_turn_after_turn", [](SensorSpec& s) { return &s.simulation.badMoments.doubleTurn; }},
   };
   return keys;
 }

@@ -151,10 +151,12 @@ struct SimulationSpec {
   /// A hand's bad moments, each in the middle of the still after that turn (1: the
   /// first; 0: none): a knock, a drop of a few centimetres, a brief grip during the hold
   /// and a double turn (their sizes: trajectory.h, BadMoment).
-  int knockAfterTurn = 0;
-  int dropAfterTurn = 0;
-  int gripAfterTurn = 0;
-  int doubleTurnAfterTurn = 0;
+  struct BadMomentTurns {
+    int knock = 0;
+    int drop = 0;
+    int grip = 0;
+    int doubleTurn = 0;
+  } badMoments;
 };
 
 /// The log's own column names mapped to the canonical ones (`gx_deg_s`, `sample`, ...),

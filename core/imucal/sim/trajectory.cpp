@@ -172,12 +172,12 @@ earth::Site siteOf(const SensorSpec& spec) {
 }
 
 std::vector<BadMoment> badMomentsAfterTurn(const SensorSpec& spec, int turn) {
-  const SimulationSpec& sim = spec.simulation;
+  const SimulationSpec::BadMomentTurns& after = spec.simulation.badMoments;
   std::vector<BadMoment> moments;
-  if (sim.knockAfterTurn == turn) moments.push_back(BadMoment::Knock);
-  if (sim.dropAfterTurn == turn) moments.push_back(BadMoment::Drop);
-  if (sim.gripAfterTurn == turn) moments.push_back(BadMoment::Grip);
-  if (sim.doubleTurnAfterTurn == turn) moments.push_back(BadMoment::DoubleTurn);
+  if (after.knock == turn) moments.push_back(BadMoment::Knock);
+  if (after.drop == turn) moments.push_back(BadMoment::Drop);
+  if (after.grip == turn) moments.push_back(BadMoment::Grip);
+  if (after.doubleTurn == turn) moments.push_back(BadMoment::DoubleTurn);
   return moments;
 }
 
