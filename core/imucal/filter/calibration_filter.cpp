@@ -310,13 +310,12 @@ void CalibrationFilter::propagateAndUpdate() {
     const ZeroMotionNoise noise = zeroMotionNoise(spec_, intervalTurning_);
     Vector6 z;
     z << nav_->state().velocity_n, nav_->state().displacement_n;
-    setAside = setAsideUpdate(z - x_.segment<6>(states::kVelocity), noise);
+    setAside = setAsideUpdate(z - x_.segment<6>(states::kVelocity), noise, nis);
     if (!setAside) {
       const Vector6 innovation = z - x_.segment<6>(states::kVelocity);  // 0 where an anchor came
       const ZeroMotionGain gain = mode_ == Covariance::Structured ? updateCovariance(P_, noise, termCount_)
                                                                   : updateCovarianceDense(P_, noise, termCount_);
       x_ += gain.K * innovation;
-      nis = innovation.dot(gain.S.llt().solve(innovation));
       stillRate_.afterZeroMotionUpdate(gain.K);
     }
   }
@@ -344,14 +343,15 @@ void CalibrationFilter::propagateAndUpdate() {
   intervalSaturated_ = 0;
 }
 
-bool CalibrationFilter::setAsideUpdate(const Vector6& innovation, const ZeroMotionNoise& noise) {
+bool CalibrationFilter::setAsideUpdate(const Vector6& innovation, const ZeroMotionNoise& noise, double& nis) {
+  nis = 0.0;  // set aside, or the anchor's (its innovation is 0)
   if (setAsideStart_) {
     if (!stillNow_ && previous_->t - *setAsideStart_ < kSetAsideLongest) return true;
     endSetAside(previous_->t, noise);
     return false;  // the anchor after it
   }
   const Matrix6 S = zeroMotionInnovationCovariance(P_, noise);
-  const double nis = innovation.dot(S.llt().solve(innovation));
+  nis = innovation.dot(S.llt().solve(innovation));
   if (!(nis > kGateNis)) return false;
   setAsideStart_ = intervalStart_;
   setAsideNis_ = nis;

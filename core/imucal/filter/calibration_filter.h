@@ -139,8 +139,9 @@ class CalibrationFilter {
   void record(double t);
   void checkInnovation(double nis, bool turning);
   /// Whether the zero-motion update of `innovation` is set aside (robust updates);
-  /// begins and ends the stretches.
-  bool setAsideUpdate(const Vector6& innovation, const ZeroMotionNoise& noise);
+  /// begins and ends the stretches. `nis`: the update's NIS, against the covariance
+  /// before it (0 where it is set aside or anchors a stretch's end).
+  bool setAsideUpdate(const Vector6& innovation, const ZeroMotionNoise& noise, double& nis);
   /// Ends the stretch set aside at `t`: its event, and the navigation anchored anew
   /// (anchorNavigation) with the zero-motion `noise` in force.
   void endSetAside(double t, const ZeroMotionNoise& noise);
