@@ -49,6 +49,8 @@ class TestCalibrationFilter : public QObject {
   void clippedGyroLetsTheAttitudeGo();
   void bumpDuringStillIsReported();
   void knockDuringStillIsSetAside();
+  void spikeThatTurnsTheAttitudeIsLevelledAgain();
+  void divergenceGoesBackToTheLastStill();
   void tacticalGradeGyrocompasses();
   void gSensitiveModelMeasuresTheStillRate();
 };
@@ -248,6 +250,82 @@ void TestCalibrationFilter::knockDuringStillIsSetAside() {
   QVERIFY(nees < chiSquareQuantile(21.0, kNormal999));
   // Without the knock nothing is set aside.
   QVERIFY(calibrateLog(simulate(spec, path, truth, 13), spec).setAside.empty());
+}
+
+namespace {
+
+/// The twelve-turn Table 1 session of seed 13, one sample of it (5 s before the end of
+/// the still after the sixth turn) replaced by `spike`; returns that sample's time.
+double spikeInTheSixthStill(std::vector<ImuSample>& samples, const SensorSpec& spec, const RotationSequence& path,
+                            const Eigen::Vector3d& spike) {
+  const double at = path.initialStill + 6.0 * (path.turns.front().duration() + spec.plan.dwell) - 5.0;
+  for (ImuSample& s : samples)
+    if (s.t >= at) {
+      s.gyro = spike;
+      return s.t;
+    }
+  return at;
+}
+
+/// How many events say `text`.
+int eventsSaying(const CalibrationRun& run, const char* text) {
+  int n = 0;
+  for (const FilterEvent& e : run.events) n += QString::fromStdString(e.message).contains(QLatin1String(text)) ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+void TestCalibrationFilter::spikeThatTurnsTheAttitudeIsLevelledAgain() {
+  // One sample of 100 rad/s on each axis (a corrupted line that still parses): the
+  // strapdown turns by about 80 deg that the unit never turned. The still after the
+  // stretch set aside shows the tilt off by far more than the degree the stretch lets
+  // go, and levels the attitude again from its mean force: one stretch, named, and the
+  // calibration as good as without it (chi-square bound of 21 terms at 0.1 %). Without
+  // the levelling every update after the spike was set aside again, one stretch per
+  // update to the end of the log.
+  SensorSpec spec = SensorSpec::defaults();
+  const RotationSequence path = twelveTurns(spec);
+  const ErrorTerms truth = drawTrueErrors(spec, 13);
+  std::vector<ImuSample> samples = simulate(spec, path, truth, 13);
+  const double spike = spikeInTheSixthStill(samples, spec, path, Eigen::Vector3d(100.0, -100.0, 100.0));
+  const CalibrationRun run = calibrateLog(samples, spec);
+  for (const FilterEvent& e : run.events) qInfo("%s", e.message.c_str());
+  QVERIFY(!run.failed);
+  QCOMPARE(int(run.setAside.size()), 1);
+  const auto [from, to] = run.setAside.front();
+  QVERIFY2(from >= spike - 0.02 && from <= spike && to < spike + 4.0,
+           qPrintable(QStringLiteral("set aside %1-%2 s, the spike at %3 s").arg(from).arg(to).arg(spike)));
+  QCOMPARE(eventsSaying(run, "levelled again from its mean force"), 1);
+  const double nees = normalizedError(run.final, truth);
+  qInfo("spiked log: set aside %.2f-%.2f s, sum (error/sigma)^2 %.1f over 21 terms", from, to, nees);
+  QVERIFY(nees < chiSquareQuantile(21.0, kNormal999));
+}
+
+void TestCalibrationFilter::divergenceGoesBackToTheLastStill() {
+  // A source that does not check its input (the readers refuse rates beyond 1e5 rad/s)
+  // passes one sample of 1e150 rad/s: the covariance overflows. Divergence is local:
+  // the filter goes back to its checkpoint at the last trustworthy still (at most 1 s
+  // before), sets aside the log from there until the unit is still again, levels the
+  // attitude there and goes on; the result is as good as without the sample.
+  SensorSpec spec = SensorSpec::defaults();
+  const RotationSequence path = twelveTurns(spec);
+  const ErrorTerms truth = drawTrueErrors(spec, 13);
+  std::vector<ImuSample> samples = simulate(spec, path, truth, 13);
+  const double spike = spikeInTheSixthStill(samples, spec, path, Eigen::Vector3d::Constant(1e150));
+  const CalibrationRun run = calibrateLog(samples, spec);
+  for (const FilterEvent& e : run.events) qInfo("%s", e.message.c_str());
+  QVERIFY(!run.failed);
+  QCOMPARE(eventsSaying(run, "the filter diverged ("), 1);
+  QCOMPARE(eventsSaying(run, "goes back to the last trustworthy still"), 1);
+  QCOMPARE(int(run.setAside.size()), 1);
+  const auto [from, to] = run.setAside.front();
+  QVERIFY2(from >= spike - 1.1 && from < spike && to > spike && to < spike + 4.0,
+           qPrintable(QStringLiteral("set aside %1-%2 s, the sample at %3 s").arg(from).arg(to).arg(spike)));
+  QVERIFY(run.final.estimate.allFinite() && run.final.sigma.allFinite());
+  const double nees = normalizedError(run.final, truth);
+  qInfo("diverged log: set aside %.2f-%.2f s, sum (error/sigma)^2 %.1f over 21 terms", from, to, nees);
+  QVERIFY(nees < chiSquareQuantile(21.0, kNormal999));
 }
 
 void TestCalibrationFilter::tacticalGradeGyrocompasses() {

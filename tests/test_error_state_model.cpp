@@ -96,6 +96,7 @@ class TestErrorStateModel : public QObject {
   void blockFormsMatchDenseAlgebra();
   void jointUpdateMatchesJosephForm();
   void initialCovarianceIsPositiveDefinite();
+  void relevelIsALinearMapOfTheStates();
   void stillRateJacobianMatchesFiniteDifferences();
   void stillRateUpdateIsTheConditionalGaussian();
 };
@@ -283,6 +284,44 @@ void TestErrorStateModel::initialCovarianceIsPositiveDefinite() {
   QCOMPARE(P0(2, 9 + 4), 0.0);             // heading does not depend on it
   QVERIFY(std::abs(P0(0, 0) - (std::pow(5 * units::kArcmin, 2) + std::pow(2e-3 * units::kG / 9.8, 2))) <
           0.1 * P0(0, 0));
+}
+
+void TestErrorStateModel::relevelIsALinearMapOfTheStates() {
+  // Levelled again from a still's force, then anchored (calibration_filter.h): the new
+  // tilt is L times the term errors plus noise n, the heading a (h + m) with m the let-go,
+  // velocity and position the anchor's noise, the terms as they were. That map written
+  // densely, x' = J x + w, gives J P J' + cov(w), which the block form must equal; with
+  // a let-go beyond any heading, a scales the heading to pi / sqrt(3).
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n(0.0, 1e-2);
+  StateMatrix A;
+  for (int i = 0; i < kStateCount * kStateCount; ++i) A.data()[i] = n(rng);
+  const StateMatrix P = A * A.transpose() + 1e-6 * StateMatrix::Identity();
+  const Eigen::Matrix3d C = rotationVectorToQuaternion(Eigen::Vector3d(0.5, -0.2, 1.3)).toRotationMatrix();
+  const TiltJacobian L = levellingTilt(9.8, C, C.transpose() * Eigen::Vector3d(0.0, 0.0, 9.8));
+  const ZeroMotionNoise noise{0.01, 0.02};
+  const double tiltNoise = 4e-6;
+  for (const double letGo : {0.05, 3.0}) {
+    StateMatrix levelled = P;
+    relevelAttitude(levelled, L, tiltNoise, letGo);
+    anchorNavigation(levelled, 0.0, noise);
+
+    const double a = std::min(1.0, kAnyHeadingSigma / std::sqrt(P(2, 2) + letGo * letGo));
+    StateMatrix J = StateMatrix::Zero();
+    J.block<2, kSensorStateCount>(0, states::kSensor) = L;
+    J(2, 2) = a;
+    J.bottomRightCorner<kSensorStateCount, kSensorStateCount>().setIdentity();
+    StateMatrix W = StateMatrix::Zero();
+    W.diagonal().head<2>().setConstant(tiltNoise);
+    W(2, 2) = a * a * letGo * letGo;
+    W.diagonal().segment<3>(states::kVelocity).setConstant(noise.velocity * noise.velocity);
+    W.diagonal().segment<3>(states::kPosition).setConstant(noise.position * noise.position);
+    const StateMatrix expected = J * P * J.transpose() + W;
+    QVERIFY2((levelled - expected).cwiseAbs().maxCoeff() < 1e-12 * expected.cwiseAbs().maxCoeff(),
+             qPrintable(QString::number((levelled - expected).cwiseAbs().maxCoeff())));
+    QCOMPARE(Eigen::LLT<StateMatrix>(levelled).info(), Eigen::Success);
+    if (letGo > 1.0) QVERIFY(std::abs(levelled(2, 2) - kAnyHeadingSigma * kAnyHeadingSigma) < 1e-12);
+  }
 }
 
 QTEST_GUILESS_MAIN(TestErrorStateModel)

@@ -20,6 +20,7 @@ class TestStillDetector : public QObject {
   void findsEveryStillPeriodOfASimulatedSession_data();
   void findsEveryStillPeriodOfASimulatedSession();
   void briefPauseIsNotAPose();
+  void spikeLeavesNoTrace();
   void findsTheStillSectionsOfTheRealSession();
 };
 
@@ -79,6 +80,31 @@ void TestStillDetector::briefPauseIsNotAPose() {
   QCOMPARE(int(periods.size()), 2);
   QVERIFY(periods[0].endTime < 5.0 + 1e-9);
   QVERIFY(periods[1].startTime > 6.8 - StillDetectorConfig::forSpec(spec).window);
+}
+
+void TestStillDetector::spikeLeavesNoTrace() {
+  // One sample of 1e8 rad/s and m/s^2 in a still (a corrupted line): once it has left the
+  // window the unit is still again after the hold time, and the window's mean force is
+  // the still's. A running sum of squares alone would keep 1e-16 of its 1e16 (rad/s)^2,
+  // a spread of 1 rad/s, for ever.
+  SensorSpec spec = SensorSpec::defaults();
+  Trajectory t(siteOf(spec), levelAttitude(0.0));
+  t.addStill(20.0);
+  auto samples = ImuSimulator(t, spec, {}, SimulationOptions{}).remaining();
+  const StillDetectorConfig config = StillDetectorConfig::forSpec(spec);
+  StillDetector detector(config, spec.sampleRate);
+  const std::size_t spike = samples.size() / 4;
+  samples[spike].gyro.setConstant(1e8);
+  samples[spike].accel.setConstant(1e8);
+  const double stillAgain = samples[spike].t + config.window + config.holdTime + 0.05;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  for (const ImuSample& s : samples) {
+    const bool still = detector.push(s);
+    if (s.t > samples[spike].t && s.t < samples[spike].t + config.window - 0.05) QVERIFY(!still);
+    if (s.t > stillAgain) QVERIFY2(still, qPrintable(QStringLiteral("not still at %1 s").arg(s.t)));
+    force = detector.meanAccel();
+  }
+  QVERIFY((force - samples.back().accel).norm() < 0.01);
 }
 
 void TestStillDetector::findsTheStillSectionsOfTheRealSession() {

@@ -16,6 +16,11 @@ namespace imucal {
 
 namespace {
 
+bool finite(const NavState& s) {
+  return s.q_nb.coeffs().allFinite() && s.velocity_n.allFinite() && s.displacement_n.allFinite() &&
+         std::isfinite(s.position.latitude) && std::isfinite(s.position.longitude) && std::isfinite(s.position.height);
+}
+
 constexpr double kHistoryInterval = 0.1;     ///< s: about 10 Hz
 /// Mean NIS over a second of still updates (expectation 6, standard deviation 0.35 at
 /// 100 Hz) at twice its expectation means the zero-velocity assumption does not hold
@@ -30,12 +35,26 @@ constexpr double kSaturated = 0.999;
 /// updates (5 min at 100 Hz) without one beyond it 99.7 % of the time.
 const double kGateNis = chiSquareQuantile(6.0, 5.2);
 /// A stretch set aside ends when the unit is still again, or after this long (s) where it
-/// goes on turning (a plan without dwells).
+/// goes on turning (a plan without dwells); where it does not turn, after this and the
+/// still detector's warm-up (it may never be still enough for the detector).
 constexpr double kSetAsideLongest = 1.0;
 /// What it lets go of the attitude at its end (rad): a motion the model could not follow
 /// may have turned it by a degree beyond what the gyro says. The velocity and position
 /// start anew (anchorNavigation).
 constexpr double kSetAsideAttitude = units::kDeg;
+/// The still after a stretch levels the attitude again where its force shows the tilt
+/// off by more than this many sigmas of the tilt with the let-go (3 deg at the least),
+/// or where that sigma is beyond kSmallTilt: a spike or a clipped turn that the gyro
+/// could not follow, after which every update would be set aside again.
+constexpr double kRelevelSigmas = 3.0;
+/// Beyond this tilt sigma (rad) the small-angle model no longer holds (a spike's
+/// rates made the attitude's covariance meaningless): the still after a stretch levels again.
+constexpr double kSmallTilt = 5.0 * units::kDeg;
+/// How old the checkpoint a divergence goes back to may be (s).
+constexpr double kCheckpointInterval = 1.0;
+/// What a divergence lets go of the heading where the navigation itself was lost (not
+/// finite) and starts again from the checkpoint's: any heading (the sigma of a uniform
+/// angle).
 
 std::string fixed(double value, int decimals) {
   std::ostringstream s;
@@ -210,7 +229,13 @@ void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
   s.gyro -= coarseGyroBias_;
   sumGyro_ += previous_ ? Eigen::Vector3d(0.5 * (previous_->gyro + s.gyro)) : s.gyro;
   intervalStillCore_ = intervalStillCore_ && stillCore;
-  if (previous_) nav_->update(*previous_, s);
+  if (previous_) {
+    // A sample the strapdown cannot integrate (a rate that overflows it: only a source
+    // that does not check its input, the readers refuse it) is taken as missing.
+    const NavState before = nav_->state();
+    nav_->update(*previous_, s);
+    if (!finite(nav_->state())) nav_.emplace(before);
+  }
   previous_ = s;
   stillNow_ = heldDetector_.push(raw);
 
@@ -319,6 +344,12 @@ void CalibrationFilter::propagateAndUpdate() {
       stillRate_.afterZeroMotionUpdate(gain.K);
     }
   }
+  const std::string diverged = divergence(nis);
+  if (!diverged.empty()) {
+    recover(diverged);
+    setAside = true;
+    nis = 0.0;
+  }
 
   // Closed loop: the navigation errors go back into the strapdown and are reset.
   nav_->correct(x_.segment<3>(states::kAttitude), x_.segment<3>(states::kVelocity),
@@ -326,10 +357,13 @@ void CalibrationFilter::propagateAndUpdate() {
   x_.head<kNavStateCount>().setZero();
   refreshLinearization();
 
-  if (!P_.allFinite() || (P_.diagonal().head(kNavStateCount + termCount_).array() <= 0.0).any())
-    fail(format(previous_->t, "the filter diverged: its covariance is no longer positive"));
-  else
-    checkInnovation(nis, intervalTurning_ || setAside);
+  // A checkpoint: an update that passed its gate (not an anchor), the unit still; at
+  // once after a stretch set aside, so that a divergence never goes back across one.
+  const bool trusted = !setAside && !carriedNow && !intervalTurning_ && stillNow_ && nis > 0.0;
+  if (trusted && (!checkpoint_ || previous_->t - checkpoint_->t >= kCheckpointInterval ||
+                  (!setAside_.empty() && checkpoint_->t < setAside_.back().second)))
+    checkpoint_ = Checkpoint{previous_->t, x_.tail<kSensorStateCount>(), P_};
+  if (phase_ == Phase::Running) checkInnovation(nis, intervalTurning_ || setAside);
 
   intervalStart_ = previous_->t;
   intervalSamples_ = 0;
@@ -346,7 +380,9 @@ void CalibrationFilter::propagateAndUpdate() {
 bool CalibrationFilter::setAsideUpdate(const Vector6& innovation, const ZeroMotionNoise& noise, double& nis) {
   nis = 0.0;  // set aside, or the anchor's (its innovation is 0)
   if (setAsideStart_) {
-    if (!stillNow_ && previous_->t - *setAsideStart_ < kSetAsideLongest) return true;
+    // Not still yet: a unit that does not turn gets the time the detector needs to say so.
+    const double longest = turns_.turning() ? kSetAsideLongest : kSetAsideLongest + stillWarmUp_;
+    if (!stillNow_ && (mustLevel() || previous_->t - *setAsideStart_ < longest)) return true;
     endSetAside(previous_->t, noise);
     return false;  // the anchor after it
   }
@@ -365,17 +401,90 @@ void CalibrationFilter::endSetAside(double t, const ZeroMotionNoise& noise) {
   // are errors now, which the closed loop takes out.
   x_.segment<3>(states::kVelocity) = nav_->state().velocity_n;
   x_.segment<3>(states::kPosition) = nav_->state().displacement_n;
-  anchorNavigation(P_, kSetAsideAttitude, noise);
+  const std::optional<Relevelling> levelled = stillNow_ ? relevel() : std::nullopt;
+  anchorNavigation(P_, levelled ? 0.0 : kSetAsideAttitude, noise);
   setAside_.emplace_back(*setAsideStart_, t);
-  const std::string what = setAsideTurning_ ? "a motion the model cannot follow"
-                                            : "the unit moved while it should be still (a knock, a drop, a grip)";
-  events_.push_back({*setAsideStart_, FilterEvent::Severity::Warning,
-                     format(*setAsideStart_, t,
-                            what + ", set aside: a zero-motion update's NIS " + fixed(setAsideNis_, 1) +
-                                " is beyond the gate (" + fixed(kGateNis, 1) +
-                                "); no update until the unit was still again (or 1 s), where the velocity and position "
-                                "start anew and the attitude is let go by a degree")});
+  std::string text;
+  if (diverged_) {
+    text = "set aside from the last trustworthy still to where the unit was still again, after the filter diverged";
+  } else {
+    text = (setAsideTurning_ ? "a motion the model cannot follow"
+                             : "the unit moved while it should be still (a knock, a drop, a grip)") +
+           std::string(", set aside: a zero-motion update's NIS ") + fixed(setAsideNis_, 1) + " is beyond the gate (" +
+           fixed(kGateNis, 1) + "); no update until the unit was still again (or had turned 1 s), where the velocity and position " +
+           "start anew and the attitude is let go by a degree";
+  }
+  if (levelled)
+    text += "; the still after it showed the attitude " + fixed(levelled->angle / units::kDeg, 1) +
+            " deg off: levelled again from its mean force, the heading let go by " +
+            fixed(levelled->headingLetGo / units::kDeg, 1) + " deg";
+  events_.push_back({*setAsideStart_, FilterEvent::Severity::Warning, format(*setAsideStart_, t, text)});
   setAsideStart_.reset();
+  diverged_ = false;
+}
+
+std::optional<CalibrationFilter::Relevelling> CalibrationFilter::relevel() {
+  const Eigen::Vector3d f_b = accelInverse_ * (heldDetector_.meanAccel() - linearization_.accelBias);
+  const Eigen::Matrix3d C_nb = nav_->state().q_nb.toRotationMatrix();
+  // Where the still's force points in the computed frame, and the rotation that takes it
+  // to the vertical: C_true = R(phi) C_nb, the closed loop's correction (Strapdown::correct).
+  const Eigen::Vector3d up = (C_nb * f_b).normalized();
+  const Eigen::Vector3d axis = up.cross(Eigen::Vector3d::UnitZ());
+  const double angle = std::atan2(axis.norm(), up.z());
+  if (!mustLevel() && angle <= kRelevelSigmas * tiltSigma()) return std::nullopt;
+  // Upside down the axis is any horizontal one.
+  const Eigen::Vector3d phi = axis.norm() > 1e-12 ? Eigen::Vector3d(axis.normalized() * angle)
+                                                 : Eigen::Vector3d(angle, 0.0, 0.0);
+  x_.segment<3>(states::kAttitude) = phi;
+  const Eigen::Matrix3d levelled = rotationVectorToQuaternion(phi).toRotationMatrix() * C_nb;
+  // The tilt is the force's: its terms' errors, its white noise over the window, and
+  // what a hand's tremor leaves unexplained (filter.attitude_sigma_arcmin, as at the start).
+  const double window = std::max(heldDetector_.windowDuration(), 1.0 / spec_.sampleRate);
+  const double unexplained = spec_.filter.attitudeSigma.head<2>().maxCoeff();
+  const double tiltNoise =
+      spec_.accel.vrw * spec_.accel.vrw / window / (gravity_ * gravity_) + unexplained * unexplained;
+  const Relevelling r{angle, diverged_ ? std::max(angle, kSetAsideAttitude) : angle};
+  relevelAttitude(P_, levellingTilt(gravity_, levelled, f_b), tiltNoise, r.headingLetGo);
+  return r;
+}
+
+double CalibrationFilter::tiltSigma() const {
+  return std::sqrt(std::max(P_(0, 0), P_(1, 1)) + kSetAsideAttitude * kSetAsideAttitude);
+}
+
+bool CalibrationFilter::mustLevel() const { return diverged_ || tiltSigma() > kSmallTilt; }
+
+std::string CalibrationFilter::divergence(double nis) const {
+  if (!P_.allFinite() || (P_.diagonal().head(kNavStateCount + termCount_).array() <= 0.0).any())
+    return "its covariance is no longer positive";
+  if (!std::isfinite(nis) || !x_.allFinite()) return "an innovation is not a number";
+  return {};
+}
+
+void CalibrationFilter::recover(const std::string& reason) {
+  const double t = previous_->t;
+  if (!checkpoint_) {
+    fail(format(t, "the filter diverged: " + reason + ", before any still it could go back to"));
+    return;
+  }
+  x_.setZero();
+  x_.tail<kSensorStateCount>() = checkpoint_->terms;
+  P_ = checkpoint_->P;
+  if (!diverged_) {
+    events_.push_back({t, FilterEvent::Severity::Warning,
+                       format(t, "the filter diverged (" + reason + "): it goes back to the last trustworthy still, t = " +
+                                     fixed(checkpoint_->t, 2) +
+                                     " s, sets aside the log since, and levels the attitude again at the next still")});
+  }
+  diverged_ = true;
+  if (stillRate_.open()) stillRate_.reset();
+  closureForce_.setZero();
+  closureSamples_ = 0;
+  closureTime_ = 0.0;
+  // The stretches since the checkpoint are this one's now.
+  while (!setAside_.empty() && setAside_.back().first >= checkpoint_->t) setAside_.pop_back();
+  setAsideStart_ = checkpoint_->t;
+  setAsideTurning_ = true;
 }
 
 void CalibrationFilter::applyStillRate() {
@@ -388,7 +497,7 @@ void CalibrationFilter::checkInnovation(double nis, bool turning) {
   // Moving mean over the last second of updates; while turning the noise is inflated
   // and the test is left to the still periods.
   const double value = turning ? 6.0 : nis;
-  if (!turning && std::isfinite(nis)) {
+  if (!turning) {
     stillNis_.sum += nis;
     ++stillNis_.count;
   }
@@ -397,9 +506,7 @@ void CalibrationFilter::checkInnovation(double nis, bool turning) {
   nisNext_ = (nisNext_ + 1) % recentNis_.size();
   const double meanNis = nisSum_ / static_cast<double>(recentNis_.size());
   const double t = previous_->t;
-  if (!std::isfinite(nis)) {
-    fail(format(t, "the filter diverged: an innovation is not a number"));
-  } else if (meanNis > kZuptViolationNis && !zuptWarningActive_) {
+  if (meanNis > kZuptViolationNis && !zuptWarningActive_) {
     zuptWarningActive_ = true;
     events_.push_back({t, FilterEvent::Severity::Warning,
                        format(t, "zero-velocity assumption violated: the unit moved while it should "

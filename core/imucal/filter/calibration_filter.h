@@ -18,11 +18,17 @@
 // covariance at kGateNis. An update beyond it sets the stretch of the log aside: no
 // zero-motion or zero-rotation update is made until the still detector of held poses
 // (held_poses.h: a hand's tremor counts as still) finds the unit still again, or for
-// kSetAsideLongest where it goes on turning; there the velocity and position start anew
+// kSetAsideLongest where it goes on turning (that and the detector's warm-up where it does
+// not turn); there the velocity and position start anew
 // and the attitude is let go by kSetAsideAttitude, and the next update anchors them, so
 // that one bad moment (a knock, a drop, a turn the model cannot follow) costs its own
 // segment, not the calibration. Each such stretch is a warning event and is listed by
-// setAside().
+// setAside(). Where the still after a stretch shows the attitude further off than the
+// let-go covers (kRelevelSigmas), the attitude is levelled again from that still's mean
+// force (relevelAttitude). Divergence is local too: where the covariance is no longer
+// positive, or an innovation not a number, the filter goes back to the last trustworthy
+// still (a checkpoint at most kCheckpointInterval old), sets aside everything since, and
+// levels again at the next still.
 //
 // With G the filter also has the zero-rotation update (error_state_model.h) in the core
 // of each still period, which needs to know whether a turn starts within
@@ -145,6 +151,25 @@ class CalibrationFilter {
   /// Ends the stretch set aside at `t`: its event, and the navigation anchored anew
   /// (anchorNavigation) with the zero-motion `noise` in force.
   void endSetAside(double t, const ZeroMotionNoise& noise);
+  /// Whether the update just made left the filter diverged: the covariance no longer
+  /// positive, a state or the update's `nis` not a number; the reason, or empty.
+  std::string divergence(double nis) const;
+  /// Divergence is local: back to the checkpoint, everything since set aside, and the
+  /// attitude levelled again at the next still; fails where there is no checkpoint yet.
+  void recover(const std::string& reason);
+  /// At a stretch's end (the unit still again): the attitude's tilt against the still's
+  /// mean force, levelled again where it is off beyond kRelevelSigmas, or always after a
+  /// divergence. Returns what it did, none where it did not level.
+  struct Relevelling {
+    double angle;         ///< how far the tilt was off (rad)
+    double headingLetGo;  ///< what the heading was let go by (rad)
+  };
+  std::optional<Relevelling> relevel();
+  /// The larger tilt sigma, with the stretch's let-go (rad).
+  double tiltSigma() const;
+  /// Whether the stretch set aside now can only end at a still, levelled again there:
+  /// after a divergence, or where the tilt's sigma is beyond the small-angle model.
+  bool mustLevel() const;
   /// The zero-rotation update of the window so far; closes it.
   void applyStillRate();
   void fail(const std::string& message);
@@ -213,6 +238,18 @@ class CalibrationFilter {
   double setAsideNis_ = 0.0;
   bool setAsideTurning_ = false;
   std::vector<std::pair<double, double>> setAside_;
+  /// The stretch set aside now began where the filter diverged: it ends only at a still,
+  /// where the attitude is levelled again.
+  bool diverged_ = false;
+  /// The filter at the last trustworthy still (an update that passed its gate, the unit
+  /// still and not turning): what a divergence goes back to. The navigation goes on
+  /// (a sample it cannot integrate is taken as missing), levelled again after.
+  struct Checkpoint {
+    double t = 0.0;
+    TermVector terms = TermVector::Zero();
+    StateMatrix P = StateMatrix::Zero();
+  };
+  std::optional<Checkpoint> checkpoint_;
 
   std::vector<CalibrationSnapshot> history_;
   double nextRecord_ = 0.0;

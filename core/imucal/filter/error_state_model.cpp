@@ -183,6 +183,39 @@ void anchorNavigation(StateMatrix& P, double attitude, const ZeroMotionNoise& no
   P.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() += attitude * attitude;
 }
 
+TiltJacobian levellingTilt(double gravity, const Matrix3d& C_nb, const Vector3d& f_b) {
+  Eigen::Matrix<double, 3, kSensorStateCount> dfJ = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();
+  dfJ.block<3, 3>(0, 3) = Matrix3d::Identity();
+  dfJ.block<3, 6>(0, 15) = accelMatrixJacobian(f_b);
+  const Eigen::Matrix<double, 3, kSensorStateCount> CdfJ = C_nb * dfJ;
+  TiltJacobian L;
+  L.row(0) = -CdfJ.row(1) / gravity;
+  L.row(1) = CdfJ.row(0) / gravity;
+  return L;
+}
+
+void relevelAttitude(StateMatrix& P, const TiltJacobian& L, double tiltNoise, double headingLetGo) {
+  using namespace states;
+  const auto Pss = P.bottomRightCorner<kSensorStateCount, kSensorStateCount>();
+  const Eigen::Matrix<double, kSensorStateCount, 1> Psh = P.block<kSensorStateCount, 1>(kSensor, kAttitude + 2);
+  const double Phh = P(kAttitude + 2, kAttitude + 2);
+  const TiltJacobian LPss = L * Pss;
+  P.middleRows<3>(kAttitude).setZero();
+  P.middleCols<3>(kAttitude).setZero();
+  P.block<2, kSensorStateCount>(kAttitude, kSensor) = LPss;
+  P.block<kSensorStateCount, 2>(kSensor, kAttitude) = LPss.transpose();
+  P.block<2, 2>(kAttitude, kAttitude) = LPss * L.transpose();
+  P.block<2, 2>(kAttitude, kAttitude).diagonal().array() += tiltNoise;
+  // The heading h' = a (h + m), m the let-go, a <= 1 where that would exceed any heading.
+  const double letGo = Phh + headingLetGo * headingLetGo;
+  const double a = std::min(1.0, kAnyHeadingSigma / std::sqrt(letGo));
+  P.block<1, kSensorStateCount>(kAttitude + 2, kSensor) = a * Psh.transpose();
+  P.block<kSensorStateCount, 1>(kSensor, kAttitude + 2) = a * Psh;
+  P.block<2, 1>(kAttitude, kAttitude + 2) = a * L * Psh;
+  P.block<1, 2>(kAttitude + 2, kAttitude) = a * (L * Psh).transpose();
+  P(kAttitude + 2, kAttitude + 2) = a * a * letGo;
+}
+
 Matrix6 zeroMotionInnovationCovariance(const StateMatrix& P, const ZeroMotionNoise& noise) {
   Matrix6 S = P.block<6, 6>(states::kVelocity, states::kVelocity);
   S.diagonal().head<3>().array() += noise.velocity * noise.velocity;
@@ -286,15 +319,8 @@ StateMatrix initialCovariance(const SensorSpec& spec, const Matrix3d& C_nb, cons
   StateMatrix P = StateMatrix::Zero();
   P.bottomRightCorner<kSensorStateCount, kSensorStateCount>() = termSigma.cwiseAbs2().asDiagonal();
 
-  // Tilt from levelling: phi_E = -(C df)_N / g, phi_N = (C df)_E / g, df = Ba + dKa f.
-  const double g = spec.gravity();
-  Eigen::Matrix<double, 3, kSensorStateCount> dfJ = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();
-  dfJ.block<3, 3>(0, 3) = Matrix3d::Identity();
-  dfJ.block<3, 6>(0, 15) = accelMatrixJacobian(f_b);
-  const Eigen::Matrix<double, 3, kSensorStateCount> CdfJ = C_nb * dfJ;
   Eigen::Matrix<double, 3, kSensorStateCount> L = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();
-  L.row(0) = -CdfJ.row(1) / g;
-  L.row(1) = CdfJ.row(0) / g;
+  L.topRows<2>() = levellingTilt(spec.gravity(), C_nb, f_b);
   if (headingSource(spec) == HeadingSource::Gyrocompass) {
     const Vector3d omega_ie_b = C_nb.transpose() * earth::earthRateNav(spec.site.latitude);
     Eigen::Matrix<double, 3, kSensorStateCount> dwJ = Eigen::Matrix<double, 3, kSensorStateCount>::Zero();

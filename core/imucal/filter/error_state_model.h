@@ -127,6 +127,22 @@ Matrix6 zeroMotionInnovationCovariance(const StateMatrix& P, const ZeroMotionNoi
 /// `attitude` (rad) on each axis (P += attitude^2 I).
 void anchorNavigation(StateMatrix& P, double attitude, const ZeroMotionNoise& noise);
 
+/// The tilt (phi_E, phi_N) that levelling from a mean specific force `f_b` leaves, per
+/// sensor term: phi_E = -(C df)_N / g, phi_N = (C df)_E / g, with df = Ba + dKa f the
+/// error of the compensated force (DESIGN.md section 5).
+/// The sigma of a heading that can be anything: a uniform angle's, pi / sqrt(3) (rad).
+inline const double kAnyHeadingSigma = 1.8137993642342178;
+using TiltJacobian = Eigen::Matrix<double, 2, kSensorStateCount>;
+TiltJacobian levellingTilt(double gravity, const Eigen::Matrix3d& C_nb, const Eigen::Vector3d& f_b);
+
+/// Where the attitude is levelled again from a still's mean force (a stretch set aside
+/// that left it off, calibration_filter.h): the tilt becomes L times the terms' errors
+/// plus independent `tiltNoise` (rad^2 on each axis), correlated with nothing else; the
+/// heading keeps its correlations and is let go by `headingLetGo` (rad), to at most
+/// kAnyHeadingSigma (its row scaled down to it). P stays the covariance of a linear map
+/// of the states before plus independent noise, so positive.
+void relevelAttitude(StateMatrix& P, const TiltJacobian& L, double tiltNoise, double headingLetGo);
+
 /// The zero-rotation update at a still (README "The zero-rotation update"; models with
 /// G only): while the unit does not turn, the rate the strapdown integrates, less the
 /// Earth rate it expects there, is the gyro's error, z = H x + n with

@@ -34,6 +34,26 @@ bool StillDetector::windowBelow(double factor) const {
          meanGyro.norm() < factor * config_.rotationRate;
 }
 
+Eigen::Vector3d StillDetector::meanAccel() const {
+  return window_.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(sumAccel_ / static_cast<double>(window_.size()));
+}
+
+double StillDetector::windowDuration() const { return window_.empty() ? 0.0 : window_.back().t - window_.front().t; }
+
+void StillDetector::resum() {
+  sumGyro_.setZero();
+  sumGyroSq_.setZero();
+  sumAccel_.setZero();
+  sumAccelSq_.setZero();
+  for (const ImuSample& s : window_) {
+    sumGyro_ += s.gyro;
+    sumGyroSq_ += s.gyro.cwiseAbs2();
+    sumAccel_ += s.accel;
+    sumAccelSq_ += s.accel.cwiseAbs2();
+  }
+  sinceResum_ = 0;
+}
+
 bool StillDetector::push(const ImuSample& s) {
   window_.push_back(s);
   sumGyro_ += s.gyro;
@@ -47,6 +67,7 @@ bool StillDetector::push(const ImuSample& s) {
     sumAccel_ -= old.accel;
     sumAccelSq_ -= old.accel.cwiseAbs2();
     window_.pop_front();
+    if (++sinceResum_ >= windowSize_) resum();
   }
   if (window_.size() == 1) stateSince_ = s.t;
   lastTime_ = s.t;

@@ -46,9 +46,16 @@ class StillDetector {
   bool isStill() const { return still_; }
   /// How long the current state (still or moving) has lasted (s).
   double timeInState() const { return lastTime_ - stateSince_; }
+  /// The mean specific force of the moving window (m/s^2); zero before the first sample.
+  Eigen::Vector3d meanAccel() const;
+  /// How long the moving window spans (s).
+  double windowDuration() const;
 
  private:
   bool windowBelow(double factor) const;
+  /// The window's sums added up afresh, so that a spike that has left it leaves no
+  /// rounding behind (a running sum of squares would keep 1e-16 of it).
+  void resum();
 
   StillDetectorConfig config_;
   std::size_t windowSize_;
@@ -56,6 +63,7 @@ class StillDetector {
   Eigen::Vector3d sumGyro_ = Eigen::Vector3d::Zero(), sumGyroSq_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d sumAccel_ = Eigen::Vector3d::Zero(), sumAccelSq_ = Eigen::Vector3d::Zero();
   bool still_ = false;
+  std::size_t sinceResum_ = 0;  ///< samples added since the sums were added up afresh
   double quietSince_ = -1.0;  ///< when the window first met the still thresholds; < 0: not
   double stateSince_ = 0.0;
   double lastTime_ = 0.0;
