@@ -38,11 +38,15 @@ SensorSpec everyOptionOff(SensorSpec spec) {
 
 /// 20 seeds of `preset` along its own plan: the NEES tally, and on how many seeds each
 /// option came out on.
+/// What the filter says of a motion that ended where it began (a grip, a double turn).
+constexpr const char* kUndoneMotion = "followed as a motion, not a turn of a plan";
+
 struct MonteCarlo {
   testing::NeesTally tally{kBaseTermCount};
   std::map<std::string, int> on;
   int inflated = 0;
   int setAside = 0;  ///< seeds with a stretch of the log set aside (robust updates)
+  int undone = 0;    ///< seeds with a motion named as one that ended where it began
   std::vector<CalibrationRun> runs;  ///< each seed's
 };
 MonteCarlo monteCarlo(const SensorSpec& spec, const std::string& preset, int runs = 20) {
@@ -64,6 +68,13 @@ MonteCarlo monteCarlo(const SensorSpec& spec, const std::string& preset, int run
       ++mc.setAside;
       for (const auto& [from, to] : c.run.setAside) qInfo("%s seed %d: set aside %.2f-%.2f s", preset.c_str(), seed, from, to);
     }
+    bool undone = false;
+    for (const FilterEvent& e : c.run.events)
+      if (e.message.find(kUndoneMotion) != std::string::npos) {
+        undone = true;
+        qInfo("%s seed %d: %s", preset.c_str(), seed, e.message.c_str());
+      }
+    mc.undone += undone ? 1 : 0;
   }
   mc.tally.print();
   return mc;
@@ -79,6 +90,23 @@ std::vector<std::pair<double, double>> shifts(const SensorSpec& spec, const Rota
   const Trajectory trajectory = buildTrajectory(path, spec, std::uint64_t(seed));
   for (const TrajectorySegment& s : trajectory.segments())
     if (s.angle == 0.0 && !s.carry_n.isZero(0.0)) found.emplace_back(s.t0, s.t0 + s.duration);
+  return found;
+}
+
+/// When the hand gripped the unit or turned it twice along `path` with `seed`: the
+/// simulator's grip is one turn of exactly 2 deg, its double turn two of exactly 40 deg
+/// (trajectory.cpp); start and end (s) of each.
+std::vector<std::pair<double, double>> undoneTurns(const SensorSpec& spec, const RotationSequence& path, int seed) {
+  std::vector<std::pair<double, double>> found;
+  const Trajectory trajectory = buildTrajectory(path, spec, std::uint64_t(seed));
+  for (const TrajectorySegment& s : trajectory.segments()) {
+    const bool grip = std::abs(s.angle - 2.0 * units::kDeg) < 1e-12;
+    const bool doubled = std::abs(s.angle - 40.0 * units::kDeg) < 1e-12;
+    if (doubled && !found.empty() && std::abs(found.back().second - s.t0) < 1e-9)
+      found.back().second = s.t0 + s.duration;  // and back
+    else if (grip || doubled)
+      found.emplace_back(s.t0, s.t0 + s.duration);
+  }
   return found;
 }
 
@@ -125,6 +153,7 @@ void TestHandHeldUnit::handHeldPresetMonteCarlo() {
     QVERIFY2(mc.on.count(key) && mc.on.at(key) >= 19, key);
   QVERIFY(mc.inflated <= 1);
   QVERIFY2(mc.setAside <= 1, qPrintable(QString::number(mc.setAside)));
+  QVERIFY2(mc.undone <= 1, qPrintable(QString::number(mc.undone)));
 }
 
 void TestHandHeldUnit::tableThreePresetMonteCarlo() {
@@ -172,8 +201,8 @@ void TestHandHeldUnit::badMomentsMonteCarlo() {
   // every seed gives a result; the knock and the drop, which the zero-motion model
   // cannot follow, are set aside on 19 of 20 seeds at least, each stretch named and
   // holding the moment (a knock that falls between samples may leave nothing to see);
-  // the grip and the double turn the model follows (a motion like any other). The
-  // results stay consistent.
+  // the grip and the double turn the model follows (a motion like any other) and names
+  // as a motion that ended where it began. The results stay consistent.
   IMUCAL_HEAVY_TEST();
   QFETCH(QString, moments);
   SensorSpec spec = testing::presetSpec("consumer-mems-handheld.json");
@@ -205,6 +234,24 @@ void TestHandHeldUnit::badMomentsMonteCarlo() {
   }
   qInfo("knocks and drops set aside: %d of %d", namedShifts, shiftCount);
   QVERIFY(namedShifts >= shiftCount - shiftCount / 20);
+  // The grips and double turns are named where they were, on every seed but one at most,
+  // and nothing else is.
+  int namedUndone = 0, undoneCount = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    const std::vector<std::pair<double, double>> made = undoneTurns(spec, path, seed);
+    undoneCount += int(made.size());
+    int named = 0;
+    for (const FilterEvent& e : mc.runs[std::size_t(seed - 1)].events) {
+      if (e.message.find(kUndoneMotion) == std::string::npos) continue;
+      ++named;
+      bool there = false;
+      for (const auto& [from, to] : made) there = there || (e.t >= from - 0.1 && e.t <= to);
+      QVERIFY2(there, e.message.c_str());
+    }
+    namedUndone += named;
+  }
+  qInfo("grips and double turns named: %d of %d", namedUndone, undoneCount);
+  QVERIFY(namedUndone >= undoneCount - undoneCount / 20);
   // The same seeds without the moments have 3 of 420 beyond 3 sigma (seeds 5, 10, 17:
   // handHeldPresetMonteCarlo); a moment may push one more over: at most 6 of 420 (2e-4
   // for a consistent estimator, 1.1 expected) and 2 for one term, with the mean NEES in
@@ -232,6 +279,7 @@ void TestHandHeldUnit::autoTurnsNothingOnForUnitsWithoutTheEffects() {
   for (const auto& [key, count] : mc.on) seedsWithAnOption += count;
   QVERIFY2(seedsWithAnOption <= 1, qPrintable(QString::number(seedsWithAnOption)));
   QVERIFY2(mc.setAside <= 1, qPrintable(QString::number(mc.setAside)));
+  QVERIFY2(mc.undone <= 1, qPrintable(QString::number(mc.undone)));
   requireConsistent(mc);
 }
 

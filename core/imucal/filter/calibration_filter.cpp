@@ -50,6 +50,17 @@ constexpr double kRelevelSigmas = 3.0;
 /// Beyond this tilt sigma (rad) the small-angle model no longer holds (a spike's
 /// rates made the attitude's covariance meaningless): the still after a stretch levels again.
 constexpr double kSmallTilt = 5.0 * units::kDeg;
+/// A motion: the rate above kMotionRate (rad/s, beyond a hand's tremor: held_poses.h),
+/// until it has stayed below for kMotionGap (s: a hand's settling motion after a turn
+/// belongs to the turn, as in turn_detector.h). One that ends within kUndoneMotion (rad)
+/// of where it began, and turned at least kNamedMotion and less than kHalfTurn in all (a
+/// full turn of Ferraris' method ends where it began too), is named: a grip, a double
+/// turn. The filter follows it as any motion.
+constexpr double kMotionRate = 5.0 * units::kDeg;
+constexpr double kMotionGap = TurnDetector::kSettleGap;
+constexpr double kUndoneMotion = 10.0 * units::kDeg;
+constexpr double kNamedMotion = 1.0 * units::kDeg;
+constexpr double kHalfTurn = 180.0 * units::kDeg;
 /// How old the checkpoint a divergence goes back to may be (s).
 constexpr double kCheckpointInterval = 1.0;
 /// What a divergence lets go of the heading where the navigation itself was lost (not
@@ -229,6 +240,7 @@ void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
   s.gyro -= coarseGyroBias_;
   sumGyro_ += previous_ ? Eigen::Vector3d(0.5 * (previous_->gyro + s.gyro)) : s.gyro;
   intervalStillCore_ = intervalStillCore_ && stillCore;
+  const double dt = previous_ ? s.t - previous_->t : 0.0;
   if (previous_) {
     // A sample the strapdown cannot integrate (a rate that overflows it: only a source
     // that does not check its input, the readers refuse it) is taken as missing.
@@ -241,6 +253,7 @@ void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
 
   const Eigen::Matrix3d C_nb = nav_->state().q_nb.toRotationMatrix();
   const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
+  followMotion(omega_nb.norm(), dt);
   const bool turningNow = turns_.push(s.t, omega_nb.norm());
   sumC_ += C_nb;
   const Eigen::Vector3d f = accelInverse_ * (raw.accel - linearization_.accelBias);
@@ -421,6 +434,28 @@ void CalibrationFilter::endSetAside(double t, const ZeroMotionNoise& noise) {
   events_.push_back({*setAsideStart_, FilterEvent::Severity::Warning, format(*setAsideStart_, t, text)});
   setAsideStart_.reset();
   diverged_ = false;
+}
+
+void CalibrationFilter::followMotion(double rate, double dt) {
+  const double t = previous_->t;
+  const bool moving = rate > kMotionRate;
+  if (moving && !motion_) motion_ = Motion{t, t, nav_->state().q_nb};
+  if (!motion_) return;
+  motion_->path += rate * dt;
+  motion_->setAside = motion_->setAside || setAsideStart_.has_value();
+  if (moving) motion_->lastMoving = t;
+  if (t - motion_->lastMoving < kMotionGap) return;
+  const double net = quaternionToRotationVector(nav_->state().q_nb * motion_->q_nb.conjugate()).norm();
+  const double path = motion_->path;
+  if (!motion_->setAside && net < kUndoneMotion && path >= kNamedMotion && path < kHalfTurn) {
+    const std::string kind = path < kUndoneMotion ? "a grip, or the hand setting it straight" : "a double turn, or a turn undone";
+    events_.push_back({motion_->start, FilterEvent::Severity::Warning,
+                       format(motion_->start, motion_->lastMoving,
+                              "a motion of " + fixed(path / units::kDeg, 1) + " deg in all that left the unit " +
+                                  fixed(net / units::kDeg, 1) + " deg from where it was (" + kind +
+                                  "): followed as a motion, not a turn of a plan")});
+  }
+  motion_.reset();
 }
 
 std::optional<CalibrationFilter::Relevelling> CalibrationFilter::relevel() {

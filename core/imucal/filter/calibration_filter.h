@@ -28,7 +28,8 @@
 // force (relevelAttitude). Divergence is local too: where the covariance is no longer
 // positive, or an innovation not a number, the filter goes back to the last trustworthy
 // still (a checkpoint at most kCheckpointInterval old), sets aside everything since, and
-// levels again at the next still.
+// levels again at the next still. A motion between two holds that ends where it began
+// (a grip, a double turn) is followed and named (followMotion).
 //
 // With G the filter also has the zero-rotation update (error_state_model.h) in the core
 // of each still period, which needs to know whether a turn starts within
@@ -165,6 +166,9 @@ class CalibrationFilter {
     double headingLetGo;  ///< what the heading was let go by (rad)
   };
   std::optional<Relevelling> relevel();
+  /// Follows the motions (kMotionRate) and names one that ends where it began
+  /// (kUndoneMotion); `rate`: the rate relative to the level frame now (rad/s), held for `dt`.
+  void followMotion(double rate, double dt);
   /// The larger tilt sigma, with the stretch's let-go (rad).
   double tiltSigma() const;
   /// Whether the stretch set aside now can only end at a still, levelled again there:
@@ -250,6 +254,15 @@ class CalibrationFilter {
     StateMatrix P = StateMatrix::Zero();
   };
   std::optional<Checkpoint> checkpoint_;
+  /// The motion now: its start, its last moving sample, the attitude at its start, the
+  /// angle turned since, and whether a stretch of it was set aside.
+  struct Motion {
+    double start = 0.0, lastMoving = 0.0;
+    Quaternion q_nb = Quaternion::Identity();
+    double path = 0.0;
+    bool setAside = false;
+  };
+  std::optional<Motion> motion_;
 
   std::vector<CalibrationSnapshot> history_;
   double nextRecord_ = 0.0;
