@@ -110,6 +110,14 @@ std::vector<std::pair<double, double>> undoneTurns(const SensorSpec& spec, const
   return found;
 }
 
+/// What the simulated hand does, the log decides on every seed but one at most: the
+/// noise, the rotation during holds and the turn closure; and the model then fits.
+void requireHandDecided(const MonteCarlo& mc) {
+  for (const char* key : {"filter.noise", "hand_motion.hold_rate_deg_s", "filter.turn_closure_deg"})
+    QVERIFY2(mc.on.count(key) && mc.on.at(key) >= 19, key);
+  QVERIFY(mc.inflated <= 1);
+}
+
 void requireConsistent(const MonteCarlo& mc) {
   QVERIFY2(mc.tally.mean() > mc.tally.low() && mc.tally.mean() < mc.tally.high(),
            qPrintable(QString::number(mc.tally.mean())));
@@ -126,6 +134,14 @@ void requireKnownInconsistency(const MonteCarlo& mc, const char* why, double fac
            qPrintable(QString::number(mc.tally.mean())));
   QVERIFY2(mc.tally.mean() > mc.tally.low() / factor && mc.tally.mean() < mc.tally.high() * factor,
            qPrintable(QString::number(mc.tally.mean())));
+}
+
+/// The hand-held preset without its bad moments (knock, drop, grip, double turn:
+/// badMomentsMonteCarlo has them).
+SensorSpec handHeldWithoutBadMoments() {
+  SensorSpec spec = testing::presetSpec("consumer-mems-handheld.json");
+  spec.simulation.badMoments = {};
+  return spec;
 }
 
 }  // namespace
@@ -145,13 +161,9 @@ class TestHandHeldUnit : public QObject {
 
 void TestHandHeldUnit::handHeldPresetMonteCarlo() {
   IMUCAL_HEAVY_TEST();
-  const MonteCarlo mc = monteCarlo("consumer-mems-handheld.json");
+  const MonteCarlo mc = monteCarlo(handHeldWithoutBadMoments(), "consumer-mems-handheld.json without bad moments");
   requireConsistent(mc);
-  // What the simulated hand does, the log decides on every seed but one at most: the
-  // noise, the rotation during holds and the turn closure.
-  for (const char* key : {"filter.noise", "hand_motion.hold_rate_deg_s", "filter.turn_closure_deg"})
-    QVERIFY2(mc.on.count(key) && mc.on.at(key) >= 19, key);
-  QVERIFY(mc.inflated <= 1);
+  requireHandDecided(mc);
   QVERIFY2(mc.setAside <= 1, qPrintable(QString::number(mc.setAside)));
   QVERIFY2(mc.undone <= 1, qPrintable(QString::number(mc.undone)));
 }
@@ -188,7 +200,7 @@ void TestHandHeldUnit::withEveryOptionOffTheCheckNamesWhatIsMissing() {
 }
 
 void TestHandHeldUnit::badMomentsMonteCarlo_data() {
-  QTest::addColumn<QString>("moments");  // after the 4th turn; "all": after turns 2, 4, 6, 8
+  QTest::addColumn<QString>("moments");  // after the 4th turn; "all": the preset's, after turns 2, 4, 6, 8
   QTest::newRow("knock") << QStringLiteral("knock");
   QTest::newRow("drop") << QStringLiteral("drop");
   QTest::newRow("grip") << QStringLiteral("grip");
@@ -197,7 +209,8 @@ void TestHandHeldUnit::badMomentsMonteCarlo_data() {
 }
 
 void TestHandHeldUnit::badMomentsMonteCarlo() {
-  // The realistic hand-held session with a hand's bad moments (trajectory.h, BadMoment):
+  // The realistic hand-held session with a hand's bad moments (trajectory.h, BadMoment;
+  // the preset has one of each):
   // every seed gives a result; the knock and the drop, which the zero-motion model
   // cannot follow, are set aside on 19 of 20 seeds at least, each stretch named and
   // holding the moment (a knock that falls between samples may leave nothing to see);
@@ -208,8 +221,12 @@ void TestHandHeldUnit::badMomentsMonteCarlo() {
   SensorSpec spec = testing::presetSpec("consumer-mems-handheld.json");
   SimulationSpec::BadMomentTurns& sim = spec.simulation.badMoments;
   if (moments == QLatin1String("all")) {
-    sim = {2, 4, 6, 8};  // knock, drop, grip, double turn
+    QCOMPARE(sim.knock, 2);  // the preset's: knock, drop, grip, double turn
+    QCOMPARE(sim.drop, 4);
+    QCOMPARE(sim.grip, 6);
+    QCOMPARE(sim.doubleTurn, 8);
   } else {
+    sim = {};
     int& after = moments == QLatin1String("knock")  ? sim.knock
                  : moments == QLatin1String("drop") ? sim.drop
                  : moments == QLatin1String("grip") ? sim.grip
@@ -260,6 +277,7 @@ void TestHandHeldUnit::badMomentsMonteCarlo() {
            qPrintable(QString::number(mc.tally.mean())));
   QVERIFY(mc.tally.beyond() <= 6);
   QVERIFY(mc.tally.mostBeyondForOneTerm() <= 2);
+  requireHandDecided(mc);
 }
 
 void TestHandHeldUnit::autoTurnsNothingOnForUnitsWithoutTheEffects_data() {
