@@ -70,6 +70,7 @@ add_library(imucal_io STATIC
   imucal/io/calibration_result_json.cpp
   imucal/io/compensation_json.cpp
   imucal/io/calibration_file.cpp
+  imucal/io/calibration_export.cpp
   imucal/io/section_list_json.cpp
   imucal/io/discrete_result_json.cpp
   imucal/io/multi_position_json.cpp

@@ -69,6 +69,7 @@ imucal_add_test(test_ferraris_log LIBS imucal::io)
 imucal_add_test(test_mpu6050_log LIBS imucal::io)
 imucal_add_test(test_calibration_result_reader LIBS imucal::io LABELS json)
 imucal_add_test(test_plan_steps_reader LIBS imucal::io LABELS json)
+imucal_add_test(test_calibration_export LIBS imucal::io)
 
 # command line
 imucal_add_test(test_cli LIBS imucal::io LABELS json)

@@ -70,6 +70,7 @@ class TestCli : public QObject {
   void sixposFromARateTable();
   void sixposNamesMissingPoses();
   void applyWithTheTruthGivesTheIdealSignals();
+  void exportWritesEveryFormatAndRefusesBadUse();
   void applyRefusesABadCalibration_data();
   void applyRefusesABadCalibration();
   void reproducersGiveExitTwoAndWriteNothing_data();
@@ -458,6 +459,38 @@ void TestCli::sixposNamesMissingPoses() {
                                          "(still poses found: y up, z up)")),
            qPrintable(r.err));
   QVERIFY(!QFile::exists(out));
+}
+
+void TestCli::exportWritesEveryFormatAndRefusesBadUse() {
+  // Every format from a terms file (the formats themselves: test_calibration_export);
+  // kalibr without the spec's noise, and a format that does not exist, are usage errors
+  // that write nothing.
+  const QString raw = path(QStringLiteral("raw.csv")), truth = path(QStringLiteral("t.json"));
+  QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--rotations"),
+                      QStringLiteral("+x"), QStringLiteral("--out"), raw, QStringLiteral("--truth"), truth})
+               .exitCode,
+           0);
+  const QStringList common{QStringLiteral("--cal"), truth, QStringLiteral("--spec"), kPreset};
+  for (const char* format : {"kalibr", "imutk", "imucal-json", "c-header"}) {
+    const QString out = path(QStringLiteral("cal.") + QLatin1String(format));
+    const Run r = runImucal(QStringList{QStringLiteral("export"), QStringLiteral("--format"), QLatin1String(format),
+                                        QStringLiteral("--out"), out} + common);
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains(QStringLiteral("imucal export: ") + QLatin1String(format)), qPrintable(r.out));
+  }
+  QVERIFY(QFile::exists(path(QStringLiteral("cal.kalibr"))));
+  QVERIFY(QFile::exists(path(QStringLiteral("cal_acc.imutk"))) && QFile::exists(path(QStringLiteral("cal_gyro.imutk"))));
+  const QString none = path(QStringLiteral("none.yaml"));
+  const Run noSpec = runImucal({QStringLiteral("export"), QStringLiteral("--format"), QStringLiteral("kalibr"),
+                                QStringLiteral("--cal"), truth, QStringLiteral("--out"), none});
+  QCOMPARE(noSpec.exitCode, 2);
+  QVERIFY2(noSpec.err.contains(QStringLiteral("--format kalibr needs --spec")), qPrintable(noSpec.err));
+  const Run unknown = runImucal(QStringList{QStringLiteral("export"), QStringLiteral("--format"), QStringLiteral("csv"),
+                                            QStringLiteral("--out"), none} + common);
+  QCOMPARE(unknown.exitCode, 2);
+  QVERIFY2(unknown.err.contains(QStringLiteral("is not one of kalibr, imutk, imucal-json, c-header")),
+           qPrintable(unknown.err));
+  QVERIFY(!QFile::exists(none));
 }
 
 void TestCli::applyWithTheTruthGivesTheIdealSignals() {

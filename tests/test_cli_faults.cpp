@@ -233,7 +233,7 @@ class TestCliFaults : public QObject {
     QVERIFY(!QFile::exists(path("corrected.csv")));
     const Run allowed = runImucal(apply + QStringList{QStringLiteral("--allow-unobservable")});
     QVERIFY2(allowed.exitCode == 0, qPrintable(allowed.err));
-    QVERIFY(allowed.err.contains(QStringLiteral("warning: applying terms that are not observable")));
+    QVERIFY(allowed.err.contains(QStringLiteral("warning: using terms that are not observable")));
   }
 
   void theSmallerChecks_data() {

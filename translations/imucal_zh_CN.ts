@@ -2,6 +2,25 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>CalibrationExport</name>
+    <message>
+        <source>Kalibr / OpenVINS imu yaml (*.yaml)</source>
+        <translation>Kalibr / OpenVINS IMU yaml 文件 (*.yaml)</translation>
+    </message>
+    <message>
+        <source>imu_tk calibration files (*.calib)</source>
+        <translation>imu_tk 标定文件 (*.calib)</translation>
+    </message>
+    <message>
+        <source>mad-lab-fau/imucal Ferraris calibration (*.json)</source>
+        <translation>mad-lab-fau/imucal Ferraris 标定 (*.json)</translation>
+    </message>
+    <message>
+        <source>C header for firmware (*.h)</source>
+        <translation>固件用 C 头文件 (*.h)</translation>
+    </message>
+</context>
+<context>
     <name>headless</name>
     <message>
         <source>Run without a window.</source>
@@ -1649,10 +1668,6 @@ off: the spec&apos;s ARW and VRW as given.</source>
         <translation>导出会话</translation>
     </message>
     <message>
-        <source>PDF report (*.pdf);;Result file (*.json)</source>
-        <translation>PDF 报告 (*.pdf);;结果文件 (*.json)</translation>
-    </message>
-    <message>
         <source>written to %1</source>
         <translation>已写入 %1</translation>
     </message>
@@ -1751,6 +1766,14 @@ off: the spec&apos;s ARW and VRW as given.</source>
     <message>
         <source>The filter is finishing a result. Wait for it and keep it, or quit without it?</source>
         <translation>滤波器正在完成结果的计算。等待并保留结果，还是不保留直接退出？</translation>
+    </message>
+    <message>
+        <source>PDF report (*.pdf)</source>
+        <translation>PDF 报告 (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Result file (*.json)</source>
+        <translation>结果文件 (*.json)</translation>
     </message>
 </context>
 <context>

@@ -26,9 +26,7 @@ int runApply(const QStringList& arguments) {
                                      "software's column names; with its gyro.range_deg_s, a clipped gyro reading "
                                      "stays at full scale."),
                       QStringLiteral("S.json")});
-    parser.addOption({QStringLiteral("allow-unobservable"),
-                      QStringLiteral("Apply also the terms the calibration's log left not observable (their "
-                                     "estimates are the prior's guess).")});
+    addAllowUnobservableOption(parser);
     if (!parseCommandLine(parser, arguments, QStringLiteral("imucal apply"),
                           QStringLiteral("Corrects a raw log with a calibration: w = (I + dKg)^-1 (w~ - Bg), "
                                          "f = (I + dKa)^-1 (f~ - Ba). The corrected log has a t_s column, the "
@@ -44,18 +42,7 @@ int runApply(const QStringList& arguments) {
     else
       spec.sampleRate = 0.0;  // a counter log needs the rate from a spec, not a default
 
-    const io::CalibrationFile cal = io::readCalibrationFile(calPath);
-    if (!cal.notObservable.empty()) {
-      std::string names;
-      for (int i : cal.notObservable) names += (names.empty() ? "" : ", ") + std::string(kTermNames[std::size_t(i)]);
-      if (!parser.isSet(QStringLiteral("allow-unobservable")))
-        throw io::InputError(calPath, 0, "status.not_observable",
-                             names + ": not observable in the log of this calibration, so their estimates are not "
-                                     "measurements; calibrate with a log that turns the unit, or give "
-                                     "--allow-unobservable to apply them anyway");
-      std::fprintf(stderr, "imucal apply: %s: warning: applying terms that are not observable (%s)\n", calPath.c_str(),
-                   names.c_str());
-    }
+    const io::CalibrationFile cal = readCalibrationOption(parser, "apply", calPath);
     io::ImuLog log = io::readImuLog(inPath, spec);
     printLogWarnings("apply", inPath, log.warnings);
     const SampleCompensation compensate(cal.terms, spec.gyro.range);

@@ -155,4 +155,26 @@ std::optional<TermVector> truthOption(const QCommandLineParser& parser) {
   return io::readTermsFile(parser.value(QStringLiteral("truth")).toStdString()).value;
 }
 
+void addAllowUnobservableOption(QCommandLineParser& parser) {
+  parser.addOption({QStringLiteral("allow-unobservable"),
+                    QStringLiteral("Use also the terms the calibration's log left not observable (their "
+                                   "estimates are the prior's guess).")});
+}
+
+io::CalibrationFile readCalibrationOption(const QCommandLineParser& parser, const char* command,
+                                          const std::string& path) {
+  io::CalibrationFile cal = io::readCalibrationFile(path);
+  if (cal.notObservable.empty()) return cal;
+  std::string names;
+  for (int i : cal.notObservable) names += (names.empty() ? "" : ", ") + std::string(kTermNames[std::size_t(i)]);
+  if (!parser.isSet(QStringLiteral("allow-unobservable")))
+    throw io::InputError(path, 0, "status.not_observable",
+                         names + ": not observable in the log of this calibration, so their estimates are not "
+                                 "measurements; calibrate with a log that turns the unit, or give "
+                                 "--allow-unobservable to use them anyway");
+  std::fprintf(stderr, "imucal %s: %s: warning: using terms that are not observable (%s)\n", command, path.c_str(),
+               names.c_str());
+  return cal;
+}
+
 }  // namespace imucal::cli

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "imucal/io/calibration_file.h"
 #include "imucal/model/error_model.h"
 #include "imucal/sim/rotation_sequence.h"
 #include "imucal/model/sensor_spec.h"
@@ -70,6 +71,14 @@ double numberValue(const QCommandLineParser& parser, const QString& option, bool
 
 /// A log's warnings on stderr, one "imucal <command>: <path>: warning: ..." line each.
 void printLogWarnings(const char* command, const std::string& path, const std::vector<std::string>& warnings);
+
+/// Adds --allow-unobservable, which readCalibrationOption reads.
+void addAllowUnobservableOption(QCommandLineParser& parser);
+/// The calibration at `path` (io::readCalibrationFile). Terms its log left not
+/// observable are refused (InputError naming them) unless --allow-unobservable is given,
+/// and then a warning on stderr says they are used.
+io::CalibrationFile readCalibrationOption(const QCommandLineParser& parser, const char* command,
+                                          const std::string& path);
 
 /// The terms of the --truth file (from `imucal simulate`) when the option is given.
 std::optional<TermVector> truthOption(const QCommandLineParser& parser);

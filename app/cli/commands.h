@@ -23,6 +23,8 @@ int runMultiPosition(const QStringList& arguments);
 int runCompare(const QStringList& arguments);
 /// `imucal apply`: a raw log corrected with a calibration file.
 int runApply(const QStringList& arguments);
+/// `imucal export`: a calibration in the files other software loads.
+int runExport(const QStringList& arguments);
 /// `imucal inspect`: reads and checks a log, lists its still periods.
 int runInspect(const QStringList& arguments);
 #ifdef IMUCAL_WITH_REPORT

@@ -26,6 +26,8 @@ const std::vector<imucal::cli::Command>& commands() {
       {"compare", "compare a system-level and a discrete calibration term by term (Table 5)",
        imucal::cli::runCompare},
       {"apply", "correct a raw log with a calibration file", imucal::cli::runApply},
+      {"export", "write a calibration for Kalibr / OpenVINS, imu_tk, mad-lab-fau/imucal or firmware (C)",
+       imucal::cli::runExport},
       {"inspect", "read and check an IMU log; list its still periods and gravity",
        imucal::cli::runInspect},
 #ifdef IMUCAL_WITH_REPORT

@@ -20,6 +20,7 @@ add_library(imucal_workbench_lib STATIC
   session_folder.h session_folder.cpp
   session_controller.h session_controller.cpp
   session_report.h session_report.cpp
+  calibration_export_files.h calibration_export_files.cpp
   headless_run.h headless_run.cpp
   # window
   language.h language.cpp

@@ -53,6 +53,7 @@
 #include "report/discrete_input.h"
 #include "workbench/results_pane.h"
 #include "workbench/serial_source.h"
+#include "workbench/calibration_export_files.h"
 #include "workbench/session_report.h"
 #include "workbench/source_panel.h"
 
@@ -511,19 +512,25 @@ void MainWindow::exportResult() {
                              : settings_.value(QStringLiteral("export/lastFolder")).toString();
   const QString name = QStringLiteral("imucal-report-%1.pdf")
                            .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmm")));
+  const QStringList filters = QStringList{tr("PDF report (*.pdf)"), tr("Result file (*.json)")} +
+                              calibrationExportFilters();
+  QString filter;
   const QString path = QFileDialog::getSaveFileName(this, tr("Export the session"), QDir(folder).filePath(name),
-                                                    tr("PDF report (*.pdf);;Result file (*.json)"));
+                                                    filters.join(QStringLiteral(";;")), &filter);
   if (!path.isEmpty()) settings_.setValue(QStringLiteral("export/lastFolder"), QFileInfo(path).absolutePath());
-  if (!path.isEmpty()) exportTo(path);
+  if (!path.isEmpty()) exportTo(path, calibrationExportFormat(filter));
 }
 
-bool MainWindow::exportTo(const QString& path) {
+bool MainWindow::exportTo(const QString& path, std::optional<io::ExportFormat> format) {
   if (!controller_.result()) {
     showProblem(tr("no result to export yet"));
     return false;
   }
   try {
-    if (path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive))
+    if (format)
+      writeCalibrationExport(*controller_.result(), *format, path,
+                             sessionFile(controller_.folder(), session_files::kResult));
+    else if (path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive))
       io::writeCalibrationResult(path.toStdString(), *controller_.result(), controller_.session().spec(),
                                  sessionFile(controller_.folder(), session_files::kLog).toStdString());
     else

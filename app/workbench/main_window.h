@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "imucal/filter/covariance_analysis.h"
+#include "imucal/io/calibration_export.h"
 #include "imucal/widgets/snapshot_buffer.h"
 #include "report/report_input.h"
 #include "workbench/findings.h"
@@ -68,8 +69,9 @@ class MainWindow : public QMainWindow {
 
   /// Opens a saved session folder and replays it at the source panel's speed.
   bool openSession(const QString& folder);
-  /// Writes the finished session: a PDF report (".pdf") or the result file (".json").
-  bool exportTo(const QString& path);
+  /// Writes the finished session: a PDF report (".pdf") or the result file (".json"), or
+  /// with `format` its calibration in another software's files (calibration_export_files.h).
+  bool exportTo(const QString& path, std::optional<io::ExportFormat> format = std::nullopt);
   /// Reads a discrete result (`imucal sixpos`) and compares it with the session's.
   bool compareWith(const QString& discretePath);
   /// Asks the user a yes/no question before a running session is stopped; a message

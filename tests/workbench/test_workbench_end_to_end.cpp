@@ -7,9 +7,12 @@
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include "workbench/calibration_export_files.h"
 #include <cmath>
 
 #include "imucal/io/terms_json.h"
+#include "workbench/calibration_export_files.h"
 #include "workbench/guidance_panel.h"
 #include "workbench/main_window.h"
 #include "workbench/plan_panel.h"
@@ -94,6 +97,22 @@ class TestWorkbenchEndToEnd : public QObject {
     QVERIFY(report.read(5) == "%PDF-");
     QVERIFY(report.size() > 50000);
     QVERIFY(!window.compareWith(dir.filePath(QStringLiteral("missing.json"))));
+
+    // The calibration in another software's files (each format's contents:
+    // test_calibration_export): the dialog offers all four, and the C header holds the
+    // session's gyro bias to the last digit.
+    QCOMPARE(calibrationExportFilters().size(), 4);
+    QCOMPARE(calibrationExportFormat(calibrationExportFilters().at(3)), std::optional(io::ExportFormat::CHeader));
+    QVERIFY(!calibrationExportFormat(QStringLiteral("PDF report (*.pdf)")));
+    const QString header = dir.filePath(QStringLiteral("imu_calibration.h"));
+    QVERIFY(window.exportTo(header, io::ExportFormat::CHeader));
+    QFile c(header);
+    QVERIFY(c.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(c.readAll());
+    QVERIFY(text.contains(QStringLiteral("IMUCAL_GYRO_BIAS[3] = {%1,").arg(result->run.final.estimate(0), 0, 'g', 17)));
+    const QString yaml = dir.filePath(QStringLiteral("imu.yaml"));
+    QVERIFY(window.exportTo(yaml, io::ExportFormat::Kalibr));
+    QVERIFY(QFile::exists(yaml));
   }
 };
 
