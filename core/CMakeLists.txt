@@ -14,6 +14,8 @@ add_library(imucal_core STATIC
   imucal/signal/strapdown.cpp
   imucal/signal/attitude_tracker.cpp
   imucal/signal/allan.cpp
+  imucal/signal/allan_curve.cpp
+  imucal/signal/noise_figures.cpp
   imucal/signal/still_noise.cpp
   imucal/signal/still_detector.cpp
   imucal/signal/turn_detector.cpp

@@ -136,6 +136,10 @@ const std::vector<NumberKey>& numberKeys() {
       {"simulation", "warm_up_drift_deg_h", kDegPerHour, Shape::One,
        [](SensorSpec& s) { return &s.simulation.warmUpDrift; }},
       {"simulation", "warm_up_time_s", 1.0, Shape::One, [](SensorSpec& s) { return &s.simulation.warmUpTime; }},
+      {"simulation", "gyro_random_walk_deg_h_sqrt_h", kDegPerHour / 60.0, Shape::One,
+       [](SensorSpec& s) { return &s.simulation.gyroRandomWalk; }},
+      {"simulation", "accel_random_walk_ug_sqrt_s", kMicroG, Shape::One,
+       [](SensorSpec& s) { return &s.simulation.accelRandomWalk; }},
   };
   return keys;
 }
@@ -191,6 +195,7 @@ constexpr std::string_view kNameKey = "name";
 constexpr std::string_view kLogSection = "log";
 constexpr std::string_view kColumnsKey = "columns";
 constexpr std::string_view kTimeKey = "time";
+constexpr std::string_view kHeaderKey = "header";
 /// The values of log.time: a time or counter column, or none (rows at the sample rate).
 constexpr std::string_view kTimeFromColumn = "column";
 constexpr std::string_view kTimeFromRows = "rows";
@@ -217,6 +222,7 @@ const std::vector<KeyName>& allKeys() {
     all.push_back({kHandSection, kFixedCentreKey});
     all.push_back({kLogSection, kColumnsKey});
     all.push_back({kLogSection, kTimeKey});
+    all.push_back({kLogSection, kHeaderKey});
     return all;
   }();
   return keys;
@@ -288,6 +294,7 @@ class SpecReader {
     readHandMotion(spec);
     readColumns(spec);
     readTime(spec);
+    readHeader(spec);
     requireValid(spec);
     for (const NumberKey& key : numberKeys()) requireWithinLimits(key, key.field(spec));
     return spec;
@@ -423,6 +430,20 @@ class SpecReader {
     spec.log.timeFromRows = value == QJsonValue(qs(kTimeFromRows));
   }
 
+  void readHeader(SensorSpec& spec) const {
+    const QJsonValue value = valueAt(kLogSection, kHeaderKey);
+    if (value.isUndefined()) return;
+    const std::string text = value.toString().toStdString();
+    if (!value.isString() || text.find_first_not_of(" \t,") == std::string::npos)
+      source_.fail(keyPath(kLogSection, kHeaderKey),
+                   "must be the header line the log lacks, its column names separated by commas or spaces, e.g. "
+                   "\"ax,ay,az,gx,gy,gz\"");
+    if (text.size() > limits::kLogLineBytes)
+      source_.fail(keyPath(kLogSection, kHeaderKey),
+                   "longer than " + std::to_string(limits::kLogLineBytes) + " bytes, the limit of a log's line");
+    spec.log.header = text;
+  }
+
   void readColumns(SensorSpec& spec) const {
     const QJsonValue value = valueAt(kLogSection, kColumnsKey);
     if (value.isUndefined()) return;
@@ -506,6 +527,7 @@ QByteArray sensorSpecToJson(const SensorSpec& spec) {
     columns.insert(QString::fromStdString(theirs), QString::fromStdString(canonical));
   sections[kLogSection].insert(qs(kColumnsKey), columns);
   sections[kLogSection].insert(qs(kTimeKey), qs(spec.log.timeFromRows ? kTimeFromRows : kTimeFromColumn));
+  if (!spec.log.header.empty()) sections[kLogSection].insert(qs(kHeaderKey), QString::fromStdString(spec.log.header));
   // Inner sections ("plan.target_sigma") sort after their parent: in reverse order
   // each is complete when it goes into its parent.
   for (auto it = sections.rbegin(); it != sections.rend(); ++it) {

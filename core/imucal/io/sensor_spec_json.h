@@ -26,12 +26,14 @@
 //          "off" (the spec's ARW and VRW as given)
 //   site.gravity_m_s2 (local gravity where known; absent: the normal gravity formula)
 //   simulation: g_sensitivity_deg_s_g, hold_rate_deg_s, turn_closure_deg, noise_factor,
-//          warm_up_drift_deg_h, warm_up_time_s: what the simulated unit does beyond the
-//          model (SimulationSpec)
+//          warm_up_drift_deg_h, warm_up_time_s, gyro_random_walk_deg_h_sqrt_h,
+//          accel_random_walk_ug_sqrt_s: what the simulated unit does beyond the model
+//          (SimulationSpec)
 //   log:   columns {"their_name": "gx_deg_s", ...},
 //          preamble_lines (lines before the header that are not # comments: a logger's
 //          metadata such as "Fs,100"; kept as comments), time: "column" (default) or
-//          "rows" (no time column: row k at k / sample_rate_hz)
+//          "rows" (no time column: row k at k / sample_rate_hz), header (the header line
+//          of a log that has none: "ax,ay,az,gx,gy,gz", separated by commas or spaces)
 
 #include <QByteArray>
 #include <string>

@@ -80,6 +80,8 @@ constexpr std::array kLimits = {
     KeyLimit{"simulation.drop_after_turn", {0.0, static_cast<double>(limits::kPlanSteps)}},
     KeyLimit{"simulation.grip_after_turn", {0.0, static_cast<double>(limits::kPlanSteps)}},
     KeyLimit{"simulation.double_turn_after_turn", {0.0, static_cast<double>(limits::kPlanSteps)}},
+    KeyLimit{"simulation.gyro_random_walk_deg_h_sqrt_h", {0.0, 1e6}},
+    KeyLimit{"simulation.accel_random_walk_ug_sqrt_s", {0.0, 1e6}},
 };
 
 }  // namespace

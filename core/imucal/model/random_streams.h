@@ -21,6 +21,8 @@ enum class RandomStream : std::uint64_t {
   TurnClosure = 8,  ///< the gyro's error beyond its noise in a hand's motion
   WarmUp = 9,       ///< the gyro bias's change while the unit warms up
   BadMoments = 10,  ///< the directions of a hand's bad moments (trajectory.h)
+  GyroBiasWalk = 11,   ///< the random walk of the gyro bias
+  AccelBiasWalk = 12,  ///< of the accelerometer bias
 };
 
 /// An engine for stream `id` of `seed` (SplitMix64 of the pair: nearby seeds give

@@ -139,6 +139,8 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
   requirePositive(p, "simulation.noise_factor", s.simulation.noiseFactor);
   requireAtLeast(p, "simulation.warm_up_drift_deg_h", s.simulation.warmUpDrift, 0.0, nonNegative);
   requirePositive(p, "simulation.warm_up_time_s", s.simulation.warmUpTime);
+  requireAtLeast(p, "simulation.gyro_random_walk_deg_h_sqrt_h", s.simulation.gyroRandomWalk, 0.0, nonNegative);
+  requireAtLeast(p, "simulation.accel_random_walk_ug_sqrt_s", s.simulation.accelRandomWalk, 0.0, nonNegative);
   return p;
 }
 

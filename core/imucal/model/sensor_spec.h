@@ -157,6 +157,10 @@ struct SimulationSpec {
     int grip = 0;
     int doubleTurn = 0;
   } badMoments;
+  /// A random walk of the bias, K per axis (rad/s per sqrt(s), m/s^2 per sqrt(s)): the
+  /// Allan deviation's +1/2 line K sqrt(tau / 3) (noise_figures.h); 0: none.
+  double gyroRandomWalk = 0.0;
+  double accelRandomWalk = 0.0;
 };
 
 /// The log's own column names mapped to the canonical ones (`gx_deg_s`, `sample`, ...),
@@ -168,6 +172,10 @@ struct LogFormatSpec {
   ColumnMap columns;          ///< log.columns
   int preambleLines = 0;      ///< log.preamble_lines: lines before the header that are no `#` comments
   bool timeFromRows = false;  ///< log.time "rows": no time column; row k at k / sample_rate_hz
+  /// log.header: the header line a log without one takes ("ax,ay,az,gx,gy,gz", names as
+  /// the log's own header would have them, mapped by log.columns); empty: the log's first
+  /// line that is no comment is its header (imu_log_csv.h).
+  std::string header;
 };
 
 struct SensorSpec {

@@ -4,6 +4,7 @@
 
 #include "imucal/model/chi_square.h"
 #include "imucal/signal/allan.h"
+#include "imucal/signal/allan_curve.h"
 
 namespace imucal {
 
@@ -40,9 +41,7 @@ StillNoise measureStillNoise(const std::vector<ImuSample>& samples, std::size_t 
   noise.gyroDensity = allanOverAxes(samples, first, end, dt, m, true);
   noise.accelDensity = allanOverAxes(samples, first, end, dt, m, false);
   if (!std::isfinite(noise.gyroDensity) || !std::isfinite(noise.accelDensity)) return noise;
-  const double n = static_cast<double>(end - first), mm = m;
-  const double edf = (3.0 * (n - 1.0) / (2.0 * mm) - 2.0 * (n - 2.0) / n) * 4.0 * mm * mm / (4.0 * mm * mm + 5.0);
-  noise.degreesOfFreedom = 3.0 * edf;
+  noise.degreesOfFreedom = 3.0 * allanDegreesOfFreedom(AllanNoise::WhiteRate, double(end - first), double(m));
   noise.measured = noise.degreesOfFreedom > 1.0;
   return noise;
 }

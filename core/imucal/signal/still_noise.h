@@ -3,9 +3,9 @@
 // (calibration/model_options.h) read it: the overlapping Allan deviation at tau = 1 s
 // of each axis, which for white noise of density N is N itself (sigma(tau) =
 // N / sqrt(tau)), combined over the three axes of each sensor, with its equivalent
-// degrees of freedom (NIST SP 1065, white noise: edf = (3 (n - 1) / (2 m) - 2 (n - 2) / n)
-// 4 m^2 / (4 m^2 + 5) per axis, n samples averaged m at a time), so that a measured
-// density can be set against a spec's by a chi-square test.
+// degrees of freedom (allanDegreesOfFreedom of allan_curve.h for white noise, per axis),
+// so that a measured density can be set against a spec's by a chi-square test. The
+// whole Allan curve and every noise figure of a still recording: noise_figures.h.
 
 #include <vector>
 

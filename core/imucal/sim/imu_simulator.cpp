@@ -60,11 +60,15 @@ ImuSimulator::ImuSimulator(const Trajectory& trajectory, const SensorSpec& spec,
                            1.0 / spec.sampleRate, options.biasDrift)),
       accelDrift_(makeDrift(spec.accel.biasInstability, spec.accel.biasCorrelationTime,
                             1.0 / spec.sampleRate, options.biasDrift)),
+      gyroWalkStep_(options.biasDrift ? spec.simulation.gyroRandomWalk / std::sqrt(spec.sampleRate) : 0.0),
+      accelWalkStep_(options.biasDrift ? spec.simulation.accelRandomWalk / std::sqrt(spec.sampleRate) : 0.0),
       gyroNoise_(options.seed, RandomStream::GyroNoise),
       accelNoise_(options.seed, RandomStream::AccelNoise),
       gyroDriftNoise_(options.seed, RandomStream::GyroBiasDrift),
       accelDriftNoise_(options.seed, RandomStream::AccelBiasDrift),
-      closureNoise_(options.seed, RandomStream::TurnClosure) {
+      closureNoise_(options.seed, RandomStream::TurnClosure),
+      gyroWalkNoise_(options.seed, RandomStream::GyroBiasWalk),
+      accelWalkNoise_(options.seed, RandomStream::AccelBiasWalk) {
   NormalStream warmUp(options.seed, RandomStream::WarmUp);
   warmUp_ = warmUp.draw3(spec.simulation.warmUpDrift);
 }
@@ -99,14 +103,16 @@ bool ImuSimulator::next(ImuSample& sample) {
     closure = closureNoise_.draw3(
         std::sqrt(turnClosureVariance(turnClosure_, excessForce(ideal.accel, gravity_, 0.0), gravity_, rate_)));
   const Eigen::Vector3d warmUp = warmUp_ * std::exp(-ideal.t / warmUpTime_);
-  sample.gyro = quantize(truth_.applyGyro(ideal.gyro, ideal.accel) + gyroDrift_.value + warmUp + closure +
-                             gyroNoise_.draw3(gyroSigma_),
+  sample.gyro = quantize(truth_.applyGyro(ideal.gyro, ideal.accel) + gyroDrift_.value + gyroWalk_ + warmUp +
+                             closure + gyroNoise_.draw3(gyroSigma_),
                          gyroLsb_, gyroRange_);
   sample.accel = quantize(
-      truth_.applyAccel(ideal.accel) + accelDrift_.value + accelNoise_.draw3(accelSigma_), accelLsb_,
+      truth_.applyAccel(ideal.accel) + accelDrift_.value + accelWalk_ + accelNoise_.draw3(accelSigma_), accelLsb_,
       accelRange_);
   step(gyroDrift_, gyroDriftNoise_);
   step(accelDrift_, accelDriftNoise_);
+  if (gyroWalkStep_ > 0.0) gyroWalk_ += gyroWalkNoise_.draw3(gyroWalkStep_);
+  if (accelWalkStep_ > 0.0) accelWalk_ += accelWalkNoise_.draw3(accelWalkStep_);
   ++index_;
   return true;
 }

@@ -5,8 +5,10 @@
 // bias drift, quantization and range clipping; and what a hand session does beyond the
 // model where the spec says (SimulationSpec): turn closure, rate noise of density
 // k^2 e / g while the unit turns (turn_closure.h, from the true specific force), and a
-// warm-up, a gyro bias change d exp(-t / tau) with d drawn per axis. Every random stream
-// is seeded explicitly (random_streams.h).
+// warm-up, a gyro bias change d exp(-t / tau) with d drawn per axis; and a random walk
+// of each bias (simulation.gyro_random_walk_deg_h_sqrt_h, accel_random_walk_ug_sqrt_s),
+// a step of K sqrt(dt) per sample. Every random stream is seeded explicitly
+// (random_streams.h).
 
 #include <cstdint>
 #include <vector>
@@ -74,7 +76,11 @@ class ImuSimulator {
   double warmUpTime_;
   double gyroLsb_, accelLsb_, gyroRange_, accelRange_;
   Drift gyroDrift_, accelDrift_;
-  NormalStream gyroNoise_, accelNoise_, gyroDriftNoise_, accelDriftNoise_, closureNoise_;
+  /// The random walk of each bias: its value and its step's sigma K sqrt(dt).
+  Eigen::Vector3d gyroWalk_ = Eigen::Vector3d::Zero(), accelWalk_ = Eigen::Vector3d::Zero();
+  double gyroWalkStep_, accelWalkStep_;
+  NormalStream gyroNoise_, accelNoise_, gyroDriftNoise_, accelDriftNoise_, closureNoise_, gyroWalkNoise_,
+      accelWalkNoise_;
 };
 
 }  // namespace imucal
