@@ -13,6 +13,7 @@ add_executable(imucal
   cli/compare_command.cpp
   cli/apply_command.cpp
   cli/export_command.cpp
+  cli/noise_command.cpp
 )
 target_include_directories(imucal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(imucal PRIVATE IMUCAL_VERSION="${PROJECT_VERSION}")

@@ -73,6 +73,7 @@ add_library(imucal_io STATIC
   imucal/io/compensation_json.cpp
   imucal/io/calibration_file.cpp
   imucal/io/calibration_export.cpp
+  imucal/io/noise_json.cpp
   imucal/io/section_list_json.cpp
   imucal/io/discrete_result_json.cpp
   imucal/io/multi_position_json.cpp

@@ -71,6 +71,7 @@ imucal_add_test(test_mpu6050_log LIBS imucal::io)
 imucal_add_test(test_calibration_result_reader LIBS imucal::io LABELS json)
 imucal_add_test(test_plan_steps_reader LIBS imucal::io LABELS json)
 imucal_add_test(test_calibration_export LIBS imucal::io)
+imucal_add_test(test_noise_json LIBS imucal::io LABELS json)
 
 # command line
 imucal_add_test(test_cli LIBS imucal::io LABELS json)

@@ -91,8 +91,7 @@ std::vector<ImuSample> applied(const ErrorTerms& terms, const std::vector<ImuSam
 std::vector<io::ExportedFile> exported(io::ExportFormat format, const ErrorTerms& terms) {
   io::ExportContext context;
   context.source = "R.json";
-  context.sampleRate = 200.0;
-  context.noise = {1.7e-4, 2e-6, 2e-3, 3e-5, {}};
+  context.noise = {1.7e-4, 2e-6, 2e-3, 3e-5, 200.0, {}};
   return io::exportCalibration(format, terms, context, "out/imu.calib");
 }
 

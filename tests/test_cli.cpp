@@ -71,6 +71,7 @@ class TestCli : public QObject {
   void sixposNamesMissingPoses();
   void applyWithTheTruthGivesTheIdealSignals();
   void exportWritesEveryFormatAndRefusesBadUse();
+  void noiseWritesTheFiguresAndKalibrsImuYaml();
   void applyRefusesABadCalibration_data();
   void applyRefusesABadCalibration();
   void reproducersGiveExitTwoAndWriteNothing_data();
@@ -484,13 +485,42 @@ void TestCli::exportWritesEveryFormatAndRefusesBadUse() {
   const Run noSpec = runImucal({QStringLiteral("export"), QStringLiteral("--format"), QStringLiteral("kalibr"),
                                 QStringLiteral("--cal"), truth, QStringLiteral("--out"), none});
   QCOMPARE(noSpec.exitCode, 2);
-  QVERIFY2(noSpec.err.contains(QStringLiteral("--format kalibr needs --spec")), qPrintable(noSpec.err));
+  QVERIFY2(noSpec.err.contains(QStringLiteral("--format kalibr needs --noise or --spec")), qPrintable(noSpec.err));
   const Run unknown = runImucal(QStringList{QStringLiteral("export"), QStringLiteral("--format"), QStringLiteral("csv"),
                                             QStringLiteral("--out"), none} + common);
   QCOMPARE(unknown.exitCode, 2);
   QVERIFY2(unknown.err.contains(QStringLiteral("is not one of kalibr, imutk, imucal-json, c-header")),
            qPrintable(unknown.err));
   QVERIFY(!QFile::exists(none));
+}
+
+void TestCli::noiseWritesTheFiguresAndKalibrsImuYaml() {
+  // The first still of a simulated log: the noise file, Kalibr's own (flat) imu.yaml,
+  // and the noise file taken by export's kalibr yaml (the figures: test_noise_json).
+  const QString raw = path(QStringLiteral("raw.csv")), truth = path(QStringLiteral("t.json"));
+  QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), kPreset, QStringLiteral("--rotations"),
+                      QStringLiteral("+x"), QStringLiteral("--out"), raw, QStringLiteral("--truth"), truth})
+               .exitCode,
+           0);
+  const QString noise = path(QStringLiteral("n.json")), yaml = path(QStringLiteral("imu.yaml"));
+  const Run r = runImucal({QStringLiteral("noise"), QStringLiteral("--spec"), kPreset, QStringLiteral("--log"), raw,
+                           QStringLiteral("--first-still"), QStringLiteral("--out"), noise, QStringLiteral("--kalibr"),
+                           yaml});
+  QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+  QVERIFY2(r.out.contains(QStringLiteral("the model check's reading at 1 s")), qPrintable(r.out));
+  QFile y(yaml);
+  QVERIFY(y.open(QIODevice::ReadOnly));
+  const QString text = QString::fromUtf8(y.readAll());
+  QVERIFY2(text.contains(QStringLiteral("\ngyroscope_noise_density: ")) && !text.contains(QStringLiteral("imu0:")),
+           qPrintable(text));
+  const QString chain = path(QStringLiteral("chain.yaml"));
+  const Run e = runImucal({QStringLiteral("export"), QStringLiteral("--format"), QStringLiteral("kalibr"),
+                           QStringLiteral("--cal"), truth, QStringLiteral("--noise"), noise, QStringLiteral("--out"),
+                           chain});
+  QVERIFY2(e.exitCode == 0, qPrintable(e.err));
+  QFile c(chain);
+  QVERIFY(c.open(QIODevice::ReadOnly));
+  QVERIFY(QString::fromUtf8(c.readAll()).contains(QStringLiteral("  update_rate: 100.0\n")));
 }
 
 void TestCli::applyWithTheTruthGivesTheIdealSignals() {

@@ -25,6 +25,8 @@ int runCompare(const QStringList& arguments);
 int runApply(const QStringList& arguments);
 /// `imucal export`: a calibration in the files other software loads.
 int runExport(const QStringList& arguments);
+/// `imucal noise`: the Allan deviation and noise figures of a still recording.
+int runNoise(const QStringList& arguments);
 /// `imucal inspect`: reads and checks a log, lists its still periods.
 int runInspect(const QStringList& arguments);
 #ifdef IMUCAL_WITH_REPORT

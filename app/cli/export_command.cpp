@@ -1,4 +1,5 @@
-// imucal export --format F --cal R.json --out FILE [--spec S.json] [--topic T] [--allow-unobservable]
+// imucal export --format F --cal R.json --out FILE [--spec S.json | --noise N.json] [--topic T]
+//               [--allow-unobservable]
 #include <QCommandLineParser>
 #include <cstdio>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 #include "imucal/io/atomic_file.h"
 #include "imucal/io/calibration_export.h"
 #include "imucal/io/input_error.h"
+#include "imucal/io/noise_json.h"
 #include "imucal/io/sensor_spec_json.h"
 
 namespace imucal::cli {
@@ -40,6 +42,9 @@ int runExport(const QStringList& arguments) {
                       QStringLiteral("Sensor spec, for kalibr: its ARW, VRW and bias instability are the noise "
                                      "densities and random walks, its sample rate the update rate."),
                       QStringLiteral("S.json")});
+    parser.addOption({QStringLiteral("noise"),
+                      QStringLiteral("kalibr: the noise and rate measured by 'imucal noise' instead of the spec's."),
+                      QStringLiteral("N.json")});
     parser.addOption({QStringLiteral("topic"), QStringLiteral("kalibr: the IMU's rostopic (default /imu0)."),
                       QStringLiteral("T")});
     addAllowUnobservableOption(parser);
@@ -56,14 +61,13 @@ int runExport(const QStringList& arguments) {
     io::ExportContext context;
     context.source = calPath;
     if (parser.isSet(QStringLiteral("topic"))) context.topic = parser.value(QStringLiteral("topic")).toStdString();
-    if (parser.isSet(QStringLiteral("spec"))) {
-      const SensorSpec spec = io::readSensorSpec(parser.value(QStringLiteral("spec")).toStdString());
-      context.noise = io::kalibrNoiseOf(spec);
-      context.sampleRate = spec.sampleRate;
-    } else if (*format == io::ExportFormat::Kalibr) {
-      throw UsageError("--format kalibr needs --spec: the imu yaml holds the noise densities, random walks and "
-                       "update rate, which the calibration file does not");
-    }
+    if (parser.isSet(QStringLiteral("noise")))
+      context.noise = io::readKalibrNoise(parser.value(QStringLiteral("noise")).toStdString());
+    else if (parser.isSet(QStringLiteral("spec")))
+      context.noise = io::kalibrNoiseOf(io::readSensorSpec(parser.value(QStringLiteral("spec")).toStdString()));
+    else if (*format == io::ExportFormat::Kalibr)
+      throw UsageError("--format kalibr needs --noise or --spec: the imu yaml holds the noise densities, random "
+                       "walks and update rate, which the calibration file does not");
     const io::CalibrationFile cal = readCalibrationOption(parser, "export", calPath);
     std::vector<io::ExportedFile> files;
     try {

@@ -28,6 +28,8 @@ const std::vector<imucal::cli::Command>& commands() {
       {"apply", "correct a raw log with a calibration file", imucal::cli::runApply},
       {"export", "write a calibration for Kalibr / OpenVINS, imu_tk, mad-lab-fau/imucal or firmware (C)",
        imucal::cli::runExport},
+      {"noise", "the Allan deviation of a still log: white noise, bias instability and random walk per axis",
+       imucal::cli::runNoise},
       {"inspect", "read and check an IMU log; list its still periods and gravity",
        imucal::cli::runInspect},
 #ifdef IMUCAL_WITH_REPORT

@@ -54,7 +54,6 @@ QStringList writeCalibrationExport(const UnitCalibration& calibration, io::Expor
   io::ExportContext context;
   context.source = source.toStdString();
   context.noise = io::kalibrNoiseOf(calibration.spec);
-  context.sampleRate = calibration.spec.sampleRate;
   std::vector<io::ExportedFile> files;
   try {
     files = io::exportCalibration(format, ErrorTerms::fromVector(calibration.run.final.estimate), context,

@@ -19,3 +19,7 @@ if(IMUCAL_BUILD_GUI)
   add_executable(bench_report bench_report.cpp)
   target_link_libraries(bench_report PRIVATE imucal::report imucal::common)
 endif()
+
+# The Allan deviation of an hour at 400 Hz beside reading its log.
+add_executable(bench_noise bench_noise.cpp)
+target_link_libraries(bench_noise PRIVATE imucal::io imucal::common)

@@ -192,6 +192,7 @@ KalibrNoise kalibrNoiseOf(const SensorSpec& spec) {
   KalibrNoise noise;
   noise.gyroNoiseDensity = spec.gyro.arw;  // rad/sqrt(s) is rad/s/sqrt(Hz)
   noise.accelNoiseDensity = spec.accel.vrw;
+  noise.updateRate = spec.sampleRate;
   const auto walk = [&](const auto& sensor, const char* name, double& value) {
     if (sensor.biasInstability > 0.0 && sensor.biasCorrelationTime > 0.0) {
       value = sensor.biasInstability * std::sqrt(2.0 / sensor.biasCorrelationTime);
@@ -207,10 +208,22 @@ KalibrNoise kalibrNoiseOf(const SensorSpec& spec) {
   return noise;
 }
 
+std::string kalibrNoiseYaml(const KalibrNoise& noise, const std::string& topic, const std::string& source) {
+  std::string out = "# " + source + "\n";
+  for (const std::string& note : noise.notes) out += "# " + note + "\n";
+  out += "accelerometer_noise_density: " + number(noise.accelNoiseDensity) + "  # m/s^2/sqrt(Hz)\n";
+  out += "accelerometer_random_walk: " + number(noise.accelRandomWalk) + "  # m/s^3/sqrt(Hz)\n";
+  out += "gyroscope_noise_density: " + number(noise.gyroNoiseDensity) + "  # rad/s/sqrt(Hz)\n";
+  out += "gyroscope_random_walk: " + number(noise.gyroRandomWalk) + "  # rad/s^2/sqrt(Hz)\n";
+  out += "rostopic: " + topic + "\n";
+  out += "update_rate: " + number(noise.updateRate) + "  # Hz\n";
+  return out;
+}
+
 namespace {
 
-std::string kalibrImuYaml(const KalibrNoise& noise, const std::string& topic, double updateRate,
-                          const ErrorTerms& terms, const std::string& source) {
+std::string kalibrImuYaml(const KalibrNoise& noise, const std::string& topic, const ErrorTerms& terms,
+                          const std::string& source) {
   std::string out = "%YAML:1.0\n";  // OpenVINS reads it with OpenCV's FileStorage, which needs this line
   out += "# imucal export of " + source + "\n";
   for (const std::string& note : noise.notes) out += "# " + note + "\n";
@@ -226,7 +239,7 @@ std::string kalibrImuYaml(const KalibrNoise& noise, const std::string& topic, do
   out += "  gyroscope_noise_density: " + number(noise.gyroNoiseDensity) + "  # rad/s/sqrt(Hz)\n";
   out += "  gyroscope_random_walk: " + number(noise.gyroRandomWalk) + "  # rad/s^2/sqrt(Hz)\n";
   out += "  rostopic: " + topic + "\n";
-  out += "  update_rate: " + number(updateRate) + "\n";
+  out += "  update_rate: " + number(noise.updateRate) + "\n";
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d rotation, lower;
   rotationTimesLower((I + terms.gyroMatrix).inverse(), rotation, lower);
@@ -250,7 +263,7 @@ std::vector<ExportedFile> exportCalibration(ExportFormat format, const ErrorTerm
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   switch (format) {
     case ExportFormat::Kalibr:
-      return {{outPath, kalibrImuYaml(context.noise, context.topic, context.sampleRate, terms, context.source)}};
+      return {{outPath, kalibrImuYaml(context.noise, context.topic, terms, context.source)}};
     case ExportFormat::ImuTk:
       if (!terms.gSensitivity.isZero(0.0))
         throw std::invalid_argument(

@@ -56,17 +56,21 @@ struct KalibrNoise {
   double gyroRandomWalk = 0.0;     ///< rad/s^2/sqrt(Hz)
   double accelNoiseDensity = 0.0;  ///< m/s^2/sqrt(Hz)
   double accelRandomWalk = 0.0;    ///< m/s^3/sqrt(Hz)
+  double updateRate = 0.0;         ///< Hz: the recording's sample rate
   std::vector<std::string> notes;  ///< written as comments above the values
 };
 
-/// The spec's noise in Kalibr's terms (the header's comment); a random walk the spec
+/// The spec's noise and sample rate in Kalibr's terms (the header's comment); a random walk the spec
 /// does not give (no bias instability or correlation time) is 0, and a note says so.
 KalibrNoise kalibrNoiseOf(const SensorSpec& spec);
 
+/// Kalibr's own imu.yaml, the noise alone (what `kalibr_calibrate_imu_camera --imu`
+/// reads: flat keys, plain YAML), for `imucal noise --kalibr`.
+std::string kalibrNoiseYaml(const KalibrNoise& noise, const std::string& topic, const std::string& source);
+
 /// What an export says besides the terms.
 struct ExportContext {
-  std::string source;       ///< the calibration file's name, for the comments
-  double sampleRate = 0.0;  ///< update_rate of the Kalibr yaml (Hz)
+  std::string source;  ///< the calibration file's name, for the comments
   std::string topic = "/imu0";
   KalibrNoise noise;
 };

@@ -1,0 +1,176 @@
+#include "imucal/io/noise_json.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+
+#include "imucal/io/json_source.h"
+#include "imucal/model/number_text.h"
+#include "imucal/model/units.h"
+
+namespace imucal::io {
+
+namespace {
+
+using SensorUnits = NoiseDisplayUnits;
+
+const SensorUnits kSensors[2] = {
+    {"gyro", "arw_deg_sqrt_h", "bias_instability_deg_h", "random_walk_deg_h_sqrt_h", "deg_h", units::kDegPerHour,
+     units::kDegPerSqrtHour, units::kDegPerHour, units::kDegPerHour / 60.0},
+    {"accel", "vrw_ug_sqrt_hz", "bias_instability_ug", "random_walk_ug_sqrt_s", "ug", units::kMicroG,
+     units::kMicroGPerSqrtHz, units::kMicroG, units::kMicroG}};
+
+const char* const kAxes[3] = {"x", "y", "z"};
+
+QString statusName(NoiseFigure::Status status) {
+  switch (status) {
+    case NoiseFigure::Status::Measured: return QStringLiteral("measured");
+    case NoiseFigure::Status::UpperBound: return QStringLiteral("upper_bound");
+    case NoiseFigure::Status::NotAvailable: break;
+  }
+  return QStringLiteral("not_available");
+}
+
+QJsonObject figureJson(const NoiseFigure& f, double unit) {
+  return QJsonObject{{QStringLiteral("value"), f.value / unit},
+                     {QStringLiteral("lower"), f.lower / unit},
+                     {QStringLiteral("upper"), std::isfinite(f.upper) ? QJsonValue(f.upper / unit) : QJsonValue()},
+                     {QStringLiteral("status"), statusName(f.status)},
+                     {QStringLiteral("tau_s"), QJsonArray{f.tauFrom, f.tauTo}}};
+}
+
+QJsonObject curveJson(const AllanCurve& curve, const SensorUnits& u) {
+  QJsonArray tau, adev, lower, upper;
+  for (const AllanPoint& p : curve.points) {
+    tau.append(p.tau);
+    adev.append(p.adev / u.adev);
+    lower.append(p.lower / u.adev);
+    upper.append(std::isfinite(p.upper) ? QJsonValue(p.upper / u.adev) : QJsonValue());
+  }
+  return QJsonObject{{QStringLiteral("tau_s"), tau},
+                     {QString::fromLatin1(u.adevKey), adev},
+                     {QStringLiteral("lower"), lower},
+                     {QStringLiteral("upper"), upper}};
+}
+
+/// RMS over a sensor's axes of one figure; whether every axis measured it.
+double rmsOver(const NoiseReport& report, int sensor, NoiseFigure ChannelNoise::*figure, bool& allMeasured) {
+  double sum = 0.0;
+  allMeasured = true;
+  for (int axis = 0; axis < 3; ++axis) {
+    const NoiseFigure& f = report.channels[std::size_t(3 * sensor + axis)].*figure;
+    allMeasured = allMeasured && f.measured();
+    sum += f.value * f.value;
+  }
+  return std::sqrt(sum / 3.0);
+}
+
+/// The spec's keys of one sensor's noise.
+QJsonObject specNoise(const NoiseReport& report, int sensor) {
+  const SensorUnits& u = kSensors[sensor];
+  bool white = false, floors = false;
+  const double density = rmsOver(report, sensor, &ChannelNoise::white, white);
+  QJsonObject out;
+  if (white) out.insert(QString::fromLatin1(u.whiteKey), density / u.white);
+  rmsOver(report, sensor, &ChannelNoise::instability, floors);
+  if (!floors) return out;
+  // The Gauss-Markov bias whose peak is each axis's floor: RMS of sigma, mean of T in log.
+  double sigma2 = 0.0, logTime = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const ChannelNoise& c = report.channels[std::size_t(3 * sensor + axis)];
+    const GaussMarkov process = gaussMarkovWithPeak(c.instability.value * kFlickerFloor, c.floorTau);
+    sigma2 += process.sigma * process.sigma / 3.0;
+    logTime += std::log(process.correlationTime) / 3.0;
+  }
+  out.insert(QString::fromLatin1(u.instabilityKey), std::sqrt(sigma2) / u.instability);
+  out.insert(QStringLiteral("bias_correlation_s"), std::exp(logTime));
+  return out;
+}
+
+}  // namespace
+
+const NoiseDisplayUnits& noiseDisplayUnits(int sensor) { return kSensors[sensor]; }
+
+KalibrNoise kalibrNoiseOf(const NoiseReport& report) {
+  KalibrNoise noise;
+  bool gyroWhite = false, accelWhite = false, gyroWalk = false, accelWalk = false;
+  noise.gyroNoiseDensity = rmsOver(report, 0, &ChannelNoise::white, gyroWhite);
+  noise.accelNoiseDensity = rmsOver(report, 1, &ChannelNoise::white, accelWhite);
+  noise.gyroRandomWalk = rmsOver(report, 0, &ChannelNoise::randomWalk, gyroWalk);
+  noise.accelRandomWalk = rmsOver(report, 1, &ChannelNoise::randomWalk, accelWalk);
+  noise.updateRate = report.sampleRate;
+  noise.notes.push_back("imucal noise: " + std::to_string(report.samples) + " samples, " +
+                        numberText(report.duration, "%.1f") + " s at " + numberText(report.sampleRate, "%.6g") +
+                        " Hz; each value the RMS over the three axes");
+  if (!gyroWalk || !accelWalk)
+    noise.notes.push_back(std::string("the ") + (!gyroWalk && !accelWalk ? "gyroscope's and accelerometer's random walks are"
+                                                 : !gyroWalk             ? "gyroscope's random walk is"
+                                                                         : "accelerometer's random walk is") +
+                          " only an upper bound: the log is too short to show it (hours of still are needed)");
+  return noise;
+}
+
+QByteArray noiseReportJson(const NoiseReport& report, const NoiseSource& source) {
+  QJsonObject root{{QStringLiteral("generator"), QStringLiteral("imucal noise")},
+                   {QStringLiteral("log"), QString::fromStdString(source.log)},
+                   {QStringLiteral("spec"), QString::fromStdString(source.spec)},
+                   {QStringLiteral("samples"), double(report.samples)},
+                   {QStringLiteral("duration_s"), report.duration},
+                   {QStringLiteral("sample_rate_hz"), report.sampleRate},
+                   {QStringLiteral("gaps"), double(report.gaps)}};
+  if (source.stillPeriod)
+    root.insert(QStringLiteral("first_still_s"), QJsonArray{source.stillPeriod->first, source.stillPeriod->second});
+  for (int sensor = 0; sensor < 2; ++sensor) {
+    const SensorUnits& u = kSensors[sensor];
+    QJsonObject axes;
+    for (int axis = 0; axis < 3; ++axis) {
+      const ChannelNoise& c = report.channels[std::size_t(3 * sensor + axis)];
+      axes.insert(QString::fromLatin1(kAxes[axis]),
+                  QJsonObject{{QString::fromLatin1(u.whiteKey), figureJson(c.white, u.white)},
+                              {QString::fromLatin1(u.instabilityKey), figureJson(c.instability, u.instability)},
+                              {QString::fromLatin1(u.walkKey), figureJson(c.randomWalk, u.walk)},
+                              {QStringLiteral("floor_tau_s"), c.floorTau},
+                              {QStringLiteral("allan_deviation"), curveJson(c.curve, u)}});
+    }
+    root.insert(QString::fromLatin1(u.name), axes);
+  }
+  root.insert(QStringLiteral("spec_noise"), QJsonObject{{QStringLiteral("gyro"), specNoise(report, 0)},
+                                                        {QStringLiteral("accel"), specNoise(report, 1)}});
+  const KalibrNoise kalibr = kalibrNoiseOf(report);
+  QJsonArray notes;
+  for (const std::string& n : kalibr.notes) notes.append(QString::fromStdString(n));
+  root.insert(QStringLiteral("kalibr"), QJsonObject{{QStringLiteral("gyroscope_noise_density"), kalibr.gyroNoiseDensity},
+                                                    {QStringLiteral("gyroscope_random_walk"), kalibr.gyroRandomWalk},
+                                                    {QStringLiteral("accelerometer_noise_density"), kalibr.accelNoiseDensity},
+                                                    {QStringLiteral("accelerometer_random_walk"), kalibr.accelRandomWalk},
+                                                    {QStringLiteral("notes"), notes}});
+  return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+KalibrNoise readKalibrNoise(const std::string& path) {
+  const JsonSource source = JsonSource::fromFile(path);
+  const QJsonValue block = source.root().value(QStringLiteral("kalibr"));
+  if (!block.isObject()) source.fail({"kalibr"}, "missing: not a noise file of imucal noise");
+  const QJsonObject k = block.toObject();
+  auto value = [&](const char* key) {
+    const QJsonValue v = k.value(QString::fromLatin1(key));
+    if (!v.isDouble() || !(v.toDouble() >= 0.0) || !std::isfinite(v.toDouble()))
+      source.fail({"kalibr", key}, "must be a number >= 0");
+    return v.toDouble();
+  };
+  KalibrNoise noise;
+  noise.gyroNoiseDensity = value("gyroscope_noise_density");
+  noise.gyroRandomWalk = value("gyroscope_random_walk");
+  noise.accelNoiseDensity = value("accelerometer_noise_density");
+  noise.accelRandomWalk = value("accelerometer_random_walk");
+  const QJsonValue rate = source.root().value(QStringLiteral("sample_rate_hz"));
+  if (!rate.isDouble() || !(rate.toDouble() > 0.0) || !std::isfinite(rate.toDouble()))
+    source.fail({"sample_rate_hz"}, "must be a number > 0");
+  noise.updateRate = rate.toDouble();
+  for (const QJsonValue& n : k.value(QStringLiteral("notes")).toArray()) noise.notes.push_back(n.toString().toStdString());
+  noise.notes.push_back("noise from " + path);
+  return noise;
+}
+
+}  // namespace imucal::io
