@@ -520,7 +520,7 @@ void TestCli::noiseWritesTheFiguresAndKalibrsImuYaml() {
   QVERIFY2(e.exitCode == 0, qPrintable(e.err));
   QFile c(chain);
   QVERIFY(c.open(QIODevice::ReadOnly));
-  QVERIFY(QString::fromUtf8(c.readAll()).contains(QStringLiteral("  update_rate: 100.0\n")));
+  QVERIFY(QString::fromUtf8(c.readAll()).contains(QStringLiteral("  update_rate: 100.0  # Hz\n")));
 }
 
 void TestCli::applyWithTheTruthGivesTheIdealSignals() {

@@ -208,16 +208,26 @@ KalibrNoise kalibrNoiseOf(const SensorSpec& spec) {
   return noise;
 }
 
+namespace {
+
+/// Kalibr's six keys of the noise and the topic, each line after `indent`.
+std::string kalibrNoiseLines(const KalibrNoise& noise, const std::string& topic, const std::string& indent) {
+  std::string out;
+  out += indent + "accelerometer_noise_density: " + number(noise.accelNoiseDensity) + "  # m/s^2/sqrt(Hz)\n";
+  out += indent + "accelerometer_random_walk: " + number(noise.accelRandomWalk) + "  # m/s^3/sqrt(Hz)\n";
+  out += indent + "gyroscope_noise_density: " + number(noise.gyroNoiseDensity) + "  # rad/s/sqrt(Hz)\n";
+  out += indent + "gyroscope_random_walk: " + number(noise.gyroRandomWalk) + "  # rad/s^2/sqrt(Hz)\n";
+  out += indent + "rostopic: " + topic + "\n";
+  out += indent + "update_rate: " + number(noise.updateRate) + "  # Hz\n";
+  return out;
+}
+
+}  // namespace
+
 std::string kalibrNoiseYaml(const KalibrNoise& noise, const std::string& topic, const std::string& source) {
   std::string out = "# " + source + "\n";
   for (const std::string& note : noise.notes) out += "# " + note + "\n";
-  out += "accelerometer_noise_density: " + number(noise.accelNoiseDensity) + "  # m/s^2/sqrt(Hz)\n";
-  out += "accelerometer_random_walk: " + number(noise.accelRandomWalk) + "  # m/s^3/sqrt(Hz)\n";
-  out += "gyroscope_noise_density: " + number(noise.gyroNoiseDensity) + "  # rad/s/sqrt(Hz)\n";
-  out += "gyroscope_random_walk: " + number(noise.gyroRandomWalk) + "  # rad/s^2/sqrt(Hz)\n";
-  out += "rostopic: " + topic + "\n";
-  out += "update_rate: " + number(noise.updateRate) + "  # Hz\n";
-  return out;
+  return out + kalibrNoiseLines(noise, topic, "");
 }
 
 namespace {
@@ -234,12 +244,7 @@ std::string kalibrImuYaml(const KalibrNoise& noise, const std::string& topic, co
     row(r) = 1.0;
     out += "    - [" + number(row(0)) + ", " + number(row(1)) + ", " + number(row(2)) + ", " + number(row(3)) + "]\n";
   }
-  out += "  accelerometer_noise_density: " + number(noise.accelNoiseDensity) + "  # m/s^2/sqrt(Hz)\n";
-  out += "  accelerometer_random_walk: " + number(noise.accelRandomWalk) + "  # m/s^3/sqrt(Hz)\n";
-  out += "  gyroscope_noise_density: " + number(noise.gyroNoiseDensity) + "  # rad/s/sqrt(Hz)\n";
-  out += "  gyroscope_random_walk: " + number(noise.gyroRandomWalk) + "  # rad/s^2/sqrt(Hz)\n";
-  out += "  rostopic: " + topic + "\n";
-  out += "  update_rate: " + number(noise.updateRate) + "\n";
+  out += kalibrNoiseLines(noise, topic, "  ");
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d rotation, lower;
   rotationTimesLower((I + terms.gyroMatrix).inverse(), rotation, lower);
