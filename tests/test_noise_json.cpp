@@ -141,9 +141,7 @@ void TestNoiseJson::realSessionsFirstStills() {
   const io::ImuLog l =
       io::readImuLog(QStringLiteral(IMUCAL_SHARED_DATA_DIR "/%1/%2").arg(folder, log).toStdString(), s);
   const StillPeriod still = filterStartPeriod(l.samples, s);
-  NoiseAnalyzer analyzer;
-  for (std::size_t k = still.first; k <= still.last; ++k) analyzer.push(l.samples[k]);
-  const NoiseReport report = analyzer.finish();
+  const NoiseReport report = noiseOfSamples(l.samples, still.first, still.last + 1);
   const StillNoise check = measureStillNoise(l.samples, still.first, still.last + 1);
   QVERIFY(check.measured);
   for (int sensor = 0; sensor < 2; ++sensor) {

@@ -598,6 +598,29 @@
     </message>
 </context>
 <context>
+    <name>imucal::widgets::AllanPlot</name>
+    <message>
+        <source>Gyro</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accelerometer</source>
+        <translation type="unfinished">加速度计</translation>
+    </message>
+    <message>
+        <source>Cluster time τ (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Allan deviation (deg/h)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Allan deviation (µg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>imucal::widgets::ComparisonTableModel</name>
     <message>
         <source>The difference is larger than 3σ of the difference</source>
@@ -1774,6 +1797,21 @@ off: the spec&apos;s ARW and VRW as given.</source>
     <message>
         <source>Result file (*.json)</source>
         <translation>结果文件 (*.json)</translation>
+    </message>
+    <message>
+        <source>Noise</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>imucal::workbench::NoisePanel</name>
+    <message>
+        <source>The first still period, %1-%2 s (%3 samples): ARW %4 deg/√h (the spec&apos;s %5), VRW %6 µg/√Hz (the spec&apos;s %7), RMS over the axes at 1 s. Dashed: the lines the figures are read from; dotted: upper bounds (imucal noise, README).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The noise of the first still period shows here once a session has a result.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

@@ -30,6 +30,7 @@ add_library(imucal_widgets STATIC
   imucal/widgets/convergence_plot.h imucal/widgets/convergence_plot.cpp
   imucal/widgets/observability_plot.h imucal/widgets/observability_plot.cpp
   imucal/widgets/estimate_plot.h imucal/widgets/estimate_plot.cpp
+  imucal/widgets/allan_plot.h imucal/widgets/allan_plot.cpp
 )
 set_target_properties(imucal_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(imucal_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -85,9 +85,7 @@ int runNoise(const QStringList& arguments) {
       end = still.last + 1;
       source.stillPeriod = std::make_pair(still.startTime, still.endTime);
     }
-    NoiseAnalyzer analyzer;
-    for (std::size_t k = first; k < end; ++k) analyzer.push(log.samples[k]);
-    const NoiseReport report = analyzer.finish();
+    const NoiseReport report = noiseOfSamples(log.samples, first, end);
 
     std::printf("imucal noise: %s\n  %zu samples, %.1f s at %.6g Hz", logPath.c_str(), report.samples,
                 report.duration, report.sampleRate);

@@ -32,6 +32,7 @@ add_library(imucal_workbench_lib STATIC
   problem_bar.h problem_bar.cpp
   findings.h findings.cpp
   findings_panel.h findings_panel.cpp
+  noise_panel.h noise_panel.cpp
   plan_panel.h plan_panel.cpp
   main_window.h main_window.cpp
 )

@@ -19,6 +19,7 @@
 #include "imucal/widgets/snapshot_buffer.h"
 #include "report/report_input.h"
 #include "workbench/findings.h"
+#include "workbench/noise_panel.h"
 #include "workbench/session_controller.h"
 
 class QAction;
@@ -92,6 +93,7 @@ class MainWindow : public QMainWindow {
 
   widgets::SpecPanel& specPanel() const { return *specPanel_; }
   FindingsPanel& findingsPanel() const { return *findings_; }
+  NoisePanel& noisePanel() const { return *noise_; }
   PlanPanel& planPanel() const { return *planPanel_; }
   /// Whether the left panels (spec, plan, source) show now.
   bool setUpPanelsShown() const;
@@ -140,6 +142,8 @@ class MainWindow : public QMainWindow {
   void onResult(const UnitCalibration& calibration);
   /// Shows a problem, the spec's keys in it named by their fields.
   void showProblem(const QString& message);
+  /// The Noise tab from the session's samples (its first still period).
+  void showNoise(const SensorSpec& spec);
   /// The filter's health in the status bar, or once there is a result its verdict.
   void showHealth(const SessionStatus& status);
   /// The findings of the moment: the log reader's, then the live filter's or the result's.
@@ -164,6 +168,7 @@ class MainWindow : public QMainWindow {
   bool quitWhenResult_ = false;  ///< quit once the partial result is written
   PlanPanel* planPanel_ = nullptr;
   FindingsPanel* findings_ = nullptr;
+  NoisePanel* noise_ = nullptr;
   QWidget* left_ = nullptr;
   std::vector<std::string> logWarnings_;  ///< the replayed log reader's
   widgets::ObservabilityPlot* observabilityPlot_ = nullptr;

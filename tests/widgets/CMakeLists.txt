@@ -7,6 +7,7 @@ imucal_add_test(test_cube_view LIBS imucal::widgets)
 imucal_add_test(test_step_list LIBS imucal::widgets)
 imucal_add_test(test_log_import_dialog LIBS imucal::widgets)
 imucal_add_test(test_convergence_plot LIBS imucal::widgets)
+imucal_add_test(test_allan_plot LIBS imucal::widgets)
 
 foreach(shots test_screenshots_tables test_screenshots_plots)
   imucal_add_test(${shots} LIBS imucal::widgets)

@@ -98,6 +98,12 @@ class TestWorkbenchEndToEnd : public QObject {
     QVERIFY(report.size() > 50000);
     QVERIFY(!window.compareWith(dir.filePath(QStringLiteral("missing.json"))));
 
+    // The Noise tab: the first still period's Allan deviation, beside the spec's ARW.
+    QVERIFY(window.noisePanel().plot(0).curve(0).size() > 10);
+    QVERIFY(window.noisePanel().plot(1).curve(2).size() > 10);
+    QVERIFY2(window.noisePanel().summary().contains(QStringLiteral("The first still period")),
+             qPrintable(window.noisePanel().summary()));
+
     // The calibration in another software's files (each format's contents:
     // test_calibration_export): the dialog offers all four, and the C header holds the
     // session's gyro bias to the last digit.

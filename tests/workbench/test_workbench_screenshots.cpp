@@ -248,6 +248,10 @@ class TestWorkbenchScreenshots : public QObject {
     window.showResultTab(0);
     QTest::qWait(200);
     save(window, prefix + QStringLiteral("6-observability.png"));
+    window.showResultTab(4);
+    QTest::qWait(200);
+    save(window, prefix + QStringLiteral("7-noise.png"));
+    QVERIFY(window.noisePanel().plot(0).curve(0).size() > 10);
   }
 
   void extraTurnsOffered() {

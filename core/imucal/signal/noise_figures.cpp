@@ -272,4 +272,10 @@ NoiseReport NoiseAnalyzer::finish() {
   return report;
 }
 
+NoiseReport noiseOfSamples(const std::vector<ImuSample>& samples, std::size_t first, std::size_t end) {
+  NoiseAnalyzer analyzer;
+  for (std::size_t k = first; k < end; ++k) analyzer.push(samples[k]);
+  return analyzer.finish();
+}
+
 }  // namespace imucal

@@ -122,4 +122,7 @@ class NoiseAnalyzer {
   long long gaps_ = 0;
 };
 
+/// The noise of samples [first, end) of a series (a NoiseAnalyzer fed them).
+NoiseReport noiseOfSamples(const std::vector<ImuSample>& samples, std::size_t first, std::size_t end);
+
 }  // namespace imucal
