@@ -601,23 +601,23 @@
     <name>imucal::widgets::AllanPlot</name>
     <message>
         <source>Gyro</source>
-        <translation type="unfinished"></translation>
+        <translation>陀螺仪</translation>
     </message>
     <message>
         <source>Accelerometer</source>
-        <translation type="unfinished">加速度计</translation>
+        <translation>加速度计</translation>
     </message>
     <message>
         <source>Cluster time τ (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>簇时间 τ (s)</translation>
     </message>
     <message>
         <source>Allan deviation (deg/h)</source>
-        <translation type="unfinished"></translation>
+        <translation>Allan 偏差 (deg/h)</translation>
     </message>
     <message>
         <source>Allan deviation (µg)</source>
-        <translation type="unfinished"></translation>
+        <translation>Allan 偏差 (µg)</translation>
     </message>
 </context>
 <context>
@@ -1800,18 +1800,18 @@ off: the spec&apos;s ARW and VRW as given.</source>
     </message>
     <message>
         <source>Noise</source>
-        <translation type="unfinished"></translation>
+        <translation>噪声</translation>
     </message>
 </context>
 <context>
     <name>imucal::workbench::NoisePanel</name>
     <message>
         <source>The first still period, %1-%2 s (%3 samples): ARW %4 deg/√h (the spec&apos;s %5), VRW %6 µg/√Hz (the spec&apos;s %7), RMS over the axes at 1 s. Dashed: the lines the figures are read from; dotted: upper bounds (imucal noise, README).</source>
-        <translation type="unfinished"></translation>
+        <translation>第一个静止段 %1-%2 s（%3 个样本）：ARW %4 deg/√h（规格为 %5），VRW %6 µg/√Hz（规格为 %7），三轴在 1 s 处的均方根。虚线：读取各指标所用的直线；点线：上界（imucal noise，见 README）。</translation>
     </message>
     <message>
         <source>The noise of the first still period shows here once a session has a result.</source>
-        <translation type="unfinished"></translation>
+        <translation>会话得到结果后，这里显示第一个静止段的噪声。</translation>
     </message>
 </context>
 <context>
