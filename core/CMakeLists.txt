@@ -63,6 +63,7 @@ add_library(imucal_io STATIC
   imucal/io/input_limits.cpp
   imucal/io/line_reader.cpp
   imucal/io/imu_log_csv.cpp
+  imucal/io/imu_log_checks.cpp
   imucal/io/spec_limits.cpp
   imucal/io/sensor_spec_json.cpp
   imucal/io/terms_json.cpp

@@ -345,6 +345,66 @@ class TestImuLogCsv : public QObject {
              Eigen::Vector3d(0.0, -500 * units::kMilliG, 1000 * units::kMilliG));
   }
 
+  void readsMotionCalRawRecords() {
+    // An Arduino sketch for MotionCal: no header, "Raw:" records of whole counts
+    // (accelerometer, gyro, magnetometer), its other records between them.
+    SensorSpec spec = SensorSpec::defaults();
+    spec.sampleRate = 50.0;
+    spec.raw.gyroScale = Eigen::Vector3d::Constant(units::kDegPerSecond / 16.0);
+    spec.raw.accelScale = Eigen::Vector3d::Constant(units::kG / 8192.0);
+    const QByteArray content = "# from a serial monitor\nRaw:0,0,8192,16,-32,0,-312,45,870\n"
+                               "Uni:0.00,0.00,9.81,0.0175,-0.0349,0.0000,-31.2,4.5,87.0\n"
+                               "Raw: 1, -1 ,8190,0,0,48,-311,44,871\n";
+    const ImuLog log = readImuLog(dir_.write(QStringLiteral("motioncal.txt"), content), spec);
+    QCOMPARE(log.samples.size(), std::size_t{2});
+    QCOMPARE(log.samples[1].t, 0.02);
+    QCOMPARE(log.samples[0].accel, Eigen::Vector3d(0.0, 0.0, units::kG));
+    QCOMPARE(log.samples[0].gyro, Eigen::Vector3d(units::kDegPerSecond, -2.0 * units::kDegPerSecond, 0.0));
+    QCOMPARE(log.samples[1].accel.y(), -units::kG / 8192.0);
+    QCOMPARE(log.samples[1].gyro.z(), 3.0 * units::kDegPerSecond);
+    QCOMPARE(log.sampleRate, 50.0);
+    QCOMPARE(warningsText(log), QStringLiteral("line 3: 1 record other than \"Raw:\" skipped (the first on this line)"));
+  }
+
+  void readsHeaderlessLinesInTheSpecsColumns_data() {
+    QTest::addColumn<QByteArray>("content");
+    QTest::newRow("commas") << QByteArray("0,-10,4100,160,0,0\n-2,-12,4090,150,1,0\n");
+    QTest::newRow("spaces and tabs") << QByteArray("  0 -10   4100\t160 0 0\n-2\t-12 4090 150 1 0  \n");
+  }
+
+  void readsHeaderlessLinesInTheSpecsColumns() {
+    QFETCH(QByteArray, content);
+    SensorSpec spec = SensorSpec::defaults();
+    spec.log.header = "ax_counts,ay_counts,az_counts,gx_counts,gy_counts,gz_counts";
+    spec.log.timeFromRows = true;
+    spec.raw.gyroScale = Eigen::Vector3d::Constant(0.01 * units::kDegPerSecond);
+    spec.raw.accelScale = Eigen::Vector3d::Constant(units::kG / 4096.0);
+    const ImuLog log = readImuLog(dir_.write(QStringLiteral("headerless.txt"), content), spec);
+    QCOMPARE(log.samples.size(), std::size_t{2});
+    QCOMPARE(log.samples[1].t, 0.01);
+    QCOMPARE(log.samples[0].gyro.x(), 160 * 0.01 * units::kDegPerSecond);
+    QCOMPARE(log.samples[1].accel, Eigen::Vector3d(-2.0, -12.0, 4090.0) * (units::kG / 4096.0));
+    QVERIFY(log.warnings.empty());
+  }
+
+  void rejectsRawRecordsAndHeaderlessLinesThatDoNotFit() {
+    SensorSpec spec = SensorSpec::defaults();
+    IMUCAL_VERIFY_INPUT_ERROR(readImuLog(dir_.write(QStringLiteral("raw-no-scale.txt"), "\nRaw:0,0,8192,16,-32,0,1,2,3\n"), spec),
+                              2, "ax_counts", "a column in counts needs raw.accel_mg_per_count (for axis x) in the spec");
+    spec.raw.gyroScale = Eigen::Vector3d::Constant(units::kDegPerSecond / 16.0);
+    spec.raw.accelScale = Eigen::Vector3d::Constant(units::kG / 8192.0);
+    IMUCAL_VERIFY_INPUT_ERROR(
+        readImuLog(dir_.write(QStringLiteral("raw-short.txt"), "Raw:0,0,8192,16,-32,0,1,2,3\nRaw:0,0,8192,16,-32,0\n"), spec),
+        2, "", "wrong number of fields: 6, a \"Raw:\" record has 9 (ax, ay, az, gx, gy, gz, mx, my, mz)");
+    spec.log.header = "t_ms,gx_counts,gy_counts,gz_counts,ax_counts,ay_counts,az_counts";
+    IMUCAL_VERIFY_INPUT_ERROR(
+        readImuLog(dir_.write(QStringLiteral("headerless-short.txt"), "0 1 2 3 4 5 8192\n10 1 2 3 4 5\n"), spec), 2, "",
+        "wrong number of fields: 6, the spec's log.header has 7");
+    spec.log.header = "gx_counts,gy_counts,gz_counts,ax_counts,ay_counts,az_counts";
+    IMUCAL_VERIFY_INPUT_ERROR(readImuLog(dir_.write(QStringLiteral("headerless-no-time.txt"), "1 2 3 4 5 8192\n"), spec), 0,
+                              "log.header", "missing time column (t_s, t_ms, t_us or sample)");
+  }
+
   void refusesCountsScaledToMetresPerSecondSquared() {
     // A raw scale ten times too large (m/s^2 per count taken for mg per count): the
     // norm is 10 g, which the log would be written back as and then refused.

@@ -43,17 +43,25 @@ void LogLineParser::readHeader(std::string_view line) {
   if (held_) ++garbled_;  // a row held before a header is never confirmed
   held_.reset();
   try {
-    layout_ = io::parseLogHeader(line, spec_, kStreamName, lineNumber_);
-    headerProblem_.clear();
-    firstCount_.reset();
-    rows_ = 0;
-    rebaseNext_ = lastTime_.has_value();
+    beginLayout(io::parseLogHeader(line, spec_, kStreamName, lineNumber_));
   } catch (const io::InputError& error) {
-    // No row is read with a layout that a new header replaced, even one that does not read.
-    layout_.reset();
-    headerProblem_ = error.field().empty() ? error.reason() : error.field() + ": " + error.reason();
-    ++garbled_;
+    rejectLayout(error);
   }
+}
+
+void LogLineParser::rejectLayout(const io::InputError& error) {
+  // No row is read with a layout that a new header replaced, even one that does not read.
+  layout_.reset();
+  headerProblem_ = error.field().empty() ? error.reason() : error.field() + ": " + error.reason();
+  ++garbled_;
+}
+
+void LogLineParser::beginLayout(io::LogLayout layout) {
+  layout_ = std::move(layout);
+  headerProblem_.clear();
+  firstCount_.reset();
+  rows_ = 0;
+  rebaseNext_ = lastTime_.has_value();
 }
 
 std::optional<LogLineParser::Row> LogLineParser::readRow(std::string_view line) {
@@ -79,9 +87,20 @@ void LogLineParser::parse(std::string_view line, std::vector<ImuSample>& out) {
   line = trimmed(line);
   if (line.empty() || line.front() == '#') return;
   if (!hasHeader()) {
-    readHeader(line);
-    return;
+    std::optional<io::LogLayout> headerless;
+    try {
+      headerless = io::headerlessLayout(line, spec_, kStreamName, lineNumber_);
+    } catch (const io::InputError& error) {
+      rejectLayout(error);
+      return;
+    }
+    if (!headerless) {
+      readHeader(line);
+      return;
+    }
+    beginLayout(std::move(*headerless));
   }
+  if (io::isOtherRecord(*layout_, line)) return;  // a MotionCal sketch's "Uni:..." beside its "Raw:..."
   if (std::optional<Row> row = readRow(line)) {
     take(*row, out);
     return;

@@ -2,7 +2,9 @@
 // Reads an IMU log one line at a time, as a serial stream delivers it (DESIGN.md
 // sections 9, 11): `#` comments, then the header, then samples, in the log CSV form of
 // imu_log_csv.h (the same header and row parsing as the file reader: any time unit or
-// a sample counter at the spec's rate, raw counts, the spec's log.columns). A line that
+// a sample counter at the spec's rate, raw counts, the spec's log.columns; a stream
+// without a header, in the spec's log.header or MotionCal's "Raw:" records, the
+// sketch's other records skipped: io::headerlessLayout). A line that
 // does not read as a sample (wrong number of fields, text in a number, not finite,
 // time not after the last one) is counted as garbled and skipped; a gap in the time
 // stamps counts the samples missing from it (garbled lines included), so a stream that
@@ -25,6 +27,7 @@
 #include <vector>
 
 #include "imucal/io/imu_log_csv.h"
+#include "imucal/io/input_error.h"
 #include "imucal/model/imu_sample.h"
 #include "imucal/model/sensor_spec.h"
 
@@ -75,6 +78,10 @@ class LogLineParser {
   };
 
   void readHeader(std::string_view line);
+  /// Rows from here on are read with `layout`, a new segment where rows came before.
+  void beginLayout(io::LogLayout layout);
+  /// A header, or the "Raw:" records' layout, that does not read: no rows until one does.
+  void rejectLayout(const io::InputError& error);
   /// The row of a data line in the current layout; nothing when it is garbled.
   std::optional<Row> readRow(std::string_view line);
   void take(Row row, std::vector<ImuSample>& out);

@@ -6,7 +6,8 @@
 // shows must be what was injected); a unit that restarts with another header and resets
 // its clock (every sample in its own units, the folder replays to the same result); a
 // port that goes away (the partial result); a stall, rejected lines and a long line in
-// the status bar.
+// the status bar; MotionCal's "Raw:" records and headerless lines in the parser, and a
+// session of "Raw:" records that calibrates as its equivalent CSV does.
 #include <QTemporaryDir>
 #include <QSignalSpy>
 #include <QTimer>
@@ -19,6 +20,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include "imucal/io/imu_log_csv.h"
 #include "imucal/sim/imu_simulator.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/model/units.h"
@@ -155,6 +157,25 @@ class Feeder {
   QTimer timer_;
 };
 
+/// MotionCal's scales: 16 counts per deg/s, 8192 per g (raw.gyro_deg_s_per_count
+/// 0.0625, raw.accel_mg_per_count 0.1220703125).
+void setMotionCalScales(SensorSpec& spec) {
+  spec.raw.gyroScale = Eigen::Vector3d::Constant(units::kDeg / 16.0);
+  spec.raw.accelScale = Eigen::Vector3d::Constant(units::kG / 8192.0);
+}
+
+/// The whole counts nearest to a sample, in the order of a "Raw:" record (accelerometer
+/// first), the magnetometer after them.
+std::string rawRecord(const ImuSample& s, const SensorSpec& spec) {
+  char line[256];
+  const auto counts = [](double value, double scale) { return static_cast<long>(std::lround(value / scale)); };
+  std::snprintf(line, sizeof line, "Raw:%ld,%ld,%ld,%ld,%ld,%ld,-312,45,870\n", counts(s.accel.x(), spec.raw.accelScale.x()),
+                counts(s.accel.y(), spec.raw.accelScale.y()), counts(s.accel.z(), spec.raw.accelScale.z()),
+                counts(s.gyro.x(), spec.raw.gyroScale.x()), counts(s.gyro.y(), spec.raw.gyroScale.y()),
+                counts(s.gyro.z(), spec.raw.gyroScale.z()));
+  return line;
+}
+
 /// The samples one line completes.
 std::vector<ImuSample> parsed(LogLineParser& parser, std::string_view line) {
   std::vector<ImuSample> out;
@@ -224,6 +245,55 @@ class TestSerialSource : public QObject {
     QCOMPARE(parser.garbledLines(), 1LL);
     QVERIFY(parsed(parser, "t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g").empty());  // a later one is taken
     QVERIFY(parser.hasHeader() && parser.headerProblem().empty());
+  }
+
+  void parserReadsRawRecords() {
+    // MotionCal's records: counts in the order ax..az, gx..gz, then the magnetometer
+    // (ignored), no time (rows at the spec's rate); the sketch's "Uni:" records skipped.
+    SensorSpec spec;
+    spec.sampleRate = 100.0;
+    setMotionCalScales(spec);
+    LogLineParser parser(spec);
+    const auto first = parsed(parser, "Raw:0,-8192,0,16,0,-32,100,-200,300\r");
+    QVERIFY2(parser.hasHeader(), parser.headerProblem().c_str());
+    QCOMPARE(first.size(), std::size_t{1});
+    QCOMPARE(first[0].t, 0.0);
+    QCOMPARE(first[0].accel.y(), -units::kG);
+    QCOMPARE(first[0].gyro.x(), units::kDeg);
+    QCOMPARE(first[0].gyro.z(), -2.0 * units::kDeg);
+    QVERIFY(parsed(parser, "Uni:0.00,-9.81,0.00,0.0175,0.0,-0.0349,10.0,-20.0,30.0").empty());
+    QVERIFY(parsed(parser, "Raw:0,-8192,0,16,0,-32").empty());  // a record short
+    const auto next = parsed(parser, "Raw:0,-8192,0,16,0,-32,100,-200,300");
+    QCOMPARE(next.size(), std::size_t{1});
+    QCOMPARE(next[0].t, 0.01);  // numbered rows count the rows that read
+    QCOMPARE(parser.garbledLines(), 1LL);
+  }
+
+  void parserSaysWhatRawRecordsLack() {
+    SensorSpec spec;
+    spec.sampleRate = 100.0;
+    LogLineParser parser(spec);
+    QVERIFY(parsed(parser, "Raw:0,-8192,0,16,0,-32,100,-200,300").empty());
+    QVERIFY(!parser.hasHeader());
+    const QString problem = QString::fromStdString(parser.headerProblem());
+    QVERIFY2(problem.contains(QStringLiteral("raw.accel_mg_per_count")) && problem.contains(QStringLiteral("MotionCal")),
+             qPrintable(problem));
+  }
+
+  void parserReadsHeaderlessLinesInTheSpecsColumns() {
+    // No header: the spec's log.header gives the columns; fields apart by spaces or commas.
+    SensorSpec spec;
+    spec.sampleRate = 100.0;
+    spec.log.header = "t_ms,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g";
+    LogLineParser parser(spec);
+    const auto first = parsed(parser, "  0   1 0 0\t0 0 1");
+    QVERIFY2(parser.hasHeader(), parser.headerProblem().c_str());
+    QCOMPARE(first.size(), std::size_t{1});
+    QCOMPARE(first[0].gyro.x(), units::kDeg);
+    QCOMPARE(first[0].accel.z(), units::kG);
+    QCOMPARE(parsed(parser, "10,0,0,1,0,0,1").size(), std::size_t{1});
+    QVERIFY(parsed(parser, "20 0 0 1 0 0").empty());  // a column short
+    QCOMPARE(parser.garbledLines(), 1LL);
   }
 
   void aNewHeaderIsReadInItsOwnUnits() {
@@ -431,6 +501,72 @@ class TestSerialSource : public QObject {
     QVERIFY(!live.failed);
     const double moved = (again.final.estimate - live.final.estimate).cwiseQuotient(live.final.sigma).cwiseAbs().maxCoeff();
     qInfo("the replay's estimates differ from the live ones by %.3g sigma at most", moved);
+    QVERIFY(moved < 1e-9);
+  }
+
+  void rawRecordsCalibrateAsTheirCsv() {
+    // A MotionCal sketch's stream on the port: "Raw:" records in whole counts with its
+    // "Uni:" records between them, no header and no time. The session's samples must be
+    // those of the equivalent CSV, and its result that of a replay of the CSV.
+    Pty pty;
+    QVERIFY(pty.isOpen());
+    SensorSpec spec = io::readSensorSpec(IMUCAL_SOURCE_DIR "/resources/presets/mems-paper-table1.json");
+    setMotionCalScales(spec);
+    QTemporaryDir dir;
+    SessionController controller;
+    controller.setSessionRoot(dir.path());
+    controller.newSession(spec);
+    QVERIFY(controller.plan());
+    double finalStill = 0.0;
+    const std::vector<ImuSample> samples = operatorLog(spec, *controller.session().plan(), finalStill);
+    std::string text = "MotionCal sketch starting\n";
+    std::vector<ImuSample> counted;  // the samples as the records give them
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const std::string record = rawRecord(samples[k], spec);
+      text += record + "Uni:0.00,0.00,9.81,0.0000,0.0000,0.0000,-31.2,4.5,87.0\n";
+      long a[3], g[3];
+      QCOMPARE(std::sscanf(record.c_str(), "Raw:%ld,%ld,%ld,%ld,%ld,%ld", &a[0], &a[1], &a[2], &g[0], &g[1], &g[2]), 6);
+      ImuSample s;
+      s.t = static_cast<double>(k) / spec.sampleRate;
+      for (int i = 0; i < 3; ++i) {
+        s.accel(i) = static_cast<double>(a[i]) * spec.raw.accelScale(i);
+        s.gyro(i) = static_cast<double>(g[i]) * spec.raw.gyroScale(i);
+      }
+      counted.push_back(s);
+    }
+    const QString csv = dir.filePath(QStringLiteral("equivalent.csv"));
+    io::writeImuLog(csv.toStdString(), counted, {});
+
+    QVERIFY(controller.start(std::make_unique<SerialSource>(pty.name(), 115200, spec), std::nullopt));
+    Feeder feeder(pty, QByteArray::fromStdString(text));
+    feeder.start(std::numeric_limits<qint64>::max());
+    QTRY_COMPARE_WITH_TIMEOUT(controller.session().state(), SessionState::Results, 120000);
+    // The first line, the sketch's greeting, is read as a header that does not read.
+    QCOMPARE(controller.status().counters.garbledLines, 1LL);
+    QCOMPARE(controller.status().counters.samplesLost, 0LL);
+
+    const SavedSession saved = openSessionFolder(controller.folder());
+    const io::ImuLog equivalent = io::readImuLog(csv.toStdString(), spec);
+    QVERIFY(saved.samples.size() > samples.size() / 2 && saved.samples.size() <= equivalent.samples.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < saved.samples.size(); ++k)
+      worst = std::max({worst, std::abs(saved.samples[k].t - equivalent.samples[k].t),
+                        (saved.samples[k].gyro - equivalent.samples[k].gyro).cwiseAbs().maxCoeff(),
+                        (saved.samples[k].accel - equivalent.samples[k].accel).cwiseAbs().maxCoeff()});
+    qInfo("%zu samples from the port; largest difference from the CSV's: %.3g", saved.samples.size(), worst);
+    QVERIFY(worst < 1e-12);
+
+    SessionController replay;
+    replay.setSessionRoot(dir.path());
+    replay.newSession(spec);
+    SampleBatch taken(equivalent.samples.begin(), equivalent.samples.begin() + static_cast<std::ptrdiff_t>(saved.samples.size()));
+    QVERIFY(replay.startReplay(std::move(taken), equivalent.sampleRate, 0.0, QStringLiteral("equivalent.csv"), false));
+    QTRY_VERIFY_WITH_TIMEOUT(replay.result().has_value(), 120000);
+    const CalibrationRun& live = controller.result()->run;
+    const CalibrationRun& fromCsv = replay.result()->run;
+    QVERIFY(!live.failed);
+    const double moved = (fromCsv.final.estimate - live.final.estimate).cwiseQuotient(live.final.sigma).cwiseAbs().maxCoeff();
+    qInfo("the CSV's estimates differ from the \"Raw:\" session's by %.3g sigma at most", moved);
     QVERIFY(moved < 1e-9);
   }
 

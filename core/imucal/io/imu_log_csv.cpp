@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <optional>
 #include <string_view>
 
 #include "imucal/io/atomic_file.h"
+#include "imucal/io/imu_log_checks.h"
 #include "imucal/io/input_error.h"
 #include "imucal/io/input_limits.h"
 #include "imucal/io/line_reader.h"
@@ -20,9 +22,11 @@ namespace {
 // ---------------------------------------------------------------------------------
 // Text helpers
 
+bool isBlankCharacter(char c) { return c == ' ' || c == '\t'; }
+
 std::string_view trimSpaces(std::string_view text) {
-  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
-  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+  while (!text.empty() && isBlankCharacter(text.front())) text.remove_prefix(1);
+  while (!text.empty() && isBlankCharacter(text.back())) text.remove_suffix(1);
   return text;
 }
 
@@ -36,27 +40,40 @@ std::string_view splitOff(std::string_view& rest, char separator, bool& more) {
   return part;
 }
 
+/// How the fields of a row are separated: by commas, or (a headerless log's line
+/// without a comma) by runs of spaces and tabs.
+enum class Separator { Comma, Blanks };
+
+Separator separatorOf(const LogLayout& layout, std::string_view line) {
+  const bool headerless = layout.source != LogHeaderSource::File;
+  return headerless && line.find(',') == std::string_view::npos ? Separator::Blanks : Separator::Comma;
+}
+
+/// Splits off the next field of a line trimmed of spaces (splitOff for commas).
+std::string_view nextField(std::string_view& rest, Separator separator, bool& more) {
+  if (separator == Separator::Comma) return splitOff(rest, ',', more);
+  const std::size_t end = rest.find_first_of(" \t");
+  more = end != std::string_view::npos;
+  const std::string_view field = rest.substr(0, end);
+  rest.remove_prefix(more ? end : rest.size());
+  while (!rest.empty() && isBlankCharacter(rest.front())) rest.remove_prefix(1);
+  return field;
+}
+
+std::size_t fieldCount(std::string_view line, Separator separator) {
+  if (separator == Separator::Comma) return static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+  std::size_t count = 0;
+  for (bool more = true; more; ++count) nextField(line, separator, more);
+  return count;
+}
+
+bool isRawRecord(std::string_view line) { return line.substr(0, kRawRecordPrefix.size()) == kRawRecordPrefix; }
+
 /// Appends the shortest text that reads back as the same double.
 void appendNumber(std::string& out, double value) {
   std::array<char, 32> buffer{};
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   out.append(buffer.data(), result.ptr);
-}
-
-std::string shortest(double value) {
-  std::string text;
-  appendNumber(text, value);
-  return text;
-}
-
-/// A value for people: `digits` significant digits (without the rounding noise of a
-/// computed value), or with `fixed`, digits after the point.
-std::string formatted(double value, int digits, bool fixed = false) {
-  std::array<char, 32> buffer{};
-  const auto format = fixed ? std::chars_format::fixed : std::chars_format::general;
-  const auto result =
-      std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, format, digits);
-  return std::string(buffer.data(), result.ptr);
 }
 
 /// "a, b or c"
@@ -67,17 +84,6 @@ std::string orList(const std::vector<std::string>& items) {
     list += items[i];
   }
   return list;
-}
-
-double median(std::vector<double> values) {
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
-
-/// "1 sample", "3 samples", "1e+17 samples"
-std::string countOf(double count, const std::string& noun) {
-  return formatted(count, 15) + " " + noun + (count == 1.0 ? "" : "s");
 }
 
 /// Why `field` is not a number, for the error message.
@@ -287,13 +293,13 @@ class HeaderParser {
   LogLayout layout_;
 };
 
-/// The largest magnitude of a column's values in SI (a counter's as written), and its unit.
-std::pair<double, std::string_view> limitOf(Quantity quantity) {
-  switch (quantity) {
-    case Quantity::Gyro: return {limits::kGyroRadPerSecond, "rad/s"};
-    case Quantity::Accel: return {limits::kAccelMetrePerSecond2, "m/s^2"};
-    case Quantity::Counter: return {limits::kLogTimeSeconds, "samples"};
-    default: return {limits::kLogTimeSeconds, "s"};
+/// "the header has 7", for a row with another number of fields.
+std::string fieldsExpected(const LogLayout& layout) {
+  const std::string count = std::to_string(layout.columns.size());
+  switch (layout.source) {
+    case LogHeaderSource::Spec: return "the spec's log.header has " + count;
+    case LogHeaderSource::RawRecords: return "a \"Raw:\" record has " + count + " (ax, ay, az, gx, gy, gz, mx, my, mz)";
+    default: return "the header has " + count;
   }
 }
 
@@ -306,7 +312,7 @@ double numberIn(std::string_view field, const Column& c, const std::string& path
   if (c.quantity == Quantity::Counter && std::floor(*value) != *value)
     throw InputError(path, line, c.name, "a sample counter must be a whole number");
   const double si = (*value - c.offset) * c.scale;
-  const auto [limit, unit] = limitOf(c.quantity);
+  const auto [limit, unit] = valueLimit(c.quantity);
   if (!(std::abs(si) <= limit))  // also where the conversion overflows to infinity
     throw InputError(path, line, c.name,
                      "out of range: '" + text + "': the value " + limits::between(-limit, limit, unit));
@@ -315,11 +321,6 @@ double numberIn(std::string_view field, const Column& c, const std::string& path
 
 // ---------------------------------------------------------------------------------
 // Whole files: rows in order, and checks over all of them
-
-constexpr double kGapFactor = 1.5;  ///< a step longer than this many median steps is a gap
-constexpr std::size_t kMaxGapWarnings = 10;
-constexpr double kSaturationFraction = 0.999;
-constexpr double kUnitCheckSeconds = 1.0;
 
 class LogReader {
  public:
@@ -340,12 +341,19 @@ class LogReader {
       throw InputError(
           path_, 0, "",
           sawComment ? "no header: the file holds only comments" : "empty file: no header");
-    layout_ = parseLogHeader(line.text, spec_, path_, line.number);
+    if (std::optional<LogLayout> headerless = headerlessLayout(line.text, spec_, path_, line.number)) {
+      layout_ = std::move(*headerless);
+      readRow(line);
+    } else {
+      layout_ = parseLogHeader(line.text, spec_, path_, line.number);
+      warnIgnoredColumns();
+    }
     log_.units = layout_.units();  // counts are written back in the units of the raw scale
-    warnIgnoredColumns();
     while (lines.next(line)) {
       if (isComment(line.text))
         addComment(line);
+      else if (isOtherRecord(layout_, line.text))
+        skipRecord(line);
       else if (!isBlank(line.text))
         readRow(line);
     }
@@ -353,9 +361,8 @@ class LogReader {
       throw InputError(path_, layout_.headerLine, "", "no samples after the header");
     finishTimes();
     checkAccelerometerUnit();
-    warnGaps();
-    warnSaturation(&ImuSample::gyro, spec_.gyro.range, "gyro", units::kDegPerSecond, "deg/s");
-    warnSaturation(&ImuSample::accel, spec_.accel.range, "accelerometer", units::kG, "g");
+    warnSkippedRecords();
+    warnGapsAndSaturation(log_, places_, spec_);
     return std::move(log_);
   }
 
@@ -364,6 +371,16 @@ class LogReader {
 
   void warn(int line, const std::string& text) {
     log_.warnings.push_back("line " + std::to_string(line) + ": " + text);
+  }
+
+  void skipRecord(const TextLine& line) {
+    if (skippedRecords_++ == 0) firstSkippedLine_ = line.number;
+  }
+
+  void warnSkippedRecords() {
+    if (skippedRecords_ == 0) return;
+    warn(firstSkippedLine_, std::to_string(skippedRecords_) + " record" + (skippedRecords_ == 1 ? "" : "s") +
+                                " other than \"Raw:\" skipped (the first on this line)");
   }
 
   void warnIgnoredColumns() {
@@ -400,7 +417,7 @@ class LogReader {
     if (log_.samples.empty()) reserveRows(line.text.size() + 1);
     requireInOrder(sample.t, line.number);
     log_.samples.push_back(sample);
-    lines_.push_back(line.number);
+    places_.numbers.push_back(line.number);
   }
 
   /// Room for as many rows as the file holds if all were as long as the first, so that
@@ -408,34 +425,23 @@ class LogReader {
   void reserveRows(std::size_t firstRowBytes) {
     const std::size_t rows = fileSize_ / firstRowBytes + 1;
     log_.samples.reserve(rows);
-    lines_.reserve(rows);
+    places_.numbers.reserve(rows);
   }
 
   /// Times (or counter values) must increase from row to row.
   void requireInOrder(double time, int line) const {
-    if (log_.samples.empty() || time > log_.samples.back().t) return;
-    const bool counter = layout_.counter();
-    const std::string what = counter ? "sample counter" : "timestamp";
-    const std::string unit = counter ? "" : " s";
-    const std::string previousLine = " on line " + std::to_string(lines_.back());
-    const std::string reason =
-        time == log_.samples.back().t
-            ? "repeated " + what + ": " + shortest(time) + unit + " as" + previousLine
-            : what + " goes backward: " + shortest(time) + unit + " after " +
-                  shortest(log_.samples.back().t) + unit + previousLine;
-    throw InputError(path_, line, layout_.timeColumn().name, reason);
+    if (log_.samples.empty()) return;
+    const std::string problem =
+        orderProblem(time, log_.samples.back().t, places_.of(log_.samples.size() - 1), layout_.counter());
+    if (!problem.empty()) throw InputError(path_, line, layout_.timeColumn().name, problem);
   }
 
   /// A counter becomes time from the first sample at the spec's rate.
   void finishTimes() {
     if (!layout_.counter()) {
-      const std::vector<double> steps = timeSteps();
-      log_.sampleRate = steps.empty() ? spec_.sampleRate : 1.0 / median(steps);
-      if (!(log_.sampleRate <= limits::kLogSampleRateHz))
-        throw InputError(path_, layout_.headerLine, layout_.timeColumn().name,
-                         "the median time step is " + formatted(1.0 / log_.sampleRate, 6) +
-                             " s: a sample rate above the limit of " +
-                             formatted(limits::kLogSampleRateHz, 6) + " Hz");
+      log_.sampleRate = rateFromSteps(log_.samples, spec_.sampleRate);
+      const std::string problem = rateProblem(log_.sampleRate);
+      if (!problem.empty()) throw InputError(path_, layout_.headerLine, layout_.timeColumn().name, problem);
       return;
     }
     log_.sampleRate = spec_.sampleRate;
@@ -443,92 +449,28 @@ class LogReader {
     for (ImuSample& s : log_.samples) s.t = (s.t - first) / spec_.sampleRate;
   }
 
-  std::vector<double> timeSteps() const {
-    std::vector<double> steps;
-    steps.reserve(log_.samples.size());
-    for (std::size_t i = 1; i < log_.samples.size(); ++i)
-      steps.push_back(log_.samples[i].t - log_.samples[i - 1].t);
-    return steps;
-  }
-
   /// Rejects a gravity norm that contradicts the declared unit (a log in g whose header
-  /// says m_s2, or the converse), from the median norm of the first second. Counts are
-  /// held to g, the unit they are written back in: a norm of about 10 g means a raw
-  /// scale that gives m/s^2 where it should give g.
+  /// says m_s2, or the converse); counts are held to g, the unit they are written back in.
   void checkAccelerometerUnit() const {
     const Column& x = column(layout_.accel[0]);
     for (const int index : layout_.accel)
       if (column(index).unit != x.unit) return;
-    const bool counts = x.unit == kCounts;
-    std::vector<double> norms;
-    for (const ImuSample& s : log_.samples) {
-      if (s.t - log_.samples.front().t >= kUnitCheckSeconds && !norms.empty()) break;
-      norms.push_back(s.accel.norm() / (counts ? units::kG : x.scale));
-    }
-    const double norm = median(norms);
-    if (counts) {
-      if (norm >= 5.0 && norm <= 20.0)
-        throw InputError(path_, layout_.headerLine, x.name,
-                         "accelerometer norm is about " + formatted(norm, 1, true) +
-                             " g with raw.accel_mg_per_count: the scale gives m/s^2 where it should give g");
-      return;
-    }
-    const bool looksLikeG = x.unit == "m_s2" && norm >= 0.5 && norm <= 2.0;
-    const bool looksLikeMs2 = x.unit == "g" && norm >= 5.0 && norm <= 20.0;
-    if (!looksLikeG && !looksLikeMs2) return;
-    throw InputError(path_, layout_.headerLine, x.name,
-                     "accelerometer norm is about " + formatted(norm, 1, true) + ": column " +
-                         x.name +
-                         (looksLikeG ? " says m/s^2 but the values look like g"
-                                     : " says g but the values look like m/s^2"));
+    const std::string problem = accelUnitProblem(log_.samples, x.unit, "column " + x.name);
+    if (!problem.empty()) throw InputError(path_, layoutLine(), x.name, problem);
   }
 
-  /// A warning per gap, the first kMaxGapWarnings of them, then one for the rest.
-  void warnGaps() {
-    const double step = 1.0 / log_.sampleRate;
-    std::size_t gaps = 0;
-    double missing = 0.0;  // a count that may exceed every integer type
-    int firstUnlistedLine = 0;
-    for (std::size_t i = 1; i < log_.samples.size(); ++i) {
-      const double dt = log_.samples[i].t - log_.samples[i - 1].t;
-      if (dt <= kGapFactor * step) continue;
-      const double samples = std::max(1.0, std::round(dt / step) - 1.0);
-      missing += samples;
-      if (++gaps <= kMaxGapWarnings)
-        warn(lines_[i],
-             "gap of " + countOf(samples, "sample") + " (" + formatted(dt - step, 6) + " s)");
-      else if (gaps == kMaxGapWarnings + 1)
-        firstUnlistedLine = lines_[i];
-    }
-    if (gaps > kMaxGapWarnings)
-      warn(firstUnlistedLine, countOf(double(gaps - kMaxGapWarnings), "more gap") +
-                                  " not listed, the first on this line; " +
-                                  countOf(missing, "sample") + " missing in all");
-  }
-
-  /// One warning per sensor for the samples at its range (spec range 0: unknown).
-  void warnSaturation(Eigen::Vector3d ImuSample::*sensor, double range, const std::string& name,
-                      double unitToSi, const std::string& unit) {
-    if (range <= 0.0) return;
-    std::size_t count = 0;
-    int firstLine = 0;
-    for (std::size_t i = 0; i < log_.samples.size(); ++i) {
-      if ((log_.samples[i].*sensor).cwiseAbs().maxCoeff() < kSaturationFraction * range) continue;
-      if (count++ == 0) firstLine = lines_[i];
-    }
-    if (count > 0)
-      warn(firstLine, countOf(double(count), name + " sample") + " at or beyond 99.9 % of the range of " +
-                          formatted(range / unitToSi, 6) + " " + unit +
-                          " (the first on this line)");
-  }
+  /// The header's line, or where the log has none, its first row's.
+  int layoutLine() const { return layout_.headerLine > 0 ? layout_.headerLine : places_.numbers.front(); }
 
   const std::string& path_;
   const SensorSpec& spec_;
   LogLayout layout_;
   ImuLog log_;
-  std::vector<int> lines_;  ///< the file line of each sample
+  LogPlaces places_{"line", "on this line", {}};  ///< the file line of each sample
   std::size_t fileSize_ = 0;
   std::size_t commentBytes_ = 0;
+  int skippedRecords_ = 0;
+  int firstSkippedLine_ = 0;
 };
 
 /// One "# " line per line of each comment.
@@ -566,21 +508,26 @@ LogLayout parseLogHeader(std::string_view line, const SensorSpec& spec, const st
 
 ImuSample parseLogRow(const LogLayout& layout, std::string_view line, const std::string& file,
                       int lineNumber, bool endsFile) {
+  if (layout.source != LogHeaderSource::File) {
+    line = trimSpaces(line);
+    if (isRawRecord(line)) line = trimSpaces(line.substr(kRawRecordPrefix.size()));
+  }
+  const Separator separator = separatorOf(layout, line);
   const std::size_t expected = layout.columns.size();
-  const auto fields = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+  const std::size_t fields = fieldCount(line, separator);
   if (fields != expected) {
     const std::string found = std::to_string(fields);
     throw InputError(file, lineNumber, "",
                      endsFile && fields < expected
                          ? "truncated line: file ends after " + found + " of " + std::to_string(expected) +
                                " fields"
-                         : "wrong number of fields: " + found + ", the header has " + std::to_string(expected));
+                         : "wrong number of fields: " + found + ", " + fieldsExpected(layout));
   }
   ImuSample sample;
   std::string_view rest = line;
   bool more = true;
   for (const LogColumn& c : layout.columns) {
-    const std::string_view field = splitOff(rest, ',', more);
+    const std::string_view field = nextField(rest, separator, more);
     if (c.quantity == LogQuantity::Ignored) continue;
     const double value = numberIn(field, c, file, lineNumber);
     if (c.quantity == LogQuantity::Gyro) sample.gyro(c.axis) = value;
@@ -588,6 +535,46 @@ ImuSample parseLogRow(const LogLayout& layout, std::string_view line, const std:
     if (c.quantity == LogQuantity::Time || c.quantity == LogQuantity::Counter) sample.t = value;
   }
   return sample;
+}
+
+std::optional<LogLayout> headerlessLayout(std::string_view firstLine, const SensorSpec& spec,
+                                          const std::string& file, int lineNumber) {
+  std::optional<LogLayout> layout;
+  if (!spec.log.header.empty()) {
+    try {
+      layout = parseLogHeader(spec.log.header, spec, file, 0);
+    } catch (const InputError& e) {
+      throw InputError(file, 0, "log.header", (e.field().empty() ? "" : e.field() + ": ") + e.reason());
+    }
+    layout->source = LogHeaderSource::Spec;
+    return layout;
+  }
+  if (!isRawRecord(trimSpaces(firstLine))) return std::nullopt;
+  SensorSpec records = spec;  // MotionCal's columns and rows, whatever the spec's log section says
+  records.log = {};
+  records.log.timeFromRows = true;
+  try {
+    layout = parseLogHeader(kRawRecordHeader, records, file, lineNumber);
+  } catch (const InputError& e) {
+    throw InputError(file, lineNumber, e.field(),
+                     e.reason() + " (\"Raw:\" records are counts; a sketch written for MotionCal prints 16 per deg/s "
+                                  "and 8192 per g: raw.gyro_deg_s_per_count 0.0625, raw.accel_mg_per_count "
+                                  "0.1220703125)");
+  }
+  layout->headerLine = 0;
+  layout->source = LogHeaderSource::RawRecords;
+  return layout;
+}
+
+bool isOtherRecord(const LogLayout& layout, std::string_view line) {
+  line = trimSpaces(line);
+  if (layout.source != LogHeaderSource::RawRecords || isRawRecord(line) || line.empty() ||
+      !std::isalpha(static_cast<unsigned char>(line.front())))
+    return false;
+  const std::size_t colon = line.find(':');
+  if (colon == std::string_view::npos) return false;
+  const std::string_view name = line.substr(0, colon);
+  return std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; });
 }
 
 ImuLog readImuLog(const std::string& path, const SensorSpec& spec) {

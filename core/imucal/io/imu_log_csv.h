@@ -12,8 +12,19 @@
 // software's column names are mapped to these by the spec's "log.columns". Columns
 // that are none of these are ignored (and listed in the warnings). The spec's
 // "log.preamble_lines" first lines (a logger's metadata, "Fs,100") are kept as comments.
+//
+// Logs without a header line (an Arduino sketch's output):
+// - where the spec has "log.header" (the column names in order, as a header would
+//   give them), every line that is no comment is a row;
+// - else where the first such line is a MotionCal record "Raw:ax,ay,az,gx,gy,gz,mx,my,mz",
+//   the rows are those records: whole counts (the spec's raw scale), no time column
+//   (row k at k / sample_rate_hz), the magnetometer read and ignored; the sketch's
+//   other records ("Uni:...", "Cal1:...") are skipped.
+// Their fields are separated by commas, or on a line without a comma by spaces and
+// tabs; a "Raw:" before a row is dropped.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,10 +57,18 @@ struct LogColumn {
   double scale = 1.0;
 };
 
+/// Where the columns of a log come from.
+enum class LogHeaderSource {
+  File,        ///< its header line
+  Spec,        ///< the spec's log.header: no header line
+  RawRecords,  ///< MotionCal's "Raw:" records (kRawRecordHeader): no header line
+};
+
 /// The columns a header names, with the index of each one a sample needs.
 struct LogLayout {
   std::vector<LogColumn> columns;
-  int headerLine = 0;
+  LogHeaderSource source = LogHeaderSource::File;
+  int headerLine = 0;  ///< 0 where the log has no header line
   int time = -1;  ///< the time or counter column; -1 when the rows are numbered instead
   /// No time column (the spec's log.time "rows"): each row's t is its number, a counter
   /// at the spec's rate that the reader of the rows keeps.
@@ -82,6 +101,25 @@ LogLayout parseLogHeader(std::string_view line, const SensorSpec& spec, const st
 /// number. The order of times is the caller's to check.
 ImuSample parseLogRow(const LogLayout& layout, std::string_view line, const std::string& file,
                       int lineNumber, bool endsFile = false);
+
+/// The prefix of MotionCal's raw records and the columns they hold (MotionCal's
+/// serial protocol): counts, which the spec's raw scale converts. A sketch written for
+/// MotionCal prints 8192 counts per g and 16 per deg/s.
+inline constexpr std::string_view kRawRecordPrefix = "Raw:";
+inline constexpr std::string_view kRawRecordHeader =
+    "ax_counts,ay_counts,az_counts,gx_counts,gy_counts,gz_counts,mx,my,mz";
+
+/// The layout of a log without a header line, decided by its first line that is no
+/// comment (`lineNumber`): the spec's log.header, or kRawRecordHeader where that line
+/// is a "Raw:" record; nothing where that line is to be read as the header. Throws
+/// InputError (file, line, column) as parseLogHeader does, where the "Raw:" records
+/// need a raw scale that the spec lacks.
+std::optional<LogLayout> headerlessLayout(std::string_view firstLine, const SensorSpec& spec,
+                                          const std::string& file, int lineNumber);
+
+/// Whether `line` is another record of a sketch that prints "Raw:" records ("Uni:...",
+/// "Cal1:...": a name and a colon first), which a reader of `layout` skips.
+bool isOtherRecord(const LogLayout& layout, std::string_view line);
 
 // ---------------------------------------------------------------------------------
 // Whole files

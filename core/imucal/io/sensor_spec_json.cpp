@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "imucal/io/atomic_file.h"
+#include "imucal/io/imu_log_csv.h"
+#include "imucal/io/input_error.h"
 #include "imucal/io/input_limits.h"
 #include "imucal/io/json_source.h"
 #include "imucal/io/spec_limits.h"
@@ -191,6 +193,7 @@ constexpr std::string_view kNameKey = "name";
 constexpr std::string_view kLogSection = "log";
 constexpr std::string_view kColumnsKey = "columns";
 constexpr std::string_view kTimeKey = "time";
+constexpr std::string_view kHeaderKey = "header";
 /// The values of log.time: a time or counter column, or none (rows at the sample rate).
 constexpr std::string_view kTimeFromColumn = "column";
 constexpr std::string_view kTimeFromRows = "rows";
@@ -217,6 +220,7 @@ const std::vector<KeyName>& allKeys() {
     all.push_back({kHandSection, kFixedCentreKey});
     all.push_back({kLogSection, kColumnsKey});
     all.push_back({kLogSection, kTimeKey});
+    all.push_back({kLogSection, kHeaderKey});
     return all;
   }();
   return keys;
@@ -290,6 +294,7 @@ class SpecReader {
     readTime(spec);
     requireValid(spec);
     for (const NumberKey& key : numberKeys()) requireWithinLimits(key, key.field(spec));
+    readLogHeader(spec);
     return spec;
   }
 
@@ -423,6 +428,24 @@ class SpecReader {
     spec.log.timeFromRows = value == QJsonValue(qs(kTimeFromRows));
   }
 
+  /// log.header, read as a log's header is, with the rest of the spec (its raw scale,
+  /// log.time and log.columns).
+  void readLogHeader(SensorSpec& spec) const {
+    const QJsonValue value = valueAt(kLogSection, kHeaderKey);
+    if (value.isUndefined()) return;
+    const auto path = keyPath(kLogSection, kHeaderKey);
+    if (!value.isString())
+      source_.fail(path, "must be the column names of a log without a header line, comma-separated, e.g. "
+                         "\"ax_counts,ay_counts,az_counts,gx_counts,gy_counts,gz_counts\"");
+    spec.log.header = value.toString().toStdString();
+    if (spec.log.header.empty()) return;
+    try {
+      parseLogHeader(spec.log.header, spec, source_.file(), 0);
+    } catch (const InputError& e) {
+      source_.fail(path, (e.field().empty() ? "" : "column " + e.field() + ": ") + e.reason());
+    }
+  }
+
   void readColumns(SensorSpec& spec) const {
     const QJsonValue value = valueAt(kLogSection, kColumnsKey);
     if (value.isUndefined()) return;
@@ -506,6 +529,7 @@ QByteArray sensorSpecToJson(const SensorSpec& spec) {
     columns.insert(QString::fromStdString(theirs), QString::fromStdString(canonical));
   sections[kLogSection].insert(qs(kColumnsKey), columns);
   sections[kLogSection].insert(qs(kTimeKey), qs(spec.log.timeFromRows ? kTimeFromRows : kTimeFromColumn));
+  sections[kLogSection].insert(qs(kHeaderKey), QString::fromStdString(spec.log.header));
   // Inner sections ("plan.target_sigma") sort after their parent: in reverse order
   // each is complete when it goes into its parent.
   for (auto it = sections.rbegin(); it != sections.rend(); ++it) {

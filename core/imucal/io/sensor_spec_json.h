@@ -31,7 +31,10 @@
 //   log:   columns {"their_name": "gx_deg_s", ...},
 //          preamble_lines (lines before the header that are not # comments: a logger's
 //          metadata such as "Fs,100"; kept as comments), time: "column" (default) or
-//          "rows" (no time column: row k at k / sample_rate_hz)
+//          "rows" (no time column: row k at k / sample_rate_hz), header (the column
+//          names of a log without a header line, comma-separated, e.g. for an Arduino's
+//          "ax,ay,az,gx,gy,gz" counts "ax_counts,ay_counts,az_counts,gx_counts,gy_counts,
+//          gz_counts"; "" or absent: the log has its header line; imu_log_csv.h)
 
 #include <QByteArray>
 #include <string>

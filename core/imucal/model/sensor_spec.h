@@ -168,6 +168,10 @@ struct LogFormatSpec {
   ColumnMap columns;          ///< log.columns
   int preambleLines = 0;      ///< log.preamble_lines: lines before the header that are no `#` comments
   bool timeFromRows = false;  ///< log.time "rows": no time column; row k at k / sample_rate_hz
+  /// log.header: the column names of a log that has no header line, comma-separated as
+  /// a header would give them ("ax_counts,ay_counts,az_counts,gx_counts,gy_counts,gz_counts");
+  /// empty: the log's first line that is no comment is its header.
+  std::string header;
 };
 
 struct SensorSpec {
