@@ -24,6 +24,7 @@ include(ImucalPch)      # precompiled headers of the third-party headers
 # No version in find_package: Eigen 5's version file accepts only Eigen 5, and a range
 # (3.3...<6) needs CMake 3.19.
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(SQLite3 REQUIRED)  # ROS 2 bags (.db3, core/imucal/io/ros2_bag.h); Debian: libsqlite3-dev
 if(Eigen3_VERSION VERSION_LESS 3.3)
   message(FATAL_ERROR "imucal needs Eigen 3.3 or later, found ${Eigen3_VERSION} in ${Eigen3_DIR}")
 endif()

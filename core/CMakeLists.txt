@@ -64,6 +64,9 @@ add_library(imucal_io STATIC
   imucal/io/line_reader.cpp
   imucal/io/imu_log_csv.cpp
   imucal/io/imu_log_checks.cpp
+  imucal/io/ros_imu_message.cpp
+  imucal/io/ros2_bag.cpp
+  imucal/io/imu_log_file.cpp
   imucal/io/spec_limits.cpp
   imucal/io/sensor_spec_json.cpp
   imucal/io/terms_json.cpp
@@ -78,6 +81,6 @@ add_library(imucal_io STATIC
   imucal/io/plan_steps_reader.cpp
 )
 target_include_directories(imucal_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(imucal_io PUBLIC imucal_core Qt${QT_VERSION_MAJOR}::Core PRIVATE imucal::common)
+target_link_libraries(imucal_io PUBLIC imucal_core Qt${QT_VERSION_MAJOR}::Core PRIVATE imucal::common SQLite::SQLite3)
 imucal_precompile_headers(imucal_io QTCORE)
 add_library(imucal::io ALIAS imucal_io)

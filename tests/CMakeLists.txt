@@ -61,6 +61,7 @@ imucal_add_test(test_comparison LIBS imucal::core)
 # files
 imucal_add_test(test_atomic_file LIBS imucal::io)
 imucal_add_test(test_imu_log_csv LIBS imucal::io)
+imucal_add_test(test_ros2_bag LIBS imucal::io SQLite::SQLite3)  # writes its own bags
 imucal_add_test(test_sensor_spec_json LIBS imucal::io LABELS json)
 imucal_add_test(test_terms_json LIBS imucal::io LABELS json)
 imucal_add_test(test_plan_json LIBS imucal::io LABELS json)

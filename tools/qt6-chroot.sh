@@ -26,7 +26,7 @@ source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 root=${IMUCAL_QT6_CHROOT:-/var/cache/imucal-ci/sid-qt6}
 mirror=${IMUCAL_DEBIAN_MIRROR:-http://deb.debian.org/debian}
 jobs=$(nproc)
-packages=(cmake ninja-build g++ pkg-config libeigen3-dev qt6-base-dev qt6-serialport-dev qt6-tools-dev
+packages=(cmake ninja-build g++ pkg-config libeigen3-dev libsqlite3-dev qt6-base-dev qt6-serialport-dev qt6-tools-dev
           qt6-l10n-tools qt6-tools-dev-tools qt6-qpa-plugins libqwt-qt6-dev poppler-utils
           fonts-wqy-microhei fonts-dejavu-core)
 ready="$root/.imucal-packages"  # the package list last installed: the chroot is complete

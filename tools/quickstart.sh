@@ -15,7 +15,7 @@ esac
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${IMUCAL_BUILD_DIR:-$source_dir/build}
 
-packages=(cmake ninja-build g++ pkg-config libeigen3-dev qtbase5-dev libqwt-qt5-dev libqt5serialport5-dev
+packages=(cmake ninja-build g++ pkg-config libeigen3-dev libsqlite3-dev qtbase5-dev libqwt-qt5-dev libqt5serialport5-dev
           qttools5-dev qttools5-dev-tools poppler-utils fonts-wqy-microhei ${IMUCAL_EXTRA_PACKAGES:-})
 missing=()
 for p in "${packages[@]}"; do

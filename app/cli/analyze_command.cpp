@@ -45,8 +45,9 @@ int runAnalyze(const QStringList& arguments) {
     addPathOptions(parser);
     parser.addOption({QStringLiteral("log"),
                       QStringLiteral("A recorded log: the path its unit took, from the filter's start (the first "
-                                     "still period of filter.start_still_s)."),
-                      QStringLiteral("LOG.csv")});
+                                     "still period of filter.start_still_s); CSV, or a ROS 2 bag (.db3)."),
+                      QStringLiteral("LOG")});
+    addTopicOption(parser);
     parser.addOption({QStringLiteral("out"), QStringLiteral("The analysis to write (JSON)."), QStringLiteral("A.json")});
     if (!parseCommandLine(parser, arguments, QStringLiteral("imucal analyze"),
                           QStringLiteral("Predicts the observability degree and sigma of the 21 terms (30 with "
@@ -61,7 +62,7 @@ int runAnalyze(const QStringList& arguments) {
           parser.isSet(QStringLiteral("rotations")))
         throw UsageError("give exactly one of --plan, --path, --rotations and --log");
       const std::string logPath = parser.value(QStringLiteral("log")).toStdString();
-      const io::ImuLog log = io::readImuLog(logPath, spec);
+      const io::ImuLog log = readLogOption(parser, logPath, spec);
       printLogWarnings("analyze", logPath, log.warnings);
       LogPath path;
       try {

@@ -64,7 +64,8 @@ int runCalibrate(const QStringList& arguments) {
   return runGuarded("calibrate", [&]() {
     QCommandLineParser parser;
     parser.addOption({QStringLiteral("spec"), QStringLiteral("Sensor spec (JSON)."), QStringLiteral("S.json")});
-    parser.addOption({QStringLiteral("log"), QStringLiteral("IMU log (CSV)."), QStringLiteral("LOG.csv")});
+    parser.addOption({QStringLiteral("log"), QStringLiteral("IMU log: CSV, or a ROS 2 bag (.db3)."), QStringLiteral("LOG")});
+    addTopicOption(parser);
     parser.addOption({QStringLiteral("out"), QStringLiteral("The result to write (JSON)."), QStringLiteral("R.json")});
     parser.addOption({QStringLiteral("truth"),
                       QStringLiteral("A truth file from 'imucal simulate': also print the errors."),
@@ -85,7 +86,7 @@ int runCalibrate(const QStringList& arguments) {
 
     const SensorSpec spec = io::readSensorSpec(specPath);
     const std::optional<TermVector> truth = truthOption(parser);
-    io::ImuLog log = io::readImuLog(logPath, spec);
+    io::ImuLog log = readLogOption(parser, logPath, spec);
     printLogWarnings("calibrate", logPath, log.warnings);
     printLogWarnings("calibrate", logPath, logWarnings(log.samples, spec, log.sampleRate));
     const double t0 = log.samples.front().t + start;

@@ -8,6 +8,7 @@
 
 #include "imucal/io/atomic_file.h"
 #include "imucal/io/input_error.h"
+#include "imucal/io/imu_log_file.h"
 #include "imucal/io/input_limits.h"
 #include "imucal/io/plan_json.h"
 #include "imucal/io/terms_json.h"
@@ -85,6 +86,17 @@ double numberValue(const QCommandLineParser& parser, const QString& option, bool
     throw UsageError("--" + option.toStdString() + " must be a number " + (positive ? "> 0" : ">= 0") +
                      ", not '" + parser.value(option).toStdString() + "'");
   return value;
+}
+
+void addTopicOption(QCommandLineParser& parser) {
+  parser.addOption({QStringLiteral("topic"),
+                    QStringLiteral("The sensor_msgs/msg/Imu topic of a ROS 2 bag given as --log (needed where the "
+                                   "bag has more than one)."),
+                    QStringLiteral("TOPIC")});
+}
+
+io::ImuLog readLogOption(const QCommandLineParser& parser, const std::string& path, const SensorSpec& spec) {
+  return io::readImuLogFile(path, spec, parser.value(QStringLiteral("topic")).toStdString());
 }
 
 void printLogWarnings(const char* command, const std::string& path, const std::vector<std::string>& warnings) {

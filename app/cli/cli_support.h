@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "imucal/io/imu_log_csv.h"
 #include "imucal/model/error_model.h"
 #include "imucal/sim/rotation_sequence.h"
 #include "imucal/model/sensor_spec.h"
@@ -67,6 +68,12 @@ std::uint64_t unsignedValue(const QCommandLineParser& parser, const QString& opt
 int positiveValue(const QCommandLineParser& parser, const QString& option);
 /// A finite number >= 0, or > 0 when `positive` (--start, --rate-table); UsageError otherwise.
 double numberValue(const QCommandLineParser& parser, const QString& option, bool positive);
+
+/// Adds --topic, the sensor_msgs/msg/Imu topic of a ROS 2 bag given as --log.
+void addTopicOption(QCommandLineParser& parser);
+/// The log at `path`, a CSV log or a ROS 2 bag read from --topic's topic
+/// (io::readImuLogFile).
+io::ImuLog readLogOption(const QCommandLineParser& parser, const std::string& path, const SensorSpec& spec);
 
 /// A log's warnings on stderr, one "imucal <command>: <path>: warning: ..." line each.
 void printLogWarnings(const char* command, const std::string& path, const std::vector<std::string>& warnings);

@@ -24,7 +24,8 @@ int runInspect(const QStringList& arguments) {
   return runGuarded("inspect", [&]() {
     QCommandLineParser parser;
     parser.addOption({QStringLiteral("spec"), QStringLiteral("Sensor spec (JSON)."), QStringLiteral("S.json")});
-    parser.addOption({QStringLiteral("log"), QStringLiteral("IMU log (CSV)."), QStringLiteral("LOG.csv")});
+    parser.addOption({QStringLiteral("log"), QStringLiteral("IMU log: CSV, or a ROS 2 bag (.db3)."), QStringLiteral("LOG")});
+    addTopicOption(parser);
     parser.addOption({QStringLiteral("out"), QStringLiteral("Also write the summary as JSON."),
                       QStringLiteral("SUMMARY.json")});
     if (!parseCommandLine(parser, arguments, QStringLiteral("imucal inspect"),
@@ -35,7 +36,7 @@ int runInspect(const QStringList& arguments) {
     const bool summarize = parser.isSet(QStringLiteral("out"));
     const std::string outPath = summarize ? outputPath(parser, QStringLiteral("out")) : std::string();
     const SensorSpec spec = io::readSensorSpec(specPath);
-    io::ImuLog log = io::readImuLog(logPath, spec);
+    io::ImuLog log = readLogOption(parser, logPath, spec);
     for (std::string& w : logWarnings(log.samples, spec, log.sampleRate)) log.warnings.push_back(std::move(w));
     const double duration = log.samples.back().t - log.samples.front().t;
     const double g = spec.gravity();

@@ -51,7 +51,8 @@ int runMultiPosition(const QStringList& arguments) {
   return runGuarded("multipos", [&]() {
     QCommandLineParser parser;
     parser.addOption({QStringLiteral("spec"), QStringLiteral("Sensor spec (JSON)."), QStringLiteral("S.json")});
-    parser.addOption({QStringLiteral("log"), QStringLiteral("IMU log (CSV)."), QStringLiteral("LOG.csv")});
+    parser.addOption({QStringLiteral("log"), QStringLiteral("IMU log: CSV, or a ROS 2 bag (.db3)."), QStringLiteral("LOG")});
+    addTopicOption(parser);
     parser.addOption({QStringLiteral("out"), QStringLiteral("The result to write (JSON)."), QStringLiteral("M.json")});
     parser.addOption({QStringLiteral("truth"),
                       QStringLiteral("A truth file from 'imucal simulate': also print the errors."),
@@ -68,7 +69,7 @@ int runMultiPosition(const QStringList& arguments) {
     const std::string outPath = outputPath(parser, QStringLiteral("out"));  // checked before the work
     const SensorSpec spec = io::readSensorSpec(specPath);
     const std::optional<TermVector> truth = truthOption(parser);
-    const io::ImuLog log = io::readImuLog(logPath, spec);
+    const io::ImuLog log = readLogOption(parser, logPath, spec);
     printLogWarnings("multipos", logPath, log.warnings);
 
     MultiPositionResult result;

@@ -71,7 +71,8 @@ int runSixPosition(const QStringList& arguments) {
   return runGuarded("sixpos", [&]() {
     QCommandLineParser parser;
     parser.addOption({QStringLiteral("spec"), QStringLiteral("Sensor spec (JSON)."), QStringLiteral("S.json")});
-    parser.addOption({QStringLiteral("log"), QStringLiteral("IMU log (CSV)."), QStringLiteral("LOG.csv")});
+    parser.addOption({QStringLiteral("log"), QStringLiteral("IMU log: CSV, or a ROS 2 bag (.db3)."), QStringLiteral("LOG")});
+    addTopicOption(parser);
     parser.addOption({QStringLiteral("out"), QStringLiteral("The discrete result to write (JSON)."),
                       QStringLiteral("D.json")});
     parser.addOption({QStringLiteral("sections"),
@@ -107,7 +108,7 @@ int runSixPosition(const QStringList& arguments) {
     if (parser.isSet(QStringLiteral("sections")))
       sections = io::readSectionList(parser.value(QStringLiteral("sections")).toStdString());
     const std::optional<TermVector> truth = truthOption(parser);
-    const io::ImuLog log = io::readImuLog(logPath, spec);
+    const io::ImuLog log = readLogOption(parser, logPath, spec);
     printLogWarnings("sixpos", logPath, log.warnings);
 
     SixPositionResult result;

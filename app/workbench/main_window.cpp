@@ -12,6 +12,7 @@
 #include <QFileInfo>
 #include <QGridLayout>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -33,6 +34,8 @@
 #include "imucal/plan/plan_target.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/imu_log_csv.h"
+#include "imucal/io/imu_log_file.h"
+#include "imucal/io/ros2_bag.h"
 #include "imucal/io/input_error.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/widgets/comparison_table_model.h"
@@ -430,7 +433,9 @@ void MainWindow::startSession() {
     controller_.newSession(spec);
     io::ImuLog log;
     try {
-      log = io::readImuLog(choice.logPath.toStdString(), spec);
+      std::string topic;
+      if (!chooseBagTopic(choice.logPath, topic)) return;
+      log = io::readImuLogFile(choice.logPath.toStdString(), spec, topic);
     } catch (const io::InputError& error) {
       showProblem(tr("cannot replay: %1. Load the spec that goes with this log (Spec › Load…), or import the log "
                      "(Source › Import…) to say what its columns, units and rate are.")
@@ -452,6 +457,19 @@ void MainWindow::startSession() {
       break;
     case SourceChoice::Kind::Replay: break;
   }
+}
+
+bool MainWindow::chooseBagTopic(const QString& path, std::string& topic) {
+  if (!io::isRos2Bag(path.toStdString())) return true;
+  const std::vector<io::BagTopic> topics = io::bagImuTopics(path.toStdString());
+  if (topics.size() < 2) return true;  // its one topic, or none: the reader says so
+  QStringList names;
+  for (const io::BagTopic& t : topics) names << QString::fromStdString(t.name);
+  bool chosen = false;
+  const QString name = QInputDialog::getItem(this, tr("Replay a ROS 2 bag"), tr("The sensor_msgs/msg/Imu topic to replay:"),
+                                             names, 0, false, &chosen);
+  topic = name.toStdString();
+  return chosen;
 }
 
 bool MainWindow::importLog(const QString& path, const ImportDecision& decide) {

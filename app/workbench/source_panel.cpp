@@ -177,7 +177,7 @@ void SourcePanel::refreshPorts() {
 
 void SourcePanel::browseLog() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Replay a log"), logPath_->text(),
-                                                    tr("IMU logs (*.csv);;All files (*)"));
+                                                    tr("IMU logs (*.csv *.txt *.db3);;All files (*)"));
   if (!path.isEmpty()) logPath_->setText(path);
 }
 
