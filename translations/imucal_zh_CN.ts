@@ -1752,6 +1752,14 @@ off: the spec&apos;s ARW and VRW as given.</source>
         <source>The filter is finishing a result. Wait for it and keep it, or quit without it?</source>
         <translation>滤波器正在完成结果的计算。等待并保留结果，还是不保留直接退出？</translation>
     </message>
+    <message>
+        <source>Replay a ROS 2 bag</source>
+        <translation>回放 ROS 2 bag</translation>
+    </message>
+    <message>
+        <source>The sensor_msgs/msg/Imu topic to replay:</source>
+        <translation>要回放的 sensor_msgs/msg/Imu 话题：</translation>
+    </message>
 </context>
 <context>
     <name>imucal::workbench::PlanPanel</name>
@@ -2270,10 +2278,6 @@ off: the spec&apos;s ARW and VRW as given.</source>
         <translation>回放记录</translation>
     </message>
     <message>
-        <source>IMU logs (*.csv);;All files (*)</source>
-        <translation>IMU 记录 (*.csv);;所有文件 (*)</translation>
-    </message>
-    <message>
         <source>for the simulated IMU and a replay; a serial unit runs in real time</source>
         <translation>用于仿真 IMU 和回放；串口器件按实时运行</translation>
     </message>
@@ -2304,6 +2308,10 @@ off: the spec&apos;s ARW and VRW as given.</source>
     <message>
         <source>Session folders</source>
         <translation>会话文件夹</translation>
+    </message>
+    <message>
+        <source>IMU logs (*.csv *.txt *.db3);;All files (*)</source>
+        <translation>IMU 记录 (*.csv *.txt *.db3);;所有文件 (*)</translation>
     </message>
 </context>
 <context>
