@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "imucal/io/atomic_file.h"
+#include "imucal/io/imu_log_csv.h"
+#include "imucal/io/input_error.h"
 #include "imucal/io/input_limits.h"
 #include "imucal/io/json_source.h"
 #include "imucal/io/spec_limits.h"
@@ -294,9 +296,9 @@ class SpecReader {
     readHandMotion(spec);
     readColumns(spec);
     readTime(spec);
-    readHeader(spec);
     requireValid(spec);
     for (const NumberKey& key : numberKeys()) requireWithinLimits(key, key.field(spec));
+    readLogHeader(spec);
     return spec;
   }
 
@@ -430,18 +432,22 @@ class SpecReader {
     spec.log.timeFromRows = value == QJsonValue(qs(kTimeFromRows));
   }
 
-  void readHeader(SensorSpec& spec) const {
+  /// log.header, read as a log's header is, with the rest of the spec (its raw scale,
+  /// log.time and log.columns).
+  void readLogHeader(SensorSpec& spec) const {
     const QJsonValue value = valueAt(kLogSection, kHeaderKey);
     if (value.isUndefined()) return;
-    const std::string text = value.toString().toStdString();
-    if (!value.isString() || text.find_first_not_of(" \t,") == std::string::npos)
-      source_.fail(keyPath(kLogSection, kHeaderKey),
-                   "must be the header line the log lacks, its column names separated by commas or spaces, e.g. "
-                   "\"ax,ay,az,gx,gy,gz\"");
-    if (text.size() > limits::kLogLineBytes)
-      source_.fail(keyPath(kLogSection, kHeaderKey),
-                   "longer than " + std::to_string(limits::kLogLineBytes) + " bytes, the limit of a log's line");
-    spec.log.header = text;
+    const auto path = keyPath(kLogSection, kHeaderKey);
+    if (!value.isString())
+      source_.fail(path, "must be the column names of a log without a header line, comma-separated, e.g. "
+                         "\"ax_counts,ay_counts,az_counts,gx_counts,gy_counts,gz_counts\"");
+    spec.log.header = value.toString().toStdString();
+    if (spec.log.header.empty()) return;
+    try {
+      parseLogHeader(spec.log.header, spec, source_.file(), 0);
+    } catch (const InputError& e) {
+      source_.fail(path, (e.field().empty() ? "" : "column " + e.field() + ": ") + e.reason());
+    }
   }
 
   void readColumns(SensorSpec& spec) const {
@@ -527,7 +533,7 @@ QByteArray sensorSpecToJson(const SensorSpec& spec) {
     columns.insert(QString::fromStdString(theirs), QString::fromStdString(canonical));
   sections[kLogSection].insert(qs(kColumnsKey), columns);
   sections[kLogSection].insert(qs(kTimeKey), qs(spec.log.timeFromRows ? kTimeFromRows : kTimeFromColumn));
-  if (!spec.log.header.empty()) sections[kLogSection].insert(qs(kHeaderKey), QString::fromStdString(spec.log.header));
+  sections[kLogSection].insert(qs(kHeaderKey), QString::fromStdString(spec.log.header));
   // Inner sections ("plan.target_sigma") sort after their parent: in reverse order
   // each is complete when it goes into its parent.
   for (auto it = sections.rbegin(); it != sections.rend(); ++it) {
