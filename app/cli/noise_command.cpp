@@ -1,4 +1,4 @@
-// imucal noise --spec S.json --log STILL.csv --out N.json [--first-still] [--kalibr K.yaml] [--topic T]
+// imucal noise --spec S.json --log STILL.csv|BAG --out N.json [--first-still] [--kalibr K.yaml] [--topic T]
 // The noise figures of a still recording (signal/noise_figures.h): per axis the white
 // density, the bias instability and the rate random walk, each with its interval, the
 // spec's noise fields ready to merge, and Kalibr's four numbers (io/noise_json.h).
@@ -60,8 +60,7 @@ int runNoise(const QStringList& arguments) {
                                      "(filter.start_still_s): the one the model check reads its noise from.")});
     parser.addOption({QStringLiteral("kalibr"), QStringLiteral("Also write Kalibr's imu.yaml of the noise."),
                       QStringLiteral("K.yaml")});
-    parser.addOption({QStringLiteral("topic"), QStringLiteral("The rostopic of that yaml (default /imu0)."),
-                      QStringLiteral("T")});
+    addTopicOption(parser);  // a bag's; also the rostopic of the Kalibr yaml (/imu0 where not given)
     if (!parseCommandLine(parser, arguments, QStringLiteral("imucal noise"),
                           QStringLiteral("The overlapping Allan deviation of each axis of a still recording and the "
                                          "noise figures read off it (IEEE 952): white noise at 1 s, bias "
@@ -74,7 +73,7 @@ int runNoise(const QStringList& arguments) {
     const bool kalibr = parser.isSet(QStringLiteral("kalibr"));
     const std::string kalibrPath = kalibr ? outputPath(parser, QStringLiteral("kalibr")) : std::string();
     const SensorSpec spec = io::readSensorSpec(specPath);
-    const io::ImuLog log = io::readImuLog(logPath, spec);
+    const io::ImuLog log = readLogOption(parser, logPath, spec);
     printLogWarnings("noise", logPath, log.warnings);
 
     io::NoiseSource source{logPath, spec.name, std::nullopt};
