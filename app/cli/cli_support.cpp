@@ -7,6 +7,7 @@
 #include <new>
 
 #include "imucal/io/atomic_file.h"
+#include "imucal/io/calibration_result_json.h"
 #include "imucal/io/input_error.h"
 #include "imucal/io/imu_log_file.h"
 #include "imucal/io/input_limits.h"
@@ -177,8 +178,7 @@ io::CalibrationFile readCalibrationOption(const QCommandLineParser& parser, cons
                                           const std::string& path) {
   io::CalibrationFile cal = io::readCalibrationFile(path);
   if (cal.notObservable.empty()) return cal;
-  std::string names;
-  for (int i : cal.notObservable) names += (names.empty() ? "" : ", ") + std::string(kTermNames[std::size_t(i)]);
+  const std::string names = io::termNameList(cal.notObservable);
   if (!parser.isSet(QStringLiteral("allow-unobservable")))
     throw io::InputError(path, 0, "status.not_observable",
                          names + ": not observable in the log of this calibration, so their estimates are not "

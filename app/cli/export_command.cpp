@@ -2,11 +2,9 @@
 //               [--allow-unobservable]
 #include <QCommandLineParser>
 #include <cstdio>
-#include <stdexcept>
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "imucal/io/atomic_file.h"
 #include "imucal/io/calibration_export.h"
 #include "imucal/io/input_error.h"
 #include "imucal/io/noise_json.h"
@@ -69,16 +67,8 @@ int runExport(const QStringList& arguments) {
       throw UsageError("--format kalibr needs --noise or --spec: the imu yaml holds the noise densities, random "
                        "walks and update rate, which the calibration file does not");
     const io::CalibrationFile cal = readCalibrationOption(parser, "export", calPath);
-    std::vector<io::ExportedFile> files;
-    try {
-      files = io::exportCalibration(*format, cal.terms, context, outPath);
-    } catch (const std::invalid_argument& e) {
-      throw io::InputError(calPath, 0, "terms", e.what());
-    }
-    for (const io::ExportedFile& f : files) {
-      io::writeFileAtomically(f.path, f.bytes);
-      std::printf("imucal export: %s of %s -> %s\n", name.c_str(), calPath.c_str(), f.path.c_str());
-    }
+    for (const std::string& written : io::writeExportedCalibration(*format, cal.terms, context, outPath))
+      std::printf("imucal export: %s of %s -> %s\n", name.c_str(), calPath.c_str(), written.c_str());
     return int(kDone);
   });
 }

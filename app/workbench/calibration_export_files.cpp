@@ -1,9 +1,7 @@
 #include "workbench/calibration_export_files.h"
 
 #include <QCoreApplication>
-#include <stdexcept>
 
-#include "imucal/io/atomic_file.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/input_error.h"
 
@@ -44,28 +42,17 @@ QStringList writeCalibrationExport(const UnitCalibration& calibration, io::Expor
                                    const QString& source) {
   const std::vector<int> hidden =
       io::notObservableTerms(calibration.run.final.observability, calibration.spec.termCount());
-  if (!hidden.empty()) {
-    std::string names;
-    for (int i : hidden) names += (names.empty() ? "" : ", ") + std::string(kTermNames[std::size_t(i)]);
+  if (!hidden.empty())
     throw io::InputError(path.toStdString(), 0, "terms",
-                         names + ": not observable in this session's log, so their estimates are not measurements "
+                         io::termNameList(hidden) + ": not observable in this session's log, so their estimates are not measurements "
                                  "(imucal export --allow-unobservable writes them anyway)");
-  }
   io::ExportContext context;
   context.source = source.toStdString();
   context.noise = io::kalibrNoiseOf(calibration.spec);
-  std::vector<io::ExportedFile> files;
-  try {
-    files = io::exportCalibration(format, ErrorTerms::fromVector(calibration.run.final.estimate), context,
-                                  path.toStdString());
-  } catch (const std::invalid_argument& e) {
-    throw io::InputError(path.toStdString(), 0, "terms", e.what());
-  }
   QStringList written;
-  for (const io::ExportedFile& f : files) {
-    io::writeFileAtomically(f.path, f.bytes);
-    written << QString::fromStdString(f.path);
-  }
+  for (const std::string& f : io::writeExportedCalibration(
+           format, ErrorTerms::fromVector(calibration.run.final.estimate), context, path.toStdString()))
+    written << QString::fromStdString(f);
   return written;
 }
 

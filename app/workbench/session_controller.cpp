@@ -399,16 +399,10 @@ void SessionController::onFilterFinished(const UnitCalibration& calibration) {
   }
   const std::vector<int> unobservable =
       io::notObservableTerms(calibration.run.final.observability, session_.spec().termCount());
-  if (!unobservable.empty()) {
-    QStringList names;
-    for (int i : unobservable) {
-      const std::string_view name = kTermNames[std::size_t(i)];
-      names << QString::fromLatin1(name.data(), int(name.size()));
-    }
+  if (!unobservable.empty())
     emit problem(tr("not observable in this session: %1 (their estimates stay near the prior, and 'imucal apply' "
                     "refuses them without --allow-unobservable)")
-                     .arg(names.join(QStringLiteral(", "))));
-  }
+                     .arg(QString::fromStdString(io::termNameList(unobservable))));
   if (logAnalysis_ && session_.logPath() && !partial_) {
     // The log's prediction with the model its calibration ran with (the options the log
     // decided, UnitCalibration::spec), so that the predicted sigma is the filter's.

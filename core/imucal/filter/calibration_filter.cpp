@@ -63,9 +63,6 @@ constexpr double kNamedMotion = 1.0 * units::kDeg;
 constexpr double kHalfTurn = 180.0 * units::kDeg;
 /// How old the checkpoint a divergence goes back to may be (s).
 constexpr double kCheckpointInterval = 1.0;
-/// What a divergence lets go of the heading where the navigation itself was lost (not
-/// finite) and starts again from the checkpoint's: any heading (the sigma of a uniform
-/// angle).
 
 std::string fixed(double value, int decimals) {
   std::ostringstream s;
@@ -519,7 +516,6 @@ void CalibrationFilter::recover(const std::string& reason) {
   // The stretches since the checkpoint are this one's now.
   while (!setAside_.empty() && setAside_.back().first >= checkpoint_->t) setAside_.pop_back();
   setAsideStart_ = checkpoint_->t;
-  setAsideTurning_ = true;
 }
 
 void CalibrationFilter::applyStillRate() {

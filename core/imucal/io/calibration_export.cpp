@@ -10,6 +10,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "imucal/io/atomic_file.h"
+#include "imucal/io/input_error.h"
 #include "imucal/model/units.h"
 
 namespace imucal::io {
@@ -148,6 +150,24 @@ std::string cHeader(const ErrorTerms& terms, const ExportContext& context) {
 }
 
 /// imu.calib -> imu_acc.calib, imu_gyro.calib (the extension kept, or .calib).
+/// (I + dKg)^-1 = Q L: Q a rotation, L lower triangular with a positive diagonal (the
+/// kalibr export's R_GYROtoIMU and Tw^-1).
+void rotationTimesLower(const Eigen::Matrix3d& m, Eigen::Matrix3d& rotation, Eigen::Matrix3d& lower) {
+  // With J the exchange matrix, M J = Q' R' (QR) gives M = (Q' J)(J R' J), J R' J lower.
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+  J(0, 2) = J(1, 1) = J(2, 0) = 1.0;
+  const Eigen::HouseholderQR<Eigen::Matrix3d> qr(m * J);
+  Eigen::Matrix3d q = qr.householderQ();
+  Eigen::Matrix3d r = qr.matrixQR().triangularView<Eigen::Upper>();
+  for (int i = 0; i < 3; ++i)
+    if (r(i, i) < 0.0) {  // Q S S R with S = diag(+-1): R's diagonal positive
+      r.row(i) *= -1.0;
+      q.col(i) *= -1.0;
+    }
+  rotation = q * J;
+  lower = J * r * J;
+}
+
 std::string imuTkPath(const std::string& outPath, const std::string& sensor) {
   const std::size_t slash = outPath.find_last_of('/');
   const std::size_t dot = outPath.find_last_of('.');
@@ -172,21 +192,6 @@ std::optional<ExportFormat> exportFormatByName(std::string_view name) {
   return std::nullopt;
 }
 
-void rotationTimesLower(const Eigen::Matrix3d& m, Eigen::Matrix3d& rotation, Eigen::Matrix3d& lower) {
-  // With J the exchange matrix, M J = Q' R' (QR) gives M = (Q' J)(J R' J), J R' J lower.
-  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
-  J(0, 2) = J(1, 1) = J(2, 0) = 1.0;
-  const Eigen::HouseholderQR<Eigen::Matrix3d> qr(m * J);
-  Eigen::Matrix3d q = qr.householderQ();
-  Eigen::Matrix3d r = qr.matrixQR().triangularView<Eigen::Upper>();
-  for (int i = 0; i < 3; ++i)
-    if (r(i, i) < 0.0) {  // Q S S R with S = diag(+-1): R's diagonal positive
-      r.row(i) *= -1.0;
-      q.col(i) *= -1.0;
-    }
-  rotation = q * J;
-  lower = J * r * J;
-}
 
 KalibrNoise kalibrNoiseOf(const SensorSpec& spec) {
   KalibrNoise noise;
@@ -280,6 +285,22 @@ std::vector<ExportedFile> exportCalibration(ExportFormat format, const ErrorTerm
     case ExportFormat::CHeader: return {{outPath, cHeader(terms, context)}};
   }
   return {};
+}
+
+std::vector<std::string> writeExportedCalibration(ExportFormat format, const ErrorTerms& terms,
+                                                  const ExportContext& context, const std::string& outPath) {
+  std::vector<ExportedFile> files;
+  try {
+    files = exportCalibration(format, terms, context, outPath);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(context.source, 0, "terms", e.what());
+  }
+  std::vector<std::string> written;
+  for (const ExportedFile& f : files) {
+    writeFileAtomically(f.path, f.bytes);
+    written.push_back(f.path);
+  }
+  return written;
 }
 
 }  // namespace imucal::io

@@ -88,8 +88,9 @@ struct ExportedFile {
 std::vector<ExportedFile> exportCalibration(ExportFormat format, const ErrorTerms& terms, const ExportContext& context,
                                             const std::string& outPath);
 
-/// (I + dKg)^-1 = Q L: Q a rotation, L lower triangular with a positive diagonal (the
-/// kalibr export's R_GYROtoIMU and Tw^-1).
-void rotationTimesLower(const Eigen::Matrix3d& m, Eigen::Matrix3d& rotation, Eigen::Matrix3d& lower);
+/// Writes those files, each atomically (atomic_file.h); returns their paths. Throws
+/// InputError naming `context.source` where the format cannot hold the terms.
+std::vector<std::string> writeExportedCalibration(ExportFormat format, const ErrorTerms& terms,
+                                                  const ExportContext& context, const std::string& outPath);
 
 }  // namespace imucal::io

@@ -140,6 +140,12 @@ TermStatus resultStatus(double observability, double inflation, double required)
   return observability / inflation >= required ? TermStatus::AtTarget : TermStatus::BelowTarget;
 }
 
+std::string termNameList(const std::vector<int>& terms) {
+  std::string names;
+  for (int i : terms) names += (names.empty() ? "" : ", ") + std::string(kTermNames[std::size_t(i)]);
+  return names;
+}
+
 std::vector<int> notObservableTerms(const TermVector& observability, int termCount) {
   std::vector<int> terms;
   for (int i = 0; i < termCount; ++i)

@@ -48,6 +48,8 @@ TermVector resultDegree(const TermVector& observability, double inflation);
 TermStatus resultStatus(double observability, double inflation, double required);
 /// The first `termCount` terms whose observability is below kNotObservableBelow.
 std::vector<int> notObservableTerms(const TermVector& observability, int termCount);
+/// Their names, "Kgxx, Kgyy".
+std::string termNameList(const std::vector<int>& terms);
 
 /// Writes the result atomically.
 void writeCalibrationResult(const std::string& path, const UnitCalibration& calibration, const SensorSpec& spec,
