@@ -50,6 +50,7 @@ add_library(imucal_core STATIC
   imucal/calibration/unit_calibration.cpp
   imucal/calibration/model_check.cpp
   imucal/calibration/model_options.cpp
+  imucal/calibration/first_still_noise.cpp
 )
 target_include_directories(imucal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the planner weighs its candidates on all cores

@@ -3,10 +3,12 @@
 // the errors it gives; and on the two real sessions' first still periods, the figures
 // beside the model check's own reading at 1 s (the figures themselves against closed
 // forms: test_noise_figures).
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <functional>
 
 #include "imucal/calibration/unit_calibration.h"
 #include "imucal/io/imu_log_csv.h"
@@ -53,6 +55,8 @@ class TestNoiseJson : public QObject {
   void figuresInTheSpecsUnits();
   void kalibrNoiseReadsBack();
   void badNoiseFileIsRefused();
+  void wholeFileReadsBack();
+  void badWholeFileIsRefused();
   void realSessionsFirstStills_data();
   void realSessionsFirstStills();
 };
@@ -111,6 +115,104 @@ void TestNoiseJson::badNoiseFileIsRefused() {
     try {
       io::readKalibrNoise(path.toStdString());
       QFAIL(c.text);
+    } catch (const io::InputError& e) {
+      QVERIFY2(QString::fromUtf8(e.what()).contains(QLatin1String(c.says)), e.what());
+      QVERIFY2(QString::fromUtf8(e.what()).contains(path), e.what());
+    }
+  }
+}
+
+/// Whether two figures agree to `tolerance` of their size.
+void compareFigure(const NoiseFigure& read, const NoiseFigure& written, double tolerance) {
+  QCOMPARE(int(read.status), int(written.status));
+  for (const auto& [r, w] : {std::pair{read.value, written.value}, std::pair{read.lower, written.lower},
+                             std::pair{read.upper, written.upper}, std::pair{read.tauFrom, written.tauFrom},
+                             std::pair{read.tauTo, written.tauTo}})
+    QVERIFY2(std::isinf(w) ? r == w : std::abs(r - w) <= tolerance * std::abs(w), qPrintable(QString::number(r)));
+}
+
+void TestNoiseJson::wholeFileReadsBack() {
+  const NoiseReport report = simulatedStillNoise();
+  QTemporaryDir dir;
+  const QString path = writeText(dir, "n.json",
+                                 io::noiseReportJson(report, {"log.csv", "consumer", std::make_pair(1.5, 61.25)}));
+  const io::NoiseFile file = io::readNoiseFile(path.toStdString());
+  QCOMPARE(file.report.samples, report.samples);
+  QCOMPARE(file.report.gaps, report.gaps);
+  QCOMPARE(file.report.sampleRate, report.sampleRate);
+  QCOMPARE(file.report.duration, report.duration);
+  QCOMPARE(file.source.log, std::string("log.csv"));
+  QVERIFY(file.source.stillPeriod && file.source.stillPeriod->first == 1.5 && file.source.stillPeriod->second == 61.25);
+  // Written in the spec's units, read back in SI: to a few roundings of the unit.
+  const double tolerance = 1e-14;
+  for (std::size_t ch = 0; ch < 6; ++ch) {
+    const ChannelNoise &r = file.report.channels[ch], &w = report.channels[ch];
+    compareFigure(r.white, w.white, tolerance);
+    compareFigure(r.instability, w.instability, tolerance);
+    compareFigure(r.randomWalk, w.randomWalk, tolerance);
+    QCOMPARE(r.floorTau, w.floorTau);
+    QCOMPARE(r.curve.points.size(), w.curve.points.size());
+    for (std::size_t k = 0; k < w.curve.points.size(); ++k) {
+      const AllanPoint &a = r.curve.points[k], &b = w.curve.points[k];
+      QCOMPARE(a.tau, b.tau);
+      QVERIFY(std::abs(a.adev - b.adev) <= tolerance * b.adev);
+      QVERIFY(std::abs(a.lower - b.lower) <= tolerance * b.lower);
+      QVERIFY(std::isinf(b.upper) ? std::isinf(a.upper) : std::abs(a.upper - b.upper) <= tolerance * b.upper);
+    }
+  }
+  QCOMPARE(file.report.whiteRms(0), report.whiteRms(0));
+}
+
+void TestNoiseJson::badWholeFileIsRefused() {
+  QTemporaryDir dir;
+  const NoiseReport report = simulatedStillNoise();
+  const QJsonObject good =
+      QJsonDocument::fromJson(io::noiseReportJson(report, {"still.csv", "consumer", std::nullopt})).object();
+  // Each case changes one key of a good file.
+  const auto edited = [&](const std::function<void(QJsonObject&)>& edit) {
+    QJsonObject o = good;
+    edit(o);
+    return QJsonDocument(o).toJson();
+  };
+  const auto axis = [](QJsonObject& o, const char* sensor, const std::function<void(QJsonObject&)>& edit) {
+    QJsonObject s = o.value(QLatin1String(sensor)).toObject(), x = s.value(QStringLiteral("x")).toObject();
+    edit(x);
+    s.insert(QStringLiteral("x"), x);
+    o.insert(QLatin1String(sensor), s);
+  };
+  const struct {
+    QByteArray text;
+    const char* says;
+  } cases[] = {
+      {edited([](QJsonObject& o) { o.insert(QStringLiteral("generator"), QStringLiteral("imucal calibrate")); }),
+       "generator: must be \"imucal noise\""},
+      {edited([](QJsonObject& o) { o.insert(QStringLiteral("samples"), 2.5); }), "samples: must be a whole number"},
+      {edited([&](QJsonObject& o) {
+         axis(o, "gyro", [](QJsonObject& x) {
+           QJsonObject f = x.value(QStringLiteral("arw_deg_sqrt_h")).toObject();
+           f.insert(QStringLiteral("status"), QStringLiteral("guessed"));
+           x.insert(QStringLiteral("arw_deg_sqrt_h"), f);
+         });
+       }),
+       "gyro.x.arw_deg_sqrt_h.status: must be \"measured\""},
+      {edited([&](QJsonObject& o) {
+         axis(o, "accel", [](QJsonObject& x) {
+           QJsonObject c = x.value(QStringLiteral("allan_deviation")).toObject();
+           QJsonArray ug = c.value(QStringLiteral("ug")).toArray();
+           ug.removeLast();
+           c.insert(QStringLiteral("ug"), ug);
+           x.insert(QStringLiteral("allan_deviation"), c);
+         });
+       }),
+       "accel.x.allan_deviation: its arrays must be as long as tau_s"},
+      {edited([&](QJsonObject& o) { axis(o, "accel", [](QJsonObject& x) { x.remove(QStringLiteral("floor_tau_s")); }); }),
+       "accel.x.floor_tau_s: must be a number >= 0"},
+  };
+  for (const auto& c : cases) {
+    const QString path = writeText(dir, "bad.json", c.text);
+    try {
+      io::readNoiseFile(path.toStdString());
+      QFAIL(c.says);
     } catch (const io::InputError& e) {
       QVERIFY2(QString::fromUtf8(e.what()).contains(QLatin1String(c.says)), e.what());
       QVERIFY2(QString::fromUtf8(e.what()).contains(path), e.what());

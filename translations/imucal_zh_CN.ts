@@ -596,6 +596,70 @@
         <source>Verdict: not converged; the filter passes reached no fixed point (the last moved a term by %1 σ), and the sigmas do not count what a further pass would move.</source>
         <translation>结论：未收敛；滤波迭代未达到不动点（最后一次迭代使某项改变了 %1 σ），其 σ 未计入再迭代一次仍会带来的改变。</translation>
     </message>
+    <message>
+        <source>%1 [%2, %3]</source>
+        <translation>%1 [%2, %3]</translation>
+    </message>
+    <message>
+        <source>&lt; %1</source>
+        <translation>&lt; %1</translation>
+    </message>
+    <message>
+        <source>ARW (%1)</source>
+        <translation>角度随机游走 (%1)</translation>
+    </message>
+    <message>
+        <source>VRW (%1)</source>
+        <translation>速度随机游走 (%1)</translation>
+    </message>
+    <message>
+        <source>Gyro</source>
+        <translation>陀螺</translation>
+    </message>
+    <message>
+        <source>Accel.</source>
+        <translation>加速度计</translation>
+    </message>
+    <message>
+        <source>Bias instability (%1)</source>
+        <translation>零偏不稳定性 (%1)</translation>
+    </message>
+    <message>
+        <source>Floor τ (s)</source>
+        <translation>底部 τ (s)</translation>
+    </message>
+    <message>
+        <source>Rate RW (%1)</source>
+        <translation>速率随机游走 (%1)</translation>
+    </message>
+    <message>
+        <source>spec</source>
+        <translation>规格</translation>
+    </message>
+    <message>
+        <source>%1 samples, %2 at %3 Hz</source>
+        <translation>%1 个样本，%2，%3 Hz</translation>
+    </message>
+    <message>
+        <source>the log&apos;s first still period, %1 to %2 (%3), where the filter starts and the model check reads the noise</source>
+        <translation>日志的第一个静止段，%1 至 %2（%3），即滤波器起始、模型检验读取噪声之处</translation>
+    </message>
+    <message>
+        <source>the whole still recording (%1)</source>
+        <translation>整段静止记录（%1）</translation>
+    </message>
+    <message>
+        <source>Noise</source>
+        <translation>噪声</translation>
+    </message>
+    <message>
+        <source>The overlapping Allan deviation of %1, each axis with its 95 % interval, and the figures read off it by the slope method of IEEE Std 952: white noise at 1 s, the bias instability at the flat floor (over 0.664), the rate random walk (RW) at 3 s. &quot;&lt; x&quot;: the curve does not show the term, x is an upper bound. The spec&apos;s row gives its white noise and its Gauss-Markov bias as the floor its Allan deviation reaches. Bold on grey: white noise above the spec&apos;s beyond its interval, so that the filter&apos;s noise model is too low.</source>
+        <translation>%1的重叠 Allan 标准差，每个轴附 95 % 区间，以及按 IEEE Std 952 斜率法读出的指标：白噪声取 1 s 处，零偏不稳定性取平坦底部（除以 0.664），速率随机游走（RW）取 3 s 处。“&lt; x”：曲线未显示该项，x 为上界。规格行给出规格的白噪声，以及其高斯-马尔可夫零偏在 Allan 标准差上达到的底部。灰底粗体：白噪声超出规格且超出其区间，即滤波器的噪声模型偏低。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s) longer than 1.5 sample intervals: the curve takes the samples as evenly spaced.</source>
+        <translation><numerusform>%n 个步长超过 1.5 个采样间隔：曲线按等间隔样本计算。</numerusform></translation>
+    </message>
 </context>
 <context>
     <name>imucal::widgets::AllanPlot</name>

@@ -31,6 +31,7 @@ add_library(imucal_widgets STATIC
   imucal/widgets/observability_plot.h imucal/widgets/observability_plot.cpp
   imucal/widgets/estimate_plot.h imucal/widgets/estimate_plot.cpp
   imucal/widgets/allan_plot.h imucal/widgets/allan_plot.cpp
+  imucal/widgets/plot_render.h imucal/widgets/plot_render.cpp
 )
 set_target_properties(imucal_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(imucal_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

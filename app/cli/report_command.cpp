@@ -1,5 +1,5 @@
 // imucal report --spec S.json --plan P.json --result R.json [--discrete D.json]
-//               [--multipos M.json] [--truth T.json] --out REPORT.pdf
+//               [--multipos M.json] [--truth T.json] [--noise N.json] --out REPORT.pdf
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
@@ -12,6 +12,7 @@
 #include "imucal/io/plan_steps_reader.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/io/terms_json.h"
+#include "imucal/io/noise_json.h"
 #include "report/discrete_input.h"
 #include "report/report_writer.h"
 
@@ -42,6 +43,9 @@ int runReport(const QStringList& arguments) {
     parser.addOption({QStringLiteral("truth"),
                       QStringLiteral("A truth file from 'imucal simulate': adds the truth and the errors."),
                       QStringLiteral("T.json")});
+    parser.addOption({QStringLiteral("noise"),
+                      QStringLiteral("A noise file ('imucal noise'): adds the noise page (the Allan deviation)."),
+                      QStringLiteral("N.json")});
     parser.addOption({QStringLiteral("out"), QStringLiteral("The report to write (PDF)."), QStringLiteral("REPORT.pdf")});
     if (!parseCommandLine(parser, arguments, QStringLiteral("imucal report"),
                           QStringLiteral("Writes the calibration report as a PDF: verdict, spec, plan with a cube "
@@ -68,6 +72,12 @@ int runReport(const QStringList& arguments) {
     if (parser.isSet(QStringLiteral("multipos"))) {
       input.multiPosition = report::readDiscreteInput(parser.value(QStringLiteral("multipos")).toStdString());
       input.multiPositionSource = parser.value(QStringLiteral("multipos"));
+    }
+    if (parser.isSet(QStringLiteral("noise"))) {
+      io::NoiseFile noise = io::readNoiseFile(parser.value(QStringLiteral("noise")).toStdString());
+      input.noise = std::move(noise.report);
+      input.noiseOf = std::move(noise.source);
+      input.noiseSource = parser.value(QStringLiteral("noise"));
     }
     input.truth = truthOption(parser);
     input.date = QFileInfo(QString::fromStdString(resultPath)).lastModified();  // when it was calibrated

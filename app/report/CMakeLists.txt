@@ -12,6 +12,7 @@ add_library(imucal_report STATIC
   plan_pages.cpp
   result_pages.cpp
   comparison_page.cpp
+  noise_page.cpp
   notes_pages.cpp
   report_writer.h report_writer.cpp
 )

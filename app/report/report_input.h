@@ -12,6 +12,7 @@
 
 #include "imucal/calibration/unit_calibration.h"
 #include "imucal/discrete/comparison.h"
+#include "imucal/io/noise_json.h"
 #include "imucal/plan/log_path.h"
 #include "imucal/plan/path_planner.h"
 #include "imucal/model/sensor_spec.h"
@@ -42,10 +43,14 @@ struct ReportInput {
   std::optional<DiscreteInput> discrete;
   std::optional<DiscreteInput> multiPosition;  ///< `imucal multipos`, a third column
   std::optional<TermVector> truth;  ///< the true terms of a simulation (SI)
+  /// The noise page: the Allan deviation of the log's first still period (the
+  /// workbench's), or of a file of `imucal noise`; its source says which.
+  std::optional<NoiseReport> noise;
+  io::NoiseSource noiseOf;
   QDateTime date;                   ///< when the calibration was made
   QString title;                    ///< empty: "IMU calibration report"
   /// Where the inputs came from (file names, or a session name); empty ones are left out.
-  QString specSource, planSource, resultSource, logSource, discreteSource, multiPositionSource;
+  QString specSource, planSource, resultSource, logSource, discreteSource, multiPositionSource, noiseSource;
   QLocale locale;                   ///< how numbers and the date are written
 };
 

@@ -20,6 +20,8 @@ void paintResultPage(ReportCanvas& canvas, const ReportInput& input);
 void paintEstimatePages(ReportCanvas& canvas, const ReportInput& input);
 /// The comparison with the discrete calibration (paper Table 5); only with one.
 void paintComparisonPage(ReportCanvas& canvas, const ReportInput& input);
+/// The Allan deviation of the still recording and its noise figures; only with one.
+void paintNoisePage(ReportCanvas& canvas, const ReportInput& input);
 /// The assumptions of the run and everything it flagged.
 void paintNotesPages(ReportCanvas& canvas, const ReportInput& input);
 

@@ -34,6 +34,7 @@ int paintReport(QIODevice& device, const ReportInput& input, int pageCount, cons
   paintResultPage(canvas, input);
   paintEstimatePages(canvas, input);
   paintComparisonPage(canvas, input);
+  paintNoisePage(canvas, input);
   paintNotesPages(canvas, input);
   const int pages = canvas.finish();
   painter.end();

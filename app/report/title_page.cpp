@@ -110,7 +110,8 @@ void paintSources(ReportCanvas& canvas, const ReportInput& input) {
       {Report::tr("Spec"), input.specSource},          {Report::tr("Plan"), input.planSource},
       {Report::tr("Log"), input.logSource},            {Report::tr("Result"), input.resultSource},
       {Report::tr("Discrete result"), input.discreteSource},
-      {Report::tr("Multi-position result"), input.multiPositionSource}};
+      {Report::tr("Multi-position result"), input.multiPositionSource},
+      {Report::tr("Noise"), input.noiseSource}};
   for (const auto& [what, source] : sources)
     if (!source.isEmpty()) canvas.paragraph(Report::tr("%1: %2").arg(what, source), TextStyle::Small);
 }

@@ -695,7 +695,7 @@ void MainWindow::onResult(const UnitCalibration& calibration) {
   buffer_.clear();  // the plots show the final pass
   buffer_.append(run.history);
   resultsPane_->showResult(calibration, controller_.truth(), controller_.resultIsPartial());
-  showNoise(controller_.session().spec());  // the user's figures beside what the still shows
+  showNoise();  // the user's figures beside what the still shows
   showHealth(controller_.status());
   showFindings();
   rightTabs_->setCurrentIndex(2);
@@ -710,14 +710,11 @@ void MainWindow::onResult(const UnitCalibration& calibration) {
   updateActions();
 }
 
-void MainWindow::showNoise(const SensorSpec& spec) {
-  const SampleBatch& samples = controller_.samples();
-  try {
-    const StillPeriod still = filterStartPeriod(samples, spec);
-    noise_->showStill(samples, still.first, still.last + 1, still.startTime, still.endTime, spec);
-  } catch (const CalibrationInputError&) {
-    noise_->clear();  // no still start: the calibration said so already
-  }
+void MainWindow::showNoise() {
+  if (const std::optional<StillPeriodNoise> noise = sessionNoise(controller_))
+    noise_->showStill(*noise, controller_.session().spec());
+  else
+    noise_->clear();
 }
 
 void MainWindow::setRotationTimes(const std::vector<double>& times) {

@@ -146,7 +146,7 @@ class MainWindow : public QMainWindow {
   /// Shows a problem, the spec's keys in it named by their fields.
   void showProblem(const QString& message);
   /// The Noise tab from the session's samples (its first still period).
-  void showNoise(const SensorSpec& spec);
+  void showNoise();
   /// The filter's health in the status bar, or once there is a result its verdict.
   void showHealth(const SessionStatus& status);
   /// The findings of the moment: the log reader's, then the live filter's or the result's.

@@ -30,16 +30,15 @@ NoisePanel::NoisePanel(QWidget* parent)
   clear();
 }
 
-void NoisePanel::showStill(const std::vector<ImuSample>& samples, std::size_t first, std::size_t end, double from,
-                           double to, const SensorSpec& spec) {
-  const NoiseReport report = noiseOfSamples(samples, first, end);
+void NoisePanel::showStill(const StillPeriodNoise& noise, const SensorSpec& spec) {
+  const NoiseReport& report = noise.report;
   gyro_->setReport(report);
   accel_->setReport(report);
   summary_->setText(tr("The first still period, %1-%2 s (%3 samples): ARW %4 deg/\u221Ah (the spec's %5), VRW %6 "
                        "\u00B5g/\u221AHz (the spec's %7), RMS over the axes at 1 s. Dashed: the lines the figures are "
                        "read from; dotted: upper bounds (imucal noise, README).")
-                        .arg(from, 0, 'f', 2)
-                        .arg(to, 0, 'f', 2)
+                        .arg(noise.still.startTime, 0, 'f', 2)
+                        .arg(noise.still.endTime, 0, 'f', 2)
                         .arg(report.samples)
                         .arg(report.whiteRms(0) / units::kDegPerSqrtHour, 0, 'g', 3)
                         .arg(spec.gyro.arw / units::kDegPerSqrtHour, 0, 'g', 3)

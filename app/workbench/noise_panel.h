@@ -5,8 +5,8 @@
 
 #include <QWidget>
 
+#include "imucal/calibration/first_still_noise.h"
 #include "imucal/model/sensor_spec.h"
-#include "imucal/signal/noise_figures.h"
 #include "imucal/widgets/allan_plot.h"
 
 class QLabel;
@@ -19,9 +19,8 @@ class NoisePanel : public QWidget {
  public:
   explicit NoisePanel(QWidget* parent = nullptr);
 
-  /// The noise of samples [first, end) of `samples`, the still from `from` to `to` (s).
-  void showStill(const std::vector<ImuSample>& samples, std::size_t first, std::size_t end, double from, double to,
-                 const SensorSpec& spec);
+  /// The noise of the session's first still period, beside `spec`'s.
+  void showStill(const StillPeriodNoise& noise, const SensorSpec& spec);
   void clear();
 
   const widgets::AllanPlot& plot(int sensor) const { return sensor == 0 ? *gyro_ : *accel_; }

@@ -1,8 +1,17 @@
 #include "workbench/session_report.h"
 
+#include "imucal/calibration/unit_calibration.h"
 #include "report/report_writer.h"
 
 namespace imucal::workbench {
+
+std::optional<StillPeriodNoise> sessionNoise(const SessionController& controller) {
+  try {
+    return firstStillNoise(controller.samples(), controller.session().spec());
+  } catch (const CalibrationInputError&) {
+    return std::nullopt;  // no still start: the calibration said so already
+  }
+}
 
 report::ReportInput sessionReport(const SessionController& controller,
                                   const std::optional<report::DiscreteInput>& discrete) {
@@ -15,6 +24,10 @@ report::ReportInput sessionReport(const SessionController& controller,
   input.stages = stagesOf(*controller.result());
   input.discrete = discrete;
   input.truth = controller.truth();
+  if (const std::optional<StillPeriodNoise> noise = sessionNoise(controller)) {
+    input.noise = noise->report;
+    input.noiseOf.stillPeriod = std::make_pair(noise->still.startTime, noise->still.endTime);
+  }
   input.date = QDateTime::currentDateTime();
   const bool partial = controller.resultIsPartial();
   if (partial)

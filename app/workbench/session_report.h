@@ -1,15 +1,20 @@
 #pragma once
 // The PDF report of the session a controller holds (DESIGN.md section 10): its spec,
-// plan, result (marked partial when the session was stopped early) and truth, and a
+// plan, result (marked partial when the session was stopped early), noise and truth, and a
 // discrete calibration when one was loaded for the comparison. The workbench's export and the headless run both write it.
 
 #include <QString>
 #include <optional>
 
+#include "imucal/calibration/first_still_noise.h"
 #include "report/report_input.h"
 #include "workbench/session_controller.h"
 
 namespace imucal::workbench {
+
+/// The noise of the session's first still period (its samples with its spec), for the
+/// Noise tab and the report's noise page; none where the samples have no still start.
+std::optional<StillPeriodNoise> sessionNoise(const SessionController& controller);
 
 /// Needs a finished session (controller.result()).
 report::ReportInput sessionReport(const SessionController& controller,

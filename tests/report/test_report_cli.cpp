@@ -12,7 +12,10 @@
 #include <QtTest>
 #include <cmath>
 
+#include "imucal/calibration/first_still_noise.h"
 #include "imucal/calibration/unit_calibration.h"
+#include "imucal/io/atomic_file.h"
+#include "imucal/io/noise_json.h"
 #include "../simulation_support.h"
 #include "imucal/sim/imu_simulator.h"
 #include "imucal/io/calibration_result_json.h"
@@ -62,7 +65,8 @@ class TestReportCli : public QObject {
 
  private:
   QTemporaryDir dir_;
-  QString spec_, plan_, result_, truth_, discrete_, report_;
+  QString spec_, plan_, result_, truth_, discrete_, report_, noise_;
+  double gyroWhite_ = 0.0;  ///< the noise file's ARW of gyro x (deg/sqrt(h))
   std::size_t steps_ = 0;
 
   QString path(const QString& name) const { return dir_.filePath(name); }
@@ -93,7 +97,8 @@ class TestReportCli : public QObject {
     steps_ = plan.steps.size();
     QVERIFY(steps_ > 2 * 12);  // three plan pages
     const ErrorTerms truth = drawTrueErrors(spec, 11);
-    const UnitCalibration calibration = calibrateUnit(simulate(plan.sequence, spec, truth, 11), spec);
+    const std::vector<ImuSample> samples = simulate(plan.sequence, spec, truth, 11);
+    const UnitCalibration calibration = calibrateUnit(samples, spec);
     QVERIFY(!calibration.run.failed);
     const SixPositionResult sixpos =
         sixPositionCalibration(simulate(namedPath("six-position-hand", spec), spec, truth, 12), spec);
@@ -109,6 +114,13 @@ class TestReportCli : public QObject {
     truthFile.value = truth.toVector();
     io::writeTermsFile(truth_.toStdString(), truthFile);
     io::writeDiscreteResult(discrete_.toStdString(), sixpos, spec, "simulated-six-position.csv");
+    const StillPeriodNoise still = firstStillNoise(samples, spec);
+    noise_ = path(QStringLiteral("noise.json"));
+    gyroWhite_ = still.report.channels[0].white.value / units::kDegPerSqrtHour;
+    io::writeFileAtomically(noise_.toStdString(),
+                            io::noiseReportJson(still.report, {"simulated.csv", spec.name,
+                                                               std::make_pair(still.still.startTime, still.still.endTime)})
+                                .toStdString());
 
     const Output output = run(QStringLiteral(IMUCAL_CLI_PATH), reportArguments(report_, true));
     QVERIFY2(output.exitCode == 0, qPrintable(output.err));
@@ -177,6 +189,33 @@ class TestReportCli : public QObject {
     QVERIFY(output.out.contains(QStringLiteral("%1 pages").arg(expectedPages(false))));
     const Output text = run(QStringLiteral("pdftotext"), {out, QStringLiteral("-")});
     QVERIFY(!text.out.contains(QStringLiteral("Comparison with the six-position calibration")));
+  }
+
+  void aNoiseFileAddsTheNoisePage() {
+    const QString out = path(QStringLiteral("noise.pdf"));
+    const Output output =
+        run(QStringLiteral(IMUCAL_CLI_PATH), reportArguments(out, false) << QStringLiteral("--noise") << noise_);
+    QVERIFY2(output.exitCode == 0, qPrintable(output.err));
+    QVERIFY2(output.out.contains(QStringLiteral("%1 pages").arg(expectedPages(false) + 1)), qPrintable(output.out));
+    const Output text = run(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), out, QStringLiteral("-")});
+    QVERIFY2(text.out.contains(QStringLiteral("The overlapping Allan deviation of the log's")),
+             qPrintable(text.out.mid(text.out.lastIndexOf(QStringLiteral("Noise")), 600)));
+    // The gyro's x row: its white noise as the file has it, at three digits.
+    const QRegularExpression row(QStringLiteral("^\\s*x\\s+(\\S+) \\[(\\S+), (\\S+)\\]"),
+                                 QRegularExpression::MultilineOption);
+    const QRegularExpressionMatch match = row.match(text.out);
+    QVERIFY2(match.hasMatch(), qPrintable(text.out.mid(text.out.indexOf(QStringLiteral("Gyro")), 800)));
+    QCOMPARE(match.captured(1), QString::number(gyroWhite_, 'g', 3));
+    QVERIFY(text.out.contains(QStringLiteral("Noise: %1").arg(noise_)));
+
+    // A file that is no noise file: refused, naming it, and no PDF.
+    const QString bad = path(QStringLiteral("bad-noise.pdf"));
+    const Output refused =
+        run(QStringLiteral(IMUCAL_CLI_PATH), reportArguments(bad, false) << QStringLiteral("--noise") << result_);
+    QCOMPARE(refused.exitCode, 2);
+    QVERIFY2(refused.err.contains(result_ + QStringLiteral(":")) && refused.err.contains(QStringLiteral("generator")),
+             qPrintable(refused.err));
+    QVERIFY(!QFile::exists(bad));
   }
 
   void badInputExitsTwoAndLeavesNoPdf_data() {

@@ -9,6 +9,7 @@
 
 #include "imucal/io/atomic_file.h"
 #include "imucal/io/plan_steps_reader.h"
+#include "imucal/model/units.h"
 #include "report/report_writer.h"
 
 using namespace imucal;
@@ -114,6 +115,41 @@ class TestReportWriter : public QObject {
                                           "moved a term by 0.30 σ)")),
              qPrintable(text.left(2000)));
     QVERIFY(text.contains(QStringLiteral("5 filter passes, no fixed point (the last moved a term by 0.30 σ)")));
+  }
+
+  // The noise page: each axis's figures in the spec's units with their interval, the
+  // spec's beside them, which still it is; only where the input has a noise.
+  void aNoisePageShowsTheFiguresBesideTheSpecs() {
+    report::ReportInput input = smallInput();
+    input.spec.gyro.arw = 0.3 * units::kDegPerSqrtHour;
+    NoiseReport noise;
+    noise.samples = 6000;
+    noise.duration = 59.99;
+    noise.sampleRate = 100.0;
+    for (std::size_t ch = 0; ch < 6; ++ch) {
+      const double unit = ch < 3 ? units::kDegPerSqrtHour : units::kMicroGPerSqrtHz;
+      ChannelNoise& c = noise.channels[ch];
+      c.white = {NoiseFigure::Status::Measured, (0.6 + 0.1 * double(ch)) * unit, 0.5 * unit, (0.7 + 0.1 * double(ch)) * unit,
+                 0.3, 3.0};
+      c.instability = {NoiseFigure::Status::UpperBound, 20.0 * (ch < 3 ? units::kDegPerHour : units::kMicroG), 0.0, 0.0,
+                       10.0, 20.0};
+      for (const double tau : {0.01, 0.1, 1.0, 10.0})
+        c.curve.points.push_back({std::llround(100 * tau), tau, c.white.value / std::sqrt(tau),
+                                  0.9 * c.white.value / std::sqrt(tau), 1.1 * c.white.value / std::sqrt(tau)});
+    }
+    input.noise = noise;
+    input.noiseOf.stillPeriod = std::make_pair(1.5, 61.5);
+    input.noiseSource = QStringLiteral("still-noise.json");
+    const QString path = dir_.filePath(QStringLiteral("noise.pdf"));
+    QCOMPARE(report::writeReportPdf(input, path), 8);  // writesAReportFromMemory's 7 and the noise page
+    const QString text = pdfText(path);
+    for (const QString& words :
+         {QStringLiteral("Noise: still-noise.json"), QStringLiteral("the log's first still period, 1.5 s to 61.5 s"),
+          QStringLiteral("6,000 samples, 60 s at 100 Hz"), QStringLiteral("ARW (°/√h)"), QStringLiteral("0.6 [0.5, 0.7]"),
+          QStringLiteral("VRW (µg/√Hz)"), QStringLiteral("0.9 [0.5, 1]"), QStringLiteral("< 20"),
+          QStringLiteral("[0.5, 0.9] < 20 – – 0.3 –")})  // the spec row: its ARW, no bias process
+      QVERIFY2(text.contains(words.normalized(QString::NormalizationForm_KC)), qPrintable(words + QStringLiteral("\n in: ") +
+                                                 text.mid(text.indexOf(QStringLiteral("The overlapping")), 1500)));
   }
 
   void anUnwritablePathThrowsAndLeavesNothing() {

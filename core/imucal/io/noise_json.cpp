@@ -4,6 +4,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "imucal/io/json_source.h"
 #include "imucal/model/number_text.h"
@@ -88,6 +90,106 @@ QJsonObject specNoise(const NoiseReport& report, int sensor) {
   return out;
 }
 
+
+// ---------------------------------------------------------------------------------
+// Reading a noise file back
+
+using KeyPath = std::vector<std::string>;
+
+/// The object at `path` from the root.
+QJsonObject objectAt(const JsonSource& source, const KeyPath& path) {
+  QJsonObject object = source.root();
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const QJsonValue v = object.value(QString::fromStdString(path[k]));
+    if (!v.isObject()) source.fail(KeyPath(path.begin(), path.begin() + long(k) + 1), "must be an object");
+    object = v.toObject();
+  }
+  return object;
+}
+
+/// A number >= 0 at `key` of the object at `path`; null reads as `null` (an unbounded
+/// interval's end).
+double numberAt(const JsonSource& source, const QJsonObject& object, KeyPath path, const char* key,
+                std::optional<double> null = std::nullopt) {
+  const QJsonValue v = object.value(QString::fromLatin1(key));
+  path.push_back(key);
+  if (v.isNull() && null) return *null;
+  if (!v.isDouble() || !std::isfinite(v.toDouble()) || v.toDouble() < 0.0) source.fail(path, "must be a number >= 0");
+  return v.toDouble();
+}
+
+/// A whole number >= 0 at `key` of the root, at most 2^53 (a double counts exactly).
+long long countAt(const JsonSource& source, const char* key) {
+  const double count = numberAt(source, source.root(), {}, key);
+  if (count != std::floor(count) || count > 9007199254740992.0) source.fail({key}, "must be a whole number >= 0");
+  return static_cast<long long>(count);
+}
+
+std::vector<double> numbersAt(const JsonSource& source, const QJsonObject& object, KeyPath path, const char* key,
+                              std::optional<double> null = std::nullopt) {
+  const QJsonValue v = object.value(QString::fromLatin1(key));
+  path.push_back(key);
+  if (!v.isArray()) source.fail(path, "must be an array of numbers");
+  std::vector<double> out;
+  for (const QJsonValue& item : v.toArray()) {
+    if (item.isNull() && null) {
+      out.push_back(*null);
+      continue;
+    }
+    if (!item.isDouble() || !std::isfinite(item.toDouble()) || item.toDouble() < 0.0)
+      source.fail(path, "must be an array of numbers >= 0");
+    out.push_back(item.toDouble());
+  }
+  return out;
+}
+
+NoiseFigure readFigure(const JsonSource& source, const KeyPath& path, double unit) {
+  const QJsonObject o = objectAt(source, path);
+  const double infinity = std::numeric_limits<double>::infinity();
+  NoiseFigure f;
+  const QString status = o.value(QStringLiteral("status")).toString();
+  if (status == statusName(NoiseFigure::Status::Measured)) f.status = NoiseFigure::Status::Measured;
+  else if (status == statusName(NoiseFigure::Status::UpperBound)) f.status = NoiseFigure::Status::UpperBound;
+  else if (status != statusName(NoiseFigure::Status::NotAvailable)) {
+    KeyPath at = path;
+    at.push_back("status");
+    source.fail(at, "must be \"measured\", \"upper_bound\" or \"not_available\"");
+  }
+  f.value = numberAt(source, o, path, "value") * unit;
+  f.lower = numberAt(source, o, path, "lower") * unit;
+  f.upper = numberAt(source, o, path, "upper", infinity) * unit;
+  const std::vector<double> tau = numbersAt(source, o, path, "tau_s");
+  if (tau.size() != 2) {
+    KeyPath at = path;
+    at.push_back("tau_s");
+    source.fail(at, "must be [from, to]");
+  }
+  f.tauFrom = tau[0];
+  f.tauTo = tau[1];
+  return f;
+}
+
+AllanCurve readCurve(const JsonSource& source, const KeyPath& path, const SensorUnits& u, double samples) {
+  const QJsonObject o = objectAt(source, path);
+  const double infinity = std::numeric_limits<double>::infinity();
+  const std::vector<double> tau = numbersAt(source, o, path, "tau_s"), adev = numbersAt(source, o, path, u.adevKey),
+                            lower = numbersAt(source, o, path, "lower"),
+                            upper = numbersAt(source, o, path, "upper", infinity);
+  if (adev.size() != tau.size() || lower.size() != tau.size() || upper.size() != tau.size())
+    source.fail(path, "its arrays must be as long as tau_s (" + std::to_string(tau.size()) + ")");
+  AllanCurve curve;
+  curve.samples = samples;
+  for (std::size_t k = 0; k < tau.size(); ++k) {
+    AllanPoint p;
+    p.tau = tau[k];
+    p.adev = adev[k] * u.adev;
+    p.lower = lower[k] * u.adev;
+    p.upper = upper[k] * u.adev;
+    curve.points.push_back(p);
+  }
+  return curve;
+}
+
 }  // namespace
 
 const NoiseDisplayUnits& noiseDisplayUnits(int sensor) { return kSensors[sensor]; }
@@ -146,6 +248,40 @@ QByteArray noiseReportJson(const NoiseReport& report, const NoiseSource& source)
                                                     {QStringLiteral("accelerometer_random_walk"), kalibr.accelRandomWalk},
                                                     {QStringLiteral("notes"), notes}});
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+NoiseFile readNoiseFile(const std::string& path) {
+  const JsonSource source = JsonSource::fromFile(path);
+  const QJsonObject& root = source.root();
+  if (root.value(QStringLiteral("generator")).toString() != QStringLiteral("imucal noise"))
+    source.fail({"generator"}, "must be \"imucal noise\": not a noise file of imucal noise");
+  NoiseFile file;
+  NoiseReport& report = file.report;
+  report.samples = static_cast<std::size_t>(countAt(source, "samples"));
+  report.duration = numberAt(source, root, {}, "duration_s");
+  report.sampleRate = numberAt(source, root, {}, "sample_rate_hz");
+  report.gaps = countAt(source, "gaps");
+  file.source.log = root.value(QStringLiteral("log")).toString().toStdString();
+  file.source.spec = root.value(QStringLiteral("spec")).toString().toStdString();
+  if (root.contains(QStringLiteral("first_still_s"))) {
+    const std::vector<double> still = numbersAt(source, root, {}, "first_still_s");
+    if (still.size() != 2 || still[1] < still[0]) source.fail({"first_still_s"}, "must be [from, to] in s");
+    file.source.stillPeriod = std::make_pair(still[0], still[1]);
+  }
+  for (int sensor = 0; sensor < 2; ++sensor) {
+    const SensorUnits& u = kSensors[sensor];
+    for (int axis = 0; axis < 3; ++axis) {
+      const KeyPath at = {u.name, kAxes[axis]};
+      const QJsonObject o = objectAt(source, at);
+      ChannelNoise& c = report.channels[std::size_t(3 * sensor + axis)];
+      c.white = readFigure(source, {u.name, kAxes[axis], u.whiteKey}, u.white);
+      c.instability = readFigure(source, {u.name, kAxes[axis], u.instabilityKey}, u.instability);
+      c.randomWalk = readFigure(source, {u.name, kAxes[axis], u.walkKey}, u.walk);
+      c.floorTau = numberAt(source, o, at, "floor_tau_s");
+      c.curve = readCurve(source, {u.name, kAxes[axis], "allan_deviation"}, u, double(report.samples));
+    }
+  }
+  return file;
 }
 
 KalibrNoise readKalibrNoise(const std::string& path) {

@@ -54,6 +54,16 @@ const NoiseDisplayUnits& noiseDisplayUnits(int sensor);
 /// random walk that is only bounded counts with its bound, and the notes say so).
 KalibrNoise kalibrNoiseOf(const NoiseReport& report);
 
+/// A noise file read back whole, for the report's noise page (`imucal report --noise`).
+struct NoiseFile {
+  NoiseReport report;
+  NoiseSource source;
+};
+/// Throws InputError (file, line, key, reason) for a missing or mistyped key, a
+/// number that is not finite or negative, an unknown status, and curves whose arrays
+/// differ in length.
+NoiseFile readNoiseFile(const std::string& path);
+
 /// The "kalibr" block of a noise file. Throws InputError (file, line, key, reason).
 KalibrNoise readKalibrNoise(const std::string& path);
 

@@ -210,6 +210,10 @@ double gaussMarkovAllanVariance(const GaussMarkov& process, double tau) {
   return process.sigma * process.sigma * gaussMarkovShape(tau / process.correlationTime);
 }
 
+double gaussMarkovPeakAdev(const GaussMarkov& process) {
+  return process.sigma * std::sqrt(gaussMarkovPeak().value);
+}
+
 double NoiseReport::whiteRms(int sensor) const {
   double sum = 0.0;
   for (int axis = 0; axis < 3; ++axis) {

@@ -84,6 +84,8 @@ struct GaussMarkov {
 GaussMarkov gaussMarkovWithPeak(double floorAdev, double floorTau);
 /// The Allan variance of that process at tau.
 double gaussMarkovAllanVariance(const GaussMarkov& process, double tau);
+/// The Allan deviation at that process's peak, 0.6174 sigma (the floor it shows).
+double gaussMarkovPeakAdev(const GaussMarkov& process);
 
 /// The noise of a still recording: gyro x, y, z, then accelerometer x, y, z (SI).
 struct NoiseReport {

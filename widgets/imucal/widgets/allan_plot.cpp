@@ -5,6 +5,7 @@
 #include <QPen>
 #include <QVector>
 #include <qwt_interval.h>
+#include <qwt_interval_symbol.h>
 #include <qwt_legend.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
@@ -49,7 +50,10 @@ AllanPlot::AllanPlot(int sensor, QWidget* parent) : QwtPlot(parent), sensor_(sen
     const QColor colour = seriesColour(axis);
     intervals_[axis] = new QwtPlotIntervalCurve;
     intervals_[axis]->setStyle(QwtPlotIntervalCurve::NoCurve);
-    intervals_[axis]->setSymbol(nullptr);
+    auto* bar = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);  // a bar from lower to upper, no caps
+    bar->setWidth(1);
+    bar->setPen(QPen(colour.lighter(150), 1.0));
+    intervals_[axis]->setSymbol(bar);
     intervals_[axis]->setPen(QPen(colour.lighter(150), 1.0));
     intervals_[axis]->setItemAttribute(QwtPlotItem::Legend, false);
     intervals_[axis]->attach(this);

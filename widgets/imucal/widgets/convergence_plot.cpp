@@ -12,12 +12,12 @@
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_marker.h>
-#include <qwt_plot_renderer.h>
 #include <qwt_scale_div.h>
 #include <qwt_text.h>
 
 #include "imucal/widgets/display_text.h"
 #include "imucal/widgets/plot_interaction.h"
+#include "imucal/widgets/plot_render.h"
 
 namespace imucal::widgets {
 
@@ -233,12 +233,9 @@ void ConvergencePlot::renderTo(QPainter* painter, const QRectF& rect) {
   updateLayout();  // a plot never shown (the report's) has no layout yet
   const double toPlotPixels = static_cast<double>(logicalDpiX()) / painter->device()->logicalDpiX();
   numberRotations(rect.width() * toPlotPixels - (width() - canvas()->contentsRect().width()));
-  QwtPlotRenderer renderer;
-  renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground);
-  renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasBackground);
   {
     const WholePolylines whole;  // into a picture too (the screenshots)
-    renderer.render(this, painter, rect);
+    renderPlot(*this, painter, rect);
   }
   pointBudget_.points = screenBudget;
   numberRotations(canvas()->contentsRect().width());
