@@ -34,6 +34,30 @@ QString warningsText(const ImuLog& log) {
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+/// A log read by streamImuLog, its visited samples gathered.
+ImuLog streamed(const std::string& path, const SensorSpec& spec) {
+  std::vector<ImuSample> samples;
+  ImuLog log = streamImuLog(path, spec, [&samples](const ImuSample& s) { samples.push_back(s); });
+  if (!log.samples.empty()) qFatal("a streamed log holds samples");
+  log.samples = std::move(samples);
+  return log;
+}
+
+/// `count` rows at 100 Hz with a time column or a counter, a gap after every
+/// `gapEvery` rows and a saturated gyro sample (300 deg/s range) every 97.
+QByteArray longLog(int count, int gapEvery, bool counter) {
+  QByteArray content = counter ? "sample,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g\n"
+                               : "t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g\n";
+  int k = 0;
+  for (int i = 0; i < count; ++i, ++k) {
+    if (i > 0 && i % gapEvery == 0) k += 2;
+    content += counter ? QByteArray::number(k) : QByteArray::number(k * 0.01, 'g', 12);
+    content += i % 97 == 5 ? ",299.9," : ",0.5,";
+    content += QByteArray::number(0.01 * (i % 7)) + ",-0.3,0.001,0.002,1.0001\n";
+  }
+  return content;
+}
+
 }  // namespace
 
 class TestImuLogCsv : public QObject {
@@ -176,6 +200,7 @@ class TestImuLogCsv : public QObject {
     QFETCH(QString, reason);
     const std::string path = dir_.write(QStringLiteral("malformed.csv"), content);
     IMUCAL_VERIFY_INPUT_ERROR(readImuLog(path, SensorSpec::defaults()), line, field, reason);
+    IMUCAL_VERIFY_INPUT_ERROR(streamImuLog(path, SensorSpec::defaults(), [](const ImuSample&) {}), line, field, reason);
   }
 
   void readsALineAtTheLimit() {
@@ -504,6 +529,57 @@ class TestImuLogCsv : public QObject {
     QCOMPARE(error->line(), 12);
     QCOMPARE(QString::fromStdString(error->field()), field);
     QCOMPARE(QString::fromStdString(error->reason()), reason);
+  }
+
+  // streamImuLog gives what readImuLog does: every sample bit for bit, the comments, the
+  // units, the rate and the warnings, for logs shorter and longer than its head.
+  void streamingReadsAsTheWholeFile_data() {
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<QByteArray>("specHeader");  // the spec's log.header; empty: none
+    QTest::newRow("gaps") << kHeader + row("0") + row("0.01") + row("0.02") + row("0.09") + row("0.1") << QByteArray();
+    QTest::newRow("longer than the head") << "# a comment\n" + longLog(10000, 900, false) << QByteArray();
+    QTest::newRow("counter, longer than the head") << longLog(9000, 700, true) << QByteArray();
+    QTest::newRow("many gaps") << longLog(3000, 11, false) << QByteArray();
+    QTest::newRow("raw records") << QByteArray("Raw:1,2,8192,16,-16,0,5,6,7\nUni:1,2,3\nRaw:3,4,8190,17,-15,1,5,6,7\n")
+                                 << QByteArray();
+    QTest::newRow("headerless") << QByteArray("0 0.1 0.2 0.3 0 0 1\n0.01 0.1 0.2 0.3 0 0 1\n0.03 0.1 0.2 0.3 0 0 1\n")
+                                << QByteArray("t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g");
+  }
+
+  void streamingReadsAsTheWholeFile() {
+    QFETCH(QByteArray, content);
+    QFETCH(QByteArray, specHeader);
+    SensorSpec spec = SensorSpec::defaults();
+    spec.gyro.range = 300.0 * units::kDegPerSecond;
+    spec.raw.gyroScale = Eigen::Vector3d::Constant(units::kDegPerSecond / 16.0);
+    spec.raw.accelScale = Eigen::Vector3d::Constant(units::kG / 8192.0);
+    if (!specHeader.isEmpty()) spec.log.header = specHeader.toStdString();
+    const std::string path = dir_.write(QStringLiteral("streamed.csv"), content);
+    const ImuLog whole = readImuLog(path, spec), stream = streamed(path, spec);
+    QCOMPARE(stream.samples.size(), whole.samples.size());
+    for (std::size_t i = 0; i < whole.samples.size(); ++i) {
+      const ImuSample &a = stream.samples[i], &b = whole.samples[i];
+      QVERIFY(sameBits(a.t, b.t));
+      for (int k = 0; k < 3; ++k) QVERIFY(sameBits(a.gyro(k), b.gyro(k)) && sameBits(a.accel(k), b.accel(k)));
+    }
+    QCOMPARE(stream.comments, whole.comments);
+    QCOMPARE(stream.units.gyroDegPerSecond, whole.units.gyroDegPerSecond);
+    QCOMPARE(stream.units.accelG, whole.units.accelG);
+    QCOMPARE(stream.sampleRate, whole.sampleRate);
+    QCOMPARE(warningsText(stream), warningsText(whole));
+    QVERIFY(!whole.warnings.empty() || whole.samples.size() < 10);
+  }
+
+  // Past the head, the streamed samples reach the visitor as they are read: a row
+  // refused there throws with its line, after the rows before it were seen.
+  void streamingRefusesALateRowWithItsLine() {
+    QByteArray content = longLog(5000, 100000, false);
+    content += "49.99,0.5,0.1,-0.3,0.001,0.002\n";  // a field short, on line 5002
+    const std::string path = dir_.write(QStringLiteral("late.csv"), content);
+    std::size_t seen = 0;
+    IMUCAL_VERIFY_INPUT_ERROR(streamImuLog(path, SensorSpec::defaults(), [&seen](const ImuSample&) { ++seen; }), 5002,
+                              "", "wrong number of fields: 6, the header has 7");
+    QCOMPARE(seen, std::size_t{5000});
   }
 
   void warnsAboutTimeGaps() {

@@ -1,4 +1,4 @@
-// imucal noise --spec S.json --log STILL.csv|BAG --out N.json [--first-still] [--kalibr K.yaml] [--topic T]
+// imucal noise --spec S.json --log STILL --out N.json [--first-still] [--kalibr K.yaml] [--topic T]
 // The noise figures of a still recording (signal/noise_figures.h): per axis the white
 // density, the bias instability and the rate random walk, each with its interval, the
 // spec's noise fields ready to merge, and Kalibr's four numbers (io/noise_json.h).
@@ -7,10 +7,10 @@
 
 #include "cli/cli_support.h"
 #include "cli/commands.h"
-#include "imucal/calibration/unit_calibration.h"
+#include "imucal/calibration/first_still_noise.h"
 #include "imucal/io/atomic_file.h"
 #include "imucal/io/calibration_export.h"
-#include "imucal/io/imu_log_csv.h"
+#include "imucal/io/imu_log_file.h"
 #include "imucal/io/noise_json.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/signal/still_noise.h"
@@ -51,8 +51,8 @@ int runNoise(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.addOption({QStringLiteral("spec"), QStringLiteral("Sensor spec (JSON): the log's columns and units."),
                       QStringLiteral("S.json")});
-    parser.addOption({QStringLiteral("log"), QStringLiteral("A still recording (CSV): minutes to hours."),
-                      QStringLiteral("STILL.csv")});
+    parser.addOption({QStringLiteral("log"), QStringLiteral("A still recording, minutes to hours: a CSV log (read a sample at a time) or a bag."),
+                      QStringLiteral("STILL")});
     parser.addOption({QStringLiteral("out"), QStringLiteral("The noise figures to write (JSON)."),
                       QStringLiteral("N.json")});
     parser.addOption({QStringLiteral("first-still"),
@@ -73,18 +73,26 @@ int runNoise(const QStringList& arguments) {
     const bool kalibr = parser.isSet(QStringLiteral("kalibr"));
     const std::string kalibrPath = kalibr ? outputPath(parser, QStringLiteral("kalibr")) : std::string();
     const SensorSpec spec = io::readSensorSpec(specPath);
-    const io::ImuLog log = readLogOption(parser, logPath, spec);
-    printLogWarnings("noise", logPath, log.warnings);
-
     io::NoiseSource source{logPath, spec.name, std::nullopt};
-    std::size_t first = 0, end = log.samples.size();
+    const std::string topic = parser.value(QStringLiteral("topic")).toStdString();
+    NoiseReport report;
+    std::optional<StillNoise> check;  // the model check's own reading (still_noise.h), at 1 s
     if (parser.isSet(QStringLiteral("first-still"))) {
-      const StillPeriod still = filterStartPeriod(log.samples, spec);
-      first = still.first;
-      end = still.last + 1;
-      source.stillPeriod = std::make_pair(still.startTime, still.endTime);
+      // A calibration log, read whole: its first still period is found in its samples.
+      const io::ImuLog log = readLogOption(parser, logPath, spec);
+      printLogWarnings("noise", logPath, log.warnings);
+      StillPeriodNoise still = firstStillNoise(log.samples, spec);
+      source.stillPeriod = std::make_pair(still.still.startTime, still.still.endTime);
+      report = std::move(still.report);
+      check = measureStillNoise(log.samples, still.still.first, still.still.last + 1);
+    } else {
+      // A still recording of any length, a sample at a time.
+      NoiseAnalyzer analyzer;
+      const io::ImuLog log =
+          io::streamImuLogFile(logPath, spec, topic, [&analyzer](const ImuSample& s) { analyzer.push(s); });
+      printLogWarnings("noise", logPath, log.warnings);
+      report = analyzer.finish();
     }
-    const NoiseReport report = noiseOfSamples(log.samples, first, end);
 
     std::printf("imucal noise: %s\n  %zu samples, %.1f s at %.6g Hz", logPath.c_str(), report.samples,
                 report.duration, report.sampleRate);
@@ -92,21 +100,17 @@ int runNoise(const QStringList& arguments) {
       std::printf(", the first still period, %.2f-%.2f s", source.stillPeriod->first, source.stillPeriod->second);
     std::printf("\n");
     printReport(report);
-    // The model check's own reading of the same samples (still_noise.h), at 1 s.
-    const StillNoise check = measureStillNoise(log.samples, first, end);
-    if (check.measured)
+    if (check && check->measured)
       std::printf("\n  the model check's reading at 1 s (RMS over the axes): ARW %.4g deg/sqrt(h), VRW %.4g ug/sqrt(Hz); "
                   "here %.4g and %.4g\n",
-                  check.gyroDensity / units::kDegPerSqrtHour, check.accelDensity / units::kMicroGPerSqrtHz,
+                  check->gyroDensity / units::kDegPerSqrtHour, check->accelDensity / units::kMicroGPerSqrtHz,
                   report.whiteRms(0) / units::kDegPerSqrtHour, report.whiteRms(1) / units::kMicroGPerSqrtHz);
 
     io::writeFileAtomically(outPath, io::noiseReportJson(report, source).toStdString());
     std::printf("  noise -> %s\n", outPath.c_str());
     if (kalibr) {
-      const std::string topic =
-          parser.isSet(QStringLiteral("topic")) ? parser.value(QStringLiteral("topic")).toStdString() : "/imu0";
-      io::writeFileAtomically(kalibrPath,
-                              io::kalibrNoiseYaml(io::kalibrNoiseOf(report), topic, "imucal noise of " + logPath));
+      io::writeFileAtomically(kalibrPath, io::kalibrNoiseYaml(io::kalibrNoiseOf(report), topic.empty() ? "/imu0" : topic,
+                                                              "imucal noise of " + logPath));
       std::printf("  Kalibr imu.yaml -> %s\n", kalibrPath.c_str());
     }
     return int(kDone);

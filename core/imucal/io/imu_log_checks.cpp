@@ -43,43 +43,6 @@ std::string countOf(double count, const std::string& noun) {
   return formatted(count, 15) + " " + noun + (count == 1.0 ? "" : "s");
 }
 
-void warnGaps(ImuLog& log, const LogPlaces& places) {
-  const double step = 1.0 / log.sampleRate;
-  std::size_t gaps = 0;
-  double missing = 0.0;  // a count that may exceed every integer type
-  std::string firstUnlisted;
-  for (std::size_t i = 1; i < log.samples.size(); ++i) {
-    const double dt = log.samples[i].t - log.samples[i - 1].t;
-    if (dt <= kGapFactor * step) continue;
-    const double samples = std::max(1.0, std::round(dt / step) - 1.0);
-    missing += samples;
-    if (++gaps <= kMaxGapWarnings)
-      log.warnings.push_back(places.of(i) + ": gap of " + countOf(samples, "sample") + " (" +
-                             formatted(dt - step, 6) + " s)");
-    else if (gaps == kMaxGapWarnings + 1)
-      firstUnlisted = places.of(i);
-  }
-  if (gaps > kMaxGapWarnings)
-    log.warnings.push_back(firstUnlisted + ": " + countOf(double(gaps - kMaxGapWarnings), "more gap") +
-                           " not listed, the first " + places.here + "; " + countOf(missing, "sample") + " missing in all");
-}
-
-/// One warning per sensor for the samples at its range (spec range 0: unknown).
-void warnSaturation(ImuLog& log, const LogPlaces& places, Eigen::Vector3d ImuSample::*sensor, double range,
-                    const std::string& name, double unitToSi, const std::string& unit) {
-  if (range <= 0.0) return;
-  std::size_t count = 0;
-  std::size_t first = 0;
-  for (std::size_t i = 0; i < log.samples.size(); ++i) {
-    if ((log.samples[i].*sensor).cwiseAbs().maxCoeff() < kSaturationFraction * range) continue;
-    if (count++ == 0) first = i;
-  }
-  if (count > 0)
-    log.warnings.push_back(places.of(first) + ": " + countOf(double(count), name + " sample") +
-                           " at or beyond 99.9 % of the range of " + formatted(range / unitToSi, 6) + " " + unit +
-                           " (the first " + places.here + ")");
-}
-
 }  // namespace
 
 std::pair<double, std::string_view> valueLimit(LogQuantity quantity) {
@@ -133,10 +96,54 @@ std::string accelUnitProblem(const std::vector<ImuSample>& samples, std::string_
   return {};
 }
 
+LogWarnings::LogWarnings(const SensorSpec& spec, double sampleRate, std::string noun, std::string here)
+    : noun_(std::move(noun)), here_(std::move(here)), step_(1.0 / sampleRate) {
+  gyro_.range = spec.gyro.range;
+  accel_.range = spec.accel.range;
+}
+
+void LogWarnings::add(const ImuSample& sample, int place) {
+  if (samples_++ > 0) {
+    const double dt = sample.t - previousTime_;
+    if (dt > kGapFactor * step_) {
+      const double samples = std::max(1.0, std::round(dt / step_) - 1.0);
+      missing_ += samples;
+      if (++gaps_ <= kMaxGapWarnings)
+        listed_.push_back(placeOf(place) + ": gap of " + countOf(samples, "sample") + " (" +
+                          formatted(dt - step_, 6) + " s)");
+      else if (gaps_ == kMaxGapWarnings + 1)
+        firstUnlisted_ = place;
+    }
+  }
+  previousTime_ = sample.t;
+  for (auto [sensor, saturation] : {std::pair{&sample.gyro, &gyro_}, std::pair{&sample.accel, &accel_}})
+    if (saturation->range > 0.0 && sensor->cwiseAbs().maxCoeff() >= kSaturationFraction * saturation->range &&
+        saturation->count++ == 0)
+      saturation->first = place;
+}
+
+void LogWarnings::appendTo(std::vector<std::string>& warnings) const {
+  warnings.insert(warnings.end(), listed_.begin(), listed_.end());
+  if (gaps_ > kMaxGapWarnings)
+    warnings.push_back(placeOf(firstUnlisted_) + ": " + countOf(double(gaps_ - kMaxGapWarnings), "more gap") +
+                       " not listed, the first " + here_ + "; " + countOf(missing_, "sample") + " missing in all");
+  const struct {
+    const Saturation& saturation;
+    const char* name;
+    double unitToSi;
+    const char* unit;
+  } sensors[] = {{gyro_, "gyro", units::kDegPerSecond, "deg/s"}, {accel_, "accelerometer", units::kG, "g"}};
+  for (const auto& s : sensors)
+    if (s.saturation.count > 0)
+      warnings.push_back(placeOf(s.saturation.first) + ": " + countOf(double(s.saturation.count), std::string(s.name) + " sample") +
+                         " at or beyond 99.9 % of the range of " + formatted(s.saturation.range / s.unitToSi, 6) + " " +
+                         s.unit + " (the first " + here_ + ")");
+}
+
 void warnGapsAndSaturation(ImuLog& log, const LogPlaces& places, const SensorSpec& spec) {
-  warnGaps(log, places);
-  warnSaturation(log, places, &ImuSample::gyro, spec.gyro.range, "gyro", units::kDegPerSecond, "deg/s");
-  warnSaturation(log, places, &ImuSample::accel, spec.accel.range, "accelerometer", units::kG, "g");
+  LogWarnings warnings(spec, log.sampleRate, places.noun, places.here);
+  for (std::size_t i = 0; i < log.samples.size(); ++i) warnings.add(log.samples[i], places.numbers[i]);
+  warnings.appendTo(log.warnings);
 }
 
 }  // namespace imucal::io

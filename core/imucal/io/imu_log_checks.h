@@ -41,9 +41,41 @@ std::string rateProblem(double rate);
 /// 9.8 in g. `what` names the column or field in the reason. Empty where it does not.
 std::string accelUnitProblem(const std::vector<ImuSample>& samples, std::string_view unit, const std::string& what);
 
-/// Appends to `log.warnings` one per gap in time against `log.sampleRate` (the first
-/// few, then one for the rest) and one per sensor for the samples at 99.9 % of the
-/// spec's range.
+/// The warnings of a log's samples, fed one at a time in order (a reader that streams
+/// them): one per gap in time against `sampleRate` (the first few, then one for the
+/// rest) and one per sensor for the samples at 99.9 % of the spec's range.
+class LogWarnings {
+ public:
+  /// `noun` and `here` as LogPlaces has them.
+  LogWarnings(const SensorSpec& spec, double sampleRate, std::string noun, std::string here);
+  /// The next sample (t in s) and its place (a line or message number).
+  void add(const ImuSample& sample, int place);
+  /// Appends the warnings: the gaps, then the saturated samples of the gyro and the
+  /// accelerometer.
+  void appendTo(std::vector<std::string>& warnings) const;
+
+ private:
+  struct Saturation {
+    double range = 0.0;  ///< SI; 0: unknown
+    std::size_t count = 0;
+    int first = 0;  ///< the place of the first
+  };
+
+  std::string placeOf(int number) const { return noun_ + " " + std::to_string(number); }
+
+  std::string noun_, here_;
+  double step_;
+  std::size_t samples_ = 0;
+  double previousTime_ = 0.0;
+  std::size_t gaps_ = 0;
+  double missing_ = 0.0;  ///< samples in all: a count that may exceed every integer type
+  std::vector<std::string> listed_;
+  int firstUnlisted_ = 0;
+  Saturation gyro_, accel_;
+};
+
+/// Appends to `log.warnings` those of LogWarnings for all of its samples, against
+/// `log.sampleRate`.
 void warnGapsAndSaturation(ImuLog& log, const LogPlaces& places, const SensorSpec& spec);
 
 }  // namespace imucal::io

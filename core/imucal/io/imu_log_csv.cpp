@@ -324,7 +324,9 @@ double numberIn(std::string_view field, const Column& c, const std::string& path
 
 class LogReader {
  public:
-  LogReader(const std::string& path, const SensorSpec& spec) : path_(path), spec_(spec) {
+  /// `visit`: stream the samples to it (streamImuLog) rather than keep them.
+  LogReader(const std::string& path, const SensorSpec& spec, const SampleVisitor* visit = nullptr)
+      : path_(path), spec_(spec), visit_(visit) {
     log_.file = path;
   }
 
@@ -357,12 +359,17 @@ class LogReader {
       else if (!isBlank(line.text))
         readRow(line);
     }
-    if (log_.samples.empty())
-      throw InputError(path_, layout_.headerLine, "", "no samples after the header");
-    finishTimes();
-    checkAccelerometerUnit();
-    warnSkippedRecords();
-    warnGapsAndSaturation(log_, places_, spec_);
+    if (rows_ == 0) throw InputError(path_, layout_.headerLine, "", "no samples after the header");
+    if (visit_) {
+      if (!warnings_) startStream();  // a log no longer than its head
+      warnSkippedRecords();
+      warnings_->appendTo(log_.warnings);
+    } else {
+      finishTimes(log_.samples);
+      checkAccelerometerUnit(log_.samples);
+      warnSkippedRecords();
+      warnGapsAndSaturation(log_, places_, spec_);
+    }
     return std::move(log_);
   }
 
@@ -413,11 +420,23 @@ class LogReader {
 
   void readRow(const TextLine& line) {
     ImuSample sample = parseLogRow(layout_, line.text, path_, line.number, line.last);
-    if (layout_.rowNumbered) sample.t = static_cast<double>(log_.samples.size());
-    if (log_.samples.empty()) reserveRows(line.text.size() + 1);
-    requireInOrder(sample.t, line.number);
-    log_.samples.push_back(sample);
-    places_.numbers.push_back(line.number);
+    if (layout_.rowNumbered) sample.t = static_cast<double>(rows_);
+    if (rows_ == 0) {
+      firstLine_ = line.number;
+      firstCount_ = sample.t;
+      if (!visit_) reserveRows(line.text.size() + 1);
+    } else {
+      requireInOrder(sample.t, line.number);
+    }
+    ++rows_;
+    previousTime_ = sample.t;
+    previousLine_ = line.number;
+    if (!visit_) {
+      log_.samples.push_back(sample);
+      places_.numbers.push_back(line.number);
+    } else {
+      stream(sample, line.number);
+    }
   }
 
   /// Room for as many rows as the file holds if all were as long as the first, so that
@@ -430,47 +449,82 @@ class LogReader {
 
   /// Times (or counter values) must increase from row to row.
   void requireInOrder(double time, int line) const {
-    if (log_.samples.empty()) return;
-    const std::string problem =
-        orderProblem(time, log_.samples.back().t, places_.of(log_.samples.size() - 1), layout_.counter());
+    if (time > previousTime_) return;  // the text of the previous line only where it is needed
+    const std::string problem = orderProblem(time, previousTime_, "line " + std::to_string(previousLine_), layout_.counter());
     if (!problem.empty()) throw InputError(path_, line, layout_.timeColumn().name, problem);
   }
 
-  /// A counter becomes time from the first sample at the spec's rate.
-  void finishTimes() {
+  /// The rate, and a counter's values as time from the first sample at the spec's rate.
+  void finishTimes(std::vector<ImuSample>& samples) {
     if (!layout_.counter()) {
-      log_.sampleRate = rateFromSteps(log_.samples, spec_.sampleRate);
+      log_.sampleRate = rateFromSteps(samples, spec_.sampleRate);
       const std::string problem = rateProblem(log_.sampleRate);
       if (!problem.empty()) throw InputError(path_, layout_.headerLine, layout_.timeColumn().name, problem);
       return;
     }
     log_.sampleRate = spec_.sampleRate;
-    const double first = log_.samples.front().t;
-    for (ImuSample& s : log_.samples) s.t = (s.t - first) / spec_.sampleRate;
+    for (ImuSample& s : samples) s.t = secondsOf(s.t);
   }
+
+  /// A counter's value as s from the first sample.
+  double secondsOf(double count) const { return (count - firstCount_) / spec_.sampleRate; }
 
   /// Rejects a gravity norm that contradicts the declared unit (a log in g whose header
   /// says m_s2, or the converse); counts are held to g, the unit they are written back in.
-  void checkAccelerometerUnit() const {
+  void checkAccelerometerUnit(const std::vector<ImuSample>& samples) const {
     const Column& x = column(layout_.accel[0]);
     for (const int index : layout_.accel)
       if (column(index).unit != x.unit) return;
-    const std::string problem = accelUnitProblem(log_.samples, x.unit, "column " + x.name);
+    const std::string problem = accelUnitProblem(samples, x.unit, "column " + x.name);
     if (!problem.empty()) throw InputError(path_, layoutLine(), x.name, problem);
   }
 
   /// The header's line, or where the log has none, its first row's.
-  int layoutLine() const { return layout_.headerLine > 0 ? layout_.headerLine : places_.numbers.front(); }
+  int layoutLine() const { return layout_.headerLine > 0 ? layout_.headerLine : firstLine_; }
+
+  // Streaming (streamImuLog): the first kStreamHeadSamples samples are held until they
+  // tell the rate and the accelerometer's unit, then every sample goes to the visitor.
+
+  void stream(ImuSample sample, int line) {
+    if (warnings_) {
+      if (layout_.counter()) sample.t = secondsOf(sample.t);
+      warnings_->add(sample, line);
+      (*visit_)(sample);
+      return;
+    }
+    head_.push_back(sample);
+    places_.numbers.push_back(line);
+    if (head_.size() == kStreamHeadSamples) startStream();
+  }
+
+  void startStream() {
+    finishTimes(head_);
+    checkAccelerometerUnit(head_);
+    warnings_.emplace(spec_, log_.sampleRate, places_.noun, places_.here);
+    for (std::size_t i = 0; i < head_.size(); ++i) {
+      warnings_->add(head_[i], places_.numbers[i]);
+      (*visit_)(head_[i]);
+    }
+    head_ = {};
+    places_.numbers = {};
+  }
 
   const std::string& path_;
   const SensorSpec& spec_;
+  const SampleVisitor* visit_;
   LogLayout layout_;
   ImuLog log_;
-  LogPlaces places_{"line", "on this line", {}};  ///< the file line of each sample
+  LogPlaces places_{"line", "on this line", {}};  ///< the file line of each sample (kept or held)
   std::size_t fileSize_ = 0;
   std::size_t commentBytes_ = 0;
   int skippedRecords_ = 0;
   int firstSkippedLine_ = 0;
+  std::size_t rows_ = 0;
+  int firstLine_ = 0, previousLine_ = 0;
+  double firstCount_ = 0.0;  ///< the first sample's time or counter as written
+  double previousTime_ = 0.0;
+  std::vector<ImuSample> head_;          ///< streaming: held until the rate is known
+  std::optional<LogWarnings> warnings_;  ///< streaming: once it is
 };
 
 /// One "# " line per line of each comment.
@@ -580,6 +634,11 @@ bool isOtherRecord(const LogLayout& layout, std::string_view line) {
 ImuLog readImuLog(const std::string& path, const SensorSpec& spec) {
   LineReader lines(path, limits::kLogLineBytes);
   return LogReader(path, spec).read(lines);
+}
+
+ImuLog streamImuLog(const std::string& path, const SensorSpec& spec, const SampleVisitor& visit) {
+  LineReader lines(path, limits::kLogLineBytes);
+  return LogReader(path, spec, &visit).read(lines);
 }
 
 void writeImuLog(const std::string& path, const std::vector<ImuSample>& samples,

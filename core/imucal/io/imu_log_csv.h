@@ -24,6 +24,7 @@
 // tabs; a "Raw:" before a row is dropped.
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -146,6 +147,20 @@ struct ImuLog {
 /// rate) it is refused at the line where the limit was passed. A UTF-8 byte-order mark
 /// at the start is ignored.
 ImuLog readImuLog(const std::string& path, const SensorSpec& spec);
+
+/// What a reader that streams a log does with each sample.
+using SampleVisitor = std::function<void(const ImuSample&)>;
+/// The samples a streaming reader holds until they tell the rate.
+inline constexpr std::size_t kStreamHeadSamples = 4096;
+
+/// Reads and validates a log as readImuLog does, a sample at a time in bounded memory
+/// (an hour of still for `imucal noise`): `visit` sees each sample in SI, t as
+/// readImuLog gives it; the log returned holds everything else but no samples. The
+/// first kStreamHeadSamples samples are held until they tell the rate (their median
+/// step, where readImuLog takes all of them; the gaps are warned against it) and the
+/// accelerometer's unit, and reach `visit` only then. A log refused at some line throws
+/// there, after `visit` has seen the samples before it.
+ImuLog streamImuLog(const std::string& path, const SensorSpec& spec, const SampleVisitor& visit);
 
 /// Writes samples (SI) with a `t_s` column, each value in the shortest form that
 /// reads back to the same double; comment lines first. Atomic (temporary + rename).

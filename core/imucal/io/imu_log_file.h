@@ -15,4 +15,9 @@ namespace imucal::io {
 /// given with a CSV log.
 ImuLog readImuLogFile(const std::string& path, const SensorSpec& spec, const std::string& topic = {});
 
+/// The same a sample at a time (streamImuLog): a CSV log in bounded memory; a bag is
+/// read whole, then its samples visited.
+ImuLog streamImuLogFile(const std::string& path, const SensorSpec& spec, const std::string& topic,
+                        const SampleVisitor& visit);
+
 }  // namespace imucal::io
