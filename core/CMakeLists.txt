@@ -67,6 +67,8 @@ add_library(imucal_io STATIC
   imucal/io/imu_log_csv.cpp
   imucal/io/imu_log_checks.cpp
   imucal/io/ros_imu_message.cpp
+  imucal/io/bag_topics.cpp
+  imucal/io/bag_imu_samples.cpp
   imucal/io/ros2_bag.cpp
   imucal/io/imu_log_file.cpp
   imucal/io/spec_limits.cpp

@@ -1,6 +1,6 @@
 #pragma once
 // The checks every reader of a log makes, whatever the file's form (DESIGN.md section
-// 11): the rows of a CSV (imu_log_csv.h) and the messages of a ROS 2 bag (ros2_bag.h).
+// 11): the rows of a CSV (imu_log_csv.h) and the messages of a bag (bag_imu_samples.h).
 // Each sample has its place in the file, a line or a message number, which errors and
 // warnings name ("line 12: gap of 3 samples", "message 12: gap of 3 samples").
 

@@ -5,14 +5,10 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <array>
-#include <charconv>
-#include <cmath>
 #include <memory>
 
-#include "imucal/io/imu_log_checks.h"
+#include "imucal/io/bag_imu_samples.h"
 #include "imucal/io/input_error.h"
-#include "imucal/io/input_limits.h"
 #include "imucal/io/ros_imu_message.h"
 
 namespace imucal::io {
@@ -34,14 +30,6 @@ using Statement = std::unique_ptr<sqlite3_stmt, StatementFinalizer>;
 std::string columnText(sqlite3_stmt* statement, int column) {
   const unsigned char* text = sqlite3_column_text(statement, column);
   return text ? std::string(reinterpret_cast<const char*>(text)) : std::string();
-}
-
-/// "/imu (sensor_msgs/msg/Imu), /tf (tf2_msgs/msg/TFMessage)", or "none".
-std::string listOf(const std::vector<BagTopic>& topics, bool withTypes) {
-  std::string list;
-  for (const BagTopic& t : topics)
-    list += (list.empty() ? "" : ", ") + t.name + (withTypes ? " (" + t.type + ")" : "");
-  return list.empty() ? "none" : list;
 }
 
 /// The bag's database: `path` itself, or in a bag's folder its one .db3 file.
@@ -74,69 +62,29 @@ class Bag {
     }
   }
 
-  std::vector<BagTopic> imuTopics() const {
-    std::vector<BagTopic> imu;
-    for (const Topic& t : topics_)
-      if (t.topic.type == kRosImuType) imu.push_back(t.topic);
-    return imu;
-  }
+  std::vector<BagTopic> imuTopics() const { return topicsOfType(allTopics(), kRosImuType); }
 
   /// The topic to read: `name`, or the one Imu topic where `name` is empty.
-  const BagTopic& choose(const std::string& name) {
-    const std::vector<BagTopic> imu = imuTopics();
-    const std::string imuList = "the bag's " + std::string(kRosImuType) + " topics: " + listOf(imu, false);
-    if (imu.empty()) fail("topic", "no " + std::string(kRosImuType) + " topic; the bag's topics: " + allTopics());
-    if (name.empty() && imu.size() > 1) fail("topic", "choose one with --topic: " + imuList);
-    const std::string& wanted = name.empty() ? imu.front().name : name;
+  void choose(const std::string& name) {
+    const std::string chosen = chooseImuTopic(path_, allTopics(), kRosImuType, name).name;
     for (const Topic& t : topics_) {
-      if (t.topic.name != wanted) continue;
-      if (t.topic.type != kRosImuType) fail("topic", wanted + " holds " + t.topic.type + ", not " + kRosImuType + "; " + imuList);
-      if (t.format != "cdr") fail("topic", wanted + " is serialized as '" + t.format + "', not cdr");
+      if (t.topic.name != chosen) continue;
+      if (t.format != "cdr") fail("topic", chosen + " is serialized as '" + t.format + "', not cdr");
       chosen_ = &t;
-      return t.topic;
+      return;
     }
-    fail("topic", "no topic " + wanted + " in the bag; " + imuList);
   }
 
   ImuLog read(const SensorSpec& spec) {
-    ImuLog log;
-    log.file = path_;
-    LogPlaces places{"message", "in this message", {}};
+    BagImuSamples samples(path_, chosen_->topic.name, decodeRosImu);
     Statement messages = prepare("SELECT data FROM messages WHERE topic_id = ?1 ORDER BY timestamp, id");
     sqlite3_bind_int64(messages.get(), 1, chosen_->id);
-    std::int64_t firstStamp = 0;
-    for (int step = 0, number = 1; (step = sqlite3_step(messages.get())) != SQLITE_DONE; ++number) {
+    for (int step = 0; (step = sqlite3_step(messages.get())) != SQLITE_DONE;) {
       if (step != SQLITE_ROW) failQuery("messages");
-      const std::string where = "message " + std::to_string(number) + " of " + chosen_->topic.name;
-      const auto* data = static_cast<const std::uint8_t*>(sqlite3_column_blob(messages.get(), 0));
-      const auto size = static_cast<std::size_t>(sqlite3_column_bytes(messages.get(), 0));
-      if (size > limits::kBagMessageBytes)
-        fail(where, std::to_string(size) + " bytes, more than the limit of " + std::to_string(limits::kBagMessageBytes));
-      RosImuMessage message;
-      const std::string problem = decodeRosImu(data, data ? size : 0, message);
-      if (!problem.empty()) fail(where, problem);
-      requireWithinLimits(message.angularVelocity, LogQuantity::Gyro, "angular_velocity", where);
-      requireWithinLimits(message.linearAcceleration, LogQuantity::Accel, "linear_acceleration", where);
-      if (log.samples.empty()) firstStamp = message.stampNs;
-      // An exact number of ns divided once: the same double as the stamp written in decimal seconds.
-      const double t = static_cast<double>(message.stampNs - firstStamp) / 1e9;
-      if (!log.samples.empty()) {
-        const std::string order = orderProblem(t, log.samples.back().t, places.of(log.samples.size() - 1), false);
-        if (!order.empty()) fail(where, "header.stamp: " + order);
-      }
-      log.samples.push_back({t, message.angularVelocity, message.linearAcceleration});
-      places.numbers.push_back(number);
+      samples.add(static_cast<const std::uint8_t*>(sqlite3_column_blob(messages.get(), 0)),
+                  static_cast<std::size_t>(sqlite3_column_bytes(messages.get(), 0)));
     }
-    if (log.samples.empty()) fail("topic", chosen_->topic.name + " holds no messages");
-    log.comments.push_back("ROS 2 bag, topic " + chosen_->topic.name + " (" + kRosImuType + "), time from its header stamps, "
-                           "the first at " + stampText(firstStamp) + " s; covariances ignored");
-    log.sampleRate = rateFromSteps(log.samples, spec.sampleRate);
-    const std::string rate = rateProblem(log.sampleRate);
-    if (!rate.empty()) fail("header.stamp", rate);
-    const std::string unit = accelUnitProblem(log.samples, "m_s2", "sensor_msgs/msg/Imu");
-    if (!unit.empty()) fail("linear_acceleration", unit);
-    warnGapsAndSaturation(log, places, spec);
-    return log;
+    return samples.finish(spec, "ROS 2 bag", kRosImuType);
   }
 
  private:
@@ -161,29 +109,10 @@ class Bag {
     return Statement(statement);
   }
 
-  std::string allTopics() const {
+  std::vector<BagTopic> allTopics() const {
     std::vector<BagTopic> all;
     for (const Topic& t : topics_) all.push_back(t.topic);
-    return listOf(all, true);
-  }
-
-  /// Each value finite and within the limits of a log's values.
-  void requireWithinLimits(const Eigen::Vector3d& v, LogQuantity quantity, const std::string& field,
-                           const std::string& where) const {
-    const auto [limit, unit] = valueLimit(quantity);
-    for (int i = 0; i < 3; ++i) {
-      const std::string name = field + "." + "xyz"[i];
-      if (!std::isfinite(v(i))) fail(where, name + ": not a finite number");
-      if (std::abs(v(i)) > limit) fail(where, name + ": out of range: the value " + limits::between(-limit, limit, unit));
-    }
-  }
-
-  /// "1700000000.000250000"
-  static std::string stampText(std::int64_t ns) {
-    const std::uint64_t magnitude = ns < 0 ? 0 - static_cast<std::uint64_t>(ns) : static_cast<std::uint64_t>(ns);
-    std::array<char, 16> digits{};
-    std::to_chars(digits.data(), digits.data() + digits.size(), 1000000000 + magnitude % 1000000000);
-    return (ns < 0 ? "-" : "") + std::to_string(magnitude / 1000000000) + "." + std::string(digits.data() + 1, 9);
+    return all;
   }
 
   std::string path_;

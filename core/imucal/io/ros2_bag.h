@@ -3,25 +3,17 @@
 // a `.db3` file, or the bag's folder holding one with its metadata.yaml). rosbag2's
 // tables: topics(id, name, type, serialization_format, offered_qos_profiles) and
 // messages(id, topic_id, timestamp, data); newer versions add schema and metadata,
-// which are not read. The messages are CDR (ros_imu_message.h).
-//
-// A sample's time is its message's header stamp, from the first message's (the bag's
-// receive timestamps are not used); its rate and accelerometer are the message's
-// angular_velocity (rad/s) and linear_acceleration (m/s^2). The orientation and the
-// covariances are ignored.
+// which are not read. The messages are CDR (ros_imu_message.h), their samples as
+// bag_imu_samples.h says. The orientation and the covariances are ignored.
 
 #include <string>
 #include <vector>
 
+#include "imucal/io/bag_topics.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/model/sensor_spec.h"
 
 namespace imucal::io {
-
-struct BagTopic {
-  std::string name;
-  std::string type;  ///< "sensor_msgs/msg/Imu"
-};
 
 /// Whether `path` is a ROS 2 bag: an SQLite file, or a folder with a metadata.yaml.
 bool isRos2Bag(const std::string& path);

@@ -9,12 +9,18 @@ namespace {
 constexpr std::size_t kEncapsulationBytes = 4;
 constexpr std::uint32_t kNanosecondsPerSecond = 1000000000;
 
-/// Reads CDR values in order from the bytes after the encapsulation header, each
-/// aligned to its size from there; the first read past the end leaves a reason.
-class CdrReader {
+/// How a serialization lays its values out.
+struct Layout {
+  std::size_t start = 0;   ///< the first value's byte, the origin of the alignment
+  bool aligned = false;    ///< each value at a multiple of its size from `start` (CDR)
+  bool bigEndian = false;
+};
+
+/// Reads values in order; the first read past the end leaves a reason.
+class MessageReader {
  public:
-  CdrReader(const std::uint8_t* data, std::size_t size, bool bigEndian)
-      : data_(data), size_(size), at_(kEncapsulationBytes), bigEndian_(bigEndian) {}
+  MessageReader(const std::uint8_t* data, std::size_t size, Layout layout)
+      : data_(data), size_(size), at_(layout.start), layout_(layout) {}
 
   /// The next unsigned value of `bytes` bytes (4 or 8), named `field` in the reason.
   std::uint64_t unsignedValue(std::size_t bytes, const char* field) {
@@ -22,11 +28,13 @@ class CdrReader {
     if (!take(bytes, field)) return 0;
     std::uint64_t value = 0;
     for (std::size_t i = 0; i < bytes; ++i) {
-      const std::size_t shift = 8 * (bigEndian_ ? bytes - 1 - i : i);
+      const std::size_t shift = 8 * (layout_.bigEndian ? bytes - 1 - i : i);
       value |= std::uint64_t(data_[at_ - bytes + i]) << shift;
     }
     return value;
   }
+
+  std::uint32_t uint32(const char* field) { return static_cast<std::uint32_t>(unsignedValue(4, field)); }
 
   double float64(const char* field) {
     const std::uint64_t bits = unsignedValue(8, field);
@@ -45,11 +53,16 @@ class CdrReader {
     for (int i = 0; i < count; ++i) float64(field);
   }
 
-  /// A string's bytes after its length (which counts the NUL).
-  void stringBytes(std::uint32_t length, const char* field) {
-    if (!take(length, field) || length == 0) return;
-    if (data_[at_ - 1] != 0 && problem_.empty()) problem_ = std::string(field) + " does not end with a NUL byte";
+  /// A string's bytes after its length; `withNul`: the length counts a NUL that ends
+  /// them (CDR).
+  void stringBytes(std::uint32_t length, const char* field, bool withNul) {
+    if (!take(length, field) || !withNul || length == 0) return;
+    if (data_[at_ - 1] != 0) fail(std::string(field) + " does not end with a NUL byte");
   }
+
+  /// The bytes left after the values read.
+  std::size_t rest() const { return at_ < size_ ? size_ - at_ : 0; }
+  std::size_t at() const { return at_; }
 
   const std::string& problem() const { return problem_; }
   void fail(std::string reason) {
@@ -58,7 +71,8 @@ class CdrReader {
 
  private:
   void align(std::size_t bytes) {
-    const std::size_t offset = (at_ - kEncapsulationBytes) % bytes;
+    if (!layout_.aligned) return;
+    const std::size_t offset = (at_ - layout_.start) % bytes;
     if (offset != 0) at_ += bytes - offset;
   }
 
@@ -77,9 +91,37 @@ class CdrReader {
   const std::uint8_t* data_;
   std::size_t size_;
   std::size_t at_;
-  bool bigEndian_;
+  Layout layout_;
   std::string problem_;
 };
+
+/// header.stamp, read before frame_id.
+struct Stamp {
+  std::int64_t sec = 0;
+  std::uint32_t nanosec = 0;
+  const char* nanosecField = "";
+};
+
+/// The fields after header.frame_id, the same in both serializations: the message, or
+/// the reason it is none. `exact`: bytes after them are refused.
+std::string decodeBody(MessageReader& in, const Stamp& stamp, bool exact, RosImuMessage& message) {
+  in.skipFloat64s(4, "orientation");
+  in.skipFloat64s(9, "orientation_covariance");
+  const Eigen::Vector3d angularVelocity = in.vector3("angular_velocity");
+  in.skipFloat64s(9, "angular_velocity_covariance");
+  const Eigen::Vector3d linearAcceleration = in.vector3("linear_acceleration");
+  in.skipFloat64s(9, "linear_acceleration_covariance");
+  if (in.problem().empty() && stamp.nanosec >= kNanosecondsPerSecond)
+    in.fail(std::string(stamp.nanosecField) + " is " + std::to_string(stamp.nanosec) + ", not below 1e9");
+  if (in.problem().empty() && exact && in.rest() != 0)
+    in.fail(std::to_string(in.rest()) + " bytes after the message's end at byte " + std::to_string(in.at()) +
+            ": not a sensor_msgs Imu");
+  if (!in.problem().empty()) return in.problem();
+  message.stampNs = stamp.sec * kNanosecondsPerSecond + stamp.nanosec;
+  message.angularVelocity = angularVelocity;
+  message.linearAcceleration = linearAcceleration;
+  return {};
+}
 
 }  // namespace
 
@@ -89,24 +131,20 @@ std::string decodeRosImu(const std::uint8_t* data, std::size_t size, RosImuMessa
   if (data[0] != 0x00 || data[1] > 0x01)
     return "not plain CDR: the encapsulation header starts with bytes " + std::to_string(data[0]) + " " +
            std::to_string(data[1]) + " (expected 0 1, little-endian, or 0 0, big-endian)";
-  CdrReader in(data, size, data[1] == 0x00);
-  const auto sec = static_cast<std::int32_t>(static_cast<std::uint32_t>(in.unsignedValue(4, "header.stamp.sec")));
-  const auto nanosec = static_cast<std::uint32_t>(in.unsignedValue(4, "header.stamp.nanosec"));
-  const auto frameIdLength = static_cast<std::uint32_t>(in.unsignedValue(4, "header.frame_id"));
-  in.stringBytes(frameIdLength, "header.frame_id");
-  in.skipFloat64s(4, "orientation");
-  in.skipFloat64s(9, "orientation_covariance");
-  const Eigen::Vector3d angularVelocity = in.vector3("angular_velocity");
-  in.skipFloat64s(9, "angular_velocity_covariance");
-  const Eigen::Vector3d linearAcceleration = in.vector3("linear_acceleration");
-  in.skipFloat64s(9, "linear_acceleration_covariance");
-  if (in.problem().empty() && nanosec >= kNanosecondsPerSecond)
-    in.fail("header.stamp.nanosec is " + std::to_string(nanosec) + ", not below 1e9");
-  if (!in.problem().empty()) return in.problem();
-  message.stampNs = std::int64_t(sec) * kNanosecondsPerSecond + nanosec;
-  message.angularVelocity = angularVelocity;
-  message.linearAcceleration = linearAcceleration;
-  return {};
+  MessageReader in(data, size, {kEncapsulationBytes, true, data[1] == 0x00});
+  const auto sec = static_cast<std::int32_t>(in.uint32("header.stamp.sec"));
+  const std::uint32_t nanosec = in.uint32("header.stamp.nanosec");
+  in.stringBytes(in.uint32("header.frame_id"), "header.frame_id", true);
+  return decodeBody(in, {sec, nanosec, "header.stamp.nanosec"}, false, message);
+}
+
+std::string decodeRos1Imu(const std::uint8_t* data, std::size_t size, RosImuMessage& message) {
+  MessageReader in(data, size, {0, false, false});
+  in.uint32("header.seq");
+  const std::uint32_t secs = in.uint32("header.stamp.secs");
+  const std::uint32_t nsecs = in.uint32("header.stamp.nsecs");
+  in.stringBytes(in.uint32("header.frame_id"), "header.frame_id", false);
+  return decodeBody(in, {secs, nsecs, "header.stamp.nsecs"}, true, message);
 }
 
 }  // namespace imucal::io
