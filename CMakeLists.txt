@@ -25,6 +25,15 @@ include(ImucalPch)      # precompiled headers of the third-party headers
 # (3.3...<6) needs CMake 3.19.
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(SQLite3 REQUIRED)  # ROS 2 bags (.db3, core/imucal/io/ros2_bag.h); Debian: libsqlite3-dev
+# ROS 1 bags (.bag, core/imucal/io/ros1_bag.h), where rosbag_storage is installed (Debian:
+# librosbag-dev); without it such a bag is refused. -DCMAKE_DISABLE_FIND_PACKAGE_RosbagStorage=ON
+# builds without it where it is installed.
+find_package(RosbagStorage)
+if(RosbagStorage_FOUND)
+  message(STATUS "imucal: ROS 1 bags read (rosbag_storage ${RosbagStorage_VERSION})")
+else()
+  message(STATUS "imucal: ROS 1 bags not read: rosbag_storage not found (Debian: install librosbag-dev)")
+endif()
 if(Eigen3_VERSION VERSION_LESS 3.3)
   message(FATAL_ERROR "imucal needs Eigen 3.3 or later, found ${Eigen3_VERSION} in ${Eigen3_DIR}")
 endif()

@@ -70,6 +70,7 @@ add_library(imucal_io STATIC
   imucal/io/bag_topics.cpp
   imucal/io/bag_imu_samples.cpp
   imucal/io/ros2_bag.cpp
+  imucal/io/ros1_bag_magic.cpp
   imucal/io/imu_log_file.cpp
   imucal/io/spec_limits.cpp
   imucal/io/sensor_spec_json.cpp
@@ -89,4 +90,12 @@ add_library(imucal_io STATIC
 target_include_directories(imucal_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imucal_io PUBLIC imucal_core Qt${QT_VERSION_MAJOR}::Core PRIVATE imucal::common SQLite::SQLite3)
 imucal_precompile_headers(imucal_io QTCORE)
+# The ROS 1 bag reader where rosbag_storage was found (top-level CMakeLists.txt), else
+# the refusal of ROS 1 bags.
+if(RosbagStorage_FOUND)
+  target_sources(imucal_io PRIVATE imucal/io/ros1_bag.cpp)
+  target_link_libraries(imucal_io PRIVATE RosbagStorage::RosbagStorage)
+else()
+  target_sources(imucal_io PRIVATE imucal/io/ros1_bag_absent.cpp)
+endif()
 add_library(imucal::io ALIAS imucal_io)

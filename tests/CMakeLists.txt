@@ -63,6 +63,13 @@ imucal_add_test(test_comparison LIBS imucal::core)
 imucal_add_test(test_atomic_file LIBS imucal::io)
 imucal_add_test(test_imu_log_csv LIBS imucal::io)
 imucal_add_test(test_ros2_bag LIBS imucal::io SQLite::SQLite3)  # writes its own bags
+imucal_add_test(test_ros1_imu_message LIBS imucal::io)
+if(RosbagStorage_FOUND)  # ROS 1 bags read (top-level CMakeLists.txt)
+  imucal_add_test(test_ros1_bag LIBS imucal::io RosbagStorage::RosbagStorage)  # writes its own bags
+  add_dependencies(test_ros1_bag imucal)
+else()
+  imucal_add_test(test_ros1_bag_absent LIBS imucal::io)
+endif()
 imucal_add_test(test_sensor_spec_json LIBS imucal::io LABELS json)
 imucal_add_test(test_terms_json LIBS imucal::io LABELS json)
 imucal_add_test(test_plan_json LIBS imucal::io LABELS json)

@@ -287,7 +287,7 @@ class TestRos2Bag : public QObject {
                               "header.stamp: timestamp goes backward: 0.005 s after 0.0075 s on message 3");
 
     const std::string csv = dir_.write(QStringLiteral("not-a-bag.csv"), "t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n");
-    IMUCAL_VERIFY_INPUT_ERROR(readImuLogFile(csv, spec_, "/imu"), 0, "topic", "a topic chooses the messages of a ROS 2 bag");
+    IMUCAL_VERIFY_INPUT_ERROR(readImuLogFile(csv, spec_, "/imu"), 0, "topic", "a topic chooses the messages of a ROS bag");
     const std::string empty = dir_.path(QStringLiteral("empty.db3"));
     { BagWriter bag(empty, false); }
     IMUCAL_VERIFY_INPUT_ERROR(readImuLogFile(empty, spec_), 0, "topic", "no sensor_msgs/msg/Imu topic; the bag's topics: none");

@@ -29,14 +29,14 @@ BagImuSamples::BagImuSamples(std::string path, std::string topic, Decoder decode
 
 void BagImuSamples::requireSize(std::size_t size) const {
   if (size > limits::kBagMessageBytes)
-    fail(where(), std::to_string(size) + " bytes, more than the limit of " + std::to_string(limits::kBagMessageBytes));
+    fail(nextPlace(), std::to_string(size) + " bytes, more than the limit of " + std::to_string(limits::kBagMessageBytes));
 }
 
 void BagImuSamples::add(const std::uint8_t* data, std::size_t size) {
   requireSize(size);
   RosImuMessage message;
   const std::string problem = decode_(data, data ? size : 0, message);
-  if (!problem.empty()) fail(where(), problem);
+  if (!problem.empty()) fail(nextPlace(), problem);
   requireWithinLimits(message.angularVelocity, LogQuantity::Gyro, "angular_velocity");
   requireWithinLimits(message.linearAcceleration, LogQuantity::Accel, "linear_acceleration");
   if (log_.samples.empty()) firstStamp_ = message.stampNs;
@@ -44,7 +44,7 @@ void BagImuSamples::add(const std::uint8_t* data, std::size_t size) {
   const double t = static_cast<double>(message.stampNs - firstStamp_) / 1e9;
   if (!log_.samples.empty()) {
     const std::string order = orderProblem(t, log_.samples.back().t, places_.of(log_.samples.size() - 1), false);
-    if (!order.empty()) fail(where(), "header.stamp: " + order);
+    if (!order.empty()) fail(nextPlace(), "header.stamp: " + order);
   }
   log_.samples.push_back({t, message.angularVelocity, message.linearAcceleration});
   places_.numbers.push_back(++number_);
@@ -63,8 +63,7 @@ ImuLog BagImuSamples::finish(const SensorSpec& spec, const std::string& bag, con
   return std::move(log_);
 }
 
-/// "message 3 of /imu": the message being added.
-std::string BagImuSamples::where() const { return "message " + std::to_string(number_ + 1) + " of " + topic_; }
+std::string BagImuSamples::nextPlace() const { return "message " + std::to_string(number_ + 1) + " of " + topic_; }
 
 void BagImuSamples::fail(const std::string& field, const std::string& reason) const {
   throw InputError(log_.file, 0, field, reason);
@@ -75,8 +74,8 @@ void BagImuSamples::requireWithinLimits(const Eigen::Vector3d& v, LogQuantity qu
   const auto [limit, unit] = valueLimit(quantity);
   for (int i = 0; i < 3; ++i) {
     const std::string name = field + "." + "xyz"[i];
-    if (!std::isfinite(v(i))) fail(where(), name + ": not a finite number");
-    if (std::abs(v(i)) > limit) fail(where(), name + ": out of range: the value " + limits::between(-limit, limit, unit));
+    if (!std::isfinite(v(i))) fail(nextPlace(), name + ": not a finite number");
+    if (std::abs(v(i)) > limit) fail(nextPlace(), name + ": out of range: the value " + limits::between(-limit, limit, unit));
   }
 }
 

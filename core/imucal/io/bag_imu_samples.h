@@ -42,8 +42,10 @@ class BagImuSamples {
   /// m/s^2.
   ImuLog finish(const SensorSpec& spec, const std::string& bag, const std::string& type);
 
+  /// "message 3 of /imu": the next message's place, for the errors of a reader.
+  std::string nextPlace() const;
+
  private:
-  std::string where() const;
   [[noreturn]] void fail(const std::string& field, const std::string& reason) const;
   void requireWithinLimits(const Eigen::Vector3d& v, LogQuantity quantity, const std::string& field) const;
 
