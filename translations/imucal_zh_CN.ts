@@ -1791,12 +1791,12 @@ off: the spec&apos;s ARW and VRW as given.</source>
         <translation>滤波器正在完成结果的计算。等待并保留结果，还是不保留直接退出？</translation>
     </message>
     <message>
-        <source>Replay a ROS 2 bag</source>
-        <translation>回放 ROS 2 bag</translation>
+        <source>Replay a ROS bag</source>
+        <translation>回放 ROS bag</translation>
     </message>
     <message>
-        <source>The sensor_msgs/msg/Imu topic to replay:</source>
-        <translation>要回放的 sensor_msgs/msg/Imu 话题：</translation>
+        <source>The %1 topic to replay:</source>
+        <translation>要回放的 %1 话题：</translation>
     </message>
     <message>
         <source>PDF report (*.pdf)</source>

@@ -35,7 +35,6 @@
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/imu_log_file.h"
-#include "imucal/io/ros2_bag.h"
 #include "imucal/io/input_error.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/widgets/comparison_table_model.h"
@@ -463,13 +462,13 @@ void MainWindow::startSession() {
 }
 
 bool MainWindow::chooseBagTopic(const QString& path, std::string& topic) {
-  if (!io::isRos2Bag(path.toStdString())) return true;
-  const std::vector<io::BagTopic> topics = io::bagImuTopics(path.toStdString());
-  if (topics.size() < 2) return true;  // its one topic, or none: the reader says so
+  const std::vector<io::BagTopic> topics = io::imuLogTopics(path.toStdString());
+  if (topics.size() < 2) return true;  // a CSV log, or a bag's one topic, or none: the reader says so
   QStringList names;
   for (const io::BagTopic& t : topics) names << QString::fromStdString(t.name);
   bool chosen = false;
-  const QString name = QInputDialog::getItem(this, tr("Replay a ROS 2 bag"), tr("The sensor_msgs/msg/Imu topic to replay:"),
+  const QString name = QInputDialog::getItem(this, tr("Replay a ROS bag"),
+                                             tr("The %1 topic to replay:").arg(QString::fromStdString(topics.front().type)),
                                              names, 0, false, &chosen);
   topic = name.toStdString();
   return chosen;

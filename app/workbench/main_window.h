@@ -122,8 +122,8 @@ class MainWindow : public QMainWindow {
   bool planFromPanel();
   bool specIsValid();
   void startSession();
-  /// The topic of the ROS 2 bag at `path` to replay, asked of the user where the bag has
-  /// several sensor_msgs/msg/Imu topics (empty otherwise); false where the user cancels.
+  /// The topic of the ROS 1 or ROS 2 bag at `path` to replay, asked of the user where
+  /// the bag has several Imu topics (empty otherwise); false where the user cancels.
   bool chooseBagTopic(const QString& path, std::string& topic);
   /// Stops the running session, once the user confirms, keeping a partial result; a
   /// finishing one at once, without its result.

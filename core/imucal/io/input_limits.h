@@ -30,7 +30,7 @@ inline constexpr double kLogSampleRateHz = 1e5;
 inline constexpr double kGyroRadPerSecond = 1e5;
 inline constexpr double kAccelMetrePerSecond2 = 1e5;
 
-/// One message of a ROS 2 bag, in bytes (a sensor_msgs/msg/Imu is 300 and its frame_id).
+/// One message of a ROS 2 or ROS 1 bag, in bytes (an Imu message is about 300 and its frame_id).
 inline constexpr std::size_t kBagMessageBytes = 64 * 1024;
 
 /// A JSON file (spec, plan, result, truth, section list), in bytes.
