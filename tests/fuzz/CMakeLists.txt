@@ -14,7 +14,8 @@ if(EXISTS /dev/shm)
   set(fuzz_scratch /dev/shm)
 endif()
 
-set(fuzz_targets fuzz_log_csv fuzz_spec_json fuzz_terms_json fuzz_plan_json fuzz_section_list fuzz_ros2_bag)
+set(fuzz_targets fuzz_log_csv fuzz_spec_json fuzz_terms_json fuzz_plan_json fuzz_section_list fuzz_ros2_bag
+                 fuzz_ros1_imu_message)
 add_custom_target(imucal_fuzzers)
 add_custom_target(fuzz)
 foreach(name IN LISTS fuzz_targets)
