@@ -11,21 +11,21 @@
 
 #include <QFile>
 #include <QFileInfo>
-#include <QProcess>
 #include <QtTest>
-#include <random>
+#include <array>
+#include <cstring>
 
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/imu_log_file.h"
 #include "imucal/io/ros1_bag.h"
 #include "imucal/io/ros2_bag.h"
-#include "imucal/io/sensor_spec_json.h"
-#include "imucal/io/terms_json.h"
+#include "bag_test_support.h"
 #include "test_support.h"
 
 using imucal::ImuSample;
 using imucal::SensorSpec;
 using namespace imucal::io;
+using namespace imucal::io::testing;
 
 namespace {
 
@@ -110,19 +110,6 @@ ros::Time rosTime(std::int64_t ns) {
   return ros::Time(static_cast<std::uint32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000));
 }
 
-/// Samples at 400 Hz with values of every size and sign.
-std::vector<ImuSample> randomSamples(std::size_t count) {
-  std::mt19937 random(26);
-  std::normal_distribution<double> normal;
-  std::vector<ImuSample> samples(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    samples[k].t = static_cast<double>(k) * 0.0025;
-    samples[k].gyro = Eigen::Vector3d(normal(random), normal(random), normal(random)) * 0.3;
-    samples[k].accel = Eigen::Vector3d(normal(random), normal(random), 9.8 + normal(random));
-  }
-  return samples;
-}
-
 constexpr std::int64_t kStartNs = 1700000000123456789;
 
 /// The samples on `topic`, stamped from kStartNs, received 1-3 ms after their stamps.
@@ -132,14 +119,6 @@ void writeSamples(rosbag::Bag& bag, const std::string& topic, const std::vector<
     bag.write(topic, rosTime(stamp + 1000000 + static_cast<std::int64_t>(k % 3) * 1000000),
               imuMessage(samples[k], stamp, "imu_link", static_cast<std::uint32_t>(k)));
   }
-}
-
-int runImucal(const QStringList& arguments, QString* err = nullptr) {
-  QProcess p;
-  p.start(QStringLiteral(IMUCAL_CLI_PATH), arguments);
-  if (!p.waitForFinished(15 * 60 * 1000)) p.kill();
-  if (err) *err = QString::fromUtf8(p.readAllStandardError());
-  return p.exitCode();
 }
 
 }  // namespace
@@ -177,7 +156,7 @@ class TestRos1Bag : public QObject {
 
   void readsAsItsCsvDoes() {
     QFETCH(int, compression);
-    const std::vector<ImuSample> samples = randomSamples(2000);
+    const std::vector<ImuSample> samples = randomSamples(2000, 26);
     const std::string bag = bagOf(QStringLiteral("same-%1.bag").arg(compression), samples,
                                   static_cast<rosbag::compression::CompressionType>(compression));
     const std::string csv = dir_.path(QStringLiteral("same.csv"));
@@ -195,11 +174,7 @@ class TestRos1Bag : public QObject {
     const ImuLog fromCsv = readImuLogFile(csv, spec_);
     QCOMPARE(fromBag.samples.size(), samples.size());
     QCOMPARE(fromBag.samples.size(), fromCsv.samples.size());
-    double worst = 0.0;
-    for (std::size_t k = 0; k < fromCsv.samples.size(); ++k)
-      worst = std::max({worst, std::abs(fromBag.samples[k].t - fromCsv.samples[k].t),
-                        (fromBag.samples[k].gyro - fromCsv.samples[k].gyro).cwiseAbs().maxCoeff(),
-                        (fromBag.samples[k].accel - fromCsv.samples[k].accel).cwiseAbs().maxCoeff()});
+    const double worst = largestDifference(fromBag.samples, fromCsv.samples);
     qInfo("largest difference between the bag's samples and the CSV's: %.3g", worst);
     QVERIFY(worst <= 1e-15);
     QCOMPARE(fromBag.sampleRate, fromCsv.sampleRate);
@@ -214,7 +189,7 @@ class TestRos1Bag : public QObject {
   void takesHeaderStampsNotReceiveTimes() {
     // Messages received in bursts (five at one receive time): the samples keep the
     // sensor's stamps.
-    const std::vector<ImuSample> samples = randomSamples(10);
+    const std::vector<ImuSample> samples = randomSamples(10, 26);
     const std::string path = dir_.path(QStringLiteral("bursts.bag"));
     {
       rosbag::Bag bag(path, rosbag::bagmode::Write);
@@ -232,8 +207,8 @@ class TestRos1Bag : public QObject {
     const std::string path = dir_.path(QStringLiteral("two.bag"));
     {
       rosbag::Bag bag(path, rosbag::bagmode::Write);
-      writeSamples(bag, "/imu/left", randomSamples(20));
-      writeSamples(bag, "/imu/right", randomSamples(30));
+      writeSamples(bag, "/imu/left", randomSamples(20, 26));
+      writeSamples(bag, "/imu/right", randomSamples(30, 26));
       bag.write("/camera/image", rosTime(kStartNs), RawMessage{{}, "sensor_msgs/Image", "060021388200f6f0f447d0fcd9c64743"});
     }
     const std::vector<BagTopic> topics = imuLogTopics(path);
@@ -250,7 +225,7 @@ class TestRos1Bag : public QObject {
   }
 
   void rejectsBadBags() {
-    const std::vector<ImuSample> samples = randomSamples(5);
+    const std::vector<ImuSample> samples = randomSamples(5, 26);
     const std::string noImu = dir_.path(QStringLiteral("no-imu.bag"));
     {
       rosbag::Bag bag(noImu, rosbag::bagmode::Write);
@@ -306,34 +281,18 @@ class TestRos1Bag : public QObject {
 
   void calibratesAsItsCsvDoes() {
     // `imucal calibrate` on a simulated session's log and on a bag of the same samples.
-    const QString preset = QStringLiteral(IMUCAL_SOURCE_DIR "/resources/presets/mems-paper-table1.json");
     const QString csv = QString::fromStdString(dir_.path(QStringLiteral("session.csv")));
-    QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), preset, QStringLiteral("--rotations"),
-                        QStringLiteral("+x,+y,-z"), QStringLiteral("--out"), csv, QStringLiteral("--truth"),
-                        QString::fromStdString(dir_.path(QStringLiteral("truth.json")))}),
-             0);
-    const SensorSpec spec = readSensorSpec(preset.toStdString());
-    const std::vector<ImuSample> samples = readImuLog(csv.toStdString(), spec).samples;
+    const std::vector<ImuSample> samples =
+        simulatedSession(csv, QString::fromStdString(dir_.path(QStringLiteral("truth.json"))));
+    QVERIFY(!samples.empty());
     const QString bag = QString::fromStdString(bagOf(QStringLiteral("session.bag"), samples, rosbag::compression::BZ2));
     QString err;
-    for (const QString& log : {csv, bag}) {
-      const QString out = log + QStringLiteral(".result.json");
-      const QStringList arguments = {QStringLiteral("calibrate"), QStringLiteral("--spec"), preset, QStringLiteral("--log"), log,
-                                     QStringLiteral("--out"), out};
-      QVERIFY2(runImucal(log == bag ? arguments + QStringList{QStringLiteral("--topic"), QStringLiteral("/imu/data_raw")}
-                                    : arguments,
-                         &err) == 0,
-               qPrintable(err));
-    }
-    const TermsFile fromCsv = readTermsFile(QString(csv + QStringLiteral(".result.json")).toStdString());
-    const TermsFile fromBag = readTermsFile(QString(bag + QStringLiteral(".result.json")).toStdString());
-    QVERIFY(fromCsv.sigma && fromBag.sigma);
-    const double moved = (fromBag.value - fromCsv.value).cwiseQuotient(*fromCsv.sigma).cwiseAbs().maxCoeff();
-    const double sigmas = (*fromBag.sigma - *fromCsv.sigma).cwiseQuotient(*fromCsv.sigma).cwiseAbs().maxCoeff();
+    const auto [moved, sigmas] = calibrationDifference(csv, bag, QStringLiteral("/imu/data_raw"), err);
+    QVERIFY2(moved >= 0.0, qPrintable(err));
     qInfo("the bag's result differs from the CSV's by %.3g sigma at most, its sigmas by %.3g of themselves", moved, sigmas);
     QVERIFY(moved < 1e-9);
     QVERIFY(sigmas < 1e-9);
-    QCOMPARE(runImucal({QStringLiteral("inspect"), QStringLiteral("--spec"), preset, QStringLiteral("--log"), bag,
+    QCOMPARE(runImucal({QStringLiteral("inspect"), QStringLiteral("--spec"), sessionPreset(), QStringLiteral("--log"), bag,
                         QStringLiteral("--topic"), QStringLiteral("/imu")},
                        &err),
              2);

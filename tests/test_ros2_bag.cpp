@@ -7,22 +7,20 @@
 
 #include <QDir>
 #include <QFile>
-#include <QProcess>
 #include <QtTest>
 #include <array>
 #include <cstring>
-#include <random>
 
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/imu_log_file.h"
 #include "imucal/io/ros2_bag.h"
-#include "imucal/io/sensor_spec_json.h"
-#include "imucal/io/terms_json.h"
+#include "bag_test_support.h"
 #include "test_support.h"
 
 using imucal::ImuSample;
 using imucal::SensorSpec;
 using namespace imucal::io;
+using namespace imucal::io::testing;
 
 namespace {
 
@@ -120,29 +118,8 @@ class BagWriter {
   bool ok_ = true;
 };
 
-/// Samples at 400 Hz with values of every size and sign.
-std::vector<ImuSample> randomSamples(std::size_t count) {
-  std::mt19937 random(25);
-  std::normal_distribution<double> normal;
-  std::vector<ImuSample> samples(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    samples[k].t = static_cast<double>(k) * 0.0025;
-    samples[k].gyro = Eigen::Vector3d(normal(random), normal(random), normal(random)) * 0.3;
-    samples[k].accel = Eigen::Vector3d(normal(random), normal(random), 9.8 + normal(random));
-  }
-  return samples;
-}
-
 constexpr std::int64_t kStartNs = 1700000000123456789;
 const std::string kImuType = "sensor_msgs/msg/Imu";
-
-int runImucal(const QStringList& arguments, QString* err = nullptr) {
-  QProcess p;
-  p.start(QStringLiteral(IMUCAL_CLI_PATH), arguments);
-  if (!p.waitForFinished(15 * 60 * 1000)) p.kill();
-  if (err) *err = QString::fromUtf8(p.readAllStandardError());
-  return p.exitCode();
-}
 
 }  // namespace
 
@@ -175,7 +152,7 @@ class TestRos2Bag : public QObject {
 
   void readsAsItsCsvDoes() {
     QFETCH(bool, newSchema);
-    const std::vector<ImuSample> samples = randomSamples(2000);
+    const std::vector<ImuSample> samples = randomSamples(2000, 25);
     const std::string bag = bagOf(QStringLiteral("same.db3"), samples, newSchema);
     QVERIFY(!bag.empty());
     const std::string csv = dir_.path(QStringLiteral("same.csv"));
@@ -184,11 +161,7 @@ class TestRos2Bag : public QObject {
     const ImuLog fromBag = readImuLogFile(bag, spec_);  // the one Imu topic, without naming it
     const ImuLog fromCsv = readImuLogFile(csv, spec_);
     QCOMPARE(fromBag.samples.size(), fromCsv.samples.size());
-    double worst = 0.0;
-    for (std::size_t k = 0; k < fromCsv.samples.size(); ++k)
-      worst = std::max({worst, std::abs(fromBag.samples[k].t - fromCsv.samples[k].t),
-                        (fromBag.samples[k].gyro - fromCsv.samples[k].gyro).cwiseAbs().maxCoeff(),
-                        (fromBag.samples[k].accel - fromCsv.samples[k].accel).cwiseAbs().maxCoeff()});
+    const double worst = largestDifference(fromBag.samples, fromCsv.samples);
     qInfo("largest difference between the bag's samples and the CSV's: %.3g", worst);
     QVERIFY(worst <= 1e-12);
     QCOMPARE(fromBag.sampleRate, fromCsv.sampleRate);
@@ -201,7 +174,7 @@ class TestRos2Bag : public QObject {
   void takesHeaderStampsNotReceiveTimes() {
     // Messages received in bursts (the receive times of a message and the next equal, or
     // later than the next stamp): the samples keep the sensor's stamps.
-    const std::vector<ImuSample> samples = randomSamples(10);
+    const std::vector<ImuSample> samples = randomSamples(10, 25);
     const std::string path = dir_.path(QStringLiteral("bursts.db3"));
     {
       BagWriter bag(path, false);
@@ -219,7 +192,7 @@ class TestRos2Bag : public QObject {
 
   void readsABagsFolder() {
     QDir(QString::fromStdString(dir_.path(QString()))).mkpath(QStringLiteral("rosbag2_folder"));
-    const std::string bag = bagOf(QStringLiteral("rosbag2_folder/rosbag2_folder_0.db3"), randomSamples(50));
+    const std::string bag = bagOf(QStringLiteral("rosbag2_folder/rosbag2_folder_0.db3"), randomSamples(50, 25));
     QVERIFY(!bag.empty());
     const std::string folder = dir_.path(QStringLiteral("rosbag2_folder"));
     QFile yaml(QString::fromStdString(folder + "/metadata.yaml"));
@@ -234,8 +207,8 @@ class TestRos2Bag : public QObject {
     const std::string path = dir_.path(QStringLiteral("two.db3"));
     {
       BagWriter bag(path, true);
-      bag.messages(bag.topic("/imu/left", kImuType), randomSamples(20), kStartNs);
-      bag.messages(bag.topic("/imu/right", kImuType), randomSamples(30), kStartNs);
+      bag.messages(bag.topic("/imu/left", kImuType), randomSamples(20, 25), kStartNs);
+      bag.messages(bag.topic("/imu/right", kImuType), randomSamples(30, 25), kStartNs);
       bag.topic("/camera/image", "sensor_msgs/msg/Image");
       QVERIFY(bag.ok());
     }
@@ -250,7 +223,7 @@ class TestRos2Bag : public QObject {
   }
 
   void rejectsBadBags() {
-    const std::vector<ImuSample> samples = randomSamples(5);
+    const std::vector<ImuSample> samples = randomSamples(5, 25);
     const std::string noImu = dir_.path(QStringLiteral("no-imu.db3"));
     {
       BagWriter bag(noImu, false);
@@ -295,35 +268,19 @@ class TestRos2Bag : public QObject {
 
   void calibratesAsItsCsvDoes() {
     // `imucal calibrate` on a simulated session's log and on a bag of the same samples.
-    const QString preset = QStringLiteral(IMUCAL_SOURCE_DIR "/resources/presets/mems-paper-table1.json");
     const QString csv = QString::fromStdString(dir_.path(QStringLiteral("session.csv")));
-    QCOMPARE(runImucal({QStringLiteral("simulate"), QStringLiteral("--spec"), preset, QStringLiteral("--rotations"),
-                        QStringLiteral("+x,+y,-z"), QStringLiteral("--out"), csv, QStringLiteral("--truth"),
-                        QString::fromStdString(dir_.path(QStringLiteral("truth.json")))}),
-             0);
-    const SensorSpec spec = readSensorSpec(preset.toStdString());
-    const std::vector<ImuSample> samples = readImuLog(csv.toStdString(), spec).samples;
+    const std::vector<ImuSample> samples =
+        simulatedSession(csv, QString::fromStdString(dir_.path(QStringLiteral("truth.json"))));
+    QVERIFY(!samples.empty());
     const QString bag = QString::fromStdString(bagOf(QStringLiteral("session.db3"), samples, true));
     QVERIFY(!bag.isEmpty());
     QString err;
-    for (const QString& log : {csv, bag}) {
-      const QString out = log + QStringLiteral(".result.json");
-      const QStringList arguments = {QStringLiteral("calibrate"), QStringLiteral("--spec"), preset, QStringLiteral("--log"), log,
-                                     QStringLiteral("--out"), out};
-      QVERIFY2(runImucal(log == bag ? arguments + QStringList{QStringLiteral("--topic"), QStringLiteral("/imu/data_raw")}
-                                    : arguments,
-                         &err) == 0,
-               qPrintable(err));
-    }
-    const TermsFile fromCsv = readTermsFile(QString(csv + QStringLiteral(".result.json")).toStdString());
-    const TermsFile fromBag = readTermsFile(QString(bag + QStringLiteral(".result.json")).toStdString());
-    QVERIFY(fromCsv.sigma && fromBag.sigma);
-    const double moved = (fromBag.value - fromCsv.value).cwiseQuotient(*fromCsv.sigma).cwiseAbs().maxCoeff();
-    const double sigmas = (*fromBag.sigma - *fromCsv.sigma).cwiseQuotient(*fromCsv.sigma).cwiseAbs().maxCoeff();
+    const auto [moved, sigmas] = calibrationDifference(csv, bag, QStringLiteral("/imu/data_raw"), err);
+    QVERIFY2(moved >= 0.0, qPrintable(err));
     qInfo("the bag's result differs from the CSV's by %.3g sigma at most, its sigmas by %.3g of themselves", moved, sigmas);
     QVERIFY(moved < 1e-9);
     QVERIFY(sigmas < 1e-9);
-    QCOMPARE(runImucal({QStringLiteral("inspect"), QStringLiteral("--spec"), preset, QStringLiteral("--log"), bag,
+    QCOMPARE(runImucal({QStringLiteral("inspect"), QStringLiteral("--spec"), sessionPreset(), QStringLiteral("--log"), bag,
                         QStringLiteral("--topic"), QStringLiteral("/tf")},
                        &err),
              2);
