@@ -1,11 +1,13 @@
-// libFuzzer target: the terms file reader (result, truth and discrete files) and the
-// reader of calibrate's whole result file, on the same input. What either accepts is
-// finite and reads back to the same numbers after writing.
+// libFuzzer target: the terms file reader (result, truth and discrete files), the
+// reader of calibrate's whole result file and that of imucal noise's file, on the same
+// input. What each accepts is finite and reads back to the same numbers after writing.
 #include <cstdint>
 
 #include "fuzz_support.h"
 #include "imucal/io/calibration_result_json.h"
 #include "imucal/io/calibration_result_reader.h"
+#include "imucal/io/atomic_file.h"
+#include "imucal/io/noise_json.h"
 #include "imucal/io/terms_json.h"
 
 using namespace imucal;
@@ -51,6 +53,47 @@ void checkResultFile(const std::string& in, const std::string& out) {
                 "the result read back differs");
 }
 
+/// Within a few roundings: the noise file holds the spec's units, the reader SI.
+bool close(double a, double b) { return a == b || std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
+
+bool finiteFigure(const NoiseFigure& f) {
+  return std::isfinite(f.value) && std::isfinite(f.lower) && !std::isnan(f.upper) && std::isfinite(f.tauFrom) &&
+         std::isfinite(f.tauTo);
+}
+
+bool sameFigure(const NoiseFigure& a, const NoiseFigure& b) {
+  return a.status == b.status && close(a.value, b.value) && close(a.lower, b.lower) && close(a.upper, b.upper) &&
+         a.tauFrom == b.tauFrom && a.tauTo == b.tauTo;
+}
+
+void checkNoiseFile(const std::string& in, const std::string& out) {
+  io::NoiseFile noise;
+  if (!fuzz::accepts(in, [&] { noise = io::readNoiseFile(in); })) return;
+  for (const ChannelNoise& c : noise.report.channels) {
+    fuzz::require(finiteFigure(c.white) && finiteFigure(c.instability) && finiteFigure(c.randomWalk) &&
+                      std::isfinite(c.floorTau),
+                  "a noise figure that is not finite");
+    for (const AllanPoint& p : c.curve.points)
+      fuzz::require(std::isfinite(p.tau) && std::isfinite(p.adev) && std::isfinite(p.lower) && !std::isnan(p.upper),
+                    "an Allan point that is not finite");
+  }
+  io::writeFileAtomically(out, io::noiseReportJson(noise.report, noise.source).toStdString());
+  io::NoiseFile back;
+  fuzz::require(fuzz::accepts(out, [&] { back = io::readNoiseFile(out); }), "the noise written back is refused");
+  bool same = back.report.samples == noise.report.samples && back.report.gaps == noise.report.gaps &&
+              back.source.stillPeriod == noise.source.stillPeriod;
+  for (std::size_t ch = 0; same && ch < 6; ++ch) {
+    const ChannelNoise &a = back.report.channels[ch], &b = noise.report.channels[ch];
+    same = sameFigure(a.white, b.white) && sameFigure(a.instability, b.instability) &&
+           sameFigure(a.randomWalk, b.randomWalk) && a.floorTau == b.floorTau &&
+           a.curve.points.size() == b.curve.points.size();
+    for (std::size_t k = 0; same && k < b.curve.points.size(); ++k)
+      same = a.curve.points[k].tau == b.curve.points[k].tau && close(a.curve.points[k].adev, b.curve.points[k].adev) &&
+             close(a.curve.points[k].upper, b.curve.points[k].upper);
+  }
+  fuzz::require(same, "the noise read back differs");
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -58,5 +101,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::writeInput(in, data, size);
   checkTermsFile(in, out);
   checkResultFile(in, out);
+  checkNoiseFile(in, out);
   return 0;
 }
