@@ -2,9 +2,12 @@
 // guess of the header, the columns, their units and the rate, and the spec it gives,
 // which must read the log exactly as the hand-written spec does: the real Ferraris and
 // MPU-6050 sessions with their tests/data specs, and the Ferraris samples written with
-// other column names and units (time in ms, gyro in rad/s, accelerometer in g).
+// other column names and units (time in ms, gyro in rad/s, accelerometer in g); and what
+// the dialog shows of a log without a header line and of MotionCal's "Raw:" records.
+#include <QComboBox>
 #include <QFile>
 #include <QLocale>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTextStream>
 #include <QtTest>
@@ -15,6 +18,7 @@
 #include "imucal/model/units.h"
 #include "imucal/widgets/log_import_dialog.h"
 #include "../shared_data.h"
+#include "log_import_support.h"
 
 using namespace imucal;
 using namespace imucal::widgets;
@@ -40,6 +44,19 @@ void compareSamples(const QString& log, const SensorSpec& imported, const Sensor
     QVERIFY(a.samples[k].gyro == b.samples[k].gyro);
     QVERIFY(a.samples[k].accel == b.samples[k].accel);
   }
+}
+
+/// What the dialog's table shows in column `column` of each row: the column's name, its
+/// first values or its role (with whether the user may change it).
+QStringList shown(const LogImportDialog& dialog, int column) {
+  const auto* table = dialog.findChild<QTableWidget*>(QStringLiteral("columns"));
+  QStringList texts;
+  for (int row = 0; table && row < table->rowCount(); ++row) {
+    const auto* box = qobject_cast<QComboBox*>(table->cellWidget(row, column));
+    texts << (box ? box->currentText() + (box->isEnabled() ? QString() : QStringLiteral(" (fixed)"))
+                  : table->item(row, column)->text());
+  }
+  return texts;
 }
 
 }  // namespace
@@ -137,6 +154,77 @@ class TestLogImportDialog : public QObject {
     QVERIFY2(dialog.checkText().startsWith(QStringLiteral("Does not read yet")), qPrintable(dialog.checkText()));
     dialog.setRole(1, LogImport::Role::GyroX);
     QVERIFY(dialog.reads());
+  }
+
+  void aLogWithoutAHeaderShowsItsColumnsByPosition() {
+    // Time in ms, the gyro in deg/s, the accelerometer in g, between spaces.
+    const std::vector<ImuSample> samples = log_import_support::handTurn(600, 100.0);
+    std::vector<std::vector<double>> rows;
+    for (const ImuSample& s : samples) {
+      const Eigen::Vector3d g = s.gyro / units::kDegPerSecond, a = s.accel / units::kG;
+      rows.push_back({1000.0 * s.t, g.x(), g.y(), g.z(), a.x(), a.y(), a.z()});
+    }
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("headerless.txt"));
+    QVERIFY(log_import_support::writeText(path, log_import_support::rowsText(rows, QStringLiteral(" "))));
+    LogImportDialog dialog(path, SensorSpec::defaults());
+    QCOMPARE(dialog.layoutText(),
+             QStringLiteral("No header line: the columns are taken by position, the rows from line 1 on."));
+    QCOMPARE(shown(dialog, 0), QStringList({QStringLiteral("column 1"), QStringLiteral("column 2"),
+                                            QStringLiteral("column 3"), QStringLiteral("column 4"),
+                                            QStringLiteral("column 5"), QStringLiteral("column 6"),
+                                            QStringLiteral("column 7")}));
+    QCOMPARE(shown(dialog, 1).at(0), QStringLiteral("0, 10, 20"));
+    QCOMPARE(shown(dialog, 2), QStringList({QStringLiteral("time"), QStringLiteral("gyro x"), QStringLiteral("gyro y"),
+                                            QStringLiteral("gyro z"), QStringLiteral("accelerometer x"),
+                                            QStringLiteral("accelerometer y"), QStringLiteral("accelerometer z")}));
+    QVERIFY2(dialog.reads(), qPrintable(dialog.checkText()));
+    QCOMPARE(dialog.spec().log.header, std::string("t_ms,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g"));
+    QVERIFY(!dialog.spec().log.timeFromRows);
+    // Without the time column the rows come at the rate given.
+    dialog.setRole(0, LogImport::Role::Ignored);
+    dialog.setSampleRate(50.0);
+    QVERIFY2(dialog.reads(), qPrintable(dialog.checkText()));
+    const SensorSpec spec = dialog.spec();
+    QCOMPARE(spec.log.header, std::string("column 1,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g"));
+    QVERIFY(spec.log.timeFromRows);
+    QCOMPARE(spec.sampleRate, 50.0);
+    const io::ImuLog log = io::readImuLog(path.toStdString(), spec);
+    QCOMPARE(log.samples.back().t, 599.0 / 50.0);
+  }
+
+  void motionCalRecordsShowTheirFixedFields() {
+    const log_import_support::Counts counts = log_import_support::countsOf(
+        log_import_support::handTurn(600, 100.0), log_import_support::kMotionCalGyroScale,
+        log_import_support::kMotionCalAccelScale);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("motioncal.txt"));
+    QVERIFY(log_import_support::writeText(path, log_import_support::rawRecordsText(counts)));
+    LogImportDialog dialog(path, SensorSpec::defaults());
+    QVERIFY2(dialog.layoutText().startsWith(QStringLiteral("MotionCal \"Raw:\" records from line 2 on")),
+             qPrintable(dialog.layoutText()));
+    QCOMPARE(shown(dialog, 0).join(QLatin1Char(',')).toStdString(), std::string(io::kRawRecordHeader));
+    const QString unused = QStringLiteral("(not used) (fixed)");
+    QCOMPARE(shown(dialog, 2),
+             QStringList({QStringLiteral("accelerometer x (fixed)"), QStringLiteral("accelerometer y (fixed)"),
+                          QStringLiteral("accelerometer z (fixed)"), QStringLiteral("gyro x (fixed)"),
+                          QStringLiteral("gyro y (fixed)"), QStringLiteral("gyro z (fixed)"), unused, unused, unused}));
+    QCOMPARE(dialog.import().gyroDegPerCount, 0.0625);
+    QCOMPARE(dialog.import().accelMgPerCount, 0.1220703125);
+    QVERIFY2(dialog.reads(), qPrintable(dialog.checkText()));
+    // The user's scales and rate.
+    dialog.setCountScales(1.0 / 131.0, 0.061);
+    dialog.setSampleRate(250.0);
+    QVERIFY2(dialog.reads(), qPrintable(dialog.checkText()));
+    const SensorSpec spec = dialog.spec();
+    QVERIFY(spec.log.header.empty() && spec.log.columns.empty());
+    QCOMPARE(spec.log.preambleLines, 1);  // "MPU6050 ready"
+    QCOMPARE(spec.sampleRate, 250.0);
+    QVERIFY(std::abs(spec.raw.gyroScale.x() - units::kDegPerSecond / 131.0) < 1e-18);
+    QVERIFY(std::abs(spec.raw.accelScale.z() - units::kMilliG * 0.061) < 1e-15);
+    const io::ImuLog log = io::readImuLog(path.toStdString(), spec);
+    QCOMPARE(log.samples.size(), counts.samples.size());
+    QVERIFY(std::abs(log.samples[10].accel.z() - counts.accel[10].z() * units::kMilliG * 0.061) < 1e-12);
   }
 };
 

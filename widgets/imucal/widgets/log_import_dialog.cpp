@@ -55,15 +55,27 @@ QString rateSourceText(const LogImport& import) {
   return LogImportDialog::tr("not in the file: the spec's; give the log's");
 }
 
-/// The first values of column c below the header, for the table.
-QString firstValues(const LogImport& import, int c) {
-  QStringList values;
-  for (int i = import.headerLine + 1; i < import.lines.size() && values.size() < kShownValues; ++i) {
-    const QStringList fields = import.lines[i].split(QLatin1Char(','));
-    if (import.lines[i].trimmed().startsWith(QLatin1Char('#')) || fields.size() <= c) continue;
-    values << fields[c].trimmed();
+/// Which case the log is: its header line, columns by position, or "Raw:" records.
+QString caseText(const LogImport& import) {
+  if (import.columns.isEmpty()) return LogImportDialog::tr("No header line and no rows of numbers found.");
+  const int line = import.headerLine + 1;
+  switch (import.layout) {
+    case LogImport::Layout::HeaderLine: return LogImportDialog::tr("Header line: line %1 names the columns.").arg(line);
+    case LogImport::Layout::Positions:
+      return LogImportDialog::tr("No header line: the columns are taken by position, the rows from line %1 on.")
+          .arg(line);
+    case LogImport::Layout::RawRecords: break;
   }
-  return values.join(QStringLiteral(", "));
+  return LogImportDialog::tr(
+             "MotionCal \"Raw:\" records from line %1 on: accelerometer, gyro and magnetometer counts, the "
+             "magnetometer not used; the scales are the spec's, else MotionCal's (16 counts per °/s, 8192 per g).")
+      .arg(line);
+}
+
+/// Column c's name as the table shows it: the header's, or its number.
+QString columnText(const LogImport& import, int c) {
+  return import.layout == LogImport::Layout::Positions ? LogImportDialog::tr("column %1").arg(c + 1)
+                                                       : import.columns[c];
 }
 
 QComboBox* unitBox(const QStringList& texts) {
@@ -80,6 +92,7 @@ LogImportDialog::LogImportDialog(const QString& path, const SensorSpec& spec, QW
       spec_(spec),
       import_(guessLogImport(path, spec)),
       lines_(new QPlainTextEdit),
+      layout_(new QLabel),
       header_(new QSpinBox),
       columns_(new QTableWidget),
       timeUnit_(unitBox({tr("s"), tr("ms"), tr("µs")})),
@@ -100,8 +113,11 @@ LogImportDialog::LogImportDialog(const QString& path, const SensorSpec& spec, QW
   lines_->setPlainText(first.join(QLatin1Char('\n')));
   lines_->setMaximumHeight(lines_->fontMetrics().lineSpacing() * (kShownLines / 2 + 2));
 
+  layout_->setObjectName(QStringLiteral("layout"));
+  layout_->setWordWrap(true);
   header_->setRange(1, std::max(1, int(import_.lines.size())));
   header_->setToolTip(tr("The line that names the columns; the lines before it are the logger's own"));
+  columns_->setObjectName(QStringLiteral("columns"));
   columns_->setColumnCount(3);
   columns_->setHorizontalHeaderLabels({tr("Column"), tr("First values"), tr("Is")});
   columns_->verticalHeader()->hide();
@@ -140,6 +156,7 @@ LogImportDialog::LogImportDialog(const QString& path, const SensorSpec& spec, QW
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(new QLabel(tr("The first lines of %1:").arg(QFileInfo(path).fileName())));
   layout->addWidget(lines_);
+  layout->addWidget(layout_);
   layout->addWidget(columns_, 1);
   layout->addLayout(units);
   layout->addWidget(check_);
@@ -171,13 +188,20 @@ LogImportDialog::LogImportDialog(const QString& path, const SensorSpec& spec, QW
 
 void LogImportDialog::showImport() {
   updating_ = true;
+  // "Raw:" records are read as MotionCal writes them: their roles and units are fixed.
+  const bool fixed = import_.layout == LogImport::Layout::RawRecords;
+  layout_->setText(caseText(import_));
   header_->setValue(import_.headerLine + 1);
+  header_->setEnabled(import_.layout == LogImport::Layout::HeaderLine);
+  gyroUnit_->setEnabled(!fixed);
+  accelUnit_->setEnabled(!fixed);
   columns_->setRowCount(static_cast<int>(import_.columns.size()));
   roleBoxes_.clear();
   for (int c = 0; c < import_.columns.size(); ++c) {
-    columns_->setItem(c, 0, new QTableWidgetItem(import_.columns[c]));
-    columns_->setItem(c, 1, new QTableWidgetItem(firstValues(import_, c)));
+    columns_->setItem(c, 0, new QTableWidgetItem(columnText(import_, c)));
+    columns_->setItem(c, 1, new QTableWidgetItem(firstValues(import_, c, kShownValues).join(QStringLiteral(", "))));
     auto* box = new QComboBox;
+    box->setEnabled(!fixed);
     for (int r = int(Role::Ignored); r <= int(Role::AccelZ); ++r) box->addItem(roleText(Role(r)), r);
     box->setCurrentIndex(box->findData(int(import_.roles[std::size_t(c)])));
     connect(box, QOverload<int>::of(&QComboBox::activated), this, [this]() {
@@ -263,5 +287,7 @@ void LogImportDialog::check() {
 }
 
 QString LogImportDialog::checkText() const { return check_->text(); }
+
+QString LogImportDialog::layoutText() const { return layout_->text(); }
 
 }  // namespace imucal::widgets

@@ -1,11 +1,12 @@
 #pragma once
 // Importing a log written by other software (PlotJuggler's CSV import is the model): the
-// file's first lines as they are, the header line found (which the user may change),
-// each column with its first values and what it is guessed to be, the unit of each kind
-// and the sample rate with where it came from; every guess can be corrected, and a line
-// says whether the log then reads and how many samples it holds. Accept gives the spec
-// with its `log` section, rate and count scales (log_import.h): the preset box then says
-// "custom". Knows nothing of the app.
+// file's first lines as they are, which case the log is (a header line, found and
+// changeable by the user; no header line, the columns by position; MotionCal's "Raw:"
+// records, whose roles and units are fixed), each column with its first values and what
+// it is guessed to be, the unit of each kind and the sample rate with where it came
+// from; every guess can be corrected, and a line says whether the log then reads and how
+// many samples it holds. Accept gives the spec with its `log` section, rate and count
+// scales (log_import.h): the preset box then says "custom". Knows nothing of the app.
 
 #include <QDialog>
 #include <vector>
@@ -39,6 +40,8 @@ class LogImportDialog : public QDialog {
   QString checkText() const;
   /// Whether the log reads with spec().
   bool reads() const { return reads_; }
+  /// Which case the log is: "Header line: line 5 names the columns." and the like.
+  QString layoutText() const;
 
   /// The role of column `column` (as the user would choose it in its box).
   void setRole(int column, LogImport::Role role);
@@ -56,6 +59,7 @@ class LogImportDialog : public QDialog {
   bool reads_ = false;
   bool updating_ = false;
   QPlainTextEdit* lines_;
+  QLabel* layout_;
   QSpinBox* header_;
   QTableWidget* columns_;
   std::vector<QComboBox*> roleBoxes_;
