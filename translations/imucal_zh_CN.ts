@@ -900,8 +900,44 @@
         <translation>无法读取 %1</translation>
     </message>
     <message>
-        <source>no header line naming the columns, followed by rows of comma-separated numbers</source>
-        <translation>没有找到给出列名的表头行，且其后为逗号分隔的数值行</translation>
+        <source>line %1 (&quot;%2&quot;)</source>
+        <translation>第 %1 行（“%2”）</translation>
+    </message>
+    <message>
+        <source>%1 has %2 fields, where there are %3 columns</source>
+        <translation>%1 有 %2 个字段，而列数为 %3</translation>
+    </message>
+    <message>
+        <source>%1 is not a row of numbers</source>
+        <translation>%1 不是一行数值</translation>
+    </message>
+    <message>
+        <source>no rows: the file holds only blank lines and comments</source>
+        <translation>没有数据行：文件中只有空行和注释</translation>
+    </message>
+    <message>
+        <source>no rows of numbers: from %1 on, no line is numbers separated by commas, spaces or tabs, nor a header line followed by such a line</source>
+        <translation>没有数值行：从%1起，没有一行是以逗号、空格或制表符分隔的数值，也没有其后紧跟这样一行的表头行</translation>
+    </message>
+    <message>
+        <source>No header line and no rows of numbers found.</source>
+        <translation>没有找到表头行，也没有找到数值行。</translation>
+    </message>
+    <message>
+        <source>Header line: line %1 names the columns.</source>
+        <translation>表头行：第 %1 行给出列名。</translation>
+    </message>
+    <message>
+        <source>No header line: the columns are taken by position, the rows from line %1 on.</source>
+        <translation>没有表头行：按位置确定各列，数据行从第 %1 行开始。</translation>
+    </message>
+    <message>
+        <source>MotionCal &quot;Raw:&quot; records from line %1 on: accelerometer, gyro and magnetometer counts, the magnetometer not used; the scales are the spec&apos;s, else MotionCal&apos;s (16 counts per °/s, 8192 per g).</source>
+        <translation>从第 %1 行起为 MotionCal 的“Raw:”记录：加速度计、陀螺和磁力计的计数，磁力计不使用；比例取规格中的值，没有时取 MotionCal 的值（每 °/s 16 个计数，每 g 8192 个计数）。</translation>
+    </message>
+    <message>
+        <source>column %1</source>
+        <translation>第 %1 列</translation>
     </message>
 </context>
 <context>
