@@ -117,7 +117,8 @@ inline void compareLogs(const io::ImuLog& imported, const io::ImuLog& expected) 
     const ImuSample& a = imported.samples[k];
     const ImuSample& b = expected.samples[k];
     QVERIFY2(std::abs(a.t - b.t) <= kTolerance, qPrintable(QStringLiteral("t of sample %1").arg(k)));
-    QVERIFY2((a.gyro - b.gyro).cwiseAbs().maxCoeff() <= kTolerance, qPrintable(QStringLiteral("gyro of sample %1").arg(k)));
+    QVERIFY2((a.gyro - b.gyro).cwiseAbs().maxCoeff() <= kTolerance,
+             qPrintable(QStringLiteral("gyro of sample %1").arg(k)));
     QVERIFY2((a.accel - b.accel).cwiseAbs().maxCoeff() <= kTolerance,
              qPrintable(QStringLiteral("accel of sample %1").arg(k)));
   }

@@ -90,7 +90,7 @@ bool isOtherRecord(const LogImport& import, const QString& line) {
   return import.layout == Layout::RawRecords && io::isOtherRecord(records, line.toStdString());
 }
 
-/// Whether line i holds a row (or, before the first row, may).
+/// Whether line i is read as a row: neither blank, a comment nor another record.
 bool isRowLine(const LogImport& import, int i) {
   const QString& line = import.lines[i];
   return !isBlank(line) && !isComment(line) && !isOtherRecord(import, line);
@@ -231,8 +231,8 @@ void assignAxes(std::vector<Role>& roles, const std::vector<int>& columns, Role 
 }
 
 /// The roles of columns without names, from their values alone: the first column that
-/// is time-like; of the first six others, the three whose norm is gravity (the steadier where
-/// both are) the accelerometer's x, y, z, the other three the gyro's.
+/// is time-like; of the first six others, the three whose norm is gravity (the steadier
+/// where both are) the accelerometer's x, y, z, the other three the gyro's.
 std::vector<Role> rolesOfValues(const Rows& rows, int columnCount) {
   std::vector<Role> roles(std::size_t(columnCount), Role::Ignored);
   std::vector<int> sensors;
@@ -370,10 +370,9 @@ QString rowProblem(const LogImport& import) {
     if (!isRowLine(import, i)) continue;
     const QStringList fields = fieldsOf(import, import.lines[i]);
     if (fields.size() != import.columns.size())
-      return QCoreApplication::translate("imucal::widgets::LogImportDialog", "%1 has %2 fields, where there are %3 columns")
-          .arg(quotedLine(import.lines, i))
-          .arg(fields.size())
-          .arg(import.columns.size());
+      return QCoreApplication::translate("imucal::widgets::LogImportDialog",
+                                         "%1 has %2 fields, where there are %3 columns")
+          .arg(quotedLine(import.lines, i), QString::number(fields.size()), QString::number(import.columns.size()));
     if (!numbersOf(fields))
       return QCoreApplication::translate("imucal::widgets::LogImportDialog", "%1 is not a row of numbers")
           .arg(quotedLine(import.lines, i));
@@ -413,15 +412,19 @@ bool isHeaderAt(const QStringList& lines, int i) {
   return values && int(values->size()) == names.size() && values->size() >= 2;
 }
 
-/// Where the columns are decided, and how: the first line that is a "Raw:" record, a
-/// row of numbers (there is no header line) or a header line. False where none is.
+/// How line i decides the columns, if it does: a "Raw:" record, a row of numbers (there
+/// is no header line), or a header line.
+std::optional<Layout> layoutAt(const QStringList& lines, int i) {
+  if (isRawRecord(lines[i])) return Layout::RawRecords;
+  if (isNumberRow(lines[i])) return Layout::Positions;
+  if (isHeaderAt(lines, i)) return Layout::HeaderLine;
+  return std::nullopt;
+}
+
+/// The first line that decides the columns, and how; false where none does.
 bool findLayout(LogImport& import) {
   for (int i = nextDataLine(import.lines, 0); i >= 0; i = nextDataLine(import.lines, i + 1)) {
-    const QString& line = import.lines[i];
-    const std::optional<Layout> layout = isRawRecord(line)      ? std::optional(Layout::RawRecords)
-                                         : isNumberRow(line)     ? std::optional(Layout::Positions)
-                                         : isHeaderAt(import.lines, i) ? std::optional(Layout::HeaderLine)
-                                                                       : std::nullopt;
+    const std::optional<Layout> layout = layoutAt(import.lines, i);
     if (!layout) continue;
     import.layout = *layout;
     import.headerLine = i;
@@ -434,7 +437,8 @@ bool findLayout(LogImport& import) {
 QString noLayoutProblem(const QStringList& lines) {
   const int first = nextDataLine(lines, 0);
   if (first < 0)
-    return QCoreApplication::translate("imucal::widgets::LogImportDialog", "no rows: the file holds only blank lines and comments");
+    return QCoreApplication::translate("imucal::widgets::LogImportDialog",
+                                       "no rows: the file holds only blank lines and comments");
   return QCoreApplication::translate(
              "imucal::widgets::LogImportDialog",
              "no rows of numbers: from %1 on, no line is numbers separated by commas, spaces or tabs, "
@@ -448,7 +452,8 @@ QStringList columnNames(const LogImport& import) {
   switch (import.layout) {
     case Layout::HeaderLine: return commaFields(import.lines[import.headerLine]);
     case Layout::RawRecords:
-      return QString::fromLatin1(io::kRawRecordHeader.data(), int(io::kRawRecordHeader.size())).split(QLatin1Char(','));
+      return QString::fromLatin1(io::kRawRecordHeader.data(), int(io::kRawRecordHeader.size()))
+          .split(QLatin1Char(','));
     case Layout::Positions: break;
   }
   QStringList names;
