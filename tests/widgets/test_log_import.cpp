@@ -63,7 +63,7 @@ class TestLogImport : public QObject {
     QCOMPARE(int(guess.layout), int(LogImport::Layout::Positions));
     QCOMPARE(guess.headerLine, 1);
     QCOMPARE(guess.preambleLines, 0);
-    QCOMPARE(guess.columns.size(), 7);
+    QCOMPARE(int(guess.columns.size()), 7);
     QCOMPARE(guess.columns.front(), QStringLiteral("column 1"));
     QCOMPARE(asInts(guess.roles), asInts({Role::Time, Role::AccelX, Role::AccelY, Role::AccelZ, Role::GyroX,
                                           Role::GyroY, Role::GyroZ}));
@@ -170,6 +170,16 @@ class TestLogImport : public QObject {
     QVERIFY(std::abs(guess.accelMgPerCount - 0.061) < 1e-15);
     QCOMPARE(guess.sampleRate, 250.0);
     readsAsTheCsv(path, guess, spec, counts.samples);
+  }
+
+  void aLineOfOtherNumbersBeforeTheHeaderIsMetadata() {
+    const QStringList lines = {QStringLiteral("100,6"), QStringLiteral("t_s,gx_deg_s,gy_deg_s,gz_deg_s,ax_g,ay_g,az_g"),
+                               QStringLiteral("0,1,2,3,0,0,1"), QStringLiteral("0.01,1,2,3,0,0,1")};
+    const LogImport guess = guessLogImport(lines, SensorSpec::defaults());
+    QCOMPARE(int(guess.layout), int(LogImport::Layout::HeaderLine));
+    QCOMPARE(guess.headerLine, 1);
+    QCOMPARE(guess.preambleLines, 1);
+    QVERIFY2(guess.problem.isEmpty(), qPrintable(guess.problem));
   }
 
   void badInputNamesTheLine_data() {

@@ -412,11 +412,18 @@ bool isHeaderAt(const QStringList& lines, int i) {
   return values && int(values->size()) == names.size() && values->size() >= 2;
 }
 
-/// How line i decides the columns, if it does: a "Raw:" record, a row of numbers (there
-/// is no header line), or a header line.
+/// Whether the line after line i (if any) has as many fields as a row without a header.
+bool nextHasAsManyFields(const QStringList& lines, int i) {
+  const int next = nextDataLine(lines, i + 1);
+  return next < 0 || headerlessFields(lines[next]).size() == headerlessFields(lines[i]).size();
+}
+
+/// How line i decides the columns, if it does: a "Raw:" record, a row of numbers like the
+/// next (there is no header line; a line of other numbers is a logger's metadata), or a
+/// header line.
 std::optional<Layout> layoutAt(const QStringList& lines, int i) {
   if (isRawRecord(lines[i])) return Layout::RawRecords;
-  if (isNumberRow(lines[i])) return Layout::Positions;
+  if (isNumberRow(lines[i]) && nextHasAsManyFields(lines, i)) return Layout::Positions;
   if (isHeaderAt(lines, i)) return Layout::HeaderLine;
   return std::nullopt;
 }
