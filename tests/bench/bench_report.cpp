@@ -1,5 +1,5 @@
 // The PDF report of the default session (paper Table 1, its greedy plan, seed 1, with
-// the truth): its size and how long writing it takes (issue 16: at most 0.6 MB, 0.3 s),
+// the truth and the noise page of its first still period): its size and how long writing it takes (issue 16: at most 0.6 MB, 0.3 s),
 // beside one filter pass over the same log in the same run, so that the ratio holds on
 // a busy machine. One JSON object per line.
 #include <chrono>
@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QTemporaryDir>
 
+#include "imucal/calibration/first_still_noise.h"
 #include "imucal/calibration/unit_calibration.h"
 #include "imucal/plan/path_planner.h"
 #include "imucal/sim/imu_simulator.h"
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
   input.stages = stagesOf(calibration);
   input.truth = truth.toVector();
   input.date = QDateTime::currentDateTime();
+  const StillPeriodNoise noise = firstStillNoise(samples, spec);  // the noise page, as the session's report has it
+  input.noise = noise.report;
+  input.noiseOf.stillPeriod = std::make_pair(noise.still.startTime, noise.still.endTime);
 
   QTemporaryDir dir;
   const QString path = dir.filePath(QStringLiteral("report.pdf"));
