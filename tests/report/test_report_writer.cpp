@@ -145,7 +145,8 @@ class TestReportWriter : public QObject {
     const QString text = pdfText(path);
     for (const QString& words :
          {QStringLiteral("Noise: still-noise.json"), QStringLiteral("the log's first still period, 1.5 s to 61.5 s"),
-          QStringLiteral("6,000 samples, 60 s at 100 Hz"), QStringLiteral("ARW (°/√h)"), QStringLiteral("0.6 [0.5, 0.7]"),
+          // the group separator as the locale has it (Qt 6's C locale writes none)
+          QStringLiteral("%1 samples, 60 s at 100 Hz").arg(input.locale.toString(qulonglong(6000))), QStringLiteral("ARW (°/√h)"), QStringLiteral("0.6 [0.5, 0.7]"),
           QStringLiteral("VRW (µg/√Hz)"), QStringLiteral("0.9 [0.5, 1]"), QStringLiteral("< 20"),
           QStringLiteral("[0.5, 0.9] < 20 – – 0.3 –")})  // the spec row: its ARW, no bias process
       QVERIFY2(text.contains(words.normalized(QString::NormalizationForm_KC)), qPrintable(words + QStringLiteral("\n in: ") +
