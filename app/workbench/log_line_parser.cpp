@@ -105,10 +105,14 @@ void LogLineParser::parse(std::string_view line, std::vector<ImuSample>& out) {
     take(*row, out);
     return;
   }
-  if (looksLikeHeader(line))
+  if (looksLikeHeader(line)) {
     readHeader(line);  // the unit restarted, perhaps with other units
-  else
-    ++garbled_;
+    return;
+  }
+  ++garbled_;
+  // A garbled row was still a sample: numbered rows after it keep their times, and the
+  // sample counts as lost, as a gap in a time column does.
+  if (layout_->rowNumbered) ++rows_;
 }
 
 void LogLineParser::skipLine() {

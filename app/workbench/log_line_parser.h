@@ -8,7 +8,9 @@
 // does not read as a sample (wrong number of fields, text in a number, not finite,
 // time not after the last one) is counted as garbled and skipped; a gap in the time
 // stamps counts the samples missing from it (garbled lines included), so a stream that
-// drops or garbles lines keeps going and says what it lost.
+// drops or garbles lines keeps going and says what it lost. Rows without time (numbered
+// at the spec's rate) count a garbled row among them, as a sample lost, so that the rows
+// after it keep their times.
 //
 // A unit that restarts sends its header again, perhaps with other units, and starts its
 // clock again. Either begins a new segment, never read with the old layout:
@@ -94,7 +96,7 @@ class LogLineParser {
   std::optional<io::LogLayout> layout_;
   int lineNumber_ = 0;
   std::optional<double> firstCount_;  ///< a counter's first value in this segment
-  long long rows_ = 0;                ///< data rows in this segment, the time of numbered rows
+  long long rows_ = 0;                ///< rows in this segment, garbled ones too: the time of numbered rows
   double offset_ = 0.0;               ///< stream time minus the unit's time in this segment
   bool rebaseNext_ = false;           ///< a header began a segment: re-base its first row
   std::optional<Row> held_;           ///< a row whose time jumped, until the next one

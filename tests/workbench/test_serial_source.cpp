@@ -265,8 +265,9 @@ class TestSerialSource : public QObject {
     QVERIFY(parsed(parser, "Raw:0,-8192,0,16,0,-32").empty());  // a record short
     const auto next = parsed(parser, "Raw:0,-8192,0,16,0,-32,100,-200,300");
     QCOMPARE(next.size(), std::size_t{1});
-    QCOMPARE(next[0].t, 0.01);  // numbered rows count the rows that read
+    QCOMPARE(next[0].t, 0.02);  // the short record was a sample: the next is two periods on
     QCOMPARE(parser.garbledLines(), 1LL);
+    QCOMPARE(parser.samplesLost(), 1LL);
   }
 
   void parserSaysWhatRawRecordsLack() {
