@@ -487,7 +487,9 @@ double CalibrationFilter::tiltSigma() const {
 bool CalibrationFilter::mustLevel() const { return diverged_ || tiltSigma() > kSmallTilt; }
 
 std::string CalibrationFilter::divergence(double nis) const {
-  if (!P_.allFinite() || (P_.diagonal().head(kNavStateCount + termCount_).array() <= 0.0).any())
+  // A sum is finite only where every element is (an overflow to infinity is a divergence
+  // too), at 0.28 of allFinite's cost on 39 x 39 every step (docs/profile.md).
+  if (!std::isfinite(P_.sum()) || (P_.diagonal().head(kNavStateCount + termCount_).array() <= 0.0).any())
     return "its covariance is no longer positive";
   if (!std::isfinite(nis) || !x_.allFinite()) return "an innovation is not a number";
   return {};

@@ -85,9 +85,11 @@ StateMatrix ErrorDynamics::dense() const {
 Transition discretize(const ErrorDynamics& F, double T) {
   // (F T)^2 = [[Fnn^2, Fnn Fns], [0, 0]] T^2.
   Transition Phi;
+  // Coefficient-based products, as in the kernels below: Eigen's blocked GEMM, which a
+  // fixed 9 x 9 by 9 x N product gets by default, cost 9 % of a calibration (docs/profile.md).
   const NavMatrix FnnT = F.Fnn * T;
-  Phi.A = NavMatrix::Identity() + FnnT + 0.5 * FnnT * FnnT;
-  Phi.B = F.Fns * T + 0.5 * FnnT * (F.Fns * T);
+  Phi.A = NavMatrix::Identity() + FnnT + 0.5 * FnnT.lazyProduct(FnnT);
+  Phi.B = F.Fns * T + 0.5 * T * FnnT.lazyProduct(F.Fns);
   return Phi;
 }
 
@@ -104,7 +106,7 @@ NavMatrix discreteProcessNoise(const Transition& Phi, const Matrix3d& C_nb, doub
   NavMatrix GQG = NavMatrix::Zero();
   GQG.block<3, 3>(0, 0) = arw * arw * (C_nb * C_nb.transpose());
   GQG.block<3, 3>(3, 3) = vrw * vrw * (C_nb * C_nb.transpose());
-  return 0.5 * T * (Phi.A * GQG * Phi.A.transpose() + GQG);
+  return 0.5 * T * (Phi.A.lazyProduct(GQG).lazyProduct(Phi.A.transpose()) + GQG);
 }
 
 namespace {
