@@ -4,6 +4,7 @@
 // session folder must hold what the design says.
 #include <QAction>
 #include <QDir>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -115,7 +116,12 @@ class TestWorkbenchEndToEnd : public QObject {
     QFile c(header);
     QVERIFY(c.open(QIODevice::ReadOnly));
     const QString text = QString::fromUtf8(c.readAll());
-    QVERIFY(text.contains(QStringLiteral("IMUCAL_GYRO_BIAS[3] = {%1,").arg(result->run.final.estimate(0), 0, 'g', 17)));
+    // The shortest text that reads back to the same double (not Qt's 17 digits, which
+    // differ from it wherever 16 suffice): read back, it is the estimate exactly.
+    const QRegularExpressionMatch bias =
+        QRegularExpression(QStringLiteral("IMUCAL_GYRO_BIAS\\[3\\] = \\{([^,]+),")).match(text);
+    QVERIFY2(bias.hasMatch(), qPrintable(text.left(1500)));
+    QCOMPARE(bias.captured(1).toDouble(), result->run.final.estimate(0));
     const QString yaml = dir.filePath(QStringLiteral("imu.yaml"));
     QVERIFY(window.exportTo(yaml, io::ExportFormat::Kalibr));
     QVERIFY(QFile::exists(yaml));
