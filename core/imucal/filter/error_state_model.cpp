@@ -89,7 +89,8 @@ Transition discretize(const ErrorDynamics& F, double T) {
   // fixed 9 x 9 by 9 x N product gets by default, cost 9 % of a calibration (docs/profile.md).
   const NavMatrix FnnT = F.Fnn * T;
   Phi.A = NavMatrix::Identity() + FnnT + 0.5 * FnnT.lazyProduct(FnnT);
-  Phi.B = F.Fns * T + 0.5 * T * FnnT.lazyProduct(F.Fns);
+  // Fns's position rows are zero (dp' = dv): the product needs Fnn's first six columns.
+  Phi.B = F.Fns * T + 0.5 * T * FnnT.leftCols<6>().lazyProduct(F.Fns.topRows<6>());
   return Phi;
 }
 
@@ -122,25 +123,26 @@ auto withTermCount(int termCount, Function&& f) {
 template <int N>
 void propagateCovarianceOf(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk) {
   // With P = [[Pnn, Pns], [Psn, Pss]] and Phi = [[A, B], [0, I]]:
-  //   Pnn' = A Pnn A' + A Pns B' + B Psn A' + B Pss B' + Qk
-  //   Pns' = A Pns + B Pss,   Pss' = Pss.
-  using Coupling = Eigen::Matrix<double, kNavStateCount, N>;
+  //   Psn' = Psn A' + Pss B' = X + Y,   Pss' = Pss,
+  //   Pnn' = A Pnn A' + A Pns B' + B Psn A' + B Pss B' + Qk = A Pnn A' + B X + (B X)' + B Y + Qk,
+  // and since Pnn' is made symmetric, sym(B X + (B X)' + B Y) = sym(B (2 X + Y)): one
+  // product less. The products run down the N sensor rows, where Eigen's packets fit
+  // better than down the 9 navigation rows (docs/profile.md).
+  using SensorNav = Eigen::Matrix<double, N, kNavStateCount>;
   const auto Pnn = P.topLeftCorner<kNavStateCount, kNavStateCount>();
-  const auto Pns = P.block<kNavStateCount, N>(0, states::kSensor);
+  const auto Psn = P.block<N, kNavStateCount>(states::kSensor, 0);
   const auto Pss = P.block<N, N>(states::kSensor, states::kSensor);
   const auto B = Phi.B.leftCols<N>();
   // Coefficient-based products: at these sizes faster than the blocked GEMM kernels.
-  const Coupling BPss = B.lazyProduct(Pss);
-  const Coupling APns = Phi.A.lazyProduct(Pns);
-  const Coupling PnsNew = APns + BPss;
-  const NavMatrix APnsBt = APns.lazyProduct(B.transpose());
-  const NavMatrix APnn = Phi.A.lazyProduct(Pnn);
-  NavMatrix PnnNew = APnn.lazyProduct(Phi.A.transpose()) + APnsBt + APnsBt.transpose() +
-                     BPss.lazyProduct(B.transpose()) + Qk;
+  const SensorNav X = Psn.lazyProduct(Phi.A.transpose());
+  const SensorNav Y = Pss.lazyProduct(B.transpose());
+  const SensorNav PsnNew = X + Y;
+  const SensorNav Z = 2.0 * X + Y;
+  NavMatrix PnnNew = Phi.A.lazyProduct(Pnn).lazyProduct(Phi.A.transpose()) + B.lazyProduct(Z) + Qk;
   PnnNew = 0.5 * (PnnNew + PnnNew.transpose()).eval();
   P.topLeftCorner<kNavStateCount, kNavStateCount>() = PnnNew;
-  P.block<kNavStateCount, N>(0, states::kSensor) = PnsNew;
-  P.block<N, kNavStateCount>(states::kSensor, 0) = PnsNew.transpose();
+  P.block<N, kNavStateCount>(states::kSensor, 0) = PsnNew;
+  P.block<kNavStateCount, N>(0, states::kSensor) = PsnNew.transpose();
 }
 
 template <int N>
@@ -159,11 +161,29 @@ ZeroMotionGain updateCovarianceOf(StateMatrix& P, const ZeroMotionNoise& noise) 
   // P - K H P - (K H P)' + K S K' equals P - M' M for this (optimal) gain. The
   // downdate is computed as one symmetric rank-6 product, so P stays symmetric to the
   // last bit; the filter checks that it stays positive.
-  const Eigen::Matrix<double, 6, n> M = llt.matrixL().solve(HP);
-  g.K.topRows<n>() = llt.matrixU().solve(M).transpose();  // (L'^-1 M)' = P H' S^-1
-  Eigen::Matrix<double, n, n> MtM = M.transpose().lazyProduct(M);
-  MtM.template triangularView<Eigen::StrictlyUpper>() = MtM.transpose();
-  P.topLeftCorner<n, n>() -= MtM;
+  // Both solves by substitution over fixed-size columns (Eigen's triangular solve of a
+  // 6 x n right-hand side is a blocked kernel at these sizes): M' = P H' L'^-1, column
+  // by column forward, then K = M' L^-1 = P H' S^-1 backward.
+  const Matrix6 L = llt.matrixL();
+  Eigen::Matrix<double, n, 6> Mt = HP.transpose();
+  for (int k = 0; k < 6; ++k) {
+    for (int c = 0; c < k; ++c) Mt.col(k) -= L(k, c) * Mt.col(c);
+    Mt.col(k) /= L(k, k);
+  }
+  Eigen::Matrix<double, n, 6> K = Mt;
+  for (int k = 5; k >= 0; --k) {
+    for (int c = k + 1; c < 6; ++c) K.col(k) -= L(c, k) * K.col(c);
+    K.col(k) /= L(k, k);
+  }
+  g.K.topRows<n>() = K;
+  const Eigen::Matrix<double, 6, n> M = Mt.transpose();
+  // The lower triangle of M'M, each entry a dot product of two of M's columns (fixed
+  // size, unrolled), mirrored: half the products of the whole (docs/profile.md).
+  for (int j = 0; j < n; ++j)
+    for (int i = j; i < n; ++i) {
+      P(i, j) -= M.col(i).dot(M.col(j));
+      P(j, i) = P(i, j);
+    }
   return g;
 }
 
