@@ -1,17 +1,15 @@
 // libFuzzer target: the IMU log CSV reader. Accepted logs hold finite samples in time
-// order, and write back (in the log's own units) to a log that reads as the same.
+// order, and write back (in the log's own units) to a log that reads as the same. The
+// streaming reader (streamImuLog) accepts what the whole-file reader does, with the same
+// samples, or refuses it too.
+#include <algorithm>
 #include <cstdint>
+#include <vector>
 
 #include "fuzz_support.h"
 #include "imucal/io/imu_log_csv.h"
 
 using namespace imucal;
-
-namespace {
-
-bool finite(const ImuSample& s) { return std::isfinite(s.t) && s.gyro.allFinite() && s.accel.allFinite(); }
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string in = fuzz::scratchPath("log.csv"), out = fuzz::scratchPath("log-back.csv");
@@ -26,12 +24,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }();
   fuzz::writeInput(in, data, size);
   io::ImuLog log;
-  if (!fuzz::accepts(in, [&] { log = io::readImuLog(in, spec); })) return 0;
-  fuzz::require(!log.samples.empty() && log.sampleRate > 0.0 && std::isfinite(log.sampleRate), "no samples or rate");
-  for (std::size_t i = 0; i < log.samples.size(); ++i) {
-    fuzz::require(finite(log.samples[i]), "a sample that is not finite");
-    fuzz::require(i == 0 || log.samples[i].t > log.samples[i - 1].t, "times out of order");
-  }
+  std::vector<ImuSample> streamed;
+  const bool streams = fuzz::accepts(in, [&] {
+    io::streamImuLog(in, spec, [&streamed](const ImuSample& s) { streamed.push_back(s); });
+  });
+  const bool reads = fuzz::accepts(in, [&] { log = io::readImuLog(in, spec); });
+  // Up to kStreamHeadSamples rows both readers take the rate and the unit from the same
+  // samples; beyond, the streaming one from its head alone, and may judge them otherwise.
+  const bool sameChecks = std::count(data, data + size, std::uint8_t('\n')) < std::ptrdiff_t(io::kStreamHeadSamples);
+  fuzz::require(streams == reads || !sameChecks, reads ? "the streaming reader refuses a log the reader accepts"
+                                                       : "the streaming reader accepts a log the reader refuses");
+  if (!reads) return 0;
+  fuzz::requireSoundLog(log);
+  fuzz::require(!streams || streamed.size() == log.samples.size(), "the streamed log has other samples");
+  for (std::size_t i = 0; streams && i < streamed.size(); ++i)
+    fuzz::require(streamed[i].t == log.samples[i].t && streamed[i].gyro == log.samples[i].gyro &&
+                      streamed[i].accel == log.samples[i].accel,
+                  "a streamed sample differs");
   io::writeImuLog(out, log.samples, log.comments, log.units);
   io::ImuLog back;
   fuzz::require(fuzz::accepts(out, [&] { back = io::readImuLog(out, spec); }), "the log written back is refused");

@@ -49,11 +49,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   writeBag(bag, std::string_view(reinterpret_cast<const char*>(data), size));
   io::ImuLog log;
   if (!fuzz::accepts(bag, [&] { log = io::readRos2Bag(bag, spec, "/imu"); })) return 0;
-  fuzz::require(!log.samples.empty() && log.sampleRate > 0.0 && std::isfinite(log.sampleRate), "no samples or rate");
-  for (std::size_t i = 0; i < log.samples.size(); ++i) {
-    const ImuSample& s = log.samples[i];
-    fuzz::require(std::isfinite(s.t) && s.gyro.allFinite() && s.accel.allFinite(), "a sample that is not finite");
-    fuzz::require(i == 0 || s.t > log.samples[i - 1].t, "times out of order");
-  }
+  fuzz::requireSoundLog(log);
   return 0;
 }

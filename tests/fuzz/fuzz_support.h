@@ -14,6 +14,7 @@
 #include <exception>
 #include <string>
 
+#include "imucal/io/imu_log_csv.h"
 #include "imucal/io/input_error.h"
 
 namespace imucal::fuzz {
@@ -61,6 +62,17 @@ bool accepts(const std::string& file, Read&& read) {
 /// unit conversion stands between (relative 1e-12).
 inline bool same(double a, double b) {
   return a == b || std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
+}
+
+/// What a log that any reader accepted holds: samples at a finite rate, each finite, in
+/// rising time.
+inline void requireSoundLog(const io::ImuLog& log) {
+  require(!log.samples.empty() && log.sampleRate > 0.0 && std::isfinite(log.sampleRate), "no samples or rate");
+  for (std::size_t i = 0; i < log.samples.size(); ++i) {
+    const ImuSample& s = log.samples[i];
+    require(std::isfinite(s.t) && s.gyro.allFinite() && s.accel.allFinite(), "a sample that is not finite");
+    require(i == 0 || s.t > log.samples[i - 1].t, "times out of order");
+  }
 }
 
 }  // namespace imucal::fuzz

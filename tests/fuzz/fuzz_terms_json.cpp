@@ -53,17 +53,14 @@ void checkResultFile(const std::string& in, const std::string& out) {
                 "the result read back differs");
 }
 
-/// Within a few roundings: the noise file holds the spec's units, the reader SI.
-bool close(double a, double b) { return a == b || std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
-
 bool finiteFigure(const NoiseFigure& f) {
   return std::isfinite(f.value) && std::isfinite(f.lower) && !std::isnan(f.upper) && std::isfinite(f.tauFrom) &&
          std::isfinite(f.tauTo);
 }
 
 bool sameFigure(const NoiseFigure& a, const NoiseFigure& b) {
-  return a.status == b.status && close(a.value, b.value) && close(a.lower, b.lower) && close(a.upper, b.upper) &&
-         a.tauFrom == b.tauFrom && a.tauTo == b.tauTo;
+  return a.status == b.status && fuzz::same(a.value, b.value) && fuzz::same(a.lower, b.lower) &&
+         fuzz::same(a.upper, b.upper) && a.tauFrom == b.tauFrom && a.tauTo == b.tauTo;
 }
 
 void checkNoiseFile(const std::string& in, const std::string& out) {
@@ -88,8 +85,9 @@ void checkNoiseFile(const std::string& in, const std::string& out) {
            sameFigure(a.randomWalk, b.randomWalk) && a.floorTau == b.floorTau &&
            a.curve.points.size() == b.curve.points.size();
     for (std::size_t k = 0; same && k < b.curve.points.size(); ++k)
-      same = a.curve.points[k].tau == b.curve.points[k].tau && close(a.curve.points[k].adev, b.curve.points[k].adev) &&
-             close(a.curve.points[k].upper, b.curve.points[k].upper);
+      same = a.curve.points[k].tau == b.curve.points[k].tau &&
+             fuzz::same(a.curve.points[k].adev, b.curve.points[k].adev) &&
+             fuzz::same(a.curve.points[k].upper, b.curve.points[k].upper);
   }
   fuzz::require(same, "the noise read back differs");
 }
