@@ -149,7 +149,6 @@ std::string cHeader(const ErrorTerms& terms, const ExportContext& context) {
   return out;
 }
 
-/// imu.calib -> imu_acc.calib, imu_gyro.calib (the extension kept, or .calib).
 /// (I + dKg)^-1 = Q L: Q a rotation, L lower triangular with a positive diagonal (the
 /// kalibr export's R_GYROtoIMU and Tw^-1).
 void rotationTimesLower(const Eigen::Matrix3d& m, Eigen::Matrix3d& rotation, Eigen::Matrix3d& lower) {
@@ -168,6 +167,7 @@ void rotationTimesLower(const Eigen::Matrix3d& m, Eigen::Matrix3d& rotation, Eig
   lower = J * r * J;
 }
 
+/// imu.calib -> imu_acc.calib, imu_gyro.calib (the extension kept, or .calib).
 std::string imuTkPath(const std::string& outPath, const std::string& sensor) {
   const std::size_t slash = outPath.find_last_of('/');
   const std::size_t dot = outPath.find_last_of('.');
@@ -191,7 +191,6 @@ std::optional<ExportFormat> exportFormatByName(std::string_view name) {
     if (f.name == name) return f.format;
   return std::nullopt;
 }
-
 
 KalibrNoise kalibrNoiseOf(const SensorSpec& spec) {
   KalibrNoise noise;
