@@ -42,7 +42,7 @@ void BagImuSamples::add(const std::uint8_t* data, std::size_t size) {
   if (log_.samples.empty()) firstStamp_ = message.stampNs;
   // An exact number of ns divided once: the same double as the stamp written in decimal seconds.
   const double t = static_cast<double>(message.stampNs - firstStamp_) / 1e9;
-  if (!log_.samples.empty()) {
+  if (!log_.samples.empty() && !(t > log_.samples.back().t)) {  // the previous place's text only where needed
     const std::string order = orderProblem(t, log_.samples.back().t, places_.of(log_.samples.size() - 1), false);
     if (!order.empty()) fail(nextPlace(), "header.stamp: " + order);
   }
