@@ -107,8 +107,8 @@ QJsonObject objectAt(const JsonSource& source, const KeyPath& path) {
   return object;
 }
 
-/// A number >= 0 at `key` of the object at `path`; null reads as `null` (an unbounded
-/// interval's end).
+/// A number >= 0 at `key` of the object at `path`; a JSON null reads as `null` where
+/// that is given (an unbounded interval's end), else is refused.
 double numberAt(const JsonSource& source, const QJsonObject& object, KeyPath path, const char* key,
                 std::optional<double> null = std::nullopt) {
   const QJsonValue v = object.value(QString::fromLatin1(key));
@@ -289,12 +289,7 @@ KalibrNoise readKalibrNoise(const std::string& path) {
   const QJsonValue block = source.root().value(QStringLiteral("kalibr"));
   if (!block.isObject()) source.fail({"kalibr"}, "missing: not a noise file of imucal noise");
   const QJsonObject k = block.toObject();
-  auto value = [&](const char* key) {
-    const QJsonValue v = k.value(QString::fromLatin1(key));
-    if (!v.isDouble() || !(v.toDouble() >= 0.0) || !std::isfinite(v.toDouble()))
-      source.fail({"kalibr", key}, "must be a number >= 0");
-    return v.toDouble();
-  };
+  const auto value = [&](const char* key) { return numberAt(source, k, {"kalibr"}, key); };
   KalibrNoise noise;
   noise.gyroNoiseDensity = value("gyroscope_noise_density");
   noise.gyroRandomWalk = value("gyroscope_random_walk");
