@@ -4,6 +4,7 @@
 
 #include <QtGlobal>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -31,13 +32,16 @@ inline std::vector<ImuSample> simulateSession(const SensorSpec& spec, const Rota
 }
 
 /// Errors in sigmas over Monte Carlo runs of a model of `terms` terms: the NEES sum, its
-/// 95 % band, and the count of |z| > 3 in all and per term.
+/// 95 % band, the count of |z| > 3 in all and per term, and each term's mean z^2 (1 for a
+/// consistent estimator; over 20 runs its 95 % range is [0.48, 1.71]), which says which
+/// terms make a mean NEES outside its band.
 class NeesTally {
  public:
   explicit NeesTally(int terms) : terms_(terms) {}
   void add(const TermVector& z, int seed) {
     ++runs_;
     sum_ += z.head(terms_).squaredNorm();
+    sumSquaresPerTerm_.head(terms_) += z.head(terms_).cwiseAbs2();
     for (int i = 0; i < terms_; ++i)
       if (std::abs(z(i)) > 3.0) {
         ++beyond_;
@@ -53,6 +57,13 @@ class NeesTally {
   void print() const {
     qInfo("mean NEES %.2f, 95 %% band [%.2f, %.2f]; %d of %d term-seeds beyond 3 sigma", mean(), low(), high(),
           beyond_, terms_ * runs_);
+    std::string perTerm;
+    for (int i = 0; i < terms_; ++i) {
+      char text[32];
+      std::snprintf(text, sizeof text, " %s %.2f", kTermNames[i].data(), sumSquaresPerTerm_(i) / runs_);
+      perTerm += text;
+    }
+    qInfo("mean z^2 per term:%s", perTerm.c_str());
   }
 
  private:
@@ -60,6 +71,7 @@ class NeesTally {
   int runs_ = 0;
   double sum_ = 0.0;
   int beyond_ = 0;
+  Eigen::Matrix<double, kTermCount, 1> sumSquaresPerTerm_ = Eigen::Matrix<double, kTermCount, 1>::Zero();
   Eigen::Matrix<int, kTermCount, 1> beyondPerTerm_ = Eigen::Matrix<int, kTermCount, 1>::Zero();
 };
 
