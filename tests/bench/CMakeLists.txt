@@ -5,7 +5,9 @@ target_link_libraries(bench_simulate PRIVATE imucal::io imucal::common)
 
 add_executable(bench_filter bench_filter.cpp)
 target_link_libraries(bench_filter PRIVATE imucal::io imucal::common)
-target_compile_definitions(bench_filter PRIVATE IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(bench_filter PRIVATE IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 IMUCAL_CLI="$<TARGET_FILE:imucal>")
+add_dependencies(bench_filter imucal)  # it times the command line too
 
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE imucal::core imucal::common)

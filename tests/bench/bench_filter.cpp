@@ -6,12 +6,16 @@
 // gyro's g-sensitivity) beside the 30-state one on that log. Prints one JSON object per
 // line with the times, the ratios and the real-time factor.
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "imucal/filter/calibration_filter.h"
 #include "imucal/calibration/unit_calibration.h"
 #include "imucal/sim/imu_simulator.h"
+#include "imucal/io/imu_log_csv.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/model/units.h"
 
@@ -38,8 +42,9 @@ double bestOfThree(F&& f) {
   return best;
 }
 
-/// The whole calibration beside one pass of the filter on the same log.
-void compareWithOnePass(const char* name, const std::vector<ImuSample>& samples, const SensorSpec& spec) {
+/// The whole calibration beside one pass of the filter on the same log; returns the
+/// whole calibration's time (s).
+double compareWithOnePass(const char* name, const std::vector<ImuSample>& samples, const SensorSpec& spec) {
   CalibrationRun once;
   UnitCalibration whole;
   const double onePass = bestOfThree([&] { once = calibrateLog(samples, spec); });
@@ -56,6 +61,39 @@ void compareWithOnePass(const char* name, const std::vector<ImuSample>& samples,
               whole.run.setAside.size());
   std::printf("{\"ratio\": \"whole calibration / one pass (%s)\", \"value\": %.2f, \"target\": 3}\n", name,
               all / onePass);
+  return all;
+}
+
+/// `imucal calibrate` as a user runs it (reading the CSV log, writing the result and
+/// its history), on `samples` written to a temporary log: its wall time beside the
+/// in-process calibration's `inProcess` seconds (issue 28: under 0.3 s for a 932 s,
+/// 100 Hz, 19-position log).
+void timeCommandLine(const char* name, const std::vector<ImuSample>& samples, const char* specPath,
+                     double inProcess) {
+  const std::string dir = std::filesystem::temp_directory_path() / "imucal-bench-filter";
+  std::filesystem::create_directories(dir);
+  const std::string log = dir + "/" + name + ".csv", result = dir + "/" + name + ".json";
+  io::writeImuLog(log, samples, {std::string("bench_filter: ") + name});
+  const std::string command = std::string("\"") + IMUCAL_CLI + "\" calibrate --spec \"" + specPath + "\" --log \"" +
+                              log + "\" --out \"" + result + "\" > /dev/null 2>&1";
+  double best = 1e9;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    const auto t0 = Clock::now();
+    const int status = std::system(command.c_str());
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+    if (status != 0) std::fprintf(stderr, "bench_filter: %s exited with %d\n", command.c_str(), status);
+  }
+  if (!std::filesystem::exists(result)) {
+    std::fprintf(stderr, "bench_filter: %s wrote no result\n", command.c_str());
+    return;
+  }
+  std::printf("{\"benchmark\": \"imucal_calibrate_%s\", \"log_s\": %.1f, \"samples\": %zu, \"seconds\": %.4f, "
+              "\"result_bytes\": %ju, \"target_seconds\": 0.3}\n",
+              name, samples.back().t - samples.front().t, samples.size(), best,
+              std::uintmax_t(std::filesystem::file_size(result)));
+  std::printf("{\"ratio\": \"imucal calibrate / in-process calibration (%s)\", \"value\": %.2f}\n", name,
+              best / inProcess);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
@@ -114,5 +152,18 @@ int main() {
   const std::vector<ImuSample> consumerSamples =
       ImuSimulator(buildTrajectory(consumerPath, consumer, 1), consumer, drawTrueErrors(consumer, 1), options).remaining();
   compareWithOnePass("consumer_400hz", consumerSamples, consumer);
+
+  // The size of the log PSINS' sysclbtMEMS and imucal calibrate were timed on (issue 28):
+  // 932 s at 100 Hz, 19 positions (classic-19-position; the consumer preset's stills
+  // lengthened to 108 s at either end to reach its length).
+  const char* consumerPath19 = IMUCAL_SOURCE_DIR "/resources/presets/consumer-mems-raw.json";
+  SensorSpec consumer19 = io::readSensorSpec(consumerPath19);
+  consumer19.plan.initialStill = consumer19.plan.finalStill = 108.0;
+  const RotationSequence path19 = namedPath("classic-19-position", consumer19);
+  const std::vector<ImuSample> samples19 =
+      ImuSimulator(buildTrajectory(path19, consumer19, 1), consumer19, drawTrueErrors(consumer19, 1), options)
+          .remaining();
+  const double inProcess = compareWithOnePass("19_position_932s_100hz", samples19, consumer19);
+  timeCommandLine("19_position_932s_100hz", samples19, consumerPath19, inProcess);
   return 0;
 }
