@@ -1,8 +1,9 @@
 // The calibration of a unit (unit_calibration.h): the consumer preset along its own
 // plan over 20 seeds, the fixed point (a log compensated with its result calibrates to
 // zero), the Table 1 preset as one pass gave it, the prior carried exactly through a
-// linearization point, the model check on noise the spec understates, and a log without
-// poses for the coarse stage.
+// linearization point, the model check on noise the spec understates, a log without
+// poses for the coarse stage, and carried turns with a poorly known heading (a known
+// failure).
 #include <QtTest>
 #include <cmath>
 
@@ -18,6 +19,17 @@ using namespace imucal;
 namespace {
 
 SensorSpec consumerSpec() { return testing::presetSpec("consumer-mems-raw.json"); }
+
+/// bench_filter's consumer log: the consumer unit at 400 Hz, carried through 15 turns of
+/// 90 deg at 30 deg/s with 5 s dwells and 90 s stills at either end.
+SensorSpec benchConsumerSpec() {
+  SensorSpec spec = consumerSpec();
+  spec.sampleRate = 400.0;
+  spec.plan = testing::presetSpec("mems-paper-table3.json").plan;
+  spec.plan.dwell = 5.0;
+  return spec;
+}
+constexpr const char* kBenchTurns = "+x,+y,-z,-x,+z,-y,+y,+x,-y,+z,-x,-z,+x,+y,+z";
 
 TermVector errorInSigmas(const UnitCalibration& c, const ErrorTerms& truth) {
   return inSigmas(c.run.final.estimate - truth.toVector(), c.run.final.sigma);
@@ -37,6 +49,8 @@ class TestUnitCalibration : public QObject {
   void withoutPosesTheCoarseStageIsSkipped();
   void passesThatDoNotConvergeLeaveAResultMarkedSo();
   void theStepFollowsHowThePassesGo();
+  void carriedTurnsWithAPoorlyKnownHeading_data();
+  void carriedTurnsWithAPoorlyKnownHeading();
 };
 
 void TestUnitCalibration::consumerPresetMonteCarlo() {
@@ -227,6 +241,41 @@ void TestUnitCalibration::theStepFollowsHowThePassesGo() {
   // The sign and size of the term itself count, not those of the largest before.
   passes.push_back(pass(7, -3.0, 3, 1.0));
   QCOMPARE(nextStep(passes, 1.0), 0.5);
+}
+
+void TestUnitCalibration::carriedTurnsWithAPoorlyKnownHeading_data() {
+  QTest::addColumn<double>("headingSigmaArcmin");
+  QTest::addColumn<bool>("knownToFail");
+  QTest::newRow("heading to 60 arcmin") << 60.0 << false;
+  QTest::newRow("heading to 600 arcmin (the preset's)") << 600.0 << true;
+}
+
+void TestUnitCalibration::carriedTurnsWithAPoorlyKnownHeading() {
+  IMUCAL_HEAVY_TEST();
+  // bench_filter's consumer log, seed 1, whose calibration sets four stretches aside and
+  // settles Kgyx and Kgzx 15-18 sigma off (issue 22; docs/profile.md says what is known:
+  // the log compensated with its true terms fails the same way, and a carry of 0.01 m
+  // too). With the heading known to 60 arcmin instead of the preset's 600 the same log
+  // calibrates: the failure is the carried turns' model where the heading is that poorly
+  // known. The known failure is kept here so that its fix shows.
+  QFETCH(double, headingSigmaArcmin);
+  QFETCH(bool, knownToFail);
+  SensorSpec spec = benchConsumerSpec();
+  spec.filter.attitudeSigma(2) = headingSigmaArcmin * units::kArcmin;
+  QVERIFY(spec.carried());
+  const ErrorTerms truth = drawTrueErrors(spec, 1);
+  SimulationOptions options;
+  options.seed = 1;
+  const std::vector<ImuSample> log =
+      ImuSimulator(buildTrajectory(rotationsPath(kBenchTurns, spec), spec, 1), spec, truth, options).remaining();
+  const UnitCalibration c = calibrateUnit(log, spec);
+  QVERIFY(!c.run.failed);
+  const double sum = errorInSigmas(c, truth).head(kBaseTermCount).squaredNorm();
+  qInfo("%zu passes, %zu stretches set aside, sum (err/sigma)^2 %.1f over 21 terms", c.passes.size(),
+        c.run.setAside.size(), sum);
+  if (knownToFail) QEXPECT_FAIL("", "carried turns with a heading known to 10 deg (issue 22)", Continue);
+  QVERIFY2(c.converged && c.run.setAside.empty() && sum < chiSquareQuantile(21.0, kNormal999),
+           qPrintable(QString::number(sum)));
 }
 
 QTEST_GUILESS_MAIN(TestUnitCalibration)
