@@ -256,8 +256,10 @@ void TestUnitCalibration::carriedTurnsWithAPoorlyKnownHeading() {
   // settles Kgyx and Kgzx 15-18 sigma off (issue 22; docs/profile.md says what is known:
   // the log compensated with its true terms fails the same way, and a carry of 0.01 m
   // too). With the heading known to 60 arcmin instead of the preset's 600 the same log
-  // calibrates: the failure is the carried turns' model where the heading is that poorly
-  // known. The known failure is kept here so that its fix shows.
+  // calibrates. The cause is the heading column of [f^n x] that F keeps while a carried
+  // unit turns: its force holds the accelerometer errors the coarse stage left, and times
+  // a 10 deg heading sigma that is a velocity error the filter believes. The known
+  // failure is kept here so that its fix shows.
   QFETCH(double, headingSigmaArcmin);
   QFETCH(bool, knownToFail);
   SensorSpec spec = benchConsumerSpec();
