@@ -266,11 +266,8 @@ void TestUnitCalibration::carriedTurnsWithAPoorlyKnownHeading() {
   spec.filter.attitudeSigma(2) = headingSigmaArcmin * units::kArcmin;
   QVERIFY(spec.carried());
   const ErrorTerms truth = drawTrueErrors(spec, 1);
-  SimulationOptions options;
-  options.seed = 1;
-  const std::vector<ImuSample> log =
-      ImuSimulator(buildTrajectory(rotationsPath(kBenchTurns, spec), spec, 1), spec, truth, options).remaining();
-  const UnitCalibration c = calibrateUnit(log, spec);
+  const UnitCalibration c =
+      calibrateUnit(testing::simulateSession(spec, rotationsPath(kBenchTurns, spec), truth, 1), spec);
   QVERIFY(!c.run.failed);
   const double sum = errorInSigmas(c, truth).head(kBaseTermCount).squaredNorm();
   qInfo("%zu passes, %zu stretches set aside, sum (err/sigma)^2 %.1f over 21 terms", c.passes.size(),
