@@ -171,8 +171,8 @@ class TestCalibrationResultReader : public QObject {
                                     << QStringLiteral("turns[0]") << QStringLiteral("ends before it starts");
     QTest::newRow("turn not a pair") << QByteArray("[60,90.25]") << QByteArray("[60]") << -1
                                      << QStringLiteral("turns[0]") << QStringLiteral("[start_s, end_s]");
-    QTest::newRow("history column too short") << QByteArray("\"sigma\":{\"Bax\":[") << QByteArray("\"sigma\":{\"Bax\":[1,") << -1
-                                              << QStringLiteral("history.sigma.Bax") << QStringLiteral("6 values where t_s has 5");
+    QTest::newRow("history column too short") << QByteArray("\"sigma\":{\"Bgx\":[") << QByteArray("\"sigma\":{\"Bgx\":[1,") << -1
+                                              << QStringLiteral("history.sigma.Bgx") << QStringLiteral("6 values where t_s has 5");
     QTest::newRow("history value not a number") << QByteArray("\"t_s\":[") << QByteArray("\"t_s\":[\"x\",") << -1
                                                 << QStringLiteral("history.t_s[0]") << QStringLiteral("must be a number");
     QTest::newRow("observability missing a term") << QByteArray("\"observability\": {\"Bax\"")

@@ -1,20 +1,11 @@
 #include "workbench/log_stream_writer.h"
 
 #include <array>
-#include <charconv>
 #include <limits>
 
+#include "imucal/model/number_text.h"
+
 namespace imucal::workbench {
-
-namespace {
-
-void appendNumber(std::string& out, double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  out.append(buffer.data(), result.ptr);
-}
-
-}  // namespace
 
 std::string logHeaderLine() { return "t_s,gx_rad_s,gy_rad_s,gz_rad_s,ax_m_s2,ay_m_s2,az_m_s2\n"; }
 
@@ -23,7 +14,7 @@ void appendLogLine(std::string& out, const ImuSample& s) {
                                         s.accel.x(), s.accel.y(), s.accel.z()};
   for (std::size_t k = 0; k < values.size(); ++k) {
     if (k > 0) out += ',';
-    appendNumber(out, values[k]);
+    appendShortestNumber(out, values[k]);
   }
   out += '\n';
 }

@@ -237,7 +237,7 @@ class TestReportCli : public QObject {
       QFile file(result_);
       QVERIFY(file.open(QIODevice::ReadOnly));
       QByteArray text = file.readAll();
-      text.replace("\"sigma\":{\"Bax\":[", "\"sigma\":{\"Bax\":[1,");  // one value too many
+      text.replace("\"sigma\":{\"Bgx\":[", "\"sigma\":{\"Bgx\":[1,");  // one value too many
       const QString bad = path(QStringLiteral("bad-result.json"));
       QFile badFile(bad);
       QVERIFY(badFile.open(QIODevice::WriteOnly));
@@ -249,7 +249,7 @@ class TestReportCli : public QObject {
     QCOMPARE(output.exitCode, 2);
     QVERIFY2(output.err.contains(expected), qPrintable(output.err));
     if (!mangle.isEmpty())  // file:line: field: reason
-      QVERIFY2(QRegularExpression(QStringLiteral("bad-result\\.json:\\d+: history\\.sigma\\.Bax: "))
+      QVERIFY2(QRegularExpression(QStringLiteral("bad-result\\.json:\\d+: history\\.sigma\\.Bgx: "))
                    .match(output.err)
                    .hasMatch(),
                qPrintable(output.err));

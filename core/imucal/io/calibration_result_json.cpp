@@ -2,11 +2,13 @@
 
 #include <QJsonArray>
 #include <QJsonObject>
+#include <cmath>
 #include <string>
 
 #include "imucal/io/compensation_json.h"
 #include "imucal/io/multi_position_json.h"
 #include "imucal/io/terms_json.h"
+#include "imucal/model/number_text.h"
 #include "imucal/model/units.h"
 #include "imucal/plan/plan_target.h"
 
@@ -34,30 +36,43 @@ QJsonObject status(const TermVector& observability, double inflation, const Plan
                      {QStringLiteral("not_observable"), notObservable}};
 }
 
-/// Seven significant digits: plenty for plots and reports, and a third of the text.
-double forHistory(double value) { return std::stod(QByteArray::number(value, 'g', 7).toStdString()); }
-
-QJsonObject history(const std::vector<CalibrationSnapshot>& snapshots, int count) {
-  QJsonArray t;
-  QJsonArray estimate[kTermCount], sigma[kTermCount], observability[kTermCount];
-  for (const CalibrationSnapshot& s : snapshots) {
-    t.append(forHistory(s.t));
-    for (int i = 0; i < count; ++i) {
-      estimate[i].append(forHistory(s.estimate(i)));
-      sigma[i].append(forHistory(s.sigma(i)));
-      observability[i].append(forHistory(s.observability(i)));
+/// The history as compact JSON text: {"estimate": {"Bgx": [...], ...}, "observability":
+/// ..., "sigma": ..., "t_s": [...]}. Seven significant digits: plenty for plots and
+/// reports, and a third of the text. It is most of a result file, so it is written here
+/// and not through QJsonValue, whose formatting of it took a fifth of `imucal calibrate`
+/// (docs/profile.md).
+std::string historyJson(const std::vector<CalibrationSnapshot>& snapshots, int count) {
+  std::string text;
+  const auto appendSeries = [&](auto valueOf) {
+    text += '[';
+    for (std::size_t k = 0; k < snapshots.size(); ++k) {
+      if (k > 0) text += ',';
+      const double value = valueOf(snapshots[k]);
+      if (std::isfinite(value))
+        appendNumber(text, value, 7);
+      else
+        text += "null";  // as QJsonValue writes a value JSON cannot hold
     }
-  }
-  QJsonObject e, sg, o;
-  for (int i = 0; i < count; ++i) {
-    e.insert(termKey(i), estimate[i]);
-    sg.insert(termKey(i), sigma[i]);
-    o.insert(termKey(i), observability[i]);
-  }
-  return QJsonObject{{QStringLiteral("t_s"), t},
-                     {QStringLiteral("estimate"), e},
-                     {QStringLiteral("sigma"), sg},
-                     {QStringLiteral("observability"), o}};
+    text += ']';
+  };
+  const auto appendPerTerm = [&](const char* key, TermVector CalibrationSnapshot::*member) {
+    text += std::string("\"") + key + "\":{";
+    for (int i = 0; i < count; ++i) {
+      text += i > 0 ? ",\"" : "\"";
+      text += kTermNames[std::size_t(i)];
+      text += "\":";
+      appendSeries([&](const CalibrationSnapshot& s) { return (s.*member)(i); });
+    }
+    text += "},";
+  };
+  text.reserve(snapshots.size() * std::size_t(3 * count + 1) * 14);
+  text += '{';
+  appendPerTerm("estimate", &CalibrationSnapshot::estimate);
+  appendPerTerm("observability", &CalibrationSnapshot::observability);
+  appendPerTerm("sigma", &CalibrationSnapshot::sigma);
+  text += "\"t_s\":";
+  appendSeries([](const CalibrationSnapshot& s) { return s.t; });
+  return text + '}';
 }
 
 QString severityName(FilterEvent::Severity s) {
@@ -175,10 +190,10 @@ void writeCalibrationResult(const std::string& path, const UnitCalibration& cali
                            {QStringLiteral("compensation"), compensationJson(ErrorTerms::fromVector(run.final.estimate))},
                            {QStringLiteral("events"), events},
                            {QStringLiteral("turns"), turns},
-                           {QStringLiteral("history"), history(run.history, count)},
                            {QStringLiteral("sigma_inflation"), calibration.check.inflation},
                            {QStringLiteral("stages"), stagesJson(stagesOf(calibration))},
                            {QStringLiteral("model_check"), modelCheckJson(calibration.check)}};
+  file.extraJson.emplace(QStringLiteral("history"), historyJson(run.history, count));
   if (calibration.coarse) {
     QJsonObject coarse = multiPositionJson(*calibration.coarse, spec);
     QJsonObject terms;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "imucal/io/input_limits.h"
+#include "imucal/model/number_text.h"
 #include "imucal/model/units.h"
 
 namespace imucal::io {
@@ -18,9 +19,9 @@ constexpr double kSaturationFraction = 0.999;
 constexpr double kUnitCheckSeconds = 1.0;
 
 std::string shortest(double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), result.ptr);
+  std::string text;
+  appendShortestNumber(text, value);
+  return text;
 }
 
 /// A value for people: `digits` significant digits (without the rounding noise of a

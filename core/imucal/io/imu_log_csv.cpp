@@ -13,6 +13,7 @@
 #include "imucal/io/input_error.h"
 #include "imucal/io/input_limits.h"
 #include "imucal/io/line_reader.h"
+#include "imucal/model/number_text.h"
 #include "imucal/model/units.h"
 
 namespace imucal::io {
@@ -68,13 +69,6 @@ std::size_t fieldCount(std::string_view line, Separator separator) {
 }
 
 bool isRawRecord(std::string_view line) { return line.substr(0, kRawRecordPrefix.size()) == kRawRecordPrefix; }
-
-/// Appends the shortest text that reads back as the same double.
-void appendNumber(std::string& out, double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  out.append(buffer.data(), result.ptr);
-}
 
 /// "a, b or c"
 std::string orList(const std::vector<std::string>& items) {
@@ -665,7 +659,7 @@ void writeImuLog(const std::string& path, const std::vector<ImuSample>& samples,
         throw InputError(path, 0, "",
                          "sample " + std::to_string(i) + " is not finite; nothing written");
       if (k > 0) out += ',';
-      appendNumber(out, values[k]);
+      appendShortestNumber(out, values[k]);
     }
     out += '\n';
   }

@@ -119,12 +119,6 @@ std::string compactJson(const QJsonValue& value) {
   return array.mid(1, array.size() - 2).toStdString();  // without the [ ]
 }
 
-/// `"key": value` as a member of the top-level object, one line per extra key: scalars
-/// and small objects stay readable, and long series (a result's history) do not take
-/// a line per number.
-std::string topLevelMember(const QString& key, const QJsonValue& value) {
-  return "    " + compactJson(key) + ": " + compactJson(value);
-}
 
 std::string finiteNumberJson(const std::string& path, double value, const std::string& field) {
   if (!std::isfinite(value))
@@ -146,9 +140,12 @@ std::string termsFileText(const std::string& path, const TermsFile& terms) {
     text += i + 1 < count ? "},\n" : "}\n";
   }
   text += "    }";
-  for (auto it = terms.extra.begin(); it != terms.extra.end(); ++it)
-    if (it.key() != kUnitsKey && it.key() != kTermsKey)
-      text += ",\n" + topLevelMember(it.key(), it.value());
+  // One line per extra key: scalars and small objects stay readable, and long series (a
+  // result's history) do not take a line per number.
+  std::map<QString, std::string> members = terms.extraJson;
+  for (auto it = terms.extra.begin(); it != terms.extra.end(); ++it) members.emplace(it.key(), compactJson(it.value()));
+  for (const auto& [key, json] : members)
+    if (key != kUnitsKey && key != kTermsKey) text += ",\n    " + compactJson(key) + ": " + json;
   return text + "\n}\n";
 }
 

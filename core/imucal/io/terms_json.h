@@ -5,6 +5,7 @@
 // written where any of them is not 0 and read where the file has them (all or none).
 
 #include <QJsonObject>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -21,6 +22,9 @@ struct TermsFile {
   TermVector value = TermVector::Zero();
   std::optional<TermVector> sigma;  ///< present when every term has one
   QJsonObject extra;                ///< the keys other than "units" and "terms"
+  /// Written beside `extra`'s keys (not read): members whose value is JSON text already,
+  /// for the long series (a result's history) that QJsonValue formats slowly.
+  std::map<QString, std::string> extraJson;
   int termCount = kBaseTermCount;   ///< read: 21, or 30 where the file has G
 };
 
@@ -33,7 +37,8 @@ TermsFile readTermsFile(const JsonSource& source);
 /// The terms a file of `terms` holds: 30 where any G value or sigma is not 0, else 21.
 int writtenTermCount(const TermsFile& terms);
 
-/// Writes one atomically: units, terms (with sigma where given), then `extra`'s keys.
+/// Writes one atomically: units, terms (with sigma where given), then the keys of `extra`
+/// and `extraJson` in sorted order.
 void writeTermsFile(const std::string& path, const TermsFile& terms);
 
 }  // namespace imucal::io

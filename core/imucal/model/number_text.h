@@ -1,6 +1,9 @@
 #pragma once
-// Numbers in the text of messages, notes and events: a printf format, the C locale.
+// Numbers in text: messages, notes and events (a printf format), and the numbers of
+// logs and result files (std::to_chars). All in the C locale.
 
+#include <array>
+#include <charconv>
 #include <cstdio>
 #include <string>
 
@@ -11,6 +14,21 @@ inline std::string numberText(double value, const char* format) {
   char text[64];
   std::snprintf(text, sizeof text, format, value);
   return text;
+}
+
+/// Appends the shortest text that reads back as the same double ("0.1", "1e-05").
+inline void appendShortestNumber(std::string& out, double value) {
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  out.append(buffer.data(), result.ptr);
+}
+
+/// Appends `value` with `digits` significant digits, as printf's "%.<digits>g" writes it.
+inline void appendNumber(std::string& out, double value, int digits) {
+  std::array<char, 32> buffer{};
+  const auto result =
+      std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::general, digits);
+  out.append(buffer.data(), result.ptr);
 }
 
 }  // namespace imucal
