@@ -289,7 +289,7 @@ void CalibrationFilter::propagateAndUpdate() {
   point.carriedTurn = spec_.carried() && intervalTurning_;
   // The core ended with the last interval: its window's update, at the window's end.
   if (!intervalStillCore_ && stillRate_.open()) applyStillRate();
-  const Transition Phi = discretize(errorDynamics(point), T);
+  const Transition Phi = discretize(errorDynamics(point), T, termCount_);
   NavMatrix Qk = discreteProcessNoise(Phi, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
   // A clipped rate is beyond the range by an unknown amount: the attitude may turn by up
   // to a full-scale rate times the clipped samples' time, on any axis.

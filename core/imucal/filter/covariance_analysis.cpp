@@ -126,7 +126,7 @@ void CovarianceAnalysis::propagate(CovarianceState& state, const Trajectory& tra
     // so are a core's (kCoreStep): its zero-rotation update belongs to the whole step.
     const bool split = updates > 1.0 && !inCore && !dense_;
     const double propagated = split ? 0.5 * T : T;
-    const Transition Phi = discretize(errorDynamics(p), propagated);
+    const Transition Phi = discretize(errorDynamics(p), propagated, termCount_);
     NavMatrix Qk = discreteProcessNoise(Phi, p.C_nb, spec_.gyro.arw, spec_.accel.vrw, propagated);
     if (spec_.filter.turnClosure > 0.0 && !segment.isStill())  // the filter's: while turning, with its margin
       Qk.block<3, 3>(states::kAttitude, states::kAttitude).diagonal().array() +=

@@ -82,7 +82,19 @@ StateMatrix ErrorDynamics::dense() const {
   return F;
 }
 
-Transition discretize(const ErrorDynamics& F, double T) {
+namespace {
+
+/// Runs `f` with the number of terms as a compile-time constant, so that the
+/// covariance kernels below are fixed-size for each model.
+template <typename Function>
+auto withTermCount(int termCount, Function&& f) {
+  if (termCount == kBaseTermCount) return f(std::integral_constant<int, kBaseTermCount>{});
+  return f(std::integral_constant<int, kTermCount>{});
+}
+
+}  // namespace
+
+Transition discretize(const ErrorDynamics& F, double T, int termCount) {
   // (F T)^2 = [[Fnn^2, Fnn Fns], [0, 0]] T^2.
   Transition Phi;
   // Coefficient-based products, as in the kernels below: Eigen's blocked GEMM, which a
@@ -90,7 +102,11 @@ Transition discretize(const ErrorDynamics& F, double T) {
   const NavMatrix FnnT = F.Fnn * T;
   Phi.A = NavMatrix::Identity() + FnnT + 0.5 * FnnT.lazyProduct(FnnT);
   // Fns's position rows are zero (dp' = dv): the product needs Fnn's first six columns.
-  Phi.B = F.Fns * T + 0.5 * T * FnnT.leftCols<6>().lazyProduct(F.Fns.topRows<6>());
+  // B's columns beyond the model's terms stay zero, as the kernels leave them.
+  withTermCount(termCount, [&](auto N) {
+    Phi.B.leftCols<N()>() = F.Fns.leftCols<N()>() * T +
+                            0.5 * T * FnnT.leftCols<6>().lazyProduct(F.Fns.topLeftCorner<6, N()>());
+  });
   return Phi;
 }
 
@@ -103,22 +119,20 @@ StateMatrix Transition::dense() const {
 
 NavMatrix discreteProcessNoise(const Transition& Phi, const Matrix3d& C_nb, double arw, double vrw,
                                double T) {
-  // G Q G' has blocks C ARW^2 C' = ARW^2 I (phi) and VRW^2 I (dv): C is a rotation.
-  NavMatrix GQG = NavMatrix::Zero();
-  GQG.block<3, 3>(0, 0) = arw * arw * (C_nb * C_nb.transpose());
-  GQG.block<3, 3>(3, 3) = vrw * vrw * (C_nb * C_nb.transpose());
-  return 0.5 * T * (Phi.A.lazyProduct(GQG).lazyProduct(Phi.A.transpose()) + GQG);
+  // G Q G' has blocks C ARW^2 C' = ARW^2 I (phi) and VRW^2 I (dv), C a rotation, and zero
+  // beyond: Phi G Q G' Phi' needs only the attitude and velocity columns of A.
+  const Matrix3d CCt = C_nb * C_nb.transpose();
+  const auto A1 = Phi.A.leftCols<3>();
+  const auto A2 = Phi.A.middleCols<3>(3);
+  const Eigen::Matrix<double, kNavStateCount, 3> A1Q = A1.lazyProduct(arw * arw * CCt);
+  const Eigen::Matrix<double, kNavStateCount, 3> A2Q = A2.lazyProduct(vrw * vrw * CCt);
+  NavMatrix Qk = A1Q.lazyProduct(A1.transpose()) + A2Q.lazyProduct(A2.transpose());
+  Qk.block<3, 3>(0, 0) += arw * arw * CCt;
+  Qk.block<3, 3>(3, 3) += vrw * vrw * CCt;
+  return 0.5 * T * Qk;
 }
 
 namespace {
-
-/// Runs `f` with the number of terms as a compile-time constant, so that the
-/// covariance kernels below are fixed-size for each model.
-template <typename Function>
-auto withTermCount(int termCount, Function&& f) {
-  if (termCount == kBaseTermCount) return f(std::integral_constant<int, kBaseTermCount>{});
-  return f(std::integral_constant<int, kTermCount>{});
-}
 
 template <int N>
 void propagateCovarianceOf(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk) {

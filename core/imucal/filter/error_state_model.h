@@ -67,13 +67,14 @@ Eigen::Matrix<double, 3, 6> accelMatrixJacobian(const Eigen::Vector3d& f_b);
 /// d(M v)/dM for a full 3x3 M taken column by column (dKg w, G f): [vx I3, vy I3, vz I3].
 Eigen::Matrix<double, 3, 9> fullMatrixJacobian(const Eigen::Vector3d& v);
 
-/// Phi = I + F T + (F T)^2 / 2 = [[A, B], [0, I]].
+/// Phi = I + F T + (F T)^2 / 2 = [[A, B], [0, I]]; B's columns beyond the first
+/// `termCount` (21 or 30, the model's terms) stay zero.
 struct Transition {
   NavMatrix A = NavMatrix::Identity();
   CouplingMatrix B = CouplingMatrix::Zero();
   StateMatrix dense() const;
 };
-Transition discretize(const ErrorDynamics& F, double T);
+Transition discretize(const ErrorDynamics& F, double T, int termCount = kTermCount);
 
 /// Qk = (Phi G Q G' Phi' + G Q G') T / 2 with Q = diag(ARW^2 I3, VRW^2 I3) and
 /// G = [-C_nb 0; 0 C_nb; 0]: only the navigation block is non-zero.
