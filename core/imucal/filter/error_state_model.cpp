@@ -14,6 +14,15 @@ namespace imucal {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
+namespace {
+
+// Sensor columns (relative to state 9): Bg 0-2, Ba 3-5, dKg 6-14, dKa 15-20, G 21-29.
+constexpr int kGyroMatrixColumn = 6;
+constexpr int kAccelBiasColumn = 3;
+constexpr int kAccelMatrixColumn = 15;
+
+}  // namespace
+
 Eigen::Matrix<double, 3, 6> accelMatrixJacobian(const Vector3d& f) {
   Eigen::Matrix<double, 3, 6> M = Eigen::Matrix<double, 3, 6>::Zero();
   M(0, 0) = f.x();
@@ -66,12 +75,11 @@ ErrorDynamics errorDynamics(const LinearizationPoint& p) {
   // dp' = dv
   F.Fnn.block<3, 3>(kPosition, kVelocity) = Matrix3d::Identity();
 
-  // Sensor columns (relative to state 9): Bg 0-2, Ba 3-5, dKg 6-14, dKa 15-20, G 21-29.
   F.Fns.block<3, 3>(kAttitude, 0) = -p.C_nb;
-  F.Fns.block<3, 9>(kAttitude, 6) = -p.C_nb * fullMatrixJacobian(p.omega_b);
+  F.Fns.block<3, 9>(kAttitude, kGyroMatrixColumn) = -p.C_nb * fullMatrixJacobian(p.omega_b);
   F.Fns.block<3, 9>(kAttitude, kGSensitivityOffset) = -p.C_nb * fullMatrixJacobian(p.f_b);
-  F.Fns.block<3, 3>(kVelocity, 3) = p.C_nb;
-  F.Fns.block<3, 6>(kVelocity, 15) = p.C_nb * accelMatrixJacobian(p.f_b);
+  F.Fns.block<3, 3>(kVelocity, kAccelBiasColumn) = p.C_nb;
+  F.Fns.block<3, 6>(kVelocity, kAccelMatrixColumn) = p.C_nb * accelMatrixJacobian(p.f_b);
   return F;
 }
 
@@ -148,11 +156,23 @@ void propagateCovarianceOf(StateMatrix& P, const Transition& Phi, const NavMatri
   const auto Pss = P.block<N, N>(states::kSensor, states::kSensor);
   const auto B = Phi.B.leftCols<N>();
   // Coefficient-based products: at these sizes faster than the blocked GEMM kernels.
+  // B's position rows are T^2/2 times Fns's velocity rows (dp' = dv), which reach only
+  // the accelerometer's bias and matrix (errorDynamics): their products skip the rest.
+  const auto Bp = B.template bottomRows<3>();
+  const auto BpBias = Bp.template middleCols<3>(kAccelBiasColumn);
+  const auto BpMatrix = Bp.template middleCols<6>(kAccelMatrixColumn);
   const SensorNav X = Psn.lazyProduct(Phi.A.transpose());
-  const SensorNav Y = Pss.lazyProduct(B.transpose());
+  SensorNav Y;
+  Y.template leftCols<6>() = Pss.lazyProduct(B.template topRows<6>().transpose());
+  Y.template rightCols<3>() = Pss.template middleCols<3>(kAccelBiasColumn).lazyProduct(BpBias.transpose()) +
+                              Pss.template middleCols<6>(kAccelMatrixColumn).lazyProduct(BpMatrix.transpose());
   const SensorNav PsnNew = X + Y;
   const SensorNav Z = 2.0 * X + Y;
-  NavMatrix PnnNew = Phi.A.lazyProduct(Pnn).lazyProduct(Phi.A.transpose()) + B.lazyProduct(Z) + Qk;
+  NavMatrix BZ;
+  BZ.topRows<6>() = B.template topRows<6>().lazyProduct(Z);
+  BZ.bottomRows<3>() = BpBias.lazyProduct(Z.template middleRows<3>(kAccelBiasColumn)) +
+                       BpMatrix.lazyProduct(Z.template middleRows<6>(kAccelMatrixColumn));
+  NavMatrix PnnNew = Phi.A.lazyProduct(Pnn).lazyProduct(Phi.A.transpose()) + BZ + Qk;
   PnnNew = 0.5 * (PnnNew + PnnNew.transpose()).eval();
   P.topLeftCorner<kNavStateCount, kNavStateCount>() = PnnNew;
   P.block<N, kNavStateCount>(states::kSensor, 0) = PsnNew;
