@@ -42,12 +42,14 @@ void expAndRightJacobian(const Eigen::Vector3d& phi, Eigen::Matrix3d& R, Eigen::
   const double theta = phi.norm();
   const Eigen::Matrix3d W = skew(phi), W2 = W * W;
   double a, b, c, d;  // R = I + a W + b W^2, Jr = I - c W + d W^2
-  if (theta < 1e-4) {
-    const double t2 = theta * theta;
-    a = 1.0 - t2 / 6.0;
-    b = 0.5 - t2 / 24.0;
-    c = 0.5 - t2 / 24.0;
-    d = 1.0 / 6.0 - t2 / 120.0;
+  if (theta < 1e-2) {
+    // Their series to theta^4: the next terms are below 3e-16 here, and sin and cos
+    // cost a fifth of the coarse stage at a sample's angle (docs/profile.md).
+    const double t2 = theta * theta, t4 = t2 * t2;
+    a = 1.0 - t2 / 6.0 + t4 / 120.0;
+    b = 0.5 - t2 / 24.0 + t4 / 720.0;
+    c = b;
+    d = 1.0 / 6.0 - t2 / 120.0 + t4 / 5040.0;
   } else {
     a = std::sin(theta) / theta;
     b = (1.0 - std::cos(theta)) / (theta * theta);
@@ -126,7 +128,6 @@ Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const S
   const SampleCompensation c = compensationOf(terms);
   Eigen::Matrix3d C = Eigen::Matrix3d::Identity(), R, Jr;
   Eigen::Matrix<double, 3, kGyroTermCount> sum = Eigen::Matrix<double, 3, kGyroTermCount>::Zero();
-  Eigen::Matrix<double, 3, kGyroTermCount> dPhi;
   for (std::size_t k = range.first; k < range.last; ++k) {
     const double dt = samples[k + 1].t - samples[k].t;
     const Eigen::Vector3d f = c.force(0.5 * (samples[k].accel + samples[k + 1].accel));
@@ -136,13 +137,13 @@ Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const S
     C = C * R;
     if (!jacobian) continue;
     // phi = dt M (w - b - G f): d/db = -dt M; d/d dKg(:, j) = -dt M omega_j (dM = -M dK M);
-    // d/dG(:, j) = -dt M f_j.
-    dPhi.leftCols<3>() = -dt * c.gyroInverse();
+    // d/dG(:, j) = -dt M f_j. Each block of C Jr dphi is C Jr (-dt M) times a scalar.
+    const Eigen::Matrix3d CJrM = -dt * (C * Jr) * c.gyroInverse();
+    sum.leftCols<3>() += CJrM;
     for (int j = 0; j < 3; ++j) {
-      dPhi.block<3, 3>(0, kMatrixTerms + 3 * j) = -dt * omega(j) * c.gyroInverse();
-      dPhi.block<3, 3>(0, kGTerms + 3 * j) = -dt * f(j) * c.gyroInverse();
+      sum.block<3, 3>(0, kMatrixTerms + 3 * j) += omega(j) * CJrM;
+      sum.block<3, 3>(0, kGTerms + 3 * j) += f(j) * CJrM;
     }
-    sum += C * Jr * dPhi;
   }
   const Eigen::Vector3d v = C.transpose() * u;
   if (jacobian) *jacobian = skew(v) * C.transpose() * sum;
