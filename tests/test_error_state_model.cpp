@@ -197,6 +197,10 @@ void TestErrorStateModel::blockFormsMatchDenseAlgebra() {
   const StateMatrix PhiDense = StateMatrix::Identity() + FT + 0.5 * FT * FT;
   const Transition Phi = discretize(F, T);
   QVERIFY((Phi.dense() - PhiDense).cwiseAbs().maxCoeff() < 1e-15);
+  // Without g-sensitivity: the same on the first 30 states, and B's G columns zero.
+  const Transition Phi30 = discretize(F, T, kBaseTermCount);
+  QVERIFY((Phi30.dense() - PhiDense).leftCols<30>().cwiseAbs().maxCoeff() < 1e-15);
+  QVERIFY(Phi30.B.rightCols<9>().isZero(0.0));
 
   // A random positive definite P; the block propagation against Phi P Phi' + Q.
   StateMatrix A;
@@ -225,7 +229,7 @@ void TestErrorStateModel::blockFormsMatchDenseAlgebra() {
   P30.bottomRows<9>().setZero();
   P30.rightCols<9>().setZero();
   const StateMatrix expected30 = PhiDense * P30 * PhiDense.transpose() + Qexpected;
-  propagateCovariance(P30, Phi, Qk, kBaseTermCount);
+  propagateCovariance(P30, Phi30, Qk, kBaseTermCount);
   QVERIFY((P30 - expected30).cwiseAbs().maxCoeff() < 1e-10 * expected30.cwiseAbs().maxCoeff());
   QVERIFY(P30.bottomRows<9>().isZero(0.0) && P30.rightCols<9>().isZero(0.0));
 }

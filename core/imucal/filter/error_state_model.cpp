@@ -109,12 +109,20 @@ Transition discretize(const ErrorDynamics& F, double T, int termCount) {
   // fixed 9 x 9 by 9 x N product gets by default, cost 9 % of a calibration (docs/profile.md).
   const NavMatrix FnnT = F.Fnn * T;
   Phi.A = NavMatrix::Identity() + FnnT + 0.5 * FnnT.lazyProduct(FnnT);
-  // Fns's position rows are zero (dp' = dv): the product needs Fnn's first six columns.
-  // B's columns beyond the model's terms stay zero, as the kernels leave them.
-  withTermCount(termCount, [&](auto N) {
-    Phi.B.leftCols<N()>() = F.Fns.leftCols<N()>() * T +
-                            0.5 * T * FnnT.leftCols<6>().lazyProduct(F.Fns.topLeftCorner<6, N()>());
-  });
+  // Fnn Fns by Fns's blocks (errorDynamics): its attitude rows reach only the gyro terms
+  // (Bg, dKg, G), its velocity rows only the accelerometer's (Ba, dKa), and its position
+  // rows are zero (dp' = dv). B's columns beyond the model's terms stay zero, as the
+  // kernels leave them.
+  const double h = 0.5 * T;
+  const auto FnnTa = FnnT.leftCols<3>();
+  const auto FnnTv = FnnT.middleCols<3>(3);
+  withTermCount(termCount, [&](auto N) { Phi.B.leftCols<N()>() = F.Fns.leftCols<N()>() * T; });
+  Phi.B.leftCols<3>() += h * FnnTa.lazyProduct(F.Fns.topLeftCorner<3, 3>());
+  Phi.B.middleCols<9>(kGyroMatrixColumn) += h * FnnTa.lazyProduct(F.Fns.block<3, 9>(0, kGyroMatrixColumn));
+  Phi.B.middleCols<3>(kAccelBiasColumn) += h * FnnTv.lazyProduct(F.Fns.block<3, 3>(3, kAccelBiasColumn));
+  Phi.B.middleCols<6>(kAccelMatrixColumn) += h * FnnTv.lazyProduct(F.Fns.block<3, 6>(3, kAccelMatrixColumn));
+  if (termCount == kTermCount)
+    Phi.B.rightCols<9>() += h * FnnTa.lazyProduct(F.Fns.topRightCorner<3, 9>());
   return Phi;
 }
 
