@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 #include <Eigen/Cholesky>
 
@@ -187,6 +188,22 @@ void propagateCovarianceOf(StateMatrix& P, const Transition& Phi, const NavMatri
   P.block<kNavStateCount, N>(0, states::kSensor) = PsnNew.transpose();
 }
 
+/// Column j of P's lower triangle less that of Mt Mt' (rows j to n - 1: a fixed-size
+/// product down the rows, where Eigen's packets fit), mirrored into row j, so that P
+/// stays symmetric to the last bit: half the products of the whole (docs/profile.md).
+template <int n, int j>
+void downdateColumn(StateMatrix& P, const Eigen::Matrix<double, n, 6>& Mt) {
+  constexpr int rows = n - j;
+  const Eigen::Matrix<double, rows, 1> d = Mt.template bottomRows<rows>().lazyProduct(Mt.row(j).transpose());
+  P.col(j).template segment<rows>(j) -= d;
+  P.row(j).template segment<rows>(j) = P.col(j).template segment<rows>(j).transpose();
+}
+
+template <int n, int... j>
+void downdateLowerTriangle(StateMatrix& P, const Eigen::Matrix<double, n, 6>& Mt, std::integer_sequence<int, j...>) {
+  (downdateColumn<n, j>(P, Mt), ...);
+}
+
 template <int N>
 ZeroMotionGain updateCovarianceOf(StateMatrix& P, const ZeroMotionNoise& noise) {
   constexpr int n = kNavStateCount + N;
@@ -218,14 +235,7 @@ ZeroMotionGain updateCovarianceOf(StateMatrix& P, const ZeroMotionNoise& noise) 
     K.col(k) /= L(k, k);
   }
   g.K.topRows<n>() = K;
-  const Eigen::Matrix<double, 6, n> M = Mt.transpose();
-  // The lower triangle of M'M, each entry a dot product of two of M's columns (fixed
-  // size, unrolled), mirrored: half the products of the whole (docs/profile.md).
-  for (int j = 0; j < n; ++j)
-    for (int i = j; i < n; ++i) {
-      P(i, j) -= M.col(i).dot(M.col(j));
-      P(j, i) = P(i, j);
-    }
+  downdateLowerTriangle<n>(P, Mt, std::make_integer_sequence<int, n>{});
   return g;
 }
 
