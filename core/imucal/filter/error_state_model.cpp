@@ -110,20 +110,18 @@ Transition discretize(const ErrorDynamics& F, double T, int termCount) {
   // fixed 9 x 9 by 9 x N product gets by default, cost 9 % of a calibration (docs/profile.md).
   const NavMatrix FnnT = F.Fnn * T;
   Phi.A = NavMatrix::Identity() + FnnT + 0.5 * FnnT.lazyProduct(FnnT);
-  // Fnn Fns by Fns's blocks (errorDynamics): its attitude rows reach only the gyro terms
-  // (Bg, dKg, G), its velocity rows only the accelerometer's (Ba, dKa), and its position
-  // rows are zero (dp' = dv). B's columns beyond the model's terms stay zero, as the
-  // kernels leave them.
-  const double h = 0.5 * T;
-  const auto FnnTa = FnnT.leftCols<3>();
-  const auto FnnTv = FnnT.middleCols<3>(3);
-  withTermCount(termCount, [&](auto N) { Phi.B.leftCols<N()>() = F.Fns.leftCols<N()>() * T; });
-  Phi.B.leftCols<3>() += h * FnnTa.lazyProduct(F.Fns.topLeftCorner<3, 3>());
-  Phi.B.middleCols<9>(kGyroMatrixColumn) += h * FnnTa.lazyProduct(F.Fns.block<3, 9>(0, kGyroMatrixColumn));
-  Phi.B.middleCols<3>(kAccelBiasColumn) += h * FnnTv.lazyProduct(F.Fns.block<3, 3>(3, kAccelBiasColumn));
-  Phi.B.middleCols<6>(kAccelMatrixColumn) += h * FnnTv.lazyProduct(F.Fns.block<3, 6>(3, kAccelMatrixColumn));
-  if (termCount == kTermCount)
-    Phi.B.rightCols<9>() += h * FnnTa.lazyProduct(F.Fns.topRightCorner<3, 9>());
+  // B = Fns T + Fnn Fns T^2 / 2 = E D, Fns's position rows being zero (dp' = dv).
+  Phi.E = T * (Eigen::Matrix<double, kNavStateCount, 6>::Identity() + 0.5 * FnnT.leftCols<6>());
+  withTermCount(termCount, [&](auto N) { Phi.D.leftCols<N()>() = F.Fns.topLeftCorner<6, N()>(); });
+  // E D by D's blocks: its attitude rows reach only the gyro terms, its velocity rows only
+  // the accelerometer's (errorDynamics). B's columns beyond the model's terms stay zero.
+  const auto Ea = Phi.E.leftCols<3>();
+  const auto Ev = Phi.E.rightCols<3>();
+  Phi.B.leftCols<3>() = Ea.lazyProduct(Phi.D.topLeftCorner<3, 3>());
+  Phi.B.middleCols<9>(kGyroMatrixColumn) = Ea.lazyProduct(Phi.D.block<3, 9>(0, kGyroMatrixColumn));
+  Phi.B.middleCols<3>(kAccelBiasColumn) = Ev.lazyProduct(Phi.D.block<3, 3>(3, kAccelBiasColumn));
+  Phi.B.middleCols<6>(kAccelMatrixColumn) = Ev.lazyProduct(Phi.D.block<3, 6>(3, kAccelMatrixColumn));
+  if (termCount == kTermCount) Phi.B.rightCols<9>() = Ea.lazyProduct(Phi.D.topRightCorner<3, 9>());
   return Phi;
 }
 
@@ -151,6 +149,28 @@ NavMatrix discreteProcessNoise(const Transition& Phi, const Matrix3d& C_nb, doub
 
 namespace {
 
+/// M D' for an M whose columns are the model's terms (21 or 30) and D of Transition: D's
+/// attitude rows reach only the gyro terms (Bg, dKg, G), its velocity rows only the
+/// accelerometer's (Ba, dKa), as errorDynamics makes them.
+template <typename Matrix>
+Eigen::Matrix<double, Matrix::RowsAtCompileTime, 6> timesDTransposed(const Matrix& M,
+                                                                       const Transition::CouplingFactor& D) {
+  const auto Da = D.topRows<3>();
+  const auto Dv = D.bottomRows<3>();
+  const auto DaMatrix = Da.middleCols<9>(kGyroMatrixColumn);
+  const auto DvBias = Dv.middleCols<3>(kAccelBiasColumn);
+  const auto DvMatrix = Dv.middleCols<6>(kAccelMatrixColumn);
+  Eigen::Matrix<double, Matrix::RowsAtCompileTime, 6> MDt;
+  MDt.template leftCols<3>() = M.template leftCols<3>().lazyProduct(Da.leftCols<3>().transpose()) +
+                               M.template middleCols<9>(kGyroMatrixColumn).lazyProduct(DaMatrix.transpose());
+  if constexpr (Matrix::ColsAtCompileTime == kTermCount)
+    MDt.template leftCols<3>() +=
+        M.template rightCols<9>().lazyProduct(Da.middleCols<9>(kGSensitivityOffset).transpose());
+  MDt.template rightCols<3>() = M.template middleCols<3>(kAccelBiasColumn).lazyProduct(DvBias.transpose()) +
+                                M.template middleCols<6>(kAccelMatrixColumn).lazyProduct(DvMatrix.transpose());
+  return MDt;
+}
+
 template <int N>
 void propagateCovarianceOf(StateMatrix& P, const Transition& Phi, const NavMatrix& Qk) {
   // With P = [[Pnn, Pns], [Psn, Pss]] and Phi = [[A, B], [0, I]]:
@@ -163,24 +183,16 @@ void propagateCovarianceOf(StateMatrix& P, const Transition& Phi, const NavMatri
   const auto Pnn = P.topLeftCorner<kNavStateCount, kNavStateCount>();
   const auto Psn = P.block<N, kNavStateCount>(states::kSensor, 0);
   const auto Pss = P.block<N, N>(states::kSensor, states::kSensor);
-  const auto B = Phi.B.leftCols<N>();
   // Coefficient-based products: at these sizes faster than the blocked GEMM kernels.
-  // B's position rows are T^2/2 times Fns's velocity rows (dp' = dv), which reach only
-  // the accelerometer's bias and matrix (errorDynamics): their products skip the rest.
-  const auto Bp = B.template bottomRows<3>();
-  const auto BpBias = Bp.template middleCols<3>(kAccelBiasColumn);
-  const auto BpMatrix = Bp.template middleCols<6>(kAccelMatrixColumn);
+  // B = E D (discretize), so Pss B' = (Pss D') E' and B Z = E (D Z), and D's attitude
+  // rows reach only the gyro terms, its velocity rows only the accelerometer's: a quarter
+  // fewer products in these two than with B (docs/profile.md).
   const SensorNav X = Psn.lazyProduct(Phi.A.transpose());
-  SensorNav Y;
-  Y.template leftCols<6>() = Pss.lazyProduct(B.template topRows<6>().transpose());
-  Y.template rightCols<3>() = Pss.template middleCols<3>(kAccelBiasColumn).lazyProduct(BpBias.transpose()) +
-                              Pss.template middleCols<6>(kAccelMatrixColumn).lazyProduct(BpMatrix.transpose());
+  const SensorNav Y = timesDTransposed(Pss, Phi.D).lazyProduct(Phi.E.transpose());
   const SensorNav PsnNew = X + Y;
   const SensorNav Z = 2.0 * X + Y;
-  NavMatrix BZ;
-  BZ.topRows<6>() = B.template topRows<6>().lazyProduct(Z);
-  BZ.bottomRows<3>() = BpBias.lazyProduct(Z.template middleRows<3>(kAccelBiasColumn)) +
-                       BpMatrix.lazyProduct(Z.template middleRows<6>(kAccelMatrixColumn));
+  const Eigen::Matrix<double, 6, kNavStateCount> DZ = timesDTransposed(Z.transpose(), Phi.D).transpose();
+  const NavMatrix BZ = Phi.E.lazyProduct(DZ);
   NavMatrix PnnNew = Phi.A.lazyProduct(Pnn).lazyProduct(Phi.A.transpose()) + BZ + Qk;
   PnnNew = 0.5 * (PnnNew + PnnNew.transpose()).eval();
   P.topLeftCorner<kNavStateCount, kNavStateCount>() = PnnNew;

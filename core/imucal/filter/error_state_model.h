@@ -72,6 +72,11 @@ Eigen::Matrix<double, 3, 9> fullMatrixJacobian(const Eigen::Vector3d& v);
 struct Transition {
   NavMatrix A = NavMatrix::Identity();
   CouplingMatrix B = CouplingMatrix::Zero();
+  /// B = E D: E = T (I + Fnn T / 2) on the attitude and velocity columns, D = Fns's
+  /// attitude and velocity rows (its position rows are zero), for the kernels' products.
+  using CouplingFactor = Eigen::Matrix<double, 6, kSensorStateCount>;
+  Eigen::Matrix<double, kNavStateCount, 6> E = Eigen::Matrix<double, kNavStateCount, 6>::Zero();
+  CouplingFactor D = CouplingFactor::Zero();
   StateMatrix dense() const;
 };
 Transition discretize(const ErrorDynamics& F, double T, int termCount = kTermCount);
