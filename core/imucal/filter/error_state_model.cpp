@@ -112,16 +112,19 @@ Transition discretize(const ErrorDynamics& F, double T, int termCount) {
   Phi.A = NavMatrix::Identity() + FnnT + 0.5 * FnnT.lazyProduct(FnnT);
   // B = Fns T + Fnn Fns T^2 / 2 = E D, Fns's position rows being zero (dp' = dv).
   Phi.E = T * (Eigen::Matrix<double, kNavStateCount, 6>::Identity() + 0.5 * FnnT.leftCols<6>());
-  withTermCount(termCount, [&](auto N) { Phi.D.leftCols<N()>() = F.Fns.topLeftCorner<6, N()>(); });
   // E D by D's blocks: its attitude rows reach only the gyro terms, its velocity rows only
-  // the accelerometer's (errorDynamics). B's columns beyond the model's terms stay zero.
+  // the accelerometer's (errorDynamics). B's and D's columns beyond the model's terms stay
+  // zero.
   const auto Ea = Phi.E.leftCols<3>();
   const auto Ev = Phi.E.rightCols<3>();
+  withTermCount(termCount, [&](auto N) {
+    Phi.D.leftCols<N()>() = F.Fns.topLeftCorner<6, N()>();
+    if constexpr (N() == kTermCount) Phi.B.rightCols<9>() = Ea.lazyProduct(Phi.D.topRightCorner<3, 9>());
+  });
   Phi.B.leftCols<3>() = Ea.lazyProduct(Phi.D.topLeftCorner<3, 3>());
   Phi.B.middleCols<9>(kGyroMatrixColumn) = Ea.lazyProduct(Phi.D.block<3, 9>(0, kGyroMatrixColumn));
   Phi.B.middleCols<3>(kAccelBiasColumn) = Ev.lazyProduct(Phi.D.block<3, 3>(3, kAccelBiasColumn));
   Phi.B.middleCols<6>(kAccelMatrixColumn) = Ev.lazyProduct(Phi.D.block<3, 6>(3, kAccelMatrixColumn));
-  if (termCount == kTermCount) Phi.B.rightCols<9>() = Ea.lazyProduct(Phi.D.topRightCorner<3, 9>());
   return Phi;
 }
 

@@ -70,11 +70,11 @@ Eigen::Matrix<double, 3, 9> fullMatrixJacobian(const Eigen::Vector3d& v);
 /// Phi = I + F T + (F T)^2 / 2 = [[A, B], [0, I]]; B's columns beyond the first
 /// `termCount` (21 or 30, the model's terms) stay zero.
 struct Transition {
+  using CouplingFactor = Eigen::Matrix<double, 6, kSensorStateCount>;
   NavMatrix A = NavMatrix::Identity();
   CouplingMatrix B = CouplingMatrix::Zero();
   /// B = E D: E = T (I + Fnn T / 2) on the attitude and velocity columns, D = Fns's
   /// attitude and velocity rows (its position rows are zero), for the kernels' products.
-  using CouplingFactor = Eigen::Matrix<double, 6, kSensorStateCount>;
   Eigen::Matrix<double, kNavStateCount, 6> E = Eigen::Matrix<double, kNavStateCount, 6>::Zero();
   CouplingFactor D = CouplingFactor::Zero();
   StateMatrix dense() const;

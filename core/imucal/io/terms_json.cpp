@@ -119,7 +119,6 @@ std::string compactJson(const QJsonValue& value) {
   return array.mid(1, array.size() - 2).toStdString();  // without the [ ]
 }
 
-
 std::string finiteNumberJson(const std::string& path, double value, const std::string& field) {
   if (!std::isfinite(value))
     throw InputError(path, 0, field, "not a finite number; nothing written");
