@@ -174,7 +174,7 @@ void TestHandHeldUnit::tableThreePresetMonteCarlo() {
   // a spec file without hand_motion.fixed_centre is a hand session, carried, which holds.
   const SensorSpec spec = testing::presetSpec("mems-paper-table3.json");
   QVERIFY(spec.carried());
-  // Measured: mean NEES 16.7, 2 of 420 beyond 3 sigma: the sigmas are 10 % wide, most
+  // Measured: mean NEES 16.1, 2 of 420 beyond 3 sigma: the sigmas are 14 % wide, most
   // of all the gyro's cross terms and the accelerometers' (mean z^2 0.3-0.6). Its plan
   // has no dwell: its turns follow each other for 45 s, carried, with no update but at
   // the instants between them, and what the terms learn comes from the velocity at the
@@ -182,7 +182,7 @@ void TestHandHeldUnit::tableThreePresetMonteCarlo() {
   // unit does not make (it rests): with filter.zupt_sigma_m_s 0.005 or 0.003 the same seeds
   // give 19.2-19.3, inside the band. Table 1 does not move with it (20.08 at 0.001), the
   // consumer preset turns overconfident at 0.001 (27.8).
-  requireKnownInconsistency(monteCarlo("mems-paper-table3.json"), "Table 3's sigmas are 10 % wide (issue 22)", 1.5);
+  requireKnownInconsistency(monteCarlo("mems-paper-table3.json"), "Table 3's sigmas are 14 % wide (issue 22)", 1.5);
 }
 
 void TestHandHeldUnit::withEveryOptionOffTheCheckNamesWhatIsMissing() {

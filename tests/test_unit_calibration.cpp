@@ -241,27 +241,30 @@ void TestUnitCalibration::theStepFollowsHowThePassesGo() {
   // The sign and size of the term itself count, not those of the largest before.
   passes.push_back(pass(7, -3.0, 3, 1.0));
   QCOMPARE(nextStep(passes, 1.0), 0.5);
+  // Oscillating by less than it would take to double the changes (-0.45, as the passes
+  // do that start at their point on the real sessions): the step that ends it.
+  passes.push_back(pass(7, 1.35));
+  QCOMPARE(nextStep(passes, 1.0), 1.0 / 1.45);
+  passes.push_back(pass(7, -0.3));
+  QCOMPARE(nextStep(passes, 1.0), 1.0);  // -0.22: fast enough
 }
 
 void TestUnitCalibration::carriedTurnsWithAPoorlyKnownHeading_data() {
   QTest::addColumn<double>("headingSigmaArcmin");
-  QTest::addColumn<bool>("knownToFail");
-  QTest::newRow("heading to 60 arcmin") << 60.0 << false;
-  QTest::newRow("heading to 600 arcmin (the preset's)") << 600.0 << true;
+  QTest::newRow("heading to 60 arcmin") << 60.0;
+  QTest::newRow("heading to 600 arcmin (the preset's)") << 600.0;
 }
 
 void TestUnitCalibration::carriedTurnsWithAPoorlyKnownHeading() {
   IMUCAL_HEAVY_TEST();
-  // bench_filter's consumer log, seed 1, whose calibration sets four stretches aside and
-  // settles Kgyx and Kgzx 15-18 sigma off (issue 22; docs/profile.md says what is known:
-  // the log compensated with its true terms fails the same way, and a carry of 0.01 m
-  // too). With the heading known to 60 arcmin instead of the preset's 600 the same log
-  // calibrates. The cause is the heading column of [f^n x] that F keeps while a carried
-  // unit turns: its force holds the accelerometer errors the coarse stage left, and times
-  // a 10 deg heading sigma that is a velocity error the filter believes. The known
-  // failure is kept here so that its fix shows.
+  // bench_filter's consumer log, seed 1. While every pass's running estimate started at
+  // the prior's mean, the coarse stage's errors ran through the strapdown of each carried
+  // turn (2 s without an update) and took it beyond the linear model: with the preset's
+  // heading sigma of 600 arcmin the calibration set four stretches aside and settled
+  // Kgyx and Kgzx 15-18 sigma off (sum 586). Each pass now starts at its own point
+  // (CalibrationFilter::start; docs/profile.md, "Where a carried turn leaves the linear
+  // range"), and the log calibrates with either heading sigma.
   QFETCH(double, headingSigmaArcmin);
-  QFETCH(bool, knownToFail);
   SensorSpec spec = benchConsumerSpec();
   spec.filter.attitudeSigma(2) = headingSigmaArcmin * units::kArcmin;
   QVERIFY(spec.carried());
@@ -272,7 +275,6 @@ void TestUnitCalibration::carriedTurnsWithAPoorlyKnownHeading() {
   const double sum = errorInSigmas(c, truth).head(kBaseTermCount).squaredNorm();
   qInfo("%zu passes, %zu stretches set aside, sum (err/sigma)^2 %.1f over 21 terms", c.passes.size(),
         c.run.setAside.size(), sum);
-  if (knownToFail) QEXPECT_FAIL("", "carried turns with a heading known to 10 deg (issue 22)", Continue);
   QVERIFY2(c.converged && c.run.setAside.empty() && sum < chiSquareQuantile(21.0, kNormal999),
            qPrintable(QString::number(sum)));
 }

@@ -71,8 +71,10 @@ double nextStep(const std::vector<CalibrationPass>& passes, double step) {
   // Near the fixed point a pass with step s moves the error e of a term of gain a to
   // (1 - s a) e: the ratio of the last two changes is 1 - s a, and s / (1 - ratio) is the
   // step that would have landed on the fixed point (the secant on a). Taken where the
-  // passes oscillate (ratio -0.5 or below) or creep (0.3 to 1); a faster pass keeps it.
-  if (ratio >= 1.0 || (ratio > -0.5 && ratio < 0.3)) return step;
+  // passes oscillate (ratio -0.3 or below) or creep (0.3 to 1); a faster pass keeps it.
+  // Passes that start at their point (CalibrationFilter::start) oscillate at about -0.45
+  // on the real sessions, where their changes halve each pass: the secant ends that in one.
+  if (ratio >= 1.0 || (ratio > -0.3 && ratio < 0.3)) return step;
   return std::clamp(step / (1.0 - ratio), kSmallestStep, kLargestStep);
 }
 
@@ -237,10 +239,7 @@ void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTe
     composeRun(run, linearization);
     result.run = std::move(run);
     events.info("pass " + std::to_string(pass) + ": the largest change " + numberText(p.largestChange(), "%.3f") +
-                " sigma (" + std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")" +
-                (step != stepBefore ? "; the next pass takes " + numberText(step, "%.2f") + " of its step" +
-                                          (step < stepBefore ? " (the passes oscillate)" : " (the passes creep)")
-                                    : std::string()));
+                " sigma (" + std::string(kTermNames[static_cast<std::size_t>(p.largestTerm())]) + ")");
     if (result.run.failed) return;
     const bool modelChanged = pass == 1 && refineTurnClosure(samples, result.run, spec, result.decisions);
     if (!modelChanged && atFixedPoint(result.passes, pass > 2 || !closureChangedAtFirst)) {
@@ -248,6 +247,9 @@ void runPasses(const std::vector<ImuSample>& samples, std::size_t first, ErrorTe
       return;
     }
     if (pass == 1) closureChangedAtFirst = modelChanged;
+    if (step != stepBefore && pass < spec.filter.maxPasses)
+      events.info("pass " + std::to_string(pass + 1) + " takes " + numberText(step, "%.2f") + " of its step" +
+                  (step < stepBefore ? " (the passes oscillate)" : " (the passes creep)"));
   }
   // The last pass's result stands, marked: its sigmas do not count how far the passes
   // still move the terms.

@@ -116,7 +116,7 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
 /// The share of its step the pass after `passes` moves the linearization point by, from
 /// `step`, the share the last pass's point took. From the third pass (the first is far
 /// outside the linear range) the ratio of the last pass's largest change to that term's
-/// change in the pass before says how the passes go: at -0.5 or below they oscillate, from
+/// change in the pass before says how the passes go: at -0.3 or below they oscillate, from
 /// 0.3 to 1 they creep, and the step becomes step / (1 - ratio), the one that would have
 /// reached the fixed point had the term's gain been constant, within kSmallestStep and
 /// kLargestStep (a change that reverses the one before by as much halves the step); else

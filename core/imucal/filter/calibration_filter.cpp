@@ -175,11 +175,20 @@ void CalibrationFilter::start() {
   P_ = initialCovariance(spec_, C_nb, meanF, stillDuration, prior_.sigma);
   startAttitude_ = initial.q_nb;
   startHeadingSigma_ = std::sqrt(P_(2, 2));
-  // Residual sensor terms relative to the compensation: every term starts at its prior
-  // mean, so the residual of the gyro bias starts at that less the coarse bias.
+  // Residual sensor terms relative to the compensation: the state starts at the pass's
+  // linearization point (0; the gyro bias at the start still's, which the samples have
+  // taken out), not at the prior's mean. Started at the mean, every pass's early turns
+  // ran the strapdown with the coarse stage's errors, which a carried turn then took
+  // beyond the linear model (docs/profile.md). The mean comes in as the information
+  // P0^-1 (mean - start), and what the filter reports adds P_ss of it: for the linear
+  // model the posterior mean is exactly that.
   x_.setZero();
-  x_.tail<kSensorStateCount>() = prior_.mean;
-  x_.segment<3>(states::kSensor) -= coarseGyroBias_;
+  TermVector start = TermVector::Zero();
+  start.head<3>() = coarseGyroBias_;
+  const TermVector priorVariance = prior_.sigma.cwiseAbs2();
+  priorPull_ = TermVector::Zero();
+  for (int i = 0; i < kSensorStateCount; ++i)
+    if (priorVariance(i) > 0.0) priorPull_(i) = (prior_.mean(i) - start(i)) / priorVariance(i);
   refreshLinearization();
   intervalStart_ = initial.t;
   nextRecord_ = initial.t;
@@ -220,14 +229,18 @@ void CalibrationFilter::processPending(double lastKnown) {
   process(sample, core);
 }
 
-TermVector CalibrationFilter::estimate() const {
+TermVector CalibrationFilter::centredEstimate() const {
   TermVector e = x_.tail<kSensorStateCount>();
   e.head<3>() += coarseGyroBias_;
   return e;
 }
 
+TermVector CalibrationFilter::estimate() const {
+  return centredEstimate() + P_.bottomRightCorner<kSensorStateCount, kSensorStateCount>() * priorPull_;
+}
+
 void CalibrationFilter::refreshLinearization() {
-  linearization_ = ErrorTerms::fromVector(estimate());
+  linearization_ = ErrorTerms::fromVector(centredEstimate());
   gyroInverse_ = (Eigen::Matrix3d::Identity() + linearization_.gyroMatrix).inverse();
   accelInverse_ = (Eigen::Matrix3d::Identity() + linearization_.accelMatrix).inverse();
 }

@@ -177,7 +177,10 @@ class CalibrationFilter {
   /// The zero-rotation update of the window so far; closes it.
   void applyStillRate();
   void fail(const std::string& message);
+  /// The terms as reported: the centred estimate plus the prior mean's pull (start()).
   TermVector estimate() const;
+  /// The terms the state holds, started at the pass's point: what F is evaluated at.
+  TermVector centredEstimate() const;
   void refreshLinearization();
 
   SensorSpec spec_;
@@ -194,7 +197,8 @@ class CalibrationFilter {
   StateVector x_ = StateVector::Zero();  ///< navigation errors and residual sensor terms
   StateMatrix P_ = StateMatrix::Zero();
   TermVector priorVariance_ = TermVector::Ones();  ///< the spec's, for the observability degree
-  TermPrior prior_;                                 ///< what P0 and the initial estimate hold
+  TermPrior prior_;                                 ///< what P0 holds, and the mean the pull adds
+  TermVector priorPull_ = TermVector::Zero();       ///< P0^-1 (prior mean - start), start()
   std::optional<ImuSample> previous_;  ///< last sample, compensated with the coarse gyro bias
   /// The model is linearised at the rate and specific force compensated with the
   /// current estimate of all terms (the true input, as well as it is known): the
