@@ -116,6 +116,7 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode, co
       termCount_(spec.termCount()),
       zeroRotation_(spec.hasGSensitivity()),
       gravity_(spec.gravity()),
+      siteEarthRate_(earth::earthRateNav(spec.site.latitude)),
       turns_(turningRateThreshold(spec)),
       heldDetector_(heldPoseDetector(spec), spec.sampleRate) {
   priorVariance_ = spec.termPriorSigma().cwiseAbs2();
@@ -164,7 +165,7 @@ void CalibrationFilter::start() {
     const double a = std::atan2(w_n.x(), w_n.y());
     C_nb = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix() * C_nb;
   }
-  coarseGyroBias_ = meanW - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
+  coarseGyroBias_ = meanW - C_nb.transpose() * siteEarthRate_;
 
   NavState initial;
   initial.t = startBuffer_.front().t;
@@ -262,7 +263,7 @@ void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
   stillNow_ = heldDetector_.push(raw);
 
   const Eigen::Matrix3d C_nb = nav_->state().q_nb.toRotationMatrix();
-  const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * earth::earthRateNav(spec_.site.latitude);
+  const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * siteEarthRate_;
   followMotion(omega_nb.norm(), dt);
   const bool turningNow = turns_.push(s.t, omega_nb.norm());
   sumC_ += C_nb;
@@ -501,8 +502,11 @@ bool CalibrationFilter::mustLevel() const { return diverged_ || tiltSigma() > kS
 
 std::string CalibrationFilter::divergence(double nis) const {
   // A sum is finite only where every element is (an overflow to infinity is a divergence
-  // too), at 0.28 of allFinite's cost on 39 x 39 every step (docs/profile.md).
-  if (!std::isfinite(P_.sum()) || (P_.diagonal().head(kNavStateCount + termCount_).array() <= 0.0).any())
+  // too), at 0.28 of allFinite's cost every step (docs/profile.md); over the states in
+  // use, which alone the steps touch, as a fixed-size block (a dynamic one costs more).
+  constexpr int kBaseStates = kNavStateCount + kBaseTermCount;
+  const double sum = termCount_ == kBaseTermCount ? P_.topLeftCorner<kBaseStates, kBaseStates>().sum() : P_.sum();
+  if (!std::isfinite(sum) || (P_.diagonal().head(kNavStateCount + termCount_).array() <= 0.0).any())
     return "its covariance is no longer positive";
   if (!std::isfinite(nis) || !x_.allFinite()) return "an innovation is not a number";
   return {};

@@ -220,6 +220,7 @@ class CalibrationFilter {
   bool previousIntervalTurning_ = false;  ///< for the start of a carried turn
   bool zeroRotation_;                     ///< the zero-rotation update (models with G)
   double gravity_;                        ///< the site's (m/s^2)
+  Eigen::Vector3d siteEarthRate_;         ///< omega_ie^n at the site's latitude (rad/s)
   Eigen::Vector3d sumInputForce_ = Eigen::Vector3d::Zero();  ///< of the interval's samples as given
   // The turn closure's window (turn_closure.h): the force summed over its samples.
   Eigen::Vector3d closureForce_ = Eigen::Vector3d::Zero();

@@ -4,16 +4,16 @@
 
 namespace imucal::earth {
 
-double meridianRadius(double latitude) {
-  const double s = std::sin(latitude);
+double meridianRadius(double latitude) { return meridianRadiusOfSine(std::sin(latitude)); }
+
+double primeVerticalRadius(double latitude) { return primeVerticalRadiusOfSine(std::sin(latitude)); }
+
+double meridianRadiusOfSine(double s) {
   const double w = 1.0 - kEccentricitySq * s * s;
   return kSemiMajorAxis * (1.0 - kEccentricitySq) / (w * std::sqrt(w));
 }
 
-double primeVerticalRadius(double latitude) {
-  const double s = std::sin(latitude);
-  return kSemiMajorAxis / std::sqrt(1.0 - kEccentricitySq * s * s);
-}
+double primeVerticalRadiusOfSine(double s) { return kSemiMajorAxis / std::sqrt(1.0 - kEccentricitySq * s * s); }
 
 namespace {
 
@@ -38,8 +38,10 @@ double gammaOnEllipsoid(double s2) {
 
 }  // namespace
 
-double normalGravity(double latitude, double height) {
-  const double s2 = std::sin(latitude) * std::sin(latitude);
+double normalGravity(double latitude, double height) { return normalGravityOfSine(std::sin(latitude), height); }
+
+double normalGravityOfSine(double s, double height) {
+  const double s2 = s * s;
   return gammaOnEllipsoid(s2) * heightFactor(s2, height);
 }
 
@@ -60,19 +62,26 @@ double normalGravityHeightDerivative(double latitude, double height) {
                                  6.0 / (kA * kA) * height);
 }
 
-Eigen::Vector3d gravityNav(const Site& site) {
-  return {0.0, 0.0, -(normalGravity(site.latitude, site.height) + site.gravityAnomaly)};
+Eigen::Vector3d gravityNav(const Site& site) { return gravityNavOfSine(site, std::sin(site.latitude)); }
+
+Eigen::Vector3d gravityNavOfSine(const Site& site, double sinLatitude) {
+  return {0.0, 0.0, -(normalGravityOfSine(sinLatitude, site.height) + site.gravityAnomaly)};
 }
 
-Eigen::Vector3d earthRateNav(double latitude) {
-  return {0.0, kEarthRate * std::cos(latitude), kEarthRate * std::sin(latitude)};
+Eigen::Vector3d earthRateNav(double latitude) { return earthRateNavOf(std::sin(latitude), std::cos(latitude)); }
+
+Eigen::Vector3d earthRateNavOf(double sinLatitude, double cosLatitude) {
+  return {0.0, kEarthRate * cosLatitude, kEarthRate * sinLatitude};
 }
 
 Eigen::Vector3d transportRateNav(const Site& site, const Eigen::Vector3d& velocityNav) {
-  const double rm = meridianRadius(site.latitude) + site.height;
-  const double rn = primeVerticalRadius(site.latitude) + site.height;
-  return {-velocityNav.y() / rm, velocityNav.x() / rn,
-          velocityNav.x() * std::tan(site.latitude) / rn};
+  const double s = std::sin(site.latitude);
+  return transportRateNavOf(meridianRadiusOfSine(s) + site.height, primeVerticalRadiusOfSine(s) + site.height,
+                            std::tan(site.latitude), velocityNav);
+}
+
+Eigen::Vector3d transportRateNavOf(double rm, double rn, double tanLatitude, const Eigen::Vector3d& velocityNav) {
+  return {-velocityNav.y() / rm, velocityNav.x() / rn, velocityNav.x() * tanLatitude / rn};
 }
 
 }  // namespace imucal::earth

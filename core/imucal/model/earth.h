@@ -27,23 +27,34 @@ struct Site {
 double meridianRadius(double latitude);
 /// Prime-vertical radius of curvature R_N (m).
 double primeVerticalRadius(double latitude);
+/// The same of the latitude's sine, for a caller that needs it several times a step (a
+/// strapdown step: the radii, gravity and the Earth rate), bit for bit the same numbers.
+double meridianRadiusOfSine(double sinLatitude);
+double primeVerticalRadiusOfSine(double sinLatitude);
 
 /// Normal gravity magnitude (m/s^2): Somigliana's formula on the ellipsoid with the
 /// second-order free-air correction for height (NIMA TR8350.2, eq. 4-3).
 double normalGravity(double latitude, double height);
+double normalGravityOfSine(double sinLatitude, double height);
 
 /// d(normal gravity)/d(latitude) (m/s^2 per rad) and d/d(height) (s^-2, about
 /// -3.09e-6: the free-air gradient), both of normalGravity() exactly.
 double normalGravityLatitudeDerivative(double latitude, double height);
 double normalGravityHeightDerivative(double latitude, double height);
 
-/// Gravity vector in n (ENU): [0, 0, -g], g the normal gravity plus the site's anomaly.
+/// Gravity vector in n (ENU): [0, 0, -g], g the normal gravity plus the site's anomaly;
+/// the second with the sine of the site's latitude given.
 Eigen::Vector3d gravityNav(const Site& site);
+Eigen::Vector3d gravityNavOfSine(const Site& site, double sinLatitude);
 
 /// omega_ie^n = [0, Omega cos L, Omega sin L].
 Eigen::Vector3d earthRateNav(double latitude);
+Eigen::Vector3d earthRateNavOf(double sinLatitude, double cosLatitude);
 
-/// Transport rate omega_en^n for a velocity v^n (ENU).
+/// Transport rate omega_en^n for a velocity v^n (ENU); the second of the radii of
+/// curvature plus the height (R_M + h, R_N + h) and tan L.
 Eigen::Vector3d transportRateNav(const Site& site, const Eigen::Vector3d& velocityNav);
+Eigen::Vector3d transportRateNavOf(double meridianPlusHeight, double primeVerticalPlusHeight, double tanLatitude,
+                                   const Eigen::Vector3d& velocityNav);
 
 }  // namespace imucal::earth

@@ -32,16 +32,20 @@ void Strapdown::update(const ImuSample& previous, const ImuSample& current) {
   }
 
   // Gravity at the mid-interval height; the velocity-dependent rates (transport rate,
-  // Coriolis) at the velocity extrapolated to mid-interval.
+  // Coriolis) at the velocity extrapolated to mid-interval; the latitude's sine once for
+  // the radii, gravity and the Earth rate (earth.h's functions of the latitude take it each).
   earth::Site& pos = state_.position;
   Eigen::Vector3d& v = state_.velocity_n;
+  const double sinL = std::sin(pos.latitude);
+  const double rm = earth::meridianRadiusOfSine(sinL) + pos.height;
+  const double rn = earth::primeVerticalRadiusOfSine(sinL) + pos.height;
   earth::Site mid = pos;
   mid.height += 0.5 * v.z() * T;
-  const Eigen::Vector3d g = earth::gravityNav(mid);
+  const Eigen::Vector3d g = earth::gravityNavOfSine(mid, sinL);
   const Eigen::Vector3d dV_n = state_.q_nb * dV_b;
   const Eigen::Vector3d vMid = v + 0.5 * (dV_n + g * T);
-  const Eigen::Vector3d omega_ie = earth::earthRateNav(pos.latitude);
-  const Eigen::Vector3d omega_en = earth::transportRateNav(pos, vMid);
+  const Eigen::Vector3d omega_ie = earth::earthRateNavOf(sinL, std::cos(pos.latitude));
+  const Eigen::Vector3d omega_en = earth::transportRateNavOf(rm, rn, std::tan(pos.latitude), vMid);
   const Eigen::Vector3d zeta = (omega_ie + omega_en) * T;  // n-frame rotation over T
 
   // Velocity: the body increment rotated into n with the half-interval n-frame rotation.
@@ -54,8 +58,6 @@ void Strapdown::update(const ImuSample& previous, const ImuSample& current) {
 
   // Position: trapezoidal in ENU metres, then geodetic.
   const Eigen::Vector3d dp = 0.5 * (v + vNew) * T;
-  const double rm = earth::meridianRadius(pos.latitude) + pos.height;
-  const double rn = earth::primeVerticalRadius(pos.latitude) + pos.height;
   pos.latitude += dp.y() / rm;
   pos.longitude += dp.x() / (rn * std::cos(pos.latitude));
   pos.height += dp.z();
