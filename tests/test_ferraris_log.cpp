@@ -17,6 +17,7 @@
 #include "imucal/model/units.h"
 #include "imucal/discrete/six_position.h"
 #include "imucal/calibration/unit_calibration.h"
+#include "full_rate_reference.h"
 #include "shared_data.h"
 
 using namespace imucal;
@@ -200,6 +201,16 @@ class TestFerrarisLog : public QObject {
     z.cwiseAbs().maxCoeff(&worst);
     qInfo("the compensated log's largest term: %s at %.3f of its sigma", kTermNames[std::size_t(worst)].data(), z(worst));
     QVERIFY(z.cwiseAbs().maxCoeff() < 1.0);
+  }
+
+  void stillUpdatesAgreeWithFullRate() {
+    // As test_unit_calibration's: within 0.1 sigma and 0.1 % of the calibration that makes
+    // every zero-motion update, on a session carried by hand with violent flips.
+    const testing::FullRateDifference d = testing::differenceFromFullRate(log_.samples, readSensorSpec(kSpecPath));
+    qInfo("estimates within %.4f sigma (%s), sigmas within %.4f %% (%s); %d passes, at full rate %d", d.estimate,
+          d.estimateTerm.c_str(), 100.0 * d.sigma, d.sigmaTerm.c_str(), d.passes, d.referencePasses);
+    QVERIFY(d.estimate < 0.1);
+    QVERIFY(d.sigma < 1e-3);
   }
 
   void gSensitiveCarriedModelAgreesWithThePoses() {

@@ -12,6 +12,7 @@
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/coarse/multi_position.h"
 #include "imucal/calibration/unit_calibration.h"
+#include "full_rate_reference.h"
 #include "shared_data.h"
 
 using namespace imucal;
@@ -115,6 +116,16 @@ class TestMpu6050Log : public QObject {
     // updates (three hand jerks set aside: calibration_filter.h) Kgxx and Kgxz moved by 2
     // sigma here.
     QVERIFY(z.cwiseAbs().maxCoeff() < 1.0);
+  }
+
+  void stillUpdatesAgreeWithFullRate() {
+    // As test_unit_calibration's: within 0.1 sigma and 0.1 % of the calibration that makes
+    // every zero-motion update, here where the hand turns the unit while it holds it.
+    const testing::FullRateDifference d = testing::differenceFromFullRate(log_.samples, spec_);
+    qInfo("estimates within %.4f sigma (%s), sigmas within %.4f %% (%s); %d passes, at full rate %d", d.estimate,
+          d.estimateTerm.c_str(), 100.0 * d.sigma, d.sigmaTerm.c_str(), d.passes, d.referencePasses);
+    QVERIFY(d.estimate < 0.1);
+    QVERIFY(d.sigma < 1e-3);
   }
 };
 

@@ -11,6 +11,7 @@
 #include "imucal/model/number_text.h"
 #include "imucal/plan/path_planner.h"
 #include "imucal/calibration/unit_calibration.h"
+#include "full_rate_reference.h"
 #include "heavy_test.h"
 #include "simulation_support.h"
 
@@ -51,6 +52,8 @@ class TestUnitCalibration : public QObject {
   void theStepFollowsHowThePassesGo();
   void carriedTurnsWithAPoorlyKnownHeading_data();
   void carriedTurnsWithAPoorlyKnownHeading();
+  void stillUpdatesAgreeWithFullRate_data();
+  void stillUpdatesAgreeWithFullRate();
 };
 
 void TestUnitCalibration::consumerPresetMonteCarlo() {
@@ -277,6 +280,31 @@ void TestUnitCalibration::carriedTurnsWithAPoorlyKnownHeading() {
         c.run.setAside.size(), sum);
   QVERIFY2(c.converged && c.run.setAside.empty() && sum < chiSquareQuantile(21.0, kNormal999),
            qPrintable(QString::number(sum)));
+}
+
+void TestUnitCalibration::stillUpdatesAgreeWithFullRate_data() {
+  QTest::addColumn<QString>("preset");
+  QTest::newRow("Table 1") << "mems-paper-table1.json";
+  QTest::newRow("Table 3") << "mems-paper-table3.json";
+  QTest::newRow("consumer") << "consumer-mems-raw.json";
+}
+
+void TestUnitCalibration::stillUpdatesAgreeWithFullRate() {
+  IMUCAL_HEAVY_TEST();
+  // Issue 28's bound for a covariance step slower than the zero-motion updates: the
+  // still updates spanning three base intervals (filter.still_update_span) leave every
+  // estimate within 0.1 of its sigma of the calibration that makes every update, and
+  // every sigma within 0.1 % (docs/profile.md). Each preset along its own plan, seed 1.
+  QFETCH(QString, preset);
+  const SensorSpec spec = testing::presetSpec(preset.toStdString());
+  QVERIFY(spec.filter.stillUpdateSpan > 1);
+  const ErrorTerms truth = drawTrueErrors(spec, 1);
+  const testing::FullRateDifference d =
+      testing::differenceFromFullRate(testing::simulateSession(spec, planPath(spec).sequence, truth, 1), spec);
+  qInfo("estimates within %.4f sigma (%s), sigmas within %.4f %% (%s); %d passes, at full rate %d", d.estimate,
+        d.estimateTerm.c_str(), 100.0 * d.sigma, d.sigmaTerm.c_str(), d.passes, d.referencePasses);
+  QVERIFY(d.estimate < 0.1);
+  QVERIFY(d.sigma < 1e-3);
 }
 
 QTEST_GUILESS_MAIN(TestUnitCalibration)

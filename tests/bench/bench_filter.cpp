@@ -3,8 +3,10 @@
 // matrices, and the whole calibration of a unit (unit_calibration.h: coarse stage where
 // the spec needs it, then filter passes to the fixed point) against one pass, on that
 // log and on a consumer unit's of the same length, and the 39-state filter (with the
-// gyro's g-sensitivity) beside the 30-state one on that log. Prints one JSON object per
-// line with the times, the ratios and the real-time factor.
+// gyro's g-sensitivity) beside the 30-state one on that log. Each whole calibration is
+// also made at full rate (every zero-motion update, the reference of issue 28) in the
+// same run: its time and how far its estimates and sigmas are. Prints one JSON object
+// per line with the times, the ratios and the real-time factor.
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -18,6 +20,7 @@
 #include "imucal/io/imu_log_csv.h"
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/model/units.h"
+#include "../full_rate_reference.h"
 
 using namespace imucal;
 using Clock = std::chrono::steady_clock;
@@ -42,13 +45,17 @@ double bestOfThree(F&& f) {
   return best;
 }
 
-/// The whole calibration beside one pass of the filter on the same log; returns the
-/// whole calibration's time (s).
+/// The whole calibration beside one pass of the filter on the same log, and both at full
+/// rate; returns the whole calibration's time (s).
 double compareWithOnePass(const char* name, const std::vector<ImuSample>& samples, const SensorSpec& spec) {
   CalibrationRun once;
-  UnitCalibration whole;
+  UnitCalibration whole, reference;
+  const SensorSpec fullRate = testing::fullRateSpec(spec);
   const double onePass = bestOfThree([&] { once = calibrateLog(samples, spec); });
+  const double onePassFullRate = bestOfThree([&] { once = calibrateLog(samples, fullRate); });
   const double all = bestOfThree([&] { whole = calibrateUnit(samples, spec); });
+  const double allFullRate = bestOfThree([&] { reference = calibrateUnit(samples, fullRate); });
+  const testing::FullRateDifference d = testing::differenceFromFullRate(whole, reference);
   std::string changes;  // each pass's largest change, in sigmas
   for (const CalibrationPass& p : whole.passes)
     changes += (changes.empty() ? "\"" : ", \"") + std::string(kTermNames[std::size_t(p.largestTerm())]) + " " +
@@ -61,6 +68,12 @@ double compareWithOnePass(const char* name, const std::vector<ImuSample>& sample
               whole.run.setAside.size());
   std::printf("{\"ratio\": \"whole calibration / one pass (%s)\", \"value\": %.2f, \"target\": 3}\n", name,
               all / onePass);
+  std::printf("{\"ratio\": \"full rate / still updates (%s)\", \"one_pass\": %.2f, \"whole\": %.2f, "
+              "\"one_pass_seconds_full_rate\": %.4f, \"whole_seconds_full_rate\": %.4f, \"passes_full_rate\": %d, "
+              "\"largest_estimate_difference_sigma\": %.4f, \"term\": \"%s\", \"largest_sigma_difference\": %.2e, "
+              "\"sigma_term\": \"%s\", \"target\": \"0.1 sigma, 1e-3\"}\n",
+              name, onePassFullRate / onePass, allFullRate / all, onePassFullRate, allFullRate, d.referencePasses,
+              d.estimate, d.estimateTerm.c_str(), d.sigma, d.sigmaTerm.c_str());
   return all;
 }
 

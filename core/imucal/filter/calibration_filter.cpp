@@ -1,5 +1,6 @@
 #include "imucal/filter/calibration_filter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -63,6 +64,14 @@ constexpr double kNamedMotion = 1.0 * units::kDeg;
 constexpr double kHalfTurn = 180.0 * units::kDeg;
 /// How old the checkpoint a divergence goes back to may be (s).
 constexpr double kCheckpointInterval = 1.0;
+/// A still update spans several base intervals only while each of them would pass its
+/// own zero-motion update at 1 % (closeBaseInterval): a hand that starts to move ends
+/// the span, and the gate then sees the motion at the base rate, as without merging.
+const double kQuietNis = chiSquareQuantile(6.0, kNormal99);
+/// ... and only while the unit turns slower than this (rad/s): the updates of a turning
+/// unit see it at different attitudes, which one update at the middle does not (on
+/// Ferraris' slow turns, merging them left Kgxy's sigma 14 % wide).
+constexpr double kStillMergeRate = 0.5 * units::kDeg;
 
 std::string fixed(double value, int decimals) {
   std::ostringstream s;
@@ -113,6 +122,7 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode, co
       stillDetector_(StillDetectorConfig::forSpec(spec), spec.sampleRate),
       stillWarmUp_(StillDetectorConfig::forSpec(spec).window + StillDetectorConfig::forSpec(spec).holdTime),
       updateInterval_(1.0 / std::min(spec.filter.updateRate, spec.sampleRate)),
+      stillMergeCount_(spec.filter.stillUpdateSpan),
       termCount_(spec.termCount()),
       zeroRotation_(spec.hasGSensitivity()),
       gravity_(spec.gravity()),
@@ -192,6 +202,7 @@ void CalibrationFilter::start() {
     if (priorVariance(i) > 0.0) priorPull_(i) = (prior_.mean(i) - start(i)) / priorVariance(i);
   refreshLinearization();
   intervalStart_ = initial.t;
+  baseStart_ = initial.t;
   nextRecord_ = initial.t;
   phase_ = Phase::Running;
 
@@ -247,6 +258,8 @@ void CalibrationFilter::refreshLinearization() {
 }
 
 void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
+  // A still update under way ends before a sample that turns (its intervals are still).
+  if (mergedIntervals_ > 0 && (raw.gyro - coarseGyroBias_).norm() > kStillMergeRate) propagateAndUpdate();
   ImuSample s = raw;
   s.gyro -= coarseGyroBias_;
   sumGyro_ += previous_ ? Eigen::Vector3d(0.5 * (previous_->gyro + s.gyro)) : s.gyro;
@@ -284,16 +297,40 @@ void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
     saturationReported_ = false;  // one event a turn
   }
   ++intervalSamples_;
-  if (s.t - intervalStart_ >= updateInterval_ - 1e-9) propagateAndUpdate();
+  if (s.t - baseStart_ >= updateInterval_ - 1e-9) closeBaseInterval(s.t);
   if (phase_ == Phase::Running && s.t >= nextRecord_ - 1e-9) {
     record(s.t);
     nextRecord_ += kHistoryInterval;
   }
 }
 
+void CalibrationFilter::closeBaseInterval(double t) {
+  ++mergedIntervals_;
+  baseStart_ = t;
+  const bool mergeable = !zeroRotation_ && stillNow_ && !intervalTurning_ && !setAsideStart_ && intervalSaturated_ == 0 &&
+                         phase_ == Phase::Running && quiet();
+  // What the base interval's own zero-motion update would have measured, and when.
+  Vector6 z;
+  z << nav_->state().velocity_n, nav_->state().displacement_n;
+  spanZ_ += z;
+  spanTime_ += t;
+  if (!mergeable || mergedIntervals_ >= stillMergeCount_) propagateAndUpdate();
+}
+
+bool CalibrationFilter::quiet() const {
+  // The innovation a zero-motion update would have now, against the covariance of the
+  // last update (the span's growth and the sensor terms' share are small in a still).
+  Vector6 z;
+  z << nav_->state().velocity_n, nav_->state().displacement_n;
+  return z.dot(zeroMotionInnovationCovariance(P_, zeroMotionNoise(spec_, false)).llt().solve(z)) < kQuietNis;
+}
+
 void CalibrationFilter::propagateAndUpdate() {
   const double T = previous_->t - intervalStart_;
   const double n = intervalSamples_;
+  // The base intervals this update spans (closeBaseInterval). One that a turn cuts short
+  // holds a part of the next too, whose information the update at its end counts.
+  const int spanned = mergedIntervals_;
   LinearizationPoint point;
   point.C_nb = sumC_ / n;
   point.omega_b = sumOmega_ / n;
@@ -303,8 +340,16 @@ void CalibrationFilter::propagateAndUpdate() {
   point.carriedTurn = spec_.carried() && intervalTurning_;
   // The core ended with the last interval: its window's update, at the window's end.
   if (!intervalStillCore_ && stillRate_.open()) applyStillRate();
-  const Transition Phi = discretize(errorDynamics(point), T, termCount_);
-  NavMatrix Qk = discreteProcessNoise(Phi, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, T);
+  // A still update over several base intervals (closeBaseInterval) is made at the mean
+  // time of their updates, with the mean of what they measured (over the span the
+  // strapdown's errors grow as a line): the propagation to it, the update, and the
+  // propagation on to the end.
+  const bool merged = spanned > 1;
+  const double toUpdate = merged ? spanTime_ / spanned - intervalStart_ : T;
+  const ErrorDynamics F = errorDynamics(point);
+  const Transition Phi = discretize(F, toUpdate, termCount_);
+  const NavMatrix processNoise = discreteProcessNoise(Phi, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, toUpdate);
+  NavMatrix Qk = processNoise;
   // A clipped rate is beyond the range by an unknown amount: the attitude may turn by up
   // to a full-scale rate times the clipped samples' time, on any axis.
   if (intervalSaturated_ > 0) {
@@ -336,10 +381,7 @@ void CalibrationFilter::propagateAndUpdate() {
     }
   }
 
-  // Propagate: the navigation errors grow from themselves and the residual sensor terms.
-  x_.head<kNavStateCount>() = Phi.A * x_.head<kNavStateCount>() + Phi.B * x_.tail<kSensorStateCount>();
-  if (mode_ == Covariance::Structured) propagateCovariance(P_, Phi, Qk, termCount_);
-  else propagateCovarianceDense(P_, Phi, Qk, termCount_);
+  propagate(Phi, Qk);
 
   if (zeroRotation_ && intervalStillCore_ && !setAsideStart_) {
     const Eigen::Vector3d angle = (sumGyro_ / n - point.C_nb.transpose() * earth::earthRateNav(point.latitude)) * T;
@@ -358,14 +400,30 @@ void CalibrationFilter::propagateAndUpdate() {
   if (!carriedNow) {
     const ZeroMotionNoise noise = zeroMotionNoise(spec_, intervalTurning_);
     Vector6 z;
-    z << nav_->state().velocity_n, nav_->state().displacement_n;
+    if (merged) z = spanZ_ / spanned;
+    else z << nav_->state().velocity_n, nav_->state().displacement_n;
     setAside = setAsideUpdate(z - x_.segment<6>(states::kVelocity), noise, nis);
     if (!setAside) {
       const Vector6 innovation = z - x_.segment<6>(states::kVelocity);  // 0 where an anchor came
-      const ZeroMotionGain gain = mode_ == Covariance::Structured ? updateCovariance(P_, noise, termCount_)
-                                                                  : updateCovarianceDense(P_, noise, termCount_);
+      // A still update spanning several base intervals holds the information of their
+      // zero-motion updates: its noise variance is theirs over their count. The gate
+      // and the NIS statistics keep the base interval's noise (docs/profile.md).
+      ZeroMotionNoise spanNoise = noise;
+      spanNoise.velocity /= std::sqrt(static_cast<double>(spanned));
+      spanNoise.position /= std::sqrt(static_cast<double>(spanned));
+      const ZeroMotionGain gain = mode_ == Covariance::Structured ? updateCovariance(P_, spanNoise, termCount_)
+                                                                  : updateCovarianceDense(P_, spanNoise, termCount_);
       x_ += gain.K * innovation;
       stillRate_.afterZeroMotionUpdate(gain.K);
+    }
+  }
+  if (merged) {
+    const double rest = T - toUpdate;
+    if (std::abs(rest - toUpdate) < 1e-9) {
+      propagate(Phi, processNoise);
+    } else {
+      const Transition second = discretize(F, rest, termCount_);
+      propagate(second, discreteProcessNoise(second, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, rest));
     }
   }
   const std::string diverged = divergence(nis);
@@ -390,6 +448,9 @@ void CalibrationFilter::propagateAndUpdate() {
   if (phase_ == Phase::Running) checkInnovation(nis, intervalTurning_ || setAside);
 
   intervalStart_ = previous_->t;
+  mergedIntervals_ = 0;
+  spanZ_.setZero();
+  spanTime_ = 0.0;
   intervalSamples_ = 0;
   sumC_.setZero();
   sumOmega_.setZero();
@@ -399,6 +460,13 @@ void CalibrationFilter::propagateAndUpdate() {
   intervalStillCore_ = true;
   intervalTurning_ = false;
   intervalSaturated_ = 0;
+}
+
+void CalibrationFilter::propagate(const Transition& Phi, const NavMatrix& Qk) {
+  // The navigation errors grow from themselves and the residual sensor terms.
+  x_.head<kNavStateCount>() = Phi.A * x_.head<kNavStateCount>() + Phi.B * x_.tail<kSensorStateCount>();
+  if (mode_ == Covariance::Structured) propagateCovariance(P_, Phi, Qk, termCount_);
+  else propagateCovarianceDense(P_, Phi, Qk, termCount_);
 }
 
 bool CalibrationFilter::setAsideUpdate(const Vector6& innovation, const ZeroMotionNoise& noise, double& nis) {

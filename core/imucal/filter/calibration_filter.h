@@ -142,7 +142,14 @@ class CalibrationFilter {
   /// Processes the oldest waiting sample; `lastKnown`: the newest sample's time.
   void processPending(double lastKnown);
   void process(const ImuSample& sample, bool stillCore);
+  /// A base interval (filter.update_rate_hz) ends at t: the update, or in a still the
+  /// next base interval too, up to filter.still_update_rate_hz.
+  void closeBaseInterval(double t);
+  /// Whether a zero-motion update now would pass at 1 % (kQuietNis).
+  bool quiet() const;
   void propagateAndUpdate();
+  /// x and P by Phi, with the process noise Qk.
+  void propagate(const Transition& Phi, const NavMatrix& Qk);
   void record(double t);
   void checkInnovation(double nis, bool turning);
   /// Whether the zero-motion update of `innovation` is set aside (robust updates);
@@ -216,6 +223,13 @@ class CalibrationFilter {
   int intervalSaturated_ = 0;  ///< gyro samples at full scale in the interval
   bool saturationReported_ = false;  ///< the present turn's clipped samples have their event
   double updateInterval_;
+  int stillMergeCount_;        ///< base intervals a still update spans (closeBaseInterval)
+  double baseStart_ = 0.0;     ///< where the base interval under way started
+  int mergedIntervals_ = 0;    ///< complete base intervals the update under way spans
+  /// Over those intervals: the sums of the strapdown's velocity and displacement at their
+  /// ends, and of the end times (s).
+  Eigen::Matrix<double, 6, 1> spanZ_ = Eigen::Matrix<double, 6, 1>::Zero();
+  double spanTime_ = 0.0;
   int termCount_;  ///< 21, or 30 with g-sensitivity
   bool previousIntervalTurning_ = false;  ///< for the start of a carried turn
   bool zeroRotation_;                     ///< the zero-rotation update (models with G)

@@ -182,6 +182,7 @@ struct WholeNumberKey {
 const std::vector<WholeNumberKey>& wholeNumberKeys() {
   static const std::vector<WholeNumberKey> keys = {
       {"filter", "max_passes", [](SensorSpec& s) { return &s.filter.maxPasses; }},
+      {"filter", "still_update_span", [](SensorSpec& s) { return &s.filter.stillUpdateSpan; }},
       {"log", "preamble_lines", [](SensorSpec& s) { return &s.log.preambleLines; }},
       {"plan", "max_rotations", [](SensorSpec& s) { return &s.plan.maxRotations; }},
       {"simulation", "knock_after_turn", [](SensorSpec& s) { return &s.simulation.badMoments.knock; }},

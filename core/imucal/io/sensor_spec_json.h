@@ -4,6 +4,8 @@
 //
 // Keys beyond DESIGN.md's example (all optional):
 //   filter: update_rate_hz (zero-motion updates per second, default 100),
+//           still_update_span (while the unit is still, one update spans this many of
+//           them, default 3; 1: every one; docs/profile.md),
 //           start_still_s (the still period the filter starts from, default 10),
 //           max_passes (filter passes when re-linearizing to a fixed point, default 5)
 //   gyro:  bias_instability_deg_h, bias_correlation_s, quantization_deg_s, range_deg_s

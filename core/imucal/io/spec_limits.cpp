@@ -45,6 +45,7 @@ constexpr std::array kLimits = {
     KeyLimit{"filter.update_rate_hz", {0.01, limits::kLogSampleRateHz}},
     KeyLimit{"filter.start_still_s", {2.0, limits::kPlanSeconds}},
     KeyLimit{"filter.max_passes", {1.0, 20.0}},
+    KeyLimit{"filter.still_update_span", {1.0, 20.0}},
     KeyLimit{"log.preamble_lines", {0.0, 1000.0}},
     KeyLimit{"plan.rotation_rate_deg_s", {limits::kTurnRateMinDegS, limits::kTurnRateMaxDegS, true}},
     KeyLimit{"plan.rotation_angle_deg", {0.0, limits::kTurnAngleDeg}},

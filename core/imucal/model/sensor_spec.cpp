@@ -110,6 +110,8 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
   if (s.log.preambleLines < 0) p.push_back({"log.preamble_lines", nonNegative});
   if (s.filter.maxPasses < 1 || s.filter.maxPasses > 20)
     p.push_back({"filter.max_passes", "must lie between 1 and 20"});
+  if (s.filter.stillUpdateSpan < 1 || s.filter.stillUpdateSpan > 20)
+    p.push_back({"filter.still_update_span", "must lie between 1 and 20"});
   requireAtLeast(p, "plan.rotation_rate_deg_s", s.plan.rotationRate, 0.0, nonNegative);
   requireAtLeast(p, "plan.rotation_angle_deg", s.plan.rotationAngle, 0.0, nonNegative);
   requireAtLeast(p, "plan.dwell_s", s.plan.dwell, 0.0, nonNegative);

@@ -68,6 +68,10 @@ struct FilterSpec {
   double positionSigma = 0.01;      ///< zero-position-change sigma (m)
   double turningSigmaFactor = 1.0;  ///< measurement sigma multiplier while turning
   double updateRate = 100.0;        ///< zero-velocity updates per second (at most the sample rate)
+  /// While the unit is still, one update spans this many of updateRate's intervals, made
+  /// once at their mean time with their information (CalibrationFilter::
+  /// closeBaseInterval); 1: every one. Within 0.1 sigma and 0.1 % of 1 (docs/profile.md).
+  int stillUpdateSpan = 3;
   double startStill = 10.0;         ///< still time the filter starts from (s), DESIGN.md section 5
   /// Filter passes at most when re-linearizing to a fixed point (DESIGN.md section 12.2).
   int maxPasses = 5;
