@@ -284,9 +284,13 @@ void TestUnitCalibration::carriedTurnsWithAPoorlyKnownHeading() {
 
 void TestUnitCalibration::stillUpdatesAgreeWithFullRate_data() {
   QTest::addColumn<QString>("preset");
-  QTest::newRow("Table 1") << "mems-paper-table1.json";
-  QTest::newRow("Table 3") << "mems-paper-table3.json";
-  QTest::newRow("consumer") << "consumer-mems-raw.json";
+  QTest::addColumn<double>("gSensitivity");  ///< deg/s/g, 0: the 30-state model
+  QTest::newRow("Table 1") << "mems-paper-table1.json" << 0.0;
+  // With G the zero-rotation update keeps every interval (calibration_filter.cpp): a span
+  // merged into its window moved this row's estimates by 0.33 sigma, which this row holds.
+  QTest::newRow("consumer with G (the zero-rotation update)") << "consumer-mems-raw.json" << 0.1;
+  QTest::newRow("Table 3") << "mems-paper-table3.json" << 0.0;
+  QTest::newRow("consumer") << "consumer-mems-raw.json" << 0.0;
 }
 
 void TestUnitCalibration::stillUpdatesAgreeWithFullRate() {
@@ -296,7 +300,12 @@ void TestUnitCalibration::stillUpdatesAgreeWithFullRate() {
   // estimate within 0.1 of its sigma of the calibration that makes every update, and
   // every sigma within 0.1 % (docs/profile.md). Each preset along its own plan, seed 1.
   QFETCH(QString, preset);
-  const SensorSpec spec = testing::presetSpec(preset.toStdString());
+  QFETCH(double, gSensitivity);
+  SensorSpec spec = testing::presetSpec(preset.toStdString());
+  if (gSensitivity > 0.0) {
+    spec.gyro.gSensitivitySetting = OptionSetting::Value;
+    spec.gyro.gSensitivity = gSensitivity * units::kDegPerSecond / units::kG;
+  }
   QVERIFY(spec.filter.stillUpdateSpan > 1);
   const ErrorTerms truth = drawTrueErrors(spec, 1);
   const testing::FullRateDifference d =
