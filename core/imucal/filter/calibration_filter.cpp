@@ -66,11 +66,11 @@ constexpr double kHalfTurn = 180.0 * units::kDeg;
 constexpr double kCheckpointInterval = 1.0;
 /// A still update spans several base intervals only while each of them would pass its
 /// own zero-motion update at 1 % (closeBaseInterval): a hand that starts to move ends
-/// the span, and the gate then sees the motion at the base rate, as without merging.
+/// the span, and the gate then sees the motion at the base rate, as without spans.
 const double kQuietNis = chiSquareQuantile(6.0, kNormal99);
 /// ... and only while the unit turns slower than this (rad/s): the updates of a turning
-/// unit see it at different attitudes, which one update at the middle does not (on
-/// Ferraris' slow turns, merging them left Kgxy's sigma 14 % wide).
+/// unit see it at different attitudes, which one update at their mean time does not (on
+/// Ferraris' slow turns, spans over them left Kgxy's sigma 14 % wide).
 constexpr double kStillMergeRate = 0.5 * units::kDeg;
 
 std::string fixed(double value, int decimals) {
@@ -330,8 +330,9 @@ bool CalibrationFilter::quiet() const {
 void CalibrationFilter::propagateAndUpdate() {
   const double T = previous_->t - intervalStart_;
   const double n = intervalSamples_;
-  // The base intervals this update spans (closeBaseInterval). One that a turn cuts short
-  // holds a part of the next too, whose information the update at its end counts.
+  // The base intervals this update spans (closeBaseInterval). A span that a turning
+  // sample ends early (process) ends inside a base interval, whose update at its end
+  // counts that part: the base intervals keep their grid.
   const int spanned = mergedIntervals_;
   LinearizationPoint point;
   point.C_nb = sumC_ / n;

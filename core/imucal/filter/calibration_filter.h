@@ -143,7 +143,7 @@ class CalibrationFilter {
   void processPending(double lastKnown);
   void process(const ImuSample& sample, bool stillCore);
   /// A base interval (filter.update_rate_hz) ends at t: the update, or in a still the
-  /// next base interval too, up to filter.still_update_rate_hz.
+  /// next base interval too, up to filter.still_update_span of them in one update.
   void closeBaseInterval(double t);
   /// Whether a zero-motion update now would pass at 1 % (kQuietNis).
   bool quiet() const;
