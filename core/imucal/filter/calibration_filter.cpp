@@ -307,8 +307,8 @@ void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
 void CalibrationFilter::closeBaseInterval(double t) {
   ++mergedIntervals_;
   baseStart_ = t;
-  // Not with the zero-rotation update: its window's noise, shared between intervals
-  // (still_rate_window.h), was not worked out for a span (docs/profile.md).
+  // Not with the zero-rotation update: a span must not move where its windows end
+  // (still_rate_window.h; docs/profile.md, "The third round").
   const bool mergeable = !zeroRotation_ && stillNow_ && !intervalTurning_ && !setAsideStart_ && intervalSaturated_ == 0 &&
                          phase_ == Phase::Running && quiet();
   // What the base interval's own zero-motion update would have measured, and when.
