@@ -36,8 +36,14 @@ inline FullRateDifference differenceFromFullRate(const UnitCalibration& c, const
     const double e = std::abs(c.run.final.estimate(i) - reference.run.final.estimate(i)) / sigma;
     const double s = std::abs((c.run.final.sigma(i) / c.check.inflation) / (sigma / reference.check.inflation) - 1.0);
     const std::string name(kTermNames[static_cast<std::size_t>(i)]);
-    if (e > d.estimate) d = {e, d.sigma, name, d.sigmaTerm, d.passes, d.referencePasses};
-    if (s > d.sigma) d = {d.estimate, s, d.estimateTerm, name, d.passes, d.referencePasses};
+    if (e > d.estimate) {
+      d.estimate = e;
+      d.estimateTerm = name;
+    }
+    if (s > d.sigma) {
+      d.sigma = s;
+      d.sigmaTerm = name;
+    }
   }
   return d;
 }

@@ -309,21 +309,24 @@ void CalibrationFilter::closeBaseInterval(double t) {
   baseStart_ = t;
   // Not with the zero-rotation update: a span must not move where its windows end
   // (still_rate_window.h; docs/profile.md, "The third round").
-  const bool mergeable = !zeroRotation_ && stillNow_ && !intervalTurning_ && !setAsideStart_ && intervalSaturated_ == 0 &&
-                         phase_ == Phase::Running && quiet();
   // What the base interval's own zero-motion update would have measured, and when.
-  Vector6 z;
-  z << nav_->state().velocity_n, nav_->state().displacement_n;
+  const Vector6 z = strapdownMotion();
   spanZ_ += z;
   spanTime_ += t;
-  if (!mergeable || mergedIntervals_ >= stillMergeCount_) propagateAndUpdate();
+  const bool goesOn = mergedIntervals_ < stillMergeCount_ && !zeroRotation_ && stillNow_ && !intervalTurning_ &&
+                      !setAsideStart_ && intervalSaturated_ == 0 && phase_ == Phase::Running && quiet(z);
+  if (!goesOn) propagateAndUpdate();
 }
 
-bool CalibrationFilter::quiet() const {
-  // The innovation a zero-motion update would have now, against the covariance of the
-  // last update (the span's growth and the sensor terms' share are small in a still).
+Vector6 CalibrationFilter::strapdownMotion() const {
   Vector6 z;
   z << nav_->state().velocity_n, nav_->state().displacement_n;
+  return z;
+}
+
+bool CalibrationFilter::quiet(const Vector6& z) const {
+  // z's zero-motion update now, against the covariance of the last update (the span's
+  // growth and the sensor terms' share are small in a still).
   return z.dot(zeroMotionInnovationCovariance(P_, zeroMotionNoise(spec_, false)).llt().solve(z)) < kQuietNis;
 }
 
@@ -402,9 +405,7 @@ void CalibrationFilter::propagateAndUpdate() {
   if (setAside) setAsideTurning_ = setAsideTurning_ || intervalTurning_;
   if (!carriedNow) {
     const ZeroMotionNoise noise = zeroMotionNoise(spec_, intervalTurning_);
-    Vector6 z;
-    if (merged) z = spanZ_ / spanned;
-    else z << nav_->state().velocity_n, nav_->state().displacement_n;
+    const Vector6 z = merged ? Vector6(spanZ_ / spanned) : strapdownMotion();
     setAside = setAsideUpdate(z - x_.segment<6>(states::kVelocity), noise, nis);
     if (!setAside) {
       const Vector6 innovation = z - x_.segment<6>(states::kVelocity);  // 0 where an anchor came

@@ -145,8 +145,10 @@ class CalibrationFilter {
   /// A base interval (filter.update_rate_hz) ends at t: the update, or in a still the
   /// next base interval too, up to filter.still_update_span of them in one update.
   void closeBaseInterval(double t);
-  /// Whether a zero-motion update now would pass at 1 % (kQuietNis).
-  bool quiet() const;
+  /// What a zero-motion update measures now: the strapdown's velocity and displacement.
+  Vector6 strapdownMotion() const;
+  /// Whether the zero-motion update of z would pass at 1 % (kQuietNis).
+  bool quiet(const Vector6& z) const;
   void propagateAndUpdate();
   /// x and P by Phi, with the process noise Qk.
   void propagate(const Transition& Phi, const NavMatrix& Qk);
@@ -228,7 +230,7 @@ class CalibrationFilter {
   int mergedIntervals_ = 0;    ///< complete base intervals the update under way spans
   /// Over those intervals: the sums of the strapdown's velocity and displacement at their
   /// ends, and of the end times (s).
-  Eigen::Matrix<double, 6, 1> spanZ_ = Eigen::Matrix<double, 6, 1>::Zero();
+  Vector6 spanZ_ = Vector6::Zero();
   double spanTime_ = 0.0;
   int termCount_;  ///< 21, or 30 with g-sensitivity
   bool previousIntervalTurning_ = false;  ///< for the start of a carried turn
