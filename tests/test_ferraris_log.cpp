@@ -17,7 +17,7 @@
 #include "imucal/model/units.h"
 #include "imucal/discrete/six_position.h"
 #include "imucal/calibration/unit_calibration.h"
-#include "full_rate_reference.h"
+#include "full_rate_check.h"
 #include "shared_data.h"
 
 using namespace imucal;
@@ -203,14 +203,20 @@ class TestFerrarisLog : public QObject {
     QVERIFY(z.cwiseAbs().maxCoeff() < 1.0);
   }
 
+  void stillUpdatesAgreeWithFullRate_data() {
+    QTest::addColumn<bool>("realUnitModel");
+    QTest::newRow("the session's spec") << false;
+    QTest::newRow("with G and a carry (the zero-rotation update)") << true;
+  }
+
   void stillUpdatesAgreeWithFullRate() {
     // As test_unit_calibration's: within 0.1 sigma and 0.1 % of the calibration that makes
     // every zero-motion update, on a session carried by hand with violent flips.
-    const testing::FullRateDifference d = testing::differenceFromFullRate(log_.samples, readSensorSpec(kSpecPath));
-    qInfo("estimates within %.4f sigma (%s), sigmas within %.4f %% (%s); %d passes, at full rate %d", d.estimate,
-          d.estimateTerm.c_str(), 100.0 * d.sigma, d.sigmaTerm.c_str(), d.passes, d.referencePasses);
-    QVERIFY(d.estimate < 0.1);
-    QVERIFY(d.sigma < 1e-3);
+    QFETCH(bool, realUnitModel);
+    const SensorSpec spec = readSensorSpec(kSpecPath);
+    const testing::FullRateDifference d =
+        testing::differenceFromFullRate(log_.samples, realUnitModel ? testing::withRealUnitModel(spec) : spec);
+    testing::verifyWithinFullRateBound(d);
   }
 
   void gSensitiveCarriedModelAgreesWithThePoses() {
@@ -221,11 +227,8 @@ class TestFerrarisLog : public QObject {
     // G; gravity as in systemCalibrationFitsGravity. Before the zero-rotation update the
     // passes put Gxx, Gyy and Gzz at +2360, +720 and -2060 deg/h/g, and the still rates
     // 1057 deg/h off.
-    SensorSpec spec = readSensorSpec(kSpecPath);
-    const UnitCalibration without = calibrateUnit(log_.samples, spec);
-    spec.gyro.gSensitivitySetting = OptionSetting::Value;
-    spec.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
-    spec.handMotion.carry = 0.3;
+    const SensorSpec spec = testing::withRealUnitModel(readSensorSpec(kSpecPath));
+    const UnitCalibration without = calibrateUnit(log_.samples, readSensorSpec(kSpecPath));
     const UnitCalibration c = calibrateUnit(log_.samples, spec);
     QVERIFY(!c.run.failed && c.converged);
     QVERIFY(c.coarse.has_value());

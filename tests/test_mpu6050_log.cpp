@@ -12,7 +12,7 @@
 #include "imucal/io/sensor_spec_json.h"
 #include "imucal/coarse/multi_position.h"
 #include "imucal/calibration/unit_calibration.h"
-#include "full_rate_reference.h"
+#include "full_rate_check.h"
 #include "shared_data.h"
 
 using namespace imucal;
@@ -118,14 +118,19 @@ class TestMpu6050Log : public QObject {
     QVERIFY(z.cwiseAbs().maxCoeff() < 1.0);
   }
 
+  void stillUpdatesAgreeWithFullRate_data() {
+    QTest::addColumn<bool>("realUnitModel");
+    QTest::newRow("the session's spec") << false;
+    QTest::newRow("with G and a carry (the zero-rotation update)") << true;
+  }
+
   void stillUpdatesAgreeWithFullRate() {
     // As test_unit_calibration's: within 0.1 sigma and 0.1 % of the calibration that makes
     // every zero-motion update, here where the hand turns the unit while it holds it.
-    const testing::FullRateDifference d = testing::differenceFromFullRate(log_.samples, spec_);
-    qInfo("estimates within %.4f sigma (%s), sigmas within %.4f %% (%s); %d passes, at full rate %d", d.estimate,
-          d.estimateTerm.c_str(), 100.0 * d.sigma, d.sigmaTerm.c_str(), d.passes, d.referencePasses);
-    QVERIFY(d.estimate < 0.1);
-    QVERIFY(d.sigma < 1e-3);
+    QFETCH(bool, realUnitModel);
+    const testing::FullRateDifference d =
+        testing::differenceFromFullRate(log_.samples, realUnitModel ? testing::withRealUnitModel(spec_) : spec_);
+    testing::verifyWithinFullRateBound(d);
   }
 };
 

@@ -11,7 +11,7 @@
 #include "imucal/model/number_text.h"
 #include "imucal/plan/path_planner.h"
 #include "imucal/calibration/unit_calibration.h"
-#include "full_rate_reference.h"
+#include "full_rate_check.h"
 #include "heavy_test.h"
 #include "simulation_support.h"
 
@@ -286,8 +286,8 @@ void TestUnitCalibration::stillUpdatesAgreeWithFullRate_data() {
   QTest::addColumn<QString>("preset");
   QTest::addColumn<double>("gSensitivity");  ///< deg/s/g, 0: the 30-state model
   QTest::newRow("Table 1") << "mems-paper-table1.json" << 0.0;
-  // With G the zero-rotation update keeps every interval (calibration_filter.cpp): a span
-  // merged into its window moved this row's estimates by 0.33 sigma, which this row holds.
+  // With G a span keeps within one zero-rotation window (windowAllowsSpan): spans that
+  // moved the windows' ends moved this row's estimates by 0.33 sigma.
   QTest::newRow("consumer with G (the zero-rotation update)") << "consumer-mems-raw.json" << 0.1;
   QTest::newRow("Table 3") << "mems-paper-table3.json" << 0.0;
   QTest::newRow("consumer") << "consumer-mems-raw.json" << 0.0;
@@ -310,10 +310,7 @@ void TestUnitCalibration::stillUpdatesAgreeWithFullRate() {
   const ErrorTerms truth = drawTrueErrors(spec, 1);
   const testing::FullRateDifference d =
       testing::differenceFromFullRate(testing::simulateSession(spec, planPath(spec).sequence, truth, 1), spec);
-  qInfo("estimates within %.4f sigma (%s), sigmas within %.4f %% (%s); %d passes, at full rate %d", d.estimate,
-        d.estimateTerm.c_str(), 100.0 * d.sigma, d.sigmaTerm.c_str(), d.passes, d.referencePasses);
-  QVERIFY(d.estimate < 0.1);
-  QVERIFY(d.sigma < 1e-3);
+  testing::verifyWithinFullRateBound(d);
 }
 
 QTEST_GUILESS_MAIN(TestUnitCalibration)

@@ -258,8 +258,10 @@ void CalibrationFilter::refreshLinearization() {
 }
 
 void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
-  // A still update under way ends before a sample that turns (its intervals are still).
-  if (mergedIntervals_ > 0 && (raw.gyro - coarseGyroBias_).norm() > kStillMergeRate) propagateAndUpdate();
+  // A still update under way ends before a sample that turns, or with the zero-rotation
+  // update one outside the still core (its intervals are still, and in the core).
+  if (mergedIntervals_ > 0 && ((raw.gyro - coarseGyroBias_).norm() > kStillMergeRate || (zeroRotation_ && !stillCore)))
+    propagateAndUpdate();
   ImuSample s = raw;
   s.gyro -= coarseGyroBias_;
   sumGyro_ += previous_ ? Eigen::Vector3d(0.5 * (previous_->gyro + s.gyro)) : s.gyro;
@@ -307,15 +309,24 @@ void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
 void CalibrationFilter::closeBaseInterval(double t) {
   ++mergedIntervals_;
   baseStart_ = t;
-  // Not with the zero-rotation update: a span must not move where its windows end
-  // (still_rate_window.h; docs/profile.md, "The third round").
   // What the base interval's own zero-motion update would have measured, and when.
   const Vector6 z = strapdownMotion();
   spanZ_ += z;
   spanTime_ += t;
-  const bool goesOn = mergedIntervals_ < stillMergeCount_ && !zeroRotation_ && stillNow_ && !intervalTurning_ &&
+  const bool goesOn = mergedIntervals_ < stillMergeCount_ && windowAllowsSpan(t) && stillNow_ && !intervalTurning_ &&
                       !setAsideStart_ && intervalSaturated_ == 0 && phase_ == Phase::Running && quiet(z);
   if (!goesOn) propagateAndUpdate();
+}
+
+bool CalibrationFilter::windowAllowsSpan(double t) const {
+  // The zero-rotation window (still_rate_window.h) takes a span in two parts, and must
+  // end where it would without spans: where windows of another length end, the noise
+  // they share moves the terms by a few percent of their sigma (0.33 sigma on the
+  // consumer preset with G). So a span lies within one still core and one window; with
+  // a hold rate the window is the whole core.
+  if (!zeroRotation_) return true;
+  if (!intervalStillCore_) return false;
+  return spec_.handMotion.holdRate > 0.0 || stillRate_.time() + (t - intervalStart_) < kStillRateWindow - 1e-9;
 }
 
 Vector6 CalibrationFilter::strapdownMotion() const {
@@ -389,10 +400,14 @@ void CalibrationFilter::propagateAndUpdate() {
 
   propagate(Phi, Qk);
 
-  if (zeroRotation_ && intervalStillCore_ && !setAsideStart_) {
-    const Eigen::Vector3d angle = (sumGyro_ / n - point.C_nb.transpose() * earth::earthRateNav(point.latitude)) * T;
-    stillRate_.add(Phi, point, angle, spec_.gyro.arw, T);
-    if (stillRate_.full(spec_.handMotion.holdRate)) applyStillRate();
+  // The still-rate window takes a span's two parts, each with its share of the angle.
+  const bool inWindow = zeroRotation_ && intervalStillCore_ && !setAsideStart_;
+  const Eigen::Vector3d stillRate =
+      inWindow ? Eigen::Vector3d(sumGyro_ / n - point.C_nb.transpose() * earth::earthRateNav(point.latitude))
+               : Eigen::Vector3d::Zero();
+  if (inWindow) {
+    stillRate_.add(Phi, point, stillRate * toUpdate, spec_.gyro.arw, toUpdate);
+    if (!merged && stillRate_.full(spec_.handMotion.holdRate)) applyStillRate();
   }
 
   // A carried unit moves while it turns: no zero-motion update then, and its position
@@ -423,11 +438,13 @@ void CalibrationFilter::propagateAndUpdate() {
   }
   if (merged) {
     const double rest = T - toUpdate;
-    if (std::abs(rest - toUpdate) < 1e-9) {
-      propagate(Phi, processNoise);
-    } else {
-      const Transition second = discretize(F, rest, termCount_);
-      propagate(second, discreteProcessNoise(second, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, rest));
+    const bool halves = std::abs(rest - toUpdate) < 1e-9;
+    const Transition second = halves ? Phi : discretize(F, rest, termCount_);
+    propagate(second, halves ? processNoise
+                             : discreteProcessNoise(second, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, rest));
+    if (inWindow) {
+      stillRate_.add(second, point, stillRate * rest, spec_.gyro.arw, rest);
+      if (stillRate_.full(spec_.handMotion.holdRate)) applyStillRate();
     }
   }
   const std::string diverged = divergence(nis);

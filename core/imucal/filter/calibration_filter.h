@@ -145,6 +145,8 @@ class CalibrationFilter {
   /// A base interval (filter.update_rate_hz) ends at t: the update, or in a still the
   /// next base interval too, up to filter.still_update_span of them in one update.
   void closeBaseInterval(double t);
+  /// Whether the zero-rotation window lets the span under way go on past t.
+  bool windowAllowsSpan(double t) const;
   /// What a zero-motion update measures now: the strapdown's velocity and displacement.
   Vector6 strapdownMotion() const;
   /// Whether the zero-motion update of z would pass at 1 % (kQuietNis).

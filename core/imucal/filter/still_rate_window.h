@@ -26,6 +26,7 @@ inline constexpr double kStillRateWindow = 0.1;  ///< s, the covariance analysis
 class StillRateWindow {
  public:
   bool open() const { return time_ > 0.0; }
+  double time() const { return time_; }  ///< s, of the intervals added so far
   /// Whether the window is complete: kStillRateWindow long, or never with a hold rate
   /// (it closes with the core).
   bool full(double holdRate) const { return holdRate == 0.0 && time_ >= kStillRateWindow - 1e-9; }
