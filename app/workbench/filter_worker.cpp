@@ -98,8 +98,10 @@ void FilterWorker::publish() {
   const auto& history = filter_->history();
   if (history.size() > published_) {
     SnapshotBatch batch(history.begin() + static_cast<std::ptrdiff_t>(published_), history.end());
-    if (onCoarseTerms_)
-      for (CalibrationSnapshot& s : batch) composeSnapshot(s, point_);
+    if (onCoarseTerms_) {
+      const TermMatrix J = composeJacobian(point_);
+      for (CalibrationSnapshot& s : batch) composeSnapshot(s, point_, J);
+    }
     emit snapshotsReady(batch);
     published_ = history.size();
   }

@@ -26,8 +26,8 @@ CalibrationRun runPass(const std::vector<ImuSample>& samples, std::size_t first,
 /// The run's residual estimates as terms of the raw unit: composed with the
 /// linearization point, the final covariance J P J'.
 void composeRun(CalibrationRun& run, const ErrorTerms& point) {
-  for (CalibrationSnapshot& s : run.history) composeSnapshot(s, point);
   const TermMatrix J = composeJacobian(point);
+  for (CalibrationSnapshot& s : run.history) composeSnapshot(s, point, J);
   run.final.estimate = compose(point, ErrorTerms::fromVector(run.final.estimate)).toVector();
   run.covariance = J * run.covariance * J.transpose();
   run.final.sigma = run.covariance.diagonal().cwiseSqrt();
@@ -52,8 +52,7 @@ TermPrior residualPrior(const TermPrior& prior, const ErrorTerms& point) {
   return residual;
 }
 
-void composeSnapshot(CalibrationSnapshot& snapshot, const ErrorTerms& point) {
-  const TermMatrix J = composeJacobian(point);
+void composeSnapshot(CalibrationSnapshot& snapshot, const ErrorTerms& point, const TermMatrix& J) {
   snapshot.estimate = compose(point, ErrorTerms::fromVector(snapshot.estimate)).toVector();
   snapshot.sigma = (J.cwiseAbs2() * snapshot.sigma.cwiseAbs2()).cwiseSqrt();
 }

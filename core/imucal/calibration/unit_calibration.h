@@ -135,8 +135,9 @@ TermPrior residualPrior(const TermPrior& prior, const ErrorTerms& point);
 
 /// A snapshot of residual terms (the filter on samples compensated with `point`) as
 /// terms of the raw unit: estimate composed with `point`, sigma through J with P's
-/// diagonal only (for plots; the final covariance is carried whole).
-void composeSnapshot(CalibrationSnapshot& snapshot, const ErrorTerms& point);
+/// diagonal only (for plots; the final covariance is carried whole). J is
+/// composeJacobian(point), taken once for all of a run's snapshots.
+void composeSnapshot(CalibrationSnapshot& snapshot, const ErrorTerms& point, const TermMatrix& J);
 
 /// The first still period of at least filter.start_still_s, where the filter starts.
 /// Throws CalibrationInputError when there is none, naming the longest there is.

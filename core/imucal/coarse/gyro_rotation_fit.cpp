@@ -187,9 +187,19 @@ PoseGravity poseGravity(const std::vector<ImuSample>& samples, const HeldPose& p
   return g;
 }
 
+GyroTermVector gyroTermsOf(const ErrorTerms& terms) {
+  GyroTermVector x;
+  x.head<3>() = terms.gyroBias;
+  for (int col = 0; col < 3; ++col) {
+    x.segment<3>(kMatrixTerms + 3 * col) = terms.gyroMatrix.col(col);
+    x.segment<3>(kGTerms + 3 * col) = terms.gSensitivity.col(col);
+  }
+  return x;
+}
+
 GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const std::vector<HeldPose>& poses,
                                  const std::vector<PoseMotion>& motions, const PoseCompensation& accel,
-                                 const SensorSpec& spec) {
+                                 const SensorSpec& spec, const GyroTermVector* start) {
   const Eigen::Vector3d w_ie = earth::earthRateNav(spec.site.latitude);
   const double vertical = w_ie.z(), horizontal = w_ie.y();
   const double gravity = spec.gravity();
@@ -270,15 +280,18 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
     }
   };
 
-  // Start from the bias of the longest pose: the directions of the first round turn
-  // each pose's samples with it, and an uncompensated MEMS bias turns them by degrees.
+  // Without a start, from the bias of the longest pose: the directions of the first round
+  // turn each pose's samples with it, and an uncompensated MEMS bias turns them by degrees.
   const SampleCompensation forces = compensationOf(accel);
   for (std::size_t p = 0; p < poses.size(); ++p) poseForce[p] = forces.force(poses[p].meanAccel);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(fitted);
   const auto longest = std::max_element(poses.begin(), poses.end(), [](const HeldPose& a, const HeldPose& b) {
     return a.samples.size() < b.samples.size();
   });
-  if (longest != poses.end()) x.head<3>() = longest->meanGyro;
+  if (start)
+    x = start->head(fitted);
+  else if (longest != poses.end())
+    x.head<3>() = longest->meanGyro;
   const GyroTermVector prior = gyroPrior(spec);
   LeastSquaresFit fit;
   for (int round = 0; round < kDirectionRounds; ++round) {

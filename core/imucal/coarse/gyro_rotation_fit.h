@@ -98,9 +98,14 @@ struct PoseGravity {
 };
 PoseGravity poseGravity(const std::vector<ImuSample>& samples, const HeldPose& pose, const PoseCompensation& terms);
 
+/// The gyro terms of `terms` in the fit's order (Bg, dKg, G).
+GyroTermVector gyroTermsOf(const ErrorTerms& terms);
+
 /// Fits Bg and dKg; `accel` holds the accelerometer terms (its gyro part is ignored).
+/// The fit starts from `start` where given (terms near the solution, such as a filter
+/// pass's, spare it most of its iterations), else from the bias of the longest pose.
 GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const std::vector<HeldPose>& poses,
                                  const std::vector<PoseMotion>& motions, const PoseCompensation& accel,
-                                 const SensorSpec& spec);
+                                 const SensorSpec& spec, const GyroTermVector* start = nullptr);
 
 }  // namespace imucal

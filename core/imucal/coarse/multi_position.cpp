@@ -140,7 +140,8 @@ std::vector<MotionMisfit> motionMisfitsAt(const std::vector<ImuSample>& samples,
   const std::array<int, 9> index = {3, 4, 5, 15, 16, 17, 18, 19, 20};
   for (int i = 0; i < 9; ++i)
     for (int j = 0; j < 9; ++j) accel.accelCovariance(i, j) = covariance(index[i], index[j]);
-  return fitGyroRotations(samples, poses, motions, accel, spec).misfits;
+  const GyroTermVector start = gyroTermsOf(terms);
+  return fitGyroRotations(samples, poses, motions, accel, spec, &start).misfits;
 }
 
 bool coarseStageNeeded(const SensorSpec& spec) {
