@@ -76,7 +76,8 @@ MultiPositionResult multiPositionCalibration(const std::vector<ImuSample>& sampl
 /// The motions' misfits (gyro_rotation_fit.h) of a log with its accelerometer known as
 /// `terms` with `covariance` (a filter pass's, better than the coarse stage knows them),
 /// the gyro fitted again on them (from the gyro terms of `terms`): what the turn closure
-/// is sized from once the filter has run (model_options.h). Empty where the log has fewer than three poses.
+/// is sized from once the filter has run (model_options.h). Empty where the log has
+/// fewer than three poses.
 std::vector<MotionMisfit> motionMisfitsAt(const std::vector<ImuSample>& samples, const SensorSpec& spec,
                                           const ErrorTerms& terms, const TermMatrix& covariance,
                                           const MultiPositionOptions& options = {});
