@@ -227,8 +227,9 @@ class TestFerrarisLog : public QObject {
     // G; gravity as in systemCalibrationFitsGravity. Before the zero-rotation update the
     // passes put Gxx, Gyy and Gzz at +2360, +720 and -2060 deg/h/g, and the still rates
     // 1057 deg/h off.
-    const SensorSpec spec = testing::withRealUnitModel(readSensorSpec(kSpecPath));
-    const UnitCalibration without = calibrateUnit(log_.samples, readSensorSpec(kSpecPath));
+    const SensorSpec sessionSpec = readSensorSpec(kSpecPath);
+    const SensorSpec spec = testing::withRealUnitModel(sessionSpec);
+    const UnitCalibration without = calibrateUnit(log_.samples, sessionSpec);
     const UnitCalibration c = calibrateUnit(log_.samples, spec);
     QVERIFY(!c.run.failed && c.converged);
     QVERIFY(c.coarse.has_value());

@@ -439,7 +439,9 @@ void CalibrationFilter::propagateAndUpdate() {
   if (merged) {
     const double rest = T - toUpdate;
     const bool halves = std::abs(rest - toUpdate) < 1e-9;
-    const Transition second = halves ? Phi : discretize(F, rest, termCount_);
+    std::optional<Transition> own;  // the first part's Phi where the two parts are equal
+    if (!halves) own = discretize(F, rest, termCount_);
+    const Transition& second = own ? *own : Phi;
     propagate(second, halves ? processNoise
                              : discreteProcessNoise(second, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, rest));
     if (inWindow) {
