@@ -690,6 +690,8 @@ void CalibrationFilter::finish() {
     const double lastKnown = pending_.back().t;  // the log ends: no turn after it
     while (phase_ == Phase::Running && !pending_.empty()) processPending(lastKnown);
   }
+  // A still update under way at the log's end holds its intervals' information: made now.
+  if (phase_ == Phase::Running && mergedIntervals_ > 0) propagateAndUpdate();
   if (phase_ == Phase::Running && stillRate_.open()) applyStillRate();
   if (phase_ == Phase::Running && setAsideStart_) endSetAside(previous_->t, zeroMotionNoise(spec_, false));
   if (previous_) turns_.finish(previous_->t);
