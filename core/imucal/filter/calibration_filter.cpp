@@ -73,6 +73,17 @@ const double kQuietNis = chiSquareQuantile(6.0, kNormal99);
 /// Ferraris' slow turns, spans over them left Kgxy's sigma 14 % wide).
 constexpr double kStillMergeRate = 0.5 * units::kDeg;
 
+/// The mean of two linearization points over their times Ta and Tb (the latitude and
+/// height are b's).
+LinearizationPoint meanPoint(const LinearizationPoint& a, double Ta, const LinearizationPoint& b, double Tb) {
+  const double wa = Ta / (Ta + Tb), wb = Tb / (Ta + Tb);
+  LinearizationPoint mean = b;
+  mean.C_nb = wa * a.C_nb + wb * b.C_nb;
+  mean.omega_b = wa * a.omega_b + wb * b.omega_b;
+  mean.f_b = wa * a.f_b + wb * b.f_b;
+  return mean;
+}
+
 std::string fixed(double value, int decimals) {
   std::ostringstream s;
   s.precision(decimals);
@@ -319,14 +330,15 @@ void CalibrationFilter::closeBaseInterval(double t) {
 }
 
 bool CalibrationFilter::windowAllowsSpan(double t) const {
-  // The zero-rotation window (still_rate_window.h) takes a span in two parts, and must
-  // end where it would without spans: where windows of another length end, the noise
+  // The zero-rotation window (still_rate_window.h) takes each covariance step, a span's
+  // step put off included, and must end where it would without spans: where windows of another length end, the noise
   // they share moves the terms by a few percent of their sigma (0.33 sigma on the
   // consumer preset with G). So a span lies within one still core and one window; with
   // a hold rate the window is the whole core.
   if (!zeroRotation_) return true;
   if (!intervalStillCore_) return false;
-  return spec_.handMotion.holdRate > 0.0 || stillRate_.time() + (t - intervalStart_) < kStillRateWindow - 1e-9;
+  const double added = stillRate_.time() + (deferred_ ? deferred_->T : 0.0);
+  return spec_.handMotion.holdRate > 0.0 || added + (t - intervalStart_) < kStillRateWindow - 1e-9;
 }
 
 Vector6 CalibrationFilter::strapdownMotion() const {
@@ -355,6 +367,9 @@ void CalibrationFilter::propagateAndUpdate() {
   point.latitude = nav_->state().position.latitude;
   point.height = nav_->state().position.height;
   point.carriedTurn = spec_.carried() && intervalTurning_;
+  // A span's covariance step on from its update (below) was put off to this interval's
+  // first step, where this interval goes on with the still: otherwise it is made now.
+  if (deferred_ && !continuesStill()) makeDeferredStep();
   // The core ended with the last interval: its window's update, at the window's end.
   if (!intervalStillCore_ && stillRate_.open()) applyStillRate();
   // A still update over several base intervals (closeBaseInterval) is made at the mean
@@ -364,9 +379,16 @@ void CalibrationFilter::propagateAndUpdate() {
   const bool merged = spanned > 1;
   const double toUpdate = merged ? spanTime_ / spanned - intervalStart_ : T;
   const ErrorDynamics F = errorDynamics(point);
-  const Transition Phi = discretize(F, toUpdate, termCount_);
-  const NavMatrix processNoise = discreteProcessNoise(Phi, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, toUpdate);
-  NavMatrix Qk = processNoise;
+  // The first covariance step takes the one put off with it, linearized at the mean of
+  // both parts' points: each point holds its samples' noise, which F carries into the
+  // covariance; full rate's steps add up their F, and one step at either part's point
+  // alone moved sigmas on the MPU-6050 by 0.4 % (docs/profile.md).
+  const double deferredTime = deferred_ ? deferred_->T : 0.0;
+  const double firstStep = deferredTime + toUpdate;
+  const LinearizationPoint firstPoint =
+      deferred_ ? meanPoint(deferred_->point, deferredTime, point, toUpdate) : point;
+  const Transition Phi = discretize(deferred_ ? errorDynamics(firstPoint) : F, firstStep, termCount_);
+  NavMatrix Qk = discreteProcessNoise(Phi, firstPoint.C_nb, spec_.gyro.arw, spec_.accel.vrw, firstStep);
   // A clipped rate is beyond the range by an unknown amount: the attitude may turn by up
   // to a full-scale rate times the clipped samples' time, on any axis.
   if (intervalSaturated_ > 0) {
@@ -398,17 +420,21 @@ void CalibrationFilter::propagateAndUpdate() {
     }
   }
 
-  propagate(Phi, Qk);
+  propagateState(F, toUpdate);
+  propagateCovariance(Phi, Qk);
 
-  // The still-rate window takes a span's two parts, each with its share of the angle.
+  // The still-rate window takes each covariance step with its share of the angle (a
+  // span's step put off with this one).
   const bool inWindow = zeroRotation_ && intervalStillCore_ && !setAsideStart_;
   const Eigen::Vector3d stillRate =
       inWindow ? Eigen::Vector3d(sumGyro_ / n - point.C_nb.transpose() * earth::earthRateNav(point.latitude))
                : Eigen::Vector3d::Zero();
   if (inWindow) {
-    stillRate_.add(Phi, point, stillRate * toUpdate, spec_.gyro.arw, toUpdate);
+    const Eigen::Vector3d deferredAngle = deferred_ ? deferred_->angle : Eigen::Vector3d::Zero();
+    stillRate_.add(Phi, firstPoint, stillRate * toUpdate + deferredAngle, spec_.gyro.arw, firstStep);
     if (!merged && stillRate_.full(spec_.handMotion.holdRate)) applyStillRate();
   }
+  deferred_.reset();
 
   // A carried unit moves while it turns: no zero-motion update then, and its position
   // is let go as the turn starts (releasePosition), held again from the next still.
@@ -437,17 +463,16 @@ void CalibrationFilter::propagateAndUpdate() {
     }
   }
   if (merged) {
+    // On to the span's end: the state now, with the strapdown it corrects; the covariance
+    // step is put off to the next update's first step, which then spans both (one step a
+    // span fewer), except after a set-aside or where it completes the zero-rotation
+    // window, which must end where it would without spans (windowAllowsSpan).
     const double rest = T - toUpdate;
-    const bool halves = std::abs(rest - toUpdate) < 1e-9;
-    std::optional<Transition> own;  // the first part's Phi where the two parts are equal
-    if (!halves) own = discretize(F, rest, termCount_);
-    const Transition& second = own ? *own : Phi;
-    propagate(second, halves ? processNoise
-                             : discreteProcessNoise(second, point.C_nb, spec_.gyro.arw, spec_.accel.vrw, rest));
-    if (inWindow) {
-      stillRate_.add(second, point, stillRate * rest, spec_.gyro.arw, rest);
-      if (stillRate_.full(spec_.handMotion.holdRate)) applyStillRate();
-    }
+    propagateState(F, rest);
+    deferred_ = DeferredStep{point, rest, inWindow, stillRate * rest};
+    const bool fillsWindow =
+        inWindow && spec_.handMotion.holdRate == 0.0 && stillRate_.time() + rest >= kStillRateWindow - 1e-9;
+    if (setAside || fillsWindow) makeDeferredStep();
   }
   const std::string diverged = divergence(nis);
   if (!diverged.empty()) {
@@ -466,8 +491,10 @@ void CalibrationFilter::propagateAndUpdate() {
   // once after a stretch set aside, so that a divergence never goes back across one.
   const bool trusted = !setAside && !carriedNow && !intervalTurning_ && stillNow_ && nis > 0.0;
   if (trusted && (!checkpoint_ || previous_->t - checkpoint_->t >= kCheckpointInterval ||
-                  (!setAside_.empty() && checkpoint_->t < setAside_.back().second)))
+                  (!setAside_.empty() && checkpoint_->t < setAside_.back().second))) {
+    if (deferred_) makeDeferredStep();  // the checkpoint's covariance is at its time
     checkpoint_ = Checkpoint{previous_->t, x_.tail<kSensorStateCount>(), P_};
+  }
   if (phase_ == Phase::Running) checkInnovation(nis, intervalTurning_ || setAside);
 
   intervalStart_ = previous_->t;
@@ -485,10 +512,33 @@ void CalibrationFilter::propagateAndUpdate() {
   intervalSaturated_ = 0;
 }
 
-void CalibrationFilter::propagate(const Transition& Phi, const NavMatrix& Qk) {
-  // The navigation errors grow from themselves and the residual sensor terms.
-  x_.head<kNavStateCount>() = Phi.A * x_.head<kNavStateCount>() + Phi.B * x_.tail<kSensorStateCount>();
-  if (mode_ == Covariance::Structured) propagateCovariance(P_, Phi, Qk, termCount_);
+bool CalibrationFilter::continuesStill() const {
+  const bool inWindow = zeroRotation_ && intervalStillCore_ && !setAsideStart_;
+  return stillNow_ && !intervalTurning_ && intervalSaturated_ == 0 && !setAsideStart_ &&
+         deferred_->inWindow == inWindow;
+}
+
+void CalibrationFilter::makeDeferredStep() {
+  const DeferredStep d = *deferred_;
+  deferred_.reset();
+  const Transition Phi = discretize(errorDynamics(d.point), d.T, termCount_);
+  propagateCovariance(Phi, discreteProcessNoise(Phi, d.point.C_nb, spec_.gyro.arw, spec_.accel.vrw, d.T));
+  if (d.inWindow) {
+    stillRate_.add(Phi, d.point, d.angle, spec_.gyro.arw, d.T);
+    if (stillRate_.full(spec_.handMotion.holdRate)) applyStillRate();
+  }
+}
+
+void CalibrationFilter::propagateState(const ErrorDynamics& F, double T) {
+  // The navigation errors grow from themselves and the residual sensor terms: x_n by
+  // A x_n + B x_s of discretize, A = I + Fnn T + (Fnn T)^2 / 2 and B = (I + Fnn T / 2) Fns T.
+  const Eigen::Matrix<double, kNavStateCount, 1> rate =
+      F.Fnn * x_.head<kNavStateCount>() + F.Fns * x_.tail<kSensorStateCount>();
+  x_.head<kNavStateCount>() += T * rate + 0.5 * T * T * (F.Fnn * rate);
+}
+
+void CalibrationFilter::propagateCovariance(const Transition& Phi, const NavMatrix& Qk) {
+  if (mode_ == Covariance::Structured) imucal::propagateCovariance(P_, Phi, Qk, termCount_);
   else propagateCovarianceDense(P_, Phi, Qk, termCount_);
 }
 
@@ -612,6 +662,7 @@ void CalibrationFilter::recover(const std::string& reason) {
   x_.setZero();
   x_.tail<kSensorStateCount>() = checkpoint_->terms;
   P_ = checkpoint_->P;
+  deferred_.reset();
   if (!diverged_) {
     events_.push_back({t, FilterEvent::Severity::Warning,
                        format(t, "the filter diverged (" + reason + "): it goes back to the last trustworthy still, t = " +
@@ -692,6 +743,7 @@ void CalibrationFilter::finish() {
   }
   // A still update under way at the log's end holds its intervals' information: made now.
   if (phase_ == Phase::Running && mergedIntervals_ > 0) propagateAndUpdate();
+  if (phase_ == Phase::Running && deferred_) makeDeferredStep();
   if (phase_ == Phase::Running && stillRate_.open()) applyStillRate();
   if (phase_ == Phase::Running && setAsideStart_) endSetAside(previous_->t, zeroMotionNoise(spec_, false));
   if (previous_) turns_.finish(previous_->t);

@@ -111,10 +111,12 @@ class CalibrationFilter {
   CalibrationSnapshot snapshot() const;
   /// The covariance of the estimates now (zero beyond the model's terms).
   TermMatrix termCovariance() const { return P_.bottomRightCorner<kSensorStateCount, kSensorStateCount>(); }
-  /// The covariance of every state (navigation errors and terms) as of covarianceTime(),
-  /// the sample time of the last update: where a plan made during a session starts.
+  /// The covariance of every state (navigation errors and terms) as of covarianceTime():
+  /// the time of the last update (a still span's is the mean time of its intervals, and
+  /// its step on to its end is put off to the next update's), where a plan made during a
+  /// session starts.
   const StateMatrix& covariance() const { return P_; }
-  double covarianceTime() const { return intervalStart_; }
+  double covarianceTime() const { return intervalStart_ - (deferred_ ? deferred_->T : 0.0); }
   /// NIS of the still (not turning) updates so far.
   const NisStatistics& stillNis() const { return stillNis_; }
   /// Snapshots at about 10 Hz since the start, for plots and reports.
@@ -152,8 +154,16 @@ class CalibrationFilter {
   /// Whether the zero-motion update of z would pass at 1 % (kQuietNis).
   bool quiet(const Vector6& z) const;
   void propagateAndUpdate();
-  /// x and P by Phi, with the process noise Qk.
-  void propagate(const Transition& Phi, const NavMatrix& Qk);
+  /// Whether the interval under way goes on with the still of the span before it (still,
+  /// not turning or clipped, nothing set aside, in the same zero-rotation window or
+  /// none), so that its first covariance step can take the span's step put off.
+  bool continuesStill() const;
+  /// The span's step put off (deferred_), made now as it would have been.
+  void makeDeferredStep();
+  /// The navigation errors over T by F (as discretize's Phi would take them).
+  void propagateState(const ErrorDynamics& F, double T);
+  /// P by Phi, with the process noise Qk.
+  void propagateCovariance(const Transition& Phi, const NavMatrix& Qk);
   void record(double t);
   void checkInnovation(double nis, bool turning);
   /// Whether the zero-motion update of `innovation` is set aside (robust updates);
@@ -234,6 +244,17 @@ class CalibrationFilter {
   /// ends, and of the end times (s).
   Vector6 spanZ_ = Vector6::Zero();
   double spanTime_ = 0.0;
+  /// A still span's covariance step from its update on to its end, put off to the next
+  /// update's first step where that goes on with the still (continuesStill): one step a
+  /// span fewer. Its linearization point, its length (s), whether the zero-rotation
+  /// window takes it, and the window's angle over it (rad).
+  struct DeferredStep {
+    LinearizationPoint point;
+    double T = 0.0;
+    bool inWindow = false;
+    Eigen::Vector3d angle = Eigen::Vector3d::Zero();
+  };
+  std::optional<DeferredStep> deferred_;
   int termCount_;  ///< 21, or 30 with g-sensitivity
   bool previousIntervalTurning_ = false;  ///< for the start of a carried turn
   bool zeroRotation_;                     ///< the zero-rotation update (models with G)
