@@ -331,10 +331,10 @@ void CalibrationFilter::closeBaseInterval(double t) {
 
 bool CalibrationFilter::windowAllowsSpan(double t) const {
   // The zero-rotation window (still_rate_window.h) takes each covariance step, a span's
-  // step put off included, and must end where it would without spans: where windows of another length end, the noise
-  // they share moves the terms by a few percent of their sigma (0.33 sigma on the
-  // consumer preset with G). So a span lies within one still core and one window; with
-  // a hold rate the window is the whole core.
+  // step put off included, and must end where it would without spans: where windows of
+  // another length end, the noise they share moves the terms by a few percent of their
+  // sigma (0.33 sigma on the consumer preset with G). So a span lies within one still
+  // core and one window; with a hold rate the window is the whole core.
   if (!zeroRotation_) return true;
   if (!intervalStillCore_) return false;
   const double added = stillRate_.time() + (deferred_ ? deferred_->T : 0.0);
@@ -425,7 +425,7 @@ void CalibrationFilter::propagateAndUpdate() {
 
   // The still-rate window takes each covariance step with its share of the angle (a
   // span's step put off with this one).
-  const bool inWindow = zeroRotation_ && intervalStillCore_ && !setAsideStart_;
+  const bool inWindow = inStillRateWindow();
   const Eigen::Vector3d stillRate =
       inWindow ? Eigen::Vector3d(sumGyro_ / n - point.C_nb.transpose() * earth::earthRateNav(point.latitude))
                : Eigen::Vector3d::Zero();
@@ -512,10 +512,11 @@ void CalibrationFilter::propagateAndUpdate() {
   intervalSaturated_ = 0;
 }
 
+bool CalibrationFilter::inStillRateWindow() const { return zeroRotation_ && intervalStillCore_ && !setAsideStart_; }
+
 bool CalibrationFilter::continuesStill() const {
-  const bool inWindow = zeroRotation_ && intervalStillCore_ && !setAsideStart_;
   return stillNow_ && !intervalTurning_ && intervalSaturated_ == 0 && !setAsideStart_ &&
-         deferred_->inWindow == inWindow;
+         deferred_->inWindow == inStillRateWindow();
 }
 
 void CalibrationFilter::makeDeferredStep() {

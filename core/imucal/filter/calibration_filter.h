@@ -158,6 +158,9 @@ class CalibrationFilter {
   /// not turning or clipped, nothing set aside, in the same zero-rotation window or
   /// none), so that its first covariance step can take the span's step put off.
   bool continuesStill() const;
+  /// Whether the zero-rotation window takes the interval under way: with G, in a still
+  /// core, nothing set aside.
+  bool inStillRateWindow() const;
   /// The span's step put off (deferred_), made now as it would have been.
   void makeDeferredStep();
   /// The navigation errors over T by F (as discretize's Phi would take them).
