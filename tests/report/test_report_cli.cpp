@@ -206,10 +206,12 @@ class TestReportCli : public QObject {
     const QRegularExpressionMatch match = row.match(text.out);
     QVERIFY2(match.hasMatch(), qPrintable(text.out.mid(text.out.indexOf(QStringLiteral("Gyro")), 800)));
     QCOMPARE(match.captured(1), QString::number(gyroWhite_, 'g', 3));
-    // Once under ctest -j2 this failed and passed alone: the message shows what the page held.
-    QVERIFY2(text.out.contains(QStringLiteral("Noise: %1").arg(noise_)),
+    // The page sets "fl" and "fi" of the path as ligatures (one in 25 temporary folders has
+    // them), which pdftotext gives as U+FB02 and U+FB01: compared in compatibility form.
+    const QString plain = text.out.normalized(QString::NormalizationForm_KC);
+    QVERIFY2(plain.contains(QStringLiteral("Noise: %1").arg(noise_)),
              qPrintable(QStringLiteral("no \"Noise: %1\" in: %2")
-                            .arg(noise_, text.out.mid(text.out.indexOf(QStringLiteral("Result")), 400))));
+                            .arg(noise_, plain.mid(plain.indexOf(QStringLiteral("Result")), 400))));
 
     // A file that is no noise file: refused, naming it, and no PDF.
     const QString bad = path(QStringLiteral("bad-noise.pdf"));
