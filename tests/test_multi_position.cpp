@@ -64,6 +64,7 @@ class TestMultiPosition : public QObject {
   void freePosesWithoutNoise();
   void gSensitivityFromThePoses();
   void gyroJacobianMatchesCentralDifferences();
+  void linearizedTurnMatchesTheIntegratedOne();
   void gravityNormJacobianMatchesCentralDifferences();
   void sigmasMatchTheScatterOfAMonteCarlo();
   void aLogWithTooFewPosesIsRefused();
@@ -164,6 +165,56 @@ void TestMultiPosition::gyroJacobianMatchesCentralDifferences() {
     worst = std::max(worst, (numeric - J.col(i)).norm() / std::max(1e-3, J.col(i).norm()));
   }
   qInfo("largest relative difference from central differences: %.3g", worst);
+  QVERIFY(worst < 1e-6);
+}
+
+void TestMultiPosition::linearizedTurnMatchesTheIntegratedOne() {
+  // The fit works on each motion's turn linearized at x0 between integrations
+  // (MotionTurn): at x0 it is the integrated turn; away from it, it misses the integrated
+  // turn by the second order of the step (a step half as long, a quarter of the miss);
+  // and its own Jacobian is its central differences.
+  const SensorSpec spec = consumerSpec();
+  const ErrorTerms truth = drawTrueErrors(spec, 6);
+  const std::vector<ImuSample> samples = freePoseSession(spec, truth, 6, true);
+  const std::vector<HeldPose> poses = findHeldPoses(samples, spec, 1.0, 0.25);
+  QVERIFY(poses.size() > 3);
+  const SampleRange motion{poses[1].samples.last, poses[2].samples.first};
+  SensorSpec withG = spec;
+  withG.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+  PoseCompensation x0;
+  x0.gyro = 0.5 * gyroPrior(withG);
+  x0.accelBias = truth.accelBias;
+  x0.accelMatrix = truth.accelMatrix;
+  const Eigen::Vector3d u = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
+  const MotionTurn turn = integrateMotionTurn(samples, motion, x0, true);
+  QVERIFY((turn.turnAt(GyroTermVector::Zero(), u) - turnThroughMotion(samples, motion, x0, u)).norm() < 1e-14);
+
+  GyroTermVector step = gyroPrior(withG);
+  step(4) *= -1.0;
+  step(13) *= -1.0;
+  const auto miss = [&](double share) {
+    PoseCompensation x = x0;
+    x.gyro += share * step;
+    return (turn.turnAt(share * step, u) - turnThroughMotion(samples, motion, x, u)).norm();
+  };
+  const double full = miss(0.2), half = miss(0.1);
+  qInfo("miss of the linearized turn at a fifth of the prior: %.3g rad; at a tenth: %.3g rad", full, half);
+  QVERIFY(full > 1e-9);  // the step turns the motion by degrees: the first order does not hold exactly
+  QVERIFY2(std::abs(full / half - 4.0) < 0.4, qPrintable(QString::number(full / half)));
+
+  const GyroTermVector dx = 0.2 * step;
+  Eigen::Matrix<double, 3, kGyroTermCount> J;
+  turn.turnAt(dx, u, &J);
+  double worst = 0.0;
+  for (int i = 0; i < kGyroTermCount; ++i) {
+    const double h = 1e-4 * std::max(step.cwiseAbs().maxCoeff() * 1e-3, std::abs(step(i)));
+    GyroTermVector up = dx, down = dx;
+    up(i) += h;
+    down(i) -= h;
+    const Eigen::Vector3d numeric = (turn.turnAt(up, u) - turn.turnAt(down, u)) / (2.0 * h);
+    worst = std::max(worst, (numeric - J.col(i)).norm() / std::max(1e-3, J.col(i).norm()));
+  }
+  qInfo("largest relative difference of its Jacobian from central differences: %.3g", worst);
   QVERIFY(worst < 1e-6);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/LU>
 
@@ -64,6 +65,10 @@ void expAndRightJacobian(const Eigen::Vector3d& phi, Eigen::Matrix3d& R, Eigen::
 constexpr double kGravityWindow = 4.0;
 /// Rounds of directions from the terms and terms from the directions, at most.
 constexpr int kDirectionRounds = 5;
+/// Integrations of the turns in one round at most, and the step (in priors) below
+/// which the fit on the linearized turns has reached the integrated turns' solution.
+constexpr int kRelinearizations = 10;
+constexpr double kRelinearizedStep = 1e-6;
 
 /// The smallest sigma of a pose's mean rate, in horizontal Earth rates.
 constexpr double kEarthRateShare = 0.1;
@@ -122,31 +127,52 @@ GyroTermVector GyroRotationFit::determination(const SensorSpec& spec) const {
   return d;
 }
 
-Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const SampleRange& range,
-                                  const PoseCompensation& terms, const Eigen::Vector3d& u,
-                                  Eigen::Matrix<double, 3, kGyroTermCount>* jacobian) {
+MotionTurn integrateMotionTurn(const std::vector<ImuSample>& samples, const SampleRange& range,
+                               const PoseCompensation& terms, bool withJacobian) {
   const SampleCompensation c = compensationOf(terms);
-  Eigen::Matrix3d C = Eigen::Matrix3d::Identity(), R, Jr;
-  Eigen::Matrix<double, 3, kGyroTermCount> sum = Eigen::Matrix<double, 3, kGyroTermCount>::Zero();
+  MotionTurn turn;
+  Eigen::Matrix3d& C = turn.C;
+  Eigen::Matrix3d R, Jr;
   for (std::size_t k = range.first; k < range.last; ++k) {
     const double dt = samples[k + 1].t - samples[k].t;
     const Eigen::Vector3d f = c.force(0.5 * (samples[k].accel + samples[k + 1].accel));
     const Eigen::Vector3d omega = c.rate(0.5 * (samples[k].gyro + samples[k + 1].gyro), f);
     const Eigen::Vector3d phi = dt * omega;
-    expAndRightJacobian(phi, R, jacobian ? &Jr : nullptr);
+    expAndRightJacobian(phi, R, withJacobian ? &Jr : nullptr);
     C = C * R;
-    if (!jacobian) continue;
+    if (!withJacobian) continue;
     // phi = dt M (w - b - G f): d/db = -dt M; d/d dKg(:, j) = -dt M omega_j (dM = -M dK M);
     // d/dG(:, j) = -dt M f_j. Each block of C Jr dphi is C Jr (-dt M) times a scalar.
     const Eigen::Matrix3d CJrM = -dt * (C * Jr) * c.gyroInverse();
-    sum.leftCols<3>() += CJrM;
+    turn.S.leftCols<3>() += CJrM;
     for (int j = 0; j < 3; ++j) {
-      sum.block<3, 3>(0, kMatrixTerms + 3 * j) += omega(j) * CJrM;
-      sum.block<3, 3>(0, kGTerms + 3 * j) += f(j) * CJrM;
+      turn.S.block<3, 3>(0, kMatrixTerms + 3 * j) += omega(j) * CJrM;
+      turn.S.block<3, 3>(0, kGTerms + 3 * j) += f(j) * CJrM;
     }
   }
-  const Eigen::Vector3d v = C.transpose() * u;
-  if (jacobian) *jacobian = skew(v) * C.transpose() * sum;
+  return turn;
+}
+
+Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const SampleRange& range,
+                                  const PoseCompensation& terms, const Eigen::Vector3d& u,
+                                  Eigen::Matrix<double, 3, kGyroTermCount>* jacobian) {
+  const MotionTurn turn = integrateMotionTurn(samples, range, terms, jacobian != nullptr);
+  const Eigen::Vector3d v = turn.C.transpose() * u;
+  if (jacobian) *jacobian = skew(v) * turn.C.transpose() * turn.S;
+  return v;
+}
+
+Eigen::Vector3d MotionTurn::turnAt(const GyroTermVector& dx, const Eigen::Vector3d& u,
+                                   Eigen::Matrix<double, 3, kGyroTermCount>* jacobian) const {
+  // C(x0 + dx) = exp([psi x]) C with psi = S dx, and exp([(psi + dpsi) x]) =
+  // exp([Jl(psi) dpsi x]) exp([psi x]) to first order, Jl(psi) = Jr(psi)': so
+  // dv = [v x] C(x0 + dx)' Jl(psi) S d(dx).
+  Eigen::Matrix3d R, Jr;
+  const Eigen::Vector3d psi = S * dx;
+  expAndRightJacobian(psi, R, jacobian ? &Jr : nullptr);
+  const Eigen::Matrix3d Cx = R * C;
+  const Eigen::Vector3d v = Cx.transpose() * u;
+  if (jacobian) *jacobian = skew(v) * Cx.transpose() * Jr.transpose() * S;
   return v;
 }
 
@@ -234,6 +260,10 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
     return std::sqrt(misfits[m].noiseVariance +
                      turnClosureVariance(spec.filter.turnClosure, misfits[m].excessForce, gravity, 1.0));
   };
+  // Between integrations, the motions' turns linearized at turnsAt (MotionTurn); empty:
+  // each evaluation integrates them.
+  std::vector<MotionTurn> turns;
+  GyroTermVector turnsAt = GyroTermVector::Zero();
   LeastSquaresProblem problem;
   problem.parameterCount = fitted;
   problem.residualCount = motionRows + biasRows;
@@ -248,7 +278,9 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
     for (std::size_t m = 0; m < motions.size(); ++m) {
       const PoseMotion& motion = motions[m];
       const Eigen::Vector3d uA = directions[motion.from].last, uB = directions[motion.from + 1].first;
-      const Eigen::Vector3d v = turnThroughMotion(samples, motion.samples, terms, uA, J ? &dv : nullptr);
+      const Eigen::Vector3d v = turns.empty()
+                                    ? turnThroughMotion(samples, motion.samples, terms, uA, J ? &dv : nullptr)
+                                    : turns[m].turnAt(g - turnsAt, uA, J ? &dv : nullptr);
       const double sigma = motionSigma(m);
       // All three differences: |u_B - v| = 2 sin(angle / 2) grows up to 180 deg, where
       // the two across u_B would vanish again; along u_B it is second order.
@@ -293,15 +325,51 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
   else if (longest != poses.end())
     x.head<3>() = longest->meanGyro;
   const GyroTermVector prior = gyroPrior(spec);
-  LeastSquaresFit fit;
+  const auto largestStep = [&](const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
+    return (to - from).cwiseQuotient(prior.head(fitted)).cwiseAbs().maxCoeff();
+  };
+  const auto linearizeTurnsAt = [&](const Eigen::VectorXd& at) {
+    const PoseCompensation terms = padded(at);
+    turns.resize(motions.size());
+    for (std::size_t m = 0; m < motions.size(); ++m)
+      turns[m] = integrateMotionTurn(samples, motions[m].samples, terms, true);
+    turnsAt = terms.gyro;
+  };
+  // Gauss-Newton on the turns: integrated with their Jacobian at x, the fit so
+  // linearized solved (LM, no integration), and again from its solution until a solve
+  // moves no term by kRelinearizedStep of its prior: a few integrations where the LM on
+  // the integrated turns takes dozens. Where a step does not lower the cost (the
+  // linearization does not hold that far) or the steps do not settle, the LM on the
+  // integrated turns from the best point.
+  const auto solveFrom = [&](Eigen::VectorXd from) {
+    double cost = std::numeric_limits<double>::infinity();
+    Eigen::VectorXd best = from;
+    for (int step = 0; step < kRelinearizations; ++step) {
+      linearizeTurnsAt(from);
+      const double at = leastSquaresCost(problem, from);  // the turns' own: at `from` they are exact
+      if (!(at <= cost)) break;
+      cost = at;
+      best = from;
+      const Eigen::VectorXd next = solveLeastSquares(problem, from).x;
+      const double moved = largestStep(from, next);
+      from = next;
+      if (moved < kRelinearizedStep) return from;
+    }
+    turns.clear();
+    return solveLeastSquares(problem, best).x;
+  };
   for (int round = 0; round < kDirectionRounds; ++round) {
     const PoseCompensation terms = padded(x);
     for (std::size_t p = 0; p < poses.size(); ++p) directions[p] = poseGravity(samples, poses[p], terms);
-    fit = solveLeastSquares(problem, x);
-    const double change = (fit.x - x).cwiseQuotient(prior.head(fitted)).cwiseAbs().maxCoeff();
-    x = fit.x;
+    turns.clear();
+    const Eigen::VectorXd next = solveFrom(x);
+    const double change = largestStep(x, next);
+    x = next;
     if (change < 1e-4) break;  // the directions no longer move the fit
   }
+  // Everything after at the solution, with its turns integrated there (so exact).
+  linearizeTurnsAt(x);
+  const LeastSquaresFit fit = leastSquaresAt(problem, x);
 
   const PoseCompensation solved = padded(x);
   GyroRotationFit out;
@@ -326,8 +394,9 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
   }
   out.misfits = std::move(misfits);
   double sum = 0.0;
-  for (const PoseMotion& motion : motions) {
-    const Eigen::Vector3d v = turnThroughMotion(samples, motion.samples, solved, directions[motion.from].last);
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    const PoseMotion& motion = motions[m];
+    const Eigen::Vector3d v = turns[m].turnAt(GyroTermVector::Zero(), directions[motion.from].last);
     sum += std::pow(std::atan2(v.cross(directions[motion.from + 1].first).norm(), v.dot(directions[motion.from + 1].first)), 2);
   }
   out.directionRms = motions.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(motions.size()));

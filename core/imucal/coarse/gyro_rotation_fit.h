@@ -91,6 +91,21 @@ Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const S
                                   const PoseCompensation& terms, const Eigen::Vector3d& u,
                                   Eigen::Matrix<double, 3, kGyroTermCount>* jacobian = nullptr);
 
+/// A motion's turn R (as turnThroughMotion) at terms x0 and, when integrated with it,
+/// its Jacobian as a rotation of the start: R(x0 + dx) = exp([S dx x]) R(x0) to first
+/// order, S = sum_k C_k Jr(phi_k) d phi_k / dx. The fit works on it between integrations
+/// (fitGyroRotations).
+struct MotionTurn {
+  Eigen::Matrix3d C = Eigen::Matrix3d::Identity();
+  Eigen::Matrix<double, 3, kGyroTermCount> S = Eigen::Matrix<double, 3, kGyroTermCount>::Zero();
+
+  /// v = R' u with R = exp([S dx x]) C, and dv / d(dx) when `jacobian` is not null.
+  Eigen::Vector3d turnAt(const GyroTermVector& dx, const Eigen::Vector3d& u,
+                         Eigen::Matrix<double, 3, kGyroTermCount>* jacobian = nullptr) const;
+};
+MotionTurn integrateMotionTurn(const std::vector<ImuSample>& samples, const SampleRange& range,
+                               const PoseCompensation& terms, bool withJacobian);
+
 /// A pose's gravity direction (unit, up) at its first and at its last sample.
 struct PoseGravity {
   Eigen::Vector3d first = Eigen::Vector3d::UnitZ();

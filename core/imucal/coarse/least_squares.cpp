@@ -52,23 +52,10 @@ double LeastSquaresFit::varianceFactor() const {
   return degreesOfFreedom > 0.0 ? chiSquare / degreesOfFreedom : 1.0;
 }
 
-LeastSquaresFit solveLeastSquares(const LeastSquaresProblem& problem, const Eigen::VectorXd& x0) {
-  Functor functor{problem};
-  Eigen::LevenbergMarquardt<Functor> lm(functor);
-  lm.parameters.factor = 0.1;  // a small first step: the data may have far minima (a turn read as 360 deg more)
-  lm.parameters.xtol = 1e-12;
-  lm.parameters.ftol = 1e-14;
-  lm.parameters.maxfev = 200 * (problem.parameterCount + 1);
+LeastSquaresFit leastSquaresAt(const LeastSquaresProblem& problem, const Eigen::VectorXd& x) {
+  const Functor functor{problem};
   LeastSquaresFit fit;
-  fit.x = x0;
-  const int status = lm.minimize(fit.x);
-  fit.converged = status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
-                  status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
-                  status == Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
-                  status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall ||
-                  status == Eigen::LevenbergMarquardtSpace::XtolTooSmall ||
-                  status == Eigen::LevenbergMarquardtSpace::FtolTooSmall;
-
+  fit.x = x;
   Eigen::MatrixXd J;
   functor.df(fit.x, J);
   const Eigen::MatrixXd normal = J.transpose() * J;
@@ -81,6 +68,32 @@ LeastSquaresFit solveLeastSquares(const LeastSquaresProblem& problem, const Eige
     priorShare += fit.covariance(i, i) * functor.priorWeight(i) * functor.priorWeight(i);
   const double data = problem.dataDegreesOfFreedom > 0.0 ? problem.dataDegreesOfFreedom : problem.residualCount;
   fit.degreesOfFreedom = data - (problem.parameterCount - priorShare);
+  return fit;
+}
+
+double leastSquaresCost(const LeastSquaresProblem& problem, const Eigen::VectorXd& x) {
+  const Functor functor{problem};
+  Eigen::VectorXd f;
+  functor(x, f);
+  return f.squaredNorm();
+}
+
+LeastSquaresFit solveLeastSquares(const LeastSquaresProblem& problem, const Eigen::VectorXd& x0) {
+  Functor functor{problem};
+  Eigen::LevenbergMarquardt<Functor> lm(functor);
+  lm.parameters.factor = 0.1;  // a small first step: the data may have far minima (a turn read as 360 deg more)
+  lm.parameters.xtol = 1e-12;
+  lm.parameters.ftol = 1e-14;
+  lm.parameters.maxfev = 200 * (problem.parameterCount + 1);
+  Eigen::VectorXd x = x0;
+  const int status = lm.minimize(x);
+  LeastSquaresFit fit = leastSquaresAt(problem, x);
+  fit.converged = status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
+                  status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
+                  status == Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
+                  status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall ||
+                  status == Eigen::LevenbergMarquardtSpace::XtolTooSmall ||
+                  status == Eigen::LevenbergMarquardtSpace::FtolTooSmall;
   return fit;
 }
 

@@ -43,4 +43,11 @@ struct LeastSquaresFit {
 /// variance factor (the caller decides).
 LeastSquaresFit solveLeastSquares(const LeastSquaresProblem& problem, const Eigen::VectorXd& x0);
 
+/// The fit's covariance, chi-square and degrees of freedom at x, as solveLeastSquares
+/// gives them at its solution (converged left false: nothing was solved).
+LeastSquaresFit leastSquaresAt(const LeastSquaresProblem& problem, const Eigen::VectorXd& x);
+
+/// The objective at x: the whitened residuals and the prior rows, squared and summed.
+double leastSquaresCost(const LeastSquaresProblem& problem, const Eigen::VectorXd& x);
+
 }  // namespace imucal
