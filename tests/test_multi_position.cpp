@@ -54,6 +54,30 @@ Eigen::Matrix<double, 9, 1> accelPart(const TermVector& v) {
   return a;
 }
 
+/// A motion between two free poses of the consumer preset (noisy, seed 6), with
+/// PoseCompensation's accelerometer terms the true ones, and the spec with G (0.1
+/// deg/s/g): the case the gyro fit's Jacobian tests work on.
+struct MotionCase {
+  SensorSpec withG;
+  std::vector<ImuSample> samples;
+  SampleRange motion;
+  PoseCompensation accelTerms;
+};
+MotionCase motionBetweenPoses() {
+  MotionCase c;
+  const SensorSpec spec = consumerSpec();
+  const ErrorTerms truth = drawTrueErrors(spec, 6);
+  c.samples = freePoseSession(spec, truth, 6, true);
+  const std::vector<HeldPose> poses = findHeldPoses(c.samples, spec, 1.0, 0.25);
+  if (poses.size() < 3) qFatal("the free-pose session has %zu poses", poses.size());
+  c.motion = SampleRange{poses[1].samples.last, poses[2].samples.first};
+  c.withG = spec;
+  c.withG.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
+  c.accelTerms.accelBias = truth.accelBias;
+  c.accelTerms.accelMatrix = truth.accelMatrix;
+  return c;
+}
+
 }  // namespace
 
 class TestMultiPosition : public QObject {
@@ -135,22 +159,15 @@ void TestMultiPosition::gSensitivityFromThePoses() {
 }
 
 void TestMultiPosition::gyroJacobianMatchesCentralDifferences() {
-  const SensorSpec spec = consumerSpec();
-  const ErrorTerms truth = drawTrueErrors(spec, 6);
-  const std::vector<ImuSample> samples = freePoseSession(spec, truth, 6, true);
-  const std::vector<HeldPose> poses = findHeldPoses(samples, spec, 1.0, 0.25);
-  QVERIFY(poses.size() > 3);
-  const SampleRange motion{poses[1].samples.last, poses[2].samples.first};
   // All 21 gyro terms, G (0.1 deg/s/g) included, at a point away from the origin with
   // mixed signs, with the true accelerometer terms compensating the f that G multiplies.
-  SensorSpec withG = spec;
-  withG.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
-  PoseCompensation x;
-  x.gyro = gyroPrior(withG);
+  const MotionCase c = motionBetweenPoses();
+  const std::vector<ImuSample>& samples = c.samples;
+  const SampleRange& motion = c.motion;
+  PoseCompensation x = c.accelTerms;
+  x.gyro = gyroPrior(c.withG);
   x.gyro(3) *= -1.0;
   x.gyro(14) *= -1.0;
-  x.accelBias = truth.accelBias;
-  x.accelMatrix = truth.accelMatrix;
   const Eigen::Vector3d u = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
   Eigen::Matrix<double, 3, kGyroTermCount> J;
   turnThroughMotion(samples, motion, x, u, &J);
@@ -173,23 +190,16 @@ void TestMultiPosition::linearizedTurnMatchesTheIntegratedOne() {
   // (MotionTurn): at x0 it is the integrated turn; away from it, it misses the integrated
   // turn by the second order of the step (a step half as long, a quarter of the miss);
   // and its own Jacobian is its central differences.
-  const SensorSpec spec = consumerSpec();
-  const ErrorTerms truth = drawTrueErrors(spec, 6);
-  const std::vector<ImuSample> samples = freePoseSession(spec, truth, 6, true);
-  const std::vector<HeldPose> poses = findHeldPoses(samples, spec, 1.0, 0.25);
-  QVERIFY(poses.size() > 3);
-  const SampleRange motion{poses[1].samples.last, poses[2].samples.first};
-  SensorSpec withG = spec;
-  withG.gyro.gSensitivity = 0.1 * units::kDegPerSecond / units::kG;
-  PoseCompensation x0;
-  x0.gyro = 0.5 * gyroPrior(withG);
-  x0.accelBias = truth.accelBias;
-  x0.accelMatrix = truth.accelMatrix;
+  const MotionCase c = motionBetweenPoses();
+  const std::vector<ImuSample>& samples = c.samples;
+  const SampleRange& motion = c.motion;
+  PoseCompensation x0 = c.accelTerms;
+  x0.gyro = 0.5 * gyroPrior(c.withG);
   const Eigen::Vector3d u = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
   const MotionTurn turn = integrateMotionTurn(samples, motion, x0, true);
   QVERIFY((turn.turnAt(GyroTermVector::Zero(), u) - turnThroughMotion(samples, motion, x0, u)).norm() < 1e-14);
 
-  GyroTermVector step = gyroPrior(withG);
+  GyroTermVector step = gyroPrior(c.withG);
   step(4) *= -1.0;
   step(13) *= -1.0;
   const auto miss = [&](double share) {
