@@ -156,10 +156,7 @@ MotionTurn integrateMotionTurn(const std::vector<ImuSample>& samples, const Samp
 Eigen::Vector3d turnThroughMotion(const std::vector<ImuSample>& samples, const SampleRange& range,
                                   const PoseCompensation& terms, const Eigen::Vector3d& u,
                                   Eigen::Matrix<double, 3, kGyroTermCount>* jacobian) {
-  const MotionTurn turn = integrateMotionTurn(samples, range, terms, jacobian != nullptr);
-  const Eigen::Vector3d v = turn.C.transpose() * u;
-  if (jacobian) *jacobian = skew(v) * turn.C.transpose() * turn.S;
-  return v;
+  return integrateMotionTurn(samples, range, terms, jacobian != nullptr).turnAt(GyroTermVector::Zero(), u, jacobian);
 }
 
 Eigen::Vector3d MotionTurn::turnAt(const GyroTermVector& dx, const Eigen::Vector3d& u,
@@ -361,7 +358,6 @@ GyroRotationFit fitGyroRotations(const std::vector<ImuSample>& samples, const st
   for (int round = 0; round < kDirectionRounds; ++round) {
     const PoseCompensation terms = padded(x);
     for (std::size_t p = 0; p < poses.size(); ++p) directions[p] = poseGravity(samples, poses[p], terms);
-    turns.clear();
     const Eigen::VectorXd next = solveFrom(x);
     const double change = largestStep(x, next);
     x = next;

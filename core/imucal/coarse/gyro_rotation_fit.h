@@ -21,10 +21,11 @@
 // Jacobian of exp), the spec's prior on each term, sigma from the normal matrix scaled
 // by the variance factor. Between integrations of the samples it works on the turns
 // linearized where they were last integrated (MotionTurn), integrating again from each
-// solution until it stays: the integrated turns' solution at a few integrations. Each pose's gravity direction at an end is the mean of the
-// samples near that end (4 s at most: the gyro also turns with the Earth) turned to it
-// with the gyro, so that a hand's shake does not blur it; directions and fit are
-// repeated until the fit stops moving, from the bias of the longest pose.
+// solution until it stays: the integrated turns' solution at a few integrations. Each
+// pose's gravity direction at an end is the mean of the samples near that end (4 s at
+// most: the gyro also turns with the Earth) turned to it with the gyro, so that a hand's
+// shake does not blur it; directions and fit are repeated until the fit stops moving,
+// from the bias of the longest pose.
 
 #include <vector>
 
