@@ -86,15 +86,8 @@ LeastSquaresFit solveLeastSquares(const LeastSquaresProblem& problem, const Eige
   lm.parameters.ftol = 1e-14;
   lm.parameters.maxfev = 200 * (problem.parameterCount + 1);
   Eigen::VectorXd x = x0;
-  const int status = lm.minimize(x);
-  LeastSquaresFit fit = leastSquaresAt(problem, x);
-  fit.converged = status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
-                  status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
-                  status == Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
-                  status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall ||
-                  status == Eigen::LevenbergMarquardtSpace::XtolTooSmall ||
-                  status == Eigen::LevenbergMarquardtSpace::FtolTooSmall;
-  return fit;
+  lm.minimize(x);
+  return leastSquaresAt(problem, x);
 }
 
 }  // namespace imucal

@@ -33,7 +33,6 @@ struct LeastSquaresFit {
   /// Data residuals less the parameters the data determines: n - (p - tr(P Lambda0)),
   /// Lambda0 the prior's information.
   double degreesOfFreedom = 0.0;
-  bool converged = false;
 
   /// chi^2 / degrees of freedom: about 1 when the sigmas of the residuals are right.
   double varianceFactor() const;
@@ -44,7 +43,7 @@ struct LeastSquaresFit {
 LeastSquaresFit solveLeastSquares(const LeastSquaresProblem& problem, const Eigen::VectorXd& x0);
 
 /// The fit's covariance, chi-square and degrees of freedom at x, as solveLeastSquares
-/// gives them at its solution (converged left false: nothing was solved).
+/// gives them at its solution.
 LeastSquaresFit leastSquaresAt(const LeastSquaresProblem& problem, const Eigen::VectorXd& x);
 
 /// The objective at x: the whitened residuals and the prior rows, squared and summed.
