@@ -56,6 +56,9 @@ class TestModelOptions : public QObject {
   void theSpecsOwnSettingsStand();
   void turnClosureMatchesItsClosedForm();
   void turnClosureIsOffForMisfitsOfNoise();
+  void turnSpanStaysAboveTheHoldsNoise();
+  void turnSpanFollowsATremor();
+  void turnSpanIsHalfTheThresholdWithoutHolds();
 };
 
 void TestModelOptions::noiseIsTakenWhereItDiffers() {
@@ -193,6 +196,81 @@ void TestModelOptions::turnClosureIsOffForMisfitsOfNoise() {
     QVERIFY(spec.filter.turnClosure == 0.0 || on > 0);
   }
   QVERIFY2(on <= 1, qPrintable(QString::number(on)));
+}
+
+namespace {
+
+/// A session of the consumer preset (bias 10,000 deg/h: the turning threshold, the still
+/// detector's rate, is 13.9 deg/s) with its held poses.
+struct HeldSession {
+  SensorSpec spec;
+  std::vector<ImuSample> log;
+  std::vector<HeldPose> poses;
+};
+HeldSession heldSession(std::uint64_t seed) {
+  HeldSession s{testing::presetSpec("consumer-mems-raw.json"), {}, {}};
+  s.log = testing::simulateSession(s.spec, planPath(s.spec).sequence, drawTrueErrors(s.spec, seed), seed);
+  const MultiPositionOptions options;
+  s.poses = findHeldPoses(s.log, s.spec, options.minPoseDuration, options.poseMargin);
+  return s;
+}
+
+/// The largest |w - pose mean| of a held sample, computed here afresh.
+double largestHeldRate(const HeldSession& s) {
+  double largest = 0.0;
+  for (const HeldPose& pose : s.poses)
+    for (std::size_t k = pose.samples.first; k <= pose.samples.last; ++k)
+      largest = std::max(largest, (s.log[k].gyro - pose.meanGyro).norm());
+  return largest;
+}
+
+}  // namespace
+
+void TestModelOptions::turnSpanStaysAboveTheHoldsNoise() {
+  // A resting unit's held samples scatter by its noise alone: 0.08 deg/s per axis at
+  // 100 Hz, so the norm's largest over some 10^4 samples is about 0.4 deg/s. The span is
+  // twice that, far below half the threshold (6.9 deg/s); no held sample reaches it.
+  const HeldSession s = heldSession(2);
+  QVERIFY(s.poses.size() >= 6);
+  const HoldRateScatter scatter = turnSpanFromHolds(s.log, s.poses, s.spec);
+  qInfo("largest held rate %.3f deg/s, span %.3f deg/s", scatter.largest / units::kDeg, scatter.span / units::kDeg);
+  QCOMPARE(scatter.largest, largestHeldRate(s));
+  QCOMPARE(scatter.span, std::max(0.5 * units::kDeg, 2.0 * scatter.largest));
+  QVERIFY(scatter.span < 2.0 * units::kDeg);
+  QVERIFY(turningRateThreshold(s.spec) > 13.0 * units::kDeg);
+}
+
+void TestModelOptions::turnSpanFollowsATremor() {
+  // A 2 deg/s tremor on x at 8 Hz within every held pose: the span is twice the largest
+  // of tremor and noise, so at least twice the tremor's peak (less 5 % for the samples'
+  // phase) and at most twice the peak and the noise's largest; a 5 deg/s one is capped
+  // at half the threshold.
+  const double noiseLargest = largestHeldRate(heldSession(2));
+  for (const double amplitude : {2.0, 5.0}) {
+    HeldSession s = heldSession(2);
+    for (const HeldPose& pose : s.poses)
+      for (std::size_t k = pose.samples.first; k <= pose.samples.last; ++k)
+        s.log[k].gyro.x() += amplitude * units::kDeg * std::sin(2.0 * units::kPi * 8.0 * s.log[k].t);
+    // The poses' means stay those of the noise: the tremor averages out over whole seconds.
+    const HoldRateScatter scatter = turnSpanFromHolds(s.log, s.poses, s.spec);
+    const double half = 0.5 * turningRateThreshold(s.spec);
+    qInfo("tremor %.0f deg/s: span %.2f deg/s", amplitude, scatter.span / units::kDeg);
+    const double peak = amplitude * units::kDeg;
+    if (2.0 * (peak + noiseLargest) < half) {
+      QVERIFY(scatter.span >= 2.0 * 0.95 * peak);
+      QVERIFY(scatter.span <= 2.0 * (peak + noiseLargest));
+    } else {
+      QVERIFY(2.0 * peak > half);
+      QCOMPARE(scatter.span, half);
+    }
+  }
+}
+
+void TestModelOptions::turnSpanIsHalfTheThresholdWithoutHolds() {
+  const HeldSession s = heldSession(2);
+  const HoldRateScatter scatter = turnSpanFromHolds(s.log, {}, s.spec);
+  QCOMPARE(scatter.span, 0.5 * turningRateThreshold(s.spec));
+  QCOMPARE(scatter.largest, 0.0);
 }
 
 QTEST_GUILESS_MAIN(TestModelOptions)

@@ -1,5 +1,6 @@
-// The turn detector: hysteresis, a hand's settling motion joined to its turn, and the
-// simulator's uneven hand turns counted one for one through the calibration filter.
+// The turn detector: hysteresis, a turn spanned down to a given span rate (but not a
+// hand's jolt), a hand's settling motion joined to its turn, and the simulator's uneven
+// hand turns counted one for one through the calibration filter.
 #include <QtTest>
 
 #include "imucal/filter/calibration_filter.h"
@@ -38,6 +39,39 @@ class TestTurnDetector : public QObject {
     QVERIFY(std::abs(detector.turns()[0].first - 1.0) < 2 * kStep);
     QVERIFY(std::abs(detector.turns()[0].second - 4.2) < 2 * kStep);
     QVERIFY(std::abs(detector.turns()[1].second - t) < 2 * kStep);
+  }
+
+  void spansALongTurnDownToTheSpanRate() {
+    // Threshold 10 deg/s, span 1: a 90 deg turn with slow ends starts where the caller
+    // saw it coming (turnAhead) and ends where its rate falls below 1 deg/s, not 5.
+    TurnDetector detector(10.0 * kThreshold, kThreshold);
+    double t = feed(detector, 0.0, 1.0, 0.0);
+    QVERIFY(detector.push(t, 2.0 * units::kDeg, true));  // the slow start, told ahead
+    t = feed(detector, t + kStep, 0.5, 2.0);
+    QVERIFY(detector.turning());
+    t = feed(detector, t, 1.0, 88.0);
+    t = feed(detector, t, 0.5, 3.0);  // the slow end: below half the threshold
+    QVERIFY(detector.turning());
+    t = feed(detector, t, 1.0, 0.5);
+    QVERIFY(!detector.turning());
+    QCOMPARE(detector.turns().size(), std::size_t{1});
+    QVERIFY(std::abs(detector.turns()[0].first - 1.0) < 2 * kStep);
+    QVERIFY(std::abs(detector.turns()[0].second - 3.0) < 2 * kStep);
+  }
+
+  void keepsAJoltToTheHysteresis() {
+    // A jolt in a hold that reaches the threshold but turns less than kSpanAngle (a drop,
+    // a grip) ends below half the threshold, as without a span; a sample above the span
+    // that starts no turn (turnAhead false) is no turn.
+    TurnDetector detector(10.0 * kThreshold, kThreshold);
+    double t = feed(detector, 0.0, 10.0, 0.0);
+    QVERIFY(!detector.push(t, 3.0 * units::kDeg, false));
+    t = feed(detector, t + kStep, 0.1, 15.0);  // 1.5 deg
+    QVERIFY(detector.turning());
+    t = feed(detector, t, 0.1, 3.0);
+    QVERIFY(!detector.turning());
+    QVERIFY(std::abs(detector.turns().back().second - 10.1) < 2 * kStep);
+    QVERIFY(TurnDetector::kSpanAngle > 1.5 * units::kDeg);
   }
 
   void joinsASettlingMotionToItsTurn() {

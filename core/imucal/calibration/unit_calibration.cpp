@@ -179,6 +179,21 @@ bool atFixedPoint(const std::vector<CalibrationPass>& passes, bool sameModelAsBe
   return ratio < 0.5 && last * ratio / (1.0 - ratio) < kFixedPointChange;
 }
 
+/// Step 0: a turn's span rate from the held poses, where the spec leaves it 0
+/// (held_poses.h, turnSpanFromHolds).
+void sizeTurnSpan(const std::vector<ImuSample>& samples, const std::vector<HeldPose>& poses, SensorSpec& spec,
+                  StageEvents& events) {
+  if (spec.filter.turnSpanRate > 0.0) return;
+  const HoldRateScatter scatter = turnSpanFromHolds(samples, poses, spec);
+  spec.filter.turnSpanRate = scatter.span;
+  const auto degS = [](double rate) { return numberText(rate / units::kDegPerSecond, "%.3g") + " deg/s"; };
+  const std::string turn = "a turn (a motion that reaches " + degS(turningRateThreshold(spec)) +
+                           ") spans its samples above " + degS(scatter.span) + " (filter.turn_span_rate_deg_s)";
+  events.info(poses.empty() ? turn + ", half its threshold: the log holds no held pose to size it from"
+                            : turn + ": twice the largest rate of a held pose's sample about its pose's mean, " +
+                                  degS(scatter.largest) + ", within 0.5 deg/s and half the threshold");
+}
+
 /// Step 1: the coarse stage where the spec needs it; its terms are the first point.
 ErrorTerms runCoarseStage(const std::vector<ImuSample>& samples, SensorSpec& spec, UnitCalibration& result,
                           StageEvents& events) {
@@ -282,9 +297,10 @@ UnitCalibration calibrateUnit(const std::vector<ImuSample>& samples, const Senso
   SensorSpec spec = userSpec;
   const StillPeriod start = filterStartPeriod(samples, spec);
   const MultiPositionOptions poseOptions;
-  result.decisions = decideFromPoses(samples, start.first, start.last + 1,
-                                     findHeldPoses(samples, spec, poseOptions.minPoseDuration, poseOptions.poseMargin),
-                                     spec);
+  const std::vector<HeldPose> poses =
+      findHeldPoses(samples, spec, poseOptions.minPoseDuration, poseOptions.poseMargin);
+  result.decisions = decideFromPoses(samples, start.first, start.last + 1, poses, spec);
+  sizeTurnSpan(samples, poses, spec, events);
   const ErrorTerms point = runCoarseStage(samples, spec, result, events);
   const std::size_t first = start.first;
   result.startTime = samples[first].t;

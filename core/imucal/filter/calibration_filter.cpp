@@ -136,9 +136,11 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode, co
       stillMergeCount_(spec.filter.stillUpdateSpan),
       termCount_(spec.termCount()),
       zeroRotation_(spec.hasGSensitivity()),
+      spanAhead_(turnSpanRate(spec) < 0.5 * turningRateThreshold(spec)),
+      lookAhead_(zeroRotation_ || spanAhead_),
       gravity_(spec.gravity()),
       siteEarthRate_(earth::earthRateNav(spec.site.latitude)),
-      turns_(turningRateThreshold(spec)),
+      turns_(turningRateThreshold(spec), turnSpanRate(spec)),
       heldDetector_(heldPoseDetector(spec), spec.sampleRate) {
   priorVariance_ = spec.termPriorSigma().cwiseAbs2();
   prior_ = prior.value_or(TermPrior{TermVector::Zero(), spec.termPriorSigma()});
@@ -233,7 +235,7 @@ void CalibrationFilter::start() {
 }
 
 void CalibrationFilter::admit(const ImuSample& sample) {
-  if (!zeroRotation_) {
+  if (!lookAhead_) {
     process(sample, false);
     return;
   }
@@ -250,6 +252,21 @@ void CalibrationFilter::processPending(double lastKnown) {
   while (!rotatingTimes_.empty() && rotatingTimes_.front() < sample.t - kStillCoreMargin) rotatingTimes_.pop_front();
   const bool core = (rotatingTimes_.empty() || rotatingTimes_.front() > std::min(sample.t + kStillCoreMargin, lastKnown));
   process(sample, core);
+}
+
+bool CalibrationFilter::turnAhead(double t) const {
+  bool reaches = false;
+  double angle = 0.0;
+  const double needed = turns_.spanAngleAt(t);
+  for (const ImuSample& next : pending_) {
+    const double rate = (next.gyro - coarseGyroBias_).norm();  // the Earth rate is far below the span
+    if (rate <= turns_.span()) return false;
+    angle += rate * (next.t - t);
+    t = next.t;
+    reaches = reaches || rate > turns_.threshold();
+    if (reaches && angle >= needed) return true;
+  }
+  return false;
 }
 
 TermVector CalibrationFilter::centredEstimate() const {
@@ -290,8 +307,10 @@ void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
 
   const Eigen::Matrix3d C_nb = nav_->state().q_nb.toRotationMatrix();
   const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * siteEarthRate_;
-  followMotion(omega_nb.norm(), dt);
-  const bool turningNow = turns_.push(s.t, omega_nb.norm());
+  const double rate = omega_nb.norm();
+  followMotion(rate, dt);
+  const bool turningNow = turns_.push(s.t, rate, spanAhead_ && !turns_.turning() && rate > turns_.span() &&
+                                                     rate <= turns_.threshold() && turnAhead(s.t));
   sumC_ += C_nb;
   const Eigen::Vector3d f = accelInverse_ * (raw.accel - linearization_.accelBias);
   sumOmega_ += gyroInverse_ * (raw.gyro - linearization_.gyroBias - linearization_.gSensitivity * f);

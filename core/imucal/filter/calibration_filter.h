@@ -34,7 +34,10 @@
 // With G the filter also has the zero-rotation update (error_state_model.h) in the core
 // of each still period, which needs to know whether a turn starts within
 // kStillCoreMargin: the filter then runs that far behind the samples it is given (its
-// snapshots are that much older), and finish() runs it to the end.
+// snapshots are that much older), and finish() runs it to the end. So it does where a
+// turn's span rate is below half its threshold (filter.turn_span_rate_deg_s, as
+// calibrateUnit sizes it): a turn then starts where its rate rose above the span, which
+// only the samples after tell.
 
 #include <deque>
 #include <optional>
@@ -138,12 +141,16 @@ class CalibrationFilter {
 
  private:
   void start();
-  /// Processes `sample` now, or (zero-rotation update) once kStillCoreMargin of samples
-  /// after it are known.
+  /// Processes `sample` now, or (lookAhead_) once kStillCoreMargin of samples after it
+  /// are known.
   void admit(const ImuSample& sample);
   /// Processes the oldest waiting sample; `lastKnown`: the newest sample's time.
   void processPending(double lastKnown);
   void process(const ImuSample& sample, bool stillCore);
+  /// Whether the samples waiting after the one at `t` reach the turning threshold, and
+  /// turn TurnDetector::spanAngleAt(t), before their rate falls below the span: the
+  /// sample at t is then the start of that turn (spanAhead_).
+  bool turnAhead(double t) const;
   /// A base interval (filter.update_rate_hz) ends at t: the update, or in a still the
   /// next base interval too, up to filter.still_update_span of them in one update.
   void closeBaseInterval(double t);
@@ -261,6 +268,11 @@ class CalibrationFilter {
   int termCount_;  ///< 21, or 30 with g-sensitivity
   bool previousIntervalTurning_ = false;  ///< for the start of a carried turn
   bool zeroRotation_;                     ///< the zero-rotation update (models with G)
+  bool spanAhead_;  ///< a span rate below half the turning threshold: turns start where it says
+  /// Samples wait kStillCoreMargin before they are processed: for the still cores (with
+  /// the zero-rotation update) and for where a turn starts (a span below half the
+  /// turning threshold, TurnDetector).
+  bool lookAhead_;
   double gravity_;                        ///< the site's (m/s^2)
   Eigen::Vector3d siteEarthRate_;         ///< omega_ie^n at the site's latitude (rad/s)
   Eigen::Vector3d sumInputForce_ = Eigen::Vector3d::Zero();  ///< of the interval's samples as given
@@ -274,7 +286,7 @@ class CalibrationFilter {
   StillRateWindow stillRate_;
   Eigen::Vector3d sumGyro_ = Eigen::Vector3d::Zero();  ///< the rate the strapdown integrates
 
-  TurnDetector turns_;  ///< at turningRateThreshold()
+  TurnDetector turns_;  ///< at turningRateThreshold() and turnSpanRate()
   std::vector<double> recentNis_;  ///< NIS of the last second of still updates
   double nisSum_ = 0.0;
   std::size_t nisNext_ = 0;

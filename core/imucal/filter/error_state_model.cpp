@@ -1,5 +1,6 @@
 #include "imucal/filter/error_state_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 #include <utility>
@@ -318,6 +319,11 @@ ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning) {
 }
 
 double turningRateThreshold(const SensorSpec& spec) { return StillDetectorConfig::forSpec(spec).rotationRate; }
+
+double turnSpanRate(const SensorSpec& spec) {
+  const double threshold = turningRateThreshold(spec);
+  return spec.filter.turnSpanRate > 0.0 ? std::min(spec.filter.turnSpanRate, threshold) : 0.5 * threshold;
+}
 
 StillRateObservation stillRateObservation(const LinearizationPoint& p, const Transition& Phi, double arw,
                                           double T, double holdRate) {

@@ -108,8 +108,13 @@ ZeroMotionNoise zeroMotionNoise(const SensorSpec& spec, bool turning);
 /// threshold (rad/s).
 double turningRateThreshold(const SensorSpec& spec);
 
+/// The rate above which a turn goes on (rad/s; TurnDetector): filter.turn_span_rate_deg_s,
+/// at most the threshold; where that is 0, half the threshold.
+double turnSpanRate(const SensorSpec& spec);
+
 /// The turn detector shared by the filter and the planner: a turn starts when the rate
-/// rises above the threshold and ends when it falls below half of it (hysteresis).
+/// rises above the threshold and ends when it falls below half of it (hysteresis;
+/// TurnDetector spans a long turn further where it is told a lower span rate).
 inline bool isTurning(double rate, bool wasTurning, double threshold) {
   return rate > (wasTurning ? 0.5 : 1.0) * threshold;
 }

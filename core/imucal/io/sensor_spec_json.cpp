@@ -87,6 +87,8 @@ const std::vector<NumberKey>& numberKeys() {
        [](SensorSpec& s) { return &s.filter.positionSigma; }},
       {"filter", "turning_sigma_factor", 1.0, Shape::One,
        [](SensorSpec& s) { return &s.filter.turningSigmaFactor; }},
+      {"filter", "turn_span_rate_deg_s", kDegPerSecond, Shape::One,
+       [](SensorSpec& s) { return &s.filter.turnSpanRate; }},
       {"filter", "update_rate_hz", 1.0, Shape::One,
        [](SensorSpec& s) { return &s.filter.updateRate; }},
       {"filter", "start_still_s", 1.0, Shape::One,

@@ -42,6 +42,7 @@ constexpr std::array kLimits = {
     KeyLimit{"filter.zupt_sigma_m_s", {1e-6, 100.0}},
     KeyLimit{"filter.position_sigma_m", {1e-6, 1000.0}},
     KeyLimit{"filter.turning_sigma_factor", {1.0, 1e4}},
+    KeyLimit{"filter.turn_span_rate_deg_s", {0.0, 1e4}},
     KeyLimit{"filter.update_rate_hz", {0.01, limits::kLogSampleRateHz}},
     KeyLimit{"filter.start_still_s", {2.0, limits::kPlanSeconds}},
     KeyLimit{"filter.max_passes", {1.0, 20.0}},

@@ -104,6 +104,7 @@ std::vector<SpecProblem> validateSpec(const SensorSpec& s) {
   requirePositive(p, "filter.position_sigma_m", s.filter.positionSigma);
   requireAtLeast(p, "filter.turning_sigma_factor", s.filter.turningSigmaFactor, 1.0,
                  "must be at least 1");
+  requireAtLeast(p, "filter.turn_span_rate_deg_s", s.filter.turnSpanRate, 0.0, nonNegative);
   requirePositive(p, "filter.update_rate_hz", s.filter.updateRate);
   requireAtLeast(p, "filter.start_still_s", s.filter.startStill, 2.0,
                  "must be at least 2 (the still detector needs 1.8 s to decide)");

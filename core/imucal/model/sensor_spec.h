@@ -67,6 +67,10 @@ struct FilterSpec {
   double zuptSigma = 0.01;          ///< zero-velocity measurement sigma (m/s)
   double positionSigma = 0.01;      ///< zero-position-change sigma (m)
   double turningSigmaFactor = 1.0;  ///< measurement sigma multiplier while turning
+  /// A turn, a motion whose rate reaches turningRateThreshold, spans every sample about
+  /// it above this rate (rad/s; TurnDetector); 0: half the threshold, unless
+  /// calibrateUnit sizes it from the log's held poses (turnSpanFromHolds).
+  double turnSpanRate = 0.0;
   double updateRate = 100.0;        ///< zero-velocity updates per second (at most the sample rate)
   /// While the unit is still, one update spans this many of updateRate's intervals, made
   /// once at their mean time with their information (CalibrationFilter::

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "imucal/filter/error_state_model.h"
 #include "imucal/model/units.h"
 
 namespace imucal {
@@ -91,6 +92,19 @@ std::vector<HeldPose> findHeldPoses(const std::vector<ImuSample>& samples, const
     poses.push_back(measureHeldPose(samples, inside));
   }
   return poses;
+}
+
+HoldRateScatter turnSpanFromHolds(const std::vector<ImuSample>& samples, const std::vector<HeldPose>& poses,
+                                  const SensorSpec& spec) {
+  HoldRateScatter s;
+  const double halfThreshold = 0.5 * turningRateThreshold(spec);
+  s.span = halfThreshold;
+  if (poses.empty()) return s;
+  for (const HeldPose& pose : poses)
+    for (std::size_t k = pose.samples.first; k <= pose.samples.last; ++k)
+      s.largest = std::max(s.largest, (samples[k].gyro - pose.meanGyro).norm());
+  s.span = std::clamp(2.0 * s.largest, std::min(0.5 * kMinStillRotationRate, halfThreshold), halfThreshold);
+  return s;
 }
 
 }  // namespace imucal

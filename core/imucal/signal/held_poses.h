@@ -52,4 +52,20 @@ struct PoseTilt {
 };
 PoseTilt measurePoseTilt(const std::vector<ImuSample>& samples, const HeldPose& pose);
 
+/// A turn's span rate (filter.turn_span_rate_deg_s, TurnDetector) sized from the held
+/// poses. The turning threshold, the still detector's rate, allows for a raw MEMS bias
+/// (five times the spec's); the filter sees rates with the bias taken off, and where a
+/// turn began at that threshold and ended at half of it, the slow ends of every turn
+/// took zero-velocity updates while the unit still moved. So a turn spans the samples
+/// about it above twice the largest rate of a held pose's sample about its pose's mean,
+/// which no sample of a hold reaches: a hold's shake does not join a turn. No lower than
+/// half kMinStillRotationRate and no higher than half the threshold (where it was); half
+/// the threshold where there is no held pose.
+struct HoldRateScatter {
+  double largest = 0.0;  ///< the largest |w - pose mean| of a held pose's sample (rad/s)
+  double span = 0.0;     ///< the span rate it gives (rad/s)
+};
+HoldRateScatter turnSpanFromHolds(const std::vector<ImuSample>& samples, const std::vector<HeldPose>& poses,
+                                  const SensorSpec& spec);
+
 }  // namespace imucal

@@ -16,7 +16,7 @@ StillDetectorConfig StillDetectorConfig::forSpec(const SensorSpec& spec) {
   c.gyroSpread = std::max({5.0 * perSampleGyro, 0.2 * units::kDeg, 2.0 * spec.gyro.quantization});
   c.accelSpread = std::max({5.0 * perSampleAccel, 0.02, 2.0 * spec.accel.quantization});
   // The mean rate must stay below a slow hand turn, with room for a MEMS bias.
-  c.rotationRate = std::max(1.0 * units::kDeg, 5.0 * spec.gyro.bias);
+  c.rotationRate = std::max(kMinStillRotationRate, 5.0 * spec.gyro.bias);
   return c;
 }
 

@@ -11,8 +11,13 @@
 
 #include "imucal/model/imu_sample.h"
 #include "imucal/model/sensor_spec.h"
+#include "imucal/model/units.h"
 
 namespace imucal {
+
+/// The still detector's rate threshold is no lower than this (rad/s): a hand that sets a
+/// unit down still creeps at a fraction of a degree per second.
+inline constexpr double kMinStillRotationRate = 1.0 * units::kDeg;
 
 struct StillDetectorConfig {
   double window = 0.5;              ///< moving window (s)

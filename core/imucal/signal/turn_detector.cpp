@@ -1,14 +1,20 @@
 #include "imucal/signal/turn_detector.h"
 
+#include <algorithm>
+
 #include "imucal/filter/error_state_model.h"
 
 namespace imucal {
 
-bool TurnDetector::push(double t, double rate) {
-  const bool turningNow = isTurning(rate, turning_, threshold_);
+bool TurnDetector::push(double t, double rate, bool turnAhead) {
   if (turning_) angle_ += rate * (t - lastTime_);
+  spans_ = spans_ || angle_ >= kSpanAngle;
+  const bool startsAhead = !turning_ && turnAhead && rate > span_;
+  const double end = spans_ ? span_ : std::max(span_, 0.5 * threshold_);
+  const bool turningNow = turning_ ? rate > end : isTurning(rate, false, threshold_) || startsAhead;
   if (turningNow && !turning_) {
-    mayBeSettle_ = !turns_.empty() && t - turns_.back().second <= kSettleGap;
+    mayBeSettle_ = settlesAt(t);
+    spans_ = startsAhead || mayBeSettle_;  // the caller saw it turn kSpanAngle, or it settles a turn
     angle_ = 0.0;
     turns_.emplace_back(t, t);
   } else if (!turningNow && turning_) {
