@@ -35,7 +35,6 @@ ModelDecision fromSpec(std::string key, std::string name, double value, const st
   return d;
 }
 
-std::string degPerSecondText(double rad) { return numberText(rad / units::kDegPerSecond, "%.3g") + " deg/s"; }
 std::string gSensitivityText(double si) {
   return numberText(si / (units::kDegPerSecond / units::kG), "%.3g") + " deg/s/g";
 }

@@ -186,12 +186,12 @@ void sizeTurnSpan(const std::vector<ImuSample>& samples, const std::vector<HeldP
   if (spec.filter.turnSpanRate > 0.0) return;
   const HoldRateScatter scatter = turnSpanFromHolds(samples, poses, spec);
   spec.filter.turnSpanRate = scatter.span;
-  const auto degS = [](double rate) { return numberText(rate / units::kDegPerSecond, "%.3g") + " deg/s"; };
-  const std::string turn = "a turn (a motion that reaches " + degS(turningRateThreshold(spec)) +
-                           ") spans its samples above " + degS(scatter.span) + " (filter.turn_span_rate_deg_s)";
+  const std::string turn = "a turn (a motion that reaches " + degPerSecondText(turningRateThreshold(spec)) +
+                           ") spans its samples above " + degPerSecondText(scatter.span) +
+                           " (filter.turn_span_rate_deg_s)";
   events.info(poses.empty() ? turn + ", half its threshold: the log holds no held pose to size it from"
                             : turn + ": twice the largest rate of a held pose's sample about its pose's mean, " +
-                                  degS(scatter.largest) + ", within 0.5 deg/s and half the threshold");
+                                  degPerSecondText(scatter.largest) + ", within 0.5 deg/s and half the threshold");
 }
 
 /// Step 1: the coarse stage where the spec needs it; its terms are the first point.

@@ -136,8 +136,6 @@ CalibrationFilter::CalibrationFilter(const SensorSpec& spec, Covariance mode, co
       stillMergeCount_(spec.filter.stillUpdateSpan),
       termCount_(spec.termCount()),
       zeroRotation_(spec.hasGSensitivity()),
-      spanAhead_(turnSpanRate(spec) < 0.5 * turningRateThreshold(spec)),
-      lookAhead_(zeroRotation_ || spanAhead_),
       gravity_(spec.gravity()),
       siteEarthRate_(earth::earthRateNav(spec.site.latitude)),
       turns_(turningRateThreshold(spec), turnSpanRate(spec)),
@@ -235,7 +233,7 @@ void CalibrationFilter::start() {
 }
 
 void CalibrationFilter::admit(const ImuSample& sample) {
-  if (!lookAhead_) {
+  if (!lookAhead()) {
     process(sample, false);
     return;
   }
@@ -309,8 +307,7 @@ void CalibrationFilter::process(const ImuSample& raw, bool stillCore) {
   const Eigen::Vector3d omega_nb = s.gyro - C_nb.transpose() * siteEarthRate_;
   const double rate = omega_nb.norm();
   followMotion(rate, dt);
-  const bool turningNow = turns_.push(s.t, rate, spanAhead_ && !turns_.turning() && rate > turns_.span() &&
-                                                     rate <= turns_.threshold() && turnAhead(s.t));
+  const bool turningNow = turns_.push(s.t, rate, turns_.mayStartAhead(rate) && turnAhead(s.t));
   sumC_ += C_nb;
   const Eigen::Vector3d f = accelInverse_ * (raw.accel - linearization_.accelBias);
   sumOmega_ += gyroInverse_ * (raw.gyro - linearization_.gyroBias - linearization_.gSensitivity * f);

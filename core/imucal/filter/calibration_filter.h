@@ -141,7 +141,11 @@ class CalibrationFilter {
 
  private:
   void start();
-  /// Processes `sample` now, or (lookAhead_) once kStillCoreMargin of samples after it
+  /// Whether samples wait kStillCoreMargin before they are processed: for the still
+  /// cores (with the zero-rotation update) and for where a turn starts (a span below the
+  /// turn's hysteresis, TurnDetector).
+  bool lookAhead() const { return zeroRotation_ || turns_.spansBelowHysteresis(); }
+  /// Processes `sample` now, or (lookAhead) once kStillCoreMargin of samples after it
   /// are known.
   void admit(const ImuSample& sample);
   /// Processes the oldest waiting sample; `lastKnown`: the newest sample's time.
@@ -149,7 +153,7 @@ class CalibrationFilter {
   void process(const ImuSample& sample, bool stillCore);
   /// Whether the samples waiting after the one at `t` reach the turning threshold, and
   /// turn TurnDetector::spanAngleAt(t), before their rate falls below the span: the
-  /// sample at t is then the start of that turn (spanAhead_).
+  /// sample at t is then the start of that turn (TurnDetector::mayStartAhead).
   bool turnAhead(double t) const;
   /// A base interval (filter.update_rate_hz) ends at t: the update, or in a still the
   /// next base interval too, up to filter.still_update_span of them in one update.
@@ -268,11 +272,6 @@ class CalibrationFilter {
   int termCount_;  ///< 21, or 30 with g-sensitivity
   bool previousIntervalTurning_ = false;  ///< for the start of a carried turn
   bool zeroRotation_;                     ///< the zero-rotation update (models with G)
-  bool spanAhead_;  ///< a span rate below half the turning threshold: turns start where it says
-  /// Samples wait kStillCoreMargin before they are processed: for the still cores (with
-  /// the zero-rotation update) and for where a turn starts (a span below half the
-  /// turning threshold, TurnDetector).
-  bool lookAhead_;
   double gravity_;                        ///< the site's (m/s^2)
   Eigen::Vector3d siteEarthRate_;         ///< omega_ie^n at the site's latitude (rad/s)
   Eigen::Vector3d sumInputForce_ = Eigen::Vector3d::Zero();  ///< of the interval's samples as given

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <string>
 
+#include "imucal/model/units.h"
+
 namespace imucal {
 
 /// `value` written with the printf `format` for one double ("%.2f", "%.3g").
@@ -15,6 +17,9 @@ inline std::string numberText(double value, const char* format) {
   std::snprintf(text, sizeof text, format, value);
   return text;
 }
+
+/// A rate (rad/s) in deg/s for a message: "0.807 deg/s".
+inline std::string degPerSecondText(double rate) { return numberText(rate / units::kDegPerSecond, "%.3g") + " deg/s"; }
 
 /// Appends the shortest text that reads back as the same double ("0.1", "1e-05").
 inline void appendShortestNumber(std::string& out, double value) {

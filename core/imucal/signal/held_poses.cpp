@@ -103,7 +103,7 @@ HoldRateScatter turnSpanFromHolds(const std::vector<ImuSample>& samples, const s
   for (const HeldPose& pose : poses)
     for (std::size_t k = pose.samples.first; k <= pose.samples.last; ++k)
       s.largest = std::max(s.largest, (samples[k].gyro - pose.meanGyro).norm());
-  s.span = std::clamp(2.0 * s.largest, std::min(0.5 * kMinStillRotationRate, halfThreshold), halfThreshold);
+  s.span = std::clamp(2.0 * s.largest, 0.5 * kMinStillRotationRate, halfThreshold);  // the threshold is >= kMin
   return s;
 }
 

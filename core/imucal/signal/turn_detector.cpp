@@ -9,7 +9,7 @@ namespace imucal {
 bool TurnDetector::push(double t, double rate, bool turnAhead) {
   if (turning_) angle_ += rate * (t - lastTime_);
   spans_ = spans_ || angle_ >= kSpanAngle;
-  const bool startsAhead = !turning_ && turnAhead && rate > span_;
+  const bool startsAhead = turnAhead && mayStartAhead(rate);
   const double end = spans_ ? span_ : std::max(span_, 0.5 * threshold_);
   const bool turningNow = turning_ ? rate > end : isTurning(rate, false, threshold_) || startsAhead;
   if (turningNow && !turning_) {

@@ -42,6 +42,14 @@ class TurnDetector {
   double threshold() const { return threshold_; }
   double span() const { return span_; }
   bool turning() const { return turning_; }
+  /// Whether the span reaches below the hysteresis (half the threshold): only then do
+  /// turns start where the caller sees them coming.
+  bool spansBelowHysteresis() const { return span_ < 0.5 * threshold_; }
+  /// Whether a sample at `rate` starts a turn only if the caller tells push() it does
+  /// (turnAhead): what the caller needs to look ahead for.
+  bool mayStartAhead(double rate) const {
+    return spansBelowHysteresis() && !turning_ && rate > span_ && rate <= threshold_;
+  }
 
   /// The angle a motion starting at `t` must turn to span down to the span rate:
   /// kSpanAngle, or none for a settling motion (within kSettleGap of a turn's end).
